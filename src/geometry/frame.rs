@@ -1,0 +1,117 @@
+//! Target frame from reflector coordinates (Fig. 5 of the paper).
+//!
+//! Points are engineering-frame coordinates in metres, X = E, Y = N, Z = H (right-handed,
+//! Z up). Differences are taken before anything else, so grid coordinates of 10⁷ m lose
+//! no precision beyond that of the inputs.
+
+use nalgebra::{Matrix3, Vector3};
+
+/// Why a frame could not be built.
+#[derive(Debug, Clone, PartialEq)]
+pub enum FrameError {
+    /// A coordinate is NaN or infinite.
+    NotFinite,
+    /// Two reflectors coincide (within 1e-6 m), naming them.
+    Coincident(char, char),
+    /// a, b and c lie on one line (sine of their angle below 1e-6).
+    Collinear,
+}
+
+impl std::fmt::Display for FrameError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            FrameError::NotFinite => write!(f, "a reflector coordinate is not a finite number"),
+            FrameError::Coincident(p, q) => {
+                write!(f, "reflectors {p} and {q} coincide: no frame can be built")
+            }
+            FrameError::Collinear => {
+                write!(f, "reflectors a, b, c are collinear: no frame can be built")
+            }
+        }
+    }
+}
+
+const MIN_SEPARATION_M: f64 = 1e-6;
+
+fn check_points(pts: &[(char, Vector3<f64>)]) -> Result<(), FrameError> {
+    if pts.iter().any(|(_, p)| p.iter().any(|v| !v.is_finite())) {
+        return Err(FrameError::NotFinite);
+    }
+    for (i, (ni, pi)) in pts.iter().enumerate() {
+        for (nj, pj) in pts.iter().skip(i + 1) {
+            if (pi - pj).norm() < MIN_SEPARATION_M {
+                return Err(FrameError::Coincident(*ni, *nj));
+            }
+        }
+    }
+    Ok(())
+}
+
+fn matrix_from_axes(x: Vector3<f64>, y: Vector3<f64>) -> Matrix3<f64> {
+    let z = x.cross(&y);
+    Matrix3::from_rows(&[x.transpose(), y.transpose(), z.transpose()])
+}
+
+/// Three-point frame: `x̂ = unit(b − a)`, `ŷ = unit((c − a) × (b − a))`, `ẑ = x̂ × ŷ`;
+/// returns `R = Rₛⁿ` with rows x̂ᵀ, ŷᵀ, ẑᵀ (eq. 7). Orthonormal with det +1 whenever it
+/// returns `Ok`.
+pub fn three_point_frame(
+    a: &Vector3<f64>,
+    b: &Vector3<f64>,
+    c: &Vector3<f64>,
+) -> Result<Matrix3<f64>, FrameError> {
+    check_points(&[('a', *a), ('b', *b), ('c', *c)])?;
+    let ab = b - a;
+    let ac = c - a;
+    let x = ab.normalize();
+    let n = ac.cross(&ab);
+    if n.norm() < 1e-6 * ab.norm() * ac.norm() {
+        return Err(FrameError::Collinear);
+    }
+    let y = n.normalize();
+    Ok(matrix_from_axes(x, y))
+}
+
+/// Four-point least-squares frame: ŷ is the normal of the best-fit plane of a, b, c, d
+/// (smallest singular vector of the centred points), oriented like the three-point ŷ;
+/// x̂ is b − a projected into that plane; `ẑ = x̂ × ŷ`.
+pub fn four_point_frame(
+    a: &Vector3<f64>,
+    b: &Vector3<f64>,
+    c: &Vector3<f64>,
+    d: &Vector3<f64>,
+) -> Result<Matrix3<f64>, FrameError> {
+    check_points(&[('a', *a), ('b', *b), ('c', *c), ('d', *d)])?;
+    let three = three_point_frame(a, b, c)?;
+    let centroid = (a + b + c + d) / 4.0;
+    let mut scatter = Matrix3::zeros();
+    for p in [a, b, c, d] {
+        let q = p - centroid;
+        scatter += q * q.transpose();
+    }
+    let eig = scatter.symmetric_eigen();
+    let (mut k, mut smallest) = (0, f64::INFINITY);
+    for (i, v) in eig.eigenvalues.iter().enumerate() {
+        if *v < smallest {
+            smallest = *v;
+            k = i;
+        }
+    }
+    let mut y: Vector3<f64> = eig.eigenvectors.column(k).into_owned();
+    let y3 = Vector3::new(three[(1, 0)], three[(1, 1)], three[(1, 2)]);
+    if y.dot(&y3) < 0.0 {
+        y = -y;
+    }
+    let ab = b - a;
+    let x_in_plane = ab - y * ab.dot(&y);
+    if x_in_plane.norm() < MIN_SEPARATION_M {
+        return Err(FrameError::Collinear);
+    }
+    Ok(matrix_from_axes(x_in_plane.normalize(), y.normalize()))
+}
+
+/// Angle in radians of the rotation taking frame `r1` to frame `r2`.
+pub fn rotation_angle_between(r1: &Matrix3<f64>, r2: &Matrix3<f64>) -> f64 {
+    let m = r2 * r1.transpose();
+    ((m.trace() - 1.0) / 2.0).clamp(-1.0, 1.0).acos()
+}

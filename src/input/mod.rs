@@ -1,0 +1,100 @@
+//! Input parsing: pasted texts → a [`Dataset`] plus the problems found.
+//!
+//! Three texts: reflector points (`points`), inclinometer readings (`readings`) and,
+//! optionally, reference angles (`references`). See the README's "Input formats".
+
+mod angle_rows;
+mod assemble;
+pub mod points;
+pub mod table;
+
+pub use assemble::dataset_from_text;
+
+use crate::dataset::FrameKind;
+use serde::{Deserialize, Serialize};
+
+pub(crate) const INPUT_POINTS: &str = "points";
+pub(crate) const INPUT_READINGS: &str = "readings";
+pub(crate) const INPUT_REFERENCES: &str = "references";
+
+/// Column order of the coordinates after the point id.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+pub enum ColumnOrder {
+    /// Easting, northing, height.
+    #[default]
+    #[serde(alias = "enh")]
+    ENH,
+    /// Northing, easting, height (as some exporters write); mapped to E, N, H.
+    #[serde(alias = "neh")]
+    NEH,
+}
+
+impl ColumnOrder {
+    /// Column names in file order.
+    pub fn names(self) -> [&'static str; 3] {
+        match self {
+            ColumnOrder::ENH => ["E", "N", "H"],
+            ColumnOrder::NEH => ["N", "E", "H"],
+        }
+    }
+
+    /// File-order values to `[E, N, H]`.
+    pub fn to_enh(self, v: [f64; 3]) -> [f64; 3] {
+        match self {
+            ColumnOrder::ENH => v,
+            ColumnOrder::NEH => [v[1], v[0], v[2]],
+        }
+    }
+}
+
+/// What the two reading columns hold.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum ReadingKind {
+    /// α′ (roll) and β′ (pitch), degrees.
+    #[default]
+    Angles,
+    /// Raw axis tilts θx then θy, degrees.
+    Tilts,
+}
+
+/// Options of [`dataset_from_text`].
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct TextOptions {
+    /// Coordinate column order.
+    pub columns: ColumnOrder,
+    /// Reflectors per pose when points are grouped by order: 3 or 4.
+    pub reflectors: u8,
+    /// What the readings' two columns hold.
+    pub reading_kind: ReadingKind,
+    /// Pass/fail tolerance, degrees.
+    pub tolerance_deg: Option<f64>,
+    /// Frame construction.
+    pub frame: Option<FrameKind>,
+    /// Pose ids to leave out of the fits.
+    pub excluded: Vec<String>,
+}
+
+impl Default for TextOptions {
+    fn default() -> Self {
+        TextOptions {
+            columns: ColumnOrder::ENH,
+            reflectors: 4,
+            reading_kind: ReadingKind::Angles,
+            tolerance_deg: None,
+            frame: None,
+            excluded: Vec::new(),
+        }
+    }
+}
+
+/// The texts a user pastes, and the options.
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct TextInput {
+    pub points: String,
+    pub readings: String,
+    pub references: String,
+    pub options: TextOptions,
+}

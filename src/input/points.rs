@@ -1,0 +1,220 @@
+//! Reflector coordinates as a total station exports them: `point-id  E  N  H` (or
+//! `N  E  H`), metres, one point per line, grouped into poses.
+//!
+//! Grouping: by id when every id ends in a reflector letter a–d after a non-empty pose
+//! part (`1a`, `P1-a`, `P1_A`, `3.b`); otherwise by order, in groups of 3 or 4
+//! (a, b, c[, d]) numbered 1, 2, 3, …
+
+use super::table::{parse_number, split_text, Row, Separator};
+use super::{ColumnOrder, INPUT_POINTS};
+use crate::dataset::Reflectors;
+use crate::problem::Problem;
+use std::collections::HashMap;
+
+/// Reflectors of one pose as parsed (any may be missing).
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct PosePoints {
+    pub pose: String,
+    /// a, b, c, d as `[E, N, H]` with the line each came from.
+    pub slots: [Option<([f64; 3], usize)>; 4],
+}
+
+impl PosePoints {
+    /// Complete reflectors (a, b, c present), else `None`.
+    pub fn reflectors(&self) -> Option<Reflectors> {
+        Some(Reflectors {
+            a: self.slots[0]?.0,
+            b: self.slots[1]?.0,
+            c: self.slots[2]?.0,
+            d: self.slots[3].map(|s| s.0),
+        })
+    }
+}
+
+/// How the points were grouped.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Grouping {
+    ById,
+    ByOrder,
+}
+
+/// Splits an id into (pose, reflector index 0–3) when it ends in a letter a–d.
+pub fn split_pose_letter(id: &str) -> Option<(String, usize)> {
+    let id = id.trim();
+    let last = id.chars().last()?;
+    let slot = match last.to_ascii_lowercase() {
+        'a' => 0,
+        'b' => 1,
+        'c' => 2,
+        'd' => 3,
+        _ => return None,
+    };
+    let head = &id[..id.len() - last.len_utf8()];
+    let head = head
+        .strip_suffix(['-', '_', '.', ' ', '/'])
+        .unwrap_or(head)
+        .trim();
+    if head.is_empty() {
+        return None;
+    }
+    // "PA" style ids are fine; but a head ending in a letter a-d followed by a letter is
+    // still read as pose + letter, so "1ab" is pose "1a", reflector b.
+    Some((head.to_string(), slot))
+}
+
+struct Point {
+    line: usize,
+    id: Option<String>,
+    enh: [f64; 3],
+}
+
+fn parse_row(row: &Row, sep: Separator, order: ColumnOrder) -> Result<Point, Problem> {
+    let f = &row.fields;
+    let (id, coords) = match f.len() {
+        0..=2 => {
+            return Err(Problem::at_line(
+                INPUT_POINTS,
+                row.line,
+                format!("expected 'id E N H', found {} field(s)", f.len()),
+            ))
+        }
+        3 => (None, &f[0..3]),
+        _ => (Some(f[0].clone()), &f[1..4]),
+    };
+    let names = order.names();
+    let mut v = [0.0; 3];
+    for (k, field) in coords.iter().enumerate() {
+        v[k] = parse_number(field, sep).map_err(|m| {
+            Problem::at_line(INPUT_POINTS, row.line, m).field(names[k])
+        })?;
+    }
+    Ok(Point {
+        line: row.line,
+        id,
+        enh: order.to_enh(v),
+    })
+}
+
+fn is_header(row: &Row, sep: Separator) -> bool {
+    let n = row.fields.len();
+    n >= 3
+        && row.fields[n.min(4) - 3..n.min(4)]
+            .iter()
+            .all(|f| parse_number(f, sep).is_err())
+}
+
+/// Parses the points text into poses.
+pub fn parse_points(
+    text: &str,
+    order: ColumnOrder,
+    per_pose: usize,
+    problems: &mut Vec<Problem>,
+) -> (Vec<PosePoints>, Grouping) {
+    let table = split_text(text);
+    let mut rows = table.rows.as_slice();
+    if rows.first().is_some_and(|r| is_header(r, table.separator)) {
+        rows = &rows[1..];
+    }
+    let points: Vec<Point> = rows
+        .iter()
+        .filter_map(|r| match parse_row(r, table.separator, order) {
+            Ok(p) => Some(p),
+            Err(e) => {
+                problems.push(e);
+                None
+            }
+        })
+        .collect();
+    let lettered = points
+        .iter()
+        .filter(|p| p.id.as_deref().and_then(split_pose_letter).is_some())
+        .count();
+    if !points.is_empty() && lettered * 2 >= points.len() {
+        (group_by_id(&points, problems), Grouping::ById)
+    } else {
+        (group_by_order(&points, per_pose, problems), Grouping::ByOrder)
+    }
+}
+
+fn group_by_id(points: &[Point], problems: &mut Vec<Problem>) -> Vec<PosePoints> {
+    let mut poses: Vec<PosePoints> = Vec::new();
+    let mut index: HashMap<String, usize> = HashMap::new();
+    for p in points {
+        let Some((pose, slot)) = p.id.as_deref().and_then(split_pose_letter) else {
+            problems.push(
+                Problem::at_line(
+                    INPUT_POINTS,
+                    p.line,
+                    "point id has no reflector letter a–d while the others do; line ignored",
+                )
+                .field("id"),
+            );
+            continue;
+        };
+        let idx = match index.get(&pose) {
+            Some(&i) => i,
+            None => {
+                index.insert(pose.clone(), poses.len());
+                poses.push(PosePoints {
+                    pose: pose.clone(),
+                    ..PosePoints::default()
+                });
+                poses.len() - 1
+            }
+        };
+        let entry = &mut poses[idx].slots[slot];
+        if let Some((_, first)) = entry {
+            problems.push(
+                Problem::at_line(
+                    INPUT_POINTS,
+                    p.line,
+                    format!(
+                        "reflector {} of pose {pose} given twice (first on line {first}); this line ignored",
+                        ['a', 'b', 'c', 'd'][slot]
+                    ),
+                )
+                .pose(pose.clone()),
+            );
+        } else {
+            *entry = Some((p.enh, p.line));
+        }
+    }
+    poses
+}
+
+fn group_by_order(
+    points: &[Point],
+    per_pose: usize,
+    problems: &mut Vec<Problem>,
+) -> Vec<PosePoints> {
+    let chunks = points.chunks(per_pose);
+    let mut poses = Vec::new();
+    for (k, chunk) in chunks.enumerate() {
+        let pose = (k + 1).to_string();
+        if chunk.len() < per_pose {
+            for p in chunk {
+                problems.push(
+                    Problem::at_line(
+                        INPUT_POINTS,
+                        p.line,
+                        format!(
+                            "{} point(s) left over after groups of {per_pose}: ids carry no reflector letter, so points are grouped by order",
+                            chunk.len()
+                        ),
+                    )
+                    .pose(pose.clone()),
+                );
+            }
+            continue;
+        }
+        let mut pp = PosePoints {
+            pose,
+            ..PosePoints::default()
+        };
+        for (slot, p) in chunk.iter().enumerate() {
+            pp.slots[slot] = Some((p.enh, p.line));
+        }
+        poses.push(pp);
+    }
+    poses
+}

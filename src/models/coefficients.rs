@@ -1,0 +1,148 @@
+//! Coefficient sets of the compensation models and how each corrects a reading.
+//!
+//! A reading is (α′, β′) in radians; a correction returns (α, β) in radians.
+
+use crate::geometry::{roll_pitch_from_up, rot_x, rot_y, rot_z, up_from_roll_pitch};
+use nalgebra::{Matrix2, Matrix3, Vector2};
+
+/// Model identifiers, in the order the report lists them.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum ModelId {
+    /// Mean offset, the paper's "existing method".
+    M0,
+    /// Error matrix δ, eqs. 9–12.
+    M1,
+    /// Per-axis linear, eq. 13 (the paper's final model).
+    M2,
+    /// Coupled affine, `[α, β]ᵀ = K·[α′, β′]ᵀ + b`.
+    M3,
+    /// Mounting rotation `u_q = Q·u_s`.
+    M4,
+}
+
+impl ModelId {
+    /// All models.
+    pub const ALL: [ModelId; 5] = [
+        ModelId::M0,
+        ModelId::M1,
+        ModelId::M2,
+        ModelId::M3,
+        ModelId::M4,
+    ];
+
+    /// "M0" … "M4".
+    pub fn as_str(self) -> &'static str {
+        match self {
+            ModelId::M0 => "M0",
+            ModelId::M1 => "M1",
+            ModelId::M2 => "M2",
+            ModelId::M3 => "M3",
+            ModelId::M4 => "M4",
+        }
+    }
+
+    /// Parses "M0" … "M4" (case-insensitive).
+    pub fn parse(s: &str) -> Option<ModelId> {
+        ModelId::ALL
+            .into_iter()
+            .find(|m| m.as_str().eq_ignore_ascii_case(s.trim()))
+    }
+
+    /// Human-readable name.
+    pub fn name(self) -> &'static str {
+        match self {
+            ModelId::M0 => "Mean offset (the paper's existing method)",
+            ModelId::M1 => "Error matrix δ (eqs. 9–12)",
+            ModelId::M2 => "Per-axis linear (eq. 13, the paper's model)",
+            ModelId::M3 => "Coupled affine K·[α′, β′] + b",
+            ModelId::M4 => "Mounting rotation Q (Wahba, exact)",
+        }
+    }
+}
+
+/// The parameters of one model, angles in radians.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Coefficients {
+    /// `α = α′ + b₁`, `β = β′ + b₂`.
+    M0 { b1_rad: f64, b2_rad: f64 },
+    /// First two rows of eq. 12 with δ of eq. 11: `α = α′ − δβ`, `β = β′ + δα`.
+    M1 {
+        delta_alpha_rad: f64,
+        delta_beta_rad: f64,
+    },
+    /// `α = k₁α′ + b₁`, `β = k₂β′ + b₂`.
+    M2 {
+        k1: f64,
+        b1_rad: f64,
+        k2: f64,
+        b2_rad: f64,
+    },
+    /// `[α, β]ᵀ = K·[α′, β′]ᵀ + b`.
+    M3 { k: Matrix2<f64>, b_rad: Vector2<f64> },
+    /// `Q = Ry(δβ)·Rx(δα)·Rz(ψ)`, `u_q = Q·u_s`.
+    M4 {
+        delta_alpha_rad: f64,
+        delta_beta_rad: f64,
+        psi_rad: f64,
+    },
+}
+
+impl Coefficients {
+    /// Which model these coefficients belong to.
+    pub fn model(&self) -> ModelId {
+        match self {
+            Coefficients::M0 { .. } => ModelId::M0,
+            Coefficients::M1 { .. } => ModelId::M1,
+            Coefficients::M2 { .. } => ModelId::M2,
+            Coefficients::M3 { .. } => ModelId::M3,
+            Coefficients::M4 { .. } => ModelId::M4,
+        }
+    }
+
+    /// Corrected (α, β) in radians from a reading (α′, β′) in radians; `None` if the
+    /// result is not finite.
+    pub fn correct(&self, roll_rad: f64, pitch_rad: f64) -> Option<(f64, f64)> {
+        let out = match *self {
+            Coefficients::M0 { b1_rad, b2_rad } => (roll_rad + b1_rad, pitch_rad + b2_rad),
+            Coefficients::M1 {
+                delta_alpha_rad,
+                delta_beta_rad,
+            } => (roll_rad - delta_beta_rad, pitch_rad + delta_alpha_rad),
+            Coefficients::M2 {
+                k1,
+                b1_rad,
+                k2,
+                b2_rad,
+            } => (k1 * roll_rad + b1_rad, k2 * pitch_rad + b2_rad),
+            Coefficients::M3 { k, b_rad } => {
+                let v = k * Vector2::new(roll_rad, pitch_rad) + b_rad;
+                (v.x, v.y)
+            }
+            Coefficients::M4 { .. } => {
+                let q = self.mounting_rotation()?;
+                let u_q = up_from_roll_pitch(roll_rad, pitch_rad);
+                roll_pitch_from_up(&(q.transpose() * u_q))?
+            }
+        };
+        (out.0.is_finite() && out.1.is_finite()).then_some(out)
+    }
+
+    /// M4's `Q = Ry(δβ)·Rx(δα)·Rz(ψ)`; `None` for the other models.
+    pub fn mounting_rotation(&self) -> Option<Matrix3<f64>> {
+        match *self {
+            Coefficients::M4 {
+                delta_alpha_rad,
+                delta_beta_rad,
+                psi_rad,
+            } => Some(rot_y(delta_beta_rad) * rot_x(delta_alpha_rad) * rot_z(psi_rad)),
+            _ => None,
+        }
+    }
+}
+
+/// Heading misalignment ψ (radians) implied by a 2×2 K: the angle of its rotational
+/// part, `atan2(K₂₁ − K₁₂, K₁₁ + K₂₂)`. A sensor turned by ψ about the vertical reads
+/// `[α′, β′] ≈ [[cos ψ, sin ψ], [−sin ψ, cos ψ]]·[α, β]`, so `K ≈ [[cos ψ, −sin ψ], [sin ψ, cos ψ]]`.
+pub fn psi_from_k(k: &Matrix2<f64>) -> f64 {
+    (k[(1, 0)] - k[(0, 1)]).atan2(k[(0, 0)] + k[(1, 1)])
+}

@@ -1,0 +1,118 @@
+//! Linear least squares over poses, with exact leave-one-out refits in O(n).
+//!
+//! Each pose contributes `M` rows `xᵀ·θ = y` to a problem with `P` unknowns. The fit
+//! solves the normal equations `N·θ = g` (`N = ΣXᵢᵀXᵢ`, `g = ΣXᵢᵀyᵢ`). Leaving pose i
+//! out is a rank-M downdate, `θ₋ᵢ = (N − XᵢᵀXᵢ)⁻¹(g − Xᵢᵀyᵢ)`, which is the closed form
+//! of refitting without it (for M = 1 its residual is `eᵢ/(1 − hᵢᵢ)`): O(P³) per pose,
+//! never n refits.
+
+use nalgebra::{SMatrix, SVector};
+
+/// Rows of one pose: `M` pairs of (design row, observation).
+pub type Block<const P: usize, const M: usize> = [(SVector<f64, P>, f64); M];
+
+/// Why a linear fit has no unique answer.
+#[derive(Debug, Clone, PartialEq)]
+pub enum FitError {
+    /// Fewer rows than unknowns.
+    TooFewPoses { needed: usize, got: usize },
+    /// The normal matrix is singular (e.g. constant readings on one axis).
+    Singular,
+}
+
+/// Result of a linear least-squares fit.
+#[derive(Debug, Clone)]
+pub struct LinearFit<const P: usize> {
+    /// Fitted parameters θ.
+    pub theta: SVector<f64, P>,
+    /// `N⁻¹`; the covariance of θ is `s²·N⁻¹`.
+    pub n_inv: SMatrix<f64, P, P>,
+    /// Sum of squared residuals.
+    pub sse: f64,
+    /// Degrees of freedom, rows − P.
+    pub dof: usize,
+    /// θ refitted without each pose, `None` when the rest cannot determine θ.
+    pub loo_theta: Vec<Option<SVector<f64, P>>>,
+}
+
+impl<const P: usize> LinearFit<P> {
+    /// Residual variance `s² = SSE/dof`, `None` without spare degrees of freedom.
+    pub fn s2(&self) -> Option<f64> {
+        (self.dof > 0).then(|| self.sse / self.dof as f64)
+    }
+
+    /// Standard error of parameter `j`, `None` without spare degrees of freedom.
+    pub fn se(&self, j: usize) -> Option<f64> {
+        let v = self.s2()? * self.n_inv.get((j, j)).copied()?;
+        (v >= 0.0).then(|| v.sqrt())
+    }
+
+    /// Leverage `hᵢᵢ = xᵢᵀN⁻¹xᵢ` of a single design row.
+    pub fn leverage(&self, x: &SVector<f64, P>) -> f64 {
+        (x.transpose() * self.n_inv * x).x
+    }
+}
+
+/// Relative size below which a symmetric positive semidefinite matrix counts as singular.
+const SINGULAR_RATIO: f64 = 1e-13;
+
+fn invert_spd<const P: usize>(n: &SMatrix<f64, P, P>) -> Option<SMatrix<f64, P, P>> {
+    let scale = n.diagonal().max();
+    if !(scale > 0.0) || !scale.is_finite() {
+        return None;
+    }
+    let chol = (n / scale).cholesky()?;
+    let l_diag = chol.l_dirty().diagonal();
+    let (lo, hi) = (l_diag.min(), l_diag.max());
+    if !(lo > 0.0) || (lo * lo) < SINGULAR_RATIO * hi * hi {
+        return None;
+    }
+    Some(chol.inverse() / scale)
+}
+
+/// Fits θ to all blocks.
+pub fn fit<const P: usize, const M: usize>(
+    blocks: &[Block<P, M>],
+) -> Result<LinearFit<P>, FitError> {
+    let rows = blocks.len() * M;
+    if rows < P || blocks.is_empty() {
+        return Err(FitError::TooFewPoses {
+            needed: P.div_ceil(M),
+            got: blocks.len(),
+        });
+    }
+    let mut n = SMatrix::<f64, P, P>::zeros();
+    let mut g = SVector::<f64, P>::zeros();
+    for block in blocks {
+        for (x, y) in block {
+            n += x * x.transpose();
+            g += x * *y;
+        }
+    }
+    let n_inv = invert_spd(&n).ok_or(FitError::Singular)?;
+    let theta = n_inv * g;
+    let sse: f64 = blocks
+        .iter()
+        .flat_map(|b| b.iter())
+        .map(|(x, y)| (y - x.dot(&theta)).powi(2))
+        .sum();
+    let loo_theta = blocks
+        .iter()
+        .map(|block| {
+            let mut ni = n;
+            let mut gi = g;
+            for (x, y) in block {
+                ni -= x * x.transpose();
+                gi -= x * *y;
+            }
+            invert_spd(&ni).map(|inv| inv * gi)
+        })
+        .collect();
+    Ok(LinearFit {
+        theta,
+        n_inv,
+        sse,
+        dof: rows - P,
+        loo_theta,
+    })
+}

@@ -1,0 +1,146 @@
+//! M4, mounting rotation: `u_q = Q·u_s`, Q the rotation minimising Σ‖u_q − Q·u_s‖²
+//! (Wahba's problem, closed form by SVD of `B = Σ u_q·u_sᵀ`), decomposed as
+//! `Q = Ry(δβ)·Rx(δα)·Rz(ψ)`. A reading is corrected exactly: `u_s = Qᵀ·u_q`.
+//!
+//! Leave-one-out refits downdate B (`B − u_q,i·u_s,iᵀ`) and solve again: one 3×3 SVD per
+//! pose. Parameter standard errors are first order: `s²·(JᵀJ)⁻¹` with J the Jacobian of
+//! `Q(δα, δβ, ψ)·u_s` and `s² = Σ‖u_q − Q·u_s‖² / (2n − 3)` (each unit vector carries two
+//! degrees of freedom).
+
+use super::stats::{deg, opt_deg};
+use super::{Coefficients, ModelFit, Obs, Parameters};
+use crate::geometry::{attitude_from_matrix, rot_x, rot_y, rot_z};
+use nalgebra::{Matrix3, Vector3};
+use serde::Serialize;
+
+/// M4 parameters in degrees with first-order standard errors.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct M4Params {
+    pub delta_alpha_deg: f64,
+    pub delta_beta_deg: f64,
+    pub psi_deg: f64,
+    pub se_delta_alpha_deg: Option<f64>,
+    pub se_delta_beta_deg: Option<f64>,
+    pub se_psi_deg: Option<f64>,
+}
+
+/// Best rotation for `B = Σ u_q·u_sᵀ`, `None` when B has rank below 2.
+fn wahba(b: &Matrix3<f64>) -> Option<Matrix3<f64>> {
+    if b.iter().any(|v| !v.is_finite()) {
+        return None;
+    }
+    let svd = b.svd(true, true);
+    let (u, v_t) = (svd.u?, svd.v_t?);
+    let s = svd.singular_values;
+    let (mut imin, mut smin, smax) = (0, f64::INFINITY, s.max());
+    for (i, v) in s.iter().enumerate() {
+        if *v < smin {
+            smin = *v;
+            imin = i;
+        }
+    }
+    let middle = s.sum() - smin - smax;
+    if !(smax > 0.0) || middle < 1e-12 * smax {
+        return None;
+    }
+    let mut d = Vector3::new(1.0, 1.0, 1.0);
+    d[imin] = (u.determinant() * v_t.determinant()).signum();
+    Some(u * Matrix3::from_diagonal(&d) * v_t)
+}
+
+fn parameters_of(q: &Matrix3<f64>) -> Option<Coefficients> {
+    let att = attitude_from_matrix(q)?;
+    Some(Coefficients::M4 {
+        delta_alpha_rad: att.roll_rad,
+        delta_beta_rad: att.pitch_rad,
+        psi_rad: att.azimuth_rad,
+    })
+}
+
+fn q_of(p: &[f64; 3]) -> Matrix3<f64> {
+    rot_y(p[1]) * rot_x(p[0]) * rot_z(p[2])
+}
+
+/// `(JᵀJ)` for parameters (δα, δβ, ψ), by central differences (step 1e-6 rad).
+fn normal_matrix(p: &[f64; 3], obs: &[Obs]) -> Matrix3<f64> {
+    let h = 1e-6;
+    let dq: Vec<Matrix3<f64>> = (0..3)
+        .map(|j| {
+            let (mut lo, mut hi) = (*p, *p);
+            lo[j] -= h;
+            hi[j] += h;
+            (q_of(&hi) - q_of(&lo)) / (2.0 * h)
+        })
+        .collect();
+    let mut jtj = Matrix3::zeros();
+    for o in obs {
+        let cols: Vec<Vector3<f64>> = dq.iter().map(|d| d * o.u_s).collect();
+        for r in 0..3 {
+            for c in 0..3 {
+                jtj[(r, c)] += cols[r].dot(&cols[c]);
+            }
+        }
+    }
+    jtj
+}
+
+pub(super) fn fit(obs: &[Obs]) -> Result<ModelFit, String> {
+    const UNDETERMINED: &str = "M4: the poses cannot determine the mounting rotation (at least two poses with different attitudes are needed)";
+    if obs.len() < 2 {
+        return Err(format!("{UNDETERMINED}; has {}", obs.len()));
+    }
+    let b: Matrix3<f64> = obs.iter().map(|o| o.u_q * o.u_s.transpose()).sum();
+    let q = wahba(&b).ok_or(UNDETERMINED)?;
+    let coefficients = parameters_of(&q).ok_or(UNDETERMINED)?;
+    let Coefficients::M4 {
+        delta_alpha_rad,
+        delta_beta_rad,
+        psi_rad,
+    } = coefficients
+    else {
+        return Err(UNDETERMINED.into());
+    };
+    let loo = obs
+        .iter()
+        .map(|o| {
+            if obs.len() < 3 {
+                return None;
+            }
+            wahba(&(b - o.u_q * o.u_s.transpose())).and_then(|qi| parameters_of(&qi))
+        })
+        .collect();
+    let p = [delta_alpha_rad, delta_beta_rad, psi_rad];
+    let sse: f64 = obs.iter().map(|o| (o.u_q - q * o.u_s).norm_squared()).sum();
+    let dof = 2 * obs.len() as i64 - 3;
+    let jtj = normal_matrix(&p, obs);
+    let mut notes = Vec::new();
+    let cov = jtj.try_inverse().filter(|_| {
+        let e = jtj.symmetric_eigen().eigenvalues;
+        e.min() > 1e-12 * e.max()
+    });
+    if cov.is_none() {
+        notes.push(
+            "M4: the poses cannot separate δα, δβ and ψ (tilts span too little of both axes); \
+             the rotation found is one of many that fit equally well"
+                .to_string(),
+        );
+    }
+    let se = |j: usize| -> Option<f64> {
+        let c = cov?;
+        (dof > 0).then(|| (sse / dof as f64 * c[(j, j)]).max(0.0).sqrt())
+    };
+    Ok(ModelFit {
+        coefficients,
+        loo,
+        parameters: Parameters::M4(M4Params {
+            delta_alpha_deg: deg(delta_alpha_rad),
+            delta_beta_deg: deg(delta_beta_rad),
+            psi_deg: deg(psi_rad),
+            se_delta_alpha_deg: opt_deg(se(0)),
+            se_delta_beta_deg: opt_deg(se(1)),
+            se_psi_deg: opt_deg(se(2)),
+        }),
+        studentized: None,
+        notes,
+    })
+}

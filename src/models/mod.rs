@@ -1,0 +1,82 @@
+//! Compensation models M0–M4 (METHOD.md, "Compensation models").
+//!
+//! Every model is fitted in radians to the poses in use and returns its coefficients,
+//! the coefficients refitted without each pose (leave-one-out), and its parameters in
+//! degrees for the report.
+
+mod axis;
+pub mod coefficients;
+pub mod linear;
+mod m0;
+mod m1;
+mod m2;
+mod m3;
+mod m4;
+pub mod stats;
+
+pub use coefficients::{psi_from_k, Coefficients, ModelId};
+
+use nalgebra::Vector3;
+use serde::Serialize;
+
+/// One pose in use: reading and reference, radians, and both "up" vectors.
+#[derive(Debug, Clone, Copy)]
+pub struct Obs {
+    /// Inclinometer roll α′ and pitch β′, radians.
+    pub reading_rad: (f64, f64),
+    /// Reference roll α and pitch β, radians.
+    pub reference_rad: (f64, f64),
+    /// "Up" in sensor coordinates, from the reading.
+    pub u_q: Vector3<f64>,
+    /// "Up" in target coordinates, from the reference.
+    pub u_s: Vector3<f64>,
+}
+
+/// Model parameters as shown to users (degrees where angular).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+#[serde(untagged)]
+pub enum Parameters {
+    M0(m0::M0Params),
+    M1(m1::M1Params),
+    M2(m2::M2Params),
+    M3(m3::M3Params),
+    M4(m4::M4Params),
+}
+
+/// A fitted model.
+#[derive(Debug, Clone)]
+pub struct ModelFit {
+    /// Coefficients fitted to all poses in use.
+    pub coefficients: Coefficients,
+    /// Coefficients fitted without each pose (same order as the observations).
+    pub loo: Vec<Option<Coefficients>>,
+    /// Parameters for the report.
+    pub parameters: Parameters,
+    /// Externally studentized residuals per pose (roll, pitch), where the model has them.
+    pub studentized: Option<Vec<[Option<f64>; 2]>>,
+    /// Remarks about the fit (e.g. a parameter the poses cannot determine).
+    pub notes: Vec<String>,
+}
+
+/// Fits one model to the observations; `Err` carries a message for the user.
+pub fn fit_model(id: ModelId, obs: &[Obs]) -> Result<ModelFit, String> {
+    match id {
+        ModelId::M0 => m0::fit(obs),
+        ModelId::M1 => m1::fit(obs),
+        ModelId::M2 => m2::fit(obs),
+        ModelId::M3 => m3::fit(obs),
+        ModelId::M4 => m4::fit(obs),
+    }
+}
+
+/// Message for a failed linear fit.
+pub(crate) fn fit_error_message(e: linear::FitError, what: &str) -> String {
+    match e {
+        linear::FitError::TooFewPoses { needed, got } => {
+            format!("{what}: needs at least {needed} usable poses, has {got}")
+        }
+        linear::FitError::Singular => format!(
+            "{what}: the readings do not vary enough to determine the parameters (singular fit)"
+        ),
+    }
+}

@@ -1,0 +1,172 @@
+//! Residuals, leave-one-out residuals, summary statistics and flags of one model.
+
+use super::types::{AnglePair, Flag, ModelReport, PerAngle};
+use crate::models::{fit_model, Coefficients, ModelFit, ModelId, Obs};
+
+/// |statistic| above which a pose is flagged.
+pub const FLAG_THRESHOLD: f64 = 3.0;
+
+fn residual(c: &Coefficients, o: &Obs) -> Option<AnglePair> {
+    let (a, b) = c.correct(o.reading_rad.0, o.reading_rad.1)?;
+    Some(AnglePair {
+        roll_deg: (o.reference_rad.0 - a).to_degrees(),
+        pitch_deg: (o.reference_rad.1 - b).to_degrees(),
+    })
+}
+
+/// RMS and max |·| over the entries of the used poses; `None` if there are none.
+pub fn summarize(values: &[Option<AnglePair>], used: &[bool]) -> Option<(PerAngle, PerAngle)> {
+    let picked: Vec<&AnglePair> = values
+        .iter()
+        .zip(used)
+        .filter_map(|(v, u)| if *u { v.as_ref() } else { None })
+        .collect();
+    if picked.is_empty() {
+        return None;
+    }
+    let n = picked.len() as f64;
+    let rms = |f: fn(&AnglePair) -> f64| (picked.iter().map(|p| f(p).powi(2)).sum::<f64>() / n).sqrt();
+    let max = |f: fn(&AnglePair) -> f64| picked.iter().map(|p| f(p).abs()).fold(0.0, f64::max);
+    Some((
+        PerAngle {
+            roll: rms(|p| p.roll_deg),
+            pitch: rms(|p| p.pitch_deg),
+        },
+        PerAngle {
+            roll: max(|p| p.roll_deg),
+            pitch: max(|p| p.pitch_deg),
+        },
+    ))
+}
+
+fn within(max: &Option<PerAngle>, tol: f64) -> bool {
+    max.is_some_and(|m| m.roll <= tol && m.pitch <= tol)
+}
+
+/// Flags from studentized residuals when the model has them, else from the ratio of a
+/// pose's leave-one-out residual to the RMS of the other poses' leave-one-out residuals.
+fn flags(
+    fit: &ModelFit,
+    loo: &[Option<AnglePair>],
+    used_idx: &[usize],
+    ids: &[String],
+) -> Vec<Flag> {
+    let mut out = Vec::new();
+    let mut push = |k: usize, angle: &'static str, stat: Option<f64>, test: &'static str| {
+        if let Some(s) = stat.filter(|s| s.abs() > FLAG_THRESHOLD) {
+            let index = used_idx[k];
+            out.push(Flag {
+                index,
+                pose: ids.get(index).cloned().unwrap_or_default(),
+                angle,
+                statistic: s,
+                test,
+            });
+        }
+    };
+    if let Some(t) = &fit.studentized {
+        for (k, [tr, tp]) in t.iter().enumerate() {
+            push(k, "roll", *tr, "studentized");
+            push(k, "pitch", *tp, "studentized");
+        }
+        return out;
+    }
+    let vals: Vec<Option<AnglePair>> = used_idx.iter().map(|&i| loo[i]).collect();
+    let n = vals.iter().flatten().count();
+    if n < 3 {
+        return out;
+    }
+    let ss = |f: fn(&AnglePair) -> f64| vals.iter().flatten().map(|p| f(p).powi(2)).sum::<f64>();
+    let (ss_r, ss_p) = (ss(|p| p.roll_deg), ss(|p| p.pitch_deg));
+    let ratio = |e: f64, total: f64| {
+        let rest = (total - e * e) / (n - 1) as f64;
+        (rest > 0.0).then(|| e / rest.sqrt())
+    };
+    for (k, v) in vals.iter().enumerate() {
+        if let Some(p) = v {
+            push(k, "roll", ratio(p.roll_deg, ss_r), "loo_ratio");
+            push(k, "pitch", ratio(p.pitch_deg, ss_p), "loo_ratio");
+        }
+    }
+    out
+}
+
+/// Fits `id` to the used observations and reports it over all poses.
+pub fn model_report(
+    id: ModelId,
+    obs: &[Option<Obs>],
+    used: &[bool],
+    ids: &[String],
+    tolerance_deg: f64,
+) -> ModelReport {
+    let used_idx: Vec<usize> = (0..obs.len()).filter(|&i| used[i]).collect();
+    let used_obs: Vec<Obs> = used_idx.iter().filter_map(|&i| obs[i]).collect();
+    let n = obs.len();
+    let empty = ModelReport {
+        id: id.as_str(),
+        name: id.name(),
+        ok: false,
+        parameters: None,
+        corrected: vec![None; n],
+        residuals: vec![None; n],
+        loo_residuals: vec![None; n],
+        rms_deg: None,
+        max_abs_deg: None,
+        loo_rms_deg: None,
+        loo_max_abs_deg: None,
+        pass: false,
+        loo_pass: false,
+        flags: Vec::new(),
+        notes: Vec::new(),
+    };
+    let fit = match fit_model(id, &used_obs) {
+        Ok(f) => f,
+        Err(msg) => {
+            return ModelReport {
+                notes: vec![msg],
+                ..empty
+            }
+        }
+    };
+    let c = &fit.coefficients;
+    let corrected = obs
+        .iter()
+        .map(|o| {
+            let o = o.as_ref()?;
+            let (a, b) = c.correct(o.reading_rad.0, o.reading_rad.1)?;
+            Some(AnglePair {
+                roll_deg: a.to_degrees(),
+                pitch_deg: b.to_degrees(),
+            })
+        })
+        .collect();
+    let residuals: Vec<Option<AnglePair>> =
+        obs.iter().map(|o| residual(c, o.as_ref()?)).collect();
+    let mut loo_residuals = residuals.clone();
+    for (k, &i) in used_idx.iter().enumerate() {
+        loo_residuals[i] = match (fit.loo.get(k).copied().flatten(), obs[i].as_ref()) {
+            (Some(ci), Some(o)) => residual(&ci, o),
+            _ => None,
+        };
+    }
+    let stats = summarize(&residuals, used);
+    let loo_stats = summarize(&loo_residuals, used);
+    let max_abs_deg = stats.map(|s| s.1);
+    let loo_max_abs_deg = loo_stats.map(|s| s.1);
+    ModelReport {
+        ok: true,
+        parameters: Some(fit.parameters.clone()),
+        corrected,
+        rms_deg: stats.map(|s| s.0),
+        pass: within(&max_abs_deg, tolerance_deg),
+        max_abs_deg,
+        loo_rms_deg: loo_stats.map(|s| s.0),
+        loo_pass: within(&loo_max_abs_deg, tolerance_deg),
+        loo_max_abs_deg,
+        flags: flags(&fit, &loo_residuals, &used_idx, ids),
+        residuals,
+        loo_residuals,
+        notes: fit.notes.clone(),
+        ..empty
+    }
+}

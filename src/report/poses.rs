@@ -1,0 +1,148 @@
+//! Turning each input pose into a reference attitude and a reading, with its problems.
+
+use super::types::{AnglePair, PoseReport, ReferenceOut, TiltsOut};
+use crate::dataset::{FrameKind, PoseInput, Reading};
+use crate::geometry::{
+    attitude_from_matrix, four_point_frame, rotation_angle_between, three_point_frame,
+    up_from_roll_pitch,
+};
+use crate::inclinometer::angles_from_tilts;
+use crate::models::Obs;
+use nalgebra::Vector3;
+
+const HALF_PI: f64 = std::f64::consts::FRAC_PI_2;
+
+fn vec3(p: &[f64; 3]) -> Vector3<f64> {
+    Vector3::new(p[0], p[1], p[2])
+}
+
+/// Reference (α, β, γ) in radians, plus the four-vs-three-point frame angle.
+fn reference_of(
+    pose: &PoseInput,
+    frame: FrameKind,
+    problems: &mut Vec<String>,
+) -> Option<((f64, f64, Option<f64>), Option<f64>)> {
+    if let Some(r) = &pose.reflectors {
+        let (a, b, c) = (vec3(&r.a), vec3(&r.b), vec3(&r.c));
+        let three = match three_point_frame(&a, &b, &c) {
+            Ok(m) => m,
+            Err(e) => {
+                problems.push(format!("reflectors: {e}"));
+                return None;
+            }
+        };
+        let four = r.d.map(|d| four_point_frame(&a, &b, &c, &vec3(&d)));
+        let chosen = match (frame, &four) {
+            (FrameKind::FourPoint, Some(Ok(m))) => *m,
+            (FrameKind::FourPoint, Some(Err(e))) => {
+                problems.push(format!("reflectors: {e}"));
+                return None;
+            }
+            (FrameKind::FourPoint, None) => {
+                problems.push("four-point frame chosen but reflector d is missing".into());
+                return None;
+            }
+            (FrameKind::ThreePoint, _) => three,
+        };
+        let diff = match four {
+            Some(Ok(m)) => Some(rotation_angle_between(&three, &m)),
+            _ => None,
+        };
+        let Some(att) = attitude_from_matrix(&chosen) else {
+            problems.push("reference roll α is ±90°: the screen is horizontal".into());
+            return None;
+        };
+        return Some((
+            (att.roll_rad, att.pitch_rad, Some(att.azimuth_rad)),
+            diff,
+        ));
+    }
+    let Some(r) = &pose.reference else {
+        problems.push("no reference: give reflectors or reference angles".into());
+        return None;
+    };
+    if !r.roll_deg.is_finite() || !r.pitch_deg.is_finite() {
+        problems.push("reference angle is not a finite number".into());
+        return None;
+    }
+    let roll = r.roll_deg.to_radians();
+    if roll.abs() >= HALF_PI {
+        problems.push("reference roll α must lie strictly between −90° and 90°".into());
+        return None;
+    }
+    Some(((roll, r.pitch_deg.to_radians(), None), None))
+}
+
+/// Reading (α′, β′) in radians.
+fn reading_of(reading: &Reading, problems: &mut Vec<String>) -> Option<(f64, f64)> {
+    match *reading {
+        Reading::Angles {
+            roll_deg,
+            pitch_deg,
+        } => {
+            if !roll_deg.is_finite() || !pitch_deg.is_finite() {
+                problems.push("inclinometer reading is not a finite number".into());
+                return None;
+            }
+            if roll_deg.abs() >= 90.0 {
+                problems.push("inclinometer roll α′ must lie strictly between −90° and 90°".into());
+                return None;
+            }
+            Some((roll_deg.to_radians(), pitch_deg.to_radians()))
+        }
+        Reading::Tilts {
+            tilt_x_deg,
+            tilt_y_deg,
+        } => match angles_from_tilts(tilt_x_deg.to_radians(), tilt_y_deg.to_radians()) {
+            Ok(v) => Some(v),
+            Err(e) => {
+                problems.push(format!("inclinometer tilts: {e}"));
+                None
+            }
+        },
+    }
+}
+
+/// Evaluates one pose: its report entry and, when usable, its observation.
+pub fn evaluate_pose(pose: &PoseInput, frame: FrameKind) -> (PoseReport, Option<Obs>) {
+    let mut problems = Vec::new();
+    let reference = reference_of(pose, frame, &mut problems);
+    let reading = reading_of(&pose.inclinometer, &mut problems);
+    let tilts = match pose.inclinometer {
+        Reading::Tilts {
+            tilt_x_deg,
+            tilt_y_deg,
+        } => Some(TiltsOut {
+            tilt_x_deg,
+            tilt_y_deg,
+        }),
+        Reading::Angles { .. } => None,
+    };
+    let obs = match (reference, reading) {
+        (Some(((a, b, _), _)), Some((ar, br))) => Some(Obs {
+            reading_rad: (ar, br),
+            reference_rad: (a, b),
+            u_q: up_from_roll_pitch(ar, br),
+            u_s: up_from_roll_pitch(a, b),
+        }),
+        _ => None,
+    };
+    let report = PoseReport {
+        id: pose.id.clone(),
+        reference: reference.map(|((a, b, g), _)| ReferenceOut {
+            roll_deg: a.to_degrees(),
+            pitch_deg: b.to_degrees(),
+            azimuth_deg: g.map(f64::to_degrees),
+        }),
+        reading: reading.map(|(a, b)| AnglePair {
+            roll_deg: a.to_degrees(),
+            pitch_deg: b.to_degrees(),
+        }),
+        tilts,
+        used: obs.is_some() && !pose.excluded,
+        excluded: pose.excluded,
+        four_vs_three_deg: reference.and_then(|(_, d)| d.map(f64::to_degrees)),
+        problems,
+    };
+    (report, obs)
+}

@@ -1,0 +1,46 @@
+//! Picking a model by honest (leave-one-out) accuracy.
+
+use super::types::ModelReport;
+
+/// Relative margin within which a simpler model is preferred.
+const SIMPLER_MARGIN: f64 = 0.05;
+
+fn score(m: &ModelReport) -> Option<f64> {
+    let r = m.loo_rms_deg?;
+    Some((r.roll * r.roll + r.pitch * r.pitch).sqrt())
+}
+
+/// The model with the smallest combined leave-one-out RMS `√(roll² + pitch²)`; among
+/// models within 5 % of the best, the first (simplest) in the list M0, M1, M4, M2, M3
+/// (ordered by number of parameters).
+pub fn recommend(models: &[ModelReport]) -> Option<(&'static str, String)> {
+    let order = ["M0", "M1", "M4", "M2", "M3"];
+    let scored: Vec<(&ModelReport, f64)> = order
+        .iter()
+        .filter_map(|id| models.iter().find(|m| m.id == *id))
+        .filter_map(|m| Some((m, score(m)?)))
+        .collect();
+    let best = scored.iter().map(|(_, s)| *s).fold(f64::INFINITY, f64::min);
+    if !best.is_finite() {
+        return None;
+    }
+    let (pick, s) = scored
+        .iter()
+        .find(|(_, s)| *s <= best * (1.0 + SIMPLER_MARGIN) + 1e-12)?;
+    let best_model = scored.iter().find(|(_, s2)| *s2 == best).map(|(m, _)| m.id);
+    let why = if Some(pick.id) == best_model {
+        format!(
+            "{} predicts left-out poses best: leave-one-out RMS {:.4}° (roll and pitch combined)",
+            pick.id, s
+        )
+    } else {
+        format!(
+            "{} has fewer parameters and predicts left-out poses within 5 % of the best ({}): leave-one-out RMS {:.4}° vs {:.4}°",
+            pick.id,
+            best_model.unwrap_or("?"),
+            s,
+            best
+        )
+    };
+    Some((pick.id, why))
+}

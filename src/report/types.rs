@@ -1,0 +1,119 @@
+//! The report: what `calibrate` returns (the JS API's `report` object).
+
+use crate::dataset::FrameKind;
+use crate::models::Parameters;
+use crate::problem::Problem;
+use serde::Serialize;
+
+/// A roll/pitch pair in degrees.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct AnglePair {
+    pub roll_deg: f64,
+    pub pitch_deg: f64,
+}
+
+/// A per-angle statistic in degrees.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct PerAngle {
+    pub roll: f64,
+    pub pitch: f64,
+}
+
+/// Reference attitude of one pose, degrees.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct ReferenceOut {
+    /// α, roll about the target X axis.
+    pub roll_deg: f64,
+    /// β, pitch about the target Y axis.
+    pub pitch_deg: f64,
+    /// γ, azimuth about the vertical; `null` when the reference was given as angles.
+    pub azimuth_deg: Option<f64>,
+}
+
+/// One pose in the report.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct PoseReport {
+    pub id: String,
+    /// `null` when the reflectors or reference angles are unusable.
+    pub reference: Option<ReferenceOut>,
+    /// Inclinometer angles α′, β′ (after conversion from raw tilts); `null` when unusable.
+    pub reading: Option<AnglePair>,
+    /// The raw tilts θx, θy when the reading was given as tilts.
+    pub tilts: Option<TiltsOut>,
+    /// In every fit: valid and not excluded.
+    pub used: bool,
+    /// Excluded by the user.
+    pub excluded: bool,
+    /// Angle between the four-point and three-point frames, degrees (when d is given).
+    pub four_vs_three_deg: Option<f64>,
+    /// Problems of this pose, for a person to read.
+    pub problems: Vec<String>,
+}
+
+/// Raw axis tilts, degrees.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct TiltsOut {
+    pub tilt_x_deg: f64,
+    pub tilt_y_deg: f64,
+}
+
+/// A pose flagged by a model's outlier test.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Flag {
+    /// Index into `report.poses`.
+    pub index: usize,
+    pub pose: String,
+    /// `"roll"` or `"pitch"`.
+    pub angle: &'static str,
+    /// The test statistic.
+    pub statistic: f64,
+    /// Which test: `"studentized"` (externally studentized residual) or `"loo_ratio"`.
+    pub test: &'static str,
+}
+
+/// One compensation model in the report.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ModelReport {
+    /// `"M0"` … `"M4"`.
+    pub id: &'static str,
+    pub name: &'static str,
+    /// False when the model could not be fitted (see `notes`); its numbers are then null.
+    pub ok: bool,
+    pub parameters: Option<Parameters>,
+    /// Corrected angles per pose (`null` without a usable reading).
+    pub corrected: Vec<Option<AnglePair>>,
+    /// reference − corrected per pose, degrees (`null` where either is missing).
+    pub residuals: Vec<Option<AnglePair>>,
+    /// Leave-one-out prediction residuals per pose, degrees.
+    pub loo_residuals: Vec<Option<AnglePair>>,
+    /// Over the poses in use.
+    pub rms_deg: Option<PerAngle>,
+    pub max_abs_deg: Option<PerAngle>,
+    pub loo_rms_deg: Option<PerAngle>,
+    pub loo_max_abs_deg: Option<PerAngle>,
+    /// max |residual| ≤ tolerance on both angles.
+    pub pass: bool,
+    /// The same for the leave-one-out residuals.
+    pub loo_pass: bool,
+    /// Poses whose outlier statistic exceeds the threshold (`flag_threshold`).
+    pub flags: Vec<Flag>,
+    pub notes: Vec<String>,
+}
+
+/// The whole report.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Report {
+    pub poses: Vec<PoseReport>,
+    pub models: Vec<ModelReport>,
+    pub problems: Vec<Problem>,
+    /// The tolerance used, degrees.
+    pub tolerance_deg: f64,
+    pub frame: FrameKind,
+    /// Number of poses in use.
+    pub used_count: usize,
+    /// |statistic| above which a pose is flagged.
+    pub flag_threshold: f64,
+    /// Model with the best leave-one-out accuracy (see `recommendation`).
+    pub recommended: Option<&'static str>,
+    pub recommendation: Option<String>,
+}
