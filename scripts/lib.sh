@@ -1,0 +1,43 @@
+# Shared set-up steps for scripts/serve and scripts/test. Each step is skipped when
+# already done, so the commands work on a fresh machine and are quick on a warm one.
+set -euo pipefail
+ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+cd "$ROOT"
+
+# The wasm-bindgen CLI must match the crate pinned in Cargo.toml.
+WB_VERSION="$(sed -n 's/^wasm-bindgen = "=\(.*\)"/\1/p' Cargo.toml)"
+
+as_root() {
+  if [ "$(id -u)" -eq 0 ]; then "$@"; else sudo "$@"; fi
+}
+
+setup_rust() {
+  rustup target add wasm32-unknown-unknown >/dev/null
+  if ! wasm-bindgen --version 2>/dev/null | grep -q " ${WB_VERSION}\$"; then
+    echo "== installing wasm-bindgen-cli ${WB_VERSION} (a few minutes, once)"
+    cargo install wasm-bindgen-cli --version "=${WB_VERSION}"
+  fi
+}
+
+setup_node() {
+  command -v node >/dev/null || { as_root apt-get update && as_root apt-get install -y nodejs npm; }
+  if [ ! -d tests/e2e/node_modules/playwright-core ]; then
+    echo "== installing npm packages for the browser tests"
+    (cd tests/e2e && (npm ci --no-audit --no-fund || npm install --no-audit --no-fund))
+  fi
+}
+
+setup_chromium() {
+  if [ ! -x /usr/bin/chromium ]; then
+    echo "== installing Debian's chromium"
+    as_root apt-get update
+    as_root apt-get install -y chromium
+  fi
+}
+
+build_wasm() {
+  echo "== building the wasm core"
+  cargo build --release --target wasm32-unknown-unknown --lib
+  wasm-bindgen --target web --no-typescript --out-dir www/pkg \
+    target/wasm32-unknown-unknown/release/inclinocal.wasm
+}

@@ -1,0 +1,55 @@
+// Shared set-up of the browser tests: a server for www/ and Debian's Chromium.
+import { chromium } from 'playwright-core';
+import path from 'node:path';
+import fs from 'node:fs';
+import { fileURLToPath } from 'node:url';
+import { startServer } from '../../scripts/serve.mjs';
+
+const here = path.dirname(fileURLToPath(import.meta.url));
+export const WWW = path.resolve(here, '../../www');
+export const ARTIFACTS = path.resolve(here, 'artifacts');
+
+export const CHROMIUM_ARGS = [
+  '--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
+  '--disable-background-networking', '--disable-component-update', '--disable-sync',
+];
+
+export async function setup() {
+  const { server, url } = await startServer(WWW, 0);
+  const browser = await chromium.launch({ executablePath: '/usr/bin/chromium', args: CHROMIUM_ARGS });
+  fs.mkdirSync(ARTIFACTS, { recursive: true });
+  return { server, url, browser };
+}
+
+export async function teardown({ server, browser }) {
+  await browser.close();
+  await new Promise((r) => server.close(r));
+}
+
+/** A fresh page that records console errors, page errors and requests to other origins. */
+export async function openPage(browser, url) {
+  const context = await browser.newContext();
+  const page = await context.newPage();
+  const errors = [];
+  const foreign = [];
+  const origin = new URL(url).origin;
+  page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
+  page.on('pageerror', (e) => errors.push(String(e)));
+  page.on('request', (r) => {
+    const u = r.url();
+    if (!u.startsWith(origin) && !u.startsWith('data:') && !u.startsWith('blob:')) foreign.push(u);
+  });
+  await page.goto(url);
+  await page.waitForSelector('body[data-ready="true"]');
+  return { context, page, errors, foreign };
+}
+
+/** Replaces a textarea's content as a paste would, firing an input event. */
+export async function paste(page, selector, text) {
+  await page.fill(selector, text);
+}
+
+/** Text of a residual-table body cell: row index (0-based), column index. */
+export async function residualCell(page, row, col) {
+  return page.locator('#residuals tbody tr').nth(row).locator('td').nth(col).textContent();
+}

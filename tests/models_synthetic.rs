@@ -1,0 +1,178 @@
+//! Models on simulated data with known mounting errors (METHOD.md's M3/M4 claims).
+#![cfg(not(target_arch = "wasm32"))]
+
+use inclinocal::dataset::{Dataset, PoseInput, Reading, Reflectors};
+use inclinocal::models::Parameters;
+use inclinocal::report::{calibrate, ModelReport, Report};
+use inclinocal::synth::{generate, SynthParams};
+
+fn exact(params: SynthParams) -> Report {
+    let data = generate(&params).unwrap();
+    let poses = data
+        .poses
+        .iter()
+        .map(|p| PoseInput {
+            id: p.id.clone(),
+            reflectors: Some(Reflectors {
+                a: p.points[0],
+                b: p.points[1],
+                c: p.points[2],
+                d: p.points.get(3).copied(),
+            }),
+            reference: None,
+            inclinometer: if params.raw_tilts {
+                Reading::Tilts {
+                    tilt_x_deg: p.reading[0],
+                    tilt_y_deg: p.reading[1],
+                }
+            } else {
+                Reading::Angles {
+                    roll_deg: p.reading[0],
+                    pitch_deg: p.reading[1],
+                }
+            },
+            excluded: false,
+        })
+        .collect();
+    calibrate(&Dataset {
+        poses,
+        ..Dataset::default()
+    })
+}
+
+fn noiseless() -> SynthParams {
+    SynthParams {
+        poses: 14,
+        psi_deg: 2.0,
+        delta_alpha_deg: -0.4,
+        delta_beta_deg: 0.6,
+        point_sigma_mm: 0.0,
+        reading_sigma_deg: 0.0,
+        centre_m: [0.0, 0.0, 0.0],
+        seed: 7,
+        ..SynthParams::default()
+    }
+}
+
+fn model<'a>(r: &'a Report, id: &str) -> &'a ModelReport {
+    r.models.iter().find(|m| m.id == id).unwrap()
+}
+
+fn worst(m: &ModelReport) -> f64 {
+    let x = m.max_abs_deg.unwrap();
+    x.roll.max(x.pitch)
+}
+
+#[test]
+fn heading_error_defeats_eq13_but_not_m3_or_m4() {
+    let r = exact(noiseless());
+    assert!(r.problems.is_empty(), "{:?}", r.problems);
+    assert!(worst(model(&r, "M2")) > 0.15, "M2 {}", worst(model(&r, "M2")));
+    assert!(worst(model(&r, "M3")) < 0.01, "M3 {}", worst(model(&r, "M3")));
+    let m4 = model(&r, "M4");
+    assert!(worst(m4) < 1e-9, "M4 {}", worst(m4));
+    let Some(Parameters::M4(p)) = &m4.parameters else { panic!() };
+    assert!((p.delta_alpha_deg + 0.4).abs() < 1e-6);
+    assert!((p.delta_beta_deg - 0.6).abs() < 1e-6);
+    assert!((p.psi_deg - 2.0).abs() < 1e-6);
+    // M3's implied heading is close to the true ψ.
+    let Some(Parameters::M3(p3)) = &model(&r, "M3").parameters else { panic!() };
+    assert!((p3.psi_deg - 2.0).abs() < 0.05, "psi {}", p3.psi_deg);
+    assert_eq!(r.recommended, Some("M4"));
+}
+
+#[test]
+fn readings_as_angles_give_the_same_m4() {
+    let r = exact(SynthParams {
+        raw_tilts: false,
+        ..noiseless()
+    });
+    let Some(Parameters::M4(p)) = &model(&r, "M4").parameters else { panic!() };
+    assert!((p.psi_deg - 2.0).abs() < 1e-6);
+}
+
+#[test]
+fn exact_data_without_mounting_error_leaves_no_residual_in_any_model() {
+    let r = exact(SynthParams {
+        psi_deg: 0.0,
+        delta_alpha_deg: 0.0,
+        delta_beta_deg: 0.0,
+        ..noiseless()
+    });
+    for m in &r.models {
+        assert!(worst(m) < 1e-9, "{} {}", m.id, worst(m));
+        let loo = m.loo_max_abs_deg.unwrap();
+        assert!(loo.roll.max(loo.pitch) < 1e-9, "{} loo", m.id);
+    }
+}
+
+#[test]
+fn loo_residuals_equal_explicit_refits() {
+    // Leave-one-out by dropping the pose from the data set and refitting, for every model.
+    let params = SynthParams {
+        point_sigma_mm: 0.3,
+        reading_sigma_deg: 0.01,
+        poses: 8,
+        ..noiseless()
+    };
+    let full = exact(params.clone());
+    let data = generate(&params).unwrap();
+    for drop in [0usize, 3, 7] {
+        let mut ds_poses = Vec::new();
+        for (i, p) in data.poses.iter().enumerate() {
+            ds_poses.push(PoseInput {
+                id: p.id.clone(),
+                reflectors: Some(Reflectors {
+                    a: p.points[0],
+                    b: p.points[1],
+                    c: p.points[2],
+                    d: p.points.get(3).copied(),
+                }),
+                reference: None,
+                inclinometer: Reading::Tilts {
+                    tilt_x_deg: p.reading[0],
+                    tilt_y_deg: p.reading[1],
+                },
+                excluded: i == drop,
+            });
+        }
+        let refit = calibrate(&Dataset {
+            poses: ds_poses,
+            ..Dataset::default()
+        });
+        for (m_full, m_refit) in full.models.iter().zip(&refit.models) {
+            let a = m_full.loo_residuals[drop].unwrap();
+            let b = m_refit.residuals[drop].unwrap();
+            assert!((a.roll_deg - b.roll_deg).abs() < 1e-9, "{} roll", m_full.id);
+            assert!((a.pitch_deg - b.pitch_deg).abs() < 1e-9, "{} pitch", m_full.id);
+        }
+    }
+}
+
+#[test]
+fn constant_readings_make_linear_fits_fail_gracefully() {
+    let poses = (0..5)
+        .map(|i| PoseInput {
+            id: i.to_string(),
+            reflectors: None,
+            reference: Some(inclinocal::dataset::ReferenceAngles {
+                roll_deg: 1.0,
+                pitch_deg: i as f64,
+            }),
+            inclinometer: Reading::Angles {
+                roll_deg: 1.2,
+                pitch_deg: i as f64 + 0.1,
+            },
+            excluded: false,
+        })
+        .collect();
+    let r = calibrate(&Dataset {
+        poses,
+        ..Dataset::default()
+    });
+    let m2 = model(&r, "M2");
+    assert!(!m2.ok);
+    assert!(m2.notes[0].contains("singular"), "{:?}", m2.notes);
+    // M0 still fits.
+    assert!(model(&r, "M0").ok);
+}
