@@ -177,7 +177,8 @@ pub fn generate(p: &SynthParams) -> Result<SynthData, String> {
         readings_text: String::new(),
         params: p.clone(),
     };
-    out.points_text.push_str("# synthetic data (inclinocal generator): id E N H, metres\n");
+    out.points_text
+        .push_str("# synthetic data (inclinocal generator): id E N H, metres\n");
     out.readings_text.push_str(if p.raw_tilts {
         "# synthetic data: pose θx θy, degrees (raw tilts)\n"
     } else {

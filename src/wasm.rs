@@ -31,7 +31,8 @@ fn is_absent(v: &JsValue) -> bool {
 fn dataset_from_js(value: &JsValue, problems: &mut Vec<Problem>) -> Dataset {
     let mut dataset = Dataset::default();
     if !value.is_object() {
-        problems.push(Problem::new("dataset must be an object with a 'poses' array").input("dataset"));
+        problems
+            .push(Problem::new("dataset must be an object with a 'poses' array").input("dataset"));
         return dataset;
     }
     let poses = get(value, "poses");
@@ -107,7 +108,9 @@ pub fn dataset_from_text_js(input: JsValue) -> Result<JsValue, JsError> {
     let mut problems = Vec::new();
     let mut text = TextInput::default();
     if !input.is_object() {
-        problems.push(Problem::new("input must be an object { points, readings, references, options }"));
+        problems.push(Problem::new(
+            "input must be an object { points, readings, references, options }",
+        ));
     } else {
         for (key, slot) in [
             ("points", &mut text.points),

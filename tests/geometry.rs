@@ -114,7 +114,10 @@ fn grid_coordinates_of_ten_million_metres_lose_no_precision() {
     let t = Vector3::new(1.0e7, 1.0e7, 1.0e3);
     let f0 = three_point_frame(&a, &b, &c).unwrap();
     let f1 = three_point_frame(&(a + t), &(b + t), &(c + t)).unwrap();
-    let (p0, p1) = (attitude_from_matrix(&f0).unwrap(), attitude_from_matrix(&f1).unwrap());
+    let (p0, p1) = (
+        attitude_from_matrix(&f0).unwrap(),
+        attitude_from_matrix(&f1).unwrap(),
+    );
     // f64 spacing at 1e7 m is 1.9e-9 m; over 0.3 m lever that is < 1e-6°.
     assert!((p0.roll_rad - p1.roll_rad).to_degrees().abs() < 1e-6);
     assert!((p0.pitch_rad - p1.pitch_rad).to_degrees().abs() < 1e-6);
@@ -124,7 +127,10 @@ fn grid_coordinates_of_ten_million_metres_lose_no_precision() {
 fn degenerate_reflectors_are_errors_not_panics() {
     let a = Vector3::new(0.0, 0.0, 0.0);
     let b = Vector3::new(1.0, 0.0, 0.0);
-    assert_eq!(three_point_frame(&a, &a, &b), Err(FrameError::Coincident('a', 'b')));
+    assert_eq!(
+        three_point_frame(&a, &a, &b),
+        Err(FrameError::Coincident('a', 'b'))
+    );
     assert_eq!(
         three_point_frame(&a, &b, &Vector3::new(2.0, 0.0, 0.0)),
         Err(FrameError::Collinear)
@@ -156,7 +162,13 @@ fn raw_tilts_to_angles() {
 
 #[test]
 fn impossible_tilts_are_refused() {
-    assert_eq!(angles_from_tilts(deg(90.0), 0.0), Err(TiltError::OutOfRange));
-    assert_eq!(angles_from_tilts(deg(60.0), deg(60.0)), Err(TiltError::Inconsistent));
+    assert_eq!(
+        angles_from_tilts(deg(90.0), 0.0),
+        Err(TiltError::OutOfRange)
+    );
+    assert_eq!(
+        angles_from_tilts(deg(60.0), deg(60.0)),
+        Err(TiltError::Inconsistent)
+    );
     assert_eq!(angles_from_tilts(f64::NAN, 0.0), Err(TiltError::NotFinite));
 }

@@ -67,16 +67,28 @@ fn worst(m: &ModelReport) -> f64 {
 fn heading_error_defeats_eq13_but_not_m3_or_m4() {
     let r = exact(noiseless());
     assert!(r.problems.is_empty(), "{:?}", r.problems);
-    assert!(worst(model(&r, "M2")) > 0.15, "M2 {}", worst(model(&r, "M2")));
-    assert!(worst(model(&r, "M3")) < 0.01, "M3 {}", worst(model(&r, "M3")));
+    assert!(
+        worst(model(&r, "M2")) > 0.15,
+        "M2 {}",
+        worst(model(&r, "M2"))
+    );
+    assert!(
+        worst(model(&r, "M3")) < 0.01,
+        "M3 {}",
+        worst(model(&r, "M3"))
+    );
     let m4 = model(&r, "M4");
     assert!(worst(m4) < 1e-9, "M4 {}", worst(m4));
-    let Some(Parameters::M4(p)) = &m4.parameters else { panic!() };
+    let Some(Parameters::M4(p)) = &m4.parameters else {
+        panic!()
+    };
     assert!((p.delta_alpha_deg + 0.4).abs() < 1e-6);
     assert!((p.delta_beta_deg - 0.6).abs() < 1e-6);
     assert!((p.psi_deg - 2.0).abs() < 1e-6);
     // M3's implied heading is close to the true ψ.
-    let Some(Parameters::M3(p3)) = &model(&r, "M3").parameters else { panic!() };
+    let Some(Parameters::M3(p3)) = &model(&r, "M3").parameters else {
+        panic!()
+    };
     assert!((p3.psi_deg - 2.0).abs() < 0.05, "psi {}", p3.psi_deg);
     assert_eq!(r.recommended, Some("M4"));
 }
@@ -87,7 +99,9 @@ fn readings_as_angles_give_the_same_m4() {
         raw_tilts: false,
         ..noiseless()
     });
-    let Some(Parameters::M4(p)) = &model(&r, "M4").parameters else { panic!() };
+    let Some(Parameters::M4(p)) = &model(&r, "M4").parameters else {
+        panic!()
+    };
     assert!((p.psi_deg - 2.0).abs() < 1e-6);
 }
 
@@ -144,7 +158,11 @@ fn loo_residuals_equal_explicit_refits() {
             let a = m_full.loo_residuals[drop].unwrap();
             let b = m_refit.residuals[drop].unwrap();
             assert!((a.roll_deg - b.roll_deg).abs() < 1e-9, "{} roll", m_full.id);
-            assert!((a.pitch_deg - b.pitch_deg).abs() < 1e-9, "{} pitch", m_full.id);
+            assert!(
+                (a.pitch_deg - b.pitch_deg).abs() < 1e-9,
+                "{} pitch",
+                m_full.id
+            );
         }
     }
 }

@@ -25,7 +25,9 @@ fn eq13_fit_matches_independent_least_squares() {
     // Values from an independent numpy least-squares fit of the table (issue 2).
     let r = table2_report();
     let m2 = r.models.iter().find(|m| m.id == "M2").unwrap();
-    let Some(Parameters::M2(p)) = &m2.parameters else { panic!("M2 parameters") };
+    let Some(Parameters::M2(p)) = &m2.parameters else {
+        panic!("M2 parameters")
+    };
     assert!((p.k1 - 1.005962).abs() < 1e-6, "k1 {}", p.k1);
     assert!((p.b1_deg - 0.689335).abs() < 1e-6, "b1 {}", p.b1_deg);
     assert!((p.k2 - 0.820130).abs() < 1e-6, "k2 {}", p.k2);
@@ -48,7 +50,11 @@ fn table_difference_column_is_reference_minus_corrected() {
     {
         for k in 0..2 {
             let diff = refs[i][k] - c[k];
-            assert!((diff - d[k]).abs() <= 1e-4 + 1e-12, "pose {} angle {k}", i + 1);
+            assert!(
+                (diff - d[k]).abs() <= 1e-4 + 1e-12,
+                "pose {} angle {k}",
+                i + 1
+            );
         }
     }
 }
@@ -57,7 +63,11 @@ fn table_difference_column_is_reference_minus_corrected() {
 fn pitch_pose_one_is_flagged_by_eq13() {
     let r = table2_report();
     let m2 = r.models.iter().find(|m| m.id == "M2").unwrap();
-    let flagged: Vec<(&str, &str)> = m2.flags.iter().map(|f| (f.pose.as_str(), f.angle)).collect();
+    let flagged: Vec<(&str, &str)> = m2
+        .flags
+        .iter()
+        .map(|f| (f.pose.as_str(), f.angle))
+        .collect();
     assert!(flagged.contains(&("1", "pitch")), "{flagged:?}");
     assert!(!flagged.iter().any(|(_, a)| *a == "roll"));
 }
@@ -75,7 +85,9 @@ fn excluding_pitch_pose_one_changes_k2() {
     assert_eq!(r.used_count, 9);
     assert!(!r.poses[0].used && r.poses[0].excluded);
     let m2 = r.models.iter().find(|m| m.id == "M2").unwrap();
-    let Some(Parameters::M2(p)) = &m2.parameters else { panic!() };
+    let Some(Parameters::M2(p)) = &m2.parameters else {
+        panic!()
+    };
     // Independent numpy fit of poses 2–10: k₂ = 0.804770, b₂ = −1.144384°.
     assert!((p.k2 - 0.804770).abs() < 1e-6, "k2 {}", p.k2);
     assert!((p.b2_deg - -1.144384).abs() < 1e-6, "b2 {}", p.b2_deg);
@@ -87,7 +99,9 @@ fn excluding_pitch_pose_one_changes_k2() {
 fn m0_is_the_mean_error() {
     let r = table2_report();
     let m0 = &r.models[0];
-    let Some(Parameters::M0(p)) = &m0.parameters else { panic!() };
+    let Some(Parameters::M0(p)) = &m0.parameters else {
+        panic!()
+    };
     let refs = fixtures::table2_reference();
     let reads = fixtures::table2_readings();
     let mean = |k: usize| (0..10).map(|i| refs[i][k] - reads[i][k]).sum::<f64>() / 10.0;

@@ -14,7 +14,10 @@ pub struct AngleRow {
 }
 
 fn is_header(row: &Row, sep: Separator) -> bool {
-    row.fields.len() >= 3 && row.fields[1..3].iter().all(|f| parse_number(f, sep).is_err())
+    row.fields.len() >= 3
+        && row.fields[1..3]
+            .iter()
+            .all(|f| parse_number(f, sep).is_err())
 }
 
 /// Parses `text`; `input` names the text in problems, `names` the two value columns.

@@ -52,9 +52,11 @@ pub fn dataset_from_text(input: &TextInput) -> (Dataset, Vec<Problem>) {
         3 | 4 => opts.reflectors as usize,
         other => {
             problems.push(
-                Problem::new(format!("reflectors per pose must be 3 or 4, not {other}; using 4"))
-                    .input("options")
-                    .field("reflectors"),
+                Problem::new(format!(
+                    "reflectors per pose must be 3 or 4, not {other}; using 4"
+                ))
+                .input("options")
+                .field("reflectors"),
             );
             4
         }
@@ -85,15 +87,25 @@ pub fn dataset_from_text(input: &TextInput) -> (Dataset, Vec<Problem>) {
                 .filter(|(_, s)| s.is_none())
                 .map(|(c, _)| c)
                 .collect();
-            let missing: String = missing.iter().map(|c| c.to_string()).collect::<Vec<_>>().join(", ");
+            let missing: String = missing
+                .iter()
+                .map(|c| c.to_string())
+                .collect::<Vec<_>>()
+                .join(", ");
             problems.push(
-                Problem::at_pose(&pp.pose, format!("reflector(s) {missing} missing: no reference for this pose"))
-                    .input("points"),
+                Problem::at_pose(
+                    &pp.pose,
+                    format!("reflector(s) {missing} missing: no reference for this pose"),
+                )
+                .input("points"),
             );
         } else if per_pose == 4 && pp.slots[3].is_none() {
             problems.push(
-                Problem::at_pose(&pp.pose, "reflector d missing (4 reflectors per pose chosen); a, b, c used")
-                    .input("points"),
+                Problem::at_pose(
+                    &pp.pose,
+                    "reflector d missing (4 reflectors per pose chosen); a, b, c used",
+                )
+                .input("points"),
             );
         }
     }
@@ -143,11 +155,15 @@ pub fn dataset_from_text(input: &TextInput) -> (Dataset, Vec<Problem>) {
                 inclinometer: reading,
             }),
             (None, true) => problems.push(
-                Problem::at_pose(&g.id, "no inclinometer reading for this pose").input(INPUT_READINGS),
+                Problem::at_pose(&g.id, "no inclinometer reading for this pose")
+                    .input(INPUT_READINGS),
             ),
             (Some(_), false) if !g.has_points => problems.push(
-                Problem::at_pose(&g.id, "reading has no reference: no reflectors and no reference angles for this pose")
-                    .input(INPUT_READINGS),
+                Problem::at_pose(
+                    &g.id,
+                    "reading has no reference: no reflectors and no reference angles for this pose",
+                )
+                .input(INPUT_READINGS),
             ),
             _ => {}
         }

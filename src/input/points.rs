@@ -84,9 +84,8 @@ fn parse_row(row: &Row, sep: Separator, order: ColumnOrder) -> Result<Point, Pro
     let names = order.names();
     let mut v = [0.0; 3];
     for (k, field) in coords.iter().enumerate() {
-        v[k] = parse_number(field, sep).map_err(|m| {
-            Problem::at_line(INPUT_POINTS, row.line, m).field(names[k])
-        })?;
+        v[k] = parse_number(field, sep)
+            .map_err(|m| Problem::at_line(INPUT_POINTS, row.line, m).field(names[k]))?;
     }
     Ok(Point {
         line: row.line,
@@ -132,7 +131,10 @@ pub fn parse_points(
     if !points.is_empty() && lettered * 2 >= points.len() {
         (group_by_id(&points, problems), Grouping::ById)
     } else {
-        (group_by_order(&points, per_pose, problems), Grouping::ByOrder)
+        (
+            group_by_order(&points, per_pose, problems),
+            Grouping::ByOrder,
+        )
     }
 }
 

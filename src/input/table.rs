@@ -71,7 +71,10 @@ pub fn split_text(text: &str) -> Table {
     let text = text.strip_prefix('\u{feff}').unwrap_or(text);
     let text = text.replace("\r\n", "\n").replace('\r', "\n");
     let numbered = text.split('\n').enumerate().map(|(i, l)| (i + 1, l));
-    let data: Vec<(usize, &str)> = numbered.into_iter().filter(|(_, l)| !is_skipped(l)).collect();
+    let data: Vec<(usize, &str)> = numbered
+        .into_iter()
+        .filter(|(_, l)| !is_skipped(l))
+        .collect();
     let separator = detect(&data);
     Table {
         rows: data

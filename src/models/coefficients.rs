@@ -78,7 +78,10 @@ pub enum Coefficients {
         b2_rad: f64,
     },
     /// `[α, β]ᵀ = K·[α′, β′]ᵀ + b`.
-    M3 { k: Matrix2<f64>, b_rad: Vector2<f64> },
+    M3 {
+        k: Matrix2<f64>,
+        b_rad: Vector2<f64>,
+    },
     /// `Q = Ry(δβ)·Rx(δα)·Rz(ψ)`, `u_q = Q·u_s`.
     M4 {
         delta_alpha_rad: f64,

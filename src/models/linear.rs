@@ -58,13 +58,13 @@ const SINGULAR_RATIO: f64 = 1e-13;
 
 fn invert_spd<const P: usize>(n: &SMatrix<f64, P, P>) -> Option<SMatrix<f64, P, P>> {
     let scale = n.diagonal().max();
-    if !(scale > 0.0) || !scale.is_finite() {
+    if !scale.is_finite() || scale <= 0.0 {
         return None;
     }
     let chol = (n / scale).cholesky()?;
     let l_diag = chol.l_dirty().diagonal();
     let (lo, hi) = (l_diag.min(), l_diag.max());
-    if !(lo > 0.0) || (lo * lo) < SINGULAR_RATIO * hi * hi {
+    if lo.is_nan() || lo <= 0.0 || (lo * lo) < SINGULAR_RATIO * hi * hi {
         return None;
     }
     Some(chol.inverse() / scale)

@@ -17,8 +17,12 @@ pub struct M0Params {
 
 pub(super) fn fit(obs: &[Obs]) -> Result<ModelFit, String> {
     let one = SVector::<f64, 1>::new(1.0);
-    let roll = axis_fit(obs, "M0 roll", |o| (one, o.reference_rad.0 - o.reading_rad.0))?;
-    let pitch = axis_fit(obs, "M0 pitch", |o| (one, o.reference_rad.1 - o.reading_rad.1))?;
+    let roll = axis_fit(obs, "M0 roll", |o| {
+        (one, o.reference_rad.0 - o.reading_rad.0)
+    })?;
+    let pitch = axis_fit(obs, "M0 pitch", |o| {
+        (one, o.reference_rad.1 - o.reading_rad.1)
+    })?;
     let make = |r: &SVector<f64, 1>, p: &SVector<f64, 1>| Coefficients::M0 {
         b1_rad: r.x,
         b2_rad: p.x,

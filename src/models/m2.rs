@@ -23,10 +23,16 @@ pub struct M2Params {
 
 pub(super) fn fit(obs: &[Obs]) -> Result<ModelFit, String> {
     let roll = axis_fit(obs, "M2 roll", |o| {
-        (SVector::<f64, 2>::new(o.reading_rad.0, 1.0), o.reference_rad.0)
+        (
+            SVector::<f64, 2>::new(o.reading_rad.0, 1.0),
+            o.reference_rad.0,
+        )
     })?;
     let pitch = axis_fit(obs, "M2 pitch", |o| {
-        (SVector::<f64, 2>::new(o.reading_rad.1, 1.0), o.reference_rad.1)
+        (
+            SVector::<f64, 2>::new(o.reading_rad.1, 1.0),
+            o.reference_rad.1,
+        )
     })?;
     let make = |r: &SVector<f64, 2>, p: &SVector<f64, 2>| Coefficients::M2 {
         k1: r.x,

@@ -40,7 +40,7 @@ fn wahba(b: &Matrix3<f64>) -> Option<Matrix3<f64>> {
         }
     }
     let middle = s.sum() - smin - smax;
-    if !(smax > 0.0) || middle < 1e-12 * smax {
+    if smax.is_nan() || smax <= 0.0 || middle < 1e-12 * smax {
         return None;
     }
     let mut d = Vector3::new(1.0, 1.0, 1.0);

@@ -28,11 +28,11 @@ pub fn studentized<const P: usize>(
         let e = y - x.dot(&fit.theta);
         let h = fit.leverage(&x);
         let one_minus_h = 1.0 - h;
-        if !(one_minus_h > 1e-12) {
+        if one_minus_h.is_nan() || one_minus_h <= 1e-12 {
             return None;
         }
         let s2_i = (fit.sse - e * e / one_minus_h) / (fit.dof - 1) as f64;
-        if !(s2_i > 0.0) {
+        if s2_i.is_nan() || s2_i <= 0.0 {
             return None;
         }
         Some(e / (s2_i * one_minus_h).sqrt())

@@ -25,7 +25,8 @@ pub fn summarize(values: &[Option<AnglePair>], used: &[bool]) -> Option<(PerAngl
         return None;
     }
     let n = picked.len() as f64;
-    let rms = |f: fn(&AnglePair) -> f64| (picked.iter().map(|p| f(p).powi(2)).sum::<f64>() / n).sqrt();
+    let rms =
+        |f: fn(&AnglePair) -> f64| (picked.iter().map(|p| f(p).powi(2)).sum::<f64>() / n).sqrt();
     let max = |f: fn(&AnglePair) -> f64| picked.iter().map(|p| f(p).abs()).fold(0.0, f64::max);
     Some((
         PerAngle {
@@ -140,8 +141,7 @@ pub fn model_report(
             })
         })
         .collect();
-    let residuals: Vec<Option<AnglePair>> =
-        obs.iter().map(|o| residual(c, o.as_ref()?)).collect();
+    let residuals: Vec<Option<AnglePair>> = obs.iter().map(|o| residual(c, o.as_ref()?)).collect();
     let mut loo_residuals = residuals.clone();
     for (k, &i) in used_idx.iter().enumerate() {
         loo_residuals[i] = match (fit.loo.get(k).copied().flatten(), obs[i].as_ref()) {

@@ -16,12 +16,18 @@ fn vec3(p: &[f64; 3]) -> Vector3<f64> {
     Vector3::new(p[0], p[1], p[2])
 }
 
-/// Reference (α, β, γ) in radians, plus the four-vs-three-point frame angle.
-fn reference_of(
-    pose: &PoseInput,
-    frame: FrameKind,
-    problems: &mut Vec<String>,
-) -> Option<((f64, f64, Option<f64>), Option<f64>)> {
+/// Reference attitude of a pose, radians.
+#[derive(Clone, Copy)]
+struct RefRad {
+    roll: f64,
+    pitch: f64,
+    /// γ; `None` when the reference was given as angles.
+    azimuth: Option<f64>,
+    /// Angle between the four-point and three-point frames.
+    four_vs_three: Option<f64>,
+}
+
+fn reference_of(pose: &PoseInput, frame: FrameKind, problems: &mut Vec<String>) -> Option<RefRad> {
     if let Some(r) = &pose.reflectors {
         let (a, b, c) = (vec3(&r.a), vec3(&r.b), vec3(&r.c));
         let three = match three_point_frame(&a, &b, &c) {
@@ -52,10 +58,12 @@ fn reference_of(
             problems.push("reference roll α is ±90°: the screen is horizontal".into());
             return None;
         };
-        return Some((
-            (att.roll_rad, att.pitch_rad, Some(att.azimuth_rad)),
-            diff,
-        ));
+        return Some(RefRad {
+            roll: att.roll_rad,
+            pitch: att.pitch_rad,
+            azimuth: Some(att.azimuth_rad),
+            four_vs_three: diff,
+        });
     }
     let Some(r) = &pose.reference else {
         problems.push("no reference: give reflectors or reference angles".into());
@@ -70,7 +78,12 @@ fn reference_of(
         problems.push("reference roll α must lie strictly between −90° and 90°".into());
         return None;
     }
-    Some(((roll, r.pitch_deg.to_radians(), None), None))
+    Some(RefRad {
+        roll,
+        pitch: r.pitch_deg.to_radians(),
+        azimuth: None,
+        four_vs_three: None,
+    })
 }
 
 /// Reading (α′, β′) in radians.
@@ -119,20 +132,20 @@ pub fn evaluate_pose(pose: &PoseInput, frame: FrameKind) -> (PoseReport, Option<
         Reading::Angles { .. } => None,
     };
     let obs = match (reference, reading) {
-        (Some(((a, b, _), _)), Some((ar, br))) => Some(Obs {
+        (Some(r), Some((ar, br))) => Some(Obs {
             reading_rad: (ar, br),
-            reference_rad: (a, b),
+            reference_rad: (r.roll, r.pitch),
             u_q: up_from_roll_pitch(ar, br),
-            u_s: up_from_roll_pitch(a, b),
+            u_s: up_from_roll_pitch(r.roll, r.pitch),
         }),
         _ => None,
     };
     let report = PoseReport {
         id: pose.id.clone(),
-        reference: reference.map(|((a, b, g), _)| ReferenceOut {
-            roll_deg: a.to_degrees(),
-            pitch_deg: b.to_degrees(),
-            azimuth_deg: g.map(f64::to_degrees),
+        reference: reference.map(|r| ReferenceOut {
+            roll_deg: r.roll.to_degrees(),
+            pitch_deg: r.pitch.to_degrees(),
+            azimuth_deg: r.azimuth.map(f64::to_degrees),
         }),
         reading: reading.map(|(a, b)| AnglePair {
             roll_deg: a.to_degrees(),
@@ -141,7 +154,7 @@ pub fn evaluate_pose(pose: &PoseInput, frame: FrameKind) -> (PoseReport, Option<
         tilts,
         used: obs.is_some() && !pose.excluded,
         excluded: pose.excluded,
-        four_vs_three_deg: reference.and_then(|(_, d)| d.map(f64::to_degrees)),
+        four_vs_three_deg: reference.and_then(|r| r.four_vs_three.map(f64::to_degrees)),
         problems,
     };
     (report, obs)

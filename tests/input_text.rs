@@ -1,0 +1,179 @@
+//! Parsing pasted text: separators, decimal commas, headers, grouping, problems.
+#![cfg(not(target_arch = "wasm32"))]
+
+use inclinocal::dataset::Reading;
+use inclinocal::input::points::split_pose_letter;
+use inclinocal::input::table::{parse_number, split_text, Separator};
+use inclinocal::input::{dataset_from_text, ColumnOrder, ReadingKind, TextInput, TextOptions};
+use inclinocal::problem::Problem;
+
+fn parse(
+    points: &str,
+    readings: &str,
+    options: TextOptions,
+) -> (inclinocal::dataset::Dataset, Vec<Problem>) {
+    dataset_from_text(&TextInput {
+        points: points.into(),
+        readings: readings.into(),
+        references: String::new(),
+        options,
+    })
+}
+
+#[test]
+fn separators_are_detected() {
+    assert_eq!(split_text("1a\t1\t2\t3").separator, Separator::Tab);
+    assert_eq!(split_text("1a;1,5;2;3").separator, Separator::Semicolon);
+    assert_eq!(split_text("1a,1.5,2,3").separator, Separator::Comma);
+    assert_eq!(split_text("1a 1,5 2 3").separator, Separator::Whitespace);
+    assert_eq!(
+        split_text("1a   1.5  2 3").rows[0].fields,
+        ["1a", "1.5", "2", "3"]
+    );
+}
+
+#[test]
+fn numbers_with_decimal_comma_and_bad_numbers() {
+    assert_eq!(parse_number("1,5", Separator::Whitespace), Ok(1.5));
+    assert_eq!(parse_number("-0,25", Separator::Tab), Ok(-0.25));
+    assert!(parse_number("1.234,5", Separator::Tab)
+        .unwrap_err()
+        .contains("mixes"));
+    assert!(parse_number("NaN", Separator::Tab)
+        .unwrap_err()
+        .contains("not a finite"));
+    assert!(parse_number("inf", Separator::Tab)
+        .unwrap_err()
+        .contains("not a finite"));
+    assert!(parse_number("12a", Separator::Tab)
+        .unwrap_err()
+        .contains("not a number"));
+    assert_eq!(parse_number("1e-3", Separator::Tab), Ok(0.001));
+}
+
+#[test]
+fn pose_letters_from_ids() {
+    assert_eq!(split_pose_letter("1a"), Some(("1".into(), 0)));
+    assert_eq!(split_pose_letter("P1-a"), Some(("P1".into(), 0)));
+    assert_eq!(split_pose_letter("P1_A"), Some(("P1".into(), 0)));
+    assert_eq!(split_pose_letter("3.b"), Some(("3".into(), 1)));
+    assert_eq!(split_pose_letter("12D"), Some(("12".into(), 3)));
+    assert_eq!(split_pose_letter("a"), None);
+    assert_eq!(split_pose_letter("101"), None);
+    assert_eq!(split_pose_letter("1e"), None);
+}
+
+const FOUR: &str = "\
+Point\tE\tN\tH
+1a\t100.000\t200.000\t10.000
+1b\t100.400\t200.000\t10.000
+1c\t100.000\t200.000\t10.400
+1d\t100.400\t200.000\t10.400
+2a\t100.000\t200.000\t10.000
+2b\t100.400\t200.000\t10.000
+2c\t100.000\t200.010\t10.400
+2d\t100.400\t200.010\t10.400
+";
+
+#[test]
+fn excel_paste_with_header_grouped_by_id() {
+    let (ds, problems) = parse(FOUR, "1\t0\t0\n2\t1.4\t0\n", TextOptions::default());
+    assert!(problems.is_empty(), "{problems:?}");
+    assert_eq!(ds.poses.len(), 2);
+    let r = ds.poses[1].reflectors.unwrap();
+    assert_eq!(r.c, [100.0, 200.01, 10.4]);
+    assert_eq!(r.d, Some([100.4, 200.01, 10.4]));
+}
+
+#[test]
+fn neh_columns_are_mapped_to_enh() {
+    let text = "1a 200 100 10\n1b 200 100.4 10\n1c 200 100 10.4\n";
+    let opts = TextOptions {
+        columns: ColumnOrder::NEH,
+        reflectors: 3,
+        ..TextOptions::default()
+    };
+    let (ds, problems) = parse(text, "1 0 0\n", opts);
+    assert!(problems.is_empty(), "{problems:?}");
+    assert_eq!(ds.poses[0].reflectors.unwrap().b, [100.4, 200.0, 10.0]);
+}
+
+#[test]
+fn ids_without_letters_are_grouped_by_order() {
+    let text =
+        "101,0,0,0\n102,0.4,0,0\n103,0,0,0.4\n104,0,0,0\n105,0.4,0,0\n106,0,0.01,0.4\n107,1,1,1\n";
+    let opts = TextOptions {
+        reflectors: 3,
+        ..TextOptions::default()
+    };
+    let (ds, problems) = parse(text, "1 0 0\n2 0 0\n", opts);
+    assert_eq!(ds.poses.len(), 2);
+    assert_eq!(ds.poses[1].id, "2");
+    assert_eq!(problems.len(), 1, "{problems:?}");
+    assert_eq!(problems[0].line, Some(7));
+    assert!(problems[0].message.contains("left over"));
+}
+
+#[test]
+fn problems_name_line_pose_and_field() {
+    let text = "1a 0 0 0\n1b 0.4 0 x\n1c 0 0 0.4\n1a 5 5 5\n";
+    let opts = TextOptions {
+        reflectors: 3,
+        ..TextOptions::default()
+    };
+    let (ds, problems) = parse(text, "1 0 0\n1 0 0\n9 1 1\n", opts);
+    let find = |s: &str| problems.iter().find(|p| p.message.contains(s)).cloned();
+    let bad_h = find("'x' is not a number").expect("bad H");
+    assert_eq!((bad_h.line, bad_h.field.as_deref()), (Some(2), Some("H")));
+    let dup = find("given twice").expect("duplicate reflector");
+    assert_eq!(dup.line, Some(4));
+    let missing = find("reflector(s) b missing").expect("missing b");
+    assert_eq!(missing.pose.as_deref(), Some("1"));
+    let dup_reading = problems
+        .iter()
+        .find(|p| p.input.as_deref() == Some("readings") && p.message.contains("given twice"))
+        .expect("duplicate reading");
+    assert_eq!(dup_reading.line, Some(2));
+    let orphan = find("reading has no reference").expect("orphan reading");
+    assert_eq!(orphan.pose.as_deref(), Some("9"));
+    assert!(ds.poses.is_empty());
+}
+
+#[test]
+fn tilts_and_leading_zero_ids_match() {
+    let opts = TextOptions {
+        reading_kind: ReadingKind::Tilts,
+        ..TextOptions::default()
+    };
+    let (ds, problems) = dataset_from_text(&TextInput {
+        readings: "01 0.5 -0.25\n".into(),
+        references: "1 0 0\n".into(),
+        options: opts,
+        ..TextInput::default()
+    });
+    assert!(problems.is_empty(), "{problems:?}");
+    assert_eq!(
+        ds.poses[0].inclinometer,
+        Reading::Tilts {
+            tilt_x_deg: 0.5,
+            tilt_y_deg: -0.25
+        }
+    );
+}
+
+#[test]
+fn comments_blank_lines_and_crlf() {
+    let t = split_text("# header comment\r\n\r\n1 2 3\r\n// another\r\n4 5 6");
+    assert_eq!(t.rows.len(), 2);
+    assert_eq!(t.rows[0].line, 3);
+    assert_eq!(t.rows[1].line, 5);
+}
+
+#[test]
+fn empty_input_gives_no_poses_and_a_report_still_computes() {
+    let (ds, problems) = parse("", "", TextOptions::default());
+    assert!(ds.poses.is_empty() && problems.is_empty());
+    let r = inclinocal::report::calibrate(&ds);
+    assert!(r.problems[0].message.contains("at least 2"));
+    assert!(r.models.iter().all(|m| !m.ok));
+}

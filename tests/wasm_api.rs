@@ -1,0 +1,200 @@
+//! The JS API under node (wasm-bindgen-test): shapes of the dataset and report objects,
+//! and bad data answered with problems while the next good call still works.
+#![cfg(target_arch = "wasm32")]
+
+use inclinocal::wasm::{calibrate, dataset_from_text_js, example, simulate};
+use js_sys::{Array, Reflect, JSON};
+use wasm_bindgen::JsValue;
+use wasm_bindgen_test::*;
+
+fn get(v: &JsValue, path: &str) -> JsValue {
+    path.split('.')
+        .fold(v.clone(), |acc, key| match key.parse::<u32>() {
+            Ok(i) if Array::is_array(&acc) => Array::from(&acc).get(i),
+            _ => Reflect::get(&acc, &JsValue::from_str(key)).unwrap_or(JsValue::UNDEFINED),
+        })
+}
+
+fn num(v: &JsValue, path: &str) -> f64 {
+    get(v, path)
+        .as_f64()
+        .unwrap_or_else(|| panic!("{path} is not a number"))
+}
+
+fn len(v: &JsValue, path: &str) -> u32 {
+    Array::from(&get(v, path)).length()
+}
+
+fn js(json: &str) -> JsValue {
+    JSON::parse(json).expect("test JSON")
+}
+
+/// A three-pose data set: pose A from reflectors at α = β = 0 (a, b, c in the E–H plane,
+/// facing north), poses B and C from reference angles; readings = reference + (0.1°, −0.2°).
+const GOOD: &str = r#"{
+  "poses": [
+    { "id": "A", "reflectors": { "a": [-0.2, 0, -0.2], "b": [0.2, 0, -0.2], "c": [-0.2, 0, 0.2] },
+      "inclinometer": { "roll_deg": -0.1, "pitch_deg": 0.2 } },
+    { "id": "B", "reference": { "roll_deg": 2, "pitch_deg": -1 },
+      "inclinometer": { "roll_deg": 1.9, "pitch_deg": -0.8 } },
+    { "id": 3, "reference": { "roll_deg": -4, "pitch_deg": 3 },
+      "inclinometer": { "tilt_x_deg": -2.6, "tilt_y_deg": -4.1 } }
+  ],
+  "tolerance_deg": 0.05
+}"#;
+
+#[wasm_bindgen_test]
+fn report_has_the_documented_shape() {
+    let report = calibrate(js(GOOD)).unwrap();
+    assert_eq!(len(&report, "poses"), 3);
+    assert_eq!(get(&report, "poses.0.id").as_string().unwrap(), "A");
+    assert_eq!(get(&report, "poses.2.id").as_string().unwrap(), "3");
+    // Pose A: reflectors a→b along E, c above a: x̂ = E, ŷ = (c−a)×(b−a) ∝ +N, ẑ = up.
+    assert!(num(&report, "poses.0.reference.roll_deg").abs() < 1e-12);
+    assert!(num(&report, "poses.0.reference.pitch_deg").abs() < 1e-12);
+    assert!(num(&report, "poses.0.reference.azimuth_deg").abs() < 1e-12);
+    assert!(get(&report, "poses.1.reference.azimuth_deg").is_null());
+    assert_eq!(get(&report, "poses.1.used").as_bool(), Some(true));
+    assert!(get(&report, "poses.0.problems").is_array());
+    // Pose 3 was given as tilts: α′ = θy.
+    assert!((num(&report, "poses.2.reading.roll_deg") + 4.1).abs() < 1e-12);
+    let ids: Vec<String> = (0..5)
+        .map(|i| get(&report, &format!("models.{i}.id")).as_string().unwrap())
+        .collect();
+    assert_eq!(ids, ["M0", "M1", "M2", "M3", "M4"]);
+    for key in ["b1_deg", "b2_deg"] {
+        assert!(get(&report, &format!("models.0.parameters.{key}"))
+            .as_f64()
+            .is_some());
+    }
+    for key in ["delta_alpha_deg", "delta_beta_deg"] {
+        assert!(get(&report, &format!("models.1.parameters.{key}"))
+            .as_f64()
+            .is_some());
+    }
+    assert_eq!(len(&report, "models.1.parameters.delta"), 3);
+    for key in [
+        "k1",
+        "b1_deg",
+        "k2",
+        "b2_deg",
+        "se_k1",
+        "se_b1_deg",
+        "se_k2",
+        "se_b2_deg",
+        "r2_roll",
+        "r2_pitch",
+    ] {
+        let v = get(&report, &format!("models.2.parameters.{key}"));
+        assert!(v.as_f64().is_some() || v.is_null(), "{key}");
+    }
+    assert_eq!(len(&report, "models.2.residuals"), 3);
+    assert!(num(&report, "models.2.rms_deg.roll") >= 0.0);
+    assert!(num(&report, "models.2.max_abs_deg.pitch") >= 0.0);
+    assert!(get(&report, "models.2.pass").as_bool().is_some());
+    assert!(get(&report, "problems").is_array());
+    assert_eq!(num(&report, "tolerance_deg"), 0.05);
+    // M0 offsets of poses A and B are exactly (0.1, −0.2); pose 3 from tilts differs a bit.
+    assert!((num(&report, "models.0.parameters.b1_deg") - 0.1).abs() < 0.01);
+}
+
+#[wasm_bindgen_test]
+fn malformed_dataset_gives_problems_and_the_next_call_works() {
+    // Not an object at all.
+    let r = calibrate(JsValue::from_str("nonsense")).unwrap();
+    assert!(len(&r, "problems") >= 1);
+    assert_eq!(len(&r, "poses"), 0);
+    // One bad pose among good ones: named, the rest computes.
+    let bad = js(r#"{ "poses": [
+        { "id": "X", "inclinometer": { "roll_deg": "abc", "pitch_deg": 1 } },
+        { "id": "Y", "reference": { "roll_deg": 1, "pitch_deg": 1 }, "inclinometer": { "roll_deg": 1, "pitch_deg": 1 } },
+        { "id": "Z", "reference": { "roll_deg": 2, "pitch_deg": 3 }, "inclinometer": { "roll_deg": 2.1, "pitch_deg": 3 } },
+        { "id": "W", "reflectors": { "a": [0,0,0], "b": [0,0,0], "c": [1,0,1] }, "inclinometer": { "roll_deg": 0, "pitch_deg": 0 } }
+      ], "tolerance_deg": "wide" }"#);
+    let r = calibrate(bad).unwrap();
+    let messages: Vec<String> = Array::from(&get(&r, "problems"))
+        .iter()
+        .map(|p| {
+            format!(
+                "{} | {}",
+                get(&p, "pose").as_string().unwrap_or_default(),
+                get(&p, "message").as_string().unwrap()
+            )
+        })
+        .collect();
+    let joined = messages.join("\n");
+    assert!(joined.contains("X | pose 1 is malformed"), "{joined}");
+    assert!(
+        joined.contains("W | reflectors: reflectors a and b coincide"),
+        "{joined}"
+    );
+    assert!(
+        joined.contains("tolerance_deg must be a number"),
+        "{joined}"
+    );
+    assert_eq!(len(&r, "poses"), 3);
+    assert_eq!(get(&r, "models.0.ok").as_bool(), Some(true));
+    // The very next good call still works.
+    let good = calibrate(js(GOOD)).unwrap();
+    assert_eq!(len(&good, "poses"), 3);
+    assert_eq!(len(&good, "problems"), 0);
+}
+
+#[wasm_bindgen_test]
+fn dataset_from_text_round_trips_into_calibrate() {
+    let input = js(r#"{
+      "points": "Pt;E;N;H\nP1-a;10,000;20,000;5,000\nP1-b;10,400;20,000;5,000\nP1-c;10,000;20,000;5,400\n",
+      "readings": "P1 0.01 -0.02\nP2 1 1\n",
+      "references": "P2 1.0 1.0\n",
+      "options": { "columns": "ENH", "reflectors": 3, "reading_kind": "angles" }
+    }"#);
+    let parsed = dataset_from_text_js(input).unwrap();
+    assert_eq!(
+        len(&parsed, "problems"),
+        0,
+        "{:?}",
+        JSON::stringify(&get(&parsed, "problems"))
+    );
+    assert_eq!(len(&parsed, "dataset.poses"), 2);
+    assert_eq!(
+        get(&parsed, "dataset.poses.0.id").as_string().unwrap(),
+        "P1"
+    );
+    assert_eq!(num(&parsed, "dataset.poses.0.reflectors.b.0"), 10.4);
+    let report = calibrate(get(&parsed, "dataset")).unwrap();
+    assert_eq!(len(&report, "poses"), 2);
+    assert!(num(&report, "poses.0.reference.roll_deg").abs() < 1e-9);
+}
+
+#[wasm_bindgen_test]
+fn bad_text_names_the_line_and_field() {
+    let input = js(r#"{ "readings": "1 0.5 0.5\n2 x 0.5\n", "references": "1 0 0\n2 1 1\n" }"#);
+    let parsed = dataset_from_text_js(input).unwrap();
+    assert_eq!(num(&parsed, "problems.0.line"), 2.0);
+    assert_eq!(
+        get(&parsed, "problems.0.input").as_string().unwrap(),
+        "readings"
+    );
+    assert_eq!(
+        get(&parsed, "problems.0.field").as_string().unwrap(),
+        "roll α′"
+    );
+    // Not an object: still an answer, not a throw.
+    let parsed = dataset_from_text_js(JsValue::from_f64(3.0)).unwrap();
+    assert!(len(&parsed, "problems") >= 1);
+}
+
+#[wasm_bindgen_test]
+fn examples_and_simulator_answer() {
+    let ex = example("paper-table2").unwrap();
+    assert!(get(&ex, "readings")
+        .as_string()
+        .unwrap()
+        .contains("-1.4329"));
+    assert!(example("nope").unwrap().is_null());
+    let sim = simulate(js(r#"{ "poses": 5, "seed": 3 }"#)).unwrap();
+    assert_eq!(len(&sim, "data.poses"), 5);
+    let bad = simulate(js(r#"{ "poses": 0 }"#)).unwrap();
+    assert!(get(&bad, "data").is_null());
+    assert_eq!(len(&bad, "problems"), 1);
+}
