@@ -10,13 +10,106 @@ use serde::{Deserialize, Deserializer, Serialize};
 pub struct Dataset {
     /// The poses, in the order the report lists them.
     pub poses: Vec<PoseInput>,
+    /// Tolerances, frame and accuracies (flat beside `poses` in the JS object).
+    #[serde(flatten)]
+    pub settings: Settings,
+}
+
+/// Data-set-wide settings. Every field is optional; defaults as documented.
+#[derive(Debug, Clone, Default, Serialize, Deserialize, PartialEq)]
+#[serde(default)]
+pub struct Settings {
     /// Pass/fail tolerance on max |residual|, degrees, > 0; default 0.02°.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub tolerance_deg: Option<f64>,
     /// Which frame turns reflectors into the reference: `"three_point"` (default) or
     /// `"four_point"` (least-squares plane of a, b, c, d).
-    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub frame: Option<FrameKind>,
+    /// Total-station accuracy, for the reference uncertainty; defaults as documented
+    /// on [`SurveyAccuracy`].
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub survey: Option<SurveyAccuracy>,
+    /// 1σ of each inclinometer reading, degrees, ≥ 0; default 0.005°.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub inclinometer_sigma_deg: Option<f64>,
+    /// 1σ of reference angles given directly (not from reflectors), degrees, ≥ 0;
+    /// default 0 (unknown).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub reference_sigma_deg: Option<f64>,
+    /// Rigid-target tolerance on pairwise reflector distances, millimetres, > 0;
+    /// default 2.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub rigid_tolerance_mm: Option<f64>,
+}
+
+/// Names of the [`Settings`] fields, as in the JS object.
+pub const SETTINGS_FIELDS: [&str; 6] = [
+    "tolerance_deg",
+    "frame",
+    "survey",
+    "inclinometer_sigma_deg",
+    "reference_sigma_deg",
+    "rigid_tolerance_mm",
+];
+
+/// Accuracy of the total station that measured the reflectors.
+#[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq)]
+#[serde(default)]
+pub struct SurveyAccuracy {
+    /// Angle σ, arc seconds, ≥ 0 (the paper's Leica TS12: 2″).
+    pub angle_sigma_arcsec: f64,
+    /// Distance σ, constant part, millimetres, ≥ 0.
+    pub distance_sigma_mm: f64,
+    /// Distance σ, proportional part, ppm, ≥ 0.
+    pub distance_ppm: f64,
+    /// Station-to-target distance, metres, > 0, used when `station_enh` is absent (the
+    /// line of sight is then the screen normal).
+    pub distance_m: f64,
+    /// Station position `[E, N, H]`, metres.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub station_enh: Option<[f64; 3]>,
+    /// Isotropic σ per coordinate, millimetres: replaces the angle/distance model.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub point_sigma_mm: Option<f64>,
+}
+
+impl Default for SurveyAccuracy {
+    fn default() -> Self {
+        SurveyAccuracy {
+            angle_sigma_arcsec: 2.0,
+            distance_sigma_mm: 1.0,
+            distance_ppm: 1.5,
+            distance_m: 12.0,
+            station_enh: None,
+            point_sigma_mm: None,
+        }
+    }
+}
+
+impl SurveyAccuracy {
+    /// `Err` names the first setting out of range.
+    pub fn validate(&self) -> Result<(), &'static str> {
+        let non_neg = [
+            self.angle_sigma_arcsec,
+            self.distance_sigma_mm,
+            self.distance_ppm,
+            self.point_sigma_mm.unwrap_or(0.0),
+        ];
+        if non_neg.iter().any(|v| !v.is_finite() || *v < 0.0) {
+            return Err("survey accuracy values must be finite and not negative");
+        }
+        if !self.distance_m.is_finite() || self.distance_m <= 0.0 {
+            return Err("survey distance must be a positive number of metres");
+        }
+        if self
+            .station_enh
+            .is_some_and(|s| s.iter().any(|v| !v.is_finite()))
+        {
+            return Err("station coordinates must be finite numbers");
+        }
+        Ok(())
+    }
 }
 
 /// Reference frame construction.

@@ -38,6 +38,7 @@ pub mod inclinometer;
 pub mod input;
 pub mod models;
 pub mod problem;
+pub mod quality;
 pub mod report;
 pub mod synth;
 

@@ -2,7 +2,7 @@
 //! types. Bad data comes back as `problems` inside the returned object; nothing here
 //! panics or throws on user input. See the README's "JS API" for the shapes.
 
-use crate::dataset::{Dataset, FrameKind, PoseInput};
+use crate::dataset::{Dataset, PoseInput, Settings, SETTINGS_FIELDS};
 use crate::examples;
 use crate::input::{dataset_from_text, ReadingKind, TextInput, TextOptions};
 use crate::problem::Problem;
@@ -60,29 +60,35 @@ fn dataset_from_js(value: &JsValue, problems: &mut Vec<Problem>) -> Dataset {
             }
         }
     }
-    let tol = get(value, "tolerance_deg");
-    if !is_absent(&tol) {
-        match tol.as_f64() {
-            Some(t) => dataset.tolerance_deg = Some(t),
-            None => problems.push(
-                Problem::new("tolerance_deg must be a number (degrees)")
-                    .input("dataset")
-                    .field("tolerance_deg"),
-            ),
-        }
-    }
-    let frame = get(value, "frame");
-    if !is_absent(&frame) {
-        match serde_wasm_bindgen::from_value::<FrameKind>(frame) {
-            Ok(f) => dataset.frame = Some(f),
-            Err(_) => problems.push(
-                Problem::new("frame must be \"three_point\" or \"four_point\"")
-                    .input("dataset")
-                    .field("frame"),
-            ),
-        }
-    }
+    dataset.settings = settings_from_js(value, problems);
     dataset
+}
+
+/// Reads the data-set settings; a malformed field is named and left at its default.
+fn settings_from_js(value: &JsValue, problems: &mut Vec<Problem>) -> Settings {
+    if let Ok(s) = serde_wasm_bindgen::from_value::<Settings>(value.clone()) {
+        return s;
+    }
+    let merged = js_sys::Object::new();
+    for key in SETTINGS_FIELDS {
+        let v = get(value, key);
+        if is_absent(&v) {
+            continue;
+        }
+        let single = js_sys::Object::new();
+        let _ = Reflect::set(&single, &JsValue::from_str(key), &v);
+        match serde_wasm_bindgen::from_value::<Settings>(single.into()) {
+            Ok(_) => {
+                let _ = Reflect::set(&merged, &JsValue::from_str(key), &v);
+            }
+            Err(e) => problems.push(
+                Problem::new(format!("{key} is malformed ({e}); the default is used"))
+                    .input("dataset")
+                    .field(key),
+            ),
+        }
+    }
+    serde_wasm_bindgen::from_value::<Settings>(merged.into()).unwrap_or_default()
 }
 
 /// `calibrate(dataset) -> report`: fits every model and reports residuals per pose.

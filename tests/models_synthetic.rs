@@ -194,3 +194,67 @@ fn constant_readings_make_linear_fits_fail_gracefully() {
     // M0 still fits.
     assert!(model(&r, "M0").ok);
 }
+
+#[test]
+fn poses_tilted_about_one_axis_only() {
+    use inclinocal::geometry::{roll_pitch_from_up, rot_x, rot_y, rot_z, up_from_roll_pitch};
+    let q = rot_y(0.6f64.to_radians()) * rot_x((-0.4f64).to_radians()) * rot_z(2f64.to_radians());
+    let poses = (0..9)
+        .map(|i| {
+            let roll = (-8.0 + 2.0 * i as f64).to_radians();
+            let (ar, br) = roll_pitch_from_up(&(q * up_from_roll_pitch(roll, 0.0))).unwrap();
+            PoseInput {
+                id: i.to_string(),
+                reflectors: None,
+                reference: Some(inclinocal::dataset::ReferenceAngles {
+                    roll_deg: roll.to_degrees(),
+                    pitch_deg: 0.0,
+                }),
+                inclinometer: Reading::Angles {
+                    roll_deg: ar.to_degrees(),
+                    pitch_deg: br.to_degrees(),
+                },
+                excluded: false,
+            }
+        })
+        .collect();
+    let r = calibrate(&Dataset {
+        poses,
+        ..Dataset::default()
+    });
+    // M3 cannot separate the columns of K: singular or poorly determined, and it says so.
+    let m3 = model(&r, "M3");
+    assert!(!m3.ok || !m3.notes.is_empty(), "{:?}", m3.notes);
+    // M4 still recovers ψ from exact data: the roll range carries it.
+    let Some(Parameters::M4(p)) = &model(&r, "M4").parameters else {
+        panic!()
+    };
+    assert!((p.psi_deg - 2.0).abs() < 1e-6, "{}", p.psi_deg);
+}
+
+#[test]
+fn poses_all_at_one_attitude_cannot_determine_the_rotation() {
+    let poses = (0..4)
+        .map(|i| PoseInput {
+            id: i.to_string(),
+            reflectors: None,
+            reference: Some(inclinocal::dataset::ReferenceAngles {
+                roll_deg: 1.0,
+                pitch_deg: 2.0,
+            }),
+            inclinometer: Reading::Angles {
+                roll_deg: 1.1,
+                pitch_deg: 2.1,
+            },
+            excluded: false,
+        })
+        .collect();
+    let r = calibrate(&Dataset {
+        poses,
+        ..Dataset::default()
+    });
+    let m4 = model(&r, "M4");
+    assert!(!m4.ok, "{:?}", m4.parameters);
+    assert!(m4.notes[0].contains("cannot determine"));
+    assert!(model(&r, "M0").ok);
+}

@@ -140,8 +140,7 @@ pub fn dataset_from_text(input: &TextInput) -> (Dataset, Vec<Problem>) {
     let excluded: Vec<String> = opts.excluded.iter().map(|s| key(s)).collect();
     let mut dataset = Dataset {
         poses: Vec::with_capacity(order.len()),
-        tolerance_deg: opts.tolerance_deg,
-        frame: opts.frame,
+        settings: opts.settings.clone(),
     };
     for k in &order {
         let Some(g) = poses.remove(k) else { continue };

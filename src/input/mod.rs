@@ -10,7 +10,7 @@ pub mod table;
 
 pub use assemble::dataset_from_text;
 
-use crate::dataset::FrameKind;
+use crate::dataset::Settings;
 use serde::{Deserialize, Serialize};
 
 pub(crate) const INPUT_POINTS: &str = "points";
@@ -68,10 +68,9 @@ pub struct TextOptions {
     pub reflectors: u8,
     /// What the readings' two columns hold.
     pub reading_kind: ReadingKind,
-    /// Pass/fail tolerance, degrees.
-    pub tolerance_deg: Option<f64>,
-    /// Frame construction.
-    pub frame: Option<FrameKind>,
+    /// Tolerances, frame and accuracies, passed to the data set.
+    #[serde(flatten)]
+    pub settings: Settings,
     /// Pose ids to leave out of the fits.
     pub excluded: Vec<String>,
 }
@@ -82,8 +81,7 @@ impl Default for TextOptions {
             columns: ColumnOrder::ENH,
             reflectors: 4,
             reading_kind: ReadingKind::Angles,
-            tolerance_deg: None,
-            frame: None,
+            settings: Settings::default(),
             excluded: Vec::new(),
         }
     }

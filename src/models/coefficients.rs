@@ -48,6 +48,16 @@ impl ModelId {
             .find(|m| m.as_str().eq_ignore_ascii_case(s.trim()))
     }
 
+    /// Number of fitted parameters, both angles together.
+    pub fn parameter_count(self) -> usize {
+        match self {
+            ModelId::M0 | ModelId::M1 => 2,
+            ModelId::M2 => 4,
+            ModelId::M3 => 6,
+            ModelId::M4 => 3,
+        }
+    }
+
     /// Human-readable name.
     pub fn name(self) -> &'static str {
         match self {

@@ -24,6 +24,29 @@ pub struct M3Params {
     pub r2_pitch: Option<f64>,
 }
 
+/// Standard error of a K entry above which K is called poorly determined.
+const POORLY_DETERMINED: f64 = 0.05;
+
+/// |correlation| of α′ and β′ above which K's columns are called inseparable.
+const COLLINEAR: f64 = 0.99;
+
+/// Pearson correlation of the readings α′ and β′ over the poses.
+fn reading_correlation(obs: &[Obs]) -> Option<f64> {
+    let n = obs.len() as f64;
+    let (ma, mb) = obs.iter().fold((0.0, 0.0), |(a, b), o| {
+        (a + o.reading_rad.0 / n, b + o.reading_rad.1 / n)
+    });
+    let (mut saa, mut sbb, mut sab) = (0.0, 0.0, 0.0);
+    for o in obs {
+        let (da, db) = (o.reading_rad.0 - ma, o.reading_rad.1 - mb);
+        saa += da * da;
+        sbb += db * db;
+        sab += da * db;
+    }
+    let d = (saa * sbb).sqrt();
+    (d > 0.0).then(|| sab / d)
+}
+
 fn design(o: &Obs) -> SVector<f64, 3> {
     SVector::<f64, 3>::new(o.reading_rad.0, o.reading_rad.1, 1.0)
 }
@@ -40,6 +63,26 @@ pub(super) fn fit(obs: &[Obs]) -> Result<ModelFit, String> {
     let pitch = axis_fit(obs, "M3", |o| (design(o), o.reference_rad.1))?;
     let (r, p) = (&roll.fit.theta, &pitch.fit.theta);
     let k = Matrix2::new(r.x, r.y, p.x, p.y);
+    let se_k = [
+        [roll.fit.se(0), roll.fit.se(1)],
+        [pitch.fit.se(0), pitch.fit.se(1)],
+    ];
+    let mut notes = Vec::new();
+    if let Some(r) = reading_correlation(obs).filter(|r| r.abs() > COLLINEAR) {
+        notes.push(format!(
+            "M3: the readings α′ and β′ move together across the poses (correlation {r:.3}): K's columns cannot be told apart; tilt the frame about both axes independently"
+        ));
+    } else if se_k
+        .iter()
+        .flatten()
+        .flatten()
+        .any(|s| *s > POORLY_DETERMINED)
+    {
+        notes.push(
+            "M3: K is poorly determined by these poses (a standard error above 0.05): tilt the frame about both axes"
+                .to_string(),
+        );
+    }
     Ok(ModelFit {
         coefficients: coefficients(r, p),
         loo: pair_loo(&roll, &pitch, coefficients),
@@ -47,15 +90,12 @@ pub(super) fn fit(obs: &[Obs]) -> Result<ModelFit, String> {
             K: [[r.x, r.y], [p.x, p.y]],
             b_deg: [deg(r.z), deg(p.z)],
             psi_deg: deg(psi_from_k(&k)),
-            se_K: [
-                [roll.fit.se(0), roll.fit.se(1)],
-                [pitch.fit.se(0), pitch.fit.se(1)],
-            ],
+            se_K: se_k,
             se_b_deg: [opt_deg(roll.fit.se(2)), opt_deg(pitch.fit.se(2))],
             r2_roll: roll.r2,
             r2_pitch: pitch.r2,
         }),
         studentized: Some(pair_studentized(&roll, &pitch)),
-        notes: Vec::new(),
+        notes,
     })
 }

@@ -13,6 +13,9 @@ use crate::geometry::{attitude_from_matrix, rot_x, rot_y, rot_z};
 use nalgebra::{Matrix3, Vector3};
 use serde::Serialize;
 
+/// Standard error (degrees) above which ψ is called poorly determined.
+const POORLY_DETERMINED_DEG: f64 = 0.1;
+
 /// M4 parameters in degrees with first-order standard errors.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct M4Params {
@@ -129,6 +132,14 @@ pub(super) fn fit(obs: &[Obs]) -> Result<ModelFit, String> {
         let c = cov?;
         (dof > 0).then(|| (sse / dof as f64 * c[(j, j)]).max(0.0).sqrt())
     };
+    if let Some(se_psi) = se(2)
+        .map(f64::to_degrees)
+        .filter(|s| *s > POORLY_DETERMINED_DEG)
+    {
+        notes.push(format!(
+            "M4: ψ is poorly determined by these poses (σ ≈ {se_psi:.3}°): tilt the frame about both axes over a wider range"
+        ));
+    }
     Ok(ModelFit {
         coefficients,
         loo,

@@ -1,44 +1,34 @@
 //! Report assembly: `calibrate(dataset) → report`.
 
+mod accuracy;
 mod model_report;
 mod poses;
 mod recommend;
+pub mod settings;
 pub mod types;
 
 pub use model_report::FLAG_THRESHOLD;
+pub use settings::{
+    DEFAULT_INCLINOMETER_SIGMA_DEG, DEFAULT_RIGID_TOLERANCE_MM, DEFAULT_TOLERANCE_DEG,
+};
 pub use types::*;
 
 use crate::dataset::Dataset;
 use crate::models::ModelId;
 use crate::problem::Problem;
+use crate::quality::rigid_check;
 use std::collections::HashMap;
-
-/// Default pass/fail tolerance, degrees (the paper's claimed accuracy).
-pub const DEFAULT_TOLERANCE_DEG: f64 = 0.02;
 
 /// Fits every model to the data set and reports residuals per pose. Never panics; bad
 /// poses are reported in `problems` and left out while the rest computes.
 pub fn calibrate(dataset: &Dataset) -> Report {
     let mut problems = Vec::new();
-    let tolerance_deg = match dataset.tolerance_deg {
-        None => DEFAULT_TOLERANCE_DEG,
-        Some(t) if t.is_finite() && t > 0.0 => t,
-        Some(_) => {
-            problems.push(
-                Problem::new(format!(
-                    "tolerance must be a positive number of degrees; using {DEFAULT_TOLERANCE_DEG}°"
-                ))
-                .field("tolerance_deg"),
-            );
-            DEFAULT_TOLERANCE_DEG
-        }
-    };
-    let frame = dataset.frame.unwrap_or_default();
+    let cfg = settings::resolve(&dataset.settings, &mut problems);
     let mut seen: HashMap<&str, usize> = HashMap::new();
     let mut pose_reports = Vec::with_capacity(dataset.poses.len());
     let mut obs = Vec::with_capacity(dataset.poses.len());
     for pose in &dataset.poses {
-        let (mut report, o) = poses::evaluate_pose(pose, frame);
+        let (mut report, o) = poses::evaluate_pose(pose, &cfg);
         let count = seen.entry(pose.id.as_str()).or_insert(0);
         *count += 1;
         if *count > 1 {
@@ -53,6 +43,12 @@ pub fn calibrate(dataset: &Dataset) -> Report {
         pose_reports.push(report);
         obs.push(o);
     }
+    rigid(
+        dataset,
+        &mut pose_reports,
+        cfg.rigid_tolerance_mm,
+        &mut problems,
+    );
     let used: Vec<bool> = pose_reports.iter().map(|p| p.used).collect();
     let ids: Vec<String> = pose_reports.iter().map(|p| p.id.clone()).collect();
     let used_count = used.iter().filter(|u| **u).count();
@@ -63,21 +59,55 @@ pub fn calibrate(dataset: &Dataset) -> Report {
     }
     let models: Vec<ModelReport> = ModelId::ALL
         .iter()
-        .map(|&id| model_report::model_report(id, &obs, &used, &ids, tolerance_deg))
+        .map(|&id| {
+            let mut m = model_report::model_report(id, &obs, &used, &ids, cfg.tolerance_deg);
+            accuracy::goodness_of_fit(&mut m, &pose_reports, cfg.inclinometer_sigma_deg);
+            m
+        })
         .collect();
     let (recommended, recommendation) = match recommend::recommend(&models) {
         Some((id, why)) => (Some(id), Some(why)),
         None => (None, None),
     };
     Report {
+        accuracy: accuracy::accuracy(&pose_reports, cfg.inclinometer_sigma_deg, cfg.tolerance_deg),
         poses: pose_reports,
         models,
         problems,
-        tolerance_deg,
-        frame,
+        tolerance_deg: cfg.tolerance_deg,
+        frame: cfg.frame,
         used_count,
         flag_threshold: FLAG_THRESHOLD,
         recommended,
         recommendation,
+    }
+}
+
+/// Runs the rigid-target check over the poses that have reflectors.
+fn rigid(dataset: &Dataset, poses: &mut [PoseReport], tol_mm: f64, problems: &mut Vec<Problem>) {
+    let pts: Vec<[Option<[f64; 3]>; 4]> = dataset
+        .poses
+        .iter()
+        .zip(poses.iter())
+        .map(|(p, r)| match (&p.reflectors, r.reference.is_some()) {
+            (Some(f), true) => [Some(f.a), Some(f.b), Some(f.c), f.d],
+            _ => [None; 4],
+        })
+        .collect();
+    for (report, check) in poses.iter_mut().zip(rigid_check(&pts, tol_mm)) {
+        if let Some(c) = &check {
+            if !c.ok {
+                problems.push(Problem::at_pose(
+                    &report.id,
+                    format!(
+                        "rigid-target check: distance {} deviates {:.1} mm from its median over all poses (tolerance {tol_mm} mm); reflector {} is probably mis-sighted",
+                        c.worst_pair,
+                        c.max_deviation_mm,
+                        c.suspect.unwrap_or('?')
+                    ),
+                ).field("reflectors"));
+            }
+        }
+        report.rigid = check;
     }
 }

@@ -1,6 +1,7 @@
 //! Turning each input pose into a reference attitude and a reading, with its problems.
 
-use super::types::{AnglePair, PoseReport, ReferenceOut, TiltsOut};
+use super::settings::Resolved;
+use super::types::{AnglePair, PoseReport, ReferenceOut, SigmaOut, TiltsOut};
 use crate::dataset::{FrameKind, PoseInput, Reading};
 use crate::geometry::{
     attitude_from_matrix, four_point_frame, rotation_angle_between, three_point_frame,
@@ -8,6 +9,7 @@ use crate::geometry::{
 };
 use crate::inclinometer::angles_from_tilts;
 use crate::models::Obs;
+use crate::quality::attitude_sigma;
 use nalgebra::Vector3;
 
 const HALF_PI: f64 = std::f64::consts::FRAC_PI_2;
@@ -25,9 +27,12 @@ struct RefRad {
     azimuth: Option<f64>,
     /// Angle between the four-point and three-point frames.
     four_vs_three: Option<f64>,
+    /// 1σ of (α, β, γ), radians.
+    sigma: Option<[f64; 3]>,
 }
 
-fn reference_of(pose: &PoseInput, frame: FrameKind, problems: &mut Vec<String>) -> Option<RefRad> {
+fn reference_of(pose: &PoseInput, cfg: &Resolved, problems: &mut Vec<String>) -> Option<RefRad> {
+    let frame = cfg.frame;
     if let Some(r) = &pose.reflectors {
         let (a, b, c) = (vec3(&r.a), vec3(&r.b), vec3(&r.c));
         let three = match three_point_frame(&a, &b, &c) {
@@ -54,6 +59,18 @@ fn reference_of(pose: &PoseInput, frame: FrameKind, problems: &mut Vec<String>) 
             Some(Ok(m)) => Some(rotation_angle_between(&three, &m)),
             _ => None,
         };
+        if let Some(d) = r.d {
+            let normal = Vector3::new(three[(1, 0)], three[(1, 1)], three[(1, 2)]);
+            let off_mm = (vec3(&d) - a).dot(&normal).abs() * 1000.0;
+            if off_mm > cfg.rigid_tolerance_mm {
+                problems.push(format!(
+                    "reflector d lies {off_mm:.1} mm off the plane of a, b, c (tolerance {} mm): check the reflectors",
+                    cfg.rigid_tolerance_mm
+                ));
+            }
+        }
+        let sigma = attitude_sigma(&[a, b, c], &cfg.survey)
+            .map(|s| [s.roll_rad, s.pitch_rad, s.azimuth_rad]);
         let Some(att) = attitude_from_matrix(&chosen) else {
             problems.push("reference roll α is ±90°: the screen is horizontal".into());
             return None;
@@ -63,6 +80,7 @@ fn reference_of(pose: &PoseInput, frame: FrameKind, problems: &mut Vec<String>) 
             pitch: att.pitch_rad,
             azimuth: Some(att.azimuth_rad),
             four_vs_three: diff,
+            sigma,
         });
     }
     let Some(r) = &pose.reference else {
@@ -83,6 +101,10 @@ fn reference_of(pose: &PoseInput, frame: FrameKind, problems: &mut Vec<String>) 
         pitch: r.pitch_deg.to_radians(),
         azimuth: None,
         four_vs_three: None,
+        sigma: (cfg.reference_sigma_deg > 0.0).then(|| {
+            let s = cfg.reference_sigma_deg.to_radians();
+            [s, s, f64::NAN]
+        }),
     })
 }
 
@@ -117,9 +139,9 @@ fn reading_of(reading: &Reading, problems: &mut Vec<String>) -> Option<(f64, f64
 }
 
 /// Evaluates one pose: its report entry and, when usable, its observation.
-pub fn evaluate_pose(pose: &PoseInput, frame: FrameKind) -> (PoseReport, Option<Obs>) {
+pub fn evaluate_pose(pose: &PoseInput, cfg: &Resolved) -> (PoseReport, Option<Obs>) {
     let mut problems = Vec::new();
-    let reference = reference_of(pose, frame, &mut problems);
+    let reference = reference_of(pose, cfg, &mut problems);
     let reading = reading_of(&pose.inclinometer, &mut problems);
     let tilts = match pose.inclinometer {
         Reading::Tilts {
@@ -155,6 +177,12 @@ pub fn evaluate_pose(pose: &PoseInput, frame: FrameKind) -> (PoseReport, Option<
         used: obs.is_some() && !pose.excluded,
         excluded: pose.excluded,
         four_vs_three_deg: reference.and_then(|r| r.four_vs_three.map(f64::to_degrees)),
+        reference_sigma_deg: reference.and_then(|r| r.sigma).map(|s| SigmaOut {
+            roll_deg: s[0].to_degrees(),
+            pitch_deg: s[1].to_degrees(),
+            azimuth_deg: s[2].is_finite().then(|| s[2].to_degrees()),
+        }),
+        rigid: None,
         problems,
     };
     (report, obs)

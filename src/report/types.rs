@@ -3,6 +3,7 @@
 use crate::dataset::FrameKind;
 use crate::models::Parameters;
 use crate::problem::Problem;
+use crate::quality::RigidCheck;
 use serde::Serialize;
 
 /// A roll/pitch pair in degrees.
@@ -46,8 +47,21 @@ pub struct PoseReport {
     pub excluded: bool,
     /// Angle between the four-point and three-point frames, degrees (when d is given).
     pub four_vs_three_deg: Option<f64>,
+    /// First-order 1σ of the reference angles, degrees (from the survey accuracy, or
+    /// `reference_sigma_deg` for angle references).
+    pub reference_sigma_deg: Option<SigmaOut>,
+    /// Rigid-target check of the reflector distances.
+    pub rigid: Option<RigidCheck>,
     /// Problems of this pose, for a person to read.
     pub problems: Vec<String>,
+}
+
+/// 1σ of the reference angles, degrees.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct SigmaOut {
+    pub roll_deg: f64,
+    pub pitch_deg: f64,
+    pub azimuth_deg: Option<f64>,
 }
 
 /// Raw axis tilts, degrees.
@@ -91,6 +105,14 @@ pub struct ModelReport {
     pub max_abs_deg: Option<PerAngle>,
     pub loo_rms_deg: Option<PerAngle>,
     pub loo_max_abs_deg: Option<PerAngle>,
+    /// Goodness of fit: `√(χ²/ν)` with χ² the residuals over the expected noise (reference
+    /// σ and inclinometer σ combined) and ν = 2n − parameters. About 1: nothing
+    /// systematic left; well above 1: the model misses something.
+    pub gof: Option<f64>,
+    /// The same per angle (ν = n − parameters per angle).
+    pub gof_per_angle: Option<PerAngle>,
+    /// Number of fitted parameters.
+    pub parameter_count: usize,
     /// max |residual| ≤ tolerance on both angles.
     pub pass: bool,
     /// The same for the leave-one-out residuals.
@@ -116,4 +138,20 @@ pub struct Report {
     /// Model with the best leave-one-out accuracy (see `recommendation`).
     pub recommended: Option<&'static str>,
     pub recommendation: Option<String>,
+    /// Whether the reference is good enough to judge the tolerance.
+    pub accuracy: Accuracy,
+}
+
+/// The noise budget against the tolerance.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Accuracy {
+    /// Median reference σ over the used poses, degrees (`null` when unknown).
+    pub reference_sigma_deg: Option<PerAngle>,
+    /// Inclinometer σ used, degrees.
+    pub inclinometer_sigma_deg: f64,
+    /// √(reference σ² + inclinometer σ²), degrees.
+    pub expected_sigma_deg: PerAngle,
+    /// 3 × expected σ ≤ tolerance on both angles.
+    pub measurable: bool,
+    pub message: String,
 }

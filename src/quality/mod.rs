@@ -1,0 +1,7 @@
+//! Reference quality: rigid-target check and reference uncertainty.
+
+pub mod rigid;
+pub mod uncertainty;
+
+pub use rigid::{rigid_check, RigidCheck};
+pub use uncertainty::{attitude_sigma, point_covariance, AttitudeSigma};

@@ -1,0 +1,106 @@
+//! Rigid-target check: the reflectors sit on one rigid screen, so their pairwise
+//! distances are the same in every pose. A pose whose distances stray from the medians
+//! over all poses by more than a tolerance has a mis-sighted reflector.
+
+use serde::Serialize;
+
+/// Pairs of reflector indices (a = 0 … d = 3), in report order.
+pub const PAIRS: [(usize, usize); 6] = [(0, 1), (0, 2), (0, 3), (1, 2), (1, 3), (2, 3)];
+
+/// Result of the check for one pose.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct RigidCheck {
+    /// Largest |distance − median| over the pose's pairs, millimetres.
+    pub max_deviation_mm: f64,
+    /// The pair with that deviation, e.g. "a–c".
+    pub worst_pair: String,
+    /// Reflector most likely at fault (largest summed deviation over its pairs), when
+    /// the pose fails.
+    pub suspect: Option<char>,
+    /// All deviations within tolerance.
+    pub ok: bool,
+}
+
+fn letter(i: usize) -> char {
+    ['a', 'b', 'c', 'd'].get(i).copied().unwrap_or('?')
+}
+
+fn distance(p: &[f64; 3], q: &[f64; 3]) -> f64 {
+    ((p[0] - q[0]).powi(2) + (p[1] - q[1]).powi(2) + (p[2] - q[2]).powi(2)).sqrt()
+}
+
+/// Median of finite values (sorts in place); `None` when empty.
+pub fn median(values: &mut [f64]) -> Option<f64> {
+    if values.is_empty() {
+        return None;
+    }
+    values.sort_by(f64::total_cmp);
+    let n = values.len();
+    Some(if n % 2 == 1 {
+        values[n / 2]
+    } else {
+        0.5 * (values[n / 2 - 1] + values[n / 2])
+    })
+}
+
+/// Checks every pose. `poses[i]` holds the reflectors a, b, c, d (any may be missing);
+/// poses with fewer than three reflectors get `None`. Needs three or more poses to form
+/// meaningful medians; with fewer every entry is `None`.
+pub fn rigid_check(poses: &[[Option<[f64; 3]>; 4]], tolerance_mm: f64) -> Vec<Option<RigidCheck>> {
+    let dist = |pose: &[Option<[f64; 3]>; 4], (i, j): (usize, usize)| -> Option<f64> {
+        let d = distance(&pose[i]?, &pose[j]?);
+        d.is_finite().then_some(d)
+    };
+    let with_three = poses
+        .iter()
+        .filter(|p| p.iter().flatten().count() >= 3)
+        .count();
+    if with_three < 3 {
+        return vec![None; poses.len()];
+    }
+    let medians: Vec<Option<f64>> = PAIRS
+        .iter()
+        .map(|&pair| {
+            let mut v: Vec<f64> = poses.iter().filter_map(|p| dist(p, pair)).collect();
+            median(&mut v)
+        })
+        .collect();
+    poses
+        .iter()
+        .map(|pose| {
+            if pose.iter().flatten().count() < 3 {
+                return None;
+            }
+            let mut per_reflector = [0.0f64; 4];
+            let mut worst: Option<(f64, (usize, usize))> = None;
+            for (k, &pair) in PAIRS.iter().enumerate() {
+                let (Some(d), Some(m)) = (dist(pose, pair), medians[k]) else {
+                    continue;
+                };
+                let dev_mm = (d - m).abs() * 1000.0;
+                per_reflector[pair.0] += dev_mm;
+                per_reflector[pair.1] += dev_mm;
+                if worst.is_none_or(|(w, _)| dev_mm > w) {
+                    worst = Some((dev_mm, pair));
+                }
+            }
+            let (max_dev, (i, j)) = worst?;
+            let ok = max_dev <= tolerance_mm;
+            let suspect = (!ok).then(|| {
+                let mut best = 0;
+                for r in 1..4 {
+                    if per_reflector[r] > per_reflector[best] {
+                        best = r;
+                    }
+                }
+                letter(best)
+            });
+            Some(RigidCheck {
+                max_deviation_mm: max_dev,
+                worst_pair: format!("{}–{}", letter(i), letter(j)),
+                suspect,
+                ok,
+            })
+        })
+        .collect()
+}

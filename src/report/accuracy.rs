@@ -1,0 +1,87 @@
+//! Goodness of fit against the expected noise, and whether the tolerance is measurable.
+
+use super::types::{Accuracy, ModelReport, PerAngle, PoseReport};
+use crate::quality::rigid::median;
+
+/// Per-pose expected variance (deg²) of roll and pitch residuals: reference σ² +
+/// inclinometer σ².
+fn variances(poses: &[PoseReport], incl_sigma_deg: f64) -> Vec<[f64; 2]> {
+    let i2 = incl_sigma_deg * incl_sigma_deg;
+    poses
+        .iter()
+        .map(|p| match p.reference_sigma_deg {
+            Some(s) => [s.roll_deg.powi(2) + i2, s.pitch_deg.powi(2) + i2],
+            None => [i2, i2],
+        })
+        .collect()
+}
+
+/// Fills `gof` and `gof_per_angle` of a model report.
+pub fn goodness_of_fit(m: &mut ModelReport, poses: &[PoseReport], incl_sigma_deg: f64) {
+    let var = variances(poses, incl_sigma_deg);
+    let (mut chi, mut n) = ([0.0f64; 2], 0usize);
+    for (i, p) in poses.iter().enumerate() {
+        let (true, Some(r)) = (p.used, m.residuals[i]) else {
+            continue;
+        };
+        if var[i][0] <= 0.0 || var[i][1] <= 0.0 {
+            return;
+        }
+        chi[0] += r.roll_deg.powi(2) / var[i][0];
+        chi[1] += r.pitch_deg.powi(2) / var[i][1];
+        n += 1;
+    }
+    let p = m.parameter_count as f64;
+    let nu_all = 2.0 * n as f64 - p;
+    let nu_angle = n as f64 - p / 2.0;
+    if !m.ok || nu_all <= 0.0 || nu_angle <= 0.0 {
+        return;
+    }
+    m.gof = Some(((chi[0] + chi[1]) / nu_all).sqrt());
+    m.gof_per_angle = Some(PerAngle {
+        roll: (chi[0] / nu_angle).sqrt(),
+        pitch: (chi[1] / nu_angle).sqrt(),
+    });
+}
+
+/// The noise budget: median reference σ, inclinometer σ, and whether 3σ fits inside
+/// the tolerance.
+pub fn accuracy(poses: &[PoseReport], incl_sigma_deg: f64, tolerance_deg: f64) -> Accuracy {
+    let used = poses.iter().filter(|p| p.used);
+    let sig: Vec<_> = used.filter_map(|p| p.reference_sigma_deg).collect();
+    let reference = match (
+        median(&mut sig.iter().map(|s| s.roll_deg).collect::<Vec<_>>()),
+        median(&mut sig.iter().map(|s| s.pitch_deg).collect::<Vec<_>>()),
+    ) {
+        (Some(roll), Some(pitch)) => Some(PerAngle { roll, pitch }),
+        _ => None,
+    };
+    let (rr, rp) = reference.map_or((0.0, 0.0), |r| (r.roll, r.pitch));
+    let expected = PerAngle {
+        roll: (rr * rr + incl_sigma_deg * incl_sigma_deg).sqrt(),
+        pitch: (rp * rp + incl_sigma_deg * incl_sigma_deg).sqrt(),
+    };
+    let worst = expected.roll.max(expected.pitch);
+    let measurable = 3.0 * worst <= tolerance_deg;
+    let message = match (reference, measurable) {
+        (None, _) => format!(
+            "Reference σ unknown (angles given directly); with the inclinometer σ of {incl_sigma_deg}° alone, 3σ = {:.4}° against the tolerance {tolerance_deg}°.",
+            3.0 * worst
+        ),
+        (Some(_), true) => format!(
+            "Measurable: the expected noise (reference and inclinometer) is σ ≈ {:.4}° roll, {:.4}° pitch; 3σ fits within the tolerance {tolerance_deg}°.",
+            expected.roll, expected.pitch
+        ),
+        (Some(_), false) => format!(
+            "Not measurable with this reference: the expected noise is σ ≈ {:.4}° roll, {:.4}° pitch, so 3σ exceeds the tolerance {tolerance_deg}°. A pass or fail at this tolerance says little; measure more precisely, or relax the tolerance.",
+            expected.roll, expected.pitch
+        ),
+    };
+    Accuracy {
+        reference_sigma_deg: reference,
+        inclinometer_sigma_deg: incl_sigma_deg,
+        expected_sigma_deg: expected,
+        measurable,
+        message,
+    }
+}

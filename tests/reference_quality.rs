@@ -1,0 +1,217 @@
+//! Reference quality: uncertainty propagation vs Monte Carlo, rigid-target check,
+//! goodness of fit against known noise.
+#![cfg(not(target_arch = "wasm32"))]
+
+use inclinocal::dataset::{Dataset, PoseInput, Reading, Reflectors, Settings, SurveyAccuracy};
+use inclinocal::geometry::{
+    attitude_from_matrix, matrix_from_attitude, three_point_frame, Attitude,
+};
+use inclinocal::quality::{attitude_sigma, point_covariance};
+use inclinocal::report::{calibrate, Report};
+use inclinocal::synth::{generate, Rng, SynthParams};
+use nalgebra::{Matrix3, Vector3};
+
+fn dataset(params: &SynthParams, settings: Settings) -> (Dataset, inclinocal::synth::SynthData) {
+    let data = generate(params).unwrap();
+    let poses = data
+        .poses
+        .iter()
+        .map(|p| PoseInput {
+            id: p.id.clone(),
+            reflectors: Some(Reflectors {
+                a: p.points[0],
+                b: p.points[1],
+                c: p.points[2],
+                d: p.points.get(3).copied(),
+            }),
+            reference: None,
+            inclinometer: Reading::Tilts {
+                tilt_x_deg: p.reading[0],
+                tilt_y_deg: p.reading[1],
+            },
+            excluded: false,
+        })
+        .collect();
+    (Dataset { poses, settings }, data)
+}
+
+/// Standard geometry: reflectors 0.4 m apart, TS12-like station 12 m in front.
+fn standard_points() -> [Vector3<f64>; 3] {
+    let r = matrix_from_attitude(&Attitude {
+        roll_rad: 3f64.to_radians(),
+        pitch_rad: (-2f64).to_radians(),
+        azimuth_rad: 35f64.to_radians(),
+    });
+    let c = Vector3::new(1000.0, 2000.0, 50.0);
+    [(-0.2, -0.2), (0.2, -0.2), (-0.2, 0.2)]
+        .map(|(x, z)| r.transpose() * Vector3::new(x, 0.0, z) + c)
+}
+
+#[test]
+fn first_order_sigma_agrees_with_monte_carlo_within_ten_percent() {
+    let pts = standard_points();
+    let r0 = three_point_frame(&pts[0], &pts[1], &pts[2]).unwrap();
+    let station = pts[0] - Vector3::new(r0[(1, 0)], r0[(1, 1)], r0[(1, 2)]) * 12.0;
+    let acc = SurveyAccuracy {
+        station_enh: Some([station.x, station.y, station.z]),
+        ..SurveyAccuracy::default()
+    };
+    let first = attitude_sigma(&pts, &acc).unwrap();
+    // Monte Carlo: draw each point from N(p, Σ) with Σ = L·Lᵀ (Cholesky), 20 000 runs.
+    let normal = Vector3::new(r0[(1, 0)], r0[(1, 1)], r0[(1, 2)]);
+    let chols: Vec<Matrix3<f64>> = pts
+        .iter()
+        .map(|p| point_covariance(p, &normal, &acc).cholesky().unwrap().l())
+        .collect();
+    let mut rng = Rng::new(42);
+    let base = attitude_from_matrix(&r0).unwrap();
+    let n = 20_000;
+    let mut ss = [0.0f64; 3];
+    for _ in 0..n {
+        let q: Vec<Vector3<f64>> = pts
+            .iter()
+            .zip(&chols)
+            .map(|(p, l)| p + l * Vector3::new(rng.normal(), rng.normal(), rng.normal()))
+            .collect();
+        let a = attitude_from_matrix(&three_point_frame(&q[0], &q[1], &q[2]).unwrap()).unwrap();
+        ss[0] += (a.roll_rad - base.roll_rad).powi(2);
+        ss[1] += (a.pitch_rad - base.pitch_rad).powi(2);
+        ss[2] += (a.azimuth_rad - base.azimuth_rad).powi(2);
+    }
+    let mc = ss.map(|s| (s / n as f64).sqrt());
+    for (k, fo) in [first.roll_rad, first.pitch_rad, first.azimuth_rad]
+        .iter()
+        .enumerate()
+    {
+        let ratio = fo / mc[k];
+        assert!(
+            (0.9..=1.1).contains(&ratio),
+            "angle {k}: first order {fo}, MC {}",
+            mc[k]
+        );
+    }
+    // METHOD.md: 1 mm along the line of sight over 0.4 m is of order 0.1°.
+    assert!(first.roll_rad.to_degrees() > 0.05 && first.roll_rad.to_degrees() < 0.3);
+}
+
+#[test]
+fn isotropic_half_millimetre_noise_gives_about_a_tenth_of_a_degree() {
+    let acc = SurveyAccuracy {
+        point_sigma_mm: Some(0.5),
+        ..SurveyAccuracy::default()
+    };
+    let s = attitude_sigma(&standard_points(), &acc).unwrap();
+    // Roll: a and c differ by 0.4 m along Z; σ of their Y difference is 0.5·√2 mm.
+    let expected = (0.5e-3 * 2f64.sqrt() / 0.4).to_degrees();
+    assert!(
+        (s.roll_rad.to_degrees() - expected).abs() / expected < 0.05,
+        "{}",
+        s.roll_rad.to_degrees()
+    );
+}
+
+fn noisy() -> SynthParams {
+    SynthParams {
+        poses: 300,
+        point_sigma_mm: 0.05,
+        reading_sigma_deg: 0.01,
+        seed: 11,
+        ..SynthParams::default()
+    }
+}
+
+fn known_noise(p: &SynthParams) -> Settings {
+    Settings {
+        survey: Some(SurveyAccuracy {
+            point_sigma_mm: Some(p.point_sigma_mm),
+            ..SurveyAccuracy::default()
+        }),
+        inclinometer_sigma_deg: Some(p.reading_sigma_deg),
+        ..Settings::default()
+    }
+}
+
+fn model<'a>(r: &'a Report, id: &str) -> &'a inclinocal::report::ModelReport {
+    r.models.iter().find(|m| m.id == id).unwrap()
+}
+
+#[test]
+fn goodness_of_fit_is_about_one_for_the_true_model_and_large_for_eq13() {
+    let p = noisy();
+    let (ds, _) = dataset(&p, known_noise(&p));
+    let r = calibrate(&ds);
+    let gof = model(&r, "M4").gof.unwrap();
+    assert!((0.8..=1.2).contains(&gof), "M4 gof {gof}");
+    let gof2 = model(&r, "M2").gof.unwrap();
+    assert!(gof2 > 3.0, "M2 gof {gof2}");
+}
+
+#[test]
+fn a_six_millimetre_blunder_is_flagged_on_its_pose_and_reflector() {
+    let p = SynthParams {
+        poses: 12,
+        ..noisy()
+    };
+    let (mut ds, _) = dataset(&p, known_noise(&p));
+    if let Some(f) = ds.poses[4].reflectors.as_mut() {
+        f.c[1] += 0.006;
+    }
+    let r = calibrate(&ds);
+    for (i, pose) in r.poses.iter().enumerate() {
+        let rigid = pose.rigid.as_ref().unwrap();
+        if i == 4 {
+            assert!(!rigid.ok && rigid.suspect == Some('c'), "{rigid:?}");
+            // Only the in-screen component of the 6 mm shift changes distances.
+            assert!(rigid.max_deviation_mm > 2.0, "{rigid:?}");
+        } else {
+            assert!(rigid.ok, "pose {i} {rigid:?}");
+        }
+    }
+    assert!(r
+        .problems
+        .iter()
+        .any(|pr| pr.pose.as_deref() == Some("5") && pr.message.contains("reflector c")));
+    // The fit sees it too: M4's leave-one-out test flags pose 5.
+    assert!(
+        model(&r, "M4").flags.iter().any(|f| f.pose == "5"),
+        "{:?}",
+        model(&r, "M4").flags
+    );
+}
+
+#[test]
+fn tolerance_is_not_measurable_with_a_ts12_reference_at_twelve_metres() {
+    let p = SynthParams {
+        poses: 12,
+        ..noisy()
+    };
+    let (ds, _) = dataset(&p, Settings::default());
+    let r = calibrate(&ds);
+    assert!(!r.accuracy.measurable, "{}", r.accuracy.message);
+    let sigma = r.accuracy.expected_sigma_deg;
+    assert!(sigma.roll > 0.05 && sigma.pitch > 0.02, "{sigma:?}");
+    let (ds, _) = dataset(
+        &p,
+        Settings {
+            tolerance_deg: Some(3.0 * sigma.roll.max(sigma.pitch) * 1.01),
+            ..Settings::default()
+        },
+    );
+    assert!(calibrate(&ds).accuracy.measurable);
+}
+
+#[test]
+fn four_point_frame_differs_little_from_three_point_on_noisy_data() {
+    let p = SynthParams {
+        poses: 12,
+        ..noisy()
+    };
+    let (mut ds, _) = dataset(&p, Settings::default());
+    ds.settings.frame = Some(inclinocal::dataset::FrameKind::FourPoint);
+    let r = calibrate(&ds);
+    for pose in &r.poses {
+        let d = pose.four_vs_three_deg.unwrap();
+        assert!(d > 0.0 && d < 0.05, "{d}");
+    }
+    assert!(model(&r, "M4").ok);
+}
