@@ -32,11 +32,17 @@ function verdict(ok) {
   return { text: ok ? 'pass' : 'fail', class: ok ? 'pass' : 'fail' };
 }
 
+export function renderAccuracy(p, report) {
+  const a = report.accuracy;
+  p.textContent = a.message;
+  p.className = a.measurable ? 'note pass' : 'note fail';
+}
+
 export function renderComparison(table, recommendation, report) {
   const head = [[
     'Model', 'RMS α (°)', 'RMS β (°)', 'max |α| (°)', 'max |β| (°)',
     'LOO RMS α (°)', 'LOO RMS β (°)', 'LOO max |α|', 'LOO max |β|',
-    `fit ≤ ${report.tolerance_deg}°`, 'LOO ≤ tol.', 'flags',
+    `fit ≤ ${report.tolerance_deg}°`, 'LOO ≤ tol.', 'goodness of fit', 'flags',
   ]];
   const rows = report.models.map((m) => ({
     class: m.id === report.recommended ? 'recommended' : undefined,
@@ -45,7 +51,8 @@ export function renderComparison(table, recommendation, report) {
       ...pair(m.rms_deg), ...pair(m.max_abs_deg), ...pair(m.loo_rms_deg), ...pair(m.loo_max_abs_deg),
       m.ok ? verdict(m.pass) : { text: 'not fitted', class: 'fail', title: m.notes.join('; ') },
       m.ok ? verdict(m.loo_pass) : '–',
-      String(m.flags.length),
+      { text: num(m.gof, 2), title: 'RMS residual over the expected noise (reference σ and inclinometer σ): about 1 = nothing systematic left', class: m.gof > 2 ? 'over' : undefined },
+      { text: String(m.flags.length), title: m.flags.map((f) => `pose ${f.pose} ${f.angle}: ${f.test} ${f.statistic.toFixed(1)}`).join('; ') || undefined },
     ],
   }));
   fillTable(table, head, rows);
@@ -153,15 +160,17 @@ export function renderResiduals(table, report, modelId, onToggle) {
 }
 
 export function renderPoses(table, report) {
-  const head = [['#', 'reference α (°)', 'reference β (°)', 'reference γ azimuth (°)', 'reading α′ (°)', 'reading β′ (°)', 'raw θx, θy (°)', 'four- vs three-point (°)', 'status']];
+  const head = [['#', 'reference α (°)', 'reference β (°)', 'reference γ azimuth (°)', 'σ α, β (°)', 'reading α′ (°)', 'reading β′ (°)', 'raw θx, θy (°)', 'four- vs three-point (°)', 'rigid check (mm)', 'status']];
   const rows = report.poses.map((p) => ({
     class: p.used ? undefined : 'unused',
     cells: [
       p.id,
       num(p.reference?.roll_deg), num(p.reference?.pitch_deg), num(p.reference?.azimuth_deg),
+      p.reference_sigma_deg ? `${num(p.reference_sigma_deg.roll_deg)}, ${num(p.reference_sigma_deg.pitch_deg)}` : '–',
       num(p.reading?.roll_deg), num(p.reading?.pitch_deg),
       p.tilts ? `${num(p.tilts.tilt_x_deg)}, ${num(p.tilts.tilt_y_deg)}` : '–',
       num(p.four_vs_three_deg),
+      p.rigid ? { text: `${num(p.rigid.max_deviation_mm, 2)} (${p.rigid.worst_pair})${p.rigid.ok ? '' : ` ⚑ ${p.rigid.suspect}?`}`, class: p.rigid.ok ? undefined : 'fail' } : '–',
       p.problems.length ? { text: p.problems.join('; '), class: 'fail' } : (p.excluded ? 'excluded' : 'used'),
     ],
   }));

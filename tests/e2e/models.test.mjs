@@ -1,0 +1,68 @@
+// Model comparison, flags, exclusion, plots and the simulator in the page.
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import path from 'node:path';
+import { setup, teardown, openPage, ARTIFACTS } from './helpers.mjs';
+
+let env;
+before(async () => { env = await setup(); });
+after(async () => { await teardown(env); });
+
+test('comparison table lists M0–M4 with a recommended model and the accuracy budget', async () => {
+  const { page, errors, context } = await openPage(env.browser, env.url);
+  const rows = page.locator('#comparison tbody tr');
+  assert.equal(await rows.count(), 5);
+  for (let i = 0; i < 5; i += 1) assert.match(await rows.nth(i).locator('td').first().textContent(), new RegExp(`^M${i} `));
+  assert.equal(await page.locator('#comparison tbody tr.recommended').count(), 1);
+  assert.match(await page.textContent('#recommendation'), /^Recommended: M\d\. .*leave-one-out RMS/);
+  assert.match(await page.textContent('#accuracy'), /Reference σ unknown/);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('the paper table flags pitch pose 1 under eq. 13 and excluding it changes k₂', async () => {
+  const { page, context } = await openPage(env.browser, env.url);
+  const flagged = page.locator('#residuals tbody tr').first().locator('td.flag');
+  assert.equal(await flagged.count(), 1);
+  assert.match(await flagged.textContent(), /-0\.2032 ⚑/);
+  await page.click('input[data-pose="1"]');
+  await page.waitForFunction(() => document.querySelector('[data-param="M2-k2"]').textContent.startsWith('0.804770'));
+  assert.match(await page.locator('#residuals tbody tr').first().getAttribute('class'), /unused/);
+  await context.close();
+});
+
+test('both kinds of plot are drawn as SVG and can be downloaded', async () => {
+  const { page, context } = await openPage(env.browser, env.url);
+  assert.equal(await page.locator('.plots svg').count(), 4);
+  assert.equal(await page.locator('#plot-fit-roll svg circle').count(), 10);
+  assert.ok(await page.locator('#plot-res-pitch svg rect').count() >= 50);
+  const [download] = await Promise.all([
+    page.waitForEvent('download'),
+    page.locator('#plot-fit-pitch button').click(),
+  ]);
+  assert.equal(download.suggestedFilename(), 'fit-pitch.svg');
+  const file = path.join(ARTIFACTS, 'fit-pitch.svg');
+  await download.saveAs(file);
+  await context.close();
+});
+
+test('the simulator generates data, calibrates it and shows true vs recovered', async () => {
+  const { page, errors, context } = await openPage(env.browser, env.url);
+  await page.fill('#sim-poses', '20');
+  await page.fill('#sim-point-sigma', '0');
+  await page.fill('#sim-reading-sigma', '0');
+  await page.click('#sim-run');
+  await page.waitForSelector('#sim-truth tbody tr');
+  const psi = page.locator('#sim-truth tbody tr').nth(2).locator('td');
+  assert.equal(await psi.nth(1).textContent(), '2.0000');
+  // Points are written with 0.01 mm resolution: the rotation comes back to 1e-3°.
+  assert.ok(Math.abs(Number(await psi.nth(3).textContent())) < 1e-3);
+  assert.match(await page.textContent('#example-label'), /Simulated data \(seed 1, 20 poses\)/);
+  const first = await page.inputValue('#in-points');
+  // Same seed, same data.
+  await page.click('#sim-run');
+  assert.equal(await page.inputValue('#in-points'), first);
+  assert.deepEqual(errors, []);
+  await page.screenshot({ path: path.join(ARTIFACTS, 'simulator.png'), fullPage: true });
+  await context.close();
+});

@@ -1,0 +1,136 @@
+// SVG plots built with DOM APIs (no library, no innerHTML): reading vs reference with
+// the chosen model (the paper's Fig. 12–13), and residual per pose for all models
+// (Fig. 14–15).
+import { el, clear } from './dom.js';
+
+const NS = 'http://www.w3.org/2000/svg';
+const W = 640;
+const H = 360;
+const M = { l: 64, r: 16, t: 28, b: 46 };
+export const MODEL_COLORS = { M0: '#8a8f98', M1: '#b86e00', M2: '#1f5fa8', M3: '#7a3db8', M4: '#11703a' };
+
+function s(tag, attrs = {}, text) {
+  const n = document.createElementNS(NS, tag);
+  for (const [k, v] of Object.entries(attrs)) n.setAttribute(k, String(v));
+  if (text !== undefined) n.textContent = text;
+  return n;
+}
+
+function niceTicks(lo, hi, count = 6) {
+  if (!(hi > lo)) { hi = lo + 1; lo -= 1; }
+  const raw = (hi - lo) / count;
+  const mag = 10 ** Math.floor(Math.log10(raw));
+  const step = [1, 2, 5, 10].map((f) => f * mag).find((v) => v >= raw) ?? raw;
+  const ticks = [];
+  for (let v = Math.ceil(lo / step) * step; v <= hi + step * 1e-9; v += step) ticks.push(Math.abs(v) < step * 1e-9 ? 0 : v);
+  return { ticks, step };
+}
+
+function frame(title, xLabel, yLabel, xr, yr) {
+  const svg = s('svg', { xmlns: NS, viewBox: `0 0 ${W} ${H}`, role: 'img', class: 'plot' });
+  svg.append(s('title', {}, title));
+  svg.append(s('rect', { x: 0, y: 0, width: W, height: H, fill: '#fff' }));
+  const px = (x) => M.l + ((x - xr[0]) / (xr[1] - xr[0])) * (W - M.l - M.r);
+  const py = (y) => H - M.b - ((y - yr[0]) / (yr[1] - yr[0])) * (H - M.t - M.b);
+  const grid = s('g', { stroke: '#e3e7ec', 'stroke-width': 1 });
+  const labels = s('g', { 'font-size': 12, fill: '#5b6673', 'font-family': 'system-ui, sans-serif' });
+  const xt = niceTicks(xr[0], xr[1]);
+  const yt = niceTicks(yr[0], yr[1]);
+  const dec = (step) => Math.max(0, -Math.floor(Math.log10(step)));
+  for (const v of xt.ticks) {
+    grid.append(s('line', { x1: px(v), x2: px(v), y1: M.t, y2: H - M.b }));
+    labels.append(s('text', { x: px(v), y: H - M.b + 16, 'text-anchor': 'middle' }, v.toFixed(dec(xt.step))));
+  }
+  for (const v of yt.ticks) {
+    grid.append(s('line', { x1: M.l, x2: W - M.r, y1: py(v), y2: py(v) }));
+    labels.append(s('text', { x: M.l - 6, y: py(v) + 4, 'text-anchor': 'end' }, v.toFixed(dec(yt.step))));
+  }
+  labels.append(s('text', { x: (M.l + W - M.r) / 2, y: H - 8, 'text-anchor': 'middle' }, xLabel));
+  labels.append(s('text', { x: 14, y: (M.t + H - M.b) / 2, 'text-anchor': 'middle', transform: `rotate(-90 14 ${(M.t + H - M.b) / 2})` }, yLabel));
+  labels.append(s('text', { x: M.l, y: 18, 'font-size': 14, fill: '#1d232b' }, title));
+  svg.append(grid, labels, s('rect', { x: M.l, y: M.t, width: W - M.l - M.r, height: H - M.t - M.b, fill: 'none', stroke: '#9aa3ad' }));
+  return { svg, px, py };
+}
+
+function range(values, pad = 0.08) {
+  const v = values.filter(Number.isFinite);
+  if (!v.length) return [-1, 1];
+  let lo = Math.min(...v);
+  let hi = Math.max(...v);
+  if (hi - lo < 1e-9) { lo -= 0.5; hi += 0.5; }
+  const p = (hi - lo) * pad;
+  return [lo - p, hi + p];
+}
+
+const KEY = { roll: 'roll_deg', pitch: 'pitch_deg' };
+const NAME = { roll: 'α roll', pitch: 'β pitch' };
+
+/** Reading vs reference per pose, with the chosen model's corrected values as its line. */
+export function fitPlot(report, modelId, angle) {
+  const k = KEY[angle];
+  const m = report.models.find((x) => x.id === modelId);
+  const pts = report.poses.map((p, i) => ({ x: p.reading?.[k], y: p.reference?.[k], c: m?.corrected[i]?.[k], used: p.used }))
+    .filter((p) => Number.isFinite(p.x) && Number.isFinite(p.y));
+  const xr = range(pts.map((p) => p.x));
+  const yr = range(pts.flatMap((p) => [p.y, p.c]));
+  const { svg, px, py } = frame(`${NAME[angle]}: reading vs reference (${modelId})`, `reading ${angle === 'roll' ? 'α′' : 'β′'} (°)`, `reference ${angle === 'roll' ? 'α' : 'β'} (°)`, xr, yr);
+  const line = pts.filter((p) => Number.isFinite(p.c)).sort((a, b) => a.x - b.x);
+  if (line.length > 1) {
+    svg.append(s('polyline', { points: line.map((p) => `${px(p.x)},${py(p.c)}`).join(' '), fill: 'none', stroke: MODEL_COLORS[modelId] ?? '#333', 'stroke-width': 2 }));
+  }
+  for (const p of pts) {
+    svg.append(s('circle', { cx: px(p.x), cy: py(p.y), r: 4.5, fill: p.used ? '#1d232b' : '#fff', stroke: '#1d232b', 'stroke-width': 1.5 }));
+  }
+  return svg;
+}
+
+/** Residual per pose for every fitted model, side by side, with the tolerance band. */
+export function residualPlot(report, angle) {
+  const k = KEY[angle];
+  const models = report.models.filter((m) => m.ok);
+  const n = report.poses.length;
+  const values = models.flatMap((m) => m.residuals.map((r) => r?.[k]));
+  const tol = report.tolerance_deg;
+  const yr = range([...values, tol, -tol]);
+  const { svg, px, py } = frame(`${NAME[angle]} residuals`, 'pose', 'residual (°)', [0, Math.max(n, 1)], yr);
+  svg.append(s('rect', { x: px(0), y: py(tol), width: px(n) - px(0), height: Math.max(0, py(-tol) - py(tol)), fill: '#11703a', 'fill-opacity': 0.08 }));
+  svg.append(s('line', { x1: px(0), x2: px(n), y1: py(0), y2: py(0), stroke: '#5b6673' }));
+  const slot = models.length ? 0.8 / models.length : 0.8;
+  models.forEach((m, j) => {
+    m.residuals.forEach((r, i) => {
+      const v = r?.[k];
+      if (!Number.isFinite(v)) return;
+      const x = px(i + 0.1 + slot * j);
+      const wdt = Math.max(1, px(i + 0.1 + slot * (j + 1)) - x - 1);
+      const y0 = py(0);
+      const y1 = py(v);
+      svg.append(s('rect', { x, y: Math.min(y0, y1), width: wdt, height: Math.max(0.5, Math.abs(y1 - y0)), fill: MODEL_COLORS[m.id], 'fill-opacity': report.poses[i].used ? 0.9 : 0.3 }));
+    });
+  });
+  if (n <= 40) {
+    const g = s('g', { 'font-size': 11, fill: '#5b6673', 'text-anchor': 'middle', 'font-family': 'system-ui, sans-serif' });
+    report.poses.forEach((p, i) => g.append(s('text', { x: px(i + 0.5), y: H - M.b + 30 }, p.id)));
+    svg.append(g);
+  }
+  const legend = s('g', { 'font-size': 12, 'font-family': 'system-ui, sans-serif' });
+  models.forEach((m, j) => {
+    legend.append(s('rect', { x: W - M.r - 60 * (models.length - j), y: 8, width: 12, height: 12, fill: MODEL_COLORS[m.id] }));
+    legend.append(s('text', { x: W - M.r - 60 * (models.length - j) + 16, y: 19 }, m.id));
+  });
+  svg.append(legend);
+  return svg;
+}
+
+/** Puts a plot in a figure with a "Download SVG" button. */
+export function showPlot(container, svg, filename) {
+  clear(container);
+  const button = el('button', { type: 'button', class: 'secondary', text: 'Download SVG' });
+  button.addEventListener('click', () => {
+    const blob = new Blob([new XMLSerializer().serializeToString(svg)], { type: 'image/svg+xml' });
+    const a = el('a', { href: URL.createObjectURL(blob), download: filename });
+    document.body.append(a);
+    a.click();
+    setTimeout(() => { URL.revokeObjectURL(a.href); a.remove(); }, 0);
+  });
+  container.append(el('figure', {}, [svg, el('figcaption', {}, [button])]));
+}

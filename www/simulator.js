@@ -1,0 +1,48 @@
+// The paper's §2.1 in the page: generate a full data set with known mounting errors
+// and noise, push it through the same pipeline, and compare true vs recovered values.
+import { simulate } from './pkg/inclinocal.js';
+import { fillTable, num } from './dom.js';
+
+const FIELDS = [
+  ['sim-poses', 'poses', 'int'],
+  ['sim-range', 'tilt_range_deg'],
+  ['sim-da', 'delta_alpha_deg'],
+  ['sim-db', 'delta_beta_deg'],
+  ['sim-psi', 'psi_deg'],
+  ['sim-scale', 'scale'],
+  ['sim-reflectors', 'reflectors', 'int'],
+  ['sim-point-sigma', 'point_sigma_mm'],
+  ['sim-reading-sigma', 'reading_sigma_deg'],
+  ['sim-seed', 'seed', 'int'],
+];
+
+export function simulatorParams(doc = document) {
+  const params = { raw_tilts: true };
+  for (const [id, key, kind] of FIELDS) {
+    const v = doc.getElementById(id).value;
+    params[key] = kind === 'int' ? Number.parseInt(v, 10) : Number.parseFloat(v);
+  }
+  return params;
+}
+
+/** Runs the generator; returns { data, problems }. */
+export function runSimulator(params) {
+  return simulate(params);
+}
+
+/** True vs recovered parameters. */
+export function renderTruth(table, params, report) {
+  const find = (id) => report.models.find((m) => m.id === id && m.ok)?.parameters;
+  const m2 = find('M2');
+  const m3 = find('M3');
+  const m4 = find('M4');
+  const rows = [
+    ['δα (about target X), °', params.delta_alpha_deg, m4?.delta_alpha_deg, 'M4'],
+    ['δβ (about target Y), °', params.delta_beta_deg, m4?.delta_beta_deg, 'M4'],
+    ['ψ (heading, about the vertical), °', params.psi_deg, m4?.psi_deg, 'M4'],
+    ['ψ implied by K, °', params.psi_deg, m3?.psi_deg, 'M3'],
+    ['scale error (k − 1), roll', params.scale, m2 ? 1 / m2.k1 - 1 : null, 'M2 (1/k₁ − 1)'],
+    ['scale error (k − 1), pitch', params.scale, m2 ? 1 / m2.k2 - 1 : null, 'M2 (1/k₂ − 1)'],
+  ].map(([name, truth, got, from]) => ({ cells: [name, num(truth, 4), num(got, 4), num(got === null || got === undefined ? null : got - truth, 4), from] }));
+  fillTable(table, [['parameter', 'true', 'recovered', 'recovered − true', 'from']], rows);
+}
