@@ -2,7 +2,7 @@
 //! types. Bad data comes back as `problems` inside the returned object; nothing here
 //! panics or throws on user input. See the README's "JS API" for the shapes.
 
-use crate::dataset::{Dataset, PoseInput, Settings, SETTINGS_FIELDS};
+use crate::dataset::{Dataset, PoseInput, Settings, SurveyAccuracy, SETTINGS_FIELDS};
 use crate::examples;
 use crate::input::{dataset_from_text, ReadingKind, TextInput, TextOptions};
 use crate::problem::Problem;
@@ -180,6 +180,14 @@ pub fn example(name: &str) -> Result<JsValue, JsError> {
                         ReadingKind::Tilts
                     } else {
                         ReadingKind::Angles
+                    },
+                    settings: Settings {
+                        survey: Some(SurveyAccuracy {
+                            point_sigma_mm: Some(params.point_sigma_mm),
+                            ..SurveyAccuracy::default()
+                        }),
+                        inclinometer_sigma_deg: Some(params.reading_sigma_deg),
+                        ..Settings::default()
                     },
                     ..TextOptions::default()
                 },

@@ -105,6 +105,9 @@ function loadExample(name) {
   $('opt-columns').value = ex.options.columns;
   $('opt-reflectors').value = String(ex.options.reflectors);
   $('example-label').textContent = ex.label;
+  const o = ex.options;
+  $('opt-point-sigma').value = o.survey?.point_sigma_mm ?? '';
+  $('opt-incl-sigma').value = String(o.inclinometer_sigma_deg ?? 0.005);
   state.excluded.clear();
   compute();
 }

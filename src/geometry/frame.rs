@@ -89,15 +89,8 @@ pub fn four_point_frame(
         let q = p - centroid;
         scatter += q * q.transpose();
     }
-    let eig = scatter.symmetric_eigen();
-    let (mut k, mut smallest) = (0, f64::INFINITY);
-    for (i, v) in eig.eigenvalues.iter().enumerate() {
-        if *v < smallest {
-            smallest = *v;
-            k = i;
-        }
-    }
-    let mut y: Vector3<f64> = eig.eigenvectors.column(k).into_owned();
+    let y3_guess = Vector3::new(three[(1, 0)], three[(1, 1)], three[(1, 2)]);
+    let mut y = smallest_eigenvector(&scatter).unwrap_or(y3_guess);
     let y3 = Vector3::new(three[(1, 0)], three[(1, 1)], three[(1, 2)]);
     if y.dot(&y3) < 0.0 {
         y = -y;
@@ -108,6 +101,39 @@ pub fn four_point_frame(
         return Err(FrameError::Collinear);
     }
     Ok(matrix_from_axes(x_in_plane.normalize(), y.normalize()))
+}
+
+/// Unit eigenvector of the smallest eigenvalue of a symmetric 3×3 matrix, in closed
+/// form: eigenvalues by the trigonometric method (Smith 1961), the vector as the largest
+/// cross product of two rows of `S − λ_min·I`. `None` when the smallest eigenvalue is
+/// not separated from the others (no unique plane).
+pub fn smallest_eigenvector(s: &Matrix3<f64>) -> Option<Vector3<f64>> {
+    let p1 = s[(0, 1)].powi(2) + s[(0, 2)].powi(2) + s[(1, 2)].powi(2);
+    let q = s.trace() / 3.0;
+    let p2 = (s[(0, 0)] - q).powi(2) + (s[(1, 1)] - q).powi(2) + (s[(2, 2)] - q).powi(2) + 2.0 * p1;
+    let p = (p2 / 6.0).sqrt();
+    if !p.is_finite() || p <= 0.0 {
+        return None;
+    }
+    let b = (s - Matrix3::identity() * q) / p;
+    let r = (b.determinant() / 2.0).clamp(-1.0, 1.0);
+    let phi = r.acos() / 3.0;
+    let lambda_min = q + 2.0 * p * (phi + 2.0 * std::f64::consts::FRAC_PI_3).cos();
+    let m = s - Matrix3::identity() * lambda_min;
+    let rows = [
+        m.row(0).transpose(),
+        m.row(1).transpose(),
+        m.row(2).transpose(),
+    ];
+    let best = [
+        rows[0].cross(&rows[1]),
+        rows[0].cross(&rows[2]),
+        rows[1].cross(&rows[2]),
+    ]
+    .into_iter()
+    .max_by(|u, v| u.norm_squared().total_cmp(&v.norm_squared()))?;
+    let norm = best.norm();
+    (norm > 1e-12 * p * p).then(|| best / norm)
 }
 
 /// Angle in radians of the rotation taking frame `r1` to frame `r2`.

@@ -48,40 +48,61 @@ pub fn point_covariance(
     llt * (along * along) + (Matrix3::identity() - llt) * (across * across)
 }
 
-/// First-order σ of (α, β, γ) from the three-point frame of a, b, c (metres).
-/// Numerical Jacobian by central differences (step 1e-7 m); `None` if the frame is
-/// degenerate.
+/// First-order σ of (α, β, γ) from the three-point frame of a, b, c (metres); `None`
+/// if the frame is degenerate or |α| is 90°.
+///
+/// The Jacobian is analytic: with `x̂ = (b − a)/|b − a|`, `n = (c − a) × (b − a)`,
+/// `ŷ = n/|n|`, `ẑ = x̂ × ŷ`, a point perturbation changes `dx̂ = (I − x̂x̂ᵀ)·d(b − a)/|b − a|`,
+/// `dŷ = (I − ŷŷᵀ)·dn/|n|`, `dẑ = dx̂ × ŷ + x̂ × dŷ`, and the angles by
+/// `dα = dr₂₃/cos α`, `dβ = (r₁₃·dr₃₃ − r₃₃·dr₁₃)/(r₁₃² + r₃₃²)`,
+/// `dγ = (r₂₁·dr₂₂ − r₂₂·dr₂₁)/(r₂₁² + r₂₂²)`.
 pub fn attitude_sigma(pts: &[Vector3<f64>; 3], acc: &SurveyAccuracy) -> Option<AttitudeSigma> {
-    let angles = |q: &[Vector3<f64>; 3]| -> Option<[f64; 3]> {
-        let r = three_point_frame(&q[0], &q[1], &q[2]).ok()?;
-        let a = attitude_from_matrix(&r)?;
-        Some([a.roll_rad, a.pitch_rad, a.azimuth_rad])
+    let [a, b, c] = pts;
+    let r = three_point_frame(a, b, c).ok()?;
+    attitude_from_matrix(&r)?;
+    let (ab, ac) = (b - a, c - a);
+    let (l_ab, n) = (ab.norm(), ac.cross(&ab));
+    let n_norm = n.norm();
+    let x = ab / l_ab;
+    let y = n / n_norm;
+    let z = x.cross(&y);
+    let (r13, r33, r21, r22) = (x.z, z.z, y.x, y.y);
+    let cos_alpha = (1.0 - y.z * y.z).max(0.0).sqrt();
+    let (db_den, dg_den) = (r13 * r13 + r33 * r33, r21 * r21 + r22 * r22);
+    if cos_alpha < 1e-12 || db_den < 1e-24 || dg_den < 1e-24 {
+        return None;
+    }
+    let px = Matrix3::identity() - x * x.transpose();
+    let py = Matrix3::identity() - y * y.transpose();
+    // d(angles) for a change d_ab of (b − a) and d_ac of (c − a).
+    let dangles = |d_ab: Vector3<f64>, d_ac: Vector3<f64>| -> Vector3<f64> {
+        let dx = px * d_ab / l_ab;
+        let dn = d_ac.cross(&ab) + ac.cross(&d_ab);
+        let dy = py * dn / n_norm;
+        let dz = dx.cross(&y) + x.cross(&dy);
+        Vector3::new(
+            dy.z / cos_alpha,
+            (r13 * dz.z - r33 * dx.z) / db_den,
+            (r21 * dy.y - r22 * dy.x) / dg_den,
+        )
     };
-    let r0 = three_point_frame(&pts[0], &pts[1], &pts[2]).ok()?;
-    let normal = Vector3::new(r0[(1, 0)], r0[(1, 1)], r0[(1, 2)]);
-    let h = 1e-7;
+    let normal = y;
     let mut var = [0.0f64; 3];
     for (k, p) in pts.iter().enumerate() {
         // J_k: 3 angles × 3 coordinates of point k.
         let mut jac = Matrix3::zeros();
-        for c in 0..3 {
-            let (mut lo, mut hi) = (*pts, *pts);
-            lo[k][c] -= h;
-            hi[k][c] += h;
-            let (alo, ahi) = (angles(&lo)?, angles(&hi)?);
-            for a in 0..3 {
-                let mut d = ahi[a] - alo[a];
-                if a > 0 {
-                    // β and γ wrap at ±π.
-                    d = (d + std::f64::consts::PI).rem_euclid(std::f64::consts::TAU)
-                        - std::f64::consts::PI;
-                }
-                jac[(a, c)] = d / (2.0 * h);
-            }
+        for col in 0..3 {
+            let e = Vector3::ith(col, 1.0);
+            let d = match k {
+                0 => dangles(-e, -e),
+                1 => dangles(e, Vector3::zeros()),
+                _ => dangles(Vector3::zeros(), e),
+            };
+            jac.set_column(col, &d);
         }
         let cov = jac * point_covariance(p, &normal, acc) * jac.transpose();
-        for (a, v) in var.iter_mut().enumerate() {
-            *v += cov[(a, a)];
+        for (i, v) in var.iter_mut().enumerate() {
+            *v += cov[(i, i)];
         }
     }
     Some(AttitudeSigma {

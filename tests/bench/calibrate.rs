@@ -1,0 +1,65 @@
+//! Native timings of the whole report (all models, leave-one-out, flags) on synthetic
+//! data from the repo's generator. Run by `./scripts/bench` (`cargo bench --bench
+//! calibrate`); prints one JSON object per size on stdout. Not a pass/fail test.
+
+use inclinocal::dataset::{Dataset, PoseInput, Reading, Reflectors};
+use inclinocal::report::calibrate;
+use inclinocal::synth::{generate, SynthParams};
+use std::time::Instant;
+
+/// A synthetic data set of `n` poses (noisy, four reflectors, raw tilts).
+fn dataset(n: usize) -> Dataset {
+    let data = generate(&SynthParams {
+        poses: n,
+        ..SynthParams::default()
+    })
+    .expect("generator settings are valid");
+    Dataset {
+        poses: data
+            .poses
+            .iter()
+            .map(|p| PoseInput {
+                id: p.id.clone(),
+                reflectors: Some(Reflectors {
+                    a: p.points[0],
+                    b: p.points[1],
+                    c: p.points[2],
+                    d: p.points.get(3).copied(),
+                }),
+                reference: None,
+                inclinometer: Reading::Tilts {
+                    tilt_x_deg: p.reading[0],
+                    tilt_y_deg: p.reading[1],
+                },
+                excluded: false,
+            })
+            .collect(),
+        ..Dataset::default()
+    }
+}
+
+fn median(mut v: Vec<f64>) -> f64 {
+    v.sort_by(f64::total_cmp);
+    v[v.len() / 2]
+}
+
+fn main() {
+    for n in [10usize, 1_000, 100_000] {
+        let ds = dataset(n);
+        // Warm up, then repeat until ~1 s or at least 5 runs.
+        let _ = calibrate(&ds);
+        let mut times = Vec::new();
+        let start = Instant::now();
+        while times.len() < 5 || (start.elapsed().as_secs_f64() < 1.0 && times.len() < 2000) {
+            let t = Instant::now();
+            let r = calibrate(&ds);
+            times.push(t.elapsed().as_secs_f64() * 1000.0);
+            assert_eq!(r.poses.len(), n);
+        }
+        println!(
+            "{{\"layer\":\"native\",\"poses\":{n},\"median_ms\":{:.4},\"runs\":{}}}",
+            median(times.clone()),
+            times.len()
+        );
+    }
+}
