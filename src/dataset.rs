@@ -140,6 +140,23 @@ pub struct PoseInput {
     /// Left out of every fit when true.
     #[serde(default, skip_serializing_if = "std::ops::Not::not")]
     pub excluded: bool,
+    /// Spread of repeated readings when `inclinometer` is their mean.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub reading_stats: Option<ReadingStats>,
+}
+
+/// Statistics of the samples averaged into one reading (both columns, degrees).
+#[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq)]
+pub struct ReadingStats {
+    /// Samples kept.
+    pub count: usize,
+    /// Sample standard deviation per column, degrees.
+    pub std_deg: [f64; 2],
+    /// Standard error of the mean per column, degrees.
+    pub se_deg: [f64; 2],
+    /// Samples rejected by the outlier rule.
+    #[serde(default)]
+    pub rejected: usize,
 }
 
 /// Reflectors a, b, c (and optionally d) on the front screen, `[E, N, H]` in metres.

@@ -31,6 +31,8 @@
 //! assert!(max.roll < 1e-12 && max.pitch < 1e-12);
 //! ```
 
+pub mod apply;
+pub mod coefficient_set;
 pub mod dataset;
 pub mod examples;
 pub mod geometry;
@@ -40,6 +42,7 @@ pub mod models;
 pub mod problem;
 pub mod quality;
 pub mod report;
+pub mod share;
 pub mod synth;
 
 #[cfg(target_arch = "wasm32")]

@@ -2,11 +2,16 @@
 //! types. Bad data comes back as `problems` inside the returned object; nothing here
 //! panics or throws on user input. See the README's "JS API" for the shapes.
 
+use crate::apply::{correct as core_correct, correct_text, ReadingIn};
+use crate::coefficient_set::CoefficientSet;
 use crate::dataset::{Dataset, PoseInput, Settings, SurveyAccuracy, SETTINGS_FIELDS};
 use crate::examples;
-use crate::input::{dataset_from_text, ReadingKind, TextInput, TextOptions};
+use crate::input::units::AngleUnit;
+use crate::input::{dataset_and_preview, Preview, ReadingKind, TextInput, TextOptions};
 use crate::problem::Problem;
 use crate::report::calibrate as core_calibrate;
+use crate::report::verify as core_verify;
+use crate::share::{validate_state, ShareState};
 use crate::synth::{generate, SynthParams};
 use js_sys::{Array, Reflect};
 use serde::Serialize;
@@ -106,6 +111,7 @@ pub fn calibrate(dataset: JsValue) -> Result<JsValue, JsError> {
 struct ParsedText {
     dataset: Dataset,
     problems: Vec<Problem>,
+    preview: Option<Preview>,
 }
 
 /// `datasetFromText({ points, readings, references, options }) -> { dataset, problems }`.
@@ -138,9 +144,13 @@ pub fn dataset_from_text_js(input: JsValue) -> Result<JsValue, JsError> {
             }
         }
     }
-    let (dataset, mut more) = dataset_from_text(&text);
+    let (dataset, mut more, preview) = dataset_and_preview(&text);
     problems.append(&mut more);
-    to_js(&ParsedText { dataset, problems })
+    to_js(&ParsedText {
+        dataset,
+        problems,
+        preview: Some(preview),
+    })
 }
 
 #[derive(Serialize)]
@@ -223,6 +233,131 @@ pub fn simulate(params: JsValue) -> Result<JsValue, JsError> {
         },
     };
     to_js(&out)
+}
+
+fn coefficient_set_from_js(value: JsValue) -> Result<CoefficientSet, Problem> {
+    if !value.is_object() {
+        return Err(
+            Problem::new("coefficients must be a coefficient-set object").input("coefficients"),
+        );
+    }
+    let set = serde_wasm_bindgen::from_value::<CoefficientSet>(value).map_err(|e| {
+        Problem::new(format!("not a valid coefficient set: {e}")).input("coefficients")
+    })?;
+    set.coefficients()
+        .map_err(|e| Problem::new(e).input("coefficients"))?;
+    Ok(set)
+}
+
+/// `verify(dataset, coefficients) -> report`: residuals of a given coefficient set, no
+/// fitting. The report has one model (or none, with a problem, for a bad set).
+#[wasm_bindgen]
+pub fn verify(dataset: JsValue, coefficients: JsValue) -> Result<JsValue, JsError> {
+    let mut problems = Vec::new();
+    let ds = dataset_from_js(&dataset, &mut problems);
+    let mut report = match coefficient_set_from_js(coefficients) {
+        Ok(set) => core_verify(&ds, &set),
+        Err(p) => {
+            let mut r = crate::report::calibrate(&Dataset {
+                poses: Vec::new(),
+                settings: ds.settings.clone(),
+            });
+            r.models.clear();
+            r.problems = vec![p];
+            r
+        }
+    };
+    problems.append(&mut report.problems);
+    report.problems = problems;
+    to_js(&report)
+}
+
+#[derive(serde::Deserialize, Default)]
+#[serde(default)]
+struct CorrectOptions {
+    reading_kind: ReadingKind,
+    reading_unit: AngleUnit,
+}
+
+/// `correct(coefficients, readings, options?) -> { model, corrected, problems }`:
+/// `readings` is an array of `{ id?, roll_deg, pitch_deg }` / `{ id?, tilt_x_deg,
+/// tilt_y_deg }`, or a pasted text (`id v1 v2` per line) read with
+/// `options = { reading_kind, reading_unit }`.
+#[wasm_bindgen]
+pub fn correct(
+    coefficients: JsValue,
+    readings: JsValue,
+    options: JsValue,
+) -> Result<JsValue, JsError> {
+    let set = match coefficient_set_from_js(coefficients) {
+        Ok(s) => s,
+        Err(p) => {
+            return to_js(&crate::apply::Corrected {
+                model: None,
+                corrected: Vec::new(),
+                problems: vec![p],
+            })
+        }
+    };
+    if let Some(text) = readings.as_string() {
+        let opts: CorrectOptions = if is_absent(&options) {
+            CorrectOptions::default()
+        } else {
+            serde_wasm_bindgen::from_value(options).unwrap_or_default()
+        };
+        return to_js(&correct_text(
+            &set,
+            &text,
+            opts.reading_kind,
+            opts.reading_unit,
+        ));
+    }
+    let mut problems = Vec::new();
+    let mut list = Vec::new();
+    if Array::is_array(&readings) {
+        for (i, item) in Array::from(&readings).iter().enumerate() {
+            match serde_wasm_bindgen::from_value::<ReadingIn>(item) {
+                Ok(r) => list.push(r),
+                Err(e) => problems.push(
+                    Problem::new(format!("reading {} is malformed: {e}", i + 1)).input("readings"),
+                ),
+            }
+        }
+    } else {
+        problems.push(Problem::new("readings must be an array or a text").input("readings"));
+    }
+    let mut out = core_correct(&set, &list);
+    problems.append(&mut out.problems);
+    out.problems = problems;
+    to_js(&out)
+}
+
+#[derive(Serialize)]
+struct StateCheck {
+    ok: bool,
+    state: Option<ShareState>,
+    problems: Vec<Problem>,
+}
+
+/// `checkState(object) -> { ok, state, problems }`: validates a decoded share-link or
+/// autosaved state before the page uses it.
+#[wasm_bindgen(js_name = checkState)]
+pub fn check_state(value: JsValue) -> Result<JsValue, JsError> {
+    let parsed = serde_wasm_bindgen::from_value::<ShareState>(value)
+        .map_err(|e| format!("the link does not hold a valid state: {e}"))
+        .and_then(|s| validate_state(&s).map(|_| s));
+    to_js(&match parsed {
+        Ok(s) => StateCheck {
+            ok: true,
+            state: Some(s),
+            problems: Vec::new(),
+        },
+        Err(m) => StateCheck {
+            ok: false,
+            state: None,
+            problems: vec![Problem::new(m).input("link")],
+        },
+    })
 }
 
 /// The crate version.

@@ -129,11 +129,10 @@ fn problems_name_line_pose_and_field() {
     assert_eq!(dup.line, Some(4));
     let missing = find("reflector(s) b missing").expect("missing b");
     assert_eq!(missing.pose.as_deref(), Some("1"));
-    let dup_reading = problems
+    // Repeated readings of a pose are samples to average, not an error.
+    assert!(!problems
         .iter()
-        .find(|p| p.input.as_deref() == Some("readings") && p.message.contains("given twice"))
-        .expect("duplicate reading");
-    assert_eq!(dup_reading.line, Some(2));
+        .any(|p| p.input.as_deref() == Some("readings") && p.message.contains("twice")));
     let orphan = find("reading has no reference").expect("orphan reading");
     assert_eq!(orphan.pose.as_deref(), Some("9"));
     assert!(ds.poses.is_empty());
@@ -176,4 +175,78 @@ fn empty_input_gives_no_poses_and_a_report_still_computes() {
     let r = inclinocal::report::calibrate(&ds);
     assert!(r.problems[0].message.contains("at least 2"));
     assert!(r.models.iter().all(|m| !m.ok));
+}
+
+#[test]
+fn angle_units_are_converted_to_degrees() {
+    use inclinocal::input::units::{parse_angle, AngleUnit};
+    let t = Separator::Tab;
+    assert_eq!(parse_angle("100", AngleUnit::Gon, t), Ok(90.0));
+    assert!(
+        (parse_angle("-1°25′58.4″", AngleUnit::Dms, t).unwrap()
+            + (1.0 + 25.0 / 60.0 + 58.4 / 3600.0))
+            .abs()
+            < 1e-12
+    );
+    assert!((parse_angle("2d30m0s", AngleUnit::Dms, t).unwrap() - 2.5).abs() < 1e-12);
+    assert!(
+        (parse_angle("-1.25584", AngleUnit::DddMmss, t).unwrap()
+            + (1.0 + 25.0 / 60.0 + 58.4 / 3600.0))
+            .abs()
+            < 1e-9
+    );
+    assert!((parse_angle("1000", AngleUnit::Mrad, t).unwrap() - 57.29577951308232).abs() < 1e-12);
+    assert_eq!(parse_angle("3600", AngleUnit::Arcsec, t), Ok(1.0));
+    assert!(parse_angle("1.75", AngleUnit::DddMmss, t)
+        .unwrap_err()
+        .contains("below 60"));
+    assert!(parse_angle("1°75′", AngleUnit::Dms, t).is_err());
+    let (ds, problems) = dataset_from_text(&TextInput {
+        readings: "1 100 -50\n".into(),
+        references: "1 0°30′ 0\n".into(),
+        options: TextOptions {
+            reading_unit: AngleUnit::Gon,
+            reference_unit: AngleUnit::Dms,
+            ..TextOptions::default()
+        },
+        ..TextInput::default()
+    });
+    assert!(problems.is_empty(), "{problems:?}");
+    assert_eq!(
+        ds.poses[0].inclinometer,
+        Reading::Angles {
+            roll_deg: 90.0,
+            pitch_deg: -45.0
+        }
+    );
+    assert_eq!(ds.poses[0].reference.unwrap().roll_deg, 0.5);
+}
+
+#[test]
+fn repeated_readings_are_averaged_with_an_outlier_rule() {
+    let mut log = String::new();
+    for (i, v) in [0.10, 0.12, 0.11, 0.09, 0.10, 0.11, 5.0].iter().enumerate() {
+        log.push_str(&format!("P1 {v} {}\n", 1.0 + i as f64 * 0.001));
+    }
+    log.push_str("P2 2 2\n");
+    let (ds, problems) = dataset_from_text(&TextInput {
+        readings: log,
+        references: "P1 0 0\nP2 1 1\n".into(),
+        ..TextInput::default()
+    });
+    assert!(problems.is_empty(), "{problems:?}");
+    let st = ds.poses[0].reading_stats.unwrap();
+    assert_eq!((st.count, st.rejected), (6, 1));
+    // Independent: mean and sample std of the six kept roll values.
+    let kept = [0.10, 0.12, 0.11, 0.09, 0.10, 0.11];
+    let mean = kept.iter().sum::<f64>() / 6.0;
+    let std = (kept.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / 5.0).sqrt();
+    let Reading::Angles { roll_deg, .. } = ds.poses[0].inclinometer else {
+        panic!()
+    };
+    assert!((roll_deg - mean).abs() < 1e-12);
+    assert!(
+        (st.std_deg[0] - std).abs() < 1e-12 && (st.se_deg[0] - std / 6f64.sqrt()).abs() < 1e-12
+    );
+    assert!(ds.poses[1].reading_stats.is_none());
 }

@@ -32,6 +32,7 @@ fn exact(params: SynthParams) -> Report {
                 }
             },
             excluded: false,
+            reading_stats: None,
         })
         .collect();
     calibrate(&Dataset {
@@ -148,6 +149,7 @@ fn loo_residuals_equal_explicit_refits() {
                     tilt_y_deg: p.reading[1],
                 },
                 excluded: i == drop,
+                reading_stats: None,
             });
         }
         let refit = calibrate(&Dataset {
@@ -182,6 +184,7 @@ fn constant_readings_make_linear_fits_fail_gracefully() {
                 pitch_deg: i as f64 + 0.1,
             },
             excluded: false,
+            reading_stats: None,
         })
         .collect();
     let r = calibrate(&Dataset {
@@ -215,6 +218,7 @@ fn poses_tilted_about_one_axis_only() {
                     pitch_deg: br.to_degrees(),
                 },
                 excluded: false,
+                reading_stats: None,
             }
         })
         .collect();
@@ -247,6 +251,7 @@ fn poses_all_at_one_attitude_cannot_determine_the_rotation() {
                 pitch_deg: 2.1,
             },
             excluded: false,
+            reading_stats: None,
         })
         .collect();
     let r = calibrate(&Dataset {

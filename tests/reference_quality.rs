@@ -30,6 +30,7 @@ fn dataset(params: &SynthParams, settings: Settings) -> (Dataset, inclinocal::sy
                 tilt_y_deg: p.reading[1],
             },
             excluded: false,
+            reading_stats: None,
         })
         .collect();
     (Dataset { poses, settings }, data)

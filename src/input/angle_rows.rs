@@ -1,11 +1,12 @@
-//! Per-pose angle pairs, one pose per line: `pose-id  v1  v2` (degrees). Used for
-//! inclinometer readings (α′ β′, or θx θy) and for reference angles (α β).
+//! Per-pose angle pairs, one pose per line: `pose-id  v1  v2` in a chosen angle unit.
+//! Used for inclinometer readings (α′ β′, or θx θy) and for reference angles (α β).
 
 use super::table::{parse_number, split_text, Row, Separator};
+use super::units::{parse_angle, AngleUnit};
 use crate::problem::Problem;
 use std::collections::HashMap;
 
-/// One parsed line.
+/// One parsed line, values in degrees.
 #[derive(Debug, Clone, PartialEq)]
 pub struct AngleRow {
     pub line: usize,
@@ -18,13 +19,19 @@ fn is_header(row: &Row, sep: Separator) -> bool {
         && row.fields[1..3]
             .iter()
             .all(|f| parse_number(f, sep).is_err())
+        && !row.fields[1]
+            .chars()
+            .next()
+            .is_some_and(|c| c.is_ascii_digit() || c == '-' || c == '+')
 }
 
-/// Parses `text`; `input` names the text in problems, `names` the two value columns.
+/// Parses every line of `text`; `input` names the text in problems, `names` the two
+/// value columns. Repeated pose ids are kept (see [`first_per_pose`], [`aggregate`]).
 pub fn parse_angle_rows(
     text: &str,
     input: &str,
     names: [&str; 2],
+    unit: AngleUnit,
     problems: &mut Vec<Problem>,
 ) -> Vec<AngleRow> {
     let table = split_text(text);
@@ -32,8 +39,7 @@ pub fn parse_angle_rows(
     if rows.first().is_some_and(|r| is_header(r, table.separator)) {
         rows = &rows[1..];
     }
-    let mut out: Vec<AngleRow> = Vec::new();
-    let mut first_line: HashMap<String, usize> = HashMap::new();
+    let mut out = Vec::with_capacity(rows.len());
     for row in rows {
         if row.fields.len() < 3 {
             problems.push(Problem::at_line(
@@ -52,7 +58,7 @@ pub fn parse_angle_rows(
         let mut values = [0.0; 2];
         let mut ok = true;
         for k in 0..2 {
-            match parse_number(&row.fields[k + 1], table.separator) {
+            match parse_angle(&row.fields[k + 1], unit, table.separator) {
                 Ok(v) => values[k] = v,
                 Err(m) => {
                     problems.push(
@@ -64,29 +70,136 @@ pub fn parse_angle_rows(
                 }
             }
         }
-        if !ok {
-            continue;
+        if ok {
+            out.push(AngleRow {
+                line: row.line,
+                pose,
+                values,
+            });
         }
-        if let Some(first) = first_line.get(&pose) {
+    }
+    out
+}
+
+/// Keeps the first row of each pose; later repeats are reported and ignored.
+pub fn first_per_pose(
+    rows: Vec<AngleRow>,
+    input: &str,
+    problems: &mut Vec<Problem>,
+) -> Vec<AngleRow> {
+    let mut first_line: HashMap<String, usize> = HashMap::new();
+    let mut out = Vec::with_capacity(rows.len());
+    for row in rows {
+        if let Some(first) = first_line.get(&row.pose) {
             problems.push(
                 Problem::at_line(
                     input,
                     row.line,
                     format!(
-                        "pose {pose} given twice (first on line {}); this line ignored",
-                        first
+                        "pose {} given twice (first on line {first}); this line ignored",
+                        row.pose
                     ),
                 )
-                .pose(pose.clone()),
+                .pose(row.pose.clone()),
             );
             continue;
         }
-        first_line.insert(pose.clone(), row.line);
-        out.push(AngleRow {
-            line: row.line,
-            pose,
-            values,
-        });
+        first_line.insert(row.pose.clone(), row.line);
+        out.push(row);
     }
     out
+}
+
+/// Statistics of a pose's repeated readings, degrees.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Aggregated {
+    pub line: usize,
+    pub pose: String,
+    /// Mean of the kept samples.
+    pub mean: [f64; 2],
+    /// Sample standard deviation (n − 1), 0 for one sample.
+    pub std: [f64; 2],
+    /// Standard error of the mean, `std/√n`.
+    pub se: [f64; 2],
+    /// Samples kept.
+    pub count: usize,
+    /// Samples rejected by the outlier rule (either angle).
+    pub rejected: usize,
+}
+
+/// Modified z-score above which a sample is rejected (Iglewicz and Hoaglin).
+pub const OUTLIER_Z: f64 = 3.5;
+/// Samples a pose needs before the outlier rule applies.
+pub const OUTLIER_MIN_SAMPLES: usize = 5;
+
+fn median(v: &mut [f64]) -> f64 {
+    crate::quality::rigid::median(v).unwrap_or(0.0)
+}
+
+/// Groups repeated readings per pose (an inclinometer log): rejects samples whose
+/// modified z-score `0.6745·|x − median|/MAD` exceeds 3.5 on either angle (only with 5
+/// or more samples and MAD > 0), then gives mean, standard deviation, standard error
+/// and count. Poses keep the order of their first line.
+pub fn aggregate(rows: Vec<AngleRow>) -> Vec<Aggregated> {
+    let mut order: Vec<String> = Vec::new();
+    let mut groups: HashMap<String, Vec<AngleRow>> = HashMap::new();
+    for r in rows {
+        if !groups.contains_key(&r.pose) {
+            order.push(r.pose.clone());
+        }
+        groups.entry(r.pose.clone()).or_default().push(r);
+    }
+    order
+        .into_iter()
+        .filter_map(|pose| {
+            let samples = groups.remove(&pose)?;
+            let line = samples.first()?.line;
+            let mut keep = vec![true; samples.len()];
+            if samples.len() >= OUTLIER_MIN_SAMPLES {
+                for k in 0..2 {
+                    let mut v: Vec<f64> = samples.iter().map(|s| s.values[k]).collect();
+                    let med = median(&mut v);
+                    let mut dev: Vec<f64> =
+                        samples.iter().map(|s| (s.values[k] - med).abs()).collect();
+                    let mad = median(&mut dev);
+                    if mad > 0.0 {
+                        for (i, s) in samples.iter().enumerate() {
+                            if 0.6745 * (s.values[k] - med).abs() / mad > OUTLIER_Z {
+                                keep[i] = false;
+                            }
+                        }
+                    }
+                }
+            }
+            let kept: Vec<&AngleRow> = samples
+                .iter()
+                .zip(&keep)
+                .filter(|(_, k)| **k)
+                .map(|(s, _)| s)
+                .collect();
+            let n = kept.len();
+            let mean = [0, 1].map(|k| kept.iter().map(|s| s.values[k]).sum::<f64>() / n as f64);
+            let std = [0, 1].map(|k| {
+                if n < 2 {
+                    0.0
+                } else {
+                    (kept
+                        .iter()
+                        .map(|s| (s.values[k] - mean[k]).powi(2))
+                        .sum::<f64>()
+                        / (n - 1) as f64)
+                        .sqrt()
+                }
+            });
+            Some(Aggregated {
+                line,
+                pose,
+                mean,
+                std,
+                se: std.map(|s| s / (n as f64).sqrt()),
+                count: n,
+                rejected: samples.len() - n,
+            })
+        })
+        .collect()
 }

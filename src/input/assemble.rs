@@ -1,11 +1,53 @@
 //! Joining points, readings and references into poses.
 
-use super::angle_rows::{parse_angle_rows, AngleRow};
-use super::points::parse_points;
+use super::angle_rows::{aggregate, first_per_pose, parse_angle_rows, AngleRow};
+use super::points::{parse_points, Grouping};
+use super::table::Separator;
 use super::{ReadingKind, TextInput, INPUT_READINGS, INPUT_REFERENCES};
-use crate::dataset::{Dataset, PoseInput, Reading, ReferenceAngles, Reflectors};
+use crate::dataset::{Dataset, PoseInput, Reading, ReadingStats, ReferenceAngles, Reflectors};
 use crate::problem::Problem;
-use std::collections::HashMap;
+use serde::Serialize;
+use std::collections::{HashMap, HashSet};
+
+/// How the texts were read, for the preview shown before trusting the numbers.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Preview {
+    /// `"table"`, `"gsi8"` or `"gsi16"`.
+    pub points_format: &'static str,
+    /// `"tab"`, `"semicolon"`, `"comma"`, `"blank"`, or `null` for GSI.
+    pub points_separator: Option<&'static str>,
+    /// The skipped header line of the points, if any.
+    pub points_header: Option<Vec<String>>,
+    /// What each column was read as, e.g. `["id", "E", "N", "H"]`.
+    pub points_columns: Vec<&'static str>,
+    pub grouping: Grouping,
+    pub points_read: usize,
+    /// Per pose: its id and the line of each reflector a, b, c, d (`null` if missing).
+    pub groups: Vec<PreviewGroup>,
+    /// Reading lines read and poses they average into.
+    pub reading_lines: usize,
+    pub reading_poses: usize,
+    /// Units and what the reading columns hold, as read.
+    pub reading_columns: [&'static str; 2],
+    pub reading_unit: &'static str,
+    pub reference_unit: &'static str,
+}
+
+/// One pose of the preview.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct PreviewGroup {
+    pub pose: String,
+    pub lines: [Option<usize>; 4],
+}
+
+fn separator_name(s: Separator) -> &'static str {
+    match s {
+        Separator::Tab => "tab",
+        Separator::Semicolon => "semicolon",
+        Separator::Comma => "comma",
+        Separator::Whitespace => "blank",
+    }
+}
 
 /// Key under which pose ids are matched: trimmed, and all-digit ids without leading
 /// zeros (so `01` and `1` are the same pose).
@@ -26,6 +68,7 @@ struct Gathered {
     has_points: bool,
     reference: Option<ReferenceAngles>,
     reading: Option<Reading>,
+    stats: Option<ReadingStats>,
 }
 
 fn entry<'a>(
@@ -46,6 +89,12 @@ fn entry<'a>(
 /// Parses the three texts and builds a data set. Poses lacking a reference or a reading
 /// are left out and reported; everything else goes in.
 pub fn dataset_from_text(input: &TextInput) -> (Dataset, Vec<Problem>) {
+    let (ds, problems, _) = dataset_and_preview(input);
+    (ds, problems)
+}
+
+/// As [`dataset_from_text`], with the preview of how the texts were read.
+pub fn dataset_and_preview(input: &TextInput) -> (Dataset, Vec<Problem>, Preview) {
     let mut problems = Vec::new();
     let opts = &input.options;
     let per_pose = match opts.reflectors {
@@ -61,41 +110,55 @@ pub fn dataset_from_text(input: &TextInput) -> (Dataset, Vec<Problem>) {
             4
         }
     };
-    let (point_poses, _) = parse_points(&input.points, opts.columns, per_pose, &mut problems);
+    let pts = parse_points(
+        &input.points,
+        opts.columns,
+        opts.points_format,
+        per_pose,
+        &mut problems,
+    );
     let names = match opts.reading_kind {
         ReadingKind::Angles => ["roll α′", "pitch β′"],
         ReadingKind::Tilts => ["θx", "θy"],
     };
-    let readings = parse_angle_rows(&input.readings, INPUT_READINGS, names, &mut problems);
-    let references = parse_angle_rows(
+    let reading_rows = parse_angle_rows(
+        &input.readings,
+        INPUT_READINGS,
+        names,
+        opts.reading_unit,
+        &mut problems,
+    );
+    let reading_lines = reading_rows.len();
+    let readings = aggregate(reading_rows);
+    let reference_rows = parse_angle_rows(
         &input.references,
         INPUT_REFERENCES,
         ["roll α", "pitch β"],
+        opts.reference_unit,
         &mut problems,
     );
+    let references = first_per_pose(reference_rows, INPUT_REFERENCES, &mut problems);
 
     let mut order: Vec<String> = Vec::new();
     let mut poses: HashMap<String, Gathered> = HashMap::new();
-    for pp in &point_poses {
+    for pp in &pts.poses {
         let g = entry(&mut poses, &mut order, &pp.pose);
         g.has_points = true;
         g.reflectors = pp.reflectors();
         if g.reflectors.is_none() {
-            let missing: Vec<char> = ['a', 'b', 'c']
+            let missing: Vec<String> = ['a', 'b', 'c']
                 .into_iter()
                 .zip(&pp.slots)
                 .filter(|(_, s)| s.is_none())
-                .map(|(c, _)| c)
+                .map(|(c, _)| c.to_string())
                 .collect();
-            let missing: String = missing
-                .iter()
-                .map(|c| c.to_string())
-                .collect::<Vec<_>>()
-                .join(", ");
             problems.push(
                 Problem::at_pose(
                     &pp.pose,
-                    format!("reflector(s) {missing} missing: no reference for this pose"),
+                    format!(
+                        "reflector(s) {} missing: no reference for this pose",
+                        missing.join(", ")
+                    ),
                 )
                 .input("points"),
             );
@@ -113,8 +176,12 @@ pub fn dataset_from_text(input: &TextInput) -> (Dataset, Vec<Problem>) {
         let g = entry(&mut poses, &mut order, pose);
         if g.has_points {
             problems.push(
-                Problem::at_line(INPUT_REFERENCES, *line, "pose has reflectors too: the reflector frame is used, this reference is ignored")
-                    .pose(pose.clone()),
+                Problem::at_line(
+                    INPUT_REFERENCES,
+                    *line,
+                    "pose has reflectors too: the reflector frame is used, this reference is ignored",
+                )
+                .pose(pose.clone()),
             );
         } else {
             g.reference = Some(ReferenceAngles {
@@ -123,21 +190,27 @@ pub fn dataset_from_text(input: &TextInput) -> (Dataset, Vec<Problem>) {
             });
         }
     }
-    for AngleRow { pose, values, .. } in &readings {
-        let g = entry(&mut poses, &mut order, pose);
+    for r in &readings {
+        let g = entry(&mut poses, &mut order, &r.pose);
         g.reading = Some(match opts.reading_kind {
             ReadingKind::Angles => Reading::Angles {
-                roll_deg: values[0],
-                pitch_deg: values[1],
+                roll_deg: r.mean[0],
+                pitch_deg: r.mean[1],
             },
             ReadingKind::Tilts => Reading::Tilts {
-                tilt_x_deg: values[0],
-                tilt_y_deg: values[1],
+                tilt_x_deg: r.mean[0],
+                tilt_y_deg: r.mean[1],
             },
+        });
+        g.stats = (r.count + r.rejected > 1).then_some(ReadingStats {
+            count: r.count,
+            std_deg: r.std,
+            se_deg: r.se,
+            rejected: r.rejected,
         });
     }
 
-    let excluded: Vec<String> = opts.excluded.iter().map(|s| key(s)).collect();
+    let excluded: HashSet<String> = opts.excluded.iter().map(|s| key(s)).collect();
     let mut dataset = Dataset {
         poses: Vec::with_capacity(order.len()),
         settings: opts.settings.clone(),
@@ -152,6 +225,7 @@ pub fn dataset_from_text(input: &TextInput) -> (Dataset, Vec<Problem>) {
                 reflectors: g.reflectors,
                 reference: g.reference,
                 inclinometer: reading,
+                reading_stats: g.stats,
             }),
             (None, true) => problems.push(
                 Problem::at_pose(&g.id, "no inclinometer reading for this pose")
@@ -167,5 +241,31 @@ pub fn dataset_from_text(input: &TextInput) -> (Dataset, Vec<Problem>) {
             _ => {}
         }
     }
-    (dataset, problems)
+    let preview = Preview {
+        points_format: pts.format,
+        points_separator: pts.separator.map(separator_name),
+        points_header: pts.header,
+        points_columns: if pts.format == "table" {
+            let n = opts.columns.names();
+            vec!["id", n[0], n[1], n[2]]
+        } else {
+            vec!["11 id", "81 E", "82 N", "83 H"]
+        },
+        grouping: pts.grouping,
+        points_read: pts.count,
+        groups: pts
+            .poses
+            .iter()
+            .map(|p| PreviewGroup {
+                pose: p.pose.clone(),
+                lines: p.slots.map(|s| s.map(|(_, l)| l)),
+            })
+            .collect(),
+        reading_lines,
+        reading_poses: readings.len(),
+        reading_columns: names,
+        reading_unit: opts.reading_unit.label(),
+        reference_unit: opts.reference_unit.label(),
+    };
+    (dataset, problems, preview)
 }

@@ -3,18 +3,21 @@
 //! Three texts: reflector points (`points`), inclinometer readings (`readings`) and,
 //! optionally, reference angles (`references`). See the README's "Input formats".
 
-mod angle_rows;
+pub mod angle_rows;
 mod assemble;
+pub mod gsi;
 pub mod points;
 pub mod table;
+pub mod units;
 
-pub use assemble::dataset_from_text;
+pub use assemble::{dataset_and_preview, dataset_from_text, Preview, PreviewGroup};
 
 use crate::dataset::Settings;
 use serde::{Deserialize, Serialize};
+use units::AngleUnit;
 
 pub(crate) const INPUT_POINTS: &str = "points";
-pub(crate) const INPUT_READINGS: &str = "readings";
+pub const INPUT_READINGS: &str = "readings";
 pub(crate) const INPUT_REFERENCES: &str = "references";
 
 /// Column order of the coordinates after the point id.
@@ -47,6 +50,19 @@ impl ColumnOrder {
     }
 }
 
+/// Format of the points text.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum PointsFormat {
+    /// GSI when the first word looks like a GSI word, else a table.
+    #[default]
+    Auto,
+    /// `point-id E N H` rows.
+    Table,
+    /// Leica GSI-8 or GSI-16.
+    Gsi,
+}
+
 /// What the two reading columns hold.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
@@ -64,8 +80,14 @@ pub enum ReadingKind {
 pub struct TextOptions {
     /// Coordinate column order.
     pub columns: ColumnOrder,
+    /// Format of the points text.
+    pub points_format: PointsFormat,
     /// Reflectors per pose when points are grouped by order: 3 or 4.
     pub reflectors: u8,
+    /// Unit of the readings' angles.
+    pub reading_unit: AngleUnit,
+    /// Unit of the reference angles.
+    pub reference_unit: AngleUnit,
     /// What the readings' two columns hold.
     pub reading_kind: ReadingKind,
     /// Tolerances, frame and accuracies, passed to the data set.
@@ -79,7 +101,10 @@ impl Default for TextOptions {
     fn default() -> Self {
         TextOptions {
             columns: ColumnOrder::ENH,
+            points_format: PointsFormat::Auto,
             reflectors: 4,
+            reading_unit: AngleUnit::Deg,
+            reference_unit: AngleUnit::Deg,
             reading_kind: ReadingKind::Angles,
             settings: Settings::default(),
             excluded: Vec::new(),

@@ -5,8 +5,9 @@
 //! part (`1a`, `P1-a`, `P1_A`, `3.b`); otherwise by order, in groups of 3 or 4
 //! (a, b, c[, d]) numbered 1, 2, 3, …
 
+use super::gsi::{looks_like_gsi, parse_gsi};
 use super::table::{parse_number, split_text, Row, Separator};
-use super::{ColumnOrder, INPUT_POINTS};
+use super::{ColumnOrder, PointsFormat, INPUT_POINTS};
 use crate::dataset::Reflectors;
 use crate::problem::Problem;
 use std::collections::HashMap;
@@ -32,10 +33,25 @@ impl PosePoints {
 }
 
 /// How the points were grouped.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "snake_case")]
 pub enum Grouping {
     ById,
     ByOrder,
+}
+
+/// What the points parser did, for the preview.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PointsParse {
+    pub poses: Vec<PosePoints>,
+    pub grouping: Grouping,
+    /// `"table"`, `"gsi8"` or `"gsi16"`.
+    pub format: &'static str,
+    pub separator: Option<Separator>,
+    /// The header line's fields, when one was skipped.
+    pub header: Option<Vec<String>>,
+    /// Points read.
+    pub count: usize,
 }
 
 /// Splits an id into (pose, reflector index 0–3) when it ends in a letter a–d.
@@ -106,15 +122,85 @@ fn is_header(row: &Row, sep: Separator) -> bool {
 pub fn parse_points(
     text: &str,
     order: ColumnOrder,
+    format: PointsFormat,
     per_pose: usize,
     problems: &mut Vec<Problem>,
-) -> (Vec<PosePoints>, Grouping) {
+) -> PointsParse {
+    let gsi = match format {
+        PointsFormat::Gsi => true,
+        PointsFormat::Table => false,
+        PointsFormat::Auto => looks_like_gsi(text),
+    };
+    let (points, fmt, separator, header) = if gsi {
+        let pts = parse_gsi(text, problems);
+        let fmt = if text.trim_start().starts_with('*') {
+            "gsi16"
+        } else {
+            "gsi8"
+        };
+        let points = pts
+            .into_iter()
+            .filter_map(|p| match p.enh {
+                [Some(e), Some(n), Some(h)] => Some(Point {
+                    line: p.line,
+                    id: Some(p.id),
+                    enh: [e, n, h],
+                }),
+                _ => {
+                    problems.push(
+                        Problem::at_line(
+                            INPUT_POINTS,
+                            p.line,
+                            format!(
+                                "point {} lacks easting, northing or height (words 81, 82, 83)",
+                                p.id
+                            ),
+                        )
+                        .field("81/82/83"),
+                    );
+                    None
+                }
+            })
+            .collect();
+        (points, fmt, None, None)
+    } else {
+        let (points, sep, header) = parse_table(text, order, problems);
+        (points, "table", Some(sep), header)
+    };
+    let lettered = points
+        .iter()
+        .filter(|p| p.id.as_deref().and_then(split_pose_letter).is_some())
+        .count();
+    let count = points.len();
+    let (poses, grouping) = if !points.is_empty() && lettered * 2 >= points.len() {
+        (group_by_id(&points, problems), Grouping::ById)
+    } else {
+        (
+            group_by_order(&points, per_pose, problems),
+            Grouping::ByOrder,
+        )
+    };
+    PointsParse {
+        poses,
+        grouping,
+        format: fmt,
+        separator,
+        header,
+        count,
+    }
+}
+
+type TableParse = (Vec<Point>, Separator, Option<Vec<String>>);
+
+fn parse_table(text: &str, order: ColumnOrder, problems: &mut Vec<Problem>) -> TableParse {
     let table = split_text(text);
     let mut rows = table.rows.as_slice();
-    if rows.first().is_some_and(|r| is_header(r, table.separator)) {
+    let mut header = None;
+    if let Some(first) = rows.first().filter(|r| is_header(r, table.separator)) {
+        header = Some(first.fields.clone());
         rows = &rows[1..];
     }
-    let points: Vec<Point> = rows
+    let points = rows
         .iter()
         .filter_map(|r| match parse_row(r, table.separator, order) {
             Ok(p) => Some(p),
@@ -124,18 +210,7 @@ pub fn parse_points(
             }
         })
         .collect();
-    let lettered = points
-        .iter()
-        .filter(|p| p.id.as_deref().and_then(split_pose_letter).is_some())
-        .count();
-    if !points.is_empty() && lettered * 2 >= points.len() {
-        (group_by_id(&points, problems), Grouping::ById)
-    } else {
-        (
-            group_by_order(&points, per_pose, problems),
-            Grouping::ByOrder,
-        )
-    }
+    (points, table.separator, header)
 }
 
 fn group_by_id(points: &[Point], problems: &mut Vec<Problem>) -> Vec<PosePoints> {

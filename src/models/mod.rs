@@ -6,15 +6,17 @@
 
 mod axis;
 pub mod coefficients;
+mod given;
 pub mod linear;
-mod m0;
-mod m1;
-mod m2;
-mod m3;
-mod m4;
+pub mod m0;
+pub mod m1;
+pub mod m2;
+pub mod m3;
+pub mod m4;
 pub mod stats;
 
 pub use coefficients::{psi_from_k, Coefficients, ModelId};
+pub use given::parameters_of;
 
 use nalgebra::Vector3;
 use serde::Serialize;

@@ -4,14 +4,24 @@ use super::types::{Accuracy, ModelReport, PerAngle, PoseReport};
 use crate::quality::rigid::median;
 
 /// Per-pose expected variance (deg²) of roll and pitch residuals: reference σ² +
-/// inclinometer σ².
+/// inclinometer σ², where a pose averaged from repeated readings uses the standard
+/// error of its mean (raw-tilt σ taken as the angle σ) instead of the inclinometer σ.
 fn variances(poses: &[PoseReport], incl_sigma_deg: f64) -> Vec<[f64; 2]> {
-    let i2 = incl_sigma_deg * incl_sigma_deg;
     poses
         .iter()
-        .map(|p| match p.reference_sigma_deg {
-            Some(s) => [s.roll_deg.powi(2) + i2, s.pitch_deg.powi(2) + i2],
-            None => [i2, i2],
+        .map(|p| {
+            // Reading columns are (α′, β′), or (θx, θy) for tilts: roll comes from θy.
+            let (roll_col, pitch_col) = if p.tilts.is_some() { (1, 0) } else { (0, 1) };
+            let incl = match p.reading_stats {
+                Some(st) if st.count >= 2 => {
+                    [st.se_deg[roll_col].powi(2), st.se_deg[pitch_col].powi(2)]
+                }
+                _ => [incl_sigma_deg * incl_sigma_deg; 2],
+            };
+            match p.reference_sigma_deg {
+                Some(s) => [s.roll_deg.powi(2) + incl[0], s.pitch_deg.powi(2) + incl[1]],
+                None => incl,
+            }
         })
         .collect()
 }

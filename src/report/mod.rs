@@ -13,15 +13,24 @@ pub use settings::{
 };
 pub use types::*;
 
+use crate::coefficient_set::CoefficientSet;
 use crate::dataset::Dataset;
 use crate::models::ModelId;
 use crate::problem::Problem;
 use crate::quality::rigid_check;
 use std::collections::HashMap;
 
-/// Fits every model to the data set and reports residuals per pose. Never panics; bad
-/// poses are reported in `problems` and left out while the rest computes.
-pub fn calibrate(dataset: &Dataset) -> Report {
+/// Poses evaluated once, shared by [`calibrate`] and [`verify`].
+struct Evaluated {
+    cfg: settings::Resolved,
+    poses: Vec<PoseReport>,
+    obs: Vec<Option<crate::models::Obs>>,
+    used: Vec<bool>,
+    ids: Vec<String>,
+    problems: Vec<Problem>,
+}
+
+fn evaluate(dataset: &Dataset) -> Evaluated {
     let mut problems = Vec::new();
     let cfg = settings::resolve(&dataset.settings, &mut problems);
     let mut seen: HashMap<&str, usize> = HashMap::new();
@@ -51,36 +60,80 @@ pub fn calibrate(dataset: &Dataset) -> Report {
     );
     let used: Vec<bool> = pose_reports.iter().map(|p| p.used).collect();
     let ids: Vec<String> = pose_reports.iter().map(|p| p.id.clone()).collect();
-    let used_count = used.iter().filter(|u| **u).count();
+    Evaluated {
+        cfg,
+        poses: pose_reports,
+        obs,
+        used,
+        ids,
+        problems,
+    }
+}
+
+fn finish(e: Evaluated, models: Vec<ModelReport>, recommend_model: bool) -> Report {
+    let (recommended, recommendation) =
+        match recommend::recommend(&models).filter(|_| recommend_model) {
+            Some((id, why)) => (Some(id), Some(why)),
+            None => (None, None),
+        };
+    Report {
+        accuracy: accuracy::accuracy(&e.poses, e.cfg.inclinometer_sigma_deg, e.cfg.tolerance_deg),
+        used_count: e.used.iter().filter(|u| **u).count(),
+        poses: e.poses,
+        models,
+        problems: e.problems,
+        tolerance_deg: e.cfg.tolerance_deg,
+        frame: e.cfg.frame,
+        flag_threshold: FLAG_THRESHOLD,
+        recommended,
+        recommendation,
+    }
+}
+
+fn with_gof(mut m: ModelReport, poses: &[PoseReport], incl_sigma_deg: f64) -> ModelReport {
+    accuracy::goodness_of_fit(&mut m, poses, incl_sigma_deg);
+    if let Some(fit) = m.coefficient_set.as_mut().and_then(|s| s.fit.as_mut()) {
+        fit.gof = m.gof;
+    }
+    m
+}
+
+/// Fits every model to the data set and reports residuals per pose. Never panics; bad
+/// poses are reported in `problems` and left out while the rest computes.
+pub fn calibrate(dataset: &Dataset) -> Report {
+    let mut e = evaluate(dataset);
+    let used_count = e.used.iter().filter(|u| **u).count();
     if used_count < 2 {
-        problems.push(Problem::new(format!(
+        e.problems.push(Problem::new(format!(
             "only {used_count} usable pose(s): at least 2 are needed to fit anything"
         )));
     }
     let models: Vec<ModelReport> = ModelId::ALL
         .iter()
         .map(|&id| {
-            let mut m = model_report::model_report(id, &obs, &used, &ids, cfg.tolerance_deg);
-            accuracy::goodness_of_fit(&mut m, &pose_reports, cfg.inclinometer_sigma_deg);
-            m
+            let m = model_report::model_report(id, &e.obs, &e.used, &e.ids, e.cfg.tolerance_deg);
+            with_gof(m, &e.poses, e.cfg.inclinometer_sigma_deg)
         })
         .collect();
-    let (recommended, recommendation) = match recommend::recommend(&models) {
-        Some((id, why)) => (Some(id), Some(why)),
-        None => (None, None),
+    finish(e, models, true)
+}
+
+/// Checks a given coefficient set against the data set, with no fitting: the report has
+/// one model (the set's) whose residuals are reference − corrected with those
+/// coefficients. A malformed set is reported in `problems` and gives no model.
+pub fn verify(dataset: &Dataset, set: &CoefficientSet) -> Report {
+    let mut e = evaluate(dataset);
+    let models = match set.coefficients() {
+        Ok(c) => {
+            let m = model_report::given_report(&c, &e.obs, &e.used, &e.ids, e.cfg.tolerance_deg);
+            vec![with_gof(m, &e.poses, e.cfg.inclinometer_sigma_deg)]
+        }
+        Err(msg) => {
+            e.problems.push(Problem::new(msg).input("coefficients"));
+            Vec::new()
+        }
     };
-    Report {
-        accuracy: accuracy::accuracy(&pose_reports, cfg.inclinometer_sigma_deg, cfg.tolerance_deg),
-        poses: pose_reports,
-        models,
-        problems,
-        tolerance_deg: cfg.tolerance_deg,
-        frame: cfg.frame,
-        used_count,
-        flag_threshold: FLAG_THRESHOLD,
-        recommended,
-        recommendation,
-    }
+    finish(e, models, false)
 }
 
 /// Runs the rigid-target check over the poses that have reflectors.

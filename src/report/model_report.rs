@@ -1,7 +1,8 @@
 //! Residuals, leave-one-out residuals, summary statistics and flags of one model.
 
 use super::types::{AnglePair, Flag, ModelReport, PerAngle};
-use crate::models::{fit_model, Coefficients, ModelFit, ModelId, Obs};
+use crate::coefficient_set::{CoefficientSet, FitSummary};
+use crate::models::{fit_model, parameters_of, Coefficients, ModelFit, ModelId, Obs};
 
 /// |statistic| above which a pose is flagged.
 pub const FLAG_THRESHOLD: f64 = 3.0;
@@ -100,14 +101,49 @@ pub fn model_report(
     ids: &[String],
     tolerance_deg: f64,
 ) -> ModelReport {
-    let used_idx: Vec<usize> = (0..obs.len()).filter(|&i| used[i]).collect();
-    let used_obs: Vec<Obs> = used_idx.iter().filter_map(|&i| obs[i]).collect();
-    let n = obs.len();
-    let empty = ModelReport {
+    let used_obs: Vec<Obs> = obs
+        .iter()
+        .zip(used)
+        .filter_map(|(o, u)| if *u { *o } else { None })
+        .collect();
+    match fit_model(id, &used_obs) {
+        Ok(fit) => report_coefficients(
+            id,
+            Some(&fit),
+            &fit.coefficients,
+            obs,
+            used,
+            ids,
+            tolerance_deg,
+        ),
+        Err(msg) => ModelReport {
+            notes: vec![msg],
+            ..empty(id, obs.len())
+        },
+    }
+}
+
+/// Reports given coefficients (no fit): leave-one-out residuals equal the residuals.
+pub fn given_report(
+    c: &Coefficients,
+    obs: &[Option<Obs>],
+    used: &[bool],
+    ids: &[String],
+    tolerance_deg: f64,
+) -> ModelReport {
+    let mut m = report_coefficients(c.model(), None, c, obs, used, ids, tolerance_deg);
+    m.parameters = Some(parameters_of(c));
+    m.parameter_count = 0;
+    m
+}
+
+fn empty(id: ModelId, n: usize) -> ModelReport {
+    ModelReport {
         id: id.as_str(),
         name: id.name(),
         ok: false,
         parameters: None,
+        coefficient_set: None,
         corrected: vec![None; n],
         residuals: vec![None; n],
         loo_residuals: vec![None; n],
@@ -122,17 +158,23 @@ pub fn model_report(
         loo_pass: false,
         flags: Vec::new(),
         notes: Vec::new(),
-    };
-    let fit = match fit_model(id, &used_obs) {
-        Ok(f) => f,
-        Err(msg) => {
-            return ModelReport {
-                notes: vec![msg],
-                ..empty
-            }
-        }
-    };
-    let c = &fit.coefficients;
+    }
+}
+
+fn pair_of(p: Option<PerAngle>) -> Option<[f64; 2]> {
+    p.map(|v| [v.roll, v.pitch])
+}
+
+fn report_coefficients(
+    id: ModelId,
+    fit: Option<&ModelFit>,
+    c: &Coefficients,
+    obs: &[Option<Obs>],
+    used: &[bool],
+    ids: &[String],
+    tolerance_deg: f64,
+) -> ModelReport {
+    let used_idx: Vec<usize> = (0..obs.len()).filter(|&i| used[i]).collect();
     let corrected = obs
         .iter()
         .map(|o| {
@@ -146,30 +188,47 @@ pub fn model_report(
         .collect();
     let residuals: Vec<Option<AnglePair>> = obs.iter().map(|o| residual(c, o.as_ref()?)).collect();
     let mut loo_residuals = residuals.clone();
-    for (k, &i) in used_idx.iter().enumerate() {
-        loo_residuals[i] = match (fit.loo.get(k).copied().flatten(), obs[i].as_ref()) {
-            (Some(ci), Some(o)) => residual(&ci, o),
-            _ => None,
-        };
+    if let Some(fit) = fit {
+        for (k, &i) in used_idx.iter().enumerate() {
+            loo_residuals[i] = match (fit.loo.get(k).copied().flatten(), obs[i].as_ref()) {
+                (Some(ci), Some(o)) => residual(&ci, o),
+                _ => None,
+            };
+        }
     }
     let stats = summarize(&residuals, used);
     let loo_stats = summarize(&loo_residuals, used);
     let max_abs_deg = stats.map(|s| s.1);
     let loo_max_abs_deg = loo_stats.map(|s| s.1);
+    let pass = within(&max_abs_deg, tolerance_deg);
+    let mut set = CoefficientSet::from_coefficients(c);
+    set.tolerance_deg = Some(tolerance_deg);
+    set.fit = Some(FitSummary {
+        poses: used_idx.len(),
+        rms_deg: pair_of(stats.map(|s| s.0)),
+        max_abs_deg: pair_of(max_abs_deg),
+        loo_rms_deg: pair_of(loo_stats.map(|s| s.0)),
+        loo_max_abs_deg: pair_of(loo_max_abs_deg),
+        pass: Some(pass),
+        gof: None,
+    });
     ModelReport {
         ok: true,
-        parameters: Some(fit.parameters.clone()),
+        parameters: fit.map(|f| f.parameters.clone()),
+        coefficient_set: Some(set),
         corrected,
         rms_deg: stats.map(|s| s.0),
-        pass: within(&max_abs_deg, tolerance_deg),
+        pass,
         max_abs_deg,
         loo_rms_deg: loo_stats.map(|s| s.0),
         loo_pass: within(&loo_max_abs_deg, tolerance_deg),
         loo_max_abs_deg,
-        flags: flags(&fit, &loo_residuals, &used_idx, ids),
+        flags: fit
+            .map(|f| flags(f, &loo_residuals, &used_idx, ids))
+            .unwrap_or_default(),
         residuals,
         loo_residuals,
-        notes: fit.notes.clone(),
-        ..empty
+        notes: fit.map(|f| f.notes.clone()).unwrap_or_default(),
+        ..empty(id, obs.len())
     }
 }

@@ -183,6 +183,7 @@ pub fn evaluate_pose(pose: &PoseInput, cfg: &Resolved) -> (PoseReport, Option<Ob
             azimuth_deg: s[2].is_finite().then(|| s[2].to_degrees()),
         }),
         rigid: None,
+        reading_stats: pose.reading_stats,
         problems,
     };
     (report, obs)

@@ -1,6 +1,7 @@
 //! The report: what `calibrate` returns (the JS API's `report` object).
 
-use crate::dataset::FrameKind;
+use crate::coefficient_set::CoefficientSet;
+use crate::dataset::{FrameKind, ReadingStats};
 use crate::models::Parameters;
 use crate::problem::Problem;
 use crate::quality::RigidCheck;
@@ -52,6 +53,8 @@ pub struct PoseReport {
     pub reference_sigma_deg: Option<SigmaOut>,
     /// Rigid-target check of the reflector distances.
     pub rigid: Option<RigidCheck>,
+    /// Spread of the repeated readings averaged into this pose's reading.
+    pub reading_stats: Option<ReadingStats>,
     /// Problems of this pose, for a person to read.
     pub problems: Vec<String>,
 }
@@ -94,6 +97,9 @@ pub struct ModelReport {
     /// False when the model could not be fitted (see `notes`); its numbers are then null.
     pub ok: bool,
     pub parameters: Option<Parameters>,
+    /// The coefficients as a coefficient-set file (parameters in degrees, with the fit
+    /// statistics), ready to export.
+    pub coefficient_set: Option<CoefficientSet>,
     /// Corrected angles per pose (`null` without a usable reading).
     pub corrected: Vec<Option<AnglePair>>,
     /// reference − corrected per pose, degrees (`null` where either is missing).

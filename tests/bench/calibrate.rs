@@ -32,6 +32,7 @@ fn dataset(n: usize) -> Dataset {
                     tilt_y_deg: p.reading[1],
                 },
                 excluded: false,
+                reading_stats: None,
             })
             .collect(),
         ..Dataset::default()

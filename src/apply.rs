@@ -1,0 +1,137 @@
+//! Apply: a coefficient set turns inclinometer readings into corrected angles.
+
+use crate::coefficient_set::CoefficientSet;
+use crate::dataset::Reading;
+use crate::inclinometer::angles_from_tilts;
+use crate::input::units::AngleUnit;
+use crate::input::{ReadingKind, INPUT_READINGS};
+use crate::problem::Problem;
+use serde::{Deserialize, Serialize};
+
+/// One reading to correct.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct ReadingIn {
+    /// Optional label, echoed back.
+    #[serde(default)]
+    pub id: Option<String>,
+    #[serde(flatten)]
+    pub reading: Reading,
+}
+
+/// One corrected reading, degrees; `null` angles with a `problem` when it cannot be
+/// corrected.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct CorrectedOut {
+    pub id: Option<String>,
+    /// The reading as angles α′, β′.
+    pub reading: Option<[f64; 2]>,
+    pub roll_deg: Option<f64>,
+    pub pitch_deg: Option<f64>,
+    pub problem: Option<String>,
+}
+
+/// Everything `correct` returns.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Corrected {
+    pub model: Option<String>,
+    pub corrected: Vec<CorrectedOut>,
+    pub problems: Vec<Problem>,
+}
+
+fn one(c: &crate::models::Coefficients, r: &ReadingIn) -> CorrectedOut {
+    let angles = match r.reading {
+        Reading::Angles {
+            roll_deg,
+            pitch_deg,
+        } => {
+            if roll_deg.is_finite() && pitch_deg.is_finite() && roll_deg.abs() < 90.0 {
+                Ok((roll_deg.to_radians(), pitch_deg.to_radians()))
+            } else {
+                Err("reading must be finite with |roll| < 90°".to_string())
+            }
+        }
+        Reading::Tilts {
+            tilt_x_deg,
+            tilt_y_deg,
+        } => angles_from_tilts(tilt_x_deg.to_radians(), tilt_y_deg.to_radians())
+            .map_err(|e| e.to_string()),
+    };
+    let mut out = CorrectedOut {
+        id: r.id.clone(),
+        reading: None,
+        roll_deg: None,
+        pitch_deg: None,
+        problem: None,
+    };
+    match angles {
+        Ok((a, b)) => {
+            out.reading = Some([a.to_degrees(), b.to_degrees()]);
+            match c.correct(a, b) {
+                Some((x, y)) => {
+                    out.roll_deg = Some(x.to_degrees());
+                    out.pitch_deg = Some(y.to_degrees());
+                }
+                None => out.problem = Some("the correction is not defined for this reading".into()),
+            }
+        }
+        Err(m) => out.problem = Some(m),
+    }
+    out
+}
+
+/// Corrects readings with a coefficient set.
+pub fn correct(set: &CoefficientSet, readings: &[ReadingIn]) -> Corrected {
+    match set.coefficients() {
+        Ok(c) => Corrected {
+            model: Some(set.model.clone()),
+            corrected: readings.iter().map(|r| one(&c, r)).collect(),
+            problems: Vec::new(),
+        },
+        Err(m) => Corrected {
+            model: None,
+            corrected: Vec::new(),
+            problems: vec![Problem::new(m).input("coefficients")],
+        },
+    }
+}
+
+/// Corrects a pasted list (`id  v1  v2` per line, every line kept, in `unit`).
+pub fn correct_text(
+    set: &CoefficientSet,
+    text: &str,
+    kind: ReadingKind,
+    unit: AngleUnit,
+) -> Corrected {
+    let mut problems = Vec::new();
+    let names = match kind {
+        ReadingKind::Angles => ["roll α′", "pitch β′"],
+        ReadingKind::Tilts => ["θx", "θy"],
+    };
+    let rows = crate::input::angle_rows::parse_angle_rows(
+        text,
+        INPUT_READINGS,
+        names,
+        unit,
+        &mut problems,
+    );
+    let readings: Vec<ReadingIn> = rows
+        .into_iter()
+        .map(|r| ReadingIn {
+            id: Some(r.pose),
+            reading: match kind {
+                ReadingKind::Angles => Reading::Angles {
+                    roll_deg: r.values[0],
+                    pitch_deg: r.values[1],
+                },
+                ReadingKind::Tilts => Reading::Tilts {
+                    tilt_x_deg: r.values[0],
+                    tilt_y_deg: r.values[1],
+                },
+            },
+        })
+        .collect();
+    let mut out = correct(set, &readings);
+    problems.append(&mut out.problems);
+    out.problems = problems;
+    out
+}

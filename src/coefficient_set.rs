@@ -1,0 +1,205 @@
+//! The coefficient-set file (JSON): a fitted model's coefficients with their context,
+//! exported from a fit and loaded by verify and apply. Documented in the README.
+
+use crate::input::units::AngleUnit;
+use crate::models::{psi_from_k, Coefficients, ModelId};
+use nalgebra::{Matrix2, Vector2};
+use serde::{Deserialize, Serialize};
+
+/// The value of the `format` field.
+pub const FORMAT: &str = "inclinocal-coefficients";
+/// The current file version.
+pub const VERSION: u32 = 1;
+
+/// Model parameters in `angle_unit` (k and K dimensionless). Only those of the model
+/// are present.
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+#[allow(non_snake_case)]
+pub struct SetParameters {
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub b1: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub b2: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub k1: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub k2: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub K: Option<[[f64; 2]; 2]>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub b: Option<[f64; 2]>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub delta_alpha: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub delta_beta: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub psi: Option<f64>,
+}
+
+/// Fit statistics stored with the coefficients (degrees).
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct FitSummary {
+    pub poses: usize,
+    pub rms_deg: Option<[f64; 2]>,
+    pub max_abs_deg: Option<[f64; 2]>,
+    pub loo_rms_deg: Option<[f64; 2]>,
+    pub loo_max_abs_deg: Option<[f64; 2]>,
+    pub pass: Option<bool>,
+    pub gof: Option<f64>,
+}
+
+/// Free-text identifiers of the instruments and the job.
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct Instruments {
+    pub inclinometer: String,
+    pub total_station: String,
+    pub target: String,
+    pub operator: String,
+    pub notes: String,
+}
+
+/// The file.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct CoefficientSet {
+    /// Always `"inclinocal-coefficients"`.
+    pub format: String,
+    /// File version, currently 1.
+    pub version: u32,
+    /// `"M0"` … `"M4"`.
+    pub model: String,
+    /// Unit of the angular parameters; `deg` when absent.
+    #[serde(default)]
+    pub angle_unit: AngleUnit,
+    pub parameters: SetParameters,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub tolerance_deg: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub fit: Option<FitSummary>,
+    /// ISO 8601 date-time of the fit.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub created: Option<String>,
+    #[serde(default)]
+    pub instruments: Instruments,
+}
+
+fn need(v: Option<f64>, name: &str) -> Result<f64, String> {
+    match v {
+        Some(x) if x.is_finite() => Ok(x),
+        Some(_) => Err(format!("parameter {name} is not a finite number")),
+        None => Err(format!("parameter {name} is missing")),
+    }
+}
+
+impl CoefficientSet {
+    /// The coefficients in radians; `Err` names what is wrong.
+    pub fn coefficients(&self) -> Result<Coefficients, String> {
+        if self.format != FORMAT {
+            return Err(format!(
+                "not a coefficient set: format must be \"{FORMAT}\""
+            ));
+        }
+        if self.version != VERSION {
+            return Err(format!(
+                "coefficient-set version {} is not supported (this tool reads version {VERSION})",
+                self.version
+            ));
+        }
+        if matches!(self.angle_unit, AngleUnit::Dms | AngleUnit::DddMmss) {
+            return Err("angle_unit of a coefficient set must be deg, gon, mrad or arcsec".into());
+        }
+        let p = &self.parameters;
+        let rad = |v: f64| self.angle_unit.to_deg(v).to_radians();
+        let model = ModelId::parse(&self.model)
+            .ok_or_else(|| format!("unknown model '{}': expected M0 … M4", self.model))?;
+        Ok(match model {
+            ModelId::M0 => Coefficients::M0 {
+                b1_rad: rad(need(p.b1, "b1")?),
+                b2_rad: rad(need(p.b2, "b2")?),
+            },
+            ModelId::M1 => Coefficients::M1 {
+                delta_alpha_rad: rad(need(p.delta_alpha, "delta_alpha")?),
+                delta_beta_rad: rad(need(p.delta_beta, "delta_beta")?),
+            },
+            ModelId::M2 => Coefficients::M2 {
+                k1: need(p.k1, "k1")?,
+                b1_rad: rad(need(p.b1, "b1")?),
+                k2: need(p.k2, "k2")?,
+                b2_rad: rad(need(p.b2, "b2")?),
+            },
+            ModelId::M3 => {
+                let k = p.K.ok_or("parameter K is missing")?;
+                let b = p.b.ok_or("parameter b is missing")?;
+                if k.iter().flatten().chain(b.iter()).any(|v| !v.is_finite()) {
+                    return Err("parameters K and b must be finite numbers".into());
+                }
+                Coefficients::M3 {
+                    k: Matrix2::new(k[0][0], k[0][1], k[1][0], k[1][1]),
+                    b_rad: Vector2::new(rad(b[0]), rad(b[1])),
+                }
+            }
+            ModelId::M4 => Coefficients::M4 {
+                delta_alpha_rad: rad(need(p.delta_alpha, "delta_alpha")?),
+                delta_beta_rad: rad(need(p.delta_beta, "delta_beta")?),
+                psi_rad: rad(need(p.psi, "psi")?),
+            },
+        })
+    }
+
+    /// A set (parameters in degrees) from coefficients.
+    pub fn from_coefficients(c: &Coefficients) -> CoefficientSet {
+        let d = f64::to_degrees;
+        let mut p = SetParameters::default();
+        match *c {
+            Coefficients::M0 { b1_rad, b2_rad } => {
+                p.b1 = Some(d(b1_rad));
+                p.b2 = Some(d(b2_rad));
+            }
+            Coefficients::M1 {
+                delta_alpha_rad,
+                delta_beta_rad,
+            } => {
+                p.delta_alpha = Some(d(delta_alpha_rad));
+                p.delta_beta = Some(d(delta_beta_rad));
+            }
+            Coefficients::M2 {
+                k1,
+                b1_rad,
+                k2,
+                b2_rad,
+            } => {
+                p.k1 = Some(k1);
+                p.b1 = Some(d(b1_rad));
+                p.k2 = Some(k2);
+                p.b2 = Some(d(b2_rad));
+            }
+            Coefficients::M3 { k, b_rad } => {
+                p.K = Some([[k[(0, 0)], k[(0, 1)]], [k[(1, 0)], k[(1, 1)]]]);
+                p.b = Some([d(b_rad.x), d(b_rad.y)]);
+                p.psi = Some(d(psi_from_k(&k)));
+            }
+            Coefficients::M4 {
+                delta_alpha_rad,
+                delta_beta_rad,
+                psi_rad,
+            } => {
+                p.delta_alpha = Some(d(delta_alpha_rad));
+                p.delta_beta = Some(d(delta_beta_rad));
+                p.psi = Some(d(psi_rad));
+            }
+        }
+        CoefficientSet {
+            format: FORMAT.into(),
+            version: VERSION,
+            model: c.model().as_str().into(),
+            angle_unit: AngleUnit::Deg,
+            parameters: p,
+            tolerance_deg: None,
+            fit: None,
+            created: None,
+            instruments: Instruments::default(),
+        }
+    }
+}

@@ -1,0 +1,137 @@
+//! Angle units of pasted readings, references and coefficients: chosen explicitly,
+//! never guessed.
+//!
+//! | unit | text | example |
+//! |---|---|---|
+//! | `deg` | decimal degrees | `-1.4329` |
+//! | `gon` | gon (400 per turn) | `-1.5921` |
+//! | `dms` | `d°m′s″` (also `d°m's"`, `d m s` with `°'"`), sign in front | `-1°25′58.4″` |
+//! | `ddd_mmss` | `DDD.MMSSs…` packed degrees, minutes, seconds | `-1.25584` = −1°25′58.4″ |
+//! | `mrad` | milliradians | `-25.009` |
+//! | `arcsec` | arc seconds | `-5158.4` |
+
+use super::table::{parse_number, Separator};
+use serde::{Deserialize, Serialize};
+
+/// An angle unit.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum AngleUnit {
+    #[default]
+    Deg,
+    Gon,
+    Dms,
+    DddMmss,
+    Mrad,
+    Arcsec,
+}
+
+impl AngleUnit {
+    /// Short label for reports.
+    pub fn label(self) -> &'static str {
+        match self {
+            AngleUnit::Deg => "degrees",
+            AngleUnit::Gon => "gon",
+            AngleUnit::Dms => "d°m′s″",
+            AngleUnit::DddMmss => "DDD.MMSS",
+            AngleUnit::Mrad => "mrad",
+            AngleUnit::Arcsec => "arcsec",
+        }
+    }
+
+    /// Degrees from a value in this unit (not for the DMS text forms).
+    pub fn to_deg(self, v: f64) -> f64 {
+        match self {
+            AngleUnit::Deg | AngleUnit::Dms | AngleUnit::DddMmss => v,
+            AngleUnit::Gon => v * 0.9,
+            AngleUnit::Mrad => (v / 1000.0).to_degrees(),
+            AngleUnit::Arcsec => v / 3600.0,
+        }
+    }
+
+    /// A value in this unit from degrees (inverse of [`AngleUnit::to_deg`]).
+    pub fn from_deg(self, deg: f64) -> f64 {
+        match self {
+            AngleUnit::Deg | AngleUnit::Dms | AngleUnit::DddMmss => deg,
+            AngleUnit::Gon => deg / 0.9,
+            AngleUnit::Mrad => deg.to_radians() * 1000.0,
+            AngleUnit::Arcsec => deg * 3600.0,
+        }
+    }
+}
+
+fn dms_parts(field: &str) -> Result<f64, String> {
+    let f = field.trim();
+    let (neg, body) = match f.strip_prefix('-').or_else(|| f.strip_prefix('−')) {
+        Some(rest) => (true, rest),
+        None => (false, f.strip_prefix('+').unwrap_or(f)),
+    };
+    let mut parts = [0.0f64; 3];
+    let mut count = 0;
+    let mut current = String::new();
+    let flush = |cur: &mut String, count: &mut usize, parts: &mut [f64; 3]| -> Result<(), String> {
+        if cur.is_empty() {
+            return Ok(());
+        }
+        if *count >= 3 {
+            return Err(format!("'{f}' has more than degrees, minutes and seconds"));
+        }
+        parts[*count] = parse_number(cur, Separator::Tab)
+            .map_err(|_| format!("'{f}' is not an angle in d°m′s″"))?;
+        *count += 1;
+        cur.clear();
+        Ok(())
+    };
+    for ch in body.chars() {
+        match ch {
+            '°' | '\'' | '′' | '"' | '″' | 'd' | 'm' | 's' | ' ' | ':' => {
+                flush(&mut current, &mut count, &mut parts)?
+            }
+            _ => current.push(ch),
+        }
+    }
+    flush(&mut current, &mut count, &mut parts)?;
+    if count == 0 {
+        return Err(format!("'{f}' is not an angle in d°m′s″"));
+    }
+    if parts[1] < 0.0 || parts[1] >= 60.0 || parts[2] < 0.0 || parts[2] >= 60.0 || parts[0] < 0.0 {
+        return Err(format!(
+            "'{f}': minutes and seconds must lie in 0–60, the sign goes in front"
+        ));
+    }
+    let deg = parts[0] + parts[1] / 60.0 + parts[2] / 3600.0;
+    Ok(if neg { -deg } else { deg })
+}
+
+fn ddd_mmss(v: f64, field: &str) -> Result<f64, String> {
+    let a = v.abs();
+    let d = a.trunc();
+    let rest = (a - d) * 100.0;
+    // Guard against 0.59999… from binary fractions.
+    let m = (rest + 1e-9).trunc();
+    let s = (rest - m) * 100.0;
+    if m >= 60.0 || s >= 60.0 + 1e-6 {
+        return Err(format!(
+            "'{field}' is not DDD.MMSS: minutes and seconds must be below 60"
+        ));
+    }
+    let deg = d + m / 60.0 + s.max(0.0) / 3600.0;
+    Ok(deg.copysign(v))
+}
+
+/// Parses one angle field in `unit` to degrees.
+pub fn parse_angle(field: &str, unit: AngleUnit, sep: Separator) -> Result<f64, String> {
+    match unit {
+        AngleUnit::Dms => {
+            if let Ok(v) = parse_number(field, sep) {
+                return Ok(v);
+            }
+            dms_parts(field)
+        }
+        AngleUnit::DddMmss => {
+            let v = parse_number(field, sep)?;
+            ddd_mmss(v, field)
+        }
+        other => Ok(other.to_deg(parse_number(field, sep)?)),
+    }
+}

@@ -1,0 +1,77 @@
+//! The page state carried by a share link (and by autosave), validated before use.
+//!
+//! The page serialises this object to JSON, compresses it (deflate-raw) and writes it
+//! base64url-encoded into the URL fragment as `#v1.<payload>`. On opening, the payload
+//! is size-capped before and after decompression, parsed, and checked here.
+
+use crate::coefficient_set::CoefficientSet;
+use crate::input::TextOptions;
+use serde::{Deserialize, Serialize};
+
+/// Current state version.
+pub const STATE_VERSION: u32 = 1;
+/// Largest accepted text field, characters (about 20 000 poses of reflectors).
+pub const MAX_TEXT_CHARS: usize = 2_000_000;
+/// Largest accepted pose-id list.
+pub const MAX_EXCLUDED: usize = 100_000;
+
+/// The page state.
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct ShareState {
+    /// State version, 1.
+    pub v: u32,
+    /// `"fit"`, `"verify"` or `"apply"`.
+    pub mode: String,
+    pub points: String,
+    pub readings: String,
+    pub references: String,
+    pub options: TextOptions,
+    /// Model shown in the residual table.
+    pub model: String,
+    /// Coefficient set for verify/apply.
+    pub coefficients: Option<CoefficientSet>,
+    /// Readings to correct (apply mode).
+    pub apply_text: String,
+    /// `"en"` or `"zh-CN"`.
+    pub lang: String,
+}
+
+/// Checks a decoded state; `Err` says why it is refused.
+pub fn validate_state(s: &ShareState) -> Result<(), String> {
+    if s.v != STATE_VERSION {
+        return Err(format!(
+            "link version {} is not supported (this page reads version {STATE_VERSION})",
+            s.v
+        ));
+    }
+    if !matches!(s.mode.as_str(), "" | "fit" | "verify" | "apply") {
+        return Err(format!(
+            "unknown mode '{}'",
+            s.mode.chars().take(20).collect::<String>()
+        ));
+    }
+    if !matches!(s.lang.as_str(), "" | "en" | "zh-CN") {
+        return Err("unknown language".into());
+    }
+    if !s.model.is_empty() && crate::models::ModelId::parse(&s.model).is_none() {
+        return Err("unknown model".into());
+    }
+    for (name, t) in [
+        ("points", &s.points),
+        ("readings", &s.readings),
+        ("references", &s.references),
+        ("apply_text", &s.apply_text),
+    ] {
+        if t.chars().count() > MAX_TEXT_CHARS {
+            return Err(format!("{name} is too long for a link"));
+        }
+    }
+    if s.options.excluded.len() > MAX_EXCLUDED {
+        return Err("too many excluded poses".into());
+    }
+    if let Some(c) = &s.coefficients {
+        c.coefficients().map_err(|e| format!("coefficients: {e}"))?;
+    }
+    Ok(())
+}

@@ -1,0 +1,178 @@
+//! Verify and apply a coefficient set: residuals and corrections computed
+//! independently here from the formulas of METHOD.md.
+#![cfg(not(target_arch = "wasm32"))]
+
+use inclinocal::apply::{correct, correct_text, ReadingIn};
+use inclinocal::coefficient_set::{CoefficientSet, FORMAT};
+use inclinocal::dataset::{Dataset, PoseInput, Reading, ReferenceAngles};
+use inclinocal::geometry::{roll_pitch_from_up, rot_x, rot_y, rot_z, up_from_roll_pitch};
+use inclinocal::input::units::AngleUnit;
+use inclinocal::input::ReadingKind;
+use inclinocal::report::{calibrate, verify};
+
+fn set(json_model: &str, params: inclinocal::coefficient_set::SetParameters) -> CoefficientSet {
+    CoefficientSet {
+        format: FORMAT.into(),
+        version: 1,
+        model: json_model.into(),
+        angle_unit: AngleUnit::Deg,
+        parameters: params,
+        tolerance_deg: None,
+        fit: None,
+        created: None,
+        instruments: Default::default(),
+    }
+}
+
+fn poses() -> Vec<PoseInput> {
+    [
+        (1.0, 2.0, 1.7, 2.4),
+        (-3.0, 0.5, -2.2, 1.1),
+        (4.0, -1.0, 4.9, -0.2),
+    ]
+    .iter()
+    .enumerate()
+    .map(|(i, &(ra, rb, a, b))| PoseInput {
+        id: format!("P{i}"),
+        reflectors: None,
+        reference: Some(ReferenceAngles {
+            roll_deg: ra,
+            pitch_deg: rb,
+        }),
+        inclinometer: Reading::Angles {
+            roll_deg: a,
+            pitch_deg: b,
+        },
+        excluded: false,
+        reading_stats: None,
+    })
+    .collect()
+}
+
+#[test]
+fn verify_m2_reproduces_hand_computed_residuals() {
+    let (k1, b1, k2, b2) = (1.01, 0.2, 0.98, -0.3);
+    let s = set(
+        "M2",
+        inclinocal::coefficient_set::SetParameters {
+            k1: Some(k1),
+            b1: Some(b1),
+            k2: Some(k2),
+            b2: Some(b2),
+            ..Default::default()
+        },
+    );
+    let ds = Dataset {
+        poses: poses(),
+        ..Dataset::default()
+    };
+    let r = verify(&ds, &s);
+    assert_eq!(r.models.len(), 1);
+    let m = &r.models[0];
+    assert_eq!(m.id, "M2");
+    for (i, p) in poses().iter().enumerate() {
+        let Reading::Angles {
+            roll_deg,
+            pitch_deg,
+        } = p.inclinometer
+        else {
+            panic!()
+        };
+        let refs = p.reference.unwrap();
+        // Residual = reference − (k·reading + b), in degrees (b is in degrees too).
+        let er = refs.roll_deg - (k1 * roll_deg + b1);
+        let ep = refs.pitch_deg - (k2 * pitch_deg + b2);
+        let got = m.residuals[i].unwrap();
+        assert!((got.roll_deg - er).abs() < 1e-12 && (got.pitch_deg - ep).abs() < 1e-12);
+        assert_eq!(m.loo_residuals[i], m.residuals[i]);
+    }
+    assert_eq!(m.pass, false);
+}
+
+#[test]
+fn a_fitted_set_exported_and_verified_gives_the_same_residuals() {
+    let ds = Dataset {
+        poses: poses(),
+        ..Dataset::default()
+    };
+    let fitted = calibrate(&ds);
+    for m in fitted.models.iter().filter(|m| m.ok) {
+        let s = m.coefficient_set.clone().unwrap();
+        let v = verify(&ds, &s);
+        for (a, b) in m.residuals.iter().zip(&v.models[0].residuals) {
+            let (a, b) = (a.unwrap(), b.unwrap());
+            assert!((a.roll_deg - b.roll_deg).abs() < 1e-12, "{}", m.id);
+            assert!((a.pitch_deg - b.pitch_deg).abs() < 1e-12, "{}", m.id);
+        }
+    }
+}
+
+#[test]
+fn apply_m4_matches_the_exact_rotation_and_units_convert() {
+    let (da, db, psi) = (-0.4f64, 0.6f64, 2.0f64);
+    let q = rot_y(db.to_radians()) * rot_x(da.to_radians()) * rot_z(psi.to_radians());
+    let (true_a, true_b) = (5f64.to_radians(), -3f64.to_radians());
+    let (ra, rb) = roll_pitch_from_up(&(q * up_from_roll_pitch(true_a, true_b))).unwrap();
+    // The same set in gon: 1 gon = 0.9°.
+    let s = CoefficientSet {
+        angle_unit: AngleUnit::Gon,
+        ..set(
+            "M4",
+            inclinocal::coefficient_set::SetParameters {
+                delta_alpha: Some(da / 0.9),
+                delta_beta: Some(db / 0.9),
+                psi: Some(psi / 0.9),
+                ..Default::default()
+            },
+        )
+    };
+    let out = correct(
+        &s,
+        &[ReadingIn {
+            id: Some("x".into()),
+            reading: Reading::Angles {
+                roll_deg: ra.to_degrees(),
+                pitch_deg: rb.to_degrees(),
+            },
+        }],
+    );
+    let c = &out.corrected[0];
+    assert!(
+        (c.roll_deg.unwrap() - 5.0).abs() < 1e-10 && (c.pitch_deg.unwrap() + 3.0).abs() < 1e-10
+    );
+    // Pasted list with a bad line: the problem names it, the good line is corrected.
+    let text = format!("a {} {}\nb x 1\n", ra.to_degrees(), rb.to_degrees());
+    let out = correct_text(&s, &text, ReadingKind::Angles, AngleUnit::Deg);
+    assert_eq!(out.corrected.len(), 1);
+    assert_eq!(out.problems[0].line, Some(2));
+}
+
+#[test]
+fn malformed_sets_are_refused_with_a_reason() {
+    let mut s = set("M2", Default::default());
+    assert!(s.coefficients().unwrap_err().contains("k1 is missing"));
+    s.model = "M9".into();
+    assert!(s.coefficients().unwrap_err().contains("unknown model"));
+    s.format = "something".into();
+    assert!(s
+        .coefficients()
+        .unwrap_err()
+        .contains("not a coefficient set"));
+    let mut s = set(
+        "M0",
+        inclinocal::coefficient_set::SetParameters {
+            b1: Some(f64::NAN),
+            b2: Some(0.0),
+            ..Default::default()
+        },
+    );
+    assert!(s.coefficients().unwrap_err().contains("finite"));
+    s.version = 7;
+    assert!(s.coefficients().unwrap_err().contains("version 7"));
+    let ds = Dataset {
+        poses: poses(),
+        ..Dataset::default()
+    };
+    let r = verify(&ds, &s);
+    assert!(r.models.is_empty() && r.problems.iter().any(|p| p.message.contains("version 7")));
+}
