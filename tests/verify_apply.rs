@@ -86,7 +86,7 @@ fn verify_m2_reproduces_hand_computed_residuals() {
         assert!((got.roll_deg - er).abs() < 1e-12 && (got.pitch_deg - ep).abs() < 1e-12);
         assert_eq!(m.loo_residuals[i], m.residuals[i]);
     }
-    assert_eq!(m.pass, false);
+    assert!(!m.pass);
 }
 
 #[test]
