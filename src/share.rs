@@ -35,6 +35,11 @@ pub struct ShareState {
     pub apply_text: String,
     /// `"en"` or `"zh-CN"`.
     pub lang: String,
+    /// Job and instrument identifiers.
+    pub instruments: crate::coefficient_set::Instruments,
+    /// What the readings to correct hold, and their unit (apply mode).
+    pub apply_kind: crate::input::ReadingKind,
+    pub apply_unit: crate::input::units::AngleUnit,
 }
 
 /// Checks a decoded state; `Err` says why it is refused.
@@ -66,6 +71,19 @@ pub fn validate_state(s: &ShareState) -> Result<(), String> {
         if t.chars().count() > MAX_TEXT_CHARS {
             return Err(format!("{name} is too long for a link"));
         }
+    }
+    let i = &s.instruments;
+    if [
+        &i.inclinometer,
+        &i.total_station,
+        &i.target,
+        &i.operator,
+        &i.notes,
+    ]
+    .iter()
+    .any(|t| t.chars().count() > 1000)
+    {
+        return Err("an instrument identifier is too long".into());
     }
     if s.options.excluded.len() > MAX_EXCLUDED {
         return Err("too many excluded poses".into());

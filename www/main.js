@@ -1,88 +1,46 @@
-// The page: wires the inputs to the wasm core and renders every report.
-import init, { calibrate, datasetFromText, example } from './pkg/inclinocal.js';
-import { el } from './dom.js';
-import { renderProblems, renderComparison, renderParameters, renderResiduals, renderPoses, renderAccuracy } from './render.js';
-import { fitPlot, residualPlot, showPlot } from './plots.js';
+// The page: wiring of inputs, modes, links, autosave, files and exports.
+import init, { example, checkState } from './pkg/inclinocal.js';
+import { compute, renderReport } from './compute.js';
+import { readState, applyState, readInstruments, fillUnitSelects, currentMode } from './state.js';
+import { encodeState, decodeState } from './share.js';
+import { wireFiles, wireTextFile } from './files.js';
+import { download, residualCsv, coefficientJson } from './exports.js';
+import { save, saved, pushUndo, popUndo, canUndo, wireFlush } from './autosave.js';
+import { setLang, rememberedLang, t, msg } from './i18n.js';
 import { simulatorParams, runSimulator, renderTruth } from './simulator.js';
 
 const $ = (id) => document.getElementById(id);
 
-const state = {
+const app = {
   excluded: new Set(),
   model: 'M2',
+  lang: 'en',
   last: null,
+  lastFit: null,
+  residualPage: 0,
+  posePage: 0,
+  schedule,
 };
 
-const OPTION_IDS = ['opt-columns', 'opt-reflectors', 'opt-reading-kind', 'opt-frame', 'opt-tolerance',
-  'opt-angle-sigma', 'opt-dist-sigma', 'opt-dist-ppm', 'opt-distance', 'opt-point-sigma', 'opt-incl-sigma', 'opt-ref-sigma', 'opt-rigid'];
-
-/** A number input's value, or null when empty or not a number. */
-function numberOf(id) {
-  const v = Number.parseFloat($(id).value);
-  return Number.isFinite(v) ? v : null;
+function status(text, ok = true) {
+  $('link-status').textContent = text;
+  $('link-status').className = ok ? 'note' : 'note fail';
 }
 
-function options() {
-  const survey = {
-    angle_sigma_arcsec: numberOf('opt-angle-sigma') ?? 2,
-    distance_sigma_mm: numberOf('opt-dist-sigma') ?? 1,
-    distance_ppm: numberOf('opt-dist-ppm') ?? 1.5,
-    distance_m: numberOf('opt-distance') ?? 12,
-  };
-  const iso = numberOf('opt-point-sigma');
-  if (iso !== null) survey.point_sigma_mm = iso;
-  return {
-    columns: $('opt-columns').value,
-    reflectors: Number($('opt-reflectors').value),
-    reading_kind: $('opt-reading-kind').value,
-    frame: $('opt-frame').value,
-    tolerance_deg: numberOf('opt-tolerance'),
-    survey,
-    inclinometer_sigma_deg: numberOf('opt-incl-sigma'),
-    reference_sigma_deg: numberOf('opt-ref-sigma'),
-    rigid_tolerance_mm: numberOf('opt-rigid'),
-    excluded: [...state.excluded],
-  };
-}
-
-function compute() {
-  const parsed = datasetFromText({
-    points: $('in-points').value,
-    readings: $('in-readings').value,
-    references: $('in-references').value,
-    options: options(),
-  });
-  const report = calibrate(parsed.dataset);
-  report.problems = [...parsed.problems, ...report.problems];
-  state.last = report;
-  render(report);
-  document.body.dataset.ready = 'true';
-  return report;
-}
-
-function fillModelChoice(report) {
-  const select = $('model-choice');
-  if (select.options.length !== report.models.length) {
-    select.replaceChildren(...report.models.map((m) => el('option', { value: m.id, text: `${m.id}: ${m.name}` })));
+function showMode() {
+  const mode = currentMode();
+  document.body.dataset.mode = mode;
+  for (const node of document.querySelectorAll('[class*="mode-"]')) {
+    const modes = [...node.classList].filter((c) => c.startsWith('mode-')).map((c) => c.slice(5));
+    if (modes.length) node.hidden = !modes.includes(mode);
   }
-  select.value = state.model;
 }
 
-function render(report) {
-  renderProblems($('problems'), report.problems);
-  renderComparison($('comparison'), $('recommendation'), report);
-  renderAccuracy($('accuracy'), report);
-  renderParameters($('parameters'), report);
-  fillModelChoice(report);
-  renderResiduals($('residuals'), report, state.model, (id, exclude) => {
-    if (exclude) state.excluded.add(id); else state.excluded.delete(id);
-    schedule();
-  });
-  renderPoses($('poses'), report);
-  showPlot($('plot-fit-roll'), fitPlot(report, state.model, 'roll'), 'fit-roll.svg');
-  showPlot($('plot-fit-pitch'), fitPlot(report, state.model, 'pitch'), 'fit-pitch.svg');
-  showPlot($('plot-res-roll'), residualPlot(report, 'roll'), 'residuals-roll.svg');
-  showPlot($('plot-res-pitch'), residualPlot(report, 'pitch'), 'residuals-pitch.svg');
+function refresh() {
+  showMode();
+  compute(app);
+  save(readState(app));
+  $('undo').disabled = !canUndo();
 }
 
 let pending = false;
@@ -91,63 +49,168 @@ function schedule() {
   pending = true;
   requestAnimationFrame(() => {
     pending = false;
-    compute();
+    refresh();
   });
+}
+
+/** Replaces the inputs after keeping the current state for Undo. */
+function replaceState(next, note) {
+  pushUndo(readState(app));
+  applyState(app, next);
+  app.residualPage = 0;
+  app.posePage = 0;
+  refresh();
+  if (note) status(note);
 }
 
 function loadExample(name) {
   const ex = example(name);
   if (!ex) return;
-  $('in-points').value = ex.points;
-  $('in-readings').value = ex.readings;
-  $('in-references').value = ex.references;
-  $('opt-reading-kind').value = ex.options.reading_kind;
-  $('opt-columns').value = ex.options.columns;
-  $('opt-reflectors').value = String(ex.options.reflectors);
-  $('example-label').textContent = ex.label;
   const o = ex.options;
-  $('opt-point-sigma').value = o.survey?.point_sigma_mm ?? '';
-  $('opt-incl-sigma').value = String(o.inclinometer_sigma_deg ?? 0.005);
-  state.excluded.clear();
-  compute();
+  replaceState({ ...readState(app), points: ex.points, readings: ex.readings, references: ex.references, mode: 'fit',
+    options: { ...o, excluded: [] } }, t('example_loaded'));
+  $('example-label').textContent = ex.label;
+}
+
+async function copyLink() {
+  try {
+    const fragment = await encodeState(readState(app));
+    history.replaceState(null, '', `#${fragment}`);
+    const url = location.href;
+    let copied = true;
+    try { await navigator.clipboard.writeText(url); } catch { copied = false; }
+    status(`${copied ? t('link_copied') : url.slice(0, 60) + '…'} (${url.length} ${t('link_chars')})`);
+    $('link-status').dataset.length = String(url.length);
+  } catch (e) {
+    status(`${t('link_failed')}: ${e.message}`, false);
+  }
+}
+
+/** Opens a link's state; keeps any local work for Undo. Returns true when applied. */
+async function openLink(fragment) {
+  let state;
+  try {
+    const obj = await decodeState(fragment);
+    const checked = checkState(obj);
+    if (!checked.ok) throw new Error(checked.problems.map((p) => p.message).join('; '));
+    state = checked.state;
+  } catch (e) {
+    status(`${t('link_refused')}: ${msg(e.message)}`, false);
+    return false;
+  }
+  const local = saved();
+  if (local) pushUndo(local);
+  applyState(app, state);
+  if (state.lang) { app.lang = state.lang; $('lang').value = app.lang; setLang(app.lang); }
+  refresh();
+  status(t('link_loaded'));
+  return true;
+}
+
+function restoreAutosave() {
+  const local = saved();
+  if (!local) return false;
+  const checked = checkState(local);
+  if (!checked.ok) return false;
+  applyState(app, checked.state);
+  return true;
+}
+
+function wire() {
+  const inputs = document.querySelectorAll('#inputs textarea, #inputs select, #inputs input, #job-section input, #in-coefficients, #in-apply, #apply-kind, #apply-unit');
+  for (const node of inputs) {
+    node.addEventListener('input', schedule);
+    node.addEventListener('change', schedule);
+  }
+  for (const r of document.querySelectorAll('input[name=mode]')) r.addEventListener('change', schedule);
+  $('model-choice').addEventListener('change', () => {
+    app.model = $('model-choice').value;
+    if (app.last) renderReport(app, app.last);
+    save(readState(app));
+  });
+  $('load-example').addEventListener('click', () => loadExample($('example').value));
+  $('sim-run').addEventListener('click', runSimulation);
+  $('copy-link').addEventListener('click', copyLink);
+  $('undo').addEventListener('click', () => {
+    const prev = popUndo();
+    if (!prev) return;
+    applyState(app, prev);
+    refresh();
+    status(t('undo_done'));
+  });
+  $('clear-all').addEventListener('click', () => replaceState({ ...readState(app), points: '', readings: '', references: '', options: { ...readState(app).options, excluded: [] } }, t('cleared')));
+  $('lang').addEventListener('change', () => {
+    app.lang = $('lang').value;
+    setLang(app.lang);
+    refresh();
+  });
+  $('coef-from-fit').addEventListener('click', () => {
+    const m = app.lastFit?.models.find((x) => x.id === app.model && x.ok) ?? app.lastFit?.models.find((x) => x.id === app.lastFit.recommended);
+    if (!m) return;
+    $('in-coefficients').value = coefficientJson(app.lastFit, m.id, readInstruments());
+    $('coef-status').textContent = `${t('coef_loaded')}: ${m.id}`;
+    schedule();
+  });
+  wireTextFile($('coef-file'), (text, name) => {
+    $('in-coefficients').value = text;
+    $('coef-status').textContent = `${t('coef_loaded')}: ${name}`;
+    schedule();
+  });
+  $('export-json').addEventListener('click', () => {
+    const json = coefficientJson(app.last, app.model, readInstruments());
+    if (json) download(`coefficients-${app.model}.json`, 'application/json', json);
+  });
+  $('export-csv').addEventListener('click', () => {
+    if (app.last) download(`residuals-${app.model}.csv`, 'text/csv', residualCsv(app.last, app.model));
+  });
+  $('print').addEventListener('click', () => {
+    $('print-date').textContent = new Date().toISOString().slice(0, 16).replace('T', ' ');
+    window.print();
+  });
+  addEventListener('hashchange', () => { if (location.hash.length > 1) openLink(location.hash.slice(1)); });
+  wireFiles((m) => status(m, false));
+  wireFlush();
 }
 
 function runSimulation() {
   const params = simulatorParams();
   const out = runSimulator(params);
   if (!out.data) {
-    $('sim-status').textContent = out.problems.map((p) => p.message).join('; ');
+    $('sim-status').textContent = out.problems.map((p) => msg(p.message)).join('; ');
     $('sim-status').className = 'note fail';
     return;
   }
-  $('in-points').value = out.data.points_text;
-  $('in-readings').value = out.data.readings_text;
-  $('in-references').value = '';
-  $('opt-reading-kind').value = 'tilts';
-  $('opt-reflectors').value = String(params.reflectors);
-  $('opt-point-sigma').value = String(params.point_sigma_mm);
-  $('opt-incl-sigma').value = String(params.reading_sigma_deg);
+  const s = readState(app);
+  replaceState({ ...s, mode: 'fit', points: out.data.points_text, readings: out.data.readings_text, references: '',
+    options: { ...s.options, reading_kind: 'tilts', reading_unit: 'deg', points_format: 'auto', reflectors: params.reflectors, excluded: [],
+      inclinometer_sigma_deg: params.reading_sigma_deg, survey: { ...s.options.survey, point_sigma_mm: params.point_sigma_mm } } });
   $('example-label').textContent = `Simulated data (seed ${params.seed}, ${params.poses} poses): not measured`;
-  state.excluded.clear();
-  const report = compute();
-  renderTruth($('sim-truth'), params, report);
-  $('sim-status').textContent = `Generated ${params.poses} poses; the inputs above now hold the simulated data.`;
+  renderTruth($('sim-truth'), params, app.last);
+  $('sim-status').textContent = `${params.poses} poses`;
   $('sim-status').className = 'note';
 }
 
 async function main() {
   await init();
-  for (const id of ['in-points', 'in-readings', 'in-references', ...OPTION_IDS]) {
-    $(id).addEventListener('input', schedule);
-    $(id).addEventListener('change', schedule);
+  fillUnitSelects();
+  app.lang = rememberedLang() ?? (navigator.language?.startsWith('zh') ? 'zh-CN' : 'en');
+  $('lang').value = app.lang;
+  setLang(app.lang);
+  wire();
+  if ('serviceWorker' in navigator && location.protocol.startsWith('http')) {
+    navigator.serviceWorker.register('sw.js').catch(() => { /* offline support is optional */ });
   }
-  $('model-choice').addEventListener('change', () => {
-    state.model = $('model-choice').value;
-    if (state.last) render(state.last);
-  });
-  $('load-example').addEventListener('click', () => loadExample($('example').value));
-  $('sim-run').addEventListener('click', runSimulation);
-  loadExample($('example').value);
+  const fromLink = location.hash.length > 1 && await openLink(location.hash.slice(1));
+  if (!fromLink) {
+    if (restoreAutosave()) {
+      refresh();
+      if (!$('link-status').textContent) status(t('restored'));
+    } else {
+      loadExample($('example').value);
+      $('link-status').textContent = '';
+    }
+  }
+  performance.mark('report-ready');
 }
 
 main();

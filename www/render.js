@@ -1,10 +1,8 @@
-// Renders a report (from the wasm core) into the page.
+// Renders a report (from the wasm core) into the page. Long tables are paged.
 import { el, clear, num, fillTable } from './dom.js';
+import { t, msg } from './i18n.js';
 
-const ANGLE = {
-  roll: 'α roll (滚转角, about target X)',
-  pitch: 'β pitch (俯仰角, about target Y)',
-};
+export const PAGE_ROWS = 100;
 
 export function describeProblem(p) {
   const where = [];
@@ -12,16 +10,18 @@ export function describeProblem(p) {
   if (p.line) where.push(`line ${p.line}`);
   if (p.pose) where.push(`pose ${p.pose}`);
   if (p.field) where.push(`field ${p.field}`);
-  return (where.length ? where.join(', ') + ': ' : '') + p.message;
+  return (where.length ? where.join(', ') + ': ' : '') + msg(p.message);
 }
 
 export function renderProblems(ul, problems) {
   clear(ul);
   if (!problems.length) {
-    ul.append(el('li', { class: 'ok', text: 'No problems found.' }));
+    ul.append(el('li', { class: 'ok', text: t('no_problems') }));
     return;
   }
-  for (const p of problems) ul.append(el('li', { class: 'problem', text: describeProblem(p) }));
+  const shown = problems.slice(0, 500);
+  for (const p of shown) ul.append(el('li', { class: 'problem', text: describeProblem(p) }));
+  if (problems.length > shown.length) ul.append(el('li', { class: 'problem', text: `… +${problems.length - shown.length}` }));
 }
 
 function pair(stat) {
@@ -29,36 +29,40 @@ function pair(stat) {
 }
 
 function verdict(ok) {
-  return { text: ok ? 'pass' : 'fail', class: ok ? 'pass' : 'fail' };
+  return { text: t(ok ? 'pass' : 'fail'), class: ok ? 'pass' : 'fail' };
+}
+
+export function modelName(m) {
+  return t(`model_${m.id}`);
 }
 
 export function renderAccuracy(p, report) {
   const a = report.accuracy;
-  p.textContent = a.message;
+  p.textContent = msg(a.message);
   p.className = a.measurable ? 'note pass' : 'note fail';
 }
 
 export function renderComparison(table, recommendation, report) {
   const head = [[
-    'Model', 'RMS α (°)', 'RMS β (°)', 'max |α| (°)', 'max |β| (°)',
-    'LOO RMS α (°)', 'LOO RMS β (°)', 'LOO max |α|', 'LOO max |β|',
-    `fit ≤ ${report.tolerance_deg}°`, 'LOO ≤ tol.', 'goodness of fit', 'flags',
+    t('col_model'), `${t('col_rms')} α (°)`, `${t('col_rms')} β (°)`, `${t('col_max')} α`, `${t('col_max')} β`,
+    `${t('col_loo_rms')} α`, `${t('col_loo_rms')} β`, `${t('col_loo_max')} α`, `${t('col_loo_max')} β`,
+    `${t('col_fit_tol')} ${report.tolerance_deg}°`, t('col_loo_tol'), t('col_gof'), t('col_flags'),
   ]];
   const rows = report.models.map((m) => ({
     class: m.id === report.recommended ? 'recommended' : undefined,
     cells: [
-      `${m.id} ${m.name}`,
+      `${m.id} ${modelName(m)}`,
       ...pair(m.rms_deg), ...pair(m.max_abs_deg), ...pair(m.loo_rms_deg), ...pair(m.loo_max_abs_deg),
-      m.ok ? verdict(m.pass) : { text: 'not fitted', class: 'fail', title: m.notes.join('; ') },
+      m.ok ? verdict(m.pass) : { text: t('not_fitted'), class: 'fail', title: m.notes.map(msg).join('; ') },
       m.ok ? verdict(m.loo_pass) : '–',
-      { text: num(m.gof, 2), title: 'RMS residual over the expected noise (reference σ and inclinometer σ): about 1 = nothing systematic left', class: m.gof > 2 ? 'over' : undefined },
+      { text: num(m.gof, 2), class: m.gof > 2 ? 'over' : undefined },
       { text: String(m.flags.length), title: m.flags.map((f) => `pose ${f.pose} ${f.angle}: ${f.test} ${f.statistic.toFixed(1)}`).join('; ') || undefined },
     ],
   }));
   fillTable(table, head, rows);
   recommendation.textContent = report.recommended
-    ? `Recommended: ${report.recommended}. ${report.recommendation}`
-    : 'No model could be fitted.';
+    ? `${t('recommended')}: ${report.recommended}. ${msg(report.recommendation)}`
+    : t('none_fitted');
 }
 
 function value(label, v, se, unit, digits, id) {
@@ -67,44 +71,44 @@ function value(label, v, se, unit, digits, id) {
 }
 
 function matrix(title, rows, digits = 6) {
-  const t = el('table', { class: 'matrix' });
-  fillTable(t, [], rows.map((r) => ({ cells: r.map((v) => num(v, digits)) })));
-  return el('div', { class: 'matrix-block' }, [el('div', { class: 'pname', text: title }), t]);
+  const tbl = el('table', { class: 'matrix' });
+  fillTable(tbl, [], rows.map((r) => ({ cells: r.map((v) => num(v, digits)) })));
+  return el('div', { class: 'matrix-block' }, [el('div', { class: 'pname', text: title }), tbl]);
 }
 
 function paramBody(m) {
   const p = m.parameters;
   switch (m.id) {
     case 'M0':
-      return [value('b₁ (roll offset)', p.b1_deg, p.se_b1_deg, '°', 4, 'M0-b1'), value('b₂ (pitch offset)', p.b2_deg, p.se_b2_deg, '°', 4, 'M0-b2')];
+      return [value('b₁', p.b1_deg, p.se_b1_deg, '°', 4, 'M0-b1'), value('b₂', p.b2_deg, p.se_b2_deg, '°', 4, 'M0-b2')];
     case 'M1':
       return [
         value('δα', p.delta_alpha_deg, p.se_delta_alpha_deg, '°', 4, 'M1-da'),
         value('δβ', p.delta_beta_deg, p.se_delta_beta_deg, '°', 4, 'M1-db'),
-        matrix('δ, error compensation matrix 误差补偿矩阵 (eq. 11)', p.delta),
-        matrix('Ry(δβ)·Rx(δα) exact (eq. 10)', p.delta_exact),
+        matrix('δ, 误差补偿矩阵 (eq. 11)', p.delta),
+        matrix('Ry(δβ)·Rx(δα) (eq. 10)', p.delta_exact),
       ];
     case 'M2':
       return [
         value('k₁', p.k1, p.se_k1, '', 6, 'M2-k1'),
         value('b₁', p.b1_deg, p.se_b1_deg, '°', 6, 'M2-b1'),
-        value('R² roll', p.r2_roll, null, '', 6, 'M2-r2-roll'),
+        value('R² α', p.r2_roll, null, '', 6, 'M2-r2-roll'),
         value('k₂', p.k2, p.se_k2, '', 6, 'M2-k2'),
         value('b₂', p.b2_deg, p.se_b2_deg, '°', 6, 'M2-b2'),
-        value('R² pitch', p.r2_pitch, null, '', 6, 'M2-r2-pitch'),
+        value('R² β', p.r2_pitch, null, '', 6, 'M2-r2-pitch'),
       ];
     case 'M3':
       return [
         matrix('K', p.K),
-        value('b roll', p.b_deg[0], p.se_b_deg[0], '°', 4, 'M3-b1'),
-        value('b pitch', p.b_deg[1], p.se_b_deg[1], '°', 4, 'M3-b2'),
-        value('ψ implied (heading, about the vertical)', p.psi_deg, null, '°', 4, 'M3-psi'),
+        value('b α', p.b_deg[0], p.se_b_deg[0], '°', 4, 'M3-b1'),
+        value('b β', p.b_deg[1], p.se_b_deg[1], '°', 4, 'M3-b2'),
+        value('ψ', p.psi_deg, null, '°', 4, 'M3-psi'),
       ];
     case 'M4':
       return [
-        value('δα (about target X)', p.delta_alpha_deg, p.se_delta_alpha_deg, '°', 4, 'M4-da'),
-        value('δβ (about target Y)', p.delta_beta_deg, p.se_delta_beta_deg, '°', 4, 'M4-db'),
-        value('ψ (heading, about the vertical)', p.psi_deg, p.se_psi_deg, '°', 4, 'M4-psi'),
+        value('δα (X)', p.delta_alpha_deg, p.se_delta_alpha_deg, '°', 4, 'M4-da'),
+        value('δβ (Y)', p.delta_beta_deg, p.se_delta_beta_deg, '°', 4, 'M4-db'),
+        value('ψ (Z)', p.psi_deg, p.se_psi_deg, '°', 4, 'M4-psi'),
       ];
     default:
       return [];
@@ -114,29 +118,48 @@ function paramBody(m) {
 export function renderParameters(div, report) {
   clear(div);
   for (const m of report.models) {
-    const body = m.ok ? paramBody(m) : [];
-    const notes = m.notes.map((n) => el('p', { class: 'note', text: n }));
-    div.append(el('article', { class: 'card', 'data-model': m.id }, [el('h3', { text: `${m.id}: ${m.name}` }), ...body, ...notes]));
+    const body = m.ok && m.parameters ? paramBody(m) : [];
+    const notes = m.notes.map((n) => el('p', { class: 'note', text: msg(n) }));
+    div.append(el('article', { class: 'card', 'data-model': m.id }, [el('h3', { text: `${m.id}: ${modelName(m)}` }), ...body, ...notes]));
   }
 }
 
-export function renderResiduals(table, report, modelId, onToggle) {
+/** Pager: "‹ 1–100 of 1000 ›". Returns the clamped page. */
+export function renderPager(div, total, page, onPage) {
+  clear(div);
+  const pages = Math.max(1, Math.ceil(total / PAGE_ROWS));
+  const p = Math.min(Math.max(0, page), pages - 1);
+  if (pages <= 1) return p;
+  const prev = el('button', { type: 'button', class: 'secondary', text: `‹ ${t('prev')}` });
+  const next = el('button', { type: 'button', class: 'secondary', text: `${t('next')} ›` });
+  prev.disabled = p === 0;
+  next.disabled = p === pages - 1;
+  prev.addEventListener('click', () => onPage(p - 1));
+  next.addEventListener('click', () => onPage(p + 1));
+  div.append(prev, el('span', { class: 'note', text: ` ${p * PAGE_ROWS + 1}–${Math.min(total, (p + 1) * PAGE_ROWS)} / ${total} ${t('page_rows')} ` }), next);
+  return p;
+}
+
+export function renderResiduals(table, report, modelId, page, onToggle) {
   const m = report.models.find((x) => x.id === modelId) ?? report.models[0];
+  if (!m) { clear(table); return; }
   const flagged = new Set(m.flags.map((f) => `${f.index}:${f.angle}`));
   const head = [
-    [{ text: '#' }, { text: ANGLE.roll, colspan: 5 }, { text: ANGLE.pitch, colspan: 5 }, { text: 'use' }],
-    ['', 'reading α′', 'corrected', 'reference α', 'difference', 'LOO diff.', 'reading β′', 'corrected', 'reference β', 'difference', 'LOO diff.', ''],
+    [{ text: '#' }, { text: t('roll'), colspan: 5 }, { text: t('pitch'), colspan: 5 }, { text: t('use') }],
+    ['', `${t('reading')} α′`, t('corrected'), `${t('reference')} α`, t('difference'), t('loo_diff'), `${t('reading')} β′`, t('corrected'), `${t('reference')} β`, t('difference'), t('loo_diff'), ''],
   ];
-  const rows = report.poses.map((p, i) => {
+  const start = page * PAGE_ROWS;
+  const rows = report.poses.slice(start, start + PAGE_ROWS).map((p, k) => {
+    const i = start + k;
     const c = m.corrected[i];
     const r = m.residuals[i];
     const l = m.loo_residuals[i];
     const diffCell = (v, angle) => {
       const flag = flagged.has(`${i}:${angle}`);
       const over = v !== null && Math.abs(v) > report.tolerance_deg;
-      return { text: num(v) + (flag ? ' ⚑' : ''), class: [flag ? 'flag' : '', over ? 'over' : ''].join(' ').trim() || undefined, title: flag ? 'flagged: large studentized residual' : undefined };
+      return { text: num(v) + (flag ? ' ⚑' : ''), class: [flag ? 'flag' : '', over ? 'over' : ''].join(' ').trim() || undefined };
     };
-    const box = el('input', { type: 'checkbox', 'data-pose': p.id, 'aria-label': `use pose ${p.id}` });
+    const box = el('input', { type: 'checkbox', 'data-pose': p.id, 'aria-label': `${t('use')} ${p.id}` });
     box.checked = !p.excluded;
     box.disabled = !p.reading || !p.reference;
     box.addEventListener('change', () => onToggle(p.id, !box.checked));
@@ -150,18 +173,21 @@ export function renderResiduals(table, report, modelId, onToggle) {
       ],
     };
   });
+  const status = m.ok ? t(m.pass ? 'pass' : 'fail').toUpperCase() : t('not_fitted');
   const foot = [
     ['RMS', '', '', '', num(m.rms_deg?.roll), num(m.loo_rms_deg?.roll), '', '', '', num(m.rms_deg?.pitch), num(m.loo_rms_deg?.pitch), ''],
-    ['max |·|', '', '', '', num(m.max_abs_deg?.roll), num(m.loo_max_abs_deg?.roll), '', '', '', num(m.max_abs_deg?.pitch), num(m.loo_max_abs_deg?.pitch), ''],
-    [{ text: `${m.id} against tolerance ${report.tolerance_deg}°: ${m.ok ? (m.pass ? 'PASS' : 'FAIL') : 'not fitted'} (leave-one-out: ${m.ok ? (m.loo_pass ? 'pass' : 'fail') : '–'})`, colspan: 12, class: m.pass ? 'pass' : 'fail' }],
+    [t('col_max'), '', '', '', num(m.max_abs_deg?.roll), num(m.loo_max_abs_deg?.roll), '', '', '', num(m.max_abs_deg?.pitch), num(m.loo_max_abs_deg?.pitch), ''],
+    [{ text: `${m.id} ${t('against_tol')} ${report.tolerance_deg}°: ${status} (${t('leave_one_out')}: ${m.ok ? t(m.loo_pass ? 'pass' : 'fail') : '–'})`, colspan: 12, class: m.pass ? 'pass' : 'fail' }],
   ];
   fillTable(table, head, rows, foot);
   table.dataset.model = m.id;
 }
 
-export function renderPoses(table, report) {
-  const head = [['#', 'reference α (°)', 'reference β (°)', 'reference γ azimuth (°)', 'σ α, β (°)', 'reading α′ (°)', 'reading β′ (°)', 'raw θx, θy (°)', 'four- vs three-point (°)', 'rigid check (mm)', 'status']];
-  const rows = report.poses.map((p) => ({
+export function renderPoses(table, report, page) {
+  const head = [['#', `${t('reference')} α (°)`, `${t('reference')} β (°)`, `${t('reference')} γ (°)`, 'σ α, β (°)', `${t('reading')} α′ (°)`, `${t('reading')} β′ (°)`,
+    'θx, θy (°)', `${t('sample_stats')} n, s (°)`, '4 vs 3 (°)', 'rigid (mm)', t('status')]];
+  const start = page * PAGE_ROWS;
+  const rows = report.poses.slice(start, start + PAGE_ROWS).map((p) => ({
     class: p.used ? undefined : 'unused',
     cells: [
       p.id,
@@ -169,10 +195,35 @@ export function renderPoses(table, report) {
       p.reference_sigma_deg ? `${num(p.reference_sigma_deg.roll_deg)}, ${num(p.reference_sigma_deg.pitch_deg)}` : '–',
       num(p.reading?.roll_deg), num(p.reading?.pitch_deg),
       p.tilts ? `${num(p.tilts.tilt_x_deg)}, ${num(p.tilts.tilt_y_deg)}` : '–',
+      p.reading_stats ? `${p.reading_stats.count}${p.reading_stats.rejected ? ` (−${p.reading_stats.rejected})` : ''}, ${num(p.reading_stats.std_deg[0])} / ${num(p.reading_stats.std_deg[1])}` : '–',
       num(p.four_vs_three_deg),
       p.rigid ? { text: `${num(p.rigid.max_deviation_mm, 2)} (${p.rigid.worst_pair})${p.rigid.ok ? '' : ` ⚑ ${p.rigid.suspect}?`}`, class: p.rigid.ok ? undefined : 'fail' } : '–',
-      p.problems.length ? { text: p.problems.join('; '), class: 'fail' } : (p.excluded ? 'excluded' : 'used'),
+      p.problems.length ? { text: p.problems.map(msg).join('; '), class: 'fail' } : t(p.excluded ? 'excluded' : 'used'),
     ],
   }));
   fillTable(table, head, rows);
+}
+
+/** How the input was read. */
+export function renderPreview(summary, table, preview) {
+  if (!preview) { summary.textContent = ''; clear(table); return; }
+  summary.textContent = [
+    `${t('preview_format')}: ${preview.points_format}`,
+    preview.points_separator ? `${t('preview_separator')}: ${preview.points_separator}` : null,
+    preview.points_header ? `${t('preview_header')}: ${preview.points_header.join(' | ')}` : null,
+    `${t('preview_columns')}: ${preview.points_columns.join(', ')}`,
+    `${t('preview_points')}: ${preview.points_read}, ${t(`grouping_${preview.grouping}`)}`,
+    `${t('preview_readings')}: ${preview.reading_lines} → ${t('preview_reading_poses')}: ${preview.reading_poses} (${preview.reading_columns.join(', ')}; ${t('unit')} ${preview.reading_unit})`,
+  ].filter(Boolean).join(' · ');
+  const rows = preview.groups.slice(0, PAGE_ROWS).map((g) => ({ cells: [g.pose, ...g.lines.map((l) => (l ? `line ${l}` : '–'))] }));
+  fillTable(table, [[t('preview_poses'), 'a', 'b', 'c', 'd']], rows);
+}
+
+/** Apply mode: the corrected readings. */
+export function renderApply(table, result) {
+  const rows = result.corrected.slice(0, 1000).map((c) => ({
+    cells: [c.id ?? '', c.reading ? `${num(c.reading[0])}, ${num(c.reading[1])}` : '–',
+      c.problem ? { text: msg(c.problem), class: 'fail' } : `${num(c.roll_deg)}, ${num(c.pitch_deg)}`],
+  }));
+  fillTable(table, [[t('apply_id'), t('apply_reading'), `${t('apply_corrected')} ${result.model ?? ''}`]], rows);
 }

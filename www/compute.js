@@ -1,0 +1,102 @@
+// One recomputation: parse, fit / verify / apply, render. Pure wiring over the wasm API.
+import { calibrate, datasetFromText, verify, correct } from './pkg/inclinocal.js';
+import { renderProblems, renderComparison, renderParameters, renderResiduals, renderPoses, renderAccuracy, renderPreview, renderApply, renderPager } from './render.js';
+import { fitPlot, residualPlot, showPlot } from './plots.js';
+import { readOptions, currentMode } from './state.js';
+import { el } from './dom.js';
+import { t } from './i18n.js';
+
+const $ = (id) => document.getElementById(id);
+
+function coefficientsFromText() {
+  const text = $('in-coefficients').value.trim();
+  if (!text) return { coef: null, problem: { input: 'coefficients', message: 'no coefficient set: load a file, paste one, or use the last fit' } };
+  try {
+    return { coef: JSON.parse(text), problem: null };
+  } catch (e) {
+    return { coef: null, problem: { input: 'coefficients', message: `${t('coef_invalid')}: ${e.message}` } };
+  }
+}
+
+function parseInputs(app) {
+  return datasetFromText({
+    points: $('in-points').value,
+    readings: $('in-readings').value,
+    references: $('in-references').value,
+    options: readOptions(app.excluded),
+  });
+}
+
+function fillModelChoice(app, report) {
+  const select = $('model-choice');
+  const ids = report.models.map((m) => m.id).join();
+  if (select.dataset.ids !== ids) {
+    select.replaceChildren(...report.models.map((m) => el('option', { value: m.id, text: m.id })));
+    select.dataset.ids = ids;
+  }
+  if (!report.models.some((m) => m.id === app.model) && report.models[0]) app.model = report.models[0].id;
+  select.value = app.model;
+}
+
+/** Renders a fit or verify report. */
+export function renderReport(app, report) {
+  renderProblems($('problems'), report.problems);
+  renderComparison($('comparison'), $('recommendation'), report);
+  renderAccuracy($('accuracy'), report);
+  renderParameters($('parameters'), report);
+  fillModelChoice(app, report);
+  const n = report.poses.length;
+  const rerender = () => renderReport(app, report);
+  app.residualPage = renderPager($('residual-pager'), n, app.residualPage, (p) => { app.residualPage = p; rerender(); });
+  renderResiduals($('residuals'), report, app.model, app.residualPage, (id, exclude) => {
+    if (exclude) app.excluded.add(id); else app.excluded.delete(id);
+    app.schedule();
+  });
+  app.posePage = renderPager($('poses-pager'), n, app.posePage, (p) => { app.posePage = p; rerender(); });
+  renderPoses($('poses'), report, app.posePage);
+  if (report.models.length) {
+    showPlot($('plot-fit-roll'), fitPlot(report, app.model, 'roll'), 'fit-roll.svg');
+    showPlot($('plot-fit-pitch'), fitPlot(report, app.model, 'pitch'), 'fit-pitch.svg');
+    showPlot($('plot-res-roll'), residualPlot(report, 'roll'), 'residuals-roll.svg');
+    showPlot($('plot-res-pitch'), residualPlot(report, 'pitch'), 'residuals-pitch.svg');
+  }
+  const verdict = $('verify-verdict');
+  const m = report.models[0];
+  verdict.textContent = m ? `${t(m.pass ? 'verify_pass' : 'verify_fail')} (${report.tolerance_deg}°)` : '';
+  verdict.className = `mode-verify ${m?.pass ? 'pass' : 'fail'}`;
+}
+
+/** Recomputes for the current mode; returns the report (fit/verify) or the corrections (apply). */
+export function compute(app) {
+  const mode = currentMode();
+  performance.mark('compute-start');
+  let out;
+  if (mode === 'apply') {
+    const { coef, problem } = coefficientsFromText();
+    const result = coef
+      ? correct(coef, $('in-apply').value, { reading_kind: $('apply-kind').value, reading_unit: $('apply-unit').value })
+      : { model: null, corrected: [], problems: [problem] };
+    renderProblems($('problems'), result.problems);
+    renderApply($('apply-result'), result);
+    out = result;
+  } else {
+    const parsed = parseInputs(app);
+    renderPreview($('preview-summary'), $('preview'), parsed.preview);
+    let report;
+    if (mode === 'verify') {
+      const { coef, problem } = coefficientsFromText();
+      report = coef ? verify(parsed.dataset, coef) : { ...calibrate({ poses: [] }), models: [], problems: [problem] };
+    } else {
+      report = calibrate(parsed.dataset);
+    }
+    report.problems = [...parsed.problems, ...report.problems];
+    if (mode === 'fit') app.lastFit = report;
+    app.last = report;
+    renderReport(app, report);
+    out = report;
+  }
+  performance.mark('compute-end');
+  performance.measure('compute', 'compute-start', 'compute-end');
+  document.body.dataset.ready = 'true';
+  return out;
+}

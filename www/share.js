@@ -1,0 +1,72 @@
+// Share links: the whole state in the URL fragment, never sent to a server.
+// Format: #v1.<base64url(deflate-raw(JSON))>. Size-capped before and after decompression.
+
+export const LINK_PREFIX = 'v1.';
+/** Largest fragment accepted, characters (before decoding). */
+export const MAX_LINK_CHARS = 1_500_000;
+/** Largest decompressed state, bytes. */
+export const MAX_STATE_BYTES = 8_000_000;
+
+function toBase64Url(bytes) {
+  let bin = '';
+  for (let i = 0; i < bytes.length; i += 0x8000) bin += String.fromCharCode(...bytes.subarray(i, i + 0x8000));
+  return btoa(bin).replace(/\+/g, '-').replace(/\//g, '_').replace(/=+$/, '');
+}
+
+function fromBase64Url(text) {
+  if (!/^[A-Za-z0-9_-]*$/.test(text)) throw new Error('the link is damaged (not base64url)');
+  const b64 = text.replace(/-/g, '+').replace(/_/g, '/') + '==='.slice((text.length + 3) % 4);
+  let bin;
+  try { bin = atob(b64); } catch { throw new Error('the link is damaged (bad base64)'); }
+  const out = new Uint8Array(bin.length);
+  for (let i = 0; i < bin.length; i += 1) out[i] = bin.charCodeAt(i);
+  return out;
+}
+
+async function pipe(bytes, stream, cap) {
+  const reader = new Blob([bytes]).stream().pipeThrough(stream).getReader();
+  const chunks = [];
+  let total = 0;
+  for (;;) {
+    const { value, done } = await reader.read();
+    if (done) break;
+    total += value.length;
+    if (total > cap) {
+      await reader.cancel();
+      throw new Error('the link holds more data than this page accepts');
+    }
+    chunks.push(value);
+  }
+  const out = new Uint8Array(total);
+  let off = 0;
+  for (const c of chunks) { out.set(c, off); off += c.length; }
+  return out;
+}
+
+/** State object → fragment text (without '#'). */
+export async function encodeState(state) {
+  const json = new TextEncoder().encode(JSON.stringify(state));
+  const packed = await pipe(json, new CompressionStream('deflate-raw'), Infinity);
+  return LINK_PREFIX + toBase64Url(packed);
+}
+
+/** Fragment text (without '#') → plain object; throws an Error with a user message. */
+export async function decodeState(fragment) {
+  if (fragment.length > MAX_LINK_CHARS) throw new Error('the link is too long');
+  const dot = fragment.indexOf('.');
+  if (dot < 0 || !/^v\d+$/.test(fragment.slice(0, dot))) throw new Error('this is not a calibration link');
+  if (fragment.slice(0, dot + 1) !== LINK_PREFIX) throw new Error(`link version ${fragment.slice(1, dot)} is not supported by this page`);
+  const bytes = fromBase64Url(fragment.slice(dot + 1));
+  let raw;
+  try {
+    raw = await pipe(bytes, new DecompressionStream('deflate-raw'), MAX_STATE_BYTES);
+  } catch (e) {
+    if (String(e.message).includes('more data')) throw e;
+    throw new Error('the link is damaged (cannot be decompressed)');
+  }
+  try {
+    return JSON.parse(new TextDecoder('utf-8', { fatal: true }).decode(raw));
+  } catch {
+    throw new Error('the link is damaged (not a valid state)');
+  }
+}

@@ -1,0 +1,113 @@
+// The page state: read from and written to the form. The same object is the share
+// link's payload and the autosave (see share.js, autosave.js); Rust checks it
+// (checkState) before it is applied.
+
+const $ = (id) => document.getElementById(id);
+
+export const UNITS = [
+  ['deg', '°'], ['gon', 'gon'], ['dms', 'd°m′s″'], ['ddd_mmss', 'DDD.MMSS'], ['mrad', 'mrad'], ['arcsec', '″'],
+];
+
+const SELECTS = {
+  points_format: 'opt-points-format', columns: 'opt-columns', reading_kind: 'opt-reading-kind',
+  reading_unit: 'opt-reading-unit', reference_unit: 'opt-reference-unit', frame: 'opt-frame',
+};
+const NUMBERS = {
+  tolerance_deg: 'opt-tolerance', inclinometer_sigma_deg: 'opt-incl-sigma', reference_sigma_deg: 'opt-ref-sigma',
+  rigid_tolerance_mm: 'opt-rigid',
+};
+const SURVEY = {
+  angle_sigma_arcsec: ['opt-angle-sigma', 2], distance_sigma_mm: ['opt-dist-sigma', 1],
+  distance_ppm: ['opt-dist-ppm', 1.5], distance_m: ['opt-distance', 12],
+};
+const INSTRUMENTS = {
+  inclinometer: 'inst-inclinometer', total_station: 'inst-total-station', target: 'inst-target',
+  operator: 'inst-operator', notes: 'inst-notes',
+};
+
+function numberOf(id) {
+  const v = Number.parseFloat($(id).value);
+  return Number.isFinite(v) ? v : null;
+}
+
+/** Options for datasetFromText, from the form. */
+export function readOptions(excluded) {
+  const survey = {};
+  for (const [k, [id, d]] of Object.entries(SURVEY)) survey[k] = numberOf(id) ?? d;
+  const iso = numberOf('opt-point-sigma');
+  if (iso !== null) survey.point_sigma_mm = iso;
+  const o = { reflectors: Number($('opt-reflectors').value), survey, excluded: [...excluded] };
+  for (const [k, id] of Object.entries(SELECTS)) o[k] = $(id).value;
+  for (const [k, id] of Object.entries(NUMBERS)) o[k] = numberOf(id);
+  return o;
+}
+
+export function readInstruments() {
+  const out = {};
+  for (const [k, id] of Object.entries(INSTRUMENTS)) out[k] = $(id).value;
+  return out;
+}
+
+export function currentMode() {
+  return document.querySelector('input[name=mode]:checked')?.value ?? 'fit';
+}
+
+/** The whole state. */
+export function readState(app) {
+  let coefficients = null;
+  try { coefficients = $('in-coefficients').value.trim() ? JSON.parse($('in-coefficients').value) : null; } catch { coefficients = null; }
+  return {
+    v: 1,
+    mode: currentMode(),
+    points: $('in-points').value,
+    readings: $('in-readings').value,
+    references: $('in-references').value,
+    options: readOptions(app.excluded),
+    model: app.model,
+    coefficients,
+    apply_text: $('in-apply').value,
+    lang: app.lang,
+    instruments: readInstruments(),
+    apply_kind: $('apply-kind').value,
+    apply_unit: $('apply-unit').value,
+  };
+}
+
+function setSelect(id, value) {
+  const el = $(id);
+  if ([...el.options].some((o) => o.value === String(value))) el.value = String(value);
+}
+
+/** Writes a (checked) state into the form and the app. */
+export function applyState(app, s) {
+  $('in-points').value = s.points ?? '';
+  $('in-readings').value = s.readings ?? '';
+  $('in-references').value = s.references ?? '';
+  const o = s.options ?? {};
+  for (const [k, id] of Object.entries(SELECTS)) if (o[k] !== undefined) setSelect(id, o[k]);
+  setSelect('opt-reflectors', o.reflectors ?? 4);
+  for (const [k, id] of Object.entries(NUMBERS)) $(id).value = o[k] ?? '';
+  for (const [k, [id, d]] of Object.entries(SURVEY)) $(id).value = o.survey?.[k] ?? d;
+  $('opt-point-sigma').value = o.survey?.point_sigma_mm ?? '';
+  if (!$('opt-tolerance').value) $('opt-tolerance').value = '0.02';
+  for (const [k, id] of Object.entries(INSTRUMENTS)) $(id).value = s.instruments?.[k] ?? '';
+  $('in-coefficients').value = s.coefficients ? JSON.stringify(s.coefficients, null, 2) : '';
+  $('in-apply').value = s.apply_text ?? '';
+  if (s.apply_kind) setSelect('apply-kind', s.apply_kind);
+  if (s.apply_unit) setSelect('apply-unit', s.apply_unit);
+  app.excluded = new Set(o.excluded ?? []);
+  app.model = s.model || 'M2';
+  const mode = document.querySelector(`input[name=mode][value="${['fit', 'verify', 'apply'].includes(s.mode) ? s.mode : 'fit'}"]`);
+  if (mode) mode.checked = true;
+}
+
+export function fillUnitSelects() {
+  for (const sel of document.querySelectorAll('select.unit')) {
+    sel.replaceChildren(...UNITS.map(([v, label]) => {
+      const o = document.createElement('option');
+      o.value = v;
+      o.textContent = label;
+      return o;
+    }));
+  }
+}

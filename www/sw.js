@@ -1,0 +1,29 @@
+// Service worker: keeps the page usable without network after the first visit.
+// Network first (always fresh online), falling back to the versioned cache offline.
+const VERSION = 'inclinocal-v1';
+const FILES = ['./', './index.html', './style.css', './main.js', './compute.js', './dom.js', './render.js', './plots.js',
+  './simulator.js', './state.js', './share.js', './files.js', './exports.js', './autosave.js', './i18n.js',
+  './messages.zh.js', './icon.svg', './pkg/inclinocal.js', './pkg/inclinocal_bg.wasm'];
+
+self.addEventListener('install', (event) => {
+  event.waitUntil(caches.open(VERSION).then((c) => c.addAll(FILES)).then(() => self.skipWaiting()));
+});
+
+self.addEventListener('activate', (event) => {
+  event.waitUntil(caches.keys()
+    .then((keys) => Promise.all(keys.filter((k) => k.startsWith('inclinocal-') && k !== VERSION).map((k) => caches.delete(k))))
+    .then(() => self.clients.claim()));
+});
+
+self.addEventListener('fetch', (event) => {
+  const req = event.request;
+  if (req.method !== 'GET' || new URL(req.url).origin !== self.location.origin) return;
+  event.respondWith(fetch(req).then((res) => {
+    if (res.ok) {
+      const copy = res.clone();
+      caches.open(VERSION).then((c) => c.put(req, copy));
+    }
+    return res;
+  }).catch(() => caches.match(req, { ignoreSearch: true })
+    .then((hit) => hit ?? (req.mode === 'navigate' ? caches.match('./index.html') : Response.error()))));
+});
