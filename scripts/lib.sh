@@ -40,4 +40,5 @@ build_wasm() {
   cargo build --release --target wasm32-unknown-unknown --lib
   wasm-bindgen --target web --no-typescript --out-dir www/pkg \
     target/wasm32-unknown-unknown/release/inclinocal.wasm
+  node scripts/single.mjs www www/inclinocal-offline.html
 }

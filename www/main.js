@@ -63,12 +63,17 @@ function replaceState(next, note) {
   if (note) status(note);
 }
 
-function loadExample(name) {
+function loadExample(name, initial = false) {
   const ex = example(name);
   if (!ex) return;
-  const o = ex.options;
-  replaceState({ ...readState(app), points: ex.points, readings: ex.readings, references: ex.references, mode: 'fit',
-    options: { ...o, excluded: [] } }, t('example_loaded'));
+  const next = { ...readState(app), points: ex.points, readings: ex.readings, references: ex.references, mode: 'fit',
+    options: { ...ex.options, excluded: [] } };
+  if (initial) {
+    applyState(app, next);
+    refresh();
+  } else {
+    replaceState(next, t('example_loaded'));
+  }
   $('example-label').textContent = ex.label;
 }
 
@@ -191,7 +196,8 @@ function runSimulation() {
 }
 
 async function main() {
-  await init();
+  await init(globalThis.INCLINOCAL_WASM ? { module_or_path: globalThis.INCLINOCAL_WASM } : undefined);
+  if (globalThis.INCLINOCAL_SINGLE) $('offline-copy').hidden = true;
   fillUnitSelects();
   app.lang = rememberedLang() ?? (navigator.language?.startsWith('zh') ? 'zh-CN' : 'en');
   $('lang').value = app.lang;
@@ -200,14 +206,14 @@ async function main() {
   if ('serviceWorker' in navigator && location.protocol.startsWith('http')) {
     navigator.serviceWorker.register('sw.js').catch(() => { /* offline support is optional */ });
   }
-  const fromLink = location.hash.length > 1 && await openLink(location.hash.slice(1));
+  const linkTried = location.hash.length > 1;
+  const fromLink = linkTried && await openLink(location.hash.slice(1));
   if (!fromLink) {
     if (restoreAutosave()) {
       refresh();
-      if (!$('link-status').textContent) status(t('restored'));
+      if (!linkTried) status(t('restored'));
     } else {
-      loadExample($('example').value);
-      $('link-status').textContent = '';
+      loadExample($('example').value, true);
     }
   }
   performance.mark('report-ready');

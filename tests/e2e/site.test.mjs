@@ -1,0 +1,183 @@
+// On-site features in Chromium: file import, verify, apply, share link, offline
+// (service worker and the single HTML file), language, exports, autosave.
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import path from 'node:path';
+import fs from 'node:fs';
+import { pathToFileURL } from 'node:url';
+import { setup, teardown, openPage, WWW, ARTIFACTS } from './helpers.mjs';
+
+let env;
+before(async () => { env = await setup(); });
+after(async () => { await teardown(env); });
+
+const GSI = [
+  '110001+0000001a 81..00+00100000 82..00+00200000 83..00-00010000',
+  '110002+0000001b 81..00+00100400 82..00+00200000 83..00-00010000',
+  '110003+0000001c 81..00+00100000 82..00+00200000 83..00-00009600',
+  '110004+0000002a 81..00+00100000 82..00+00200000 83..00-00010000',
+  '110005+0000002b 81..00+00100400 82..00+00200007 83..00-00010000',
+  '110006+0000002c 81..00+00100000 82..00+00200000 83..00-00009600',
+  '110007+0000003a 81..00+00100000 82..00+00200000 83..00-00010000',
+  '110008+0000003b 81..00+00100400 82..00+00200000 83..00-00010000',
+  '110009+0000003c 81..00+00100000 82..00+00200010 83..00-00009600',
+].join('\n');
+
+async function residualText(page) {
+  return page.locator('#residuals').textContent();
+}
+
+test('a GSI file picked from disk is previewed, grouped and computed', async () => {
+  const { page, errors, context } = await openPage(env.browser, env.url);
+  const file = path.join(ARTIFACTS, 'fixture.gsi');
+  fs.writeFileSync(file, GSI);
+  await page.fill('#in-references', '');
+  await page.fill('#in-readings', '1 0.1 0.2\n2 1.1 0.3\n3 0.2 1.6\n');
+  await page.selectOption('#opt-reflectors', '3');
+  await page.setInputFiles('input[type=file][data-target="in-points"]', file);
+  await page.waitForFunction(() => document.querySelector('#preview-summary').textContent.includes('gsi8'));
+  assert.match(await page.textContent('#preview-summary'), /points read: 9, grouped by point id/);
+  assert.equal(await page.locator('#preview tbody tr').count(), 3);
+  assert.equal(await page.locator('#residuals tbody tr').count(), 3);
+  // Pose 1: a, b, c in the E–H plane facing north: roll 0, pitch 0.
+  const ref = await page.locator('#poses tbody tr').first().locator('td').nth(1).textContent();
+  assert.equal(ref, '0.0000');
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('verify a coefficient set taken from the fit: same residuals, a verdict', async () => {
+  const { page, context } = await openPage(env.browser, env.url);
+  await page.selectOption('#model-choice', 'M2');
+  const fitted = await page.locator('#residuals tbody tr').nth(4).locator('td').nth(4).textContent();
+  await page.check('input[name=mode][value=verify]');
+  await page.click('#coef-from-fit');
+  await page.waitForFunction(() => document.querySelector('#verify-verdict').textContent.length > 0);
+  assert.match(await page.textContent('#verify-verdict'), /fails the tolerance/);
+  assert.equal(await page.locator('#residuals tbody tr').nth(4).locator('td').nth(4).textContent(), fitted);
+  assert.equal(await page.locator('#comparison').isVisible(), false);
+  await context.close();
+});
+
+test('apply a pasted coefficient set to pasted readings', async () => {
+  const { page, context } = await openPage(env.browser, env.url);
+  await page.check('input[name=mode][value=apply]');
+  const set = { format: 'inclinocal-coefficients', version: 1, model: 'M2', parameters: { k1: 1.01, b1: 0.2, k2: 0.98, b2: -0.3 } };
+  await page.fill('#in-coefficients', JSON.stringify(set));
+  await page.fill('#in-apply', 'r1 1.5 -2.0\nr2 bad 1\n');
+  await page.waitForSelector('#apply-result tbody tr');
+  const cells = page.locator('#apply-result tbody tr').first().locator('td');
+  // Independent: 1.01·1.5 + 0.2 = 1.715; 0.98·(−2.0) − 0.3 = −2.26.
+  assert.equal(await cells.nth(2).textContent(), '1.7150, -2.2600');
+  assert.match(await page.textContent('#problems'), /readings, line 2, pose r2, field roll α′: 'bad' is not a number/);
+  await context.close();
+});
+
+test('a link made in one page gives the identical report in a fresh browser context', async () => {
+  const { page, context } = await openPage(env.browser, env.url);
+  await page.click('input[data-pose="3"]');
+  await page.selectOption('#model-choice', 'M3');
+  await page.fill('#opt-tolerance', '0.05');
+  await page.waitForFunction(() => document.querySelector('#residuals').dataset.model === 'M3');
+  const before = await residualText(page);
+  const params = await page.textContent('#parameters');
+  await page.click('#copy-link');
+  await page.waitForFunction(() => location.hash.startsWith('#v1.'));
+  const url = await page.evaluate(() => location.href);
+  const length = await page.getAttribute('#link-status', 'data-length');
+  fs.writeFileSync(path.join(ARTIFACTS, 'link-length.txt'), `${length}\n`);
+  await context.close();
+  const fresh = await openPage(env.browser, url);
+  await fresh.page.waitForFunction(() => document.querySelector('#residuals').dataset.model === 'M3');
+  assert.equal(await residualText(fresh.page), before);
+  assert.equal(await fresh.page.textContent('#parameters'), params);
+  assert.equal(await fresh.page.isChecked('input[data-pose="3"]'), false);
+  assert.deepEqual(fresh.errors, []);
+  await fresh.context.close();
+});
+
+test('a damaged or foreign link is refused with a message and the page still works', async () => {
+  for (const frag of ['v1.@@@', 'v9.abc', 'v1.' + 'A'.repeat(40)]) {
+    const { page, errors, context } = await openPage(env.browser, `${env.url}#${frag}`);
+    assert.match(await page.textContent('#link-status'), /Link refused/);
+    assert.match(await page.textContent('[data-param="M2-k1"]'), /^1\.005962/);
+    assert.deepEqual(errors, []);
+    await context.close();
+  }
+});
+
+test('offline after the first visit (service worker)', async () => {
+  const context = await env.browser.newContext();
+  const page = await context.newPage();
+  await page.goto(env.url);
+  await page.waitForSelector('body[data-ready="true"]');
+  await page.evaluate(() => navigator.serviceWorker.ready);
+  await page.reload();
+  await page.waitForSelector('body[data-ready="true"]');
+  await context.setOffline(true);
+  await page.reload();
+  await page.waitForSelector('body[data-ready="true"]');
+  assert.match(await page.textContent('[data-param="M2-k1"]'), /^1\.005962/);
+  await context.close();
+});
+
+test('the single HTML file computes the example from file:// with the network off', async () => {
+  const context = await env.browser.newContext();
+  await context.setOffline(true);
+  const page = await context.newPage();
+  const errors = [];
+  page.on('pageerror', (e) => errors.push(String(e)));
+  page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
+  await page.goto(pathToFileURL(path.join(WWW, 'inclinocal-offline.html')).href);
+  await page.waitForSelector('body[data-ready="true"]');
+  assert.match(await page.textContent('[data-param="M2-k1"]'), /^1\.005962/);
+  assert.equal(await page.isVisible('#offline-copy'), false);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('language switch covers labels and messages and is remembered', async () => {
+  const { page, context } = await openPage(env.browser, env.url);
+  await page.selectOption('#lang', 'zh-CN');
+  assert.equal(await page.textContent('h1'), '倾斜仪安装误差标定');
+  await page.fill('#in-readings', '1 x 0\n');
+  await page.waitForFunction(() => document.querySelector('#problems').textContent.includes('不是数字'));
+  await page.reload();
+  await page.waitForSelector('body[data-ready="true"]');
+  assert.equal(await page.textContent('h1'), '倾斜仪安装误差标定');
+  assert.equal(await page.locator('html').getAttribute('lang'), 'zh-CN');
+  await page.screenshot({ path: path.join(ARTIFACTS, 'page-zh.png') });
+  await context.close();
+});
+
+test('exports: residual CSV and coefficient JSON', async () => {
+  const { page, context } = await openPage(env.browser, env.url);
+  await page.fill('#inst-inclinometer', 'SST-460 #17');
+  const [csv] = await Promise.all([page.waitForEvent('download'), page.click('#export-csv')]);
+  const csvText = fs.readFileSync(await csv.path(), 'utf8');
+  assert.match(csvText.split('\n')[1], /^pose,used,reading_roll_deg/);
+  assert.equal(csvText.trim().split('\n').length, 12);
+  const [json] = await Promise.all([page.waitForEvent('download'), page.click('#export-json')]);
+  const set = JSON.parse(fs.readFileSync(await json.path(), 'utf8'));
+  assert.equal(set.format, 'inclinocal-coefficients');
+  assert.equal(set.model, 'M2');
+  assert.ok(Math.abs(set.parameters.k1 - 1.005962) < 1e-6);
+  assert.equal(set.instruments.inclinometer, 'SST-460 #17');
+  assert.equal(set.fit.poses, 10);
+  await context.close();
+});
+
+test('autosave restores typed data after a reload; undo brings back cleared work', async () => {
+  const { page, context } = await openPage(env.browser, env.url);
+  await page.fill('#in-references', 'A 1 2\nB 2 3\nC 0 1\n');
+  await page.fill('#in-readings', 'A 1.1 2\nB 2.1 3\nC 0.1 1\n');
+  await page.waitForTimeout(700);
+  await page.reload();
+  await page.waitForSelector('body[data-ready="true"]');
+  assert.equal(await page.inputValue('#in-references'), 'A 1 2\nB 2 3\nC 0 1\n');
+  await page.click('#clear-all');
+  assert.equal(await page.inputValue('#in-references'), '');
+  await page.click('#undo');
+  assert.equal(await page.inputValue('#in-references'), 'A 1 2\nB 2 3\nC 0 1\n');
+  await context.close();
+});
