@@ -98,10 +98,18 @@ fn parse_row(row: &Row, sep: Separator, order: ColumnOrder) -> Result<Point, Pro
         _ => (Some(f[0].clone()), &f[1..4]),
     };
     let names = order.names();
+    let pose = id
+        .as_deref()
+        .map(|i| split_pose_letter(i).map_or_else(|| i.to_string(), |(p, _)| p));
     let mut v = [0.0; 3];
     for (k, field) in coords.iter().enumerate() {
-        v[k] = parse_number(field, sep)
-            .map_err(|m| Problem::at_line(INPUT_POINTS, row.line, m).field(names[k]))?;
+        v[k] = parse_number(field, sep).map_err(|m| {
+            let p = Problem::at_line(INPUT_POINTS, row.line, m).field(names[k]);
+            match &pose {
+                Some(pose) => p.pose(pose.clone()),
+                None => p,
+            }
+        })?;
     }
     Ok(Point {
         line: row.line,

@@ -1,0 +1,162 @@
+//! Property tests (proptest, bounded so the suite stays quick: 256 cases each).
+#![cfg(not(target_arch = "wasm32"))]
+
+use inclinocal::dataset::{Dataset, PoseInput, Reading, Reflectors};
+use inclinocal::geometry::{
+    attitude_from_matrix, matrix_from_attitude, rot_z, smallest_eigenvector_for_tests,
+    three_point_frame, Attitude,
+};
+use inclinocal::report::calibrate;
+use inclinocal::synth::{generate, SynthParams};
+use nalgebra::{Matrix3, Vector3};
+use proptest::prelude::*;
+
+fn vec3() -> impl Strategy<Value = Vector3<f64>> {
+    (-50.0..50.0f64, -50.0..50.0f64, -50.0..50.0f64).prop_map(|(x, y, z)| Vector3::new(x, y, z))
+}
+
+fn synth_dataset(seed: u64, psi: f64, noise: bool) -> Dataset {
+    let data = generate(&SynthParams {
+        poses: 8,
+        seed,
+        psi_deg: psi,
+        point_sigma_mm: if noise { 0.1 } else { 0.0 },
+        reading_sigma_deg: if noise { 0.01 } else { 0.0 },
+        centre_m: [0.0, 0.0, 0.0],
+        ..SynthParams::default()
+    })
+    .unwrap();
+    Dataset {
+        poses: data
+            .poses
+            .iter()
+            .map(|p| PoseInput {
+                id: p.id.clone(),
+                reflectors: Some(Reflectors {
+                    a: p.points[0],
+                    b: p.points[1],
+                    c: p.points[2],
+                    d: p.points.get(3).copied(),
+                }),
+                reference: None,
+                inclinometer: Reading::Tilts {
+                    tilt_x_deg: p.reading[0],
+                    tilt_y_deg: p.reading[1],
+                },
+                excluded: false,
+                reading_stats: None,
+            })
+            .collect(),
+        ..Dataset::default()
+    }
+}
+
+fn map_points(ds: &Dataset, f: impl Fn([f64; 3]) -> [f64; 3]) -> Dataset {
+    let mut out = ds.clone();
+    for p in &mut out.poses {
+        if let Some(r) = p.reflectors.as_mut() {
+            r.a = f(r.a);
+            r.b = f(r.b);
+            r.c = f(r.c);
+            r.d = r.d.map(&f);
+        }
+    }
+    out
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(256))]
+
+    #[test]
+    fn frame_is_orthonormal_with_det_one(a in vec3(), b in vec3(), c in vec3()) {
+        if let Ok(r) = three_point_frame(&a, &b, &c) {
+            prop_assert!((r * r.transpose() - Matrix3::identity()).abs().max() < 1e-9);
+            prop_assert!((r.determinant() - 1.0).abs() < 1e-9);
+        }
+    }
+
+    #[test]
+    fn angles_matrix_angles_round_trip(
+        roll in -89.0..89.0f64, pitch in -179.0..179.0f64, az in -179.0..179.0f64,
+    ) {
+        let att = Attitude { roll_rad: roll.to_radians(), pitch_rad: pitch.to_radians(), azimuth_rad: az.to_radians() };
+        let back = attitude_from_matrix(&matrix_from_attitude(&att)).unwrap();
+        prop_assert!((back.roll_rad - att.roll_rad).to_degrees().abs() < 1e-9);
+        prop_assert!((back.pitch_rad - att.pitch_rad).to_degrees().abs() < 1e-9);
+        prop_assert!((back.azimuth_rad - att.azimuth_rad).to_degrees().abs() < 1e-9);
+    }
+
+    #[test]
+    fn closed_form_plane_normal_matches_nalgebra_eigen(pts in proptest::collection::vec(vec3(), 4)) {
+        let centroid = pts.iter().sum::<Vector3<f64>>() / 4.0;
+        let s: Matrix3<f64> = pts.iter().map(|p| (p - centroid) * (p - centroid).transpose()).sum();
+        let eig = s.symmetric_eigen();
+        let mut idx = [0usize, 1, 2];
+        idx.sort_by(|&i, &j| eig.eigenvalues[i].total_cmp(&eig.eigenvalues[j]));
+        // Only when the smallest eigenvalue is well separated is the normal unique.
+        prop_assume!(eig.eigenvalues[idx[1]] - eig.eigenvalues[idx[0]] > 1e-3 * eig.eigenvalues[idx[2]].max(1e-9));
+        let ours = smallest_eigenvector_for_tests(&s).unwrap();
+        let theirs = eig.eigenvectors.column(idx[0]).into_owned();
+        prop_assert!(ours.dot(&theirs).abs() > 1.0 - 1e-6, "{} vs {}", ours, theirs);
+    }
+
+    #[test]
+    fn fits_are_invariant_to_pose_order(seed in 0u64..1000, rot in 1usize..7) {
+        let ds = synth_dataset(seed, 1.0, true);
+        let mut shuffled = ds.clone();
+        shuffled.poses.rotate_left(rot);
+        shuffled.poses.swap(0, 3);
+        let (r1, r2) = (calibrate(&ds), calibrate(&shuffled));
+        for (m1, m2) in r1.models.iter().zip(&r2.models) {
+            let (a, b) = (m1.rms_deg.unwrap(), m2.rms_deg.unwrap());
+            prop_assert!((a.roll - b.roll).abs() < 1e-10 && (a.pitch - b.pitch).abs() < 1e-10, "{}", m1.id);
+        }
+    }
+
+    #[test]
+    fn exact_data_gives_zero_residual_for_the_true_model(seed in 0u64..1000, psi in -3.0..3.0f64) {
+        let r = calibrate(&synth_dataset(seed, psi, false));
+        let m4 = r.models.iter().find(|m| m.id == "M4").unwrap();
+        let x = m4.max_abs_deg.unwrap();
+        prop_assert!(x.roll < 1e-9 && x.pitch < 1e-9);
+    }
+
+    #[test]
+    fn translation_by_a_million_metres_and_rotation_about_the_vertical_leave_roll_and_pitch(
+        seed in 0u64..1000, sx in prop::bool::ANY, sy in prop::bool::ANY, turn in -180.0..180.0f64,
+    ) {
+        // Points on a 2⁻³⁰ m grid (finer than any survey) so that adding 10⁶ m is exact in
+        // f64: what is tested is that the computation works from differences.
+        let grid = |v: f64| (v * 1073741824.0).round() / 1073741824.0;
+        let ds = map_points(&synth_dataset(seed, 0.5, true), |p| p.map(grid));
+        let base = calibrate(&ds);
+        let (dx, dy) = (if sx { 1e6 } else { -1e6 }, if sy { 1e6 } else { -1e6 });
+        let moved = calibrate(&map_points(&ds, |p| [p[0] + dx, p[1] + dy, p[2] + 1e3]));
+        let q = rot_z(turn.to_radians());
+        let turned = calibrate(&map_points(&ds, |p| {
+            let v = q * Vector3::new(p[0], p[1], p[2]);
+            [v.x, v.y, v.z]
+        }));
+        for other in [&moved, &turned] {
+            for (p0, p1) in base.poses.iter().zip(&other.poses) {
+                let (r0, r1) = (p0.reference.unwrap(), p1.reference.unwrap());
+                prop_assert!((r0.roll_deg - r1.roll_deg).abs() < 1e-9, "{} {}", r0.roll_deg, r1.roll_deg);
+                prop_assert!((r0.pitch_deg - r1.pitch_deg).abs() < 1e-9);
+            }
+        }
+    }
+
+    #[test]
+    fn arbitrary_large_translations_cost_only_input_resolution(
+        seed in 0u64..1000, dx in -1e7..1e7f64, dy in -1e7..1e7f64,
+    ) {
+        let ds = synth_dataset(seed, 0.5, true);
+        let base = calibrate(&ds);
+        let moved = calibrate(&map_points(&ds, |p| [p[0] + dx, p[1] + dy, p[2]]));
+        // f64 spacing at 10⁷ m is 1.9e-9 m: over the 0.4 m lever that is ≤ 5e-7°.
+        for (p0, p1) in base.poses.iter().zip(&moved.poses) {
+            let (r0, r1) = (p0.reference.unwrap(), p1.reference.unwrap());
+            prop_assert!((r0.roll_deg - r1.roll_deg).abs() < 5e-7 && (r0.pitch_deg - r1.pitch_deg).abs() < 5e-7);
+        }
+    }
+}
