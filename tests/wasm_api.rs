@@ -198,3 +198,53 @@ fn examples_and_simulator_answer() {
     assert!(get(&bad, "data").is_null());
     assert_eq!(len(&bad, "problems"), 1);
 }
+
+/// The bad-input matrix through the JS API: each answer carries a problem, never a
+/// trap, and the very next good call still works.
+#[wasm_bindgen_test]
+fn bad_input_matrix_through_the_js_api() {
+    let good = r#"{ "readings": "1 0.1 0.1\n2 1.1 2.2\n3 -1.9 1.1\n", "references": "1 0 0\n2 1 2\n3 -2 1\n" }"#;
+    let bad = [
+        r#"{ "points": "", "readings": "" }"#,
+        r#"{ "points": "Point E N H\n" }"#,
+        r#"{ "readings": "1 abc 0\n", "references": "1 0 0\n" }"#,
+        r#"{ "readings": "1 NaN Infinity\n", "references": "1 0 0\n" }"#,
+        r#"{ "points": "1a 1.234,5 0 0\n1b 0.4 0 0\n1c 0 0 0.4\n", "readings": "1 0 0\n" }"#,
+        r#"{ "points": "1a 0 0 0\n1b 0 0 0\n1c 0 0 0.4\n", "readings": "1 0 0\n", "options": { "reflectors": 3 } }"#,
+        r#"{ "readings": "1 95 0\n", "references": "1 90 0\n" }"#,
+        r#"{ "readings": "1 91 0\n", "references": "1 0 0\n", "options": { "reading_kind": "tilts" } }"#,
+        r#"{ "points": "110001+0000001a 81..03+00100000 82..00+0020", "readings": "1 0 0\n" }"#,
+        r#"{ "readings": "<script>alert(1)</script> 1 1\n", "references": "<script>alert(1)</script> 1 1\n" }"#,
+        r#"{ "options": { "reflectors": 7, "reading_unit": "furlong" } }"#,
+    ];
+    for b in bad {
+        let parsed = dataset_from_text_js(js(b)).unwrap();
+        let report = calibrate(get(&parsed, "dataset")).unwrap();
+        let n = len(&parsed, "problems") + len(&report, "problems");
+        assert!(n >= 1, "no problem reported for {b}");
+        let ok = calibrate(get(&dataset_from_text_js(js(good)).unwrap(), "dataset")).unwrap();
+        assert_eq!(get(&ok, "models.2.ok").as_bool(), Some(true), "after {b}");
+    }
+}
+
+#[wasm_bindgen_test]
+fn link_states_are_checked() {
+    use inclinocal::wasm::check_state;
+    let ok = check_state(js(r#"{ "v": 1, "mode": "fit", "readings": "1 0 0\n", "lang": "zh-CN" }"#)).unwrap();
+    assert_eq!(get(&ok, "ok").as_bool(), Some(true));
+    for bad in [
+        r#"{ "v": 2 }"#,
+        r#"{ "v": 1, "mode": "delete" }"#,
+        r#"{ "v": 1, "lang": "xx" }"#,
+        r#"{ "v": 1, "model": "M9" }"#,
+        r#"{ "v": 1, "coefficients": { "format": "inclinocal-coefficients", "version": 1, "model": "M2", "parameters": {} } }"#,
+        r#"[1, 2, 3]"#,
+        r#""text""#,
+    ] {
+        let r = check_state(js(bad)).unwrap();
+        assert_eq!(get(&r, "ok").as_bool(), Some(false), "{bad}");
+        assert!(len(&r, "problems") == 1);
+    }
+    let huge = format!(r#"{{ "v": 1, "points": "{}" }}"#, "x".repeat(2_000_001));
+    assert_eq!(get(&check_state(js(&huge)).unwrap(), "ok").as_bool(), Some(false));
+}

@@ -81,3 +81,16 @@ test('the synthetic reflector example computes with azimuth shown', async () => 
   assert.deepEqual(errors, []);
   await context.close();
 });
+
+test('markup in a pose id is shown as text, never run', async () => {
+  const { page, errors, context } = await openPage(env.browser, env.url);
+  const evil = '<img src=x onerror=alert(1)><script>window.pwned=1</script>';
+  await paste(page, '#in-references', `${evil}\t1\t2\nB\t2\t3\nC\t0\t1\n`);
+  await paste(page, '#in-readings', `${evil}\t1.1\t2\nB\t2.1\t3\nC\t0.1\t1\n`);
+  await page.waitForFunction(() => document.querySelectorAll('#residuals tbody tr').length === 3);
+  assert.equal(await residualCell(page, 0, 0), evil);
+  assert.equal(await page.evaluate(() => window.pwned), undefined);
+  assert.equal(await page.locator('#residuals img, #residuals script').count(), 0);
+  assert.deepEqual(errors, []);
+  await context.close();
+});

@@ -1,0 +1,32 @@
+//! Coefficient-set JSON: parsed with the same serde types as the JS boundary, validated,
+//! then applied to readings and verified against a small data set.
+#![no_main]
+use inclinocal::apply::{correct, correct_text, ReadingIn};
+use inclinocal::coefficient_set::CoefficientSet;
+use inclinocal::dataset::{Dataset, PoseInput, Reading, ReferenceAngles};
+use inclinocal::input::units::AngleUnit;
+use inclinocal::input::ReadingKind;
+use libfuzzer_sys::fuzz_target;
+
+fuzz_target!(|data: &[u8]| {
+    let Ok(set) = serde_json::from_slice::<CoefficientSet>(data) else { return };
+    let _ = set.coefficients();
+    let readings = [
+        ReadingIn { id: None, reading: Reading::Angles { roll_deg: 1.0, pitch_deg: -2.0 } },
+        ReadingIn { id: None, reading: Reading::Tilts { tilt_x_deg: 89.9, tilt_y_deg: -0.1 } },
+        ReadingIn { id: None, reading: Reading::Angles { roll_deg: f64::NAN, pitch_deg: 1e308 } },
+    ];
+    let _ = correct(&set, &readings);
+    let _ = correct_text(&set, "a 1 2\nb 3 4\n", ReadingKind::Angles, AngleUnit::Gon);
+    let poses = (0..3)
+        .map(|i| PoseInput {
+            id: i.to_string(),
+            reflectors: None,
+            reference: Some(ReferenceAngles { roll_deg: i as f64, pitch_deg: 1.0 - i as f64 }),
+            inclinometer: Reading::Angles { roll_deg: i as f64 + 0.1, pitch_deg: 1.0 },
+            excluded: false,
+            reading_stats: None,
+        })
+        .collect();
+    let _ = inclinocal::report::verify(&Dataset { poses, ..Dataset::default() }, &set);
+});

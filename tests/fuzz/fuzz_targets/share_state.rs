@@ -1,0 +1,19 @@
+//! Share-link / autosave state JSON (after decompression): parsed with the boundary's
+//! serde types, validated, then run through the text pipeline when accepted.
+#![no_main]
+use inclinocal::input::{dataset_from_text, TextInput};
+use inclinocal::share::{validate_state, ShareState};
+use libfuzzer_sys::fuzz_target;
+
+fuzz_target!(|data: &[u8]| {
+    let Ok(state) = serde_json::from_slice::<ShareState>(data) else { return };
+    if validate_state(&state).is_ok() {
+        let (ds, _) = dataset_from_text(&TextInput {
+            points: state.points,
+            readings: state.readings,
+            references: state.references,
+            options: state.options,
+        });
+        let _ = inclinocal::report::calibrate(&ds);
+    }
+});
