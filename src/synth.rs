@@ -230,3 +230,44 @@ pub fn generate(p: &SynthParams) -> Result<SynthData, String> {
     }
     Ok(out)
 }
+
+impl SynthData {
+    /// The generated poses as a data set at full precision (the texts round to 0.01 mm
+    /// and 1e-6°): reflectors and readings as generated (raw tilts or angles).
+    pub fn dataset(&self) -> crate::dataset::Dataset {
+        use crate::dataset::{Dataset, PoseInput, Reading, Reflectors};
+        Dataset {
+            poses: self
+                .poses
+                .iter()
+                .map(|p| PoseInput {
+                    id: p.id.clone(),
+                    reflectors: match p.points.as_slice() {
+                        [a, b, c, rest @ ..] => Some(Reflectors {
+                            a: *a,
+                            b: *b,
+                            c: *c,
+                            d: rest.first().copied(),
+                        }),
+                        _ => None,
+                    },
+                    reference: None,
+                    inclinometer: if self.params.raw_tilts {
+                        Reading::Tilts {
+                            tilt_x_deg: p.reading[0],
+                            tilt_y_deg: p.reading[1],
+                        }
+                    } else {
+                        Reading::Angles {
+                            roll_deg: p.reading[0],
+                            pitch_deg: p.reading[1],
+                        }
+                    },
+                    excluded: false,
+                    reading_stats: None,
+                })
+                .collect(),
+            ..Dataset::default()
+        }
+    }
+}

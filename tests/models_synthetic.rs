@@ -1,44 +1,13 @@
 //! Models on simulated data with known mounting errors (METHOD.md's M3/M4 claims).
 #![cfg(not(target_arch = "wasm32"))]
 
-use inclinocal::dataset::{Dataset, PoseInput, Reading, Reflectors};
+use inclinocal::dataset::{Dataset, PoseInput, Reading};
 use inclinocal::models::Parameters;
 use inclinocal::report::{calibrate, ModelReport, Report};
 use inclinocal::synth::{generate, SynthParams};
 
 fn exact(params: SynthParams) -> Report {
-    let data = generate(&params).unwrap();
-    let poses = data
-        .poses
-        .iter()
-        .map(|p| PoseInput {
-            id: p.id.clone(),
-            reflectors: Some(Reflectors {
-                a: p.points[0],
-                b: p.points[1],
-                c: p.points[2],
-                d: p.points.get(3).copied(),
-            }),
-            reference: None,
-            inclinometer: if params.raw_tilts {
-                Reading::Tilts {
-                    tilt_x_deg: p.reading[0],
-                    tilt_y_deg: p.reading[1],
-                }
-            } else {
-                Reading::Angles {
-                    roll_deg: p.reading[0],
-                    pitch_deg: p.reading[1],
-                }
-            },
-            excluded: false,
-            reading_stats: None,
-        })
-        .collect();
-    calibrate(&Dataset {
-        poses,
-        ..Dataset::default()
-    })
+    calibrate(&generate(&params).unwrap().dataset())
 }
 
 fn noiseless() -> SynthParams {
@@ -133,29 +102,9 @@ fn loo_residuals_equal_explicit_refits() {
     let full = exact(params.clone());
     let data = generate(&params).unwrap();
     for drop in [0usize, 3, 7] {
-        let mut ds_poses = Vec::new();
-        for (i, p) in data.poses.iter().enumerate() {
-            ds_poses.push(PoseInput {
-                id: p.id.clone(),
-                reflectors: Some(Reflectors {
-                    a: p.points[0],
-                    b: p.points[1],
-                    c: p.points[2],
-                    d: p.points.get(3).copied(),
-                }),
-                reference: None,
-                inclinometer: Reading::Tilts {
-                    tilt_x_deg: p.reading[0],
-                    tilt_y_deg: p.reading[1],
-                },
-                excluded: i == drop,
-                reading_stats: None,
-            });
-        }
-        let refit = calibrate(&Dataset {
-            poses: ds_poses,
-            ..Dataset::default()
-        });
+        let mut ds = data.dataset();
+        ds.poses[drop].excluded = true;
+        let refit = calibrate(&ds);
         for (m_full, m_refit) in full.models.iter().zip(&refit.models) {
             let a = m_full.loo_residuals[drop].unwrap();
             let b = m_refit.residuals[drop].unwrap();

@@ -1,7 +1,7 @@
 //! Property tests (proptest, bounded so the suite stays quick: 256 cases each).
 #![cfg(not(target_arch = "wasm32"))]
 
-use inclinocal::dataset::{Dataset, PoseInput, Reading, Reflectors};
+use inclinocal::dataset::Dataset;
 use inclinocal::geometry::{
     attitude_from_matrix, matrix_from_attitude, rot_z, smallest_eigenvector_for_tests,
     three_point_frame, Attitude,
@@ -16,7 +16,7 @@ fn vec3() -> impl Strategy<Value = Vector3<f64>> {
 }
 
 fn synth_dataset(seed: u64, psi: f64, noise: bool) -> Dataset {
-    let data = generate(&SynthParams {
+    generate(&SynthParams {
         poses: 8,
         seed,
         psi_deg: psi,
@@ -25,30 +25,8 @@ fn synth_dataset(seed: u64, psi: f64, noise: bool) -> Dataset {
         centre_m: [0.0, 0.0, 0.0],
         ..SynthParams::default()
     })
-    .unwrap();
-    Dataset {
-        poses: data
-            .poses
-            .iter()
-            .map(|p| PoseInput {
-                id: p.id.clone(),
-                reflectors: Some(Reflectors {
-                    a: p.points[0],
-                    b: p.points[1],
-                    c: p.points[2],
-                    d: p.points.get(3).copied(),
-                }),
-                reference: None,
-                inclinometer: Reading::Tilts {
-                    tilt_x_deg: p.reading[0],
-                    tilt_y_deg: p.reading[1],
-                },
-                excluded: false,
-                reading_stats: None,
-            })
-            .collect(),
-        ..Dataset::default()
-    }
+    .unwrap()
+    .dataset()
 }
 
 fn map_points(ds: &Dataset, f: impl Fn([f64; 3]) -> [f64; 3]) -> Dataset {

@@ -2,7 +2,7 @@
 //! goodness of fit against known noise.
 #![cfg(not(target_arch = "wasm32"))]
 
-use inclinocal::dataset::{Dataset, PoseInput, Reading, Reflectors, Settings, SurveyAccuracy};
+use inclinocal::dataset::{Dataset, Settings, SurveyAccuracy};
 use inclinocal::geometry::{
     attitude_from_matrix, matrix_from_attitude, three_point_frame, Attitude,
 };
@@ -13,27 +13,9 @@ use nalgebra::{Matrix3, Vector3};
 
 fn dataset(params: &SynthParams, settings: Settings) -> (Dataset, inclinocal::synth::SynthData) {
     let data = generate(params).unwrap();
-    let poses = data
-        .poses
-        .iter()
-        .map(|p| PoseInput {
-            id: p.id.clone(),
-            reflectors: Some(Reflectors {
-                a: p.points[0],
-                b: p.points[1],
-                c: p.points[2],
-                d: p.points.get(3).copied(),
-            }),
-            reference: None,
-            inclinometer: Reading::Tilts {
-                tilt_x_deg: p.reading[0],
-                tilt_y_deg: p.reading[1],
-            },
-            excluded: false,
-            reading_stats: None,
-        })
-        .collect();
-    (Dataset { poses, settings }, data)
+    let mut ds = data.dataset();
+    ds.settings = settings;
+    (ds, data)
 }
 
 /// Standard geometry: reflectors 0.4 m apart, TS12-like station 12 m in front.

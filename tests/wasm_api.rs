@@ -230,7 +230,10 @@ fn bad_input_matrix_through_the_js_api() {
 #[wasm_bindgen_test]
 fn link_states_are_checked() {
     use inclinocal::wasm::check_state;
-    let ok = check_state(js(r#"{ "v": 1, "mode": "fit", "readings": "1 0 0\n", "lang": "zh-CN" }"#)).unwrap();
+    let ok = check_state(js(
+        r#"{ "v": 1, "mode": "fit", "readings": "1 0 0\n", "lang": "zh-CN" }"#,
+    ))
+    .unwrap();
     assert_eq!(get(&ok, "ok").as_bool(), Some(true));
     for bad in [
         r#"{ "v": 2 }"#,
@@ -246,5 +249,8 @@ fn link_states_are_checked() {
         assert!(len(&r, "problems") == 1);
     }
     let huge = format!(r#"{{ "v": 1, "points": "{}" }}"#, "x".repeat(2_000_001));
-    assert_eq!(get(&check_state(js(&huge)).unwrap(), "ok").as_bool(), Some(false));
+    assert_eq!(
+        get(&check_state(js(&huge)).unwrap(), "ok").as_bool(),
+        Some(false)
+    );
 }

@@ -2,41 +2,19 @@
 //! data from the repo's generator. Run by `./scripts/bench` (`cargo bench --bench
 //! calibrate`); prints one JSON object per size on stdout. Not a pass/fail test.
 
-use inclinocal::dataset::{Dataset, PoseInput, Reading, Reflectors};
+use inclinocal::dataset::Dataset;
 use inclinocal::report::calibrate;
 use inclinocal::synth::{generate, SynthParams};
 use std::time::Instant;
 
 /// A synthetic data set of `n` poses (noisy, four reflectors, raw tilts).
 fn dataset(n: usize) -> Dataset {
-    let data = generate(&SynthParams {
+    generate(&SynthParams {
         poses: n,
         ..SynthParams::default()
     })
-    .expect("generator settings are valid");
-    Dataset {
-        poses: data
-            .poses
-            .iter()
-            .map(|p| PoseInput {
-                id: p.id.clone(),
-                reflectors: Some(Reflectors {
-                    a: p.points[0],
-                    b: p.points[1],
-                    c: p.points[2],
-                    d: p.points.get(3).copied(),
-                }),
-                reference: None,
-                inclinometer: Reading::Tilts {
-                    tilt_x_deg: p.reading[0],
-                    tilt_y_deg: p.reading[1],
-                },
-                excluded: false,
-                reading_stats: None,
-            })
-            .collect(),
-        ..Dataset::default()
-    }
+    .expect("generator settings are valid")
+    .dataset()
 }
 
 fn median(mut v: Vec<f64>) -> f64 {
