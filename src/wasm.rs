@@ -17,10 +17,13 @@ use js_sys::{Array, Reflect};
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
 
+/// Results go out as one JSON text parsed by the engine's `JSON.parse`: one boundary
+/// crossing instead of one per property (measured: a 1,000-pose report takes ~89 ms
+/// through serde-wasm-bindgen's object builder, see the README's benchmark section).
+/// Every number in a result is finite (the core uses `null` where there is none).
 fn to_js<T: Serialize>(value: &T) -> Result<JsValue, JsError> {
-    value
-        .serialize(&serde_wasm_bindgen::Serializer::json_compatible())
-        .map_err(|e| JsError::new(&e.to_string()))
+    let text = serde_json::to_string(value).map_err(|e| JsError::new(&e.to_string()))?;
+    js_sys::JSON::parse(&text).map_err(|_| JsError::new("result is not valid JSON"))
 }
 
 fn get(obj: &JsValue, key: &str) -> JsValue {
@@ -118,38 +121,87 @@ struct ParsedText {
 #[wasm_bindgen(js_name = datasetFromText)]
 pub fn dataset_from_text_js(input: JsValue) -> Result<JsValue, JsError> {
     let mut problems = Vec::new();
-    let mut text = TextInput::default();
-    if !input.is_object() {
-        problems.push(Problem::new(
-            "input must be an object { points, readings, references, options }",
-        ));
-    } else {
-        for (key, slot) in [
-            ("points", &mut text.points),
-            ("readings", &mut text.readings),
-            ("references", &mut text.references),
-        ] {
-            let v = get(&input, key);
-            match v.as_string() {
-                Some(s) => *slot = s,
-                None if is_absent(&v) => {}
-                None => problems.push(Problem::new(format!("{key} must be a string")).input(key)),
-            }
-        }
-        let opts = get(&input, "options");
-        if !is_absent(&opts) {
-            match serde_wasm_bindgen::from_value::<TextOptions>(opts) {
-                Ok(o) => text.options = o,
-                Err(e) => problems.push(Problem::new(format!("options: {e}")).input("options")),
-            }
-        }
-    }
+    let text = text_input_from_js(&input, &mut problems);
     let (dataset, mut more, preview) = dataset_and_preview(&text);
     problems.append(&mut more);
     to_js(&ParsedText {
         dataset,
         problems,
         preview: Some(preview),
+    })
+}
+
+#[derive(Serialize)]
+struct TextReport {
+    problems: Vec<Problem>,
+    preview: Preview,
+    report: crate::report::Report,
+}
+
+fn text_input_from_js(input: &JsValue, problems: &mut Vec<Problem>) -> TextInput {
+    let mut text = TextInput::default();
+    if !input.is_object() {
+        problems.push(Problem::new(
+            "input must be an object { points, readings, references, options }",
+        ));
+        return text;
+    }
+    for (key, slot) in [
+        ("points", &mut text.points),
+        ("readings", &mut text.readings),
+        ("references", &mut text.references),
+    ] {
+        let v = get(input, key);
+        match v.as_string() {
+            Some(s) => *slot = s,
+            None if is_absent(&v) => {}
+            None => problems.push(Problem::new(format!("{key} must be a string")).input(key)),
+        }
+    }
+    let opts = get(input, "options");
+    if !is_absent(&opts) {
+        match serde_wasm_bindgen::from_value::<TextOptions>(opts) {
+            Ok(o) => text.options = o,
+            Err(e) => problems.push(Problem::new(format!("options: {e}")).input("options")),
+        }
+    }
+    text
+}
+
+/// `calibrateText({ points, readings, references, options }) -> { problems, preview,
+/// report }`: `datasetFromText` and `calibrate` in one call, without handing the data
+/// set to JS and back (the page's path; the report's own `problems` are the
+/// calibration's, `problems` the parser's).
+#[wasm_bindgen(js_name = calibrateText)]
+pub fn calibrate_text(input: JsValue) -> Result<JsValue, JsError> {
+    let mut problems = Vec::new();
+    let text = text_input_from_js(&input, &mut problems);
+    let (dataset, mut more, preview) = dataset_and_preview(&text);
+    problems.append(&mut more);
+    let report = crate::report::calibrate(&dataset);
+    to_js(&TextReport {
+        problems,
+        preview,
+        report,
+    })
+}
+
+/// `verifyText(input, coefficients) -> { problems, preview, report }`: as
+/// `calibrateText` with `verify`.
+#[wasm_bindgen(js_name = verifyText)]
+pub fn verify_text(input: JsValue, coefficients: JsValue) -> Result<JsValue, JsError> {
+    let mut problems = Vec::new();
+    let text = text_input_from_js(&input, &mut problems);
+    let (dataset, mut more, preview) = dataset_and_preview(&text);
+    problems.append(&mut more);
+    let report = match coefficient_set_from_js(coefficients) {
+        Ok(set) => core_verify(&dataset, &set),
+        Err(p) => crate::report::without_models(&dataset, p),
+    };
+    to_js(&TextReport {
+        problems,
+        preview,
+        report,
     })
 }
 
@@ -257,15 +309,7 @@ pub fn verify(dataset: JsValue, coefficients: JsValue) -> Result<JsValue, JsErro
     let ds = dataset_from_js(&dataset, &mut problems);
     let mut report = match coefficient_set_from_js(coefficients) {
         Ok(set) => core_verify(&ds, &set),
-        Err(p) => {
-            let mut r = crate::report::calibrate(&Dataset {
-                poses: Vec::new(),
-                settings: ds.settings.clone(),
-            });
-            r.models.clear();
-            r.problems = vec![p];
-            r
-        }
+        Err(p) => crate::report::without_models(&ds, p),
     };
     problems.append(&mut report.problems);
     report.problems = problems;

@@ -53,9 +53,11 @@ export function canUndo() {
   return undoStack.length > 0;
 }
 
-/** The last state kept for undo by an earlier visit (e.g. before a link was opened). */
-export function previousSlot() {
-  return read(PREVIOUS);
+/** Offers the state kept by an earlier visit (e.g. the work open before a link was
+ * followed) to Undo after a reload. */
+export function seedUndoFromPreviousVisit() {
+  const prev = read(PREVIOUS);
+  if (prev && !undoStack.length) undoStack.push(prev);
 }
 
 export function wireFlush() {

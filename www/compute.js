@@ -1,5 +1,5 @@
 // One recomputation: parse, fit / verify / apply, render. Pure wiring over the wasm API.
-import { calibrate, datasetFromText, verify, correct } from './pkg/inclinocal.js';
+import { calibrateText, verifyText, correct } from './pkg/inclinocal.js';
 import { renderProblems, renderComparison, renderParameters, renderResiduals, renderPoses, renderAccuracy, renderPreview, renderApply, renderPager } from './render.js';
 import { fitPlot, residualPlot, showPlot } from './plots.js';
 import { readOptions, currentMode } from './state.js';
@@ -18,13 +18,13 @@ function coefficientsFromText() {
   }
 }
 
-function parseInputs(app) {
-  return datasetFromText({
+function textInput(app) {
+  return {
     points: $('in-points').value,
     readings: $('in-readings').value,
     references: $('in-references').value,
     options: readOptions(app.excluded),
-  });
+  };
 }
 
 function fillModelChoice(app, report) {
@@ -80,15 +80,16 @@ export function compute(app) {
     renderApply($('apply-result'), result);
     out = result;
   } else {
-    const parsed = parseInputs(app);
-    renderPreview($('preview-summary'), $('preview'), parsed.preview);
-    let report;
+    let parsed;
     if (mode === 'verify') {
       const { coef, problem } = coefficientsFromText();
-      report = coef ? verify(parsed.dataset, coef) : { ...calibrate({ poses: [] }), models: [], problems: [problem] };
+      parsed = verifyText(textInput(app), coef);
+      if (problem) parsed.problems.unshift(problem);
     } else {
-      report = calibrate(parsed.dataset);
+      parsed = calibrateText(textInput(app));
     }
+    renderPreview($('preview-summary'), $('preview'), parsed.preview);
+    const { report } = parsed;
     report.problems = [...parsed.problems, ...report.problems];
     if (mode === 'fit') app.lastFit = report;
     app.last = report;

@@ -23,6 +23,7 @@ const ZH = {
   simulator: '仿真器', simulator_hint: '（论文 §2.1：标靶处于随机姿态，倾斜仪具有已知安装误差；相同种子在任何浏览器中得到相同数据）',
   sim_poses: '姿态数', sim_range: '倾斜范围 ± (°)', sim_da: 'δα (°)', sim_db: 'δβ (°)', sim_psi: 'ψ 方位 (°)', sim_scale: '比例误差', sim_reflectors: '反射片数',
   sim_point_sigma: '测量噪声 σ (mm)', sim_reading_sigma: '倾斜仪噪声 σ (°)', sim_seed: '随机种子', sim_run: '生成并标定',
+  flag_rule: '⚑ 标记：|外部学生化残差| > 3（M0、M2、M3），或留一残差 > 其他姿态留一残差 RMS 的 3 倍（M1、M4）。取消“使用”可排除该姿态，此时显示其预测残差。',
   printed: '打印日期', sig_calibrated: '标定人', sig_checked: '校核人', sig_approved: '批准人',
   footer: '方法：面向双相机标靶的倾斜仪安装误差补偿方法（式 9–13），采用本项目的约定；约定见仓库 README 与上方“姿态”一节。',
   // Dynamic texts.

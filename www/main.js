@@ -5,7 +5,7 @@ import { readState, applyState, readInstruments, fillUnitSelects, currentMode } 
 import { encodeState, decodeState } from './share.js';
 import { wireFiles, wireTextFile } from './files.js';
 import { download, residualCsv, coefficientJson } from './exports.js';
-import { save, saved, pushUndo, popUndo, canUndo, wireFlush } from './autosave.js';
+import { save, saved, pushUndo, popUndo, canUndo, wireFlush, seedUndoFromPreviousVisit } from './autosave.js';
 import { setLang, rememberedLang, t, msg } from './i18n.js';
 import { simulatorParams, runSimulator, renderTruth } from './simulator.js';
 
@@ -104,8 +104,11 @@ async function openLink(fragment) {
     return false;
   }
   const local = saved();
-  if (local) pushUndo(local);
+  const localChecked = local ? checkState(local) : null;
+  if (localChecked?.ok && JSON.stringify(localChecked.state) !== JSON.stringify(state)) pushUndo(localChecked.state);
   applyState(app, state);
+  // Later edits are autosaved; a reload must restore them, not the link again.
+  history.replaceState(null, '', location.pathname + location.search);
   if (state.lang) { app.lang = state.lang; $('lang').value = app.lang; setLang(app.lang); }
   refresh();
   status(t('link_loaded'));
@@ -206,6 +209,7 @@ async function main() {
   if ('serviceWorker' in navigator && location.protocol.startsWith('http')) {
     navigator.serviceWorker.register('sw.js').catch(() => { /* offline support is optional */ });
   }
+  seedUndoFromPreviousVisit();
   const linkTried = location.hash.length > 1;
   const fromLink = linkTried && await openLink(location.hash.slice(1));
   if (!fromLink) {

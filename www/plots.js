@@ -63,6 +63,8 @@ function range(values, pad = 0.08) {
 }
 
 const KEY = { roll: 'roll_deg', pitch: 'pitch_deg' };
+/** Above this many poses, marks are drawn as one path per series (fast for 10⁵ poses). */
+const MANY = 200;
 const NAME = { roll: 'α roll', pitch: 'β pitch' };
 
 /** Reading vs reference per pose, with the chosen model's corrected values as its line. */
@@ -77,6 +79,12 @@ export function fitPlot(report, modelId, angle) {
   const line = pts.filter((p) => Number.isFinite(p.c)).sort((a, b) => a.x - b.x);
   if (line.length > 1) {
     svg.append(s('polyline', { points: line.map((p) => `${px(p.x)},${py(p.c)}`).join(' '), fill: 'none', stroke: MODEL_COLORS[modelId] ?? '#333', 'stroke-width': 2 }));
+  }
+  if (pts.length > MANY) {
+    // One path of small squares instead of thousands of circles.
+    const d = pts.map((p) => `M${px(p.x).toFixed(1)} ${py(p.y).toFixed(1)}h2v2h-2z`).join('');
+    svg.append(s('path', { d, fill: '#1d232b' }));
+    return svg;
   }
   for (const p of pts) {
     svg.append(s('circle', { cx: px(p.x), cy: py(p.y), r: 4.5, fill: p.used ? '#1d232b' : '#fff', stroke: '#1d232b', 'stroke-width': 1.5 }));
@@ -96,7 +104,15 @@ export function residualPlot(report, angle) {
   svg.append(s('rect', { x: px(0), y: py(tol), width: px(n) - px(0), height: Math.max(0, py(-tol) - py(tol)), fill: '#11703a', 'fill-opacity': 0.08 }));
   svg.append(s('line', { x1: px(0), x2: px(n), y1: py(0), y2: py(0), stroke: '#5b6673' }));
   const slot = models.length ? 0.8 / models.length : 0.8;
-  models.forEach((m, j) => {
+  if (n > MANY) {
+    // One path per model: a vertical stroke per pose.
+    models.forEach((m, j) => {
+      const y0 = py(0).toFixed(1);
+      const d = m.residuals.map((r, i) => (Number.isFinite(r?.[k]) ? `M${px(i + 0.1 + slot * j).toFixed(1)} ${y0}V${py(r[k]).toFixed(1)}` : '')).join('');
+      svg.append(s('path', { d, stroke: MODEL_COLORS[m.id], 'stroke-width': 1, fill: 'none', 'stroke-opacity': 0.8 }));
+    });
+  }
+  if (n <= MANY) models.forEach((m, j) => {
     m.residuals.forEach((r, i) => {
       const v = r?.[k];
       if (!Number.isFinite(v)) return;

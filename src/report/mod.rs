@@ -118,6 +118,14 @@ pub fn calibrate(dataset: &Dataset) -> Report {
     finish(e, models, true)
 }
 
+/// The data set's poses evaluated with no model at all (for a coefficient set that
+/// could not even be read); `problem` is added to the report's problems.
+pub fn without_models(dataset: &Dataset, problem: Problem) -> Report {
+    let mut e = evaluate(dataset);
+    e.problems.push(problem);
+    finish(e, Vec::new(), false)
+}
+
 /// Checks a given coefficient set against the data set, with no fitting: the report has
 /// one model (the set's) whose residuals are reference − corrected with those
 /// coefficients. A malformed set is reported in `problems` and gives no model.

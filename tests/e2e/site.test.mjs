@@ -171,13 +171,42 @@ test('autosave restores typed data after a reload; undo brings back cleared work
   const { page, context } = await openPage(env.browser, env.url);
   await page.fill('#in-references', 'A 1 2\nB 2 3\nC 0 1\n');
   await page.fill('#in-readings', 'A 1.1 2\nB 2.1 3\nC 0.1 1\n');
+  await page.waitForFunction(() => document.querySelectorAll('#residuals tbody tr').length === 3);
+  const report = await page.textContent('#residuals');
   await page.waitForTimeout(700);
   await page.reload();
   await page.waitForSelector('body[data-ready="true"]');
   assert.equal(await page.inputValue('#in-references'), 'A 1 2\nB 2 3\nC 0 1\n');
+  assert.equal(await page.textContent('#residuals'), report);
   await page.click('#clear-all');
   assert.equal(await page.inputValue('#in-references'), '');
   await page.click('#undo');
   assert.equal(await page.inputValue('#in-references'), 'A 1 2\nB 2 3\nC 0 1\n');
+  await context.close();
+});
+
+test('the print stylesheet shows the report with signature lines and hides the inputs', async () => {
+  const { page, context } = await openPage(env.browser, env.url);
+  await page.emulateMedia({ media: 'print' });
+  assert.equal(await page.isVisible('.signatures'), true);
+  assert.equal(await page.isVisible('#inputs'), false);
+  assert.equal(await page.isVisible('#residuals'), true);
+  assert.equal(await page.isVisible('#parameters'), true);
+  await page.pdf({ path: path.join(ARTIFACTS, 'report.pdf'), format: 'A4' });
+  await context.close();
+});
+
+test('opening a link keeps earlier local work recoverable, even after a reload', async () => {
+  const { page, context } = await openPage(env.browser, env.url);
+  await page.fill('#in-references', 'L1 1 1\nL2 2 2\n');
+  await page.waitForTimeout(700);
+  const url = `${env.url}#${await page.evaluate(() => import('./share.js').then((m) => m.encodeState({ v: 1, mode: 'fit', readings: '1 0 0\n', references: '1 0 0\n' })))}`;
+  await page.goto(url);
+  await page.waitForSelector('body[data-ready="true"]');
+  assert.equal(await page.inputValue('#in-references'), '1 0 0\n');
+  await page.reload();
+  await page.waitForSelector('body[data-ready="true"]');
+  await page.click('#undo');
+  assert.equal(await page.inputValue('#in-references'), 'L1 1 1\nL2 2 2\n');
   await context.close();
 });

@@ -1,0 +1,79 @@
+// Benchmark (not a test): wasm timings under node and in Chromium, cold load, and the
+// page's recompute+render time for 1,000 poses. Prints JSON lines; ./scripts/bench
+// turns them into the table. Usage: node bench.mjs
+import fs from 'node:fs';
+import path from 'node:path';
+import { performance } from 'node:perf_hooks';
+import { setup, teardown, WWW } from './helpers.mjs';
+
+const SIZES = [10, 1000, 100000];
+const RUNS = { 10: 200, 1000: 30, 100000: 5 };
+const out = (o) => console.log(JSON.stringify(o));
+
+// --- node ---
+const pkg = await import(path.join(WWW, 'pkg/inclinocal.js'));
+pkg.initSync({ module: fs.readFileSync(path.join(WWW, 'pkg/inclinocal_bg.wasm')) });
+for (const n of SIZES) {
+  const r = pkg.benchCalibrate(n, RUNS[n]);
+  out({ layer: 'wasm-node', poses: n, median_ms: r.median_ms, runs: r.runs });
+}
+// The JS API round trips: calibrate(dataset object) and calibrateText (the page's path).
+for (const n of [10, 1000, 100000]) {
+  const sim = pkg.simulate({ poses: n, seed: 1 });
+  const input = { points: sim.data.points_text, readings: sim.data.readings_text, options: { reading_kind: 'tilts' } };
+  const parsed = pkg.datasetFromText(input);
+  for (const [layer, fn] of [['js-api-calibrate-node', () => pkg.calibrate(parsed.dataset)], ['js-api-calibrateText-node', () => pkg.calibrateText(input)]]) {
+    const times = [];
+    for (let i = 0; i < Math.min(RUNS[n], 20); i += 1) {
+      const t0 = performance.now();
+      fn();
+      times.push(performance.now() - t0);
+    }
+    times.sort((a, b) => a - b);
+    out({ layer, poses: n, median_ms: times[times.length >> 1], runs: times.length });
+  }
+}
+
+// --- Chromium ---
+const env = await setup();
+try {
+  const colds = [];
+  for (let i = 0; i < 5; i += 1) {
+    const context = await env.browser.newContext();
+    const page = await context.newPage();
+    await page.goto(env.url);
+    await page.waitForSelector('body[data-ready="true"]');
+    await page.waitForFunction(() => performance.getEntriesByName('report-ready').length > 0);
+    colds.push(await page.evaluate(() => performance.getEntriesByName('report-ready')[0].startTime));
+    if (i === 0) {
+      for (const n of SIZES) {
+        const r = await page.evaluate(([k, runs]) => import('./pkg/inclinocal.js').then((m) => m.benchCalibrate(k, runs)), [n, RUNS[n]]);
+        out({ layer: 'wasm-chromium', poses: n, median_ms: r.median_ms, runs: r.runs });
+      }
+      // Page recompute + render after an edit, 1,000 poses.
+      await page.evaluate(async () => {
+        const m = await import('./pkg/inclinocal.js');
+        const d = m.simulate({ poses: 1000, seed: 2 }).data;
+        document.getElementById('opt-reading-kind').value = 'tilts';
+        document.getElementById('in-references').value = '';
+        document.getElementById('in-readings').value = d.readings_text;
+        document.getElementById('in-points').value = d.points_text;
+        document.getElementById('in-points').dispatchEvent(new Event('input'));
+      });
+      await page.waitForFunction(() => document.querySelectorAll('#residuals tbody tr').length === 100);
+      const renders = [];
+      for (let k = 0; k < 10; k += 1) {
+        await page.fill('#opt-tolerance', String(0.02 + k * 0.001));
+        await page.waitForFunction((tol) => document.querySelector('#residuals tfoot').textContent.includes(`${tol}°`), String(0.02 + k * 0.001));
+        renders.push(await page.evaluate(() => { const e = performance.getEntriesByName('compute'); return e[e.length - 1].duration; }));
+      }
+      renders.sort((a, b) => a - b);
+      out({ layer: 'page-render', poses: 1000, median_ms: renders[renders.length >> 1], runs: renders.length });
+    }
+    await context.close();
+  }
+  colds.sort((a, b) => a - b);
+  out({ layer: 'cold-load', poses: 10, median_ms: colds[colds.length >> 1], runs: colds.length });
+} finally {
+  await teardown(env);
+}
