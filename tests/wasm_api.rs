@@ -129,7 +129,7 @@ fn malformed_dataset_gives_problems_and_the_next_call_works() {
         "{joined}"
     );
     assert!(
-        joined.contains("tolerance_deg must be a number"),
+        joined.contains("tolerance_deg is malformed"),
         "{joined}"
     );
     assert_eq!(len(&r, "poses"), 3);
