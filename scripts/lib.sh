@@ -38,7 +38,7 @@ setup_chromium() {
 build_wasm() {
   echo "== building the wasm core"
   cargo build --release --target wasm32-unknown-unknown --lib
-  wasm-bindgen --target web --no-typescript --out-dir www/pkg \
+  wasm-bindgen --target web --no-typescript --remove-name-section --remove-producers-section --out-dir www/pkg \
     target/wasm32-unknown-unknown/release/inclinocal.wasm
   node scripts/single.mjs www www/inclinocal-offline.html
 }

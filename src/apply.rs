@@ -118,16 +118,7 @@ pub fn correct_text(
         .into_iter()
         .map(|r| ReadingIn {
             id: Some(r.pose),
-            reading: match kind {
-                ReadingKind::Angles => Reading::Angles {
-                    roll_deg: r.values[0],
-                    pitch_deg: r.values[1],
-                },
-                ReadingKind::Tilts => Reading::Tilts {
-                    tilt_x_deg: r.values[0],
-                    tilt_y_deg: r.values[1],
-                },
-            },
+            reading: kind.reading(r.values),
         })
         .collect();
     let mut out = correct(set, &readings);

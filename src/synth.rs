@@ -235,7 +235,8 @@ impl SynthData {
     /// The generated poses as a data set at full precision (the texts round to 0.01 mm
     /// and 1e-6°): reflectors and readings as generated (raw tilts or angles).
     pub fn dataset(&self) -> crate::dataset::Dataset {
-        use crate::dataset::{Dataset, PoseInput, Reading, Reflectors};
+        use crate::dataset::{Dataset, PoseInput, Reflectors};
+        use crate::input::ReadingKind;
         Dataset {
             poses: self
                 .poses
@@ -253,16 +254,11 @@ impl SynthData {
                     },
                     reference: None,
                     inclinometer: if self.params.raw_tilts {
-                        Reading::Tilts {
-                            tilt_x_deg: p.reading[0],
-                            tilt_y_deg: p.reading[1],
-                        }
+                        ReadingKind::Tilts
                     } else {
-                        Reading::Angles {
-                            roll_deg: p.reading[0],
-                            pitch_deg: p.reading[1],
-                        }
-                    },
+                        ReadingKind::Angles
+                    }
+                    .reading(p.reading),
                     excluded: false,
                     reading_stats: None,
                 })

@@ -24,6 +24,31 @@ fn noiseless() -> SynthParams {
     }
 }
 
+/// A pose from reference angles and reading angles, degrees.
+fn angle_pose(id: String, reference: (f64, f64), reading: (f64, f64)) -> PoseInput {
+    PoseInput {
+        id,
+        reflectors: None,
+        reference: Some(inclinocal::dataset::ReferenceAngles {
+            roll_deg: reference.0,
+            pitch_deg: reference.1,
+        }),
+        inclinometer: Reading::Angles {
+            roll_deg: reading.0,
+            pitch_deg: reading.1,
+        },
+        excluded: false,
+        reading_stats: None,
+    }
+}
+
+fn calibrate_poses(poses: Vec<PoseInput>) -> Report {
+    calibrate(&Dataset {
+        poses,
+        ..Dataset::default()
+    })
+}
+
 fn model<'a>(r: &'a Report, id: &str) -> &'a ModelReport {
     r.models.iter().find(|m| m.id == id).unwrap()
 }
@@ -120,26 +145,11 @@ fn loo_residuals_equal_explicit_refits() {
 
 #[test]
 fn constant_readings_make_linear_fits_fail_gracefully() {
-    let poses = (0..5)
-        .map(|i| PoseInput {
-            id: i.to_string(),
-            reflectors: None,
-            reference: Some(inclinocal::dataset::ReferenceAngles {
-                roll_deg: 1.0,
-                pitch_deg: i as f64,
-            }),
-            inclinometer: Reading::Angles {
-                roll_deg: 1.2,
-                pitch_deg: i as f64 + 0.1,
-            },
-            excluded: false,
-            reading_stats: None,
-        })
-        .collect();
-    let r = calibrate(&Dataset {
-        poses,
-        ..Dataset::default()
-    });
+    let r = calibrate_poses(
+        (0..5)
+            .map(|i| angle_pose(i.to_string(), (1.0, i as f64), (1.2, i as f64 + 0.1)))
+            .collect(),
+    );
     let m2 = model(&r, "M2");
     assert!(!m2.ok);
     assert!(m2.notes[0].contains("singular"), "{:?}", m2.notes);
@@ -155,26 +165,14 @@ fn poses_tilted_about_one_axis_only() {
         .map(|i| {
             let roll = (-8.0 + 2.0 * i as f64).to_radians();
             let (ar, br) = roll_pitch_from_up(&(q * up_from_roll_pitch(roll, 0.0))).unwrap();
-            PoseInput {
-                id: i.to_string(),
-                reflectors: None,
-                reference: Some(inclinocal::dataset::ReferenceAngles {
-                    roll_deg: roll.to_degrees(),
-                    pitch_deg: 0.0,
-                }),
-                inclinometer: Reading::Angles {
-                    roll_deg: ar.to_degrees(),
-                    pitch_deg: br.to_degrees(),
-                },
-                excluded: false,
-                reading_stats: None,
-            }
+            angle_pose(
+                i.to_string(),
+                (roll.to_degrees(), 0.0),
+                (ar.to_degrees(), br.to_degrees()),
+            )
         })
         .collect();
-    let r = calibrate(&Dataset {
-        poses,
-        ..Dataset::default()
-    });
+    let r = calibrate_poses(poses);
     // M3 cannot separate the columns of K: singular or poorly determined, and it says so.
     let m3 = model(&r, "M3");
     assert!(!m3.ok || !m3.notes.is_empty(), "{:?}", m3.notes);
@@ -187,26 +185,11 @@ fn poses_tilted_about_one_axis_only() {
 
 #[test]
 fn poses_all_at_one_attitude_cannot_determine_the_rotation() {
-    let poses = (0..4)
-        .map(|i| PoseInput {
-            id: i.to_string(),
-            reflectors: None,
-            reference: Some(inclinocal::dataset::ReferenceAngles {
-                roll_deg: 1.0,
-                pitch_deg: 2.0,
-            }),
-            inclinometer: Reading::Angles {
-                roll_deg: 1.1,
-                pitch_deg: 2.1,
-            },
-            excluded: false,
-            reading_stats: None,
-        })
-        .collect();
-    let r = calibrate(&Dataset {
-        poses,
-        ..Dataset::default()
-    });
+    let r = calibrate_poses(
+        (0..4)
+            .map(|i| angle_pose(i.to_string(), (1.0, 2.0), (1.1, 2.1)))
+            .collect(),
+    );
     let m4 = model(&r, "M4");
     assert!(!m4.ok, "{:?}", m4.parameters);
     assert!(m4.notes[0].contains("cannot determine"));

@@ -128,10 +128,7 @@ fn malformed_dataset_gives_problems_and_the_next_call_works() {
         joined.contains("W | reflectors: reflectors a and b coincide"),
         "{joined}"
     );
-    assert!(
-        joined.contains("tolerance_deg is malformed"),
-        "{joined}"
-    );
+    assert!(joined.contains("tolerance_deg is malformed"), "{joined}");
     assert_eq!(len(&r, "poses"), 3);
     assert_eq!(get(&r, "models.0.ok").as_bool(), Some(true));
     // The very next good call still works.

@@ -192,16 +192,7 @@ pub fn dataset_and_preview(input: &TextInput) -> (Dataset, Vec<Problem>, Preview
     }
     for r in &readings {
         let g = entry(&mut poses, &mut order, &r.pose);
-        g.reading = Some(match opts.reading_kind {
-            ReadingKind::Angles => Reading::Angles {
-                roll_deg: r.mean[0],
-                pitch_deg: r.mean[1],
-            },
-            ReadingKind::Tilts => Reading::Tilts {
-                tilt_x_deg: r.mean[0],
-                tilt_y_deg: r.mean[1],
-            },
-        });
+        g.reading = Some(opts.reading_kind.reading(r.mean));
         g.stats = (r.count + r.rejected > 1).then_some(ReadingStats {
             count: r.count,
             std_deg: r.std,

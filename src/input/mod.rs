@@ -74,6 +74,23 @@ pub enum ReadingKind {
     Tilts,
 }
 
+impl ReadingKind {
+    /// The reading with these two column values (degrees).
+    pub fn reading(self, values: [f64; 2]) -> crate::dataset::Reading {
+        use crate::dataset::Reading;
+        match self {
+            ReadingKind::Angles => Reading::Angles {
+                roll_deg: values[0],
+                pitch_deg: values[1],
+            },
+            ReadingKind::Tilts => Reading::Tilts {
+                tilt_x_deg: values[0],
+                tilt_y_deg: values[1],
+            },
+        }
+    }
+}
+
 /// Options of [`dataset_from_text`].
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(default)]
