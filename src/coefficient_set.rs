@@ -203,3 +203,30 @@ impl CoefficientSet {
         }
     }
 }
+
+/// The coefficients in words, angles in degrees: `k1 1.005962, b1 0.689335°, …`.
+pub fn describe(c: &Coefficients) -> String {
+    let p = CoefficientSet::from_coefficients(c).parameters;
+    let angle = |name: &str, v: Option<f64>| v.map(|v| format!("{name} {v:.6}°"));
+    let plain = |name: &str, v: Option<f64>| v.map(|v| format!("{name} {v:.6}"));
+    [
+        angle("δα", p.delta_alpha),
+        angle("δβ", p.delta_beta),
+        angle("ψ", p.psi),
+        plain("k1", p.k1),
+        angle("b1", p.b1),
+        plain("k2", p.k2),
+        angle("b2", p.b2),
+        p.K.map(|k| {
+            format!(
+                "K [[{:.6}, {:.6}], [{:.6}, {:.6}]]",
+                k[0][0], k[0][1], k[1][0], k[1][1]
+            )
+        }),
+        p.b.map(|b| format!("b [{:.6}°, {:.6}°]", b[0], b[1])),
+    ]
+    .into_iter()
+    .flatten()
+    .collect::<Vec<_>>()
+    .join(", ")
+}

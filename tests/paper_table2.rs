@@ -93,6 +93,19 @@ fn excluding_pitch_pose_one_changes_k2() {
     assert!((p.b2_deg - -1.144384).abs() < 1e-6, "b2 {}", p.b2_deg);
     // The excluded pose still shows its (prediction) residual, but not in the RMS.
     assert!(m2.residuals[0].is_some());
+    // The report says what the exclusion changed.
+    let Some(Parameters::M2(all)) = &m2.parameters_all_poses else {
+        panic!("all-pose parameters")
+    };
+    assert!((all.k2 - 0.820130).abs() < 1e-6);
+    assert!(
+        m2.notes
+            .iter()
+            .any(|n| n.contains("excluding pose(s) 1 changes the parameters")
+                && n.contains("k2 0.820130")),
+        "{:?}",
+        m2.notes
+    );
 }
 
 #[test]

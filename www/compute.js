@@ -60,6 +60,9 @@ export function renderReport(app, report) {
     showPlot($('plot-res-roll'), residualPlot(report, 'roll'), 'residuals-roll.svg');
     showPlot($('plot-res-pitch'), residualPlot(report, 'pitch'), 'residuals-pitch.svg');
   }
+  const withRefl = report.poses.filter((p) => p.reference?.azimuth_deg !== null && p.reference?.azimuth_deg !== undefined).length;
+  $('print-summary').textContent = `${report.poses.length} poses (${report.used_count} used; ${withRefl} from reflectors, ${report.poses.length - withRefl} from angles), `
+    + `frame ${report.frame}, tolerance ${report.tolerance_deg}°, recommended ${report.recommended ?? '–'}: ${report.recommendation ?? ''}`;
   const verdict = $('verify-verdict');
   const m = report.models[0];
   verdict.textContent = m ? `${t(m.pass ? 'verify_pass' : 'verify_fail')} (${report.tolerance_deg}°)` : '';

@@ -53,7 +53,7 @@ const EN_DYNAMIC = {
   preview_readings: 'reading lines', preview_reading_poses: 'poses after averaging', preview_separator: 'separator', preview_header: 'header', unit: 'unit',
   verify_pass: 'This coefficient set passes the tolerance on these poses', verify_fail: 'This coefficient set fails the tolerance on these poses',
   apply_id: 'id', apply_reading: 'reading α′, β′ (°)', apply_corrected: 'corrected α, β (°)', coef_loaded: 'Coefficient set loaded', coef_invalid: 'The coefficient set is not valid JSON',
-  sample_stats: 'samples', undo_done: 'Undone', cleared: 'Cleared (Undo brings it back)', example_loaded: 'Example loaded (Undo brings back what was there)',
+  sample_stats: 'samples', all_poses: 'all poses', print_summary: 'Data', undo_done: 'Undone', cleared: 'Cleared (Undo brings it back)', example_loaded: 'Example loaded (Undo brings back what was there)',
 };
 
 const EN_STATIC = {};

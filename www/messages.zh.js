@@ -3,6 +3,7 @@
 // the rest translated again. Unlisted messages stay in English.
 
 const RULES = [
+  [/^excluding pose\(s\) (.*) changes the parameters; with all poses: (.*)$/, (m) => `排除姿态 ${m[1]} 会改变参数；使用全部姿态时：${m[2]}`],
   [/^'(.*)' is not a number$/, (m) => `“${m[1]}”不是数字`],
   [/^'(.*)' is not a finite number$/, (m) => `“${m[1]}”不是有限数值`],
   [/^'(.*)' mixes decimal point and decimal comma$/, (m) => `“${m[1]}”同时使用了小数点和小数逗号`],

@@ -65,9 +65,11 @@ export function renderComparison(table, recommendation, report) {
     : t('none_fitted');
 }
 
-function value(label, v, se, unit, digits, id) {
+function value(label, v, se, unit, digits, id, all) {
   const text = se === null || se === undefined ? `${num(v, digits)}${unit}` : `${num(v, digits)}${unit} ± ${num(se, digits)}`;
-  return el('div', { class: 'param' }, [el('span', { class: 'pname', text: label }), el('span', { class: 'pval', 'data-param': id, text })]);
+  const shown = [el('span', { class: 'pval', 'data-param': id, text })];
+  if (all !== undefined && all !== null) shown.push(el('span', { class: 'allposes', 'data-all-param': id, text: ` (${t('all_poses')}: ${num(all, digits)}${unit})` }));
+  return el('div', { class: 'param' }, [el('span', { class: 'pname', text: label }), el('span', {}, shown)]);
 }
 
 function matrix(title, rows, digits = 6) {
@@ -78,37 +80,38 @@ function matrix(title, rows, digits = 6) {
 
 function paramBody(m) {
   const p = m.parameters;
+  const q = m.parameters_all_poses ?? {};
   switch (m.id) {
     case 'M0':
-      return [value('b₁', p.b1_deg, p.se_b1_deg, '°', 4, 'M0-b1'), value('b₂', p.b2_deg, p.se_b2_deg, '°', 4, 'M0-b2')];
+      return [value('b₁', p.b1_deg, p.se_b1_deg, '°', 4, 'M0-b1', q.b1_deg), value('b₂', p.b2_deg, p.se_b2_deg, '°', 4, 'M0-b2', q.b2_deg)];
     case 'M1':
       return [
-        value('δα', p.delta_alpha_deg, p.se_delta_alpha_deg, '°', 4, 'M1-da'),
-        value('δβ', p.delta_beta_deg, p.se_delta_beta_deg, '°', 4, 'M1-db'),
+        value('δα', p.delta_alpha_deg, p.se_delta_alpha_deg, '°', 4, 'M1-da', q.delta_alpha_deg),
+        value('δβ', p.delta_beta_deg, p.se_delta_beta_deg, '°', 4, 'M1-db', q.delta_beta_deg),
         matrix('δ, 误差补偿矩阵 (eq. 11)', p.delta),
         matrix('Ry(δβ)·Rx(δα) (eq. 10)', p.delta_exact),
       ];
     case 'M2':
       return [
-        value('k₁', p.k1, p.se_k1, '', 6, 'M2-k1'),
-        value('b₁', p.b1_deg, p.se_b1_deg, '°', 6, 'M2-b1'),
-        value('R² α', p.r2_roll, null, '', 6, 'M2-r2-roll'),
-        value('k₂', p.k2, p.se_k2, '', 6, 'M2-k2'),
-        value('b₂', p.b2_deg, p.se_b2_deg, '°', 6, 'M2-b2'),
-        value('R² β', p.r2_pitch, null, '', 6, 'M2-r2-pitch'),
+        value('k₁', p.k1, p.se_k1, '', 6, 'M2-k1', q.k1),
+        value('b₁', p.b1_deg, p.se_b1_deg, '°', 6, 'M2-b1', q.b1_deg),
+        value('R² α', p.r2_roll, null, '', 6, 'M2-r2-roll', q.r2_roll),
+        value('k₂', p.k2, p.se_k2, '', 6, 'M2-k2', q.k2),
+        value('b₂', p.b2_deg, p.se_b2_deg, '°', 6, 'M2-b2', q.b2_deg),
+        value('R² β', p.r2_pitch, null, '', 6, 'M2-r2-pitch', q.r2_pitch),
       ];
     case 'M3':
       return [
         matrix('K', p.K),
-        value('b α', p.b_deg[0], p.se_b_deg[0], '°', 4, 'M3-b1'),
-        value('b β', p.b_deg[1], p.se_b_deg[1], '°', 4, 'M3-b2'),
-        value('ψ', p.psi_deg, null, '°', 4, 'M3-psi'),
+        value('b α', p.b_deg[0], p.se_b_deg[0], '°', 4, 'M3-b1', q.b_deg?.[0]),
+        value('b β', p.b_deg[1], p.se_b_deg[1], '°', 4, 'M3-b2', q.b_deg?.[1]),
+        value('ψ', p.psi_deg, null, '°', 4, 'M3-psi', q.psi_deg),
       ];
     case 'M4':
       return [
-        value('δα (X)', p.delta_alpha_deg, p.se_delta_alpha_deg, '°', 4, 'M4-da'),
-        value('δβ (Y)', p.delta_beta_deg, p.se_delta_beta_deg, '°', 4, 'M4-db'),
-        value('ψ (Z)', p.psi_deg, p.se_psi_deg, '°', 4, 'M4-psi'),
+        value('δα (X)', p.delta_alpha_deg, p.se_delta_alpha_deg, '°', 4, 'M4-da', q.delta_alpha_deg),
+        value('δβ (Y)', p.delta_beta_deg, p.se_delta_beta_deg, '°', 4, 'M4-db', q.delta_beta_deg),
+        value('ψ (Z)', p.psi_deg, p.se_psi_deg, '°', 4, 'M4-psi', q.psi_deg),
       ];
     default:
       return [];

@@ -36,6 +36,8 @@ export function readOptions(excluded) {
   for (const [k, [id, d]] of Object.entries(SURVEY)) survey[k] = numberOf(id) ?? d;
   const iso = numberOf('opt-point-sigma');
   if (iso !== null) survey.point_sigma_mm = iso;
+  const station = ['opt-station-e', 'opt-station-n', 'opt-station-h'].map(numberOf);
+  if (station.every((v) => v !== null)) survey.station_enh = station;
   const o = { reflectors: Number($('opt-reflectors').value), survey, excluded: [...excluded] };
   for (const [k, id] of Object.entries(SELECTS)) o[k] = $(id).value;
   for (const [k, id] of Object.entries(NUMBERS)) o[k] = numberOf(id);
@@ -89,6 +91,7 @@ export function applyState(app, s) {
   for (const [k, id] of Object.entries(NUMBERS)) $(id).value = o[k] ?? '';
   for (const [k, [id, d]] of Object.entries(SURVEY)) $(id).value = o.survey?.[k] ?? d;
   $('opt-point-sigma').value = o.survey?.point_sigma_mm ?? '';
+  ['opt-station-e', 'opt-station-n', 'opt-station-h'].forEach((id, k) => { $(id).value = o.survey?.station_enh?.[k] ?? ''; });
   if (!$('opt-tolerance').value) $('opt-tolerance').value = '0.02';
   for (const [k, id] of Object.entries(INSTRUMENTS)) $(id).value = s.instruments?.[k] ?? '';
   $('in-coefficients').value = s.coefficients ? JSON.stringify(s.coefficients, null, 2) : '';

@@ -26,6 +26,8 @@ struct Evaluated {
     poses: Vec<PoseReport>,
     obs: Vec<Option<crate::models::Obs>>,
     used: Vec<bool>,
+    /// Usable whether or not excluded by the user.
+    usable: Vec<bool>,
     ids: Vec<String>,
     problems: Vec<Problem>,
 }
@@ -36,10 +38,12 @@ fn evaluate(dataset: &Dataset) -> Evaluated {
     let mut seen: HashMap<&str, usize> = HashMap::new();
     let mut pose_reports = Vec::with_capacity(dataset.poses.len());
     let mut obs = Vec::with_capacity(dataset.poses.len());
+    let mut usable = Vec::with_capacity(dataset.poses.len());
     for pose in &dataset.poses {
         let (mut report, o) = poses::evaluate_pose(pose, &cfg);
         let count = seen.entry(pose.id.as_str()).or_insert(0);
         *count += 1;
+        usable.push(o.is_some() && *count == 1);
         if *count > 1 {
             report
                 .problems
@@ -65,6 +69,7 @@ fn evaluate(dataset: &Dataset) -> Evaluated {
         poses: pose_reports,
         obs,
         used,
+        usable,
         ids,
         problems,
     }
@@ -108,13 +113,41 @@ pub fn calibrate(dataset: &Dataset) -> Report {
             "only {used_count} usable pose(s): at least 2 are needed to fit anything"
         )));
     }
-    let models: Vec<ModelReport> = ModelId::ALL
+    let excluded: Vec<&str> = e
+        .poses
+        .iter()
+        .zip(&e.usable)
+        .filter(|(p, u)| **u && p.excluded)
+        .map(|(p, _)| p.id.as_str())
+        .collect();
+    let mut models: Vec<ModelReport> = ModelId::ALL
         .iter()
         .map(|&id| {
             let m = model_report::model_report(id, &e.obs, &e.used, &e.ids, e.cfg.tolerance_deg);
             with_gof(m, &e.poses, e.cfg.inclinometer_sigma_deg)
         })
         .collect();
+    if !excluded.is_empty() {
+        let all: Vec<crate::models::Obs> = e
+            .obs
+            .iter()
+            .zip(&e.usable)
+            .filter_map(|(o, u)| if *u { *o } else { None })
+            .collect();
+        for m in models.iter_mut().filter(|m| m.ok) {
+            let Some(id) = ModelId::parse(m.id) else {
+                continue;
+            };
+            if let Ok(fit) = crate::models::fit_model(id, &all) {
+                m.notes.push(format!(
+                    "excluding pose(s) {} changes the parameters; with all poses: {}",
+                    excluded.join(", "),
+                    crate::coefficient_set::describe(&fit.coefficients)
+                ));
+                m.parameters_all_poses = Some(fit.parameters);
+            }
+        }
+    }
     finish(e, models, true)
 }
 

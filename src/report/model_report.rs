@@ -143,6 +143,7 @@ fn empty(id: ModelId, n: usize) -> ModelReport {
         name: id.name(),
         ok: false,
         parameters: None,
+        parameters_all_poses: None,
         coefficient_set: None,
         corrected: vec![None; n],
         residuals: vec![None; n],

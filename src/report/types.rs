@@ -97,6 +97,9 @@ pub struct ModelReport {
     /// False when the model could not be fitted (see `notes`); its numbers are then null.
     pub ok: bool,
     pub parameters: Option<Parameters>,
+    /// When poses are excluded: the parameters fitted with them included, to show what
+    /// the exclusion changed.
+    pub parameters_all_poses: Option<Parameters>,
     /// The coefficients as a coefficient-set file (parameters in degrees, with the fit
     /// statistics), ready to export.
     pub coefficient_set: Option<CoefficientSet>,
