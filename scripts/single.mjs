@@ -65,6 +65,7 @@ html = html
   .replace(/<meta http-equiv="Content-Security-Policy"[^>]*>/, `<meta http-equiv="Content-Security-Policy" content="default-src 'none'; script-src 'sha256-${hash}' 'wasm-unsafe-eval'; style-src 'sha256-${styleHash}'; img-src data: blob:; connect-src 'none'; object-src 'none'; base-uri 'none'; form-action 'none'">`)
   .replace('<link rel="icon" href="icon.svg" type="image/svg+xml">', `<link rel="icon" href="${icon}" type="image/svg+xml">`)
   .replace('<link rel="stylesheet" href="style.css">', () => `<style>${css}</style>`)
+  .replace(/<link rel="(?:modulepreload|preload)"[^>]*>\n/g, '')
   .replace('<script type="module" src="main.js"></script>', () => `<script type="module">${script}</script>`);
 fs.writeFileSync(out, html);
 console.log(`wrote ${path.relative(process.cwd(), out)} (${html.length} bytes, ${order.length} modules)`);
