@@ -83,6 +83,25 @@ pub fn four_point_frame(
 ) -> Result<Matrix3<f64>, FrameError> {
     check_points(&[('a', *a), ('b', *b), ('c', *c), ('d', *d)])?;
     let three = three_point_frame(a, b, c)?;
+    four_point_frame_from(&three, a, b, c, d)
+}
+
+/// As [`four_point_frame`], given the three-point frame of a, b, c (not re-checked).
+pub fn four_point_frame_from(
+    three: &Matrix3<f64>,
+    a: &Vector3<f64>,
+    b: &Vector3<f64>,
+    c: &Vector3<f64>,
+    d: &Vector3<f64>,
+) -> Result<Matrix3<f64>, FrameError> {
+    if d.iter().any(|v| !v.is_finite()) {
+        return Err(FrameError::NotFinite);
+    }
+    for (n, p) in [('a', a), ('b', b), ('c', c)] {
+        if (d - p).norm() < MIN_SEPARATION_M {
+            return Err(FrameError::Coincident(n, 'd'));
+        }
+    }
     let centroid = (a + b + c + d) / 4.0;
     let mut scatter = Matrix3::zeros();
     for p in [a, b, c, d] {

@@ -8,6 +8,6 @@ pub use euler::{
     up_from_roll_pitch, Attitude,
 };
 pub use frame::{
-    four_point_frame, rotation_angle_between,
+    four_point_frame, four_point_frame_from, rotation_angle_between,
     smallest_eigenvector as smallest_eigenvector_for_tests, three_point_frame, FrameError,
 };

@@ -115,7 +115,29 @@ impl Coefficients {
     /// Corrected (α, β) in radians from a reading (α′, β′) in radians; `None` if the
     /// result is not finite.
     pub fn correct(&self, roll_rad: f64, pitch_rad: f64) -> Option<(f64, f64)> {
-        let out = match *self {
+        self.corrector().correct(roll_rad, pitch_rad)
+    }
+
+    /// A corrector for many readings (M4's rotation built once).
+    pub fn corrector(&self) -> Corrector {
+        Corrector {
+            c: *self,
+            q_t: self.mounting_rotation().map(|q| q.transpose()),
+        }
+    }
+}
+
+/// Corrects readings with fixed coefficients; see [`Coefficients::corrector`].
+#[derive(Debug, Clone, Copy)]
+pub struct Corrector {
+    c: Coefficients,
+    q_t: Option<Matrix3<f64>>,
+}
+
+impl Corrector {
+    /// As [`Coefficients::correct`].
+    pub fn correct(&self, roll_rad: f64, pitch_rad: f64) -> Option<(f64, f64)> {
+        let out = match self.c {
             Coefficients::M0 { b1_rad, b2_rad } => (roll_rad + b1_rad, pitch_rad + b2_rad),
             Coefficients::M1 {
                 delta_alpha_rad,
@@ -132,14 +154,15 @@ impl Coefficients {
                 (v.x, v.y)
             }
             Coefficients::M4 { .. } => {
-                let q = self.mounting_rotation()?;
                 let u_q = up_from_roll_pitch(roll_rad, pitch_rad);
-                roll_pitch_from_up(&(q.transpose() * u_q))?
+                roll_pitch_from_up(&(self.q_t? * u_q))?
             }
         };
         (out.0.is_finite() && out.1.is_finite()).then_some(out)
     }
+}
 
+impl Coefficients {
     /// M4's `Q = Ry(δβ)·Rx(δα)·Rz(ψ)`; `None` for the other models.
     pub fn mounting_rotation(&self) -> Option<Matrix3<f64>> {
         match *self {

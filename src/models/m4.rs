@@ -27,11 +27,45 @@ pub struct M4Params {
     pub se_psi_deg: Option<f64>,
 }
 
-/// Best rotation for `B = Σ u_q·u_sᵀ`, `None` when B has rank below 2.
+/// Best rotation for `B = Σ u_q·u_sᵀ`, `None` when B has rank below 2: the orthogonal
+/// polar factor of B by scaled Newton iteration when B is safely non-singular with
+/// det > 0 (then it is the rotation maximising tr(QᵀB)), else the SVD solution.
 fn wahba(b: &Matrix3<f64>) -> Option<Matrix3<f64>> {
     if b.iter().any(|v| !v.is_finite()) {
         return None;
     }
+    polar_rotation(b).or_else(|| wahba_svd(b))
+}
+
+/// Scaled Newton iteration `X ← ½(γX + γ⁻¹X⁻ᵀ)`, `γ = √(‖X⁻¹‖/‖X‖)` (Higham), for
+/// matrices with `det(B/‖B‖) > 1e-9`; `None` otherwise or without convergence.
+fn polar_rotation(b: &Matrix3<f64>) -> Option<Matrix3<f64>> {
+    let scale = b.norm();
+    if scale.is_nan() || scale <= 0.0 {
+        return None;
+    }
+    let mut x = b / scale;
+    if x.determinant().is_nan() || x.determinant() <= 1e-9 {
+        return None;
+    }
+    // Quadratic convergence: once a step is below 1e-9 the next is at rounding level.
+    for _ in 0..60 {
+        let inv_t = x.try_inverse()?.transpose();
+        let g = (inv_t.norm() / x.norm()).sqrt();
+        let next = (x * g + inv_t / g) * 0.5;
+        let step = (next - x).norm();
+        x = next;
+        if step < 1e-9 {
+            let inv_t = x.try_inverse()?.transpose();
+            x = (x + inv_t) * 0.5;
+            break;
+        }
+    }
+    let err = (x.transpose() * x - Matrix3::identity()).norm();
+    (err < 1e-12 && x.determinant() > 0.0).then_some(x)
+}
+
+fn wahba_svd(b: &Matrix3<f64>) -> Option<Matrix3<f64>> {
     let svd = b.svd(true, true);
     let (u, v_t) = (svd.u?, svd.v_t?);
     let s = svd.singular_values;
@@ -154,4 +188,26 @@ pub(super) fn fit(obs: &[Obs]) -> Result<ModelFit, String> {
         studentized: None,
         notes,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The Newton polar factor and the SVD solution agree on noisy near-rotations.
+    #[test]
+    fn polar_iteration_matches_svd() {
+        let mut rng = crate::synth::Rng::new(5);
+        for _ in 0..200 {
+            let q = rot_y(rng.normal() * 0.05) * rot_x(rng.normal() * 0.05) * rot_z(rng.normal());
+            let mut b = Matrix3::zeros();
+            for _ in 0..10 {
+                let u = crate::geometry::up_from_roll_pitch(rng.normal() * 0.2, rng.normal() * 0.2);
+                let noise = Vector3::new(rng.normal(), rng.normal(), rng.normal()) * 1e-3;
+                b += (q * u + noise) * u.transpose();
+            }
+            let (p, s) = (polar_rotation(&b).unwrap(), wahba_svd(&b).unwrap());
+            assert!((p - s).norm() < 1e-10, "{}", (p - s).norm());
+        }
+    }
 }

@@ -15,7 +15,7 @@ pub mod m3;
 pub mod m4;
 pub mod stats;
 
-pub use coefficients::{psi_from_k, Coefficients, ModelId};
+pub use coefficients::{psi_from_k, Coefficients, Corrector, ModelId};
 pub use given::parameters_of;
 
 use nalgebra::Vector3;

@@ -57,15 +57,25 @@ pub fn point_covariance(
 /// `dα = dr₂₃/cos α`, `dβ = (r₁₃·dr₃₃ − r₃₃·dr₁₃)/(r₁₃² + r₃₃²)`,
 /// `dγ = (r₂₁·dr₂₂ − r₂₂·dr₂₁)/(r₂₁² + r₂₂²)`.
 pub fn attitude_sigma(pts: &[Vector3<f64>; 3], acc: &SurveyAccuracy) -> Option<AttitudeSigma> {
-    let [a, b, c] = pts;
-    let r = three_point_frame(a, b, c).ok()?;
+    let r = three_point_frame(&pts[0], &pts[1], &pts[2]).ok()?;
     attitude_from_matrix(&r)?;
+    attitude_sigma_in_frame(pts, &r, acc)
+}
+
+/// As [`attitude_sigma`], given the (valid) three-point frame `r` of the points.
+pub fn attitude_sigma_in_frame(
+    pts: &[Vector3<f64>; 3],
+    r: &Matrix3<f64>,
+    acc: &SurveyAccuracy,
+) -> Option<AttitudeSigma> {
+    let [a, b, c] = pts;
     let (ab, ac) = (b - a, c - a);
     let (l_ab, n) = (ab.norm(), ac.cross(&ab));
     let n_norm = n.norm();
     let x = ab / l_ab;
     let y = n / n_norm;
     let z = x.cross(&y);
+    debug_assert!((r[(1, 2)] - y.z).abs() < 1e-9);
     let (r13, r33, r21, r22) = (x.z, z.z, y.x, y.y);
     let cos_alpha = (1.0 - y.z * y.z).max(0.0).sqrt();
     let (db_den, dg_den) = (r13 * r13 + r33 * r33, r21 * r21 + r22 * r22);

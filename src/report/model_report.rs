@@ -176,18 +176,34 @@ fn report_coefficients(
     tolerance_deg: f64,
 ) -> ModelReport {
     let used_idx: Vec<usize> = (0..obs.len()).filter(|&i| used[i]).collect();
-    let corrected = obs
+    let corrector = c.corrector();
+    let corrected_rad: Vec<Option<(f64, f64)>> = obs
         .iter()
         .map(|o| {
             let o = o.as_ref()?;
-            let (a, b) = c.correct(o.reading_rad.0, o.reading_rad.1)?;
-            Some(AnglePair {
+            corrector.correct(o.reading_rad.0, o.reading_rad.1)
+        })
+        .collect();
+    let corrected = corrected_rad
+        .iter()
+        .map(|v| {
+            v.map(|(a, b)| AnglePair {
                 roll_deg: a.to_degrees(),
                 pitch_deg: b.to_degrees(),
             })
         })
         .collect();
-    let residuals: Vec<Option<AnglePair>> = obs.iter().map(|o| residual(c, o.as_ref()?)).collect();
+    let residuals: Vec<Option<AnglePair>> = obs
+        .iter()
+        .zip(&corrected_rad)
+        .map(|(o, v)| {
+            let (o, (a, b)) = (o.as_ref()?, (*v)?);
+            Some(AnglePair {
+                roll_deg: (o.reference_rad.0 - a).to_degrees(),
+                pitch_deg: (o.reference_rad.1 - b).to_degrees(),
+            })
+        })
+        .collect();
     let mut loo_residuals = residuals.clone();
     if let Some(fit) = fit {
         for (k, &i) in used_idx.iter().enumerate() {

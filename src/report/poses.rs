@@ -4,12 +4,12 @@ use super::settings::Resolved;
 use super::types::{AnglePair, PoseReport, ReferenceOut, SigmaOut, TiltsOut};
 use crate::dataset::{FrameKind, PoseInput, Reading};
 use crate::geometry::{
-    attitude_from_matrix, four_point_frame, rotation_angle_between, three_point_frame,
+    attitude_from_matrix, four_point_frame_from, rotation_angle_between, three_point_frame,
     up_from_roll_pitch,
 };
 use crate::inclinometer::angles_from_tilts;
 use crate::models::Obs;
-use crate::quality::attitude_sigma;
+use crate::quality::attitude_sigma_in_frame;
 use nalgebra::Vector3;
 
 const HALF_PI: f64 = std::f64::consts::FRAC_PI_2;
@@ -29,6 +29,8 @@ struct RefRad {
     four_vs_three: Option<f64>,
     /// 1σ of (α, β, γ), radians.
     sigma: Option<[f64; 3]>,
+    /// "Up" in target coordinates (third column of R), when from reflectors.
+    up: Option<Vector3<f64>>,
 }
 
 fn reference_of(pose: &PoseInput, cfg: &Resolved, problems: &mut Vec<String>) -> Option<RefRad> {
@@ -42,7 +44,8 @@ fn reference_of(pose: &PoseInput, cfg: &Resolved, problems: &mut Vec<String>) ->
                 return None;
             }
         };
-        let four = r.d.map(|d| four_point_frame(&a, &b, &c, &vec3(&d)));
+        let four =
+            r.d.map(|d| four_point_frame_from(&three, &a, &b, &c, &vec3(&d)));
         let chosen = match (frame, &four) {
             (FrameKind::FourPoint, Some(Ok(m))) => *m,
             (FrameKind::FourPoint, Some(Err(e))) => {
@@ -69,7 +72,7 @@ fn reference_of(pose: &PoseInput, cfg: &Resolved, problems: &mut Vec<String>) ->
                 ));
             }
         }
-        let sigma = attitude_sigma(&[a, b, c], &cfg.survey)
+        let sigma = attitude_sigma_in_frame(&[a, b, c], &three, &cfg.survey)
             .map(|s| [s.roll_rad, s.pitch_rad, s.azimuth_rad]);
         let Some(att) = attitude_from_matrix(&chosen) else {
             problems.push("reference roll α is ±90°: the screen is horizontal".into());
@@ -81,6 +84,7 @@ fn reference_of(pose: &PoseInput, cfg: &Resolved, problems: &mut Vec<String>) ->
             azimuth: Some(att.azimuth_rad),
             four_vs_three: diff,
             sigma,
+            up: Some(chosen.column(2).into_owned()),
         });
     }
     let Some(r) = &pose.reference else {
@@ -105,6 +109,7 @@ fn reference_of(pose: &PoseInput, cfg: &Resolved, problems: &mut Vec<String>) ->
             let s = cfg.reference_sigma_deg.to_radians();
             [s, s, f64::NAN]
         }),
+        up: None,
     })
 }
 
@@ -158,7 +163,7 @@ pub fn evaluate_pose(pose: &PoseInput, cfg: &Resolved) -> (PoseReport, Option<Ob
             reading_rad: (ar, br),
             reference_rad: (r.roll, r.pitch),
             u_q: up_from_roll_pitch(ar, br),
-            u_s: up_from_roll_pitch(r.roll, r.pitch),
+            u_s: r.up.unwrap_or_else(|| up_from_roll_pitch(r.roll, r.pitch)),
         }),
         _ => None,
     };
