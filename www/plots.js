@@ -1,4 +1,4 @@
-// SVG plots built with DOM APIs (no library, no innerHTML): reading vs reference with
+// SVG plots built with DOM APIs (no library, no HTML parsing): reading vs reference with
 // the chosen model (the paper's Fig. 12–13), and residual per pose for all models
 // (Fig. 14–15).
 import { el, clear } from './dom.js';

@@ -3,101 +3,24 @@
 //! panics or throws on user input. See the README's "JS API" for the shapes.
 
 use crate::apply::{correct as core_correct, correct_text, ReadingIn};
-use crate::coefficient_set::CoefficientSet;
-use crate::dataset::{Dataset, PoseInput, Settings, SurveyAccuracy, SETTINGS_FIELDS};
+use crate::dataset::{Dataset, Settings, SurveyAccuracy};
 use crate::examples;
 use crate::input::units::AngleUnit;
-use crate::input::{dataset_and_preview, Preview, ReadingKind, TextInput, TextOptions};
+use crate::input::{dataset_and_preview, Preview, ReadingKind, TextOptions};
 use crate::problem::Problem;
 use crate::report::calibrate as core_calibrate;
 use crate::report::verify as core_verify;
 use crate::share::{validate_state, ShareState};
 use crate::synth::{generate, SynthParams};
-use js_sys::{Array, Reflect};
+use js_sys::Array;
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
 
-/// Results go out as one JSON text parsed by the engine's `JSON.parse`: one boundary
-/// crossing instead of one per property (measured: a 1,000-pose report takes ~89 ms
-/// through serde-wasm-bindgen's object builder, see the README's benchmark section).
-/// Every number in a result is finite (the core uses `null` where there is none).
-fn to_js<T: Serialize>(value: &T) -> Result<JsValue, JsError> {
-    let text = serde_json::to_string(value).map_err(|e| JsError::new(&e.to_string()))?;
-    js_sys::JSON::parse(&text).map_err(|_| JsError::new("result is not valid JSON"))
-}
+mod bench;
+mod read;
 
-fn get(obj: &JsValue, key: &str) -> JsValue {
-    Reflect::get(obj, &JsValue::from_str(key)).unwrap_or(JsValue::UNDEFINED)
-}
-
-fn is_absent(v: &JsValue) -> bool {
-    v.is_undefined() || v.is_null()
-}
-
-/// Reads a dataset object pose by pose, so one malformed pose names itself and the
-/// others still compute.
-fn dataset_from_js(value: &JsValue, problems: &mut Vec<Problem>) -> Dataset {
-    let mut dataset = Dataset::default();
-    if !value.is_object() {
-        problems
-            .push(Problem::new("dataset must be an object with a 'poses' array").input("dataset"));
-        return dataset;
-    }
-    let poses = get(value, "poses");
-    if !Array::is_array(&poses) {
-        problems.push(
-            Problem::new("dataset.poses must be an array")
-                .input("dataset")
-                .field("poses"),
-        );
-    } else {
-        for (i, item) in Array::from(&poses).iter().enumerate() {
-            match serde_wasm_bindgen::from_value::<PoseInput>(item.clone()) {
-                Ok(p) => dataset.poses.push(p),
-                Err(e) => {
-                    let id = get(&item, "id");
-                    let name = id
-                        .as_string()
-                        .or_else(|| id.as_f64().map(|n| n.to_string()))
-                        .unwrap_or_else(|| format!("#{}", i + 1));
-                    problems.push(
-                        Problem::at_pose(&name, format!("pose {} is malformed: {e}", i + 1))
-                            .input("dataset"),
-                    );
-                }
-            }
-        }
-    }
-    dataset.settings = settings_from_js(value, problems);
-    dataset
-}
-
-/// Reads the data-set settings; a malformed field is named and left at its default.
-fn settings_from_js(value: &JsValue, problems: &mut Vec<Problem>) -> Settings {
-    if let Ok(s) = serde_wasm_bindgen::from_value::<Settings>(value.clone()) {
-        return s;
-    }
-    let merged = js_sys::Object::new();
-    for key in SETTINGS_FIELDS {
-        let v = get(value, key);
-        if is_absent(&v) {
-            continue;
-        }
-        let single = js_sys::Object::new();
-        let _ = Reflect::set(&single, &JsValue::from_str(key), &v);
-        match serde_wasm_bindgen::from_value::<Settings>(single.into()) {
-            Ok(_) => {
-                let _ = Reflect::set(&merged, &JsValue::from_str(key), &v);
-            }
-            Err(e) => problems.push(
-                Problem::new(format!("{key} is malformed ({e}); the default is used"))
-                    .input("dataset")
-                    .field(key),
-            ),
-        }
-    }
-    serde_wasm_bindgen::from_value::<Settings>(merged.into()).unwrap_or_default()
-}
+pub use bench::bench_calibrate;
+use read::{coefficient_set_from_js, dataset_from_js, is_absent, text_input_from_js, to_js};
 
 /// `calibrate(dataset) -> report`: fits every model and reports residuals per pose.
 #[wasm_bindgen]
@@ -136,36 +59,6 @@ struct TextReport {
     problems: Vec<Problem>,
     preview: Preview,
     report: crate::report::Report,
-}
-
-fn text_input_from_js(input: &JsValue, problems: &mut Vec<Problem>) -> TextInput {
-    let mut text = TextInput::default();
-    if !input.is_object() {
-        problems.push(Problem::new(
-            "input must be an object { points, readings, references, options }",
-        ));
-        return text;
-    }
-    for (key, slot) in [
-        ("points", &mut text.points),
-        ("readings", &mut text.readings),
-        ("references", &mut text.references),
-    ] {
-        let v = get(input, key);
-        match v.as_string() {
-            Some(s) => *slot = s,
-            None if is_absent(&v) => {}
-            None => problems.push(Problem::new(format!("{key} must be a string")).input(key)),
-        }
-    }
-    let opts = get(input, "options");
-    if !is_absent(&opts) {
-        match serde_wasm_bindgen::from_value::<TextOptions>(opts) {
-            Ok(o) => text.options = o,
-            Err(e) => problems.push(Problem::new(format!("options: {e}")).input("options")),
-        }
-    }
-    text
 }
 
 /// `calibrateText({ points, readings, references, options }) -> { problems, preview,
@@ -287,20 +180,6 @@ pub fn simulate(params: JsValue) -> Result<JsValue, JsError> {
     to_js(&out)
 }
 
-fn coefficient_set_from_js(value: JsValue) -> Result<CoefficientSet, Problem> {
-    if !value.is_object() {
-        return Err(
-            Problem::new("coefficients must be a coefficient-set object").input("coefficients"),
-        );
-    }
-    let set = serde_wasm_bindgen::from_value::<CoefficientSet>(value).map_err(|e| {
-        Problem::new(format!("not a valid coefficient set: {e}")).input("coefficients")
-    })?;
-    set.coefficients()
-        .map_err(|e| Problem::new(e).input("coefficients"))?;
-    Ok(set)
-}
-
 /// `verify(dataset, coefficients) -> report`: residuals of a given coefficient set, no
 /// fitting. The report has one model (or none, with a problem, for a bad set).
 #[wasm_bindgen]
@@ -408,47 +287,4 @@ pub fn check_state(value: JsValue) -> Result<JsValue, JsError> {
 #[wasm_bindgen]
 pub fn version() -> String {
     env!("CARGO_PKG_VERSION").to_string()
-}
-
-#[wasm_bindgen]
-extern "C" {
-    #[wasm_bindgen(js_namespace = performance, js_name = now)]
-    fn performance_now() -> f64;
-}
-
-#[derive(Serialize)]
-struct BenchResult {
-    poses: usize,
-    runs: usize,
-    median_ms: f64,
-    min_ms: f64,
-}
-
-/// `benchCalibrate(poses, runs) -> { poses, runs, median_ms, min_ms }`: times the whole
-/// report (all models, leave-one-out, flags) inside wasm on the generator's data, for
-/// the benchmark command. Not used by the page.
-#[wasm_bindgen(js_name = benchCalibrate)]
-pub fn bench_calibrate(poses: usize, runs: usize) -> Result<JsValue, JsError> {
-    let data = generate(&SynthParams {
-        poses: poses.clamp(1, 200_000),
-        ..SynthParams::default()
-    })
-    .map_err(|e| JsError::new(&e))?;
-    let ds = data.dataset();
-    let mut times = Vec::with_capacity(runs.max(1));
-    for _ in 0..runs.max(1) {
-        let t0 = performance_now();
-        let report = crate::report::calibrate(&ds);
-        times.push(performance_now() - t0);
-        if report.poses.len() != ds.poses.len() {
-            return Err(JsError::new("benchmark report lost poses"));
-        }
-    }
-    times.sort_by(f64::total_cmp);
-    to_js(&BenchResult {
-        poses: ds.poses.len(),
-        runs: times.len(),
-        median_ms: times[times.len() / 2],
-        min_ms: times[0],
-    })
 }
