@@ -27,6 +27,12 @@ const ZH = {
   printed: '打印日期', sig_calibrated: '标定人', sig_checked: '校核人', sig_approved: '批准人',
   footer: '方法：面向双相机标靶的倾斜仪安装误差补偿方法（式 9–13），采用本项目的约定；约定见仓库 README 与上方“姿态”一节。',
   // Dynamic texts.
+  plot_roll: 'α 滚转角', plot_pitch: 'β 俯仰角', plot_fit_title: '读数与参考值', plot_residuals: '各姿态残差', plot_pose: '姿态', download_svg: '下载 SVG',
+  sim_about_x: '绕标靶 X 轴', sim_about_y: '绕标靶 Y 轴', sim_about_z: '方位，绕竖直轴', sim_from_k: '由 K 推得', sim_scale_row: '比例误差 (k − 1)',
+  sim_parameter: '参数', sim_true: '真值', sim_recovered: '恢复值', sim_from: '来源',
+  input_points: '反射片坐标', input_readings: '读数', input_references: '参考角', input_options: '选项', input_dataset: '数据集', input_coefficients: '系数', input_link: '链接', input_simulator: '仿真器',
+  where_line: '第', where_pose: '姿态', where_field: '字段', four_vs_three: '四点与三点之差', rigid: '刚体检查',
+  'label_paper-table2': '论文表 2（按原文的参考角与读数）', label_synthetic: '内置生成器生成的合成反射片数据（非实测）', simulated_label: '仿真数据，非实测',
   no_problems: '未发现问题。', recommended: '推荐', none_fitted: '没有模型能够拟合。', pass: '通过', fail: '未通过', not_fitted: '未拟合',
   col_model: '模型', col_rms: 'RMS', col_max: '最大 |·|', col_loo_rms: '留一 RMS', col_loo_max: '留一最大', col_fit_tol: '拟合 ≤ 容差', col_loo_tol: '留一 ≤ 容差',
   col_gof: '拟合优度', col_flags: '标记', reading: '读数', corrected: '修正值', reference: '参考值', difference: '差值', loo_diff: '留一差值', use: '使用',
@@ -41,6 +47,12 @@ const ZH = {
 };
 
 const EN_DYNAMIC = {
+  plot_roll: 'α roll', plot_pitch: 'β pitch', plot_fit_title: 'reading vs reference', plot_residuals: 'residual per pose', plot_pose: 'pose', download_svg: 'Download SVG',
+  sim_about_x: 'about target X', sim_about_y: 'about target Y', sim_about_z: 'heading, about the vertical', sim_from_k: 'implied by K', sim_scale_row: 'scale error (k − 1),',
+  sim_parameter: 'parameter', sim_true: 'true', sim_recovered: 'recovered', sim_from: 'from',
+  input_points: 'points', input_readings: 'readings', input_references: 'references', input_options: 'options', input_dataset: 'dataset', input_coefficients: 'coefficients', input_link: 'link', input_simulator: 'simulator',
+  where_line: 'line', where_pose: 'pose', where_field: 'field', four_vs_three: '4 vs 3', rigid: 'rigid',
+  'label_paper-table2': "The paper's Table 2 (reference angles and readings as printed)", label_synthetic: 'Synthetic reflector data made by the built-in generator (not measured)', simulated_label: 'Simulated data, not measured',
   no_problems: 'No problems found.', recommended: 'Recommended', none_fitted: 'No model could be fitted.', pass: 'pass', fail: 'fail', not_fitted: 'not fitted',
   col_model: 'Model', col_rms: 'RMS', col_max: 'max |·|', col_loo_rms: 'LOO RMS', col_loo_max: 'LOO max', col_fit_tol: 'fit ≤ tol.', col_loo_tol: 'LOO ≤ tol.',
   col_gof: 'goodness of fit', col_flags: 'flags', reading: 'reading', corrected: 'corrected', reference: 'reference', difference: 'difference', loo_diff: 'LOO diff.', use: 'use',

@@ -74,7 +74,7 @@ function loadExample(name, initial = false) {
   } else {
     replaceState(next, t('example_loaded'));
   }
-  $('example-label').textContent = ex.label;
+  $('example-label').textContent = t(`label_${ex.name}`);
 }
 
 async function copyLink() {
@@ -192,7 +192,7 @@ function runSimulation() {
   replaceState({ ...s, mode: 'fit', points: out.data.points_text, readings: out.data.readings_text, references: '',
     options: { ...s.options, reading_kind: 'tilts', reading_unit: 'deg', points_format: 'auto', reflectors: params.reflectors, excluded: [],
       inclinometer_sigma_deg: params.reading_sigma_deg, survey: { ...s.options.survey, point_sigma_mm: params.point_sigma_mm } } });
-  $('example-label').textContent = `Simulated data (seed ${params.seed}, ${params.poses} poses): not measured`;
+  $('example-label').textContent = `${t('simulated_label')} (seed ${params.seed}, ${params.poses} ${t('preview_poses')})`;
   renderTruth($('sim-truth'), params, app.last);
   $('sim-status').textContent = `${params.poses} poses`;
   $('sim-status').className = 'note';

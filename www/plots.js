@@ -2,6 +2,7 @@
 // the chosen model (the paper's Fig. 12–13), and residual per pose for all models
 // (Fig. 14–15).
 import { el, clear } from './dom.js';
+import { t } from './i18n.js';
 
 const NS = 'http://www.w3.org/2000/svg';
 const W = 640;
@@ -65,7 +66,7 @@ function range(values, pad = 0.08) {
 const KEY = { roll: 'roll_deg', pitch: 'pitch_deg' };
 /** Above this many poses, marks are drawn as one path per series (fast for 10⁵ poses). */
 const MANY = 200;
-const NAME = { roll: 'α roll', pitch: 'β pitch' };
+const name = (angle) => t(angle === 'roll' ? 'plot_roll' : 'plot_pitch');
 
 /** Reading vs reference per pose, with the chosen model's corrected values as its line. */
 export function fitPlot(report, modelId, angle) {
@@ -75,7 +76,7 @@ export function fitPlot(report, modelId, angle) {
     .filter((p) => Number.isFinite(p.x) && Number.isFinite(p.y));
   const xr = range(pts.map((p) => p.x));
   const yr = range(pts.flatMap((p) => [p.y, p.c]));
-  const { svg, px, py } = frame(`${NAME[angle]}: reading vs reference (${modelId})`, `reading ${angle === 'roll' ? 'α′' : 'β′'} (°)`, `reference ${angle === 'roll' ? 'α' : 'β'} (°)`, xr, yr);
+  const { svg, px, py } = frame(`${name(angle)}: ${t('plot_fit_title')} (${modelId})`, `${t('reading')} ${angle === 'roll' ? 'α′' : 'β′'} (°)`, `${t('reference')} ${angle === 'roll' ? 'α' : 'β'} (°)`, xr, yr);
   const line = pts.filter((p) => Number.isFinite(p.c)).sort((a, b) => a.x - b.x);
   if (line.length > 1) {
     svg.append(s('polyline', { points: line.map((p) => `${px(p.x)},${py(p.c)}`).join(' '), fill: 'none', stroke: MODEL_COLORS[modelId] ?? '#333', 'stroke-width': 2 }));
@@ -100,7 +101,7 @@ export function residualPlot(report, angle) {
   const values = models.flatMap((m) => m.residuals.map((r) => r?.[k]));
   const tol = report.tolerance_deg;
   const yr = range([...values, tol, -tol]);
-  const { svg, px, py } = frame(`${NAME[angle]} residuals`, 'pose', 'residual (°)', [0, Math.max(n, 1)], yr);
+  const { svg, px, py } = frame(`${name(angle)}: ${t('plot_residuals')}`, t('plot_pose'), `${t('difference')} (°)`, [0, Math.max(n, 1)], yr);
   svg.append(s('rect', { x: px(0), y: py(tol), width: px(n) - px(0), height: Math.max(0, py(-tol) - py(tol)), fill: '#11703a', 'fill-opacity': 0.08 }));
   svg.append(s('line', { x1: px(0), x2: px(n), y1: py(0), y2: py(0), stroke: '#5b6673' }));
   const slot = models.length ? 0.8 / models.length : 0.8;
@@ -140,7 +141,7 @@ export function residualPlot(report, angle) {
 /** Puts a plot in a figure with a "Download SVG" button. */
 export function showPlot(container, svg, filename) {
   clear(container);
-  const button = el('button', { type: 'button', class: 'secondary', text: 'Download SVG' });
+  const button = el('button', { type: 'button', class: 'secondary', text: t('download_svg') });
   button.addEventListener('click', () => {
     const blob = new Blob([new XMLSerializer().serializeToString(svg)], { type: 'image/svg+xml' });
     const a = el('a', { href: URL.createObjectURL(blob), download: filename });

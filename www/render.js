@@ -6,10 +6,10 @@ export const PAGE_ROWS = 100;
 
 export function describeProblem(p) {
   const where = [];
-  if (p.input) where.push(p.input);
-  if (p.line) where.push(`line ${p.line}`);
-  if (p.pose) where.push(`pose ${p.pose}`);
-  if (p.field) where.push(`field ${p.field}`);
+  if (p.input) where.push(t(`input_${p.input}`));
+  if (p.line) where.push(`${t('where_line')} ${p.line}`);
+  if (p.pose) where.push(`${t('where_pose')} ${p.pose}`);
+  if (p.field) where.push(`${t('where_field')} ${p.field}`);
   return (where.length ? where.join(', ') + ': ' : '') + msg(p.message);
 }
 
@@ -188,7 +188,7 @@ export function renderResiduals(table, report, modelId, page, onToggle) {
 
 export function renderPoses(table, report, page) {
   const head = [['#', `${t('reference')} α (°)`, `${t('reference')} β (°)`, `${t('reference')} γ (°)`, 'σ α, β (°)', `${t('reading')} α′ (°)`, `${t('reading')} β′ (°)`,
-    'θx, θy (°)', `${t('sample_stats')} n, s (°)`, '4 vs 3 (°)', 'rigid (mm)', t('status')]];
+    'θx, θy (°)', `${t('sample_stats')} n, s (°)`, `${t('four_vs_three')} (°)`, `${t('rigid')} (mm)`, t('status')]];
   const start = page * PAGE_ROWS;
   const rows = report.poses.slice(start, start + PAGE_ROWS).map((p) => ({
     class: p.used ? undefined : 'unused',
@@ -218,7 +218,7 @@ export function renderPreview(summary, table, preview) {
     `${t('preview_points')}: ${preview.points_read}, ${t(`grouping_${preview.grouping}`)}`,
     `${t('preview_readings')}: ${preview.reading_lines} → ${t('preview_reading_poses')}: ${preview.reading_poses} (${preview.reading_columns.join(', ')}; ${t('unit')} ${preview.reading_unit})`,
   ].filter(Boolean).join(' · ');
-  const rows = preview.groups.slice(0, PAGE_ROWS).map((g) => ({ cells: [g.pose, ...g.lines.map((l) => (l ? `line ${l}` : '–'))] }));
+  const rows = preview.groups.slice(0, PAGE_ROWS).map((g) => ({ cells: [g.pose, ...g.lines.map((l) => (l ? `${t('where_line')} ${l}` : '–'))] }));
   fillTable(table, [[t('preview_poses'), 'a', 'b', 'c', 'd']], rows);
 }
 

@@ -2,6 +2,7 @@
 // and noise, push it through the same pipeline, and compare true vs recovered values.
 import { simulate } from './pkg/inclinocal.js';
 import { fillTable, num } from './dom.js';
+import { t } from './i18n.js';
 
 const FIELDS = [
   ['sim-poses', 'poses', 'int'],
@@ -37,12 +38,12 @@ export function renderTruth(table, params, report) {
   const m3 = find('M3');
   const m4 = find('M4');
   const rows = [
-    ['δα (about target X), °', params.delta_alpha_deg, m4?.delta_alpha_deg, 'M4'],
-    ['δβ (about target Y), °', params.delta_beta_deg, m4?.delta_beta_deg, 'M4'],
-    ['ψ (heading, about the vertical), °', params.psi_deg, m4?.psi_deg, 'M4'],
-    ['ψ implied by K, °', params.psi_deg, m3?.psi_deg, 'M3'],
-    ['scale error (k − 1), roll', params.scale, m2 ? 1 / m2.k1 - 1 : null, 'M2 (1/k₁ − 1)'],
-    ['scale error (k − 1), pitch', params.scale, m2 ? 1 / m2.k2 - 1 : null, 'M2 (1/k₂ − 1)'],
+    [`δα (${t('sim_about_x')}), °`, params.delta_alpha_deg, m4?.delta_alpha_deg, 'M4'],
+    [`δβ (${t('sim_about_y')}), °`, params.delta_beta_deg, m4?.delta_beta_deg, 'M4'],
+    [`ψ (${t('sim_about_z')}), °`, params.psi_deg, m4?.psi_deg, 'M4'],
+    [`ψ ${t('sim_from_k')}, °`, params.psi_deg, m3?.psi_deg, 'M3'],
+    [`${t('sim_scale_row')} α`, params.scale, m2 ? 1 / m2.k1 - 1 : null, 'M2 (1/k₁ − 1)'],
+    [`${t('sim_scale_row')} β`, params.scale, m2 ? 1 / m2.k2 - 1 : null, 'M2 (1/k₂ − 1)'],
   ].map(([name, truth, got, from]) => ({ cells: [name, num(truth, 4), num(got, 4), num(got === null || got === undefined ? null : got - truth, 4), from] }));
-  fillTable(table, [['parameter', 'true', 'recovered', 'recovered − true', 'from']], rows);
+  fillTable(table, [[t('sim_parameter'), t('sim_true'), t('sim_recovered'), `${t('sim_recovered')} − ${t('sim_true')}`, t('sim_from')]], rows);
 }

@@ -57,7 +57,7 @@ test('the simulator generates data, calibrates it and shows true vs recovered', 
   assert.equal(await psi.nth(1).textContent(), '2.0000');
   // Points are written with 0.01 mm resolution: the rotation comes back to 1e-3°.
   assert.ok(Math.abs(Number(await psi.nth(3).textContent())) < 1e-3);
-  assert.match(await page.textContent('#example-label'), /Simulated data \(seed 1, 20 poses\)/);
+  assert.match(await page.textContent('#example-label'), /Simulated data, not measured \(seed 1, 20 poses\)/);
   const first = await page.inputValue('#in-points');
   // Same seed, same data.
   await page.click('#sim-run');
