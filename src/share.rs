@@ -29,6 +29,8 @@ pub struct ShareState {
     pub options: TextOptions,
     /// Model shown in the residual table.
     pub model: String,
+    /// Whether the user picked it (else the recommended model is shown).
+    pub model_chosen: bool,
     /// Coefficient set for verify/apply.
     pub coefficients: Option<CoefficientSet>,
     /// Readings to correct (apply mode).

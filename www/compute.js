@@ -34,6 +34,8 @@ function fillModelChoice(app, report) {
     select.replaceChildren(...report.models.map((m) => el('option', { value: m.id, text: m.id })));
     select.dataset.ids = ids;
   }
+  // Until the user picks a model, show the recommended one.
+  if (!app.modelChosen && report.recommended) app.model = report.recommended;
   if (!report.models.some((m) => m.id === app.model) && report.models[0]) app.model = report.models[0].id;
   select.value = app.model;
 }

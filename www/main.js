@@ -14,6 +14,7 @@ const $ = (id) => document.getElementById(id);
 const app = {
   excluded: new Set(),
   model: 'M2',
+  modelChosen: false,
   lang: 'en',
   last: null,
   lastFit: null,
@@ -133,6 +134,7 @@ function wire() {
   for (const r of document.querySelectorAll('input[name=mode]')) r.addEventListener('change', schedule);
   $('model-choice').addEventListener('change', () => {
     app.model = $('model-choice').value;
+    app.modelChosen = true;
     if (app.last) renderReport(app, app.last);
     save(readState(app));
   });

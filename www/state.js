@@ -66,6 +66,7 @@ export function readState(app) {
     references: $('in-references').value,
     options: readOptions(app.excluded),
     model: app.model,
+    model_chosen: app.modelChosen,
     coefficients,
     apply_text: $('in-apply').value,
     lang: app.lang,
@@ -100,6 +101,7 @@ export function applyState(app, s) {
   if (s.apply_unit) setSelect('apply-unit', s.apply_unit);
   app.excluded = new Set(o.excluded ?? []);
   app.model = s.model || 'M2';
+  app.modelChosen = Boolean(s.model_chosen);
   const mode = document.querySelector(`input[name=mode][value="${['fit', 'verify', 'apply'].includes(s.mode) ? s.mode : 'fit'}"]`);
   if (mode) mode.checked = true;
 }
