@@ -20,7 +20,10 @@ pub enum FrameError {
 impl std::fmt::Display for FrameError {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
-            FrameError::NotFinite => write!(f, "a reflector coordinate is not a finite number"),
+            FrameError::NotFinite => write!(
+                f,
+                "a reflector coordinate is not a finite number (or too large to compute with)"
+            ),
             FrameError::Coincident(p, q) => {
                 write!(f, "reflectors {p} and {q} coincide: no frame can be built")
             }
@@ -69,7 +72,12 @@ pub fn three_point_frame(
         return Err(FrameError::Collinear);
     }
     let y = n.normalize();
-    Ok(matrix_from_axes(x, y))
+    let r = matrix_from_axes(x, y);
+    // Coordinates near f64's range overflow in the products: refuse rather than NaN.
+    if r.iter().any(|v| !v.is_finite()) {
+        return Err(FrameError::NotFinite);
+    }
+    Ok(r)
 }
 
 /// Four-point least-squares frame: ŷ is the normal of the best-fit plane of a, b, c, d
@@ -119,7 +127,11 @@ pub fn four_point_frame_from(
     if x_in_plane.norm() < MIN_SEPARATION_M {
         return Err(FrameError::Collinear);
     }
-    Ok(matrix_from_axes(x_in_plane.normalize(), y.normalize()))
+    let r = matrix_from_axes(x_in_plane.normalize(), y.normalize());
+    if r.iter().any(|v| !v.is_finite()) {
+        return Err(FrameError::NotFinite);
+    }
+    Ok(r)
 }
 
 /// Unit eigenvector of the smallest eigenvalue of a symmetric 3×3 matrix, in closed

@@ -70,12 +70,13 @@ pub fn attitude_sigma_in_frame(
 ) -> Option<AttitudeSigma> {
     let [a, b, c] = pts;
     let (ab, ac) = (b - a, c - a);
-    let (l_ab, n) = (ab.norm(), ac.cross(&ab));
-    let n_norm = n.norm();
-    let x = ab / l_ab;
-    let y = n / n_norm;
-    let z = x.cross(&y);
-    debug_assert!((r[(1, 2)] - y.z).abs() < 1e-9);
+    let (l_ab, n_norm) = (ab.norm(), ac.cross(&ab).norm());
+    // The frame's rows are x̂, ŷ, ẑ (eq. 7).
+    let row = |i: usize| Vector3::new(r[(i, 0)], r[(i, 1)], r[(i, 2)]);
+    let (x, y, z) = (row(0), row(1), row(2));
+    if !(l_ab.is_finite() && n_norm.is_finite()) || l_ab <= 0.0 || n_norm <= 0.0 {
+        return None;
+    }
     let (r13, r33, r21, r22) = (x.z, z.z, y.x, y.y);
     let cos_alpha = (1.0 - y.z * y.z).max(0.0).sqrt();
     let (db_den, dg_den) = (r13 * r13 + r33 * r33, r21 * r21 + r22 * r22);
