@@ -64,7 +64,8 @@ export function renderReport(app, report) {
   }
   const withRefl = report.poses.filter((p) => p.reference?.azimuth_deg !== null && p.reference?.azimuth_deg !== undefined).length;
   $('print-summary').textContent = `${report.poses.length} poses (${report.used_count} used; ${withRefl} from reflectors, ${report.poses.length - withRefl} from angles), `
-    + `frame ${report.frame}, tolerance ${report.tolerance_deg}°, recommended ${report.recommended ?? '–'}: ${report.recommendation ?? ''}`;
+    + `frame ${report.frame}, tolerance ${report.tolerance_deg}°, units: readings ${app.preview?.reading_unit ?? '–'} (${app.preview?.reading_columns?.join(', ') ?? ''}), references ${app.preview?.reference_unit ?? '–'}; `
+    + `recommended ${report.recommended ?? '–'}: ${report.recommendation ?? ''}`;
   const verdict = $('verify-verdict');
   const m = report.models[0];
   verdict.textContent = m ? `${t(m.pass ? 'verify_pass' : 'verify_fail')} (${report.tolerance_deg}°)` : '';
@@ -94,6 +95,7 @@ export function compute(app) {
       parsed = calibrateText(textInput(app));
     }
     renderPreview($('preview-summary'), $('preview'), parsed.preview);
+    app.preview = parsed.preview;
     const { report } = parsed;
     report.problems = [...parsed.problems, ...report.problems];
     if (mode === 'fit') app.lastFit = report;

@@ -78,7 +78,9 @@ test('a link made in one page gives the identical report in a fresh browser cont
   await page.click('input[data-pose="3"]');
   await page.selectOption('#model-choice', 'M3');
   await page.fill('#opt-tolerance', '0.05');
-  await page.waitForFunction(() => document.querySelector('#residuals').dataset.model === 'M3');
+  await page.waitForFunction(() => document.querySelector('#residuals').dataset.model === 'M3'
+    && document.querySelector('#residuals tfoot').textContent.includes('0.05°')
+    && !document.querySelector('input[data-pose="3"]').checked);
   const before = await residualText(page);
   const params = await page.textContent('#parameters');
   await page.click('#copy-link');
