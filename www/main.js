@@ -44,8 +44,17 @@ function refresh() {
   $('undo').disabled = !canUndo();
 }
 
+/** Inputs above this many characters recompute after a pause instead of every frame. */
+const LARGE_INPUT_CHARS = 200_000;
 let pending = false;
+let pauseTimer = null;
 function schedule() {
+  const size = $('in-points').value.length + $('in-readings').value.length + $('in-references').value.length;
+  if (size > LARGE_INPUT_CHARS) {
+    clearTimeout(pauseTimer);
+    pauseTimer = setTimeout(refresh, 400);
+    return;
+  }
   if (pending) return;
   pending = true;
   requestAnimationFrame(() => {
