@@ -32,6 +32,17 @@ struct Evaluated {
     problems: Vec<Problem>,
 }
 
+impl Evaluated {
+    fn columns(&self) -> model_report::PoseColumns<'_> {
+        model_report::PoseColumns {
+            obs: &self.obs,
+            used: &self.used,
+            ids: &self.ids,
+            tolerance_deg: self.cfg.tolerance_deg,
+        }
+    }
+}
+
 fn evaluate(dataset: &Dataset) -> Evaluated {
     let mut problems = Vec::new();
     let cfg = settings::resolve(&dataset.settings, &mut problems);
@@ -123,7 +134,7 @@ pub fn calibrate(dataset: &Dataset) -> Report {
     let mut models: Vec<ModelReport> = ModelId::ALL
         .iter()
         .map(|&id| {
-            let m = model_report::model_report(id, &e.obs, &e.used, &e.ids, e.cfg.tolerance_deg);
+            let m = model_report::model_report(id, &e.columns());
             with_gof(m, &e.poses, e.cfg.inclinometer_sigma_deg)
         })
         .collect();
@@ -166,7 +177,7 @@ pub fn verify(dataset: &Dataset, set: &CoefficientSet) -> Report {
     let mut e = evaluate(dataset);
     let models = match set.coefficients() {
         Ok(c) => {
-            let m = model_report::given_report(&c, &e.obs, &e.used, &e.ids, e.cfg.tolerance_deg);
+            let m = model_report::given_report(&c, &e.columns());
             vec![with_gof(m, &e.poses, e.cfg.inclinometer_sigma_deg)]
         }
         Err(msg) => {

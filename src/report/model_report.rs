@@ -93,29 +93,24 @@ fn flags(
     out
 }
 
+/// The evaluated poses every model is reported over (one entry per pose).
+pub struct PoseColumns<'a> {
+    pub obs: &'a [Option<Obs>],
+    pub used: &'a [bool],
+    pub ids: &'a [String],
+    pub tolerance_deg: f64,
+}
+
 /// Fits `id` to the used observations and reports it over all poses.
-pub fn model_report(
-    id: ModelId,
-    obs: &[Option<Obs>],
-    used: &[bool],
-    ids: &[String],
-    tolerance_deg: f64,
-) -> ModelReport {
+pub fn model_report(id: ModelId, poses: &PoseColumns) -> ModelReport {
+    let PoseColumns { obs, used, .. } = *poses;
     let used_obs: Vec<Obs> = obs
         .iter()
         .zip(used)
         .filter_map(|(o, u)| if *u { *o } else { None })
         .collect();
     match fit_model(id, &used_obs) {
-        Ok(fit) => report_coefficients(
-            id,
-            Some(&fit),
-            &fit.coefficients,
-            obs,
-            used,
-            ids,
-            tolerance_deg,
-        ),
+        Ok(fit) => report_coefficients(id, Some(&fit), &fit.coefficients, poses),
         Err(msg) => ModelReport {
             notes: vec![msg],
             ..empty(id, obs.len())
@@ -124,14 +119,8 @@ pub fn model_report(
 }
 
 /// Reports given coefficients (no fit): leave-one-out residuals equal the residuals.
-pub fn given_report(
-    c: &Coefficients,
-    obs: &[Option<Obs>],
-    used: &[bool],
-    ids: &[String],
-    tolerance_deg: f64,
-) -> ModelReport {
-    let mut m = report_coefficients(c.model(), None, c, obs, used, ids, tolerance_deg);
+pub fn given_report(c: &Coefficients, poses: &PoseColumns) -> ModelReport {
+    let mut m = report_coefficients(c.model(), None, c, poses);
     m.parameters = Some(parameters_of(c));
     m.parameter_count = 0;
     m
@@ -170,11 +159,14 @@ fn report_coefficients(
     id: ModelId,
     fit: Option<&ModelFit>,
     c: &Coefficients,
-    obs: &[Option<Obs>],
-    used: &[bool],
-    ids: &[String],
-    tolerance_deg: f64,
+    poses: &PoseColumns,
 ) -> ModelReport {
+    let PoseColumns {
+        obs,
+        used,
+        ids,
+        tolerance_deg,
+    } = *poses;
     let used_idx: Vec<usize> = (0..obs.len()).filter(|&i| used[i]).collect();
     let corrector = c.corrector();
     let corrected_rad: Vec<Option<(f64, f64)>> = obs

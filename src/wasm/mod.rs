@@ -22,14 +22,19 @@ mod read;
 pub use bench::bench_calibrate;
 use read::{coefficient_set_from_js, dataset_from_js, is_absent, text_input_from_js, to_js};
 
+/// The problems met while reading the JS value, then the core's.
+fn read_first(mut read: Vec<Problem>, mut core: Vec<Problem>) -> Vec<Problem> {
+    read.append(&mut core);
+    read
+}
+
 /// `calibrate(dataset) -> report`: fits every model and reports residuals per pose.
 #[wasm_bindgen]
 pub fn calibrate(dataset: JsValue) -> Result<JsValue, JsError> {
     let mut problems = Vec::new();
     let ds = dataset_from_js(&dataset, &mut problems);
     let mut report = core_calibrate(&ds);
-    problems.append(&mut report.problems);
-    report.problems = problems;
+    report.problems = read_first(problems, report.problems);
     to_js(&report)
 }
 
@@ -190,8 +195,7 @@ pub fn verify(dataset: JsValue, coefficients: JsValue) -> Result<JsValue, JsErro
         Ok(set) => core_verify(&ds, &set),
         Err(p) => crate::report::without_models(&ds, p),
     };
-    problems.append(&mut report.problems);
-    report.problems = problems;
+    report.problems = read_first(problems, report.problems);
     to_js(&report)
 }
 
@@ -250,8 +254,7 @@ pub fn correct(
         problems.push(Problem::new("readings must be an array or a text").input("readings"));
     }
     let mut out = core_correct(&set, &list);
-    problems.append(&mut out.problems);
-    out.problems = problems;
+    out.problems = read_first(problems, out.problems);
     to_js(&out)
 }
 
