@@ -6,21 +6,18 @@ use crate::inclinometer::angles_from_tilts;
 use crate::input::units::AngleUnit;
 use crate::input::{ReadingKind, INPUT_READINGS};
 use crate::problem::Problem;
-use serde::{Deserialize, Serialize};
 
 /// One reading to correct.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct ReadingIn {
     /// Optional label, echoed back.
-    #[serde(default)]
     pub id: Option<String>,
-    #[serde(flatten)]
     pub reading: Reading,
 }
 
 /// One corrected reading, degrees; `null` angles with a `problem` when it cannot be
 /// corrected.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct CorrectedOut {
     pub id: Option<String>,
     /// The reading as angles α′, β′.
@@ -31,7 +28,7 @@ pub struct CorrectedOut {
 }
 
 /// Everything `correct` returns.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct Corrected {
     pub model: Option<String>,
     pub corrected: Vec<CorrectedOut>,

@@ -3,8 +3,8 @@
 
 use crate::input::units::AngleUnit;
 use crate::models::{psi_from_k, Coefficients, ModelId};
+use crate::text::fixed;
 use nalgebra::{Matrix2, Vector2};
-use serde::{Deserialize, Serialize};
 
 /// The value of the `format` field.
 pub const FORMAT: &str = "inclinocal-coefficients";
@@ -13,33 +13,22 @@ pub const VERSION: u32 = 1;
 
 /// Model parameters in `angle_unit` (k and K dimensionless). Only those of the model
 /// are present.
-#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
-#[serde(default)]
+#[derive(Debug, Clone, Default, PartialEq)]
 #[allow(non_snake_case)]
 pub struct SetParameters {
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub b1: Option<f64>,
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub b2: Option<f64>,
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub k1: Option<f64>,
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub k2: Option<f64>,
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub K: Option<[[f64; 2]; 2]>,
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub b: Option<[f64; 2]>,
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub delta_alpha: Option<f64>,
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub delta_beta: Option<f64>,
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub psi: Option<f64>,
 }
 
 /// Fit statistics stored with the coefficients (degrees).
-#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
-#[serde(default)]
+#[derive(Debug, Clone, Default, PartialEq)]
 pub struct FitSummary {
     pub poses: usize,
     pub rms_deg: Option<[f64; 2]>,
@@ -51,8 +40,7 @@ pub struct FitSummary {
 }
 
 /// Free-text identifiers of the instruments and the job.
-#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
-#[serde(default)]
+#[derive(Debug, Clone, Default, PartialEq)]
 pub struct Instruments {
     pub inclinometer: String,
     pub total_station: String,
@@ -62,7 +50,7 @@ pub struct Instruments {
 }
 
 /// The file.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct CoefficientSet {
     /// Always `"inclinocal-coefficients"`.
     pub format: String,
@@ -71,17 +59,12 @@ pub struct CoefficientSet {
     /// `"M0"` … `"M4"`.
     pub model: String,
     /// Unit of the angular parameters; `deg` when absent.
-    #[serde(default)]
     pub angle_unit: AngleUnit,
     pub parameters: SetParameters,
-    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub tolerance_deg: Option<f64>,
-    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub fit: Option<FitSummary>,
     /// ISO 8601 date-time of the fit.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub created: Option<String>,
-    #[serde(default)]
     pub instruments: Instruments,
 }
 
@@ -207,8 +190,8 @@ impl CoefficientSet {
 /// The coefficients in words, angles in degrees: `k1 1.005962, b1 0.689335°, …`.
 pub fn describe(c: &Coefficients) -> String {
     let p = CoefficientSet::from_coefficients(c).parameters;
-    let angle = |name: &str, v: Option<f64>| v.map(|v| format!("{name} {v:.6}°"));
-    let plain = |name: &str, v: Option<f64>| v.map(|v| format!("{name} {v:.6}"));
+    let angle = |name: &str, v: Option<f64>| v.map(|v| format!("{name} {}°", fixed(v, 6)));
+    let plain = |name: &str, v: Option<f64>| v.map(|v| format!("{name} {}", fixed(v, 6)));
     [
         angle("δα", p.delta_alpha),
         angle("δβ", p.delta_beta),
@@ -219,11 +202,14 @@ pub fn describe(c: &Coefficients) -> String {
         angle("b2", p.b2),
         p.K.map(|k| {
             format!(
-                "K [[{:.6}, {:.6}], [{:.6}, {:.6}]]",
-                k[0][0], k[0][1], k[1][0], k[1][1]
+                "K [[{}, {}], [{}, {}]]",
+                fixed(k[0][0], 6),
+                fixed(k[0][1], 6),
+                fixed(k[1][0], 6),
+                fixed(k[1][1], 6)
             )
         }),
-        p.b.map(|b| format!("b [{:.6}°, {:.6}°]", b[0], b[1])),
+        p.b.map(|b| format!("b [{}°, {}°]", fixed(b[0], 6), fixed(b[1], 6))),
     ]
     .into_iter()
     .flatten()

@@ -3,43 +3,33 @@
 //! This is the JS API's `dataset` object. Coordinates are `[E, N, H]` in metres
 //! (engineering frame X, Y, Z: right-handed, Z up); angles in degrees.
 
-use serde::{Deserialize, Deserializer, Serialize};
-
 /// A full data set.
-#[derive(Debug, Clone, Default, Serialize, Deserialize, PartialEq)]
+#[derive(Debug, Clone, Default, PartialEq)]
 pub struct Dataset {
     /// The poses, in the order the report lists them.
     pub poses: Vec<PoseInput>,
     /// Tolerances, frame and accuracies (flat beside `poses` in the JS object).
-    #[serde(flatten)]
     pub settings: Settings,
 }
 
 /// Data-set-wide settings. Every field is optional; defaults as documented.
-#[derive(Debug, Clone, Default, Serialize, Deserialize, PartialEq)]
-#[serde(default)]
+#[derive(Debug, Clone, Default, PartialEq)]
 pub struct Settings {
     /// Pass/fail tolerance on max |residual|, degrees, > 0; default 0.02°.
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub tolerance_deg: Option<f64>,
     /// Which frame turns reflectors into the reference: `"three_point"` (default) or
     /// `"four_point"` (least-squares plane of a, b, c, d).
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub frame: Option<FrameKind>,
     /// Total-station accuracy, for the reference uncertainty; defaults as documented
     /// on [`SurveyAccuracy`].
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub survey: Option<SurveyAccuracy>,
     /// 1σ of each inclinometer reading, degrees, ≥ 0; default 0.005°.
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub inclinometer_sigma_deg: Option<f64>,
     /// 1σ of reference angles given directly (not from reflectors), degrees, ≥ 0;
     /// default 0 (unknown).
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub reference_sigma_deg: Option<f64>,
     /// Rigid-target tolerance on pairwise reflector distances, millimetres, > 0;
     /// default 2.
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub rigid_tolerance_mm: Option<f64>,
 }
 
@@ -54,8 +44,7 @@ pub const SETTINGS_FIELDS: [&str; 6] = [
 ];
 
 /// Accuracy of the total station that measured the reflectors.
-#[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq)]
-#[serde(default)]
+#[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SurveyAccuracy {
     /// Angle σ, arc seconds, ≥ 0 (the paper's Leica TS12: 2″).
     pub angle_sigma_arcsec: f64,
@@ -67,10 +56,8 @@ pub struct SurveyAccuracy {
     /// line of sight is then the screen normal).
     pub distance_m: f64,
     /// Station position `[E, N, H]`, metres.
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub station_enh: Option<[f64; 3]>,
     /// Isotropic σ per coordinate, millimetres: replaces the angle/distance model.
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub point_sigma_mm: Option<f64>,
 }
 
@@ -113,8 +100,7 @@ impl SurveyAccuracy {
 }
 
 /// Reference frame construction.
-#[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq, Eq, Default)]
-#[serde(rename_all = "snake_case")]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum FrameKind {
     /// `x̂ = unit(b − a)`, `ŷ = unit((c − a) × (b − a))`, `ẑ = x̂ × ŷ`.
     #[default]
@@ -124,29 +110,24 @@ pub enum FrameKind {
 }
 
 /// One pose of the test frame.
-#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct PoseInput {
     /// Pose identifier (a string; numbers are accepted and turned into strings).
-    #[serde(deserialize_with = "id_from_string_or_number")]
     pub id: String,
     /// Reflector coordinates `[E, N, H]` in metres.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub reflectors: Option<Reflectors>,
     /// Reference angles given directly (instead of reflectors), degrees.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub reference: Option<ReferenceAngles>,
     /// The inclinometer reading.
     pub inclinometer: Reading,
     /// Left out of every fit when true.
-    #[serde(default, skip_serializing_if = "std::ops::Not::not")]
     pub excluded: bool,
     /// Spread of repeated readings when `inclinometer` is their mean.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub reading_stats: Option<ReadingStats>,
 }
 
 /// Statistics of the samples averaged into one reading (both columns, degrees).
-#[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ReadingStats {
     /// Samples kept.
     pub count: usize,
@@ -155,22 +136,20 @@ pub struct ReadingStats {
     /// Standard error of the mean per column, degrees.
     pub se_deg: [f64; 2],
     /// Samples rejected by the outlier rule.
-    #[serde(default)]
     pub rejected: usize,
 }
 
 /// Reflectors a, b, c (and optionally d) on the front screen, `[E, N, H]` in metres.
-#[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Reflectors {
     pub a: [f64; 3],
     pub b: [f64; 3],
     pub c: [f64; 3],
-    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub d: Option<[f64; 3]>,
 }
 
 /// Reference roll α and pitch β in degrees.
-#[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ReferenceAngles {
     /// α, roll about the target X axis, degrees, |α| < 90.
     pub roll_deg: f64,
@@ -179,25 +158,11 @@ pub struct ReferenceAngles {
 }
 
 /// An inclinometer reading, either as angles α′, β′ or as raw axis tilts θx, θy.
-#[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq)]
-#[serde(untagged)]
+#[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Reading {
     /// α′ (roll) and β′ (pitch) in degrees, already in the paper's decomposition.
     Angles { roll_deg: f64, pitch_deg: f64 },
     /// Raw tilts of the sensitive axes against the horizontal, degrees, |θ| < 90:
     /// `α′ = θy`, `β′ = −asin(sin θx / cos θy)`.
     Tilts { tilt_x_deg: f64, tilt_y_deg: f64 },
-}
-
-fn id_from_string_or_number<'de, D: Deserializer<'de>>(d: D) -> Result<String, D::Error> {
-    #[derive(Deserialize)]
-    #[serde(untagged)]
-    enum Id {
-        S(String),
-        N(f64),
-    }
-    Ok(match Id::deserialize(d)? {
-        Id::S(s) => s,
-        Id::N(n) => format!("{n}"),
-    })
 }

@@ -38,12 +38,14 @@ pub mod examples;
 pub mod geometry;
 pub mod inclinometer;
 pub mod input;
+pub mod json;
 pub mod models;
 pub mod problem;
 pub mod quality;
 pub mod report;
 pub mod share;
 pub mod synth;
+pub mod text;
 
 #[cfg(target_arch = "wasm32")]
 pub mod wasm;

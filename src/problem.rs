@@ -1,21 +1,15 @@
 //! Problems found in the input, returned as data (never as a panic or an exception).
 
-use serde::Serialize;
-
 /// One problem, naming where it was found as precisely as possible.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct Problem {
     /// Which input: `"points"`, `"readings"`, `"references"`, `"dataset"`, `"options"`.
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub input: Option<String>,
     /// 1-based line number in that input.
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub line: Option<usize>,
     /// Pose id.
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub pose: Option<String>,
     /// Field or column.
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub field: Option<String>,
     /// What is wrong, for a person to read.
     pub message: String,

@@ -6,7 +6,6 @@
 
 use crate::coefficient_set::CoefficientSet;
 use crate::input::TextOptions;
-use serde::{Deserialize, Serialize};
 
 /// Current state version.
 pub const STATE_VERSION: u32 = 1;
@@ -16,8 +15,7 @@ pub const MAX_TEXT_CHARS: usize = 2_000_000;
 pub const MAX_EXCLUDED: usize = 100_000;
 
 /// The page state.
-#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
-#[serde(default)]
+#[derive(Debug, Clone, Default, PartialEq)]
 pub struct ShareState {
     /// State version, 1.
     pub v: u32,

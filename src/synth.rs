@@ -13,12 +13,11 @@
 
 use crate::geometry::{matrix_from_attitude, rot_x, rot_y, rot_z, up_from_roll_pitch, Attitude};
 use crate::inclinometer::angles_from_tilts;
+use crate::text::fixed;
 use nalgebra::Vector3;
-use serde::{Deserialize, Serialize};
 
 /// Generator settings.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(default)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct SynthParams {
     /// Number of poses, 1–200 000.
     pub poses: usize,
@@ -74,7 +73,7 @@ impl Default for SynthParams {
 }
 
 /// One generated pose, with its true values.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct SynthPose {
     pub id: String,
     /// True attitude, degrees.
@@ -88,7 +87,7 @@ pub struct SynthPose {
 }
 
 /// Generated data, also as pasteable texts.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct SynthData {
     pub poses: Vec<SynthPose>,
     /// `id E N H` lines, tab separated, ids `1a 1b 1c (1d)`.
@@ -200,8 +199,11 @@ pub fn generate(p: &SynthParams) -> Result<SynthData, String> {
                 *v += rng.normal() * p.point_sigma_mm / 1000.0;
             }
             out.points_text.push_str(&format!(
-                "{id}{}\t{:.5}\t{:.5}\t{:.5}\n",
-                letters[k], pn.x, pn.y, pn.z
+                "{id}{}\t{}\t{}\t{}\n",
+                letters[k],
+                fixed(pn.x, 5),
+                fixed(pn.y, 5),
+                fixed(pn.z, 5)
             ));
             points.push([pn.x, pn.y, pn.z]);
         }
@@ -217,8 +219,11 @@ pub fn generate(p: &SynthParams) -> Result<SynthData, String> {
             let (a, b) = angles_from_tilts(tilts[0], tilts[1]).map_err(|e| e.to_string())?;
             [a.to_degrees(), b.to_degrees()]
         };
-        out.readings_text
-            .push_str(&format!("{id}\t{:.6}\t{:.6}\n", reading[0], reading[1]));
+        out.readings_text.push_str(&format!(
+            "{id}\t{}\t{}\n",
+            fixed(reading[0], 6),
+            fixed(reading[1], 6)
+        ));
         out.poses.push(SynthPose {
             id,
             roll_deg: att.roll_rad.to_degrees(),

@@ -6,11 +6,10 @@ use super::table::Separator;
 use super::{ReadingKind, TextInput, INPUT_READINGS, INPUT_REFERENCES};
 use crate::dataset::{Dataset, PoseInput, Reading, ReadingStats, ReferenceAngles, Reflectors};
 use crate::problem::Problem;
-use serde::Serialize;
 use std::collections::{HashMap, HashSet};
 
 /// How the texts were read, for the preview shown before trusting the numbers.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct Preview {
     /// `"table"`, `"gsi8"` or `"gsi16"`.
     pub points_format: &'static str,
@@ -34,7 +33,7 @@ pub struct Preview {
 }
 
 /// One pose of the preview.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct PreviewGroup {
     pub pose: String,
     pub lines: [Option<usize>; 4],

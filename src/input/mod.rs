@@ -4,7 +4,7 @@
 //! optionally, reference angles (`references`). See the README's "Input formats".
 
 pub mod angle_rows;
-mod assemble;
+pub(crate) mod assemble;
 pub mod gsi;
 pub mod points;
 pub mod table;
@@ -13,7 +13,6 @@ pub mod units;
 pub use assemble::{dataset_and_preview, dataset_from_text, Preview, PreviewGroup};
 
 use crate::dataset::Settings;
-use serde::{Deserialize, Serialize};
 use units::AngleUnit;
 
 pub(crate) const INPUT_POINTS: &str = "points";
@@ -21,14 +20,12 @@ pub const INPUT_READINGS: &str = "readings";
 pub(crate) const INPUT_REFERENCES: &str = "references";
 
 /// Column order of the coordinates after the point id.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum ColumnOrder {
     /// Easting, northing, height.
     #[default]
-    #[serde(alias = "enh")]
     ENH,
     /// Northing, easting, height (as some exporters write); mapped to E, N, H.
-    #[serde(alias = "neh")]
     NEH,
 }
 
@@ -51,8 +48,7 @@ impl ColumnOrder {
 }
 
 /// Format of the points text.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
-#[serde(rename_all = "snake_case")]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum PointsFormat {
     /// GSI when the first word looks like a GSI word, else a table.
     #[default]
@@ -64,8 +60,7 @@ pub enum PointsFormat {
 }
 
 /// What the two reading columns hold.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
-#[serde(rename_all = "snake_case")]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum ReadingKind {
     /// α′ (roll) and β′ (pitch), degrees.
     #[default]
@@ -92,8 +87,7 @@ impl ReadingKind {
 }
 
 /// Options of [`dataset_from_text`].
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(default)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct TextOptions {
     /// Coordinate column order.
     pub columns: ColumnOrder,
@@ -108,7 +102,6 @@ pub struct TextOptions {
     /// What the readings' two columns hold.
     pub reading_kind: ReadingKind,
     /// Tolerances, frame and accuracies, passed to the data set.
-    #[serde(flatten)]
     pub settings: Settings,
     /// Pose ids to leave out of the fits.
     pub excluded: Vec<String>,
@@ -130,8 +123,7 @@ impl Default for TextOptions {
 }
 
 /// The texts a user pastes, and the options.
-#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
-#[serde(default)]
+#[derive(Debug, Clone, Default, PartialEq)]
 pub struct TextInput {
     pub points: String,
     pub readings: String,

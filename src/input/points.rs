@@ -33,8 +33,7 @@ impl PosePoints {
 }
 
 /// How the points were grouped.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
-#[serde(rename_all = "snake_case")]
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Grouping {
     ById,
     ByOrder,

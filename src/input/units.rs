@@ -11,11 +11,9 @@
 //! | `arcsec` | arc seconds | `-5158.4` |
 
 use super::table::{parse_number, Separator};
-use serde::{Deserialize, Serialize};
 
 /// An angle unit.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
-#[serde(rename_all = "snake_case")]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum AngleUnit {
     #[default]
     Deg,

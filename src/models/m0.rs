@@ -4,10 +4,9 @@ use super::axis::{axis_fit, pair_loo, pair_studentized};
 use super::stats::{deg, opt_deg};
 use super::{Coefficients, ModelFit, Obs, Parameters};
 use nalgebra::SVector;
-use serde::Serialize;
 
 /// M0 parameters, degrees.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct M0Params {
     pub b1_deg: f64,
     pub b2_deg: f64,

@@ -11,10 +11,9 @@ use super::stats::{deg, opt_deg};
 use super::{fit_error_message, Coefficients, ModelFit, Obs, Parameters};
 use crate::geometry::{rot_x, rot_y};
 use nalgebra::SVector;
-use serde::Serialize;
 
 /// M1 parameters: δα, δβ in degrees, δ of eq. 11 and the exact `Ry(δβ)·Rx(δα)` of eq. 10.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct M1Params {
     pub delta_alpha_deg: f64,
     pub delta_beta_deg: f64,

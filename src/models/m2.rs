@@ -4,10 +4,9 @@ use super::axis::{axis_fit, pair_loo, pair_studentized};
 use super::stats::{deg, opt_deg};
 use super::{Coefficients, ModelFit, Obs, Parameters};
 use nalgebra::SVector;
-use serde::Serialize;
 
 /// M2 parameters; k dimensionless, b in degrees, with standard errors and R².
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct M2Params {
     pub k1: f64,
     pub b1_deg: f64,

@@ -6,10 +6,9 @@ use super::axis::{axis_fit, pair_loo, pair_studentized};
 use super::stats::{deg, opt_deg};
 use super::{psi_from_k, Coefficients, ModelFit, Obs, Parameters};
 use nalgebra::{Matrix2, SVector, Vector2};
-use serde::Serialize;
 
 /// M3 parameters: K dimensionless, b in degrees, with standard errors.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq)]
 #[allow(non_snake_case)]
 pub struct M3Params {
     /// K as rows `[[K₁₁, K₁₂], [K₂₁, K₂₂]]`.
@@ -70,7 +69,8 @@ pub(super) fn fit(obs: &[Obs]) -> Result<ModelFit, String> {
     let mut notes = Vec::new();
     if let Some(r) = reading_correlation(obs).filter(|r| r.abs() > COLLINEAR) {
         notes.push(format!(
-            "M3: the readings α′ and β′ move together across the poses (correlation {r:.3}): K's columns cannot be told apart; tilt the frame about both axes independently"
+            "M3: the readings α′ and β′ move together across the poses (correlation {}): K's columns cannot be told apart; tilt the frame about both axes independently",
+            crate::text::fixed(r, 3)
         ));
     } else if se_k
         .iter()

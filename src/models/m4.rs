@@ -11,13 +11,12 @@ use super::stats::{deg, opt_deg};
 use super::{Coefficients, ModelFit, Obs, Parameters};
 use crate::geometry::{attitude_from_matrix, rot_x, rot_y, rot_z};
 use nalgebra::{Matrix3, Vector3};
-use serde::Serialize;
 
 /// Standard error (degrees) above which ψ is called poorly determined.
 const POORLY_DETERMINED_DEG: f64 = 0.1;
 
 /// M4 parameters in degrees with first-order standard errors.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct M4Params {
     pub delta_alpha_deg: f64,
     pub delta_beta_deg: f64,
@@ -171,7 +170,8 @@ pub(super) fn fit(obs: &[Obs]) -> Result<ModelFit, String> {
         .filter(|s| *s > POORLY_DETERMINED_DEG)
     {
         notes.push(format!(
-            "M4: ψ is poorly determined by these poses (σ ≈ {se_psi:.3}°): tilt the frame about both axes over a wider range"
+            "M4: ψ is poorly determined by these poses (σ ≈ {}°): tilt the frame about both axes over a wider range",
+            crate::text::fixed(se_psi, 3)
         ));
     }
     Ok(ModelFit {

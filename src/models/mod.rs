@@ -19,7 +19,6 @@ pub use coefficients::{psi_from_k, Coefficients, Corrector, ModelId};
 pub use given::parameters_of;
 
 use nalgebra::Vector3;
-use serde::Serialize;
 
 /// One pose in use: reading and reference, radians, and both "up" vectors.
 #[derive(Debug, Clone, Copy)]
@@ -35,8 +34,7 @@ pub struct Obs {
 }
 
 /// Model parameters as shown to users (degrees where angular).
-#[derive(Debug, Clone, PartialEq, Serialize)]
-#[serde(untagged)]
+#[derive(Debug, Clone, PartialEq)]
 pub enum Parameters {
     M0(m0::M0Params),
     M1(m1::M1Params),

@@ -2,13 +2,11 @@
 //! distances are the same in every pose. A pose whose distances stray from the medians
 //! over all poses by more than a tolerance has a mis-sighted reflector.
 
-use serde::Serialize;
-
 /// Pairs of reflector indices (a = 0 … d = 3), in report order.
 pub const PAIRS: [(usize, usize); 6] = [(0, 1), (0, 2), (0, 3), (1, 2), (1, 3), (2, 3)];
 
 /// Result of the check for one pose.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct RigidCheck {
     /// Largest |distance − median| over the pose's pairs, millimetres.
     pub max_deviation_mm: f64,

@@ -2,6 +2,7 @@
 
 use super::types::{Accuracy, ModelReport, PerAngle, PoseReport};
 use crate::quality::rigid::median;
+use crate::text::{fixed, num};
 
 /// Per-pose expected variance (deg²) of roll and pitch residuals: reference σ² +
 /// inclinometer σ², where a pose averaged from repeated readings uses the standard
@@ -75,16 +76,22 @@ pub fn accuracy(poses: &[PoseReport], incl_sigma_deg: f64, tolerance_deg: f64) -
     let measurable = 3.0 * worst <= tolerance_deg;
     let message = match (reference, measurable) {
         (None, _) => format!(
-            "Reference σ unknown (angles given directly); with the inclinometer σ of {incl_sigma_deg}° alone, 3σ = {:.4}° against the tolerance {tolerance_deg}°.",
-            3.0 * worst
+            "Reference σ unknown (angles given directly); with the inclinometer σ of {}° alone, 3σ = {}° against the tolerance {}°.",
+            num(incl_sigma_deg),
+            fixed(3.0 * worst, 4),
+            num(tolerance_deg)
         ),
         (Some(_), true) => format!(
-            "Measurable: the expected noise (reference and inclinometer) is σ ≈ {:.4}° roll, {:.4}° pitch; 3σ fits within the tolerance {tolerance_deg}°.",
-            expected.roll, expected.pitch
+            "Measurable: the expected noise (reference and inclinometer) is σ ≈ {}° roll, {}° pitch; 3σ fits within the tolerance {}°.",
+            fixed(expected.roll, 4),
+            fixed(expected.pitch, 4),
+            num(tolerance_deg)
         ),
         (Some(_), false) => format!(
-            "Not measurable with this reference: the expected noise is σ ≈ {:.4}° roll, {:.4}° pitch, so 3σ exceeds the tolerance {tolerance_deg}°. A pass or fail at this tolerance says little; measure more precisely, or relax the tolerance.",
-            expected.roll, expected.pitch
+            "Not measurable with this reference: the expected noise is σ ≈ {}° roll, {}° pitch, so 3σ exceeds the tolerance {}°. A pass or fail at this tolerance says little; measure more precisely, or relax the tolerance.",
+            fixed(expected.roll, 4),
+            fixed(expected.pitch, 4),
+            num(tolerance_deg)
         ),
     };
     Accuracy {

@@ -205,9 +205,10 @@ fn rigid(dataset: &Dataset, poses: &mut [PoseReport], tol_mm: f64, problems: &mu
                 problems.push(Problem::at_pose(
                     &report.id,
                     format!(
-                        "rigid-target check: distance {} deviates {:.1} mm from its median over all poses (tolerance {tol_mm} mm); reflector {} is probably mis-sighted",
+                        "rigid-target check: distance {} deviates {} mm from its median over all poses (tolerance {} mm); reflector {} is probably mis-sighted",
                         c.worst_pair,
-                        c.max_deviation_mm,
+                        crate::text::fixed(c.max_deviation_mm, 1),
+                        crate::text::num(tol_mm),
                         c.suspect.unwrap_or('?')
                     ),
                 ).field("reflectors"));

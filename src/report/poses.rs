@@ -67,8 +67,9 @@ fn reference_of(pose: &PoseInput, cfg: &Resolved, problems: &mut Vec<String>) ->
             let off_mm = (vec3(&d) - a).dot(&normal).abs() * 1000.0;
             if off_mm > cfg.rigid_tolerance_mm {
                 problems.push(format!(
-                    "reflector d lies {off_mm:.1} mm off the plane of a, b, c (tolerance {} mm): check the reflectors",
-                    cfg.rigid_tolerance_mm
+                    "reflector d lies {} mm off the plane of a, b, c (tolerance {} mm): check the reflectors",
+                    crate::text::fixed(off_mm, 1),
+                    crate::text::num(cfg.rigid_tolerance_mm)
                 ));
             }
         }

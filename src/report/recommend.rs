@@ -1,6 +1,7 @@
 //! Picking a model by honest (leave-one-out) accuracy.
 
 use super::types::ModelReport;
+use crate::text::fixed;
 
 /// Relative margin within which a simpler model is preferred.
 const SIMPLER_MARGIN: f64 = 0.05;
@@ -30,16 +31,17 @@ pub fn recommend(models: &[ModelReport]) -> Option<(&'static str, String)> {
     let best_model = scored.iter().find(|(_, s2)| *s2 == best).map(|(m, _)| m.id);
     let why = if Some(pick.id) == best_model {
         format!(
-            "{} predicts left-out poses best: leave-one-out RMS {:.4}° (roll and pitch combined)",
-            pick.id, s
+            "{} predicts left-out poses best: leave-one-out RMS {}° (roll and pitch combined)",
+            pick.id,
+            fixed(*s, 4)
         )
     } else {
         format!(
-            "{} has fewer parameters and predicts left-out poses within 5 % of the best ({}): leave-one-out RMS {:.4}° vs {:.4}°",
+            "{} has fewer parameters and predicts left-out poses within 5 % of the best ({}): leave-one-out RMS {}° vs {}°",
             pick.id,
             best_model.unwrap_or("?"),
-            s,
-            best
+            fixed(*s, 4),
+            fixed(best, 4)
         )
     };
     Some((pick.id, why))

@@ -35,7 +35,8 @@ fn pick(
         Some(_) => {
             problems.push(
                 Problem::new(format!(
-                    "{field} must be {what}; using the default {default}"
+                    "{field} must be {what}; using the default {}",
+                    crate::text::num(default)
                 ))
                 .input("options")
                 .field(field),

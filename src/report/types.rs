@@ -5,24 +5,23 @@ use crate::dataset::{FrameKind, ReadingStats};
 use crate::models::Parameters;
 use crate::problem::Problem;
 use crate::quality::RigidCheck;
-use serde::Serialize;
 
 /// A roll/pitch pair in degrees.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq)]
 pub struct AnglePair {
     pub roll_deg: f64,
     pub pitch_deg: f64,
 }
 
 /// A per-angle statistic in degrees.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq)]
 pub struct PerAngle {
     pub roll: f64,
     pub pitch: f64,
 }
 
 /// Reference attitude of one pose, degrees.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ReferenceOut {
     /// α, roll about the target X axis.
     pub roll_deg: f64,
@@ -33,7 +32,7 @@ pub struct ReferenceOut {
 }
 
 /// One pose in the report.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct PoseReport {
     pub id: String,
     /// `null` when the reflectors or reference angles are unusable.
@@ -60,7 +59,7 @@ pub struct PoseReport {
 }
 
 /// 1σ of the reference angles, degrees.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SigmaOut {
     pub roll_deg: f64,
     pub pitch_deg: f64,
@@ -68,14 +67,14 @@ pub struct SigmaOut {
 }
 
 /// Raw axis tilts, degrees.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq)]
 pub struct TiltsOut {
     pub tilt_x_deg: f64,
     pub tilt_y_deg: f64,
 }
 
 /// A pose flagged by a model's outlier test.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct Flag {
     /// Index into `report.poses`.
     pub index: usize,
@@ -89,7 +88,7 @@ pub struct Flag {
 }
 
 /// One compensation model in the report.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct ModelReport {
     /// `"M0"` … `"M4"`.
     pub id: &'static str,
@@ -132,7 +131,7 @@ pub struct ModelReport {
 }
 
 /// The whole report.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct Report {
     pub poses: Vec<PoseReport>,
     pub models: Vec<ModelReport>,
@@ -152,7 +151,7 @@ pub struct Report {
 }
 
 /// The noise budget against the tolerance.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct Accuracy {
     /// Median reference σ over the used poses, degrees (`null` when unknown).
     pub reference_sigma_deg: Option<PerAngle>,

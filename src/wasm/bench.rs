@@ -1,8 +1,8 @@
 //! `benchCalibrate`: the whole report timed inside wasm, for `./scripts/bench`.
 
 use super::read::to_js;
+use crate::json::{ToJson, Writer};
 use crate::synth::{generate, SynthParams};
-use serde::Serialize;
 use wasm_bindgen::prelude::*;
 
 #[wasm_bindgen]
@@ -11,12 +11,22 @@ extern "C" {
     fn performance_now() -> f64;
 }
 
-#[derive(Serialize)]
 struct BenchResult {
     poses: usize,
     runs: usize,
     median_ms: f64,
     min_ms: f64,
+}
+
+impl ToJson for BenchResult {
+    fn write_json(&self, w: &mut Writer) {
+        w.object(|o| {
+            o.field("poses", &self.poses)
+                .field("runs", &self.runs)
+                .field("median_ms", &self.median_ms)
+                .field("min_ms", &self.min_ms);
+        });
+    }
 }
 
 /// `benchCalibrate(poses, runs) -> { poses, runs, median_ms, min_ms }`: times the whole

@@ -7,20 +7,21 @@ use crate::dataset::{Dataset, Settings, SurveyAccuracy};
 use crate::examples;
 use crate::input::units::AngleUnit;
 use crate::input::{dataset_and_preview, Preview, ReadingKind, TextOptions};
+use crate::json::{FromJson, ToJson, Value, Writer};
 use crate::problem::Problem;
 use crate::report::calibrate as core_calibrate;
 use crate::report::verify as core_verify;
 use crate::share::{validate_state, ShareState};
 use crate::synth::{generate, SynthParams};
-use js_sys::Array;
-use serde::Serialize;
 use wasm_bindgen::prelude::*;
 
 mod bench;
 mod read;
 
 pub use bench::bench_calibrate;
-use read::{coefficient_set_from_js, dataset_from_js, is_absent, text_input_from_js, to_js};
+use read::{
+    coefficient_set_from_js, dataset_from_js, is_absent, text_input_from_js, to_js, to_value,
+};
 
 /// The problems met while reading the JS value, then the core's.
 fn read_first(mut read: Vec<Problem>, mut core: Vec<Problem>) -> Vec<Problem> {
@@ -38,11 +39,20 @@ pub fn calibrate(dataset: JsValue) -> Result<JsValue, JsError> {
     to_js(&report)
 }
 
-#[derive(Serialize)]
 struct ParsedText {
     dataset: Dataset,
     problems: Vec<Problem>,
     preview: Option<Preview>,
+}
+
+impl ToJson for ParsedText {
+    fn write_json(&self, w: &mut Writer) {
+        w.object(|o| {
+            o.field("dataset", &self.dataset)
+                .field("problems", &self.problems)
+                .field("preview", &self.preview);
+        });
+    }
 }
 
 /// `datasetFromText({ points, readings, references, options }) -> { dataset, problems }`.
@@ -59,11 +69,20 @@ pub fn dataset_from_text_js(input: JsValue) -> Result<JsValue, JsError> {
     })
 }
 
-#[derive(Serialize)]
 struct TextReport {
     problems: Vec<Problem>,
     preview: Preview,
     report: crate::report::Report,
+}
+
+impl ToJson for TextReport {
+    fn write_json(&self, w: &mut Writer) {
+        w.object(|o| {
+            o.field("problems", &self.problems)
+                .field("preview", &self.preview)
+                .field("report", &self.report);
+        });
+    }
 }
 
 /// `calibrateText({ points, readings, references, options }) -> { problems, preview,
@@ -92,7 +111,7 @@ pub fn verify_text(input: JsValue, coefficients: JsValue) -> Result<JsValue, JsE
     let text = text_input_from_js(&input, &mut problems);
     let (dataset, mut more, preview) = dataset_and_preview(&text);
     problems.append(&mut more);
-    let report = match coefficient_set_from_js(coefficients) {
+    let report = match coefficient_set_from_js(&coefficients) {
         Ok(set) => core_verify(&dataset, &set),
         Err(p) => crate::report::without_models(&dataset, p),
     };
@@ -103,7 +122,6 @@ pub fn verify_text(input: JsValue, coefficients: JsValue) -> Result<JsValue, JsE
     })
 }
 
-#[derive(Serialize)]
 struct Example {
     name: &'static str,
     label: &'static str,
@@ -111,6 +129,19 @@ struct Example {
     readings: String,
     references: String,
     options: TextOptions,
+}
+
+impl ToJson for Example {
+    fn write_json(&self, w: &mut Writer) {
+        w.object(|o| {
+            o.field("name", self.name)
+                .field("label", self.label)
+                .field("points", &self.points)
+                .field("readings", &self.readings)
+                .field("references", &self.references)
+                .field("options", &self.options);
+        });
+    }
 }
 
 /// `example(name)`: the embedded examples as pasteable texts; names `"paper-table2"`
@@ -158,10 +189,18 @@ pub fn example(name: &str) -> Result<JsValue, JsError> {
     to_js(&ex)
 }
 
-#[derive(Serialize)]
 struct Simulated {
     data: Option<crate::synth::SynthData>,
     problems: Vec<Problem>,
+}
+
+impl ToJson for Simulated {
+    fn write_json(&self, w: &mut Writer) {
+        w.object(|o| {
+            o.field("data", &self.data)
+                .field("problems", &self.problems);
+        });
+    }
 }
 
 /// `simulate(params) -> { data, problems }`: the generator (see `synth`).
@@ -170,7 +209,9 @@ pub fn simulate(params: JsValue) -> Result<JsValue, JsError> {
     let parsed = if is_absent(&params) {
         Ok(SynthParams::default())
     } else {
-        serde_wasm_bindgen::from_value::<SynthParams>(params).map_err(|e| e.to_string())
+        to_value(&params, "simulator")
+            .map_err(|p| p.message)
+            .and_then(|v| SynthParams::from_json(&v))
     };
     let out = match parsed.and_then(|p| generate(&p)) {
         Ok(d) => Simulated {
@@ -191,7 +232,7 @@ pub fn simulate(params: JsValue) -> Result<JsValue, JsError> {
 pub fn verify(dataset: JsValue, coefficients: JsValue) -> Result<JsValue, JsError> {
     let mut problems = Vec::new();
     let ds = dataset_from_js(&dataset, &mut problems);
-    let mut report = match coefficient_set_from_js(coefficients) {
+    let mut report = match coefficient_set_from_js(&coefficients) {
         Ok(set) => core_verify(&ds, &set),
         Err(p) => crate::report::without_models(&ds, p),
     };
@@ -199,11 +240,20 @@ pub fn verify(dataset: JsValue, coefficients: JsValue) -> Result<JsValue, JsErro
     to_js(&report)
 }
 
-#[derive(serde::Deserialize, Default)]
-#[serde(default)]
+#[derive(Default)]
 struct CorrectOptions {
     reading_kind: ReadingKind,
     reading_unit: AngleUnit,
+}
+
+impl FromJson for CorrectOptions {
+    fn from_json(v: &Value) -> Result<Self, String> {
+        let o = crate::json::Obj::new(v)?;
+        Ok(CorrectOptions {
+            reading_kind: o.or("reading_kind", ReadingKind::Angles)?,
+            reading_unit: o.or("reading_unit", AngleUnit::Deg)?,
+        })
+    }
 }
 
 /// `correct(coefficients, readings, options?) -> { model, corrected, problems }`:
@@ -216,7 +266,7 @@ pub fn correct(
     readings: JsValue,
     options: JsValue,
 ) -> Result<JsValue, JsError> {
-    let set = match coefficient_set_from_js(coefficients) {
+    let set = match coefficient_set_from_js(&coefficients) {
         Ok(s) => s,
         Err(p) => {
             return to_js(&crate::apply::Corrected {
@@ -230,7 +280,10 @@ pub fn correct(
         let opts: CorrectOptions = if is_absent(&options) {
             CorrectOptions::default()
         } else {
-            serde_wasm_bindgen::from_value(options).unwrap_or_default()
+            to_value(&options, "options")
+                .ok()
+                .and_then(|v| CorrectOptions::from_json(&v).ok())
+                .unwrap_or_default()
         };
         return to_js(&correct_text(
             &set,
@@ -241,35 +294,51 @@ pub fn correct(
     }
     let mut problems = Vec::new();
     let mut list = Vec::new();
-    if Array::is_array(&readings) {
-        for (i, item) in Array::from(&readings).iter().enumerate() {
-            match serde_wasm_bindgen::from_value::<ReadingIn>(item) {
-                Ok(r) => list.push(r),
-                Err(e) => problems.push(
-                    Problem::new(format!("reading {} is malformed: {e}", i + 1)).input("readings"),
-                ),
+    match to_value(&readings, "readings") {
+        Ok(Value::Arr(items)) => {
+            for (i, item) in items.iter().enumerate() {
+                match ReadingIn::from_json(item) {
+                    Ok(r) => list.push(r),
+                    Err(e) => problems.push(
+                        Problem::new(format!("reading {} is malformed: {e}", i + 1))
+                            .input("readings"),
+                    ),
+                }
             }
         }
-    } else {
-        problems.push(Problem::new("readings must be an array or a text").input("readings"));
+        Ok(_) => {
+            problems.push(Problem::new("readings must be an array or a text").input("readings"))
+        }
+        Err(p) => problems.push(p),
     }
     let mut out = core_correct(&set, &list);
     out.problems = read_first(problems, out.problems);
     to_js(&out)
 }
 
-#[derive(Serialize)]
 struct StateCheck {
     ok: bool,
     state: Option<ShareState>,
     problems: Vec<Problem>,
 }
 
+impl ToJson for StateCheck {
+    fn write_json(&self, w: &mut Writer) {
+        w.object(|o| {
+            o.field("ok", &self.ok)
+                .field("state", &self.state)
+                .field("problems", &self.problems);
+        });
+    }
+}
+
 /// `checkState(object) -> { ok, state, problems }`: validates a decoded share-link or
 /// autosaved state before the page uses it.
 #[wasm_bindgen(js_name = checkState)]
 pub fn check_state(value: JsValue) -> Result<JsValue, JsError> {
-    let parsed = serde_wasm_bindgen::from_value::<ShareState>(value)
+    let parsed = to_value(&value, "link")
+        .map_err(|p| p.message)
+        .and_then(|v| ShareState::from_json(&v))
         .map_err(|e| format!("the link does not hold a valid state: {e}"))
         .and_then(|s| validate_state(&s).map(|_| s));
     to_js(&match parsed {

@@ -1,4 +1,4 @@
-//! Coefficient-set JSON: parsed with the same serde types as the JS boundary, validated,
+//! Coefficient-set JSON: parsed with the JS boundary's own JSON reader, validated,
 //! then applied to readings and verified against a small data set.
 #![no_main]
 use inclinocal::apply::{correct, correct_text, ReadingIn};
@@ -9,7 +9,11 @@ use inclinocal::input::ReadingKind;
 use libfuzzer_sys::fuzz_target;
 
 fuzz_target!(|data: &[u8]| {
-    let Ok(set) = serde_json::from_slice::<CoefficientSet>(data) else { return };
+    let Ok(text) = std::str::from_utf8(data) else { return };
+    let Ok(set) = inclinocal::json::from_str::<CoefficientSet>(text) else { return };
+    // What is read writes back and reads again to the same set.
+    let again: CoefficientSet = inclinocal::json::from_str(&inclinocal::json::to_string(&set)).expect("round trip");
+    assert!(again.model == set.model && again.version == set.version);
     let _ = set.coefficients();
     let readings = [
         ReadingIn { id: None, reading: Reading::Angles { roll_deg: 1.0, pitch_deg: -2.0 } },
