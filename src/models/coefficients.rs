@@ -135,6 +135,29 @@ pub struct Corrector {
 }
 
 impl Corrector {
+    /// Corrects with M4's rotation `q` given as a matrix (for leave-one-out refits,
+    /// whose angles are never shown). `c` then only selects the rotation formula.
+    pub fn rotation(q: &Matrix3<f64>) -> Corrector {
+        Corrector {
+            c: Coefficients::M4 {
+                delta_alpha_rad: 0.0,
+                delta_beta_rad: 0.0,
+                psi_rad: 0.0,
+            },
+            q_t: Some(q.transpose()),
+        }
+    }
+
+    /// As [`Corrector::correct`] for an observation, reusing its "up" vector `u_q`.
+    pub fn correct_obs(&self, o: &crate::models::Obs) -> Option<(f64, f64)> {
+        match self.q_t {
+            Some(q_t) => {
+                roll_pitch_from_up(&(q_t * o.u_q)).filter(|v| v.0.is_finite() && v.1.is_finite())
+            }
+            None => self.correct(o.reading_rad.0, o.reading_rad.1),
+        }
+    }
+
     /// As [`Coefficients::correct`].
     pub fn correct(&self, roll_rad: f64, pitch_rad: f64) -> Option<(f64, f64)> {
         let out = match self.c {

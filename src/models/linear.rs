@@ -56,6 +56,10 @@ impl<const P: usize> LinearFit<P> {
 /// Relative size below which a symmetric positive semidefinite matrix counts as singular.
 const SINGULAR_RATIO: f64 = 1e-13;
 
+/// 1 − leverage below which leaving a pose out leaves the rest singular (the same
+/// relative size as [`SINGULAR_RATIO`] on the pivots' squares).
+const LEVERAGE_ONE: f64 = 1e-10;
+
 fn invert_spd<const P: usize>(n: &SMatrix<f64, P, P>) -> Option<SMatrix<f64, P, P>> {
     let scale = n.diagonal().max();
     if !scale.is_finite() || scale <= 0.0 {
@@ -96,18 +100,33 @@ pub fn fit<const P: usize, const M: usize>(
         .flat_map(|b| b.iter())
         .map(|(x, y)| (y - x.dot(&theta)).powi(2))
         .sum();
-    let loo_theta = blocks
-        .iter()
-        .map(|block| {
-            let mut ni = n;
-            let mut gi = g;
-            for (x, y) in block {
-                ni -= x * x.transpose();
-                gi -= x * *y;
-            }
-            invert_spd(&ni).map(|inv| inv * gi)
-        })
-        .collect();
+    let loo_theta = if M == 1 {
+        // Sherman–Morrison: θ₋ᵢ = θ − N⁻¹xᵢ·eᵢ/(1 − hᵢᵢ), eᵢ = yᵢ − xᵢᵀθ, hᵢᵢ = xᵢᵀN⁻¹xᵢ.
+        // A pose the others cannot do without (hᵢᵢ → 1) has no refit.
+        blocks
+            .iter()
+            .map(|block| {
+                let (x, y) = &block[0];
+                let nx = n_inv * x;
+                let one_minus_h = 1.0 - x.dot(&nx);
+                (one_minus_h > LEVERAGE_ONE)
+                    .then(|| theta - nx * ((y - x.dot(&theta)) / one_minus_h))
+            })
+            .collect()
+    } else {
+        blocks
+            .iter()
+            .map(|block| {
+                let mut ni = n;
+                let mut gi = g;
+                for (x, y) in block {
+                    ni -= x * x.transpose();
+                    gi -= x * *y;
+                }
+                invert_spd(&ni).map(|inv| inv * gi)
+            })
+            .collect()
+    };
     Ok(LinearFit {
         theta,
         n_inv,

@@ -53,7 +53,11 @@ pub(super) fn fit(obs: &[Obs]) -> Result<ModelFit, String> {
     let delta_exact = [0, 1, 2].map(|i| [0, 1, 2].map(|j| exact[(i, j)]));
     Ok(ModelFit {
         coefficients: make(&fit.theta),
-        loo: fit.loo_theta.iter().map(|t| t.as_ref().map(make)).collect(),
+        loo: fit
+            .loo_theta
+            .iter()
+            .map(|t| t.as_ref().map(|t| make(t).corrector()))
+            .collect(),
         parameters: Parameters::M1(M1Params {
             delta_alpha_deg: deg(da),
             delta_beta_deg: deg(db),

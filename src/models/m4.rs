@@ -8,7 +8,7 @@
 //! degrees of freedom).
 
 use super::stats::{deg, opt_deg};
-use super::{Coefficients, ModelFit, Obs, Parameters};
+use super::{Coefficients, Corrector, ModelFit, Obs, Parameters};
 use crate::geometry::{attitude_from_matrix, rot_x, rot_y, rot_z};
 use nalgebra::{Matrix3, Vector3};
 
@@ -64,6 +64,48 @@ fn polar_rotation(b: &Matrix3<f64>) -> Option<Matrix3<f64>> {
     (err < 1e-12 && x.determinant() > 0.0).then_some(x)
 }
 
+/// The rotation maximising `tr(QᵀB)` for a `B` close to one whose solution `q0` is
+/// known (a leave-one-out downdate): Newton steps `Q ← Q·exp([w]×)` with
+/// `w = (tr S·I − S_sym)⁻¹·vee(S − Sᵀ)`, `S = QᵀB` (the second-order expansion of
+/// `tr(QᵀB)` about Q). Quadratic convergence; `None` when the expansion is not concave
+/// or it does not converge, and the caller falls back to [`wahba`].
+fn refine_rotation(q0: &Matrix3<f64>, b: &Matrix3<f64>) -> Option<Matrix3<f64>> {
+    let scale = b.norm();
+    if scale.is_nan() || scale <= 0.0 {
+        return None;
+    }
+    let mut q = *q0;
+    for _ in 0..8 {
+        let s = q.transpose() * b / scale;
+        let a = Vector3::new(s.m32 - s.m23, s.m13 - s.m31, s.m21 - s.m12);
+        let sym = (s + s.transpose()) * 0.5;
+        let h = Matrix3::identity() * s.trace() - sym;
+        let w = h.cholesky()?.solve(&a);
+        let angle = w.norm();
+        if !angle.is_finite() || angle > 0.5 {
+            return None;
+        }
+        q *= rodrigues(&w);
+        if angle < 1e-14 {
+            return Some(q);
+        }
+    }
+    None
+}
+
+/// `exp([w]×)`: the rotation by |w| radians about w.
+fn rodrigues(w: &Vector3<f64>) -> Matrix3<f64> {
+    let t = w.norm();
+    let k = Matrix3::new(0.0, -w.z, w.y, w.z, 0.0, -w.x, -w.y, w.x, 0.0);
+    // sin t / t and (1 − cos t)/t², by series near 0.
+    let (a, b) = if t < 1e-4 {
+        (1.0 - t * t / 6.0, 0.5 - t * t / 24.0)
+    } else {
+        (t.sin() / t, (1.0 - t.cos()) / (t * t))
+    };
+    Matrix3::identity() + k * a + k * k * b
+}
+
 fn wahba_svd(b: &Matrix3<f64>) -> Option<Matrix3<f64>> {
     let svd = b.svd(true, true);
     let (u, v_t) = (svd.u?, svd.v_t?);
@@ -110,7 +152,7 @@ fn normal_matrix(p: &[f64; 3], obs: &[Obs]) -> Matrix3<f64> {
         .collect();
     let mut jtj = Matrix3::zeros();
     for o in obs {
-        let cols: Vec<Vector3<f64>> = dq.iter().map(|d| d * o.u_s).collect();
+        let cols = [dq[0] * o.u_s, dq[1] * o.u_s, dq[2] * o.u_s];
         for r in 0..3 {
             for c in 0..3 {
                 jtj[(r, c)] += cols[r].dot(&cols[c]);
@@ -142,7 +184,10 @@ pub(super) fn fit(obs: &[Obs]) -> Result<ModelFit, String> {
             if obs.len() < 3 {
                 return None;
             }
-            wahba(&(b - o.u_q * o.u_s.transpose())).and_then(|qi| parameters_of(&qi))
+            let bi = b - o.u_q * o.u_s.transpose();
+            refine_rotation(&q, &bi)
+                .or_else(|| wahba(&bi))
+                .map(|qi| Corrector::rotation(&qi))
         })
         .collect();
     let p = [delta_alpha_rad, delta_beta_rad, psi_rad];
@@ -208,6 +253,11 @@ mod tests {
             }
             let (p, s) = (polar_rotation(&b).unwrap(), wahba_svd(&b).unwrap());
             assert!((p - s).norm() < 1e-10, "{}", (p - s).norm());
+            // Leaving one pair out: the warm-started Newton steps land on the same rotation.
+            let u = crate::geometry::up_from_roll_pitch(0.1, -0.05);
+            let bi = b - (q * u) * u.transpose();
+            let (r, s) = (refine_rotation(&p, &bi).unwrap(), wahba_svd(&bi).unwrap());
+            assert!((r - s).norm() < 1e-12, "{}", (r - s).norm());
         }
     }
 }

@@ -49,7 +49,7 @@ pub struct ModelFit {
     /// Coefficients fitted to all poses in use.
     pub coefficients: Coefficients,
     /// Coefficients fitted without each pose (same order as the observations).
-    pub loo: Vec<Option<Coefficients>>,
+    pub loo: Vec<Option<Corrector>>,
     /// Parameters for the report.
     pub parameters: Parameters,
     /// Externally studentized residuals per pose (roll, pitch), where the model has them.

@@ -4,6 +4,8 @@
 
 /// Pairs of reflector indices (a = 0 … d = 3), in report order.
 pub const PAIRS: [(usize, usize); 6] = [(0, 1), (0, 2), (0, 3), (1, 2), (1, 3), (2, 3)];
+/// Their names, as in the report.
+const PAIR_NAMES: [&str; 6] = ["a–b", "a–c", "a–d", "b–c", "b–d", "c–d"];
 
 /// Result of the check for one pose.
 #[derive(Debug, Clone, PartialEq)]
@@ -11,7 +13,7 @@ pub struct RigidCheck {
     /// Largest |distance − median| over the pose's pairs, millimetres.
     pub max_deviation_mm: f64,
     /// The pair with that deviation, e.g. "a–c".
-    pub worst_pair: String,
+    pub worst_pair: &'static str,
     /// Reflector most likely at fault (largest summed deviation over its pairs), when
     /// the pose fails.
     pub suspect: Option<char>,
@@ -72,7 +74,7 @@ pub fn rigid_check(poses: &[[Option<[f64; 3]>; 4]], tolerance_mm: f64) -> Vec<Op
                 return None;
             }
             let mut per_reflector = [0.0f64; 4];
-            let mut worst: Option<(f64, (usize, usize))> = None;
+            let mut worst: Option<(f64, usize)> = None;
             for (k, &pair) in PAIRS.iter().enumerate() {
                 let (Some(d), Some(m)) = (dist(pose, pair), medians[k]) else {
                     continue;
@@ -81,10 +83,10 @@ pub fn rigid_check(poses: &[[Option<[f64; 3]>; 4]], tolerance_mm: f64) -> Vec<Op
                 per_reflector[pair.0] += dev_mm;
                 per_reflector[pair.1] += dev_mm;
                 if worst.is_none_or(|(w, _)| dev_mm > w) {
-                    worst = Some((dev_mm, pair));
+                    worst = Some((dev_mm, k));
                 }
             }
-            let (max_dev, (i, j)) = worst?;
+            let (max_dev, worst_k) = worst?;
             let ok = max_dev <= tolerance_mm;
             let suspect = (!ok).then(|| {
                 let mut best = 0;
@@ -97,7 +99,7 @@ pub fn rigid_check(poses: &[[Option<[f64; 3]>; 4]], tolerance_mm: f64) -> Vec<Op
             });
             Some(RigidCheck {
                 max_deviation_mm: max_dev,
-                worst_pair: format!("{}–{}", letter(i), letter(j)),
+                worst_pair: PAIR_NAMES[worst_k],
                 suspect,
                 ok,
             })

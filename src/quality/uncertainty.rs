@@ -20,15 +20,22 @@ pub struct AttitudeSigma {
     pub azimuth_rad: f64,
 }
 
-/// Covariance (m²) of one measured point.
-pub fn point_covariance(
-    p: &Vector3<f64>,
-    normal: &Vector3<f64>,
-    acc: &SurveyAccuracy,
-) -> Matrix3<f64> {
+/// Noise of one measured point: variance across the line of sight, along it (m²), and
+/// the unit line of sight `l`; the covariance is `along²·l·lᵀ + across²·(I − l·lᵀ)`.
+struct PointNoise {
+    across2: f64,
+    along2: f64,
+    l: Vector3<f64>,
+}
+
+fn point_noise(p: &Vector3<f64>, normal: &Vector3<f64>, acc: &SurveyAccuracy) -> PointNoise {
     if let Some(s) = acc.point_sigma_mm {
         let s_m = s / 1000.0;
-        return Matrix3::identity() * (s_m * s_m);
+        return PointNoise {
+            across2: s_m * s_m,
+            along2: s_m * s_m,
+            l: *normal,
+        };
     }
     let (l, dist_m) = match acc.station_enh {
         Some(st) => {
@@ -44,8 +51,22 @@ pub fn point_covariance(
     };
     let across = dist_m * (acc.angle_sigma_arcsec / 3600.0).to_radians();
     let along = (acc.distance_sigma_mm + acc.distance_ppm * 1e-6 * dist_m * 1000.0) / 1000.0;
-    let llt = l * l.transpose();
-    llt * (along * along) + (Matrix3::identity() - llt) * (across * across)
+    PointNoise {
+        across2: across * across,
+        along2: along * along,
+        l,
+    }
+}
+
+/// Covariance (m²) of one measured point.
+pub fn point_covariance(
+    p: &Vector3<f64>,
+    normal: &Vector3<f64>,
+    acc: &SurveyAccuracy,
+) -> Matrix3<f64> {
+    let n = point_noise(p, normal, acc);
+    let llt = n.l * n.l.transpose();
+    llt * n.along2 + (Matrix3::identity() - llt) * n.across2
 }
 
 /// First-order σ of (α, β, γ) from the three-point frame of a, b, c (metres); `None`
@@ -97,23 +118,28 @@ pub fn attitude_sigma_in_frame(
             (r21 * dy.y - r22 * dy.x) / dg_den,
         )
     };
-    let normal = y;
+    // The angles are linear in (d_ab, d_ac): their Jacobians once, then point a moves
+    // both differences (−J_ab − J_ac), b only d_ab, c only d_ac.
+    let zero = Vector3::zeros();
+    let e = |i: usize| Vector3::ith(i, 1.0);
+    let j_ab = Matrix3::from_columns(&[
+        dangles(e(0), zero),
+        dangles(e(1), zero),
+        dangles(e(2), zero),
+    ]);
+    let j_ac = Matrix3::from_columns(&[
+        dangles(zero, e(0)),
+        dangles(zero, e(1)),
+        dangles(zero, e(2)),
+    ]);
+    let jac = [-(j_ab + j_ac), j_ab, j_ac];
     let mut var = [0.0f64; 3];
-    for (k, p) in pts.iter().enumerate() {
-        // J_k: 3 angles × 3 coordinates of point k.
-        let mut jac = Matrix3::zeros();
-        for col in 0..3 {
-            let e = Vector3::ith(col, 1.0);
-            let d = match k {
-                0 => dangles(-e, -e),
-                1 => dangles(e, Vector3::zeros()),
-                _ => dangles(Vector3::zeros(), e),
-            };
-            jac.set_column(col, &d);
-        }
-        let cov = jac * point_covariance(p, &normal, acc) * jac.transpose();
+    for (p, j) in pts.iter().zip(&jac) {
+        // row·C·rowᵀ with C = across²·I + (along² − across²)·l·lᵀ.
+        let n = point_noise(p, &y, acc);
         for (i, v) in var.iter_mut().enumerate() {
-            *v += cov[(i, i)];
+            let row = j.row(i).transpose();
+            *v += n.across2 * row.norm_squared() + (n.along2 - n.across2) * row.dot(&n.l).powi(2);
         }
     }
     Some(AttitudeSigma {

@@ -7,7 +7,7 @@ use crate::text::{fixed, num};
 /// Per-pose expected variance (deg²) of roll and pitch residuals: reference σ² +
 /// inclinometer σ², where a pose averaged from repeated readings uses the standard
 /// error of its mean (raw-tilt σ taken as the angle σ) instead of the inclinometer σ.
-fn variances(poses: &[PoseReport], incl_sigma_deg: f64) -> Vec<[f64; 2]> {
+pub fn variances(poses: &[PoseReport], incl_sigma_deg: f64) -> Vec<[f64; 2]> {
     poses
         .iter()
         .map(|p| {
@@ -27,9 +27,8 @@ fn variances(poses: &[PoseReport], incl_sigma_deg: f64) -> Vec<[f64; 2]> {
         .collect()
 }
 
-/// Fills `gof` and `gof_per_angle` of a model report.
-pub fn goodness_of_fit(m: &mut ModelReport, poses: &[PoseReport], incl_sigma_deg: f64) {
-    let var = variances(poses, incl_sigma_deg);
+/// Fills `gof` and `gof_per_angle` of a model report; `var` from [`variances`].
+pub fn goodness_of_fit(m: &mut ModelReport, poses: &[PoseReport], var: &[[f64; 2]]) {
     let (mut chi, mut n) = ([0.0f64; 2], 0usize);
     for (i, p) in poses.iter().enumerate() {
         let (true, Some(r)) = (p.used, m.residuals[i]) else {

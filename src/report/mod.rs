@@ -19,6 +19,29 @@ use crate::models::ModelId;
 use crate::problem::Problem;
 use crate::quality::rigid_check;
 use std::collections::HashMap;
+use std::hash::{BuildHasherDefault, Hasher};
+
+/// FNV-1a: pose ids are short and the user's own, so a fast hash beats SipHash's
+/// protection against adversarial keys (measured: ~1 % of a 100,000-pose report).
+#[derive(Default)]
+struct Fnv(u64);
+
+impl Hasher for Fnv {
+    fn finish(&self) -> u64 {
+        self.0
+    }
+    fn write(&mut self, bytes: &[u8]) {
+        let mut h = if self.0 == 0 {
+            0xcbf2_9ce4_8422_2325
+        } else {
+            self.0
+        };
+        for b in bytes {
+            h = (h ^ u64::from(*b)).wrapping_mul(0x0100_0000_01b3);
+        }
+        self.0 = h;
+    }
+}
 
 /// Poses evaluated once, shared by [`calibrate`] and [`verify`].
 struct Evaluated {
@@ -26,6 +49,8 @@ struct Evaluated {
     poses: Vec<PoseReport>,
     obs: Vec<Option<crate::models::Obs>>,
     used: Vec<bool>,
+    /// The observations of the used poses, in order.
+    used_obs: Vec<crate::models::Obs>,
     /// Usable whether or not excluded by the user.
     usable: Vec<bool>,
     ids: Vec<String>,
@@ -37,6 +62,7 @@ impl Evaluated {
         model_report::PoseColumns {
             obs: &self.obs,
             used: &self.used,
+            used_obs: &self.used_obs,
             ids: &self.ids,
             tolerance_deg: self.cfg.tolerance_deg,
         }
@@ -46,7 +72,7 @@ impl Evaluated {
 fn evaluate(dataset: &Dataset) -> Evaluated {
     let mut problems = Vec::new();
     let cfg = settings::resolve(&dataset.settings, &mut problems);
-    let mut seen: HashMap<&str, usize> = HashMap::new();
+    let mut seen: HashMap<&str, usize, BuildHasherDefault<Fnv>> = HashMap::default();
     let mut pose_reports = Vec::with_capacity(dataset.poses.len());
     let mut obs = Vec::with_capacity(dataset.poses.len());
     let mut usable = Vec::with_capacity(dataset.poses.len());
@@ -74,12 +100,18 @@ fn evaluate(dataset: &Dataset) -> Evaluated {
         &mut problems,
     );
     let used: Vec<bool> = pose_reports.iter().map(|p| p.used).collect();
+    let used_obs = obs
+        .iter()
+        .zip(&used)
+        .filter_map(|(o, u)| if *u { *o } else { None })
+        .collect();
     let ids: Vec<String> = pose_reports.iter().map(|p| p.id.clone()).collect();
     Evaluated {
         cfg,
         poses: pose_reports,
         obs,
         used,
+        used_obs,
         usable,
         ids,
         problems,
@@ -106,8 +138,8 @@ fn finish(e: Evaluated, models: Vec<ModelReport>, recommend_model: bool) -> Repo
     }
 }
 
-fn with_gof(mut m: ModelReport, poses: &[PoseReport], incl_sigma_deg: f64) -> ModelReport {
-    accuracy::goodness_of_fit(&mut m, poses, incl_sigma_deg);
+fn with_gof(mut m: ModelReport, poses: &[PoseReport], var: &[[f64; 2]]) -> ModelReport {
+    accuracy::goodness_of_fit(&mut m, poses, var);
     if let Some(fit) = m.coefficient_set.as_mut().and_then(|s| s.fit.as_mut()) {
         fit.gof = m.gof;
     }
@@ -131,11 +163,12 @@ pub fn calibrate(dataset: &Dataset) -> Report {
         .filter(|(p, u)| **u && p.excluded)
         .map(|(p, _)| p.id.as_str())
         .collect();
+    let var = accuracy::variances(&e.poses, e.cfg.inclinometer_sigma_deg);
     let mut models: Vec<ModelReport> = ModelId::ALL
         .iter()
         .map(|&id| {
             let m = model_report::model_report(id, &e.columns());
-            with_gof(m, &e.poses, e.cfg.inclinometer_sigma_deg)
+            with_gof(m, &e.poses, &var)
         })
         .collect();
     if !excluded.is_empty() {
@@ -178,7 +211,8 @@ pub fn verify(dataset: &Dataset, set: &CoefficientSet) -> Report {
     let models = match set.coefficients() {
         Ok(c) => {
             let m = model_report::given_report(&c, &e.columns());
-            vec![with_gof(m, &e.poses, e.cfg.inclinometer_sigma_deg)]
+            let var = accuracy::variances(&e.poses, e.cfg.inclinometer_sigma_deg);
+            vec![with_gof(m, &e.poses, &var)]
         }
         Err(msg) => {
             e.problems.push(Problem::new(msg).input("coefficients"));

@@ -2,13 +2,13 @@
 
 use super::types::{AnglePair, Flag, ModelReport, PerAngle};
 use crate::coefficient_set::{CoefficientSet, FitSummary};
-use crate::models::{fit_model, parameters_of, Coefficients, ModelFit, ModelId, Obs};
+use crate::models::{fit_model, parameters_of, Coefficients, Corrector, ModelFit, ModelId, Obs};
 
 /// |statistic| above which a pose is flagged.
 pub const FLAG_THRESHOLD: f64 = 3.0;
 
-fn residual(c: &Coefficients, o: &Obs) -> Option<AnglePair> {
-    let (a, b) = c.correct(o.reading_rad.0, o.reading_rad.1)?;
+fn residual(c: &Corrector, o: &Obs) -> Option<AnglePair> {
+    let (a, b) = c.correct_obs(o)?;
     Some(AnglePair {
         roll_deg: (o.reference_rad.0 - a).to_degrees(),
         pitch_deg: (o.reference_rad.1 - b).to_degrees(),
@@ -17,26 +17,30 @@ fn residual(c: &Coefficients, o: &Obs) -> Option<AnglePair> {
 
 /// RMS and max |·| over the entries of the used poses; `None` if there are none.
 pub fn summarize(values: &[Option<AnglePair>], used: &[bool]) -> Option<(PerAngle, PerAngle)> {
-    let picked: Vec<&AnglePair> = values
+    let (mut n, mut ss, mut max) = (0usize, [0.0f64; 2], [0.0f64; 2]);
+    for p in values
         .iter()
         .zip(used)
         .filter_map(|(v, u)| if *u { v.as_ref() } else { None })
-        .collect();
-    if picked.is_empty() {
+    {
+        n += 1;
+        for (j, v) in [p.roll_deg, p.pitch_deg].into_iter().enumerate() {
+            ss[j] += v * v;
+            max[j] = max[j].max(v.abs());
+        }
+    }
+    if n == 0 {
         return None;
     }
-    let n = picked.len() as f64;
-    let rms =
-        |f: fn(&AnglePair) -> f64| (picked.iter().map(|p| f(p).powi(2)).sum::<f64>() / n).sqrt();
-    let max = |f: fn(&AnglePair) -> f64| picked.iter().map(|p| f(p).abs()).fold(0.0, f64::max);
+    let rms = |j: usize| (ss[j] / n as f64).sqrt();
     Some((
         PerAngle {
-            roll: rms(|p| p.roll_deg),
-            pitch: rms(|p| p.pitch_deg),
+            roll: rms(0),
+            pitch: rms(1),
         },
         PerAngle {
-            roll: max(|p| p.roll_deg),
-            pitch: max(|p| p.pitch_deg),
+            roll: max[0],
+            pitch: max[1],
         },
     ))
 }
@@ -97,23 +101,19 @@ fn flags(
 pub struct PoseColumns<'a> {
     pub obs: &'a [Option<Obs>],
     pub used: &'a [bool],
+    /// The observations of the used poses, in order.
+    pub used_obs: &'a [Obs],
     pub ids: &'a [String],
     pub tolerance_deg: f64,
 }
 
 /// Fits `id` to the used observations and reports it over all poses.
 pub fn model_report(id: ModelId, poses: &PoseColumns) -> ModelReport {
-    let PoseColumns { obs, used, .. } = *poses;
-    let used_obs: Vec<Obs> = obs
-        .iter()
-        .zip(used)
-        .filter_map(|(o, u)| if *u { *o } else { None })
-        .collect();
-    match fit_model(id, &used_obs) {
+    match fit_model(id, poses.used_obs) {
         Ok(fit) => report_coefficients(id, Some(&fit), &fit.coefficients, poses),
         Err(msg) => ModelReport {
             notes: vec![msg],
-            ..empty(id, obs.len())
+            ..empty(id, poses.obs.len())
         },
     }
 }
@@ -166,44 +166,43 @@ fn report_coefficients(
         used,
         ids,
         tolerance_deg,
+        ..
     } = *poses;
     let used_idx: Vec<usize> = (0..obs.len()).filter(|&i| used[i]).collect();
     let corrector = c.corrector();
-    let corrected_rad: Vec<Option<(f64, f64)>> = obs
-        .iter()
-        .map(|o| {
-            let o = o.as_ref()?;
-            corrector.correct(o.reading_rad.0, o.reading_rad.1)
-        })
-        .collect();
-    let corrected = corrected_rad
-        .iter()
-        .map(|v| {
-            v.map(|(a, b)| AnglePair {
-                roll_deg: a.to_degrees(),
-                pitch_deg: b.to_degrees(),
-            })
-        })
-        .collect();
-    let residuals: Vec<Option<AnglePair>> = obs
-        .iter()
-        .zip(&corrected_rad)
-        .map(|(o, v)| {
-            let (o, (a, b)) = (o.as_ref()?, (*v)?);
-            Some(AnglePair {
+    let n = obs.len();
+    let (mut corrected, mut residuals, mut loo_residuals) = (
+        Vec::with_capacity(n),
+        Vec::with_capacity(n),
+        Vec::with_capacity(n),
+    );
+    // One pass: corrected angles, residuals and, for used poses of a fit, the
+    // leave-one-out residuals (the k-th used pose has the k-th refit).
+    let mut k = 0;
+    for (o, &u) in obs.iter().zip(used) {
+        let c_rad = o.as_ref().and_then(|o| corrector.correct_obs(o));
+        corrected.push(c_rad.map(|(a, b)| AnglePair {
+            roll_deg: a.to_degrees(),
+            pitch_deg: b.to_degrees(),
+        }));
+        let r = match (o, c_rad) {
+            (Some(o), Some((a, b))) => Some(AnglePair {
                 roll_deg: (o.reference_rad.0 - a).to_degrees(),
                 pitch_deg: (o.reference_rad.1 - b).to_degrees(),
-            })
-        })
-        .collect();
-    let mut loo_residuals = residuals.clone();
-    if let Some(fit) = fit {
-        for (k, &i) in used_idx.iter().enumerate() {
-            loo_residuals[i] = match (fit.loo.get(k).copied().flatten(), obs[i].as_ref()) {
-                (Some(ci), Some(o)) => residual(&ci, o),
-                _ => None,
-            };
-        }
+            }),
+            _ => None,
+        };
+        residuals.push(r);
+        loo_residuals.push(match (fit, u) {
+            (Some(fit), true) => {
+                k += 1;
+                match (fit.loo.get(k - 1).and_then(Option::as_ref), o) {
+                    (Some(ci), Some(o)) => residual(ci, o),
+                    _ => None,
+                }
+            }
+            _ => r,
+        });
     }
     let stats = summarize(&residuals, used);
     let loo_stats = summarize(&loo_residuals, used);
@@ -238,6 +237,7 @@ fn report_coefficients(
         residuals,
         loo_residuals,
         notes: fit.map(|f| f.notes.clone()).unwrap_or_default(),
-        ..empty(id, obs.len())
+        // Every per-pose column is set above.
+        ..empty(id, 0)
     }
 }

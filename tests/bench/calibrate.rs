@@ -23,7 +23,12 @@ fn median(mut v: Vec<f64>) -> f64 {
 }
 
 fn main() {
-    for n in [10usize, 1_000, 100_000] {
+    // `INCLINOCAL_BENCH_SIZES=100000` picks sizes (for profiling one size).
+    let sizes: Vec<usize> = std::env::var("INCLINOCAL_BENCH_SIZES")
+        .ok()
+        .map(|s| s.split(',').filter_map(|n| n.trim().parse().ok()).collect())
+        .unwrap_or_else(|| vec![10, 1_000, 100_000]);
+    for n in sizes {
         let ds = dataset(n);
         // Warm up, then repeat until ~1 s or at least 5 runs.
         let _ = calibrate(&ds);
