@@ -3,7 +3,7 @@
 
 use super::linear::{fit as ls_fit, Block, LinearFit};
 use super::stats::{r_squared, studentized};
-use super::{fit_error_message, Obs};
+use super::{fit_error_message, Coefficients, Corrector, Obs};
 use nalgebra::SVector;
 
 /// A fitted response with its studentized residuals and R².
@@ -43,15 +43,20 @@ pub fn pair_studentized<const P: usize>(
 }
 
 /// Pairs roll and pitch leave-one-out parameters per pose into coefficients.
-pub fn pair_loo<const P: usize, C>(
+pub fn pair_loo<const P: usize>(
+    obs: &[Obs],
     roll: &AxisFit<P>,
     pitch: &AxisFit<P>,
-    make: impl Fn(&SVector<f64, P>, &SVector<f64, P>) -> C,
-) -> Vec<Option<C>> {
-    roll.fit
-        .loo_theta
-        .iter()
-        .zip(&pitch.fit.loo_theta)
-        .map(|(r, p)| Some(make(r.as_ref()?, p.as_ref()?)))
+    make: impl Fn(&SVector<f64, P>, &SVector<f64, P>) -> Coefficients,
+) -> Vec<Option<(f64, f64)>> {
+    obs.iter()
+        .zip(roll.fit.loo_theta.iter().zip(&pitch.fit.loo_theta))
+        .map(|(o, (r, p))| loo_residual(o, &make(r.as_ref()?, p.as_ref()?).corrector()))
         .collect()
+}
+
+/// reference − corrected of pose `o` with coefficients refitted without it, radians.
+pub fn loo_residual(o: &Obs, c: &Corrector) -> Option<(f64, f64)> {
+    let (a, b) = c.correct_obs(o)?;
+    Some((o.reference_rad.0 - a, o.reference_rad.1 - b))
 }

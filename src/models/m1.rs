@@ -53,10 +53,10 @@ pub(super) fn fit(obs: &[Obs]) -> Result<ModelFit, String> {
     let delta_exact = [0, 1, 2].map(|i| [0, 1, 2].map(|j| exact[(i, j)]));
     Ok(ModelFit {
         coefficients: make(&fit.theta),
-        loo: fit
-            .loo_theta
+        loo_residual_rad: obs
             .iter()
-            .map(|t| t.as_ref().map(|t| make(t).corrector()))
+            .zip(&fit.loo_theta)
+            .map(|(o, t)| super::axis::loo_residual(o, &make(t.as_ref()?).corrector()))
             .collect(),
         parameters: Parameters::M1(M1Params {
             delta_alpha_deg: deg(da),

@@ -85,7 +85,7 @@ pub(super) fn fit(obs: &[Obs]) -> Result<ModelFit, String> {
     }
     Ok(ModelFit {
         coefficients: coefficients(r, p),
-        loo: pair_loo(&roll, &pitch, |r, p| coefficients(r, p).corrector()),
+        loo_residual_rad: pair_loo(obs, &roll, &pitch, coefficients),
         parameters: Parameters::M3(M3Params {
             K: [[r.x, r.y], [p.x, p.y]],
             b_deg: [deg(r.z), deg(p.z)],

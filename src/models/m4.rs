@@ -187,7 +187,7 @@ pub(super) fn fit(obs: &[Obs]) -> Result<ModelFit, String> {
             let bi = b - o.u_q * o.u_s.transpose();
             refine_rotation(&q, &bi)
                 .or_else(|| wahba(&bi))
-                .map(|qi| Corrector::rotation(&qi))
+                .and_then(|qi| super::axis::loo_residual(o, &Corrector::rotation(&qi)))
         })
         .collect();
     let p = [delta_alpha_rad, delta_beta_rad, psi_rad];
@@ -221,7 +221,7 @@ pub(super) fn fit(obs: &[Obs]) -> Result<ModelFit, String> {
     }
     Ok(ModelFit {
         coefficients,
-        loo,
+        loo_residual_rad: loo,
         parameters: Parameters::M4(M4Params {
             delta_alpha_deg: deg(delta_alpha_rad),
             delta_beta_deg: deg(delta_beta_rad),

@@ -48,8 +48,10 @@ pub enum Parameters {
 pub struct ModelFit {
     /// Coefficients fitted to all poses in use.
     pub coefficients: Coefficients,
-    /// Coefficients fitted without each pose (same order as the observations).
-    pub loo: Vec<Option<Corrector>>,
+    /// Leave-one-out prediction residuals (reference − corrected with the coefficients
+    /// refitted without that pose), radians, in the order of the observations; `None`
+    /// when the other poses cannot determine the model.
+    pub loo_residual_rad: Vec<Option<(f64, f64)>>,
     /// Parameters for the report.
     pub parameters: Parameters,
     /// Externally studentized residuals per pose (roll, pitch), where the model has them.

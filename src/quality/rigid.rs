@@ -49,37 +49,41 @@ pub fn median(values: &mut [f64]) -> Option<f64> {
 /// poses with fewer than three reflectors get `None`. Needs three or more poses to form
 /// meaningful medians; with fewer every entry is `None`.
 pub fn rigid_check(poses: &[[Option<[f64; 3]>; 4]], tolerance_mm: f64) -> Vec<Option<RigidCheck>> {
-    let dist = |pose: &[Option<[f64; 3]>; 4], (i, j): (usize, usize)| -> Option<f64> {
-        let d = distance(&pose[i]?, &pose[j]?);
-        d.is_finite().then_some(d)
-    };
-    let with_three = poses
-        .iter()
-        .filter(|p| p.iter().flatten().count() >= 3)
-        .count();
-    if with_three < 3 {
+    let with_three = |p: &[Option<[f64; 3]>; 4]| p.iter().flatten().count() >= 3;
+    if poses.iter().filter(|p| with_three(p)).count() < 3 {
         return vec![None; poses.len()];
     }
-    let medians: Vec<Option<f64>> = PAIRS
-        .iter()
-        .map(|&pair| {
-            let mut v: Vec<f64> = poses.iter().filter_map(|p| dist(p, pair)).collect();
-            median(&mut v)
-        })
-        .collect();
-    poses
+    // Each pose's six distances once (NaN where a reflector is missing or a coordinate
+    // is not finite), then the medians over the poses.
+    let dists: Vec<[f64; 6]> = poses
         .iter()
         .map(|pose| {
-            if pose.iter().flatten().count() < 3 {
+            PAIRS.map(|(i, j)| match (pose[i], pose[j]) {
+                (Some(p), Some(q)) => distance(&p, &q),
+                _ => f64::NAN,
+            })
+        })
+        .collect();
+    let mut column = Vec::with_capacity(poses.len());
+    let medians: [Option<f64>; 6] = std::array::from_fn(|k| {
+        column.clear();
+        column.extend(dists.iter().map(|d| d[k]).filter(|d| d.is_finite()));
+        median(&mut column)
+    });
+    poses
+        .iter()
+        .zip(&dists)
+        .map(|(pose, d)| {
+            if !with_three(pose) {
                 return None;
             }
             let mut per_reflector = [0.0f64; 4];
             let mut worst: Option<(f64, usize)> = None;
             for (k, &pair) in PAIRS.iter().enumerate() {
-                let (Some(d), Some(m)) = (dist(pose, pair), medians[k]) else {
+                let (true, Some(m)) = (d[k].is_finite(), medians[k]) else {
                     continue;
                 };
-                let dev_mm = (d - m).abs() * 1000.0;
+                let dev_mm = (d[k] - m).abs() * 1000.0;
                 per_reflector[pair.0] += dev_mm;
                 per_reflector[pair.1] += dev_mm;
                 if worst.is_none_or(|(w, _)| dev_mm > w) {

@@ -53,7 +53,6 @@ struct Evaluated {
     used_obs: Vec<crate::models::Obs>,
     /// Usable whether or not excluded by the user.
     usable: Vec<bool>,
-    ids: Vec<String>,
     problems: Vec<Problem>,
 }
 
@@ -63,7 +62,7 @@ impl Evaluated {
             obs: &self.obs,
             used: &self.used,
             used_obs: &self.used_obs,
-            ids: &self.ids,
+            poses: &self.poses,
             tolerance_deg: self.cfg.tolerance_deg,
         }
     }
@@ -105,7 +104,6 @@ fn evaluate(dataset: &Dataset) -> Evaluated {
         .zip(&used)
         .filter_map(|(o, u)| if *u { *o } else { None })
         .collect();
-    let ids: Vec<String> = pose_reports.iter().map(|p| p.id.clone()).collect();
     Evaluated {
         cfg,
         poses: pose_reports,
@@ -113,7 +111,6 @@ fn evaluate(dataset: &Dataset) -> Evaluated {
         used,
         used_obs,
         usable,
-        ids,
         problems,
     }
 }

@@ -1,19 +1,11 @@
 //! Residuals, leave-one-out residuals, summary statistics and flags of one model.
 
-use super::types::{AnglePair, Flag, ModelReport, PerAngle};
+use super::types::{AnglePair, Flag, ModelReport, PerAngle, PoseReport};
 use crate::coefficient_set::{CoefficientSet, FitSummary};
-use crate::models::{fit_model, parameters_of, Coefficients, Corrector, ModelFit, ModelId, Obs};
+use crate::models::{fit_model, parameters_of, Coefficients, ModelFit, ModelId, Obs};
 
 /// |statistic| above which a pose is flagged.
 pub const FLAG_THRESHOLD: f64 = 3.0;
-
-fn residual(c: &Corrector, o: &Obs) -> Option<AnglePair> {
-    let (a, b) = c.correct_obs(o)?;
-    Some(AnglePair {
-        roll_deg: (o.reference_rad.0 - a).to_degrees(),
-        pitch_deg: (o.reference_rad.1 - b).to_degrees(),
-    })
-}
 
 /// RMS and max |·| over the entries of the used poses; `None` if there are none.
 pub fn summarize(values: &[Option<AnglePair>], used: &[bool]) -> Option<(PerAngle, PerAngle)> {
@@ -55,7 +47,7 @@ fn flags(
     fit: &ModelFit,
     loo: &[Option<AnglePair>],
     used_idx: &[usize],
-    ids: &[String],
+    poses: &[PoseReport],
 ) -> Vec<Flag> {
     let mut out = Vec::new();
     let mut push = |k: usize, angle: &'static str, stat: Option<f64>, test: &'static str| {
@@ -63,7 +55,7 @@ fn flags(
             let index = used_idx[k];
             out.push(Flag {
                 index,
-                pose: ids.get(index).cloned().unwrap_or_default(),
+                pose: poses.get(index).map(|p| p.id.clone()).unwrap_or_default(),
                 angle,
                 statistic: s,
                 test,
@@ -103,7 +95,8 @@ pub struct PoseColumns<'a> {
     pub used: &'a [bool],
     /// The observations of the used poses, in order.
     pub used_obs: &'a [Obs],
-    pub ids: &'a [String],
+    /// The pose reports (for the ids of flagged poses).
+    pub poses: &'a [PoseReport],
     pub tolerance_deg: f64,
 }
 
@@ -164,7 +157,7 @@ fn report_coefficients(
     let PoseColumns {
         obs,
         used,
-        ids,
+        poses: pose_reports,
         tolerance_deg,
         ..
     } = *poses;
@@ -196,10 +189,14 @@ fn report_coefficients(
         loo_residuals.push(match (fit, u) {
             (Some(fit), true) => {
                 k += 1;
-                match (fit.loo.get(k - 1).and_then(Option::as_ref), o) {
-                    (Some(ci), Some(o)) => residual(ci, o),
-                    _ => None,
-                }
+                fit.loo_residual_rad
+                    .get(k - 1)
+                    .copied()
+                    .flatten()
+                    .map(|(a, b)| AnglePair {
+                        roll_deg: a.to_degrees(),
+                        pitch_deg: b.to_degrees(),
+                    })
             }
             _ => r,
         });
@@ -232,7 +229,7 @@ fn report_coefficients(
         loo_pass: within(&loo_max_abs_deg, tolerance_deg),
         loo_max_abs_deg,
         flags: fit
-            .map(|f| flags(f, &loo_residuals, &used_idx, ids))
+            .map(|f| flags(f, &loo_residuals, &used_idx, pose_reports))
             .unwrap_or_default(),
         residuals,
         loo_residuals,
