@@ -86,7 +86,8 @@ fn refine_rotation(q0: &Matrix3<f64>, b: &Matrix3<f64>) -> Option<Matrix3<f64>> 
             return None;
         }
         q *= rodrigues(&w);
-        if angle < 1e-14 {
+        // Quadratic convergence: after a step of 1e-9 rad what is left is ~1e-18.
+        if angle < 1e-9 {
             return Some(q);
         }
     }

@@ -27,18 +27,19 @@ pub fn variances(poses: &[PoseReport], incl_sigma_deg: f64) -> Vec<[f64; 2]> {
         .collect()
 }
 
-/// Fills `gof` and `gof_per_angle` of a model report; `var` from [`variances`].
-pub fn goodness_of_fit(m: &mut ModelReport, poses: &[PoseReport], var: &[[f64; 2]]) {
+/// Fills `gof` and `gof_per_angle` of a model report; `used` per pose, `var` from
+/// [`variances`].
+pub fn goodness_of_fit(m: &mut ModelReport, used: &[bool], var: &[[f64; 2]]) {
     let (mut chi, mut n) = ([0.0f64; 2], 0usize);
-    for (i, p) in poses.iter().enumerate() {
-        let (true, Some(r)) = (p.used, m.residuals[i]) else {
+    for ((u, r), v) in used.iter().zip(&m.residuals).zip(var) {
+        let (true, Some(r)) = (u, r) else {
             continue;
         };
-        if var[i][0] <= 0.0 || var[i][1] <= 0.0 {
+        if v[0] <= 0.0 || v[1] <= 0.0 {
             return;
         }
-        chi[0] += r.roll_deg.powi(2) / var[i][0];
-        chi[1] += r.pitch_deg.powi(2) / var[i][1];
+        chi[0] += r.roll_deg.powi(2) / v[0];
+        chi[1] += r.pitch_deg.powi(2) / v[1];
         n += 1;
     }
     let p = m.parameter_count as f64;

@@ -135,8 +135,8 @@ fn finish(e: Evaluated, models: Vec<ModelReport>, recommend_model: bool) -> Repo
     }
 }
 
-fn with_gof(mut m: ModelReport, poses: &[PoseReport], var: &[[f64; 2]]) -> ModelReport {
-    accuracy::goodness_of_fit(&mut m, poses, var);
+fn with_gof(mut m: ModelReport, used: &[bool], var: &[[f64; 2]]) -> ModelReport {
+    accuracy::goodness_of_fit(&mut m, used, var);
     if let Some(fit) = m.coefficient_set.as_mut().and_then(|s| s.fit.as_mut()) {
         fit.gof = m.gof;
     }
@@ -165,7 +165,7 @@ pub fn calibrate(dataset: &Dataset) -> Report {
         .iter()
         .map(|&id| {
             let m = model_report::model_report(id, &e.columns());
-            with_gof(m, &e.poses, &var)
+            with_gof(m, &e.used, &var)
         })
         .collect();
     if !excluded.is_empty() {
@@ -209,7 +209,7 @@ pub fn verify(dataset: &Dataset, set: &CoefficientSet) -> Report {
         Ok(c) => {
             let m = model_report::given_report(&c, &e.columns());
             let var = accuracy::variances(&e.poses, e.cfg.inclinometer_sigma_deg);
-            vec![with_gof(m, &e.poses, &var)]
+            vec![with_gof(m, &e.used, &var)]
         }
         Err(msg) => {
             e.problems.push(Problem::new(msg).input("coefficients"));
