@@ -80,7 +80,7 @@ fn refine_rotation(q0: &Matrix3<f64>, b: &Matrix3<f64>) -> Option<Matrix3<f64>> 
         let a = Vector3::new(s.m32 - s.m23, s.m13 - s.m31, s.m21 - s.m12);
         let sym = (s + s.transpose()) * 0.5;
         let h = Matrix3::identity() * s.trace() - sym;
-        let w = h.cholesky()?.solve(&a);
+        let w = solve_spd3(&h, &a)?;
         let angle = w.norm();
         if !angle.is_finite() || angle > 0.5 {
             return None;
@@ -92,6 +92,29 @@ fn refine_rotation(q0: &Matrix3<f64>, b: &Matrix3<f64>) -> Option<Matrix3<f64>> 
         }
     }
     None
+}
+
+/// `h⁻¹·a` for a symmetric positive definite 3×3 `h` (Sylvester's criterion on the
+/// leading minors), by the adjugate; `None` if `h` is not safely positive definite.
+fn solve_spd3(h: &Matrix3<f64>, a: &Vector3<f64>) -> Option<Vector3<f64>> {
+    let (m1, m2) = (h.m11, h.m11 * h.m22 - h.m12 * h.m21);
+    let det = h.determinant();
+    let scale = h.m11.abs() + h.m22.abs() + h.m33.abs();
+    if !(m1 > 0.0 && m2 > 0.0 && det > 1e-12 * scale * scale * scale) {
+        return None;
+    }
+    let adj = Matrix3::new(
+        h.m22 * h.m33 - h.m23 * h.m32,
+        h.m13 * h.m32 - h.m12 * h.m33,
+        h.m12 * h.m23 - h.m13 * h.m22,
+        h.m23 * h.m31 - h.m21 * h.m33,
+        h.m11 * h.m33 - h.m13 * h.m31,
+        h.m13 * h.m21 - h.m11 * h.m23,
+        h.m21 * h.m32 - h.m22 * h.m31,
+        h.m12 * h.m31 - h.m11 * h.m32,
+        h.m11 * h.m22 - h.m12 * h.m21,
+    );
+    Some(adj * a / det)
 }
 
 /// `exp([w]×)`: the rotation by |w| radians about w.

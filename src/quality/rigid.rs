@@ -45,36 +45,40 @@ pub fn median(values: &mut [f64]) -> Option<f64> {
     })
 }
 
+/// The six pairwise distances of a pose's reflectors a, b, c, d in [`PAIRS`] order,
+/// metres; NaN where a reflector is missing or a distance is not finite.
+pub fn pair_distances(pose: &[Option<[f64; 3]>; 4]) -> [f64; 6] {
+    PAIRS.map(|(i, j)| match (pose[i], pose[j]) {
+        (Some(p), Some(q)) => distance(&p, &q),
+        _ => f64::NAN,
+    })
+}
+
 /// Checks every pose. `poses[i]` holds the reflectors a, b, c, d (any may be missing);
 /// poses with fewer than three reflectors get `None`. Needs three or more poses to form
 /// meaningful medians; with fewer every entry is `None`.
 pub fn rigid_check(poses: &[[Option<[f64; 3]>; 4]], tolerance_mm: f64) -> Vec<Option<RigidCheck>> {
-    let with_three = |p: &[Option<[f64; 3]>; 4]| p.iter().flatten().count() >= 3;
-    if poses.iter().filter(|p| with_three(p)).count() < 3 {
-        return vec![None; poses.len()];
+    let dists: Vec<[f64; 6]> = poses.iter().map(pair_distances).collect();
+    rigid_check_distances(&dists, tolerance_mm)
+}
+
+/// As [`rigid_check`], from each pose's [`pair_distances`]: a pose counts when at
+/// least three of its distances are finite (three reflectors or more).
+pub fn rigid_check_distances(dists: &[[f64; 6]], tolerance_mm: f64) -> Vec<Option<RigidCheck>> {
+    let with_three = |d: &[f64; 6]| d.iter().filter(|v| v.is_finite()).count() >= 3;
+    if dists.iter().filter(|d| with_three(d)).count() < 3 {
+        return vec![None; dists.len()];
     }
-    // Each pose's six distances once (NaN where a reflector is missing or a coordinate
-    // is not finite), then the medians over the poses.
-    let dists: Vec<[f64; 6]> = poses
-        .iter()
-        .map(|pose| {
-            PAIRS.map(|(i, j)| match (pose[i], pose[j]) {
-                (Some(p), Some(q)) => distance(&p, &q),
-                _ => f64::NAN,
-            })
-        })
-        .collect();
-    let mut column = Vec::with_capacity(poses.len());
+    let mut column = Vec::with_capacity(dists.len());
     let medians: [Option<f64>; 6] = std::array::from_fn(|k| {
         column.clear();
         column.extend(dists.iter().map(|d| d[k]).filter(|d| d.is_finite()));
         median(&mut column)
     });
-    poses
+    dists
         .iter()
-        .zip(&dists)
-        .map(|(pose, d)| {
-            if !with_three(pose) {
+        .map(|d| {
+            if !with_three(d) {
                 return None;
             }
             let mut per_reflector = [0.0f64; 4];

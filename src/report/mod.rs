@@ -17,7 +17,7 @@ use crate::coefficient_set::CoefficientSet;
 use crate::dataset::Dataset;
 use crate::models::ModelId;
 use crate::problem::Problem;
-use crate::quality::rigid_check;
+use crate::quality::rigid::{pair_distances, rigid_check_distances};
 use std::collections::HashMap;
 use std::hash::{BuildHasherDefault, Hasher};
 
@@ -221,16 +221,16 @@ pub fn verify(dataset: &Dataset, set: &CoefficientSet) -> Report {
 
 /// Runs the rigid-target check over the poses that have reflectors.
 fn rigid(dataset: &Dataset, poses: &mut [PoseReport], tol_mm: f64, problems: &mut Vec<Problem>) {
-    let pts: Vec<[Option<[f64; 3]>; 4]> = dataset
+    let dists: Vec<[f64; 6]> = dataset
         .poses
         .iter()
         .zip(poses.iter())
         .map(|(p, r)| match (&p.reflectors, r.reference.is_some()) {
-            (Some(f), true) => [Some(f.a), Some(f.b), Some(f.c), f.d],
-            _ => [None; 4],
+            (Some(f), true) => pair_distances(&[Some(f.a), Some(f.b), Some(f.c), f.d]),
+            _ => [f64::NAN; 6],
         })
         .collect();
-    for (report, check) in poses.iter_mut().zip(rigid_check(&pts, tol_mm)) {
+    for (report, check) in poses.iter_mut().zip(rigid_check_distances(&dists, tol_mm)) {
         if let Some(c) = &check {
             if !c.ok {
                 problems.push(Problem::at_pose(
