@@ -71,10 +71,16 @@ impl Evaluated {
 fn evaluate(dataset: &Dataset) -> Evaluated {
     let mut problems = Vec::new();
     let cfg = settings::resolve(&dataset.settings, &mut problems);
-    let mut seen: HashMap<&str, usize, BuildHasherDefault<Fnv>> = HashMap::default();
-    let mut pose_reports = Vec::with_capacity(dataset.poses.len());
-    let mut obs = Vec::with_capacity(dataset.poses.len());
-    let mut usable = Vec::with_capacity(dataset.poses.len());
+    let n = dataset.poses.len();
+    let mut seen: HashMap<&str, usize, BuildHasherDefault<Fnv>> =
+        HashMap::with_capacity_and_hasher(n, BuildHasherDefault::default());
+    let mut pose_reports = Vec::with_capacity(n);
+    let mut obs = Vec::with_capacity(n);
+    let mut usable = Vec::with_capacity(n);
+    let mut used = Vec::with_capacity(n);
+    let mut used_obs = Vec::with_capacity(n);
+    // Reflector distances for the rigid-target check, while the pose is at hand.
+    let mut dists = Vec::with_capacity(n);
     for pose in &dataset.poses {
         let (mut report, o) = poses::evaluate_pose(pose, &cfg);
         let count = seen.entry(pose.id.as_str()).or_insert(0);
@@ -89,21 +95,23 @@ fn evaluate(dataset: &Dataset) -> Evaluated {
         for msg in &report.problems {
             problems.push(Problem::at_pose(&pose.id, msg.clone()));
         }
+        dists.push(match (&pose.reflectors, report.reference.is_some()) {
+            (Some(f), true) => pair_distances(&[Some(f.a), Some(f.b), Some(f.c), f.d]),
+            _ => [f64::NAN; 6],
+        });
+        used.push(report.used);
+        if let (true, Some(o)) = (report.used, o) {
+            used_obs.push(o);
+        }
         pose_reports.push(report);
         obs.push(o);
     }
     rigid(
-        dataset,
+        &dists,
         &mut pose_reports,
         cfg.rigid_tolerance_mm,
         &mut problems,
     );
-    let used: Vec<bool> = pose_reports.iter().map(|p| p.used).collect();
-    let used_obs = obs
-        .iter()
-        .zip(&used)
-        .filter_map(|(o, u)| if *u { *o } else { None })
-        .collect();
     Evaluated {
         cfg,
         poses: pose_reports,
@@ -219,18 +227,9 @@ pub fn verify(dataset: &Dataset, set: &CoefficientSet) -> Report {
     finish(e, models, false)
 }
 
-/// Runs the rigid-target check over the poses that have reflectors.
-fn rigid(dataset: &Dataset, poses: &mut [PoseReport], tol_mm: f64, problems: &mut Vec<Problem>) {
-    let dists: Vec<[f64; 6]> = dataset
-        .poses
-        .iter()
-        .zip(poses.iter())
-        .map(|(p, r)| match (&p.reflectors, r.reference.is_some()) {
-            (Some(f), true) => pair_distances(&[Some(f.a), Some(f.b), Some(f.c), f.d]),
-            _ => [f64::NAN; 6],
-        })
-        .collect();
-    for (report, check) in poses.iter_mut().zip(rigid_check_distances(&dists, tol_mm)) {
+/// Runs the rigid-target check over the poses' reflector distances (NaN where none).
+fn rigid(dists: &[[f64; 6]], poses: &mut [PoseReport], tol_mm: f64, problems: &mut Vec<Problem>) {
+    for (report, check) in poses.iter_mut().zip(rigid_check_distances(dists, tol_mm)) {
         if let Some(c) = &check {
             if !c.ok {
                 problems.push(Problem::at_pose(

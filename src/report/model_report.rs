@@ -7,34 +7,39 @@ use crate::models::{fit_model, parameters_of, Coefficients, ModelFit, ModelId, O
 /// |statistic| above which a pose is flagged.
 pub const FLAG_THRESHOLD: f64 = 3.0;
 
-/// RMS and max |·| over the entries of the used poses; `None` if there are none.
-pub fn summarize(values: &[Option<AnglePair>], used: &[bool]) -> Option<(PerAngle, PerAngle)> {
-    let (mut n, mut ss, mut max) = (0usize, [0.0f64; 2], [0.0f64; 2]);
-    for p in values
-        .iter()
-        .zip(used)
-        .filter_map(|(v, u)| if *u { v.as_ref() } else { None })
-    {
-        n += 1;
+/// Running RMS and max |·| of roll and pitch values.
+#[derive(Default)]
+struct Summary {
+    n: usize,
+    ss: [f64; 2],
+    max: [f64; 2],
+}
+
+impl Summary {
+    fn add(&mut self, p: &AnglePair) {
+        self.n += 1;
         for (j, v) in [p.roll_deg, p.pitch_deg].into_iter().enumerate() {
-            ss[j] += v * v;
-            max[j] = max[j].max(v.abs());
+            self.ss[j] += v * v;
+            self.max[j] = self.max[j].max(v.abs());
         }
     }
-    if n == 0 {
-        return None;
+
+    /// (RMS, max |·|); `None` without values.
+    fn finish(&self) -> Option<(PerAngle, PerAngle)> {
+        let rms = |j: usize| (self.ss[j] / self.n as f64).sqrt();
+        (self.n > 0).then(|| {
+            (
+                PerAngle {
+                    roll: rms(0),
+                    pitch: rms(1),
+                },
+                PerAngle {
+                    roll: self.max[0],
+                    pitch: self.max[1],
+                },
+            )
+        })
     }
-    let rms = |j: usize| (ss[j] / n as f64).sqrt();
-    Some((
-        PerAngle {
-            roll: rms(0),
-            pitch: rms(1),
-        },
-        PerAngle {
-            roll: max[0],
-            pitch: max[1],
-        },
-    ))
 }
 
 fn within(max: &Option<PerAngle>, tol: f64) -> bool {
@@ -172,6 +177,7 @@ fn report_coefficients(
     // One pass: corrected angles, residuals and, for used poses of a fit, the
     // leave-one-out residuals (the k-th used pose has the k-th refit).
     let mut k = 0;
+    let (mut stats, mut loo_stats) = (Summary::default(), Summary::default());
     for (o, &u) in obs.iter().zip(used) {
         let c_rad = o.as_ref().and_then(|o| corrector.correct_obs(o));
         corrected.push(c_rad.map(|(a, b)| AnglePair {
@@ -186,7 +192,7 @@ fn report_coefficients(
             _ => None,
         };
         residuals.push(r);
-        loo_residuals.push(match (fit, u) {
+        let loo = match (fit, u) {
             (Some(fit), true) => {
                 k += 1;
                 fit.loo_residual_rad
@@ -199,10 +205,14 @@ fn report_coefficients(
                     })
             }
             _ => r,
-        });
+        };
+        if u {
+            r.inspect(|r| stats.add(r));
+            loo.inspect(|l| loo_stats.add(l));
+        }
+        loo_residuals.push(loo);
     }
-    let stats = summarize(&residuals, used);
-    let loo_stats = summarize(&loo_residuals, used);
+    let (stats, loo_stats) = (stats.finish(), loo_stats.finish());
     let max_abs_deg = stats.map(|s| s.1);
     let loo_max_abs_deg = loo_stats.map(|s| s.1);
     let pass = within(&max_abs_deg, tolerance_deg);
