@@ -65,6 +65,23 @@ fn invert_spd<const P: usize>(n: &SMatrix<f64, P, P>) -> Option<SMatrix<f64, P, 
     if !scale.is_finite() || scale <= 0.0 {
         return None;
     }
+    if P == 2 {
+        // Closed form, with the same singularity test: for 2×2 the Cholesky pivots'
+        // squares are n₁₁ and det/n₁₁.
+        let (a, b, d) = (n[(0, 0)] / scale, n[(0, 1)] / scale, n[(1, 1)] / scale);
+        let det = a * d - b * b;
+        let (p1, p2) = (a, if a > 0.0 { det / a } else { f64::NAN });
+        let (lo, hi) = (p1.min(p2), p1.max(p2));
+        if lo.is_nan() || lo <= 0.0 || lo < SINGULAR_RATIO * hi {
+            return None;
+        }
+        let mut inv = *n;
+        inv[(0, 0)] = d / det / scale;
+        inv[(1, 1)] = a / det / scale;
+        inv[(0, 1)] = -b / det / scale;
+        inv[(1, 0)] = -b / det / scale;
+        return Some(inv);
+    }
     let chol = (n / scale).cholesky()?;
     let l_diag = chol.l_dirty().diagonal();
     let (lo, hi) = (l_diag.min(), l_diag.max());

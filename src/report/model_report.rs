@@ -51,6 +51,7 @@ fn within(max: &Option<PerAngle>, tol: f64) -> bool {
 fn flags(
     fit: &ModelFit,
     loo: &[Option<AnglePair>],
+    loo_stats: &Summary,
     used_idx: &[usize],
     poses: &[PoseReport],
 ) -> Vec<Flag> {
@@ -74,19 +75,18 @@ fn flags(
         }
         return out;
     }
-    let vals: Vec<Option<AnglePair>> = used_idx.iter().map(|&i| loo[i]).collect();
-    let n = vals.iter().flatten().count();
+    // Sums of squares over the used poses' leave-one-out residuals (from the pass
+    // that built them).
+    let (n, [ss_r, ss_p]) = (loo_stats.n, loo_stats.ss);
     if n < 3 {
         return out;
     }
-    let ss = |f: fn(&AnglePair) -> f64| vals.iter().flatten().map(|p| f(p).powi(2)).sum::<f64>();
-    let (ss_r, ss_p) = (ss(|p| p.roll_deg), ss(|p| p.pitch_deg));
     let ratio = |e: f64, total: f64| {
         let rest = (total - e * e) / (n - 1) as f64;
         (rest > 0.0).then(|| e / rest.sqrt())
     };
-    for (k, v) in vals.iter().enumerate() {
-        if let Some(p) = v {
+    for (k, &i) in used_idx.iter().enumerate() {
+        if let Some(p) = &loo[i] {
             push(k, "roll", ratio(p.roll_deg, ss_r), "loo_ratio");
             push(k, "pitch", ratio(p.pitch_deg, ss_p), "loo_ratio");
         }
@@ -212,7 +212,8 @@ fn report_coefficients(
         }
         loo_residuals.push(loo);
     }
-    let (stats, loo_stats) = (stats.finish(), loo_stats.finish());
+    let loo_sums = loo_stats;
+    let (stats, loo_stats) = (stats.finish(), loo_sums.finish());
     let max_abs_deg = stats.map(|s| s.1);
     let loo_max_abs_deg = loo_stats.map(|s| s.1);
     let pass = within(&max_abs_deg, tolerance_deg);
@@ -239,7 +240,7 @@ fn report_coefficients(
         loo_pass: within(&loo_max_abs_deg, tolerance_deg),
         loo_max_abs_deg,
         flags: fit
-            .map(|f| flags(f, &loo_residuals, &used_idx, pose_reports))
+            .map(|f| flags(f, &loo_residuals, &loo_sums, &used_idx, pose_reports))
             .unwrap_or_default(),
         residuals,
         loo_residuals,
