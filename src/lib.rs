@@ -35,6 +35,7 @@ pub mod apply;
 pub mod coefficient_set;
 pub mod dataset;
 pub mod examples;
+pub mod fnv;
 pub mod geometry;
 pub mod inclinometer;
 pub mod input;

@@ -251,3 +251,34 @@ fn link_states_are_checked() {
         Some(false)
     );
 }
+
+/// Results cross the boundary as a tape (`json::Tape`, decoded by `src/wasm/tape.js`):
+/// the value must be exactly what `JSON.parse` gives for the core's JSON text, for a
+/// report with every kind of member (nulls, booleans, nested arrays, non-ASCII strings,
+/// problems) and for generated data.
+#[wasm_bindgen_test]
+fn tape_results_equal_json_text_results() {
+    use inclinocal::json::to_string;
+    let ds: inclinocal::dataset::Dataset = inclinocal::json::from_str(GOOD).unwrap();
+    let mut odd = ds.clone();
+    odd.poses[1].id = "Ü\"\\\n😀".into();
+    odd.poses.push(odd.poses[0].clone());
+    for d in [ds, odd] {
+        let via_tape = calibrate(js(&to_string(&d))).unwrap();
+        let via_text = js(&to_string(&inclinocal::report::calibrate(&d)));
+        let (a, b) = (
+            JSON::stringify(&via_tape).unwrap(),
+            JSON::stringify(&via_text).unwrap(),
+        );
+        assert_eq!(String::from(a), String::from(b));
+    }
+    let sim = simulate(js(r#"{"poses": 40, "seed": 3}"#)).unwrap();
+    let data = get(&sim, "data");
+    let params: inclinocal::synth::SynthParams =
+        inclinocal::json::from_str(r#"{"poses": 40, "seed": 3}"#).unwrap();
+    let direct = js(&to_string(&inclinocal::synth::generate(&params).unwrap()));
+    assert_eq!(
+        String::from(JSON::stringify(&data).unwrap()),
+        String::from(JSON::stringify(&direct).unwrap())
+    );
+}

@@ -28,14 +28,79 @@ export function num(v, digits = 4) {
   return v.toFixed(digits);
 }
 
-/** Builds a table from a header row and body rows (arrays of cells: strings or nodes or {text, class}). */
+/** Sets an attribute (or removes it for null/undefined) only when it changes. */
+function setAttr(node, name, value) {
+  const v = value === undefined || value === null || value === false ? null : String(value);
+  if (node.getAttribute(name) !== v) {
+    if (v === null) node.removeAttribute(name); else node.setAttribute(name, v);
+  }
+}
+
+/**
+ * Makes cell `td` show `c`: a string, a node, `{ text | node, class, title, colspan }`, or
+ * `{ checkbox: { pose, checked, disabled, label, onChange } }`. Only what differs from the
+ * current content is touched, so re-rendering an unchanged table costs no DOM work.
+ */
+function patchCell(td, c) {
+  const spec = c && typeof c === 'object' && !(c instanceof Node) ? c : { text: c };
+  setAttr(td, 'class', spec.class || null);
+  setAttr(td, 'title', spec.title);
+  setAttr(td, 'colspan', spec.colspan);
+  if (spec.checkbox) {
+    const b = spec.checkbox;
+    let box = td.firstChild;
+    if (!(box instanceof HTMLInputElement) || td.childNodes.length !== 1) {
+      box = el('input', { type: 'checkbox' });
+      td.replaceChildren(box);
+    }
+    setAttr(box, 'data-pose', b.pose);
+    setAttr(box, 'aria-label', b.label);
+    box.checked = b.checked;
+    box.disabled = b.disabled;
+    box.onchange = () => b.onChange(box.checked);
+    return;
+  }
+  const node = spec.node ?? (spec.text instanceof Node ? spec.text : null);
+  if (node) {
+    if (td.firstChild !== node || td.childNodes.length !== 1) td.replaceChildren(node);
+    return;
+  }
+  const text = spec.text === null || spec.text === undefined ? '' : String(spec.text);
+  if (td.childNodes.length !== 1 || td.firstChild.nodeType !== Node.TEXT_NODE) td.textContent = text;
+  else if (td.firstChild.data !== text) td.firstChild.data = text;
+}
+
+/** Makes table section `tag` hold `rows` ({ class, cells }), reusing its rows and cells. */
+function patchSection(table, tag, rows, cellTag) {
+  let sec = [...table.children].find((n) => n.localName === tag);
+  if (!sec) {
+    sec = document.createElement(tag);
+    table.append(sec);
+  }
+  while (sec.rows.length > rows.length) sec.lastElementChild.remove();
+  rows.forEach((row, r) => {
+    const tr = sec.rows[r] ?? sec.appendChild(document.createElement('tr'));
+    setAttr(tr, 'class', row.class || null);
+    while (tr.cells.length > row.cells.length) tr.lastElementChild.remove();
+    row.cells.forEach((c, k) => {
+      let td = tr.cells[k];
+      if (td && td.localName !== cellTag) {
+        td.remove();
+        td = undefined;
+      }
+      patchCell(td ?? tr.insertBefore(document.createElement(cellTag), tr.cells[k] ?? null), c);
+    });
+  });
+}
+
+/**
+ * Fills a table from header rows and body rows (arrays of cells, see `patchCell`),
+ * updating the existing rows in place: after an edit only the cells that changed are
+ * touched (a 100-row page re-renders in well under a millisecond when nothing changed).
+ */
 export function fillTable(table, head, rows, foot = []) {
-  clear(table);
-  const cell = (tag, c) => (c && typeof c === 'object' && !(c instanceof Node))
-    ? el(tag, { class: c.class, title: c.title, colspan: c.colspan }, c.node ?? c.text)
-    : el(tag, {}, c);
-  const thead = el('thead', {}, head.map((row) => el('tr', {}, row.map((c) => cell('th', c)))));
-  const tbody = el('tbody', {}, rows.map((row) => el('tr', { class: row.class }, row.cells.map((c) => cell('td', c)))));
-  const tfoot = el('tfoot', {}, foot.map((row) => el('tr', {}, row.map((c) => cell('td', c)))));
-  table.append(thead, tbody, tfoot);
+  if ([...table.children].some((n) => !['thead', 'tbody', 'tfoot'].includes(n.localName))) clear(table);
+  patchSection(table, 'thead', head.map((cells) => ({ cells })), 'th');
+  patchSection(table, 'tbody', rows, 'td');
+  patchSection(table, 'tfoot', foot.map((cells) => ({ cells })), 'td');
 }

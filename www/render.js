@@ -162,17 +162,19 @@ export function renderResiduals(table, report, modelId, page, onToggle) {
       const over = v !== null && Math.abs(v) > report.tolerance_deg;
       return { text: num(v) + (flag ? ' ⚑' : ''), class: [flag ? 'flag' : '', over ? 'over' : ''].join(' ').trim() || undefined };
     };
-    const box = el('input', { type: 'checkbox', 'data-pose': p.id, 'aria-label': `${t('use')} ${p.id}` });
-    box.checked = !p.excluded;
-    box.disabled = !p.reading || !p.reference;
-    box.addEventListener('change', () => onToggle(p.id, !box.checked));
+    const box = {
+      checkbox: {
+        pose: p.id, label: `${t('use')} ${p.id}`, checked: !p.excluded, disabled: !p.reading || !p.reference,
+        onChange: (checked) => onToggle(p.id, !checked),
+      },
+    };
     return {
       class: p.used ? undefined : 'unused',
       cells: [
         p.id,
         num(p.reading?.roll_deg), num(c?.roll_deg), num(p.reference?.roll_deg), diffCell(r?.roll_deg ?? null, 'roll'), num(l?.roll_deg),
         num(p.reading?.pitch_deg), num(c?.pitch_deg), num(p.reference?.pitch_deg), diffCell(r?.pitch_deg ?? null, 'pitch'), num(l?.pitch_deg),
-        { node: box },
+        box,
       ],
     };
   });

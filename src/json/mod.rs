@@ -13,4 +13,4 @@ mod write;
 pub use read::{from_str, one_of, FromJson, Obj};
 pub use types_in::dataset_lenient;
 pub use value::{parse, Value, MAX_DEPTH};
-pub use write::{number_text, to_string, Members, ToJson, Writer};
+pub use write::{number_text, to_string, to_tape, Members, Tape, ToJson, Writer};

@@ -1,5 +1,8 @@
-//! Writing JSON text. Non-finite numbers are written as `null` (the core uses `null`
-//! where there is no number, so this only guards against surprises).
+//! Writing JSON text, or the same value as a compact tape for the JS boundary (see
+//! [`Tape`]). Non-finite numbers are written as `null` (the core uses `null` where
+//! there is no number, so this only guards against surprises).
+
+use crate::fnv::FnvMap;
 
 /// A value that writes itself as JSON.
 pub trait ToJson {
@@ -10,30 +13,113 @@ pub trait ToJson {
 pub fn to_string<T: ToJson + ?Sized>(value: &T) -> String {
     let mut w = Writer::default();
     value.write_json(&mut w);
-    w.out
+    match w.sink {
+        Sink::Text(s) => s,
+        Sink::Tape(_) => String::new(),
+    }
 }
 
-/// Accumulates JSON text.
-#[derive(Default)]
+/// `value` as a [`Tape`].
+pub fn to_tape<T: ToJson + ?Sized>(value: &T) -> Tape {
+    let mut w = Writer {
+        sink: Sink::Tape(Tape::default()),
+    };
+    value.write_json(&mut w);
+    match w.sink {
+        Sink::Tape(t) => t,
+        Sink::Text(_) => Tape::default(),
+    }
+}
+
+/// A JSON value as flat arrays, rebuilt into the same JS value by `www`'s decoder
+/// (`src/wasm/tape.js`) without formatting or parsing numbers: `ops` holds one code per
+/// value ([`Tape::NULL`] …), `nums` the numbers, `ints` array and object lengths, key
+/// indices and string lengths (UTF-16 units), `text` the strings one after another;
+/// object keys are interned in `keys` (joined, lengths in `key_lens`).
+#[derive(Debug, Default, Clone, PartialEq)]
+pub struct Tape {
+    pub ops: Vec<u8>,
+    pub nums: Vec<f64>,
+    pub ints: Vec<u32>,
+    pub text: String,
+    pub keys: String,
+    pub key_lens: Vec<u32>,
+    key_ids: FnvMap<String, u32>,
+}
+
+impl Tape {
+    pub const NULL: u8 = 0;
+    pub const TRUE: u8 = 1;
+    pub const FALSE: u8 = 2;
+    pub const NUMBER: u8 = 3;
+    pub const STRING: u8 = 4;
+    /// Followed in `ints` by the length, then the items.
+    pub const ARRAY: u8 = 5;
+    /// Followed in `ints` by the member count, then per member its key index in `ints`
+    /// and its value.
+    pub const OBJECT: u8 = 6;
+
+    fn utf16_len(s: &str) -> u32 {
+        if s.is_ascii() {
+            s.len() as u32
+        } else {
+            s.encode_utf16().count() as u32
+        }
+    }
+
+    fn key(&mut self, key: &str) -> u32 {
+        if let Some(id) = self.key_ids.get(key) {
+            return *id;
+        }
+        let id = self.key_lens.len() as u32;
+        self.keys.push_str(key);
+        self.key_lens.push(Self::utf16_len(key));
+        self.key_ids.insert(key.to_string(), id);
+        id
+    }
+}
+
+enum Sink {
+    Text(String),
+    Tape(Tape),
+}
+
+/// Accumulates JSON text or a tape.
 pub struct Writer {
-    out: String,
+    sink: Sink,
+}
+
+impl Default for Writer {
+    fn default() -> Self {
+        Writer {
+            sink: Sink::Text(String::new()),
+        }
+    }
 }
 
 /// The members of an object being written (see [`Writer::object`]).
 pub struct Members<'a> {
     w: &'a mut Writer,
-    first: bool,
+    count: u32,
 }
 
 impl Members<'_> {
     /// Writes `"key": value`.
     pub fn field<T: ToJson + ?Sized>(&mut self, key: &str, value: &T) -> &mut Self {
-        if !self.first {
-            self.w.out.push(',');
+        match &mut self.w.sink {
+            Sink::Text(out) => {
+                if self.count > 0 {
+                    out.push(',');
+                }
+                write_str(out, key);
+                out.push(':');
+            }
+            Sink::Tape(t) => {
+                let id = t.key(key);
+                t.ints.push(id);
+            }
         }
-        self.first = false;
-        write_str(&mut self.w.out, key);
-        self.w.out.push(':');
+        self.count += 1;
         value.write_json(self.w);
         self
     }
@@ -50,16 +136,93 @@ impl Members<'_> {
 impl Writer {
     /// Writes an object whose members `f` adds.
     pub fn object(&mut self, f: impl FnOnce(&mut Members)) {
-        self.out.push('{');
-        f(&mut Members {
-            w: self,
-            first: true,
-        });
-        self.out.push('}');
+        let slot = match &mut self.sink {
+            Sink::Text(out) => {
+                out.push('{');
+                None
+            }
+            Sink::Tape(t) => {
+                t.ops.push(Tape::OBJECT);
+                t.ints.push(0);
+                Some(t.ints.len() - 1)
+            }
+        };
+        let mut m = Members { w: self, count: 0 };
+        f(&mut m);
+        let count = m.count;
+        match (&mut self.sink, slot) {
+            (Sink::Text(out), _) => out.push('}'),
+            (Sink::Tape(t), Some(i)) => t.ints[i] = count,
+            (Sink::Tape(_), None) => {}
+        }
     }
 
-    pub fn raw(&mut self, text: &str) {
-        self.out.push_str(text);
+    fn null(&mut self) {
+        match &mut self.sink {
+            Sink::Text(out) => out.push_str("null"),
+            Sink::Tape(t) => t.ops.push(Tape::NULL),
+        }
+    }
+
+    fn number(&mut self, x: f64) {
+        match &mut self.sink {
+            Sink::Text(out) => number_text(x, out),
+            Sink::Tape(t) if x.is_finite() => {
+                t.ops.push(Tape::NUMBER);
+                t.nums.push(x);
+            }
+            Sink::Tape(t) => t.ops.push(Tape::NULL),
+        }
+    }
+
+    fn integer(&mut self, x: u64) {
+        match &mut self.sink {
+            Sink::Text(out) => {
+                use std::fmt::Write;
+                let _ = write!(out, "{x}");
+            }
+            Sink::Tape(t) => {
+                t.ops.push(Tape::NUMBER);
+                t.nums.push(x as f64);
+            }
+        }
+    }
+
+    fn string(&mut self, s: &str) {
+        match &mut self.sink {
+            Sink::Text(out) => write_str(out, s),
+            Sink::Tape(t) => {
+                t.ops.push(Tape::STRING);
+                t.ints.push(Tape::utf16_len(s));
+                t.text.push_str(s);
+            }
+        }
+    }
+
+    fn boolean(&mut self, b: bool) {
+        match &mut self.sink {
+            Sink::Text(out) => out.push_str(if b { "true" } else { "false" }),
+            Sink::Tape(t) => t.ops.push(if b { Tape::TRUE } else { Tape::FALSE }),
+        }
+    }
+
+    fn array<T: ToJson>(&mut self, items: &[T]) {
+        match &mut self.sink {
+            Sink::Text(out) => out.push('['),
+            Sink::Tape(t) => {
+                t.ops.push(Tape::ARRAY);
+                t.ints.push(items.len() as u32);
+            }
+        }
+        for (i, v) in items.iter().enumerate() {
+            if let (Sink::Text(out), true) = (&mut self.sink, i > 0) {
+                out.push(',');
+            }
+            v.write_json(self);
+        }
+        if let Sink::Text(out) = &mut self.sink {
+            out.push(']');
+        }
     }
 }
 
@@ -103,7 +266,7 @@ fn write_str(out: &mut String, s: &str) {
 
 impl ToJson for f64 {
     fn write_json(&self, w: &mut Writer) {
-        number_text(*self, &mut w.out);
+        w.number(*self);
     }
 }
 
@@ -111,8 +274,7 @@ macro_rules! int_to_json {
     ($($t:ty),*) => {$(
         impl ToJson for $t {
             fn write_json(&self, w: &mut Writer) {
-                use std::fmt::Write;
-                let _ = write!(w.out, "{}", self);
+                w.integer(*self as u64);
             }
         }
     )*};
@@ -121,32 +283,32 @@ int_to_json!(u8, u32, u64, usize);
 
 impl ToJson for bool {
     fn write_json(&self, w: &mut Writer) {
-        w.out.push_str(if *self { "true" } else { "false" });
+        w.boolean(*self);
     }
 }
 
 impl ToJson for str {
     fn write_json(&self, w: &mut Writer) {
-        write_str(&mut w.out, self);
+        w.string(self);
     }
 }
 
 impl ToJson for String {
     fn write_json(&self, w: &mut Writer) {
-        write_str(&mut w.out, self);
+        w.string(self);
     }
 }
 
 impl ToJson for &str {
     fn write_json(&self, w: &mut Writer) {
-        write_str(&mut w.out, self);
+        w.string(self);
     }
 }
 
 impl ToJson for char {
     fn write_json(&self, w: &mut Writer) {
         let mut buf = [0u8; 4];
-        write_str(&mut w.out, self.encode_utf8(&mut buf));
+        w.string(self.encode_utf8(&mut buf));
     }
 }
 
@@ -154,33 +316,26 @@ impl<T: ToJson> ToJson for Option<T> {
     fn write_json(&self, w: &mut Writer) {
         match self {
             Some(v) => v.write_json(w),
-            None => w.out.push_str("null"),
+            None => w.null(),
         }
     }
 }
 
 impl<T: ToJson> ToJson for [T] {
     fn write_json(&self, w: &mut Writer) {
-        w.out.push('[');
-        for (i, v) in self.iter().enumerate() {
-            if i > 0 {
-                w.out.push(',');
-            }
-            v.write_json(w);
-        }
-        w.out.push(']');
+        w.array(self);
     }
 }
 
 impl<T: ToJson> ToJson for Vec<T> {
     fn write_json(&self, w: &mut Writer) {
-        self.as_slice().write_json(w);
+        w.array(self);
     }
 }
 
 impl<T: ToJson, const N: usize> ToJson for [T; N] {
     fn write_json(&self, w: &mut Writer) {
-        self.as_slice().write_json(w);
+        w.array(self);
     }
 }
 
@@ -188,11 +343,11 @@ impl ToJson for super::Value {
     fn write_json(&self, w: &mut Writer) {
         use super::Value;
         match self {
-            Value::Null => w.out.push_str("null"),
-            Value::Bool(b) => b.write_json(w),
-            Value::Num(x) => x.write_json(w),
-            Value::Str(s) => s.write_json(w),
-            Value::Arr(items) => items.write_json(w),
+            Value::Null => w.null(),
+            Value::Bool(b) => w.boolean(*b),
+            Value::Num(x) => w.number(*x),
+            Value::Str(s) => w.string(s),
+            Value::Arr(items) => w.array(items),
             Value::Obj(members) => w.object(|o| {
                 for (k, v) in members {
                     o.field(k, v);

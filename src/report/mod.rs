@@ -18,30 +18,6 @@ use crate::dataset::Dataset;
 use crate::models::ModelId;
 use crate::problem::Problem;
 use crate::quality::rigid::{pair_distances, rigid_check_distances};
-use std::collections::HashMap;
-use std::hash::{BuildHasherDefault, Hasher};
-
-/// FNV-1a: pose ids are short and the user's own, so a fast hash beats SipHash's
-/// protection against adversarial keys (measured: ~1 % of a 100,000-pose report).
-#[derive(Default)]
-struct Fnv(u64);
-
-impl Hasher for Fnv {
-    fn finish(&self) -> u64 {
-        self.0
-    }
-    fn write(&mut self, bytes: &[u8]) {
-        let mut h = if self.0 == 0 {
-            0xcbf2_9ce4_8422_2325
-        } else {
-            self.0
-        };
-        for b in bytes {
-            h = (h ^ u64::from(*b)).wrapping_mul(0x0100_0000_01b3);
-        }
-        self.0 = h;
-    }
-}
 
 /// Poses evaluated once, shared by [`calibrate`] and [`verify`].
 struct Evaluated {
@@ -72,8 +48,7 @@ fn evaluate(dataset: &Dataset) -> Evaluated {
     let mut problems = Vec::new();
     let cfg = settings::resolve(&dataset.settings, &mut problems);
     let n = dataset.poses.len();
-    let mut seen: HashMap<&str, usize, BuildHasherDefault<Fnv>> =
-        HashMap::with_capacity_and_hasher(n, BuildHasherDefault::default());
+    let mut seen: crate::fnv::FnvMap<&str, usize> = crate::fnv::map_with_capacity(n);
     let mut pose_reports = Vec::with_capacity(n);
     let mut obs = Vec::with_capacity(n);
     let mut usable = Vec::with_capacity(n);

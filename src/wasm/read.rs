@@ -10,12 +10,27 @@ use crate::json::{self, FromJson, ToJson, Value};
 use crate::problem::Problem;
 use wasm_bindgen::prelude::*;
 
-/// Results go out as one JSON text parsed by the engine's `JSON.parse`: one boundary
-/// crossing instead of one per property. Every number in a result is finite (the core
-/// uses `null` where there is none).
+#[wasm_bindgen(module = "/src/wasm/tape.js")]
+extern "C" {
+    #[wasm_bindgen(js_name = decodeTape, catch)]
+    fn decode_tape(
+        ops: &[u8],
+        nums: &[f64],
+        ints: &[u32],
+        text: &str,
+        key_text: &str,
+        key_lens: &[u32],
+    ) -> Result<JsValue, JsValue>;
+}
+
+/// Results go out as a tape (`crate::json::Tape`) that `tape.js` turns into the same
+/// value `JSON.parse` would give for the JSON text: one boundary crossing, and no
+/// numbers printed or parsed (measured: a 1,000-pose report 2.5× faster than through
+/// JSON text, see the README's "Size and speed").
 pub(super) fn to_js<T: ToJson + ?Sized>(value: &T) -> Result<JsValue, JsError> {
-    js_sys::JSON::parse(&json::to_string(value))
-        .map_err(|_| JsError::new("result is not valid JSON"))
+    let t = json::to_tape(value);
+    decode_tape(&t.ops, &t.nums, &t.ints, &t.text, &t.keys, &t.key_lens)
+        .map_err(|_| JsError::new("result tape could not be decoded"))
 }
 
 /// The JS value as a parsed JSON tree: `undefined` and `null` are `Null`; values that
@@ -49,32 +64,35 @@ pub(super) fn dataset_from_js(value: &JsValue, problems: &mut Vec<Problem>) -> D
 
 pub(super) fn text_input_from_js(input: &JsValue, problems: &mut Vec<Problem>) -> TextInput {
     let mut text = TextInput::default();
-    let v = match to_value(input, "input") {
-        Ok(v @ Value::Obj(_)) => v,
-        Ok(_) => {
-            problems.push(Problem::new(
-                "input must be an object { points, readings, references, options }",
-            ));
-            return text;
-        }
-        Err(p) => {
-            problems.push(p);
-            return text;
-        }
+    if !input.is_object() || js_sys::Array::is_array(input) {
+        problems.push(Problem::new(
+            "input must be an object { points, readings, references, options }",
+        ));
+        return text;
+    }
+    // The texts are read as strings directly (they can be megabytes); only the small
+    // options object goes through JSON.
+    let get = |key: &str| {
+        js_sys::Reflect::get(input, &JsValue::from_str(key)).unwrap_or(JsValue::UNDEFINED)
     };
     for (key, slot) in [
         ("points", &mut text.points),
         ("readings", &mut text.readings),
         ("references", &mut text.references),
     ] {
-        match v.get(key) {
-            Some(Value::Str(s)) => *slot = s.clone(),
-            None | Some(Value::Null) => {}
-            Some(_) => problems.push(Problem::new(format!("{key} must be a string")).input(key)),
+        let v = get(key);
+        match v.as_string() {
+            Some(s) => *slot = s,
+            None if is_absent(&v) => {}
+            None => problems.push(Problem::new(format!("{key} must be a string")).input(key)),
         }
     }
-    if let Some(opts) = v.get("options").filter(|o| !o.is_null()) {
-        match crate::input::TextOptions::from_json(opts) {
+    let opts = get("options");
+    if !is_absent(&opts) {
+        match to_value(&opts, "options")
+            .map_err(|p| p.message)
+            .and_then(|v| crate::input::TextOptions::from_json(&v))
+        {
             Ok(o) => text.options = o,
             Err(e) => problems.push(Problem::new(format!("options: {e}")).input("options")),
         }
