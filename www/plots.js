@@ -68,10 +68,41 @@ const KEY = { roll: 'roll_deg', pitch: 'pitch_deg' };
 const MANY = 200;
 const name = (angle) => t(angle === 'roll' ? 'plot_roll' : 'plot_pitch');
 
+// The last plot drawn per slot with the numbers it was drawn from: an edit that leaves a
+// plot's numbers unchanged (e.g. the tolerance, for the fit plots) reuses it as it is.
+const memo = new Map();
+
+function sameNumbers(a, b) {
+  if (a.length !== b.length) return false;
+  for (let i = 0; i < a.length; i += 1) if (!Object.is(a[i], b[i])) return false;
+  return true;
+}
+
+function memoized(slot, label, numbers, build) {
+  const prev = memo.get(slot);
+  if (prev && prev.label === label && sameNumbers(prev.numbers, numbers)) return prev.svg;
+  const svg = build();
+  memo.set(slot, { label, numbers, svg });
+  return svg;
+}
+
+const f1 = (v) => (Math.round(v * 10) / 10);
+
 /** Reading vs reference per pose, with the chosen model's corrected values as its line. */
 export function fitPlot(report, modelId, angle) {
   const k = KEY[angle];
   const m = report.models.find((x) => x.id === modelId);
+  const n = report.poses.length;
+  const numbers = new Float64Array(3 * n);
+  report.poses.forEach((p, i) => {
+    numbers[3 * i] = p.reading?.[k] ?? NaN;
+    numbers[3 * i + 1] = p.reference?.[k] ?? NaN;
+    numbers[3 * i + 2] = (p.used ? 1 : -1) * (m?.corrected[i]?.[k] ?? NaN);
+  });
+  return memoized(`fit-${angle}`, `${t('plot_fit_title')} ${modelId}`, numbers, () => drawFit(report, m, modelId, k, angle));
+}
+
+function drawFit(report, m, modelId, k, angle) {
   const pts = report.poses.map((p, i) => ({ x: p.reading?.[k], y: p.reference?.[k], c: m?.corrected[i]?.[k], used: p.used }))
     .filter((p) => Number.isFinite(p.x) && Number.isFinite(p.y));
   const xr = range(pts.map((p) => p.x));
@@ -79,11 +110,11 @@ export function fitPlot(report, modelId, angle) {
   const { svg, px, py } = frame(`${name(angle)}: ${t('plot_fit_title')} (${modelId})`, `${t('reading')} ${angle === 'roll' ? 'α′' : 'β′'} (°)`, `${t('reference')} ${angle === 'roll' ? 'α' : 'β'} (°)`, xr, yr);
   const line = pts.filter((p) => Number.isFinite(p.c)).sort((a, b) => a.x - b.x);
   if (line.length > 1) {
-    svg.append(s('polyline', { points: line.map((p) => `${px(p.x)},${py(p.c)}`).join(' '), fill: 'none', stroke: MODEL_COLORS[modelId] ?? '#333', 'stroke-width': 2 }));
+    svg.append(s('polyline', { points: line.map((p) => `${f1(px(p.x))},${f1(py(p.c))}`).join(' '), fill: 'none', stroke: MODEL_COLORS[modelId] ?? '#333', 'stroke-width': 2 }));
   }
   if (pts.length > MANY) {
     // One path of small squares instead of thousands of circles.
-    const d = pts.map((p) => `M${px(p.x).toFixed(1)} ${py(p.y).toFixed(1)}h2v2h-2z`).join('');
+    const d = pts.map((p) => `M${f1(px(p.x))} ${f1(py(p.y))}h2v2h-2z`).join('');
     svg.append(s('path', { d, fill: '#1d232b' }));
     return svg;
   }
@@ -98,18 +129,44 @@ export function residualPlot(report, angle) {
   const k = KEY[angle];
   const models = report.models.filter((m) => m.ok);
   const n = report.poses.length;
-  const values = models.flatMap((m) => m.residuals.map((r) => r?.[k]));
+  const numbers = new Float64Array((models.length + 1) * n + 3);
+  report.poses.forEach((p, i) => { numbers[3 + i] = p.used ? 1 : 0; });
+  models.forEach((m, j) => m.residuals.forEach((r, i) => { numbers[3 + (j + 1) * n + i] = r?.[k] ?? NaN; }));
   const tol = report.tolerance_deg;
-  const yr = range([...values, tol, -tol]);
-  const { svg, px, py } = frame(`${name(angle)}: ${t('plot_residuals')}`, t('plot_pose'), `${t('difference')} (°)`, [0, Math.max(n, 1)], yr);
-  svg.append(s('rect', { x: px(0), y: py(tol), width: px(n) - px(0), height: Math.max(0, py(-tol) - py(tol)), fill: '#11703a', 'fill-opacity': 0.08 }));
-  svg.append(s('line', { x1: px(0), x2: px(n), y1: py(0), y2: py(0), stroke: '#5b6673' }));
+  const yr = range([...numbers.subarray(3 + n), tol, -tol]);
+  [numbers[1], numbers[2]] = yr;
+  const label = `${t('plot_residuals')} ${models.map((m) => m.id).join()} ${n <= 40 ? report.poses.map((p) => p.id).join('\u0000') : ''}`;
+  // The bars depend on the residuals and the y range only: a new tolerance inside the
+  // range redraws the band, not the thousands of bars.
+  const bars = memoized(`res-bars-${angle}`, label, numbers, () => drawBars(report, models, n, k, yr));
+  const withTol = numbers.slice();
+  withTol[0] = tol;
+  return memoized(`res-${angle}`, label, withTol, () => {
+    const { svg, px, py } = frame(`${name(angle)}: ${t('plot_residuals')}`, t('plot_pose'), `${t('difference')} (°)`, [0, Math.max(n, 1)], yr);
+    svg.append(s('rect', { x: px(0), y: py(tol), width: px(n) - px(0), height: Math.max(0, py(-tol) - py(tol)), fill: '#11703a', 'fill-opacity': 0.08 }));
+    svg.append(s('line', { x1: px(0), x2: px(n), y1: py(0), y2: py(0), stroke: '#5b6673' }));
+    svg.append(bars);
+    const legend = s('g', { 'font-size': 12, 'font-family': 'system-ui, sans-serif' });
+    models.forEach((m, j) => {
+      legend.append(s('rect', { x: W - M.r - 60 * (models.length - j), y: 8, width: 12, height: 12, fill: MODEL_COLORS[m.id] }));
+      legend.append(s('text', { x: W - M.r - 60 * (models.length - j) + 16, y: 19 }, m.id));
+    });
+    svg.append(legend);
+    return svg;
+  });
+}
+
+/** The residual bars (and pose labels for small sets) in the plot's coordinates. */
+function drawBars(report, models, n, k, yr) {
+  const px = (x) => M.l + (x / Math.max(n, 1)) * (W - M.l - M.r);
+  const py = (y) => H - M.b - ((y - yr[0]) / (yr[1] - yr[0])) * (H - M.t - M.b);
+  const svg = s('g');
   const slot = models.length ? 0.8 / models.length : 0.8;
   if (n > MANY) {
     // One path per model: a vertical stroke per pose.
     models.forEach((m, j) => {
-      const y0 = py(0).toFixed(1);
-      const d = m.residuals.map((r, i) => (Number.isFinite(r?.[k]) ? `M${px(i + 0.1 + slot * j).toFixed(1)} ${y0}V${py(r[k]).toFixed(1)}` : '')).join('');
+      const y0 = f1(py(0));
+      const d = m.residuals.map((r, i) => (Number.isFinite(r?.[k]) ? `M${f1(px(i + 0.1 + slot * j))} ${y0}V${f1(py(r[k]))}` : '')).join('');
       svg.append(s('path', { d, stroke: MODEL_COLORS[m.id], 'stroke-width': 1, fill: 'none', 'stroke-opacity': 0.8 }));
     });
   }
@@ -129,17 +186,12 @@ export function residualPlot(report, angle) {
     report.poses.forEach((p, i) => g.append(s('text', { x: px(i + 0.5), y: H - M.b + 30 }, p.id)));
     svg.append(g);
   }
-  const legend = s('g', { 'font-size': 12, 'font-family': 'system-ui, sans-serif' });
-  models.forEach((m, j) => {
-    legend.append(s('rect', { x: W - M.r - 60 * (models.length - j), y: 8, width: 12, height: 12, fill: MODEL_COLORS[m.id] }));
-    legend.append(s('text', { x: W - M.r - 60 * (models.length - j) + 16, y: 19 }, m.id));
-  });
-  svg.append(legend);
   return svg;
 }
 
 /** Puts a plot in a figure with a "Download SVG" button. */
 export function showPlot(container, svg, filename) {
+  if (container.querySelector('svg') === svg) return;
   clear(container);
   const button = el('button', { type: 'button', class: 'secondary', text: t('download_svg') });
   button.addEventListener('click', () => {

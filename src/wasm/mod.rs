@@ -6,7 +6,7 @@ use crate::apply::{correct as core_correct, correct_text, ReadingIn};
 use crate::dataset::{Dataset, Settings, SurveyAccuracy};
 use crate::examples;
 use crate::input::units::AngleUnit;
-use crate::input::{dataset_and_preview, Preview, ReadingKind, TextOptions};
+use crate::input::{dataset_and_preview, Preview, ReadingKind, TextInput, TextOptions};
 use crate::json::{FromJson, ToJson, Value, Writer};
 use crate::problem::Problem;
 use crate::report::calibrate as core_calibrate;
@@ -93,7 +93,7 @@ impl ToJson for TextReport {
 pub fn calibrate_text(input: JsValue) -> Result<JsValue, JsError> {
     let mut problems = Vec::new();
     let text = text_input_from_js(&input, &mut problems);
-    let (dataset, mut more, preview) = dataset_and_preview(&text);
+    let (dataset, mut more, preview) = parsed_text(text);
     problems.append(&mut more);
     let report = crate::report::calibrate(&dataset);
     to_js(&TextReport {
@@ -103,13 +103,53 @@ pub fn calibrate_text(input: JsValue) -> Result<JsValue, JsError> {
     })
 }
 
+/// The last texts parsed and what came of them. Re-parsing is skipped when only the
+/// settings changed (tolerance, accuracies, frame: they are not used by the parser), as
+/// when a user edits a setting of a large data set.
+struct LastParse {
+    key: TextInput,
+    dataset: Dataset,
+    problems: Vec<Problem>,
+    preview: Preview,
+}
+
+thread_local! {
+    static LAST_PARSE: std::cell::RefCell<Option<LastParse>> = const { std::cell::RefCell::new(None) };
+}
+
+/// `dataset_and_preview` with a one-entry cache keyed on everything but the settings.
+fn parsed_text(text: TextInput) -> (Dataset, Vec<Problem>, Preview) {
+    let settings = text.options.settings.clone();
+    let mut key = text;
+    key.options.settings = Settings::default();
+    LAST_PARSE.with(|cell| {
+        let mut last = cell.borrow_mut();
+        let hit = last.as_ref().filter(|l| l.key == key);
+        let l = match hit {
+            Some(l) => l,
+            None => {
+                let (dataset, problems, preview) = dataset_and_preview(&key);
+                last.insert(LastParse {
+                    key,
+                    dataset,
+                    problems,
+                    preview,
+                })
+            }
+        };
+        let mut dataset = l.dataset.clone();
+        dataset.settings = settings;
+        (dataset, l.problems.clone(), l.preview.clone())
+    })
+}
+
 /// `verifyText(input, coefficients) -> { problems, preview, report }`: as
 /// `calibrateText` with `verify`.
 #[wasm_bindgen(js_name = verifyText)]
 pub fn verify_text(input: JsValue, coefficients: JsValue) -> Result<JsValue, JsError> {
     let mut problems = Vec::new();
     let text = text_input_from_js(&input, &mut problems);
-    let (dataset, mut more, preview) = dataset_and_preview(&text);
+    let (dataset, mut more, preview) = parsed_text(text);
     problems.append(&mut more);
     let report = match coefficient_set_from_js(&coefficients) {
         Ok(set) => core_verify(&dataset, &set),
