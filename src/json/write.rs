@@ -106,6 +106,15 @@ pub struct Members<'a> {
 impl Members<'_> {
     /// Writes `"key": value`.
     pub fn field<T: ToJson + ?Sized>(&mut self, key: &str, value: &T) -> &mut Self {
+        self.key(key);
+        value.write_json(self.w);
+        self
+    }
+
+    /// Writes the separator and key of the next member (not inlined: it is the same
+    /// code for every member of every type).
+    #[inline(never)]
+    fn key(&mut self, key: &str) {
         match &mut self.w.sink {
             Sink::Text(out) => {
                 if self.count > 0 {
@@ -120,8 +129,6 @@ impl Members<'_> {
             }
         }
         self.count += 1;
-        value.write_json(self.w);
-        self
     }
 
     /// Writes `"key": value` only when `value` is `Some`.
@@ -157,6 +164,7 @@ impl Writer {
         }
     }
 
+    #[inline(never)]
     fn null(&mut self) {
         match &mut self.sink {
             Sink::Text(out) => out.push_str("null"),
@@ -164,6 +172,7 @@ impl Writer {
         }
     }
 
+    #[inline(never)]
     fn number(&mut self, x: f64) {
         match &mut self.sink {
             Sink::Text(out) => number_text(x, out),
@@ -175,6 +184,7 @@ impl Writer {
         }
     }
 
+    #[inline(never)]
     fn integer(&mut self, x: u64) {
         match &mut self.sink {
             Sink::Text(out) => {
@@ -188,6 +198,7 @@ impl Writer {
         }
     }
 
+    #[inline(never)]
     fn string(&mut self, s: &str) {
         match &mut self.sink {
             Sink::Text(out) => write_str(out, s),
@@ -199,6 +210,7 @@ impl Writer {
         }
     }
 
+    #[inline(never)]
     fn boolean(&mut self, b: bool) {
         match &mut self.sink {
             Sink::Text(out) => out.push_str(if b { "true" } else { "false" }),
