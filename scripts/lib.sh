@@ -38,7 +38,16 @@ setup_chromium() {
 build_wasm() {
   echo "== building the wasm core"
   cargo build --release --target wasm32-unknown-unknown --lib
+  rm -rf www/pkg
   wasm-bindgen --target web --no-typescript --remove-name-section --remove-producers-section --out-dir www/pkg \
     target/wasm32-unknown-unknown/release/inclinocal.wasm
+  # The glue imports the result decoder (src/wasm/tape.js) from a content-hashed
+  # snippets path; give it a fixed one so index.html can preload it and sw.js cache it.
+  local snippet
+  snippet="$(cd www/pkg && ls snippets/*/src/wasm/tape.js)"
+  grep -q "from './${snippet}'" www/pkg/inclinocal.js || { echo "wasm-bindgen glue: unexpected snippet import" >&2; exit 1; }
+  mv "www/pkg/${snippet}" www/pkg/tape.js
+  rm -rf www/pkg/snippets
+  sed -i "s#from './${snippet}'#from './tape.js'#" www/pkg/inclinocal.js
   node scripts/single.mjs www www/inclinocal-offline.html
 }

@@ -92,7 +92,9 @@ export function setLang(value) {
   for (const el of document.querySelectorAll('[data-i18n]')) {
     const key = el.dataset.i18n;
     if (!(key in EN_STATIC)) EN_STATIC[key] = el.textContent;
-    el.textContent = lang === 'zh-CN' ? (ZH[key] ?? EN_STATIC[key]) : EN_STATIC[key];
+    const text = lang === 'zh-CN' ? (ZH[key] ?? EN_STATIC[key]) : EN_STATIC[key];
+    // Unchanged text is left alone (no style or layout work for English at start-up).
+    if (el.textContent !== text) el.textContent = text;
   }
   try { localStorage.setItem('inclinocal.lang', lang); } catch { /* private mode */ }
 }

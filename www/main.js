@@ -210,16 +210,15 @@ function runSimulation() {
 }
 
 async function main() {
-  await init(globalThis.INCLINOCAL_WASM ? { module_or_path: globalThis.INCLINOCAL_WASM } : undefined);
+  // The single-file copy carries the wasm bytes; otherwise boot.js has (usually) compiled it.
+  const compiled = globalThis.INCLINOCAL_WASM ?? await globalThis.INCLINOCAL_WASM_COMPILE;
+  await init(compiled ? { module_or_path: compiled } : undefined);
   if (globalThis.INCLINOCAL_SINGLE) $('offline-copy').hidden = true;
   fillUnitSelects();
   app.lang = rememberedLang() ?? (navigator.language?.startsWith('zh') ? 'zh-CN' : 'en');
   $('lang').value = app.lang;
   setLang(app.lang);
   wire();
-  if ('serviceWorker' in navigator && location.protocol.startsWith('http')) {
-    navigator.serviceWorker.register('sw.js').catch(() => { /* offline support is optional */ });
-  }
   seedUndoFromPreviousVisit();
   const linkTried = location.hash.length > 1;
   const fromLink = linkTried && await openLink(location.hash.slice(1));
@@ -232,6 +231,10 @@ async function main() {
     }
   }
   performance.mark('report-ready');
+  // Offline support is set up once the report is on screen, not in its way.
+  if ('serviceWorker' in navigator && location.protocol.startsWith('http')) {
+    setTimeout(() => navigator.serviceWorker.register('sw.js').catch(() => { /* offline support is optional */ }), 0);
+  }
 }
 
 main();

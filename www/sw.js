@@ -1,20 +1,12 @@
 // Service worker: keeps the page usable without network after the first visit.
 // Network first (always fresh online), falling back to the versioned cache offline.
 const VERSION = 'inclinocal-v2';
-const FILES = ['./', './index.html', './style.css', './main.js', './compute.js', './dom.js', './render.js', './plots.js',
+const FILES = ['./', './index.html', './style.css', './boot.js', './main.js', './compute.js', './dom.js', './render.js', './plots.js',
   './simulator.js', './state.js', './share.js', './files.js', './exports.js', './autosave.js', './i18n.js',
-  './messages.zh.js', './icon.svg', './pkg/inclinocal.js', './pkg/inclinocal_bg.wasm'];
-
-// The wasm glue imports its JS snippets from content-hashed paths: read them from it.
-async function withSnippets(files) {
-  const glue = await fetch('./pkg/inclinocal.js').then((r) => r.text());
-  const snippets = [...glue.matchAll(/from '\.\/(snippets\/[^']+)'/g)].map((m) => `./pkg/${m[1]}`);
-  return [...files, ...snippets];
-}
+  './messages.zh.js', './icon.svg', './pkg/inclinocal.js', './pkg/tape.js', './pkg/inclinocal_bg.wasm'];
 
 self.addEventListener('install', (event) => {
-  event.waitUntil(Promise.all([caches.open(VERSION), withSnippets(FILES)])
-    .then(([c, files]) => c.addAll(files)).then(() => self.skipWaiting()));
+  event.waitUntil(caches.open(VERSION).then((c) => c.addAll(FILES)).then(() => self.skipWaiting()));
 });
 
 self.addEventListener('activate', (event) => {

@@ -7,7 +7,7 @@ import { performance } from 'node:perf_hooks';
 import { setup, teardown, WWW } from './helpers.mjs';
 
 const SIZES = [10, 1000, 100000];
-const RUNS = { 10: 200, 1000: 30, 100000: 5 };
+const RUNS = { 10: 200, 1000: 30, 100000: 9 };
 const out = (o) => console.log(JSON.stringify(o));
 
 // --- node ---
@@ -15,7 +15,7 @@ const pkg = await import(path.join(WWW, 'pkg/inclinocal.js'));
 pkg.initSync({ module: fs.readFileSync(path.join(WWW, 'pkg/inclinocal_bg.wasm')) });
 for (const n of SIZES) {
   const r = pkg.benchCalibrate(n, RUNS[n]);
-  out({ layer: 'wasm-node', poses: n, median_ms: r.median_ms, runs: r.runs });
+  out({ layer: 'wasm-node', poses: n, median_ms: r.median_ms, min_ms: r.min_ms, runs: r.runs });
 }
 // The JS API round trips: calibrate(dataset object) and calibrateText (the page's path).
 for (const n of [10, 1000, 100000]) {
@@ -38,7 +38,7 @@ for (const n of [10, 1000, 100000]) {
 const env = await setup();
 try {
   const colds = [];
-  for (let i = 0; i < 5; i += 1) {
+  for (let i = 0; i < 9; i += 1) {
     const context = await env.browser.newContext();
     const page = await context.newPage();
     await page.goto(env.url);
@@ -48,7 +48,7 @@ try {
     if (i === 0) {
       for (const n of SIZES) {
         const r = await page.evaluate(([k, runs]) => import('./pkg/inclinocal.js').then((m) => m.benchCalibrate(k, runs)), [n, RUNS[n]]);
-        out({ layer: 'wasm-chromium', poses: n, median_ms: r.median_ms, runs: r.runs });
+        out({ layer: 'wasm-chromium', poses: n, median_ms: r.median_ms, min_ms: r.min_ms, runs: r.runs });
       }
       // Page recompute + render after an edit, 1,000 poses.
       await page.evaluate(async () => {
@@ -68,12 +68,28 @@ try {
         renders.push(await page.evaluate(() => { const e = performance.getEntriesByName('compute'); return e[e.length - 1].duration; }));
       }
       renders.sort((a, b) => a - b);
-      out({ layer: 'page-render', poses: 1000, median_ms: renders[renders.length >> 1], runs: renders.length });
+      out({ layer: 'page-render (setting edit)', poses: 1000, median_ms: renders[renders.length >> 1], min_ms: renders[0], runs: renders.length });
+      // A text edit: one reading changed, so everything is parsed and recomputed.
+      const edits = [];
+      for (let k = 0; k < 10; k += 1) {
+        await page.evaluate((kk) => {
+          const box = document.getElementById('in-readings');
+          const lines = box.value.split('\n');
+          lines[5] = lines[5].replace(/\d(?=\s*$)/, String(kk));
+          box.value = lines.join('\n');
+          performance.clearMeasures('compute');
+          box.dispatchEvent(new Event('input'));
+        }, k);
+        await page.waitForFunction(() => performance.getEntriesByName('compute').length > 0);
+        edits.push(await page.evaluate(() => performance.getEntriesByName('compute')[0].duration));
+      }
+      edits.sort((a, b) => a - b);
+      out({ layer: 'page-render (text edit)', poses: 1000, median_ms: edits[edits.length >> 1], min_ms: edits[0], runs: edits.length });
     }
     await context.close();
   }
   colds.sort((a, b) => a - b);
-  out({ layer: 'cold-load', poses: 10, median_ms: colds[colds.length >> 1], runs: colds.length });
+  out({ layer: 'cold-load', poses: 10, median_ms: colds[colds.length >> 1], min_ms: colds[0], runs: colds.length });
 } finally {
   await teardown(env);
 }
