@@ -117,7 +117,9 @@ pub fn four_point_frame_from(
         scatter += q * q.transpose();
     }
     let y3_guess = Vector3::new(three[(1, 0)], three[(1, 1)], three[(1, 2)]);
-    let mut y = smallest_eigenvector(&scatter).unwrap_or(y3_guess);
+    let mut y = plane_normal_near(&scatter, &y3_guess)
+        .or_else(|| smallest_eigenvector(&scatter))
+        .unwrap_or(y3_guess);
     let y3 = Vector3::new(three[(1, 0)], three[(1, 1)], three[(1, 2)]);
     if y.dot(&y3) < 0.0 {
         y = -y;
@@ -132,6 +134,43 @@ pub fn four_point_frame_from(
         return Err(FrameError::NotFinite);
     }
     Ok(r)
+}
+
+/// The smallest-eigenvalue unit eigenvector of a scatter matrix `s` whose points are
+/// nearly coplanar, by inverse iteration from a nearby normal `guess` with the adjugate
+/// (`adj(S) = det(S)·S⁻¹`, defined even when S is singular): each step shrinks the error
+/// by λ_min/λ_mid, ~10⁻⁵ for reflectors within a millimetre of their plane. `None`
+/// unless the result is an eigenvector to rounding (then [`smallest_eigenvector`]).
+fn plane_normal_near(s: &Matrix3<f64>, guess: &Vector3<f64>) -> Option<Vector3<f64>> {
+    let adj = Matrix3::new(
+        s.m22 * s.m33 - s.m23 * s.m32,
+        s.m13 * s.m32 - s.m12 * s.m33,
+        s.m12 * s.m23 - s.m13 * s.m22,
+        s.m23 * s.m31 - s.m21 * s.m33,
+        s.m11 * s.m33 - s.m13 * s.m31,
+        s.m13 * s.m21 - s.m11 * s.m23,
+        s.m21 * s.m32 - s.m22 * s.m31,
+        s.m12 * s.m31 - s.m11 * s.m32,
+        s.m11 * s.m22 - s.m12 * s.m21,
+    );
+    let mut y = *guess;
+    for _ in 0..3 {
+        let v = adj * y;
+        let norm = v.norm();
+        if !norm.is_finite() || norm <= 0.0 {
+            return None;
+        }
+        y = v / norm;
+    }
+    // Accept only a converged eigenvector (S·y ∥ y to rounding) with a small eigenvalue
+    // (yᵀSy ≤ 10⁻³·trace: nearly coplanar points) that is still close to the guess, so
+    // that it is the smallest one (inverse iteration only moves towards it).
+    let sy = s * y;
+    let lambda = y.dot(&sy);
+    let trace = s.trace();
+    let off = (sy - y * lambda).norm();
+    let ok = trace > 0.0 && off <= 1e-13 * trace && lambda <= 1e-3 * trace;
+    (ok && y.dot(guess).abs() >= 0.9).then_some(y)
 }
 
 /// Unit eigenvector of the smallest eigenvalue of a symmetric 3×3 matrix, in closed
@@ -171,4 +210,66 @@ pub fn smallest_eigenvector(s: &Matrix3<f64>) -> Option<Vector3<f64>> {
 pub fn rotation_angle_between(r1: &Matrix3<f64>, r2: &Matrix3<f64>) -> f64 {
     let m = r2 * r1.transpose();
     ((m.trace() - 1.0) / 2.0).clamp(-1.0, 1.0).acos()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Inverse iteration lands on the closed-form normal whenever it answers, answers
+    /// for reflector rectangles within a millimetre of their plane, and declines (for the
+    /// closed form) when points are far from a plane or nearly collinear.
+    #[test]
+    fn plane_normal_near_matches_the_closed_form() {
+        let mut rng = crate::synth::Rng::new(11);
+        let scatter = |pts: &[Vector3<f64>]| -> Matrix3<f64> {
+            let c = pts.iter().sum::<Vector3<f64>>() / pts.len() as f64;
+            pts.iter().map(|p| (p - c) * (p - c).transpose()).sum()
+        };
+        let guess = Vector3::new(0.01, 1.0, -0.02).normalize();
+        let (mut answered, mut declined) = (0, 0);
+        for k in 0..300 {
+            let off_plane_m = [0.05, 0.001, 0.0001][k % 3];
+            let random: Vec<Vector3<f64>> = (0..4)
+                .map(|_| {
+                    Vector3::new(
+                        rng.normal() * 0.2,
+                        rng.normal() * off_plane_m,
+                        rng.normal() * 0.2,
+                    )
+                })
+                .collect();
+            let rectangle: Vec<Vector3<f64>> = [(-0.2, -0.2), (0.2, -0.2), (-0.2, 0.2), (0.2, 0.2)]
+                .iter()
+                .map(|&(x, z)| Vector3::new(x, rng.normal() * off_plane_m.min(0.001), z))
+                .collect();
+            for (pts, must) in [(random, false), (rectangle, true)] {
+                let s = scatter(&pts);
+                let exact = smallest_eigenvector(&s).unwrap();
+                match plane_normal_near(&s, &guess) {
+                    Some(y) => {
+                        answered += 1;
+                        // Both are eigenvectors to within their rounding: compare by how
+                        // well each satisfies S·y = λ·y (the closed form loses digits when
+                        // the two in-plane eigenvalues are equal, as for a square).
+                        let residual =
+                            |v: &Vector3<f64>| (s * v - v * v.dot(&(s * v))).norm() / s.trace();
+                        let err = (y - exact * exact.dot(&y).signum()).norm();
+                        assert!(
+                            residual(&y) <= residual(&exact).max(1e-13),
+                            "{k}: {:e} vs {:e}",
+                            residual(&y),
+                            residual(&exact)
+                        );
+                        assert!(err < 1e-9, "{k}: {err:e} off {off_plane_m}");
+                    }
+                    None => {
+                        declined += 1;
+                        assert!(!must, "{k}: declined a reflector rectangle");
+                    }
+                }
+            }
+        }
+        assert!(answered > 400 && declined > 20, "{answered} {declined}");
+    }
 }
