@@ -2,7 +2,7 @@
 //! and bad data answered with problems while the next good call still works.
 #![cfg(target_arch = "wasm32")]
 
-use inclinocal::wasm::{calibrate, dataset_from_text_js, example, simulate};
+use inclinocal::wasm::{calibrate, calibrate_text, dataset_from_text_js, example, simulate};
 use js_sys::{Array, Reflect, JSON};
 use wasm_bindgen::JsValue;
 use wasm_bindgen_test::*;
@@ -280,5 +280,45 @@ fn tape_results_equal_json_text_results() {
     assert_eq!(
         String::from(JSON::stringify(&data).unwrap()),
         String::from(JSON::stringify(&direct).unwrap())
+    );
+}
+
+/// `calibrateText` with `layout: "columns"` (the page's): every model's per-pose pairs
+/// are Float64Arrays holding exactly the numbers of the object layout, NaN for null.
+#[wasm_bindgen_test]
+fn column_layout_holds_the_same_numbers() {
+    let ex = example("paper-table2").unwrap();
+    let objects = calibrate_text(ex.clone()).unwrap();
+    Reflect::set(
+        &ex,
+        &JsValue::from_str("layout"),
+        &JsValue::from_str("columns"),
+    )
+    .unwrap();
+    let columns = calibrate_text(ex).unwrap();
+    for m in 0..5 {
+        for field in ["corrected", "residuals", "loo_residuals"] {
+            let path = format!("report.models.{m}.{field}");
+            let n = len(&objects, &path);
+            for key in ["roll_deg", "pitch_deg"] {
+                let col = js_sys::Float64Array::from(get(&columns, &format!("{path}.{key}")));
+                assert_eq!(col.length(), n, "{path}");
+                for i in 0..n {
+                    let want = get(&objects, &format!("{path}.{i}.{key}"))
+                        .as_f64()
+                        .unwrap_or(f64::NAN);
+                    let got = col.get_index(i);
+                    assert!(
+                        want.to_bits() == got.to_bits() || (want.is_nan() && got.is_nan()),
+                        "{path}.{i}.{key}"
+                    );
+                }
+            }
+        }
+    }
+    // Nothing else changes shape.
+    assert_eq!(
+        String::from(JSON::stringify(&get(&objects, "report.poses")).unwrap()),
+        String::from(JSON::stringify(&get(&columns, "report.poses")).unwrap())
     );
 }

@@ -89,10 +89,10 @@ export function compute(app) {
     let parsed;
     if (mode === 'verify') {
       const { coef, problem } = coefficientsFromText();
-      parsed = verifyText(textInput(app), coef);
+      parsed = verifyText({ ...textInput(app), layout: 'columns' }, coef);
       if (problem) parsed.problems.unshift(problem);
     } else {
-      parsed = calibrateText(textInput(app));
+      parsed = calibrateText({ ...textInput(app), layout: 'columns' });
     }
     renderPreview($('preview-summary'), $('preview'), parsed.preview);
     app.preview = parsed.preview;

@@ -1,4 +1,5 @@
 // Downloads: residual table as CSV, coefficient set as JSON; the print report.
+import { pairAt } from './pairs.js';
 
 export function download(name, mime, text) {
   const url = URL.createObjectURL(new Blob([text], { type: mime }));
@@ -26,9 +27,9 @@ export function residualCsv(report, modelId) {
     'reading_pitch_deg', 'corrected_pitch_deg', 'reference_pitch_deg', 'difference_pitch_deg', 'loo_difference_pitch_deg', 'reference_azimuth_deg'];
   const lines = [`# model ${m.id}: ${m.name}; tolerance ${report.tolerance_deg} deg; difference = reference - corrected`, head.join(',')];
   report.poses.forEach((p, i) => {
-    const c = m.corrected[i];
-    const r = m.residuals[i];
-    const l = m.loo_residuals[i];
+    const c = pairAt(m.corrected, i);
+    const r = pairAt(m.residuals, i);
+    const l = pairAt(m.loo_residuals, i);
     lines.push([p.id, p.used, p.reading?.roll_deg, c?.roll_deg, p.reference?.roll_deg, r?.roll_deg, l?.roll_deg,
       p.reading?.pitch_deg, c?.pitch_deg, p.reference?.pitch_deg, r?.pitch_deg, l?.pitch_deg, p.reference?.azimuth_deg].map(csvCell).join(','));
   });

@@ -3,6 +3,7 @@
 // (Fig. 14–15).
 import { el, clear } from './dom.js';
 import { t } from './i18n.js';
+import { valueAt } from './pairs.js';
 
 const NS = 'http://www.w3.org/2000/svg';
 const W = 640;
@@ -97,13 +98,13 @@ export function fitPlot(report, modelId, angle) {
   report.poses.forEach((p, i) => {
     numbers[3 * i] = p.reading?.[k] ?? NaN;
     numbers[3 * i + 1] = p.reference?.[k] ?? NaN;
-    numbers[3 * i + 2] = (p.used ? 1 : -1) * (m?.corrected[i]?.[k] ?? NaN);
+    numbers[3 * i + 2] = (p.used ? 1 : -1) * (m ? valueAt(m.corrected, i, k) ?? NaN : NaN);
   });
   return memoized(`fit-${angle}`, `${t('plot_fit_title')} ${modelId}`, numbers, () => drawFit(report, m, modelId, k, angle));
 }
 
 function drawFit(report, m, modelId, k, angle) {
-  const pts = report.poses.map((p, i) => ({ x: p.reading?.[k], y: p.reference?.[k], c: m?.corrected[i]?.[k], used: p.used }))
+  const pts = report.poses.map((p, i) => ({ x: p.reading?.[k], y: p.reference?.[k], c: m ? valueAt(m.corrected, i, k) : null, used: p.used }))
     .filter((p) => Number.isFinite(p.x) && Number.isFinite(p.y));
   const xr = range(pts.map((p) => p.x));
   const yr = range(pts.flatMap((p) => [p.y, p.c]));
@@ -131,7 +132,7 @@ export function residualPlot(report, angle) {
   const n = report.poses.length;
   const numbers = new Float64Array((models.length + 1) * n + 3);
   report.poses.forEach((p, i) => { numbers[3 + i] = p.used ? 1 : 0; });
-  models.forEach((m, j) => m.residuals.forEach((r, i) => { numbers[3 + (j + 1) * n + i] = r?.[k] ?? NaN; }));
+  models.forEach((m, j) => { for (let i = 0; i < n; i += 1) numbers[3 + (j + 1) * n + i] = valueAt(m.residuals, i, k) ?? NaN; });
   const tol = report.tolerance_deg;
   const yr = range([...numbers.subarray(3 + n), tol, -tol]);
   [numbers[1], numbers[2]] = yr;
@@ -166,13 +167,13 @@ function drawBars(report, models, n, k, yr) {
     // One path per model: a vertical stroke per pose.
     models.forEach((m, j) => {
       const y0 = f1(py(0));
-      const d = m.residuals.map((r, i) => (Number.isFinite(r?.[k]) ? `M${f1(px(i + 0.1 + slot * j))} ${y0}V${f1(py(r[k]))}` : '')).join('');
+      const d = report.poses.map((_, i) => { const v = valueAt(m.residuals, i, k); return v === null ? '' : `M${f1(px(i + 0.1 + slot * j))} ${y0}V${f1(py(v))}`; }).join('');
       svg.append(s('path', { d, stroke: MODEL_COLORS[m.id], 'stroke-width': 1, fill: 'none', 'stroke-opacity': 0.8 }));
     });
   }
   if (n <= MANY) models.forEach((m, j) => {
-    m.residuals.forEach((r, i) => {
-      const v = r?.[k];
+    report.poses.forEach((_, i) => {
+      const v = valueAt(m.residuals, i, k);
       if (!Number.isFinite(v)) return;
       const x = px(i + 0.1 + slot * j);
       const wdt = Math.max(1, px(i + 0.1 + slot * (j + 1)) - x - 1);

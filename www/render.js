@@ -1,6 +1,7 @@
 // Renders a report (from the wasm core) into the page. Long tables are paged.
 import { el, clear, num, fillTable } from './dom.js';
 import { t, msg } from './i18n.js';
+import { pairAt } from './pairs.js';
 
 export const PAGE_ROWS = 100;
 
@@ -154,9 +155,9 @@ export function renderResiduals(table, report, modelId, page, onToggle) {
   const start = page * PAGE_ROWS;
   const rows = report.poses.slice(start, start + PAGE_ROWS).map((p, k) => {
     const i = start + k;
-    const c = m.corrected[i];
-    const r = m.residuals[i];
-    const l = m.loo_residuals[i];
+    const c = pairAt(m.corrected, i);
+    const r = pairAt(m.residuals, i);
+    const l = pairAt(m.loo_residuals, i);
     const diffCell = (v, angle) => {
       const flag = flagged.has(`${i}:${angle}`);
       const over = v !== null && Math.abs(v) > report.tolerance_deg;

@@ -3,7 +3,7 @@
 const VERSION = 'inclinocal-v2';
 const FILES = ['./', './index.html', './style.css', './boot.js', './main.js', './compute.js', './dom.js', './render.js', './plots.js',
   './simulator.js', './state.js', './share.js', './files.js', './exports.js', './autosave.js', './i18n.js',
-  './messages.zh.js', './icon.svg', './pkg/inclinocal.js', './pkg/tape.js', './pkg/inclinocal_bg.wasm'];
+  './messages.zh.js', './pairs.js', './icon.svg', './pkg/inclinocal.js', './pkg/tape.js', './pkg/inclinocal_bg.wasm'];
 
 self.addEventListener('install', (event) => {
   event.waitUntil(caches.open(VERSION).then((c) => c.addAll(FILES)).then(() => self.skipWaiting()));

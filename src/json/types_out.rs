@@ -184,28 +184,47 @@ impl ToJson for Parameters {
     }
 }
 
-json_fields!(ModelReport {
-    id,
-    name,
-    ok,
-    parameters,
-    parameters_all_poses,
-    coefficient_set,
-    corrected,
-    residuals,
-    loo_residuals,
-    rms_deg,
-    max_abs_deg,
-    loo_rms_deg,
-    loo_max_abs_deg,
-    gof,
-    gof_per_angle,
-    parameter_count,
-    pass,
-    loo_pass,
-    flags,
-    notes,
-});
+/// A per-pose column of angle pairs (see [`Writer::pair_columns`]).
+struct PairColumn<'a>(&'a [Option<AnglePair>]);
+
+impl ToJson for PairColumn<'_> {
+    fn write_json(&self, w: &mut Writer) {
+        let pairs: Vec<Option<(f64, f64)>> = self
+            .0
+            .iter()
+            .map(|p| p.map(|p| (p.roll_deg, p.pitch_deg)))
+            .collect();
+        w.pair_columns(&pairs, |w| self.0.write_json(w));
+    }
+}
+
+impl ToJson for ModelReport {
+    /// The per-pose pairs as columns when the writer asks for them.
+    fn write_json(&self, w: &mut Writer) {
+        w.object(|o| {
+            o.field("id", &self.id)
+                .field("name", &self.name)
+                .field("ok", &self.ok)
+                .field("parameters", &self.parameters)
+                .field("parameters_all_poses", &self.parameters_all_poses)
+                .field("coefficient_set", &self.coefficient_set)
+                .field("corrected", &PairColumn(&self.corrected))
+                .field("residuals", &PairColumn(&self.residuals))
+                .field("loo_residuals", &PairColumn(&self.loo_residuals))
+                .field("rms_deg", &self.rms_deg)
+                .field("max_abs_deg", &self.max_abs_deg)
+                .field("loo_rms_deg", &self.loo_rms_deg)
+                .field("loo_max_abs_deg", &self.loo_max_abs_deg)
+                .field("gof", &self.gof)
+                .field("gof_per_angle", &self.gof_per_angle)
+                .field("parameter_count", &self.parameter_count)
+                .field("pass", &self.pass)
+                .field("loo_pass", &self.loo_pass)
+                .field("flags", &self.flags)
+                .field("notes", &self.notes);
+        });
+    }
+}
 json_fields!(Accuracy {
     reference_sigma_deg,
     inclinometer_sigma_deg,

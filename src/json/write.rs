@@ -19,10 +19,13 @@ pub fn to_string<T: ToJson + ?Sized>(value: &T) -> String {
     }
 }
 
-/// `value` as a [`Tape`].
-pub fn to_tape<T: ToJson + ?Sized>(value: &T) -> Tape {
+/// `value` as a [`Tape`]. With `columns`, values that support it (the per-pose
+/// roll/pitch arrays of the report) are written as number columns ([`Tape::FLOATS`])
+/// instead of arrays of objects.
+pub fn to_tape<T: ToJson + ?Sized>(value: &T, columns: bool) -> Tape {
     let mut w = Writer {
         sink: Sink::Tape(Tape::default()),
+        columns,
     };
     value.write_json(&mut w);
     match w.sink {
@@ -58,6 +61,8 @@ impl Tape {
     /// Followed in `ints` by the member count, then per member its key index in `ints`
     /// and its value.
     pub const OBJECT: u8 = 6;
+    /// A `Float64Array`: its length in `ints`, its values (NaN where none) in `nums`.
+    pub const FLOATS: u8 = 7;
 
     fn utf16_len(s: &str) -> u32 {
         if s.is_ascii() {
@@ -87,12 +92,15 @@ enum Sink {
 /// Accumulates JSON text or a tape.
 pub struct Writer {
     sink: Sink,
+    /// Write column-capable values as number columns (tape only).
+    columns: bool,
 }
 
 impl Default for Writer {
     fn default() -> Self {
         Writer {
             sink: Sink::Text(String::new()),
+            columns: false,
         }
     }
 }
@@ -215,6 +223,35 @@ impl Writer {
         match &mut self.sink {
             Sink::Text(out) => out.push_str(if b { "true" } else { "false" }),
             Sink::Tape(t) => t.ops.push(if b { Tape::TRUE } else { Tape::FALSE }),
+        }
+    }
+
+    /// Per-pose (roll, pitch) values: as `[{roll_deg, pitch_deg} | null, …]`, or, when
+    /// writing columns, as `{roll_deg: Float64Array, pitch_deg: Float64Array}` with NaN
+    /// where a pose has none.
+    pub fn pair_columns(
+        &mut self,
+        pairs: &[Option<(f64, f64)>],
+        as_objects: impl FnOnce(&mut Writer),
+    ) {
+        let Sink::Tape(t) = &mut self.sink else {
+            return as_objects(self);
+        };
+        if !self.columns {
+            return as_objects(self);
+        }
+        t.ops.push(Tape::OBJECT);
+        t.ints.push(2);
+        for pick in [0, 1] {
+            let id = t.key(["roll_deg", "pitch_deg"][pick]);
+            t.ints.push(id);
+            t.ops.push(Tape::FLOATS);
+            t.ints.push(pairs.len() as u32);
+            t.nums.extend(pairs.iter().map(|p| match p {
+                Some(v) if pick == 0 => v.0,
+                Some(v) => v.1,
+                None => f64::NAN,
+            }));
         }
     }
 

@@ -20,7 +20,8 @@ mod read;
 
 pub use bench::bench_calibrate;
 use read::{
-    coefficient_set_from_js, dataset_from_js, is_absent, text_input_from_js, to_js, to_value,
+    coefficient_set_from_js, dataset_from_js, is_absent, text_input_from_js, to_js, to_js_with,
+    to_value,
 };
 
 /// The problems met while reading the JS value, then the core's.
@@ -85,9 +86,11 @@ impl ToJson for TextReport {
     }
 }
 
-/// `calibrateText({ points, readings, references, options }) -> { problems, preview,
-/// report }`: `datasetFromText` and `calibrate` in one call, without handing the data
-/// set to JS and back (the page's path; the report's own `problems` are the
+/// `calibrateText({ points, readings, references, options, layout? }) -> { problems,
+/// preview, report }` (with `layout: "columns"` each model's `corrected`, `residuals`
+/// and `loo_residuals` come as `{ roll_deg, pitch_deg }` Float64Arrays, NaN for none):
+/// `datasetFromText` and `calibrate` in one call, without handing the data set to JS
+/// and back (the page's path; the report's own `problems` are the
 /// calibration's, `problems` the parser's).
 #[wasm_bindgen(js_name = calibrateText)]
 pub fn calibrate_text(input: JsValue) -> Result<JsValue, JsError> {
@@ -96,11 +99,14 @@ pub fn calibrate_text(input: JsValue) -> Result<JsValue, JsError> {
     let (dataset, mut more, preview) = parsed_text(text);
     problems.append(&mut more);
     let report = crate::report::calibrate(&dataset);
-    to_js(&TextReport {
-        problems,
-        preview,
-        report,
-    })
+    to_js_with(
+        &TextReport {
+            problems,
+            preview,
+            report,
+        },
+        read::wants_columns(&input),
+    )
 }
 
 /// The last texts parsed and what came of them. Re-parsing is skipped when only the
@@ -155,11 +161,14 @@ pub fn verify_text(input: JsValue, coefficients: JsValue) -> Result<JsValue, JsE
         Ok(set) => core_verify(&dataset, &set),
         Err(p) => crate::report::without_models(&dataset, p),
     };
-    to_js(&TextReport {
-        problems,
-        preview,
-        report,
-    })
+    to_js_with(
+        &TextReport {
+            problems,
+            preview,
+            report,
+        },
+        read::wants_columns(&input),
+    )
 }
 
 struct Example {

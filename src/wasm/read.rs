@@ -28,7 +28,12 @@ extern "C" {
 /// numbers printed or parsed (measured: a 1,000-pose report 2.5× faster than through
 /// JSON text, see the README's "Size and speed").
 pub(super) fn to_js<T: ToJson + ?Sized>(value: &T) -> Result<JsValue, JsError> {
-    let t = json::to_tape(value);
+    to_js_with(value, false)
+}
+
+/// As [`to_js`]; with `columns`, the report's per-pose pairs as number columns.
+pub(super) fn to_js_with<T: ToJson + ?Sized>(value: &T, columns: bool) -> Result<JsValue, JsError> {
+    let t = json::to_tape(value, columns);
     decode_tape(&t.ops, &t.nums, &t.ints, &t.text, &t.keys, &t.key_lens)
         .map_err(|_| JsError::new("result tape could not be decoded"))
 }
@@ -44,6 +49,14 @@ pub(super) fn to_value(v: &JsValue, what: &str) -> Result<Value, Problem> {
         .and_then(|s| s.as_string())
         .ok_or_else(|| Problem::new(format!("{what} cannot be read as JSON")).input(what))?;
     json::parse(&text).map_err(|e| Problem::new(format!("{what}: {e}")).input(what))
+}
+
+/// `input.layout === "columns"`.
+pub(super) fn wants_columns(input: &JsValue) -> bool {
+    js_sys::Reflect::get(input, &JsValue::from_str("layout"))
+        .ok()
+        .and_then(|v| v.as_string())
+        .is_some_and(|s| s == "columns")
 }
 
 pub(super) fn is_absent(v: &JsValue) -> bool {

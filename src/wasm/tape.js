@@ -1,7 +1,8 @@
 // Rebuilds a value written by the core as a tape (src/json/write.rs, `Tape`): the same
 // JS value JSON.parse would give for the core's JSON text, without printing or parsing
-// numbers. The arrays are views into wasm memory, read before this call returns.
-const NULL = 0, TRUE = 1, FALSE = 2, NUMBER = 3, STRING = 4, ARRAY = 5, OBJECT = 6;
+// numbers (number columns, written only on request, become Float64Arrays). The
+// arrays are views into wasm memory, read before this call returns.
+const NULL = 0, TRUE = 1, FALSE = 2, NUMBER = 3, STRING = 4, ARRAY = 5, OBJECT = 6, FLOATS = 7;
 
 export function decodeTape(ops, nums, ints, text, keyText, keyLens) {
   const keys = new Array(keyLens.length);
@@ -26,6 +27,12 @@ export function decodeTape(ops, nums, ints, text, keyText, keyLens) {
         const len = ints[i++];
         const a = new Array(len);
         for (let j = 0; j < len; j += 1) a[j] = value();
+        return a;
+      }
+      case FLOATS: {
+        const len = ints[i++];
+        const a = nums.slice(n, n + len);
+        n += len;
         return a;
       }
       case OBJECT: {
