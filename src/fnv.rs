@@ -2,7 +2,7 @@
 //! than std's SipHash, whose protection against adversarial keys the user's own data
 //! does not need (measured: ~1 % of a 100,000-pose report, ~15 % of writing a result).
 
-use std::collections::HashMap;
+use std::collections::{HashMap, HashSet};
 use std::hash::{BuildHasherDefault, Hasher};
 
 /// The FNV-1a hasher.
@@ -29,6 +29,9 @@ impl Hasher for Fnv {
 
 /// A `HashMap` hashed with [`Fnv`].
 pub type FnvMap<K, V> = HashMap<K, V, BuildHasherDefault<Fnv>>;
+
+/// A `HashSet` hashed with [`Fnv`].
+pub type FnvSet<K> = HashSet<K, BuildHasherDefault<Fnv>>;
 
 /// An empty [`FnvMap`] with room for `n` entries.
 pub fn map_with_capacity<K, V>(n: usize) -> FnvMap<K, V> {

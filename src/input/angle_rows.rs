@@ -3,8 +3,8 @@
 
 use super::table::{parse_number, split_text, Row, Separator};
 use super::units::{parse_angle, AngleUnit};
+use crate::fnv::FnvMap as HashMap;
 use crate::problem::Problem;
-use std::collections::HashMap;
 
 /// One parsed line, values in degrees.
 #[derive(Debug, Clone, PartialEq)]
@@ -87,7 +87,7 @@ pub fn first_per_pose(
     input: &str,
     problems: &mut Vec<Problem>,
 ) -> Vec<AngleRow> {
-    let mut first_line: HashMap<String, usize> = HashMap::new();
+    let mut first_line: HashMap<String, usize> = HashMap::default();
     let mut out = Vec::with_capacity(rows.len());
     for row in rows {
         if let Some(first) = first_line.get(&row.pose) {
@@ -142,7 +142,7 @@ fn median(v: &mut [f64]) -> f64 {
 /// and count. Poses keep the order of their first line.
 pub fn aggregate(rows: Vec<AngleRow>) -> Vec<Aggregated> {
     let mut order: Vec<String> = Vec::new();
-    let mut groups: HashMap<String, Vec<AngleRow>> = HashMap::new();
+    let mut groups: HashMap<String, Vec<AngleRow>> = HashMap::default();
     for r in rows {
         if !groups.contains_key(&r.pose) {
             order.push(r.pose.clone());

@@ -5,8 +5,8 @@ use super::points::{parse_points, Grouping};
 use super::table::Separator;
 use super::{ReadingKind, TextInput, INPUT_READINGS, INPUT_REFERENCES};
 use crate::dataset::{Dataset, PoseInput, Reading, ReadingStats, ReferenceAngles, Reflectors};
+use crate::fnv::{FnvMap as HashMap, FnvSet as HashSet};
 use crate::problem::Problem;
-use std::collections::{HashMap, HashSet};
 
 /// How the texts were read, for the preview shown before trusting the numbers.
 #[derive(Debug, Clone, PartialEq)]
@@ -139,7 +139,7 @@ pub fn dataset_and_preview(input: &TextInput) -> (Dataset, Vec<Problem>, Preview
     let references = first_per_pose(reference_rows, INPUT_REFERENCES, &mut problems);
 
     let mut order: Vec<String> = Vec::new();
-    let mut poses: HashMap<String, Gathered> = HashMap::new();
+    let mut poses: HashMap<String, Gathered> = HashMap::default();
     for pp in &pts.poses {
         let g = entry(&mut poses, &mut order, &pp.pose);
         g.has_points = true;

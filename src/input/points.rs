@@ -9,8 +9,8 @@ use super::gsi::{looks_like_gsi, parse_gsi};
 use super::table::{parse_number, split_text, Row, Separator};
 use super::{ColumnOrder, PointsFormat, INPUT_POINTS};
 use crate::dataset::Reflectors;
+use crate::fnv::FnvMap as HashMap;
 use crate::problem::Problem;
-use std::collections::HashMap;
 
 /// Reflectors of one pose as parsed (any may be missing).
 #[derive(Debug, Clone, Default, PartialEq)]
@@ -222,7 +222,7 @@ fn parse_table(text: &str, order: ColumnOrder, problems: &mut Vec<Problem>) -> T
 
 fn group_by_id(points: &[Point], problems: &mut Vec<Problem>) -> Vec<PosePoints> {
     let mut poses: Vec<PosePoints> = Vec::new();
-    let mut index: HashMap<String, usize> = HashMap::new();
+    let mut index: HashMap<String, usize> = HashMap::default();
     for p in points {
         let Some((pose, slot)) = p.id.as_deref().and_then(split_pose_letter) else {
             problems.push(

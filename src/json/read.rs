@@ -14,6 +14,17 @@ pub fn from_str<T: FromJson>(text: &str) -> Result<T, String> {
     T::from_json(&super::parse(text)?)
 }
 
+#[inline(never)]
+fn in_field(key: &str, e: String) -> String {
+    format!("{key}: {e}")
+}
+
+#[inline(never)]
+fn missing(key: &str) -> String {
+    format!("missing field `{key}`")
+}
+
+#[inline(never)]
 fn expected(what: &str, v: &Value) -> String {
     format!("expected {what}, found {}", v.kind())
 }
@@ -109,7 +120,9 @@ impl<'a> Obj<'a> {
         }
     }
 
-    /// The member `key`, `None` when absent or `null`.
+    /// The member `key`, `None` when absent or `null`. (Not inlined, like the other
+    /// non-generic helpers here: the readers call them hundreds of times.)
+    #[inline(never)]
     pub fn get(&self, key: &str) -> Option<&'a Value> {
         self.value.get(key).filter(|v| !v.is_null())
     }
@@ -117,15 +130,15 @@ impl<'a> Obj<'a> {
     /// A member that must be present.
     pub fn req<T: FromJson>(&self, key: &str) -> Result<T, String> {
         match self.get(key) {
-            Some(v) => T::from_json(v).map_err(|e| format!("{key}: {e}")),
-            None => Err(format!("missing field `{key}`")),
+            Some(v) => T::from_json(v).map_err(|e| in_field(key, e)),
+            None => Err(missing(key)),
         }
     }
 
     /// An optional member (`None` when absent or `null`).
     pub fn opt<T: FromJson>(&self, key: &str) -> Result<Option<T>, String> {
         self.get(key)
-            .map(|v| T::from_json(v).map_err(|e| format!("{key}: {e}")))
+            .map(|v| T::from_json(v).map_err(|e| in_field(key, e)))
             .transpose()
     }
 

@@ -39,7 +39,7 @@ pub fn to_tape<T: ToJson + ?Sized>(value: &T, columns: bool) -> Tape {
 /// value ([`Tape::NULL`] …), `nums` the numbers, `ints` array and object lengths, key
 /// indices and string lengths (UTF-16 units), `text` the strings one after another;
 /// object keys are interned in `keys` (joined, lengths in `key_lens`).
-#[derive(Debug, Default, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct Tape {
     pub ops: Vec<u8>,
     pub nums: Vec<f64>,
@@ -48,6 +48,28 @@ pub struct Tape {
     pub keys: String,
     pub key_lens: Vec<u32>,
     key_ids: FnvMap<String, u32>,
+    /// Byte range of each interned key in `keys`.
+    key_spans: Vec<(usize, usize)>,
+    key_cache: [Option<(usize, usize, u32)>; KEY_CACHE],
+}
+
+/// Slots of the member-name cache.
+const KEY_CACHE: usize = 64;
+
+impl Default for Tape {
+    fn default() -> Self {
+        Tape {
+            ops: Vec::new(),
+            nums: Vec::new(),
+            ints: Vec::new(),
+            text: String::new(),
+            keys: String::new(),
+            key_lens: Vec::new(),
+            key_ids: FnvMap::default(),
+            key_spans: Vec::new(),
+            key_cache: [None; KEY_CACHE],
+        }
+    }
 }
 
 impl Tape {
@@ -73,10 +95,32 @@ impl Tape {
     }
 
     fn key(&mut self, key: &str) -> u32 {
+        // Member names are mostly literals: a direct-mapped cache on the address (the
+        // bytes are compared too, so a reused address cannot give a wrong key).
+        let slot = (key.as_ptr() as usize >> 3) % KEY_CACHE;
+        if let Some((ptr, len, id)) = self.key_cache[slot] {
+            if ptr == key.as_ptr() as usize && len == key.len() && self.key_text(id) == Some(key) {
+                return id;
+            }
+        }
+        let id = self.intern(key);
+        self.key_cache[slot] = Some((key.as_ptr() as usize, key.len(), id));
+        id
+    }
+
+    /// The text of interned key `id`.
+    fn key_text(&self, id: u32) -> Option<&str> {
+        let (start, end) = *self.key_spans.get(id as usize)?;
+        self.keys.get(start..end)
+    }
+
+    fn intern(&mut self, key: &str) -> u32 {
         if let Some(id) = self.key_ids.get(key) {
             return *id;
         }
         let id = self.key_lens.len() as u32;
+        self.key_spans
+            .push((self.keys.len(), self.keys.len() + key.len()));
         self.keys.push_str(key);
         self.key_lens.push(Self::utf16_len(key));
         self.key_ids.insert(key.to_string(), id);
