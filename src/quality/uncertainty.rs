@@ -58,6 +58,15 @@ fn point_noise(p: &Vector3<f64>, normal: &Vector3<f64>, acc: &SurveyAccuracy) ->
     }
 }
 
+/// `v`, or 0 when negative or NaN (a comparison: `f64::max` is a call in wasm).
+fn non_negative(v: f64) -> f64 {
+    if v > 0.0 {
+        v
+    } else {
+        0.0
+    }
+}
+
 /// Covariance (m²) of one measured point.
 pub fn point_covariance(
     p: &Vector3<f64>,
@@ -99,7 +108,7 @@ pub fn attitude_sigma_in_frame(
         return None;
     }
     let (r13, r33, r21, r22) = (x.z, z.z, y.x, y.y);
-    let cos_alpha = (1.0 - y.z * y.z).max(0.0).sqrt();
+    let cos_alpha = non_negative(1.0 - y.z * y.z).sqrt();
     let (db_den, dg_den) = (r13 * r13 + r33 * r33, r21 * r21 + r22 * r22);
     if cos_alpha < 1e-12 || db_den < 1e-24 || dg_den < 1e-24 {
         return None;
@@ -143,8 +152,8 @@ pub fn attitude_sigma_in_frame(
         }
     }
     Some(AttitudeSigma {
-        roll_rad: var[0].max(0.0).sqrt(),
-        pitch_rad: var[1].max(0.0).sqrt(),
-        azimuth_rad: var[2].max(0.0).sqrt(),
+        roll_rad: non_negative(var[0]).sqrt(),
+        pitch_rad: non_negative(var[1]).sqrt(),
+        azimuth_rad: non_negative(var[2]).sqrt(),
     })
 }

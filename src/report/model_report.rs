@@ -20,7 +20,10 @@ impl Summary {
         self.n += 1;
         for (j, v) in [p.roll_deg, p.pitch_deg].into_iter().enumerate() {
             self.ss[j] += v * v;
-            self.max[j] = self.max[j].max(v.abs());
+            // A comparison, not f64::max (a call in wasm); values are finite.
+            if v.abs() > self.max[j] {
+                self.max[j] = v.abs();
+            }
         }
     }
 
