@@ -24,12 +24,12 @@ pub fn to_string<T: ToJson + ?Sized>(value: &T) -> String {
 /// instead of arrays of objects.
 pub fn to_tape<T: ToJson + ?Sized>(value: &T, columns: bool) -> Tape {
     let mut w = Writer {
-        sink: Sink::Tape(Tape::default()),
+        sink: Sink::Tape(Box::default()),
         columns,
     };
     value.write_json(&mut w);
     match w.sink {
-        Sink::Tape(t) => t,
+        Sink::Tape(t) => *t,
         Sink::Text(_) => Tape::default(),
     }
 }
@@ -130,7 +130,7 @@ impl Tape {
 
 enum Sink {
     Text(String),
-    Tape(Tape),
+    Tape(Box<Tape>),
 }
 
 /// Accumulates JSON text or a tape.
