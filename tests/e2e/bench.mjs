@@ -13,6 +13,9 @@ const out = (o) => console.log(JSON.stringify(o));
 // --- node ---
 const pkg = await import(path.join(WWW, 'pkg/inclinocal.js'));
 pkg.initSync({ module: fs.readFileSync(path.join(WWW, 'pkg/inclinocal_bg.wasm')) });
+// Warm-up: V8 first runs wasm in its baseline tier and optimises hot functions later;
+// the budgets compare steady-state speed, so every size is measured after this.
+pkg.benchCalibrate(1000, 20);
 for (const n of SIZES) {
   const r = pkg.benchCalibrate(n, RUNS[n]);
   out({ layer: 'wasm-node', poses: n, median_ms: r.median_ms, min_ms: r.min_ms, runs: r.runs });
@@ -46,6 +49,7 @@ try {
     await page.waitForFunction(() => performance.getEntriesByName('report-ready').length > 0);
     colds.push(await page.evaluate(() => performance.getEntriesByName('report-ready')[0].startTime));
     if (i === 0) {
+      await page.evaluate(() => import('./pkg/inclinocal.js').then((m) => m.benchCalibrate(1000, 20)));
       for (const n of SIZES) {
         const r = await page.evaluate(([k, runs]) => import('./pkg/inclinocal.js').then((m) => m.benchCalibrate(k, runs)), [n, RUNS[n]]);
         out({ layer: 'wasm-chromium', poses: n, median_ms: r.median_ms, min_ms: r.min_ms, runs: r.runs });
