@@ -114,8 +114,18 @@ function drawFit(report, m, modelId, k, angle) {
     svg.append(s('polyline', { points: line.map((p) => `${f1(px(p.x))},${f1(py(p.c))}`).join(' '), fill: 'none', stroke: MODEL_COLORS[modelId] ?? '#333', 'stroke-width': 2 }));
   }
   if (pts.length > MANY) {
-    // One path of small squares instead of thousands of circles.
-    const d = pts.map((p) => `M${f1(px(p.x))} ${f1(py(p.y))}h2v2h-2z`).join('');
+    // One path of small squares instead of thousands of circles, one per half-pixel
+    // position (points on the same spot are drawn once).
+    const seen = new Set();
+    let d = '';
+    for (const p of pts) {
+      const x = Math.round(px(p.x) * 2);
+      const y = Math.round(py(p.y) * 2);
+      const key = x * 8192 + y;
+      if (seen.has(key)) continue;
+      seen.add(key);
+      d += `M${x / 2} ${y / 2}h2v2h-2z`;
+    }
     svg.append(s('path', { d, fill: '#1d232b' }));
     return svg;
   }
@@ -164,10 +174,24 @@ function drawBars(report, models, n, k, yr) {
   const svg = s('g');
   const slot = models.length ? 0.8 / models.length : 0.8;
   if (n > MANY) {
-    // One path per model: a vertical stroke per pose.
+    // One path per model with one vertical segment per half-pixel column, spanning the
+    // bars (0 to residual) that fall in it: what drawing every bar shows, with at most
+    // ~1,150 segments however many poses.
+    const bins = 2 * (W - M.l - M.r);
     models.forEach((m, j) => {
-      const y0 = f1(py(0));
-      const d = report.poses.map((_, i) => { const v = valueAt(m.residuals, i, k); return v === null ? '' : `M${f1(px(i + 0.1 + slot * j))} ${y0}V${f1(py(v))}`; }).join('');
+      const lo = new Float64Array(bins).fill(Infinity);
+      const hi = new Float64Array(bins).fill(-Infinity);
+      for (let i = 0; i < n; i += 1) {
+        const v = valueAt(m.residuals, i, k);
+        if (v === null) continue;
+        const b = Math.min(bins - 1, Math.max(0, Math.floor((px(i + 0.1 + slot * j) - M.l) * 2)));
+        if (Math.min(v, 0) < lo[b]) lo[b] = Math.min(v, 0);
+        if (Math.max(v, 0) > hi[b]) hi[b] = Math.max(v, 0);
+      }
+      let d = '';
+      for (let b = 0; b < bins; b += 1) {
+        if (lo[b] <= hi[b]) d += `M${f1(M.l + (b + 0.5) / 2)} ${f1(py(hi[b]))}V${f1(py(lo[b]))}`;
+      }
       svg.append(s('path', { d, stroke: MODEL_COLORS[m.id], 'stroke-width': 1, fill: 'none', 'stroke-opacity': 0.8 }));
     });
   }
