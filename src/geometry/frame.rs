@@ -142,17 +142,7 @@ pub fn four_point_frame_from(
 /// by λ_min/λ_mid, ~10⁻⁵ for reflectors within a millimetre of their plane. `None`
 /// unless the result is an eigenvector to rounding (then [`smallest_eigenvector`]).
 fn plane_normal_near(s: &Matrix3<f64>, guess: &Vector3<f64>) -> Option<Vector3<f64>> {
-    let adj = Matrix3::new(
-        s.m22 * s.m33 - s.m23 * s.m32,
-        s.m13 * s.m32 - s.m12 * s.m33,
-        s.m12 * s.m23 - s.m13 * s.m22,
-        s.m23 * s.m31 - s.m21 * s.m33,
-        s.m11 * s.m33 - s.m13 * s.m31,
-        s.m13 * s.m21 - s.m11 * s.m23,
-        s.m21 * s.m32 - s.m22 * s.m31,
-        s.m12 * s.m31 - s.m11 * s.m32,
-        s.m11 * s.m22 - s.m12 * s.m21,
-    );
+    let adj = super::adjugate(s);
     let mut y = *guess;
     for _ in 0..3 {
         let v = adj * y;

@@ -3,6 +3,23 @@
 pub mod euler;
 pub mod frame;
 
+use nalgebra::Matrix3;
+
+/// The adjugate `adj(M) = det(M)·M⁻¹` of a 3×3 matrix (defined when M is singular too).
+pub fn adjugate(m: &Matrix3<f64>) -> Matrix3<f64> {
+    Matrix3::new(
+        m.m22 * m.m33 - m.m23 * m.m32,
+        m.m13 * m.m32 - m.m12 * m.m33,
+        m.m12 * m.m23 - m.m13 * m.m22,
+        m.m23 * m.m31 - m.m21 * m.m33,
+        m.m11 * m.m33 - m.m13 * m.m31,
+        m.m13 * m.m21 - m.m11 * m.m23,
+        m.m21 * m.m32 - m.m22 * m.m31,
+        m.m12 * m.m31 - m.m11 * m.m32,
+        m.m11 * m.m22 - m.m12 * m.m21,
+    )
+}
+
 pub use euler::{
     attitude_from_matrix, matrix_from_attitude, roll_pitch_from_up, rot_x, rot_y, rot_z,
     up_from_roll_pitch, Attitude,

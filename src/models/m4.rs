@@ -103,17 +103,7 @@ fn solve_spd3(h: &Matrix3<f64>, a: &Vector3<f64>) -> Option<Vector3<f64>> {
     if !(m1 > 0.0 && m2 > 0.0 && det > 1e-12 * scale * scale * scale) {
         return None;
     }
-    let adj = Matrix3::new(
-        h.m22 * h.m33 - h.m23 * h.m32,
-        h.m13 * h.m32 - h.m12 * h.m33,
-        h.m12 * h.m23 - h.m13 * h.m22,
-        h.m23 * h.m31 - h.m21 * h.m33,
-        h.m11 * h.m33 - h.m13 * h.m31,
-        h.m13 * h.m21 - h.m11 * h.m23,
-        h.m21 * h.m32 - h.m22 * h.m31,
-        h.m12 * h.m31 - h.m11 * h.m32,
-        h.m11 * h.m22 - h.m12 * h.m21,
-    );
+    let adj = crate::geometry::adjugate(h);
     Some(adj * a / det)
 }
 

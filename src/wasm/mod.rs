@@ -94,18 +94,27 @@ impl ToJson for TextReport {
 /// calibration's, `problems` the parser's).
 #[wasm_bindgen(js_name = calibrateText)]
 pub fn calibrate_text(input: JsValue) -> Result<JsValue, JsError> {
+    text_report(&input, crate::report::calibrate)
+}
+
+/// Reads the texts (parser problems first), makes the report with `make`, and returns
+/// `{ problems, preview, report }` in the layout the input asks for.
+fn text_report(
+    input: &JsValue,
+    make: impl FnOnce(&Dataset) -> crate::report::Report,
+) -> Result<JsValue, JsError> {
     let mut problems = Vec::new();
-    let text = text_input_from_js(&input, &mut problems);
+    let text = text_input_from_js(input, &mut problems);
     let (dataset, mut more, preview) = parsed_text(text);
     problems.append(&mut more);
-    let report = crate::report::calibrate(&dataset);
+    let report = make(&dataset);
     to_js_with(
         &TextReport {
             problems,
             preview,
             report,
         },
-        read::wants_columns(&input),
+        read::wants_columns(input),
     )
 }
 
@@ -153,22 +162,11 @@ fn parsed_text(text: TextInput) -> (Dataset, Vec<Problem>, Preview) {
 /// `calibrateText` with `verify`.
 #[wasm_bindgen(js_name = verifyText)]
 pub fn verify_text(input: JsValue, coefficients: JsValue) -> Result<JsValue, JsError> {
-    let mut problems = Vec::new();
-    let text = text_input_from_js(&input, &mut problems);
-    let (dataset, mut more, preview) = parsed_text(text);
-    problems.append(&mut more);
-    let report = match coefficient_set_from_js(&coefficients) {
-        Ok(set) => core_verify(&dataset, &set),
-        Err(p) => crate::report::without_models(&dataset, p),
-    };
-    to_js_with(
-        &TextReport {
-            problems,
-            preview,
-            report,
-        },
-        read::wants_columns(&input),
-    )
+    let set = coefficient_set_from_js(&coefficients);
+    text_report(&input, |dataset| match set {
+        Ok(set) => core_verify(dataset, &set),
+        Err(p) => crate::report::without_models(dataset, p),
+    })
 }
 
 struct Example {
