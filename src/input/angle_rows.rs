@@ -54,11 +54,11 @@ pub fn parse_angle_rows(
             ));
             continue;
         }
-        let pose = row.fields[0].clone();
+        let pose = row.fields[0].to_string();
         let mut values = [0.0; 2];
         let mut ok = true;
         for k in 0..2 {
-            match parse_angle(&row.fields[k + 1], unit, table.separator) {
+            match parse_angle(row.fields[k + 1], unit, table.separator) {
                 Ok(v) => values[k] = v,
                 Err(m) => {
                     problems.push(

@@ -94,7 +94,7 @@ fn parse_row(row: &Row, sep: Separator, order: ColumnOrder) -> Result<Point, Pro
             ))
         }
         3 => (None, &f[0..3]),
-        _ => (Some(f[0].clone()), &f[1..4]),
+        _ => (Some(f[0].to_string()), &f[1..4]),
     };
     let names = order.names();
     let pose = id
@@ -204,7 +204,7 @@ fn parse_table(text: &str, order: ColumnOrder, problems: &mut Vec<Problem>) -> T
     let mut rows = table.rows.as_slice();
     let mut header = None;
     if let Some(first) = rows.first().filter(|r| is_header(r, table.separator)) {
-        header = Some(first.fields.clone());
+        header = Some(first.fields.iter().map(|f| f.to_string()).collect());
         rows = &rows[1..];
     }
     let points = rows

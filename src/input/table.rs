@@ -17,17 +17,17 @@ pub enum Separator {
 
 /// One non-blank, non-comment line.
 #[derive(Debug, Clone, PartialEq)]
-pub struct Row {
+pub struct Row<'a> {
     /// 1-based line number in the text.
     pub line: usize,
-    /// Trimmed fields.
-    pub fields: Vec<String>,
+    /// Trimmed fields, borrowed from the text.
+    pub fields: Vec<&'a str>,
 }
 
 /// Rows of a text and the separator used.
 #[derive(Debug, Clone, PartialEq)]
-pub struct Table {
-    pub rows: Vec<Row>,
+pub struct Table<'a> {
+    pub rows: Vec<Row<'a>>,
     pub separator: Separator,
 }
 
@@ -53,12 +53,12 @@ fn detect(lines: &[(usize, &str)]) -> Separator {
     }
 }
 
-fn split(line: &str, sep: Separator) -> Vec<String> {
-    let mut fields: Vec<String> = match sep {
-        Separator::Tab => line.split('\t').map(|f| f.trim().to_string()).collect(),
-        Separator::Semicolon => line.split(';').map(|f| f.trim().to_string()).collect(),
-        Separator::Comma => line.split(',').map(|f| f.trim().to_string()).collect(),
-        Separator::Whitespace => line.split_whitespace().map(str::to_string).collect(),
+fn split(line: &str, sep: Separator) -> Vec<&str> {
+    let mut fields: Vec<&str> = match sep {
+        Separator::Tab => line.split('\t').map(str::trim).collect(),
+        Separator::Semicolon => line.split(';').map(str::trim).collect(),
+        Separator::Comma => line.split(',').map(str::trim).collect(),
+        Separator::Whitespace => line.split_whitespace().collect(),
     };
     while fields.last().is_some_and(|f| f.is_empty()) {
         fields.pop();
@@ -66,13 +66,18 @@ fn split(line: &str, sep: Separator) -> Vec<String> {
     fields
 }
 
-/// Splits a text into rows.
-pub fn split_text(text: &str) -> Table {
+/// The lines of a text: `\r\n`, `\n` and a lone `\r` each end one line.
+fn lines(text: &str) -> impl Iterator<Item = &str> {
+    text.split('\n')
+        .flat_map(|l| l.strip_suffix('\r').unwrap_or(l).split('\r'))
+}
+
+/// Splits a text into rows (fields borrowed from it, nothing copied).
+pub fn split_text(text: &str) -> Table<'_> {
     let text = text.strip_prefix('\u{feff}').unwrap_or(text);
-    let text = text.replace("\r\n", "\n").replace('\r', "\n");
-    let numbered = text.split('\n').enumerate().map(|(i, l)| (i + 1, l));
-    let data: Vec<(usize, &str)> = numbered
-        .into_iter()
+    let data: Vec<(usize, &str)> = lines(text)
+        .enumerate()
+        .map(|(i, l)| (i + 1, l))
         .filter(|(_, l)| !is_skipped(l))
         .collect();
     let separator = detect(&data);
