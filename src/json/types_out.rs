@@ -184,17 +184,23 @@ impl ToJson for Parameters {
     }
 }
 
-/// A per-pose column of angle pairs (see [`Writer::pair_columns`]).
+/// A per-pose column of angle pairs: an array of `{roll_deg, pitch_deg}` or null, or, for
+/// a tape that wants columns, `{roll_deg: Float64Array, pitch_deg: Float64Array}` with
+/// NaN where a pose has none.
 struct PairColumn<'a>(&'a [Option<AnglePair>]);
 
 impl ToJson for PairColumn<'_> {
     fn write_json(&self, w: &mut Writer) {
-        let pairs: Vec<Option<(f64, f64)>> = self
-            .0
-            .iter()
-            .map(|p| p.map(|p| (p.roll_deg, p.pitch_deg)))
-            .collect();
-        w.pair_columns(&pairs, |w| self.0.write_json(w));
+        if !w.wants_columns() {
+            return self.0.write_json(w);
+        }
+        w.float_columns(["roll_deg", "pitch_deg"], self.0.len(), |c, i| {
+            match self.0.get(i).copied().flatten() {
+                Some(p) if c == 0 => p.roll_deg,
+                Some(p) => p.pitch_deg,
+                None => f64::NAN,
+            }
+        });
     }
 }
 

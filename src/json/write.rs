@@ -270,32 +270,32 @@ impl Writer {
         }
     }
 
-    /// Per-pose (roll, pitch) values: as `[{roll_deg, pitch_deg} | null, …]`, or, when
-    /// writing columns, as `{roll_deg: Float64Array, pitch_deg: Float64Array}` with NaN
-    /// where a pose has none.
-    pub fn pair_columns(
+    /// Whether values that can should be written as number columns (a tape asked for
+    /// columns; see [`to_tape`]).
+    pub fn wants_columns(&self) -> bool {
+        self.columns && matches!(self.sink, Sink::Tape(_))
+    }
+
+    /// Writes `{ names[0]: Float64Array, … }` of `len` values each, `value(column, i)`
+    /// (NaN where there is none). Only for a tape that wants columns; otherwise nothing
+    /// is written (callers check [`Writer::wants_columns`]).
+    pub fn float_columns<const N: usize>(
         &mut self,
-        pairs: &[Option<(f64, f64)>],
-        as_objects: impl FnOnce(&mut Writer),
+        names: [&str; N],
+        len: usize,
+        value: impl Fn(usize, usize) -> f64,
     ) {
         let Sink::Tape(t) = &mut self.sink else {
-            return as_objects(self);
+            return;
         };
-        if !self.columns {
-            return as_objects(self);
-        }
         t.ops.push(Tape::OBJECT);
-        t.ints.push(2);
-        for pick in [0, 1] {
-            let id = t.key(["roll_deg", "pitch_deg"][pick]);
+        t.ints.push(N as u32);
+        for (c, name) in names.iter().enumerate() {
+            let id = t.key(name);
             t.ints.push(id);
             t.ops.push(Tape::FLOATS);
-            t.ints.push(pairs.len() as u32);
-            t.nums.extend(pairs.iter().map(|p| match p {
-                Some(v) if pick == 0 => v.0,
-                Some(v) => v.1,
-                None => f64::NAN,
-            }));
+            t.ints.push(len as u32);
+            t.nums.extend((0..len).map(|i| value(c, i)));
         }
     }
 

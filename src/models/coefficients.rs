@@ -120,47 +120,47 @@ impl Coefficients {
 
     /// A corrector for many readings (M4's rotation built once).
     pub fn corrector(&self) -> Corrector {
-        Corrector {
-            c: *self,
-            q_t: self.mounting_rotation().map(|q| q.transpose()),
+        match self.mounting_rotation() {
+            Some(q) => Corrector::rotation(&q),
+            None => Corrector::Formula(*self),
         }
     }
 }
 
 /// Corrects readings with fixed coefficients; see [`Coefficients::corrector`].
 #[derive(Debug, Clone, Copy)]
-pub struct Corrector {
-    c: Coefficients,
-    q_t: Option<Matrix3<f64>>,
+pub enum Corrector {
+    /// M0–M3: the formula of the coefficients.
+    Formula(Coefficients),
+    /// M4: `Qᵀ`, applied to the reading's "up" vector.
+    Rotation(Matrix3<f64>),
 }
 
 impl Corrector {
     /// Corrects with M4's rotation `q` given as a matrix (for leave-one-out refits,
-    /// whose angles are never shown). `c` then only selects the rotation formula.
+    /// whose angles are never shown).
     pub fn rotation(q: &Matrix3<f64>) -> Corrector {
-        Corrector {
-            c: Coefficients::M4 {
-                delta_alpha_rad: 0.0,
-                delta_beta_rad: 0.0,
-                psi_rad: 0.0,
-            },
-            q_t: Some(q.transpose()),
-        }
+        Corrector::Rotation(q.transpose())
     }
 
     /// As [`Corrector::correct`] for an observation, reusing its "up" vector `u_q`.
     pub fn correct_obs(&self, o: &crate::models::Obs) -> Option<(f64, f64)> {
-        match self.q_t {
-            Some(q_t) => {
-                roll_pitch_from_up(&(q_t * o.u_q)).filter(|v| v.0.is_finite() && v.1.is_finite())
-            }
-            None => self.correct(o.reading_rad.0, o.reading_rad.1),
+        match self {
+            Corrector::Rotation(q_t) => finite(roll_pitch_from_up(&(q_t * o.u_q))?),
+            Corrector::Formula(_) => self.correct(o.reading_rad.0, o.reading_rad.1),
         }
     }
 
     /// As [`Coefficients::correct`].
     pub fn correct(&self, roll_rad: f64, pitch_rad: f64) -> Option<(f64, f64)> {
-        let out = match self.c {
+        let c = match self {
+            Corrector::Rotation(q_t) => {
+                let u_q = up_from_roll_pitch(roll_rad, pitch_rad);
+                return finite(roll_pitch_from_up(&(q_t * u_q))?);
+            }
+            Corrector::Formula(c) => *c,
+        };
+        finite(match c {
             Coefficients::M0 { b1_rad, b2_rad } => (roll_rad + b1_rad, pitch_rad + b2_rad),
             Coefficients::M1 {
                 delta_alpha_rad,
@@ -176,13 +176,14 @@ impl Corrector {
                 let v = k * Vector2::new(roll_rad, pitch_rad) + b_rad;
                 (v.x, v.y)
             }
-            Coefficients::M4 { .. } => {
-                let u_q = up_from_roll_pitch(roll_rad, pitch_rad);
-                roll_pitch_from_up(&(self.q_t? * u_q))?
-            }
-        };
-        (out.0.is_finite() && out.1.is_finite()).then_some(out)
+            // `corrector()` never makes a formula of M4; its rotation is built there.
+            Coefficients::M4 { .. } => return c.corrector().correct(roll_rad, pitch_rad),
+        })
     }
+}
+
+fn finite(v: (f64, f64)) -> Option<(f64, f64)> {
+    (v.0.is_finite() && v.1.is_finite()).then_some(v)
 }
 
 impl Coefficients {
