@@ -4,13 +4,41 @@
 //! `types_out`. Hand-written instead of serde derives: the shipped wasm is a third the
 //! size (README, "Size and speed").
 
+/// `impl ToJson` writing the listed fields under their own names, in order.
+macro_rules! json_fields {
+    ($t:ty { $($f:ident),* $(,)? }) => {
+        impl ToJson for $t {
+            fn write_json(&self, w: &mut Writer) {
+                w.object(|o| {
+                    $(o.field(stringify!($f), &self.$f);)*
+                });
+            }
+        }
+    };
+}
+
+/// `impl ToJson` for a unit-only enum written as fixed strings.
+macro_rules! json_names {
+    ($t:ty { $($v:path => $s:literal),* $(,)? }) => {
+        impl ToJson for $t {
+            fn write_json(&self, w: &mut Writer) {
+                let s: &str = match self { $($v => $s,)* };
+                s.write_json(w);
+            }
+        }
+    };
+}
+
+mod files_out;
 mod read;
+mod tape;
 pub mod types_in;
 mod types_out;
 mod value;
 mod write;
 
 pub use read::{from_str, one_of, FromJson, Obj};
+pub use tape::Tape;
 pub use types_in::dataset_lenient;
 pub use value::{parse, Value, MAX_DEPTH};
-pub use write::{number_text, to_string, to_tape, Members, Tape, ToJson, Writer};
+pub use write::{number_text, to_string, to_tape, Members, ToJson, Writer};

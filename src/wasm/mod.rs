@@ -6,7 +6,7 @@ use crate::apply::{correct as core_correct, correct_text, ReadingIn};
 use crate::dataset::{Dataset, Settings, SurveyAccuracy};
 use crate::examples;
 use crate::input::units::AngleUnit;
-use crate::input::{dataset_and_preview, Preview, ReadingKind, TextInput, TextOptions};
+use crate::input::{dataset_and_preview, Preview, ReadingKind, TextOptions};
 use crate::json::{FromJson, ToJson, Value, Writer};
 use crate::problem::Problem;
 use crate::report::calibrate as core_calibrate;
@@ -16,9 +16,11 @@ use crate::synth::{generate, SynthParams};
 use wasm_bindgen::prelude::*;
 
 mod bench;
+mod cache;
 mod read;
 
 pub use bench::bench_calibrate;
+use cache::parsed_text;
 use read::{
     coefficient_set_from_js, dataset_from_js, is_absent, text_input_from_js, to_js, to_js_with,
     to_value,
@@ -116,46 +118,6 @@ fn text_report(
         },
         read::wants_columns(input),
     )
-}
-
-/// The last texts parsed and what came of them. Re-parsing is skipped when only the
-/// settings changed (tolerance, accuracies, frame: they are not used by the parser), as
-/// when a user edits a setting of a large data set.
-struct LastParse {
-    key: TextInput,
-    dataset: Dataset,
-    problems: Vec<Problem>,
-    preview: Preview,
-}
-
-thread_local! {
-    static LAST_PARSE: std::cell::RefCell<Option<LastParse>> = const { std::cell::RefCell::new(None) };
-}
-
-/// `dataset_and_preview` with a one-entry cache keyed on everything but the settings.
-fn parsed_text(text: TextInput) -> (Dataset, Vec<Problem>, Preview) {
-    let settings = text.options.settings.clone();
-    let mut key = text;
-    key.options.settings = Settings::default();
-    LAST_PARSE.with(|cell| {
-        let mut last = cell.borrow_mut();
-        let hit = last.as_ref().filter(|l| l.key == key);
-        let l = match hit {
-            Some(l) => l,
-            None => {
-                let (dataset, problems, preview) = dataset_and_preview(&key);
-                last.insert(LastParse {
-                    key,
-                    dataset,
-                    problems,
-                    preview,
-                })
-            }
-        };
-        let mut dataset = l.dataset.clone();
-        dataset.settings = settings;
-        (dataset, l.problems.clone(), l.preview.clone())
-    })
 }
 
 /// `verifyText(input, coefficients) -> { problems, preview, report }`: as
