@@ -196,3 +196,53 @@ fn datasets_and_states_read_back_what_was_written() {
     state.options.settings.tolerance_deg = Some(0.05);
     assert_eq!(from_str::<ShareState>(&to_string(&state)).unwrap(), state);
 }
+
+mod properties {
+    use super::*;
+    use proptest::prelude::*;
+
+    fn value() -> impl Strategy<Value = Value> {
+        let leaf = prop_oneof![
+            Just(Value::Null),
+            any::<bool>().prop_map(Value::Bool),
+            any::<f64>()
+                .prop_filter("finite", |x| x.is_finite())
+                .prop_map(Value::Num),
+            ".{0,12}".prop_map(Value::Str),
+        ];
+        leaf.prop_recursive(4, 48, 6, |inner| {
+            prop_oneof![
+                prop::collection::vec(inner.clone(), 0..6).prop_map(Value::Arr),
+                prop::collection::vec((".{0,6}", inner), 0..6).prop_map(|m| {
+                    // Unique keys: a repeated key reads back as its last value only.
+                    let mut seen = std::collections::HashSet::new();
+                    Value::Obj(
+                        m.into_iter()
+                            .filter(|(k, _)| seen.insert(k.clone()))
+                            .collect(),
+                    )
+                }),
+            ]
+        })
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(256))]
+
+        /// Whatever is written reads back as the same tree (numbers exactly).
+        #[test]
+        fn written_json_reads_back(v in value()) {
+            prop_assert_eq!(parse(&to_string(&v)).unwrap(), v);
+        }
+
+        /// Any text, JSON-like or not, is parsed or refused, never a panic; the typed
+        /// readers of the files refuse or accept it the same way.
+        #[test]
+        fn any_text_is_parsed_or_refused(s in "[\\[\\]{}\",:0-9eE.+\\-a-z\\\\ ]{0,64}") {
+            let _ = parse(&s);
+            let _ = from_str::<CoefficientSet>(&s);
+            let _ = from_str::<ShareState>(&s);
+            let _ = from_str::<Dataset>(&s);
+        }
+    }
+}
