@@ -197,6 +197,8 @@ fn datasets_and_states_read_back_what_was_written() {
     assert_eq!(from_str::<ShareState>(&to_string(&state)).unwrap(), state);
 }
 
+// proptest is a native-only dev-dependency.
+#[cfg(not(target_arch = "wasm32"))]
 mod properties {
     use super::*;
     use proptest::prelude::*;
