@@ -28,29 +28,43 @@ function status(text, ok = true) {
   $('link-status').className = ok ? 'note' : 'note fail';
 }
 
+// The elements shown per mode (static sections of the page), looked up once.
+let modeNodes = null;
+
 function showMode() {
   const mode = currentMode();
   document.body.dataset.mode = mode;
-  for (const node of document.querySelectorAll('[class*="mode-"]')) {
+  modeNodes ??= [...document.querySelectorAll('[class*="mode-"]')];
+  for (const node of modeNodes) {
     const modes = [...node.classList].filter((c) => c.startsWith('mode-')).map((c) => c.slice(5));
     if (modes.length) node.hidden = !modes.includes(mode);
   }
 }
 
+/** Main-thread time of the last recomputation, ms. */
+let lastRefreshMs = 0;
+
 function refresh() {
+  performance.mark('refresh-start');
   showMode();
   compute(app);
   save(readState(app));
   $('undo').disabled = !canUndo();
+  lastRefreshMs = performance.measure('refresh', 'refresh-start').duration;
 }
 
-/** Inputs above this many characters recompute after a pause instead of every frame. */
-const LARGE_INPUT_CHARS = 200_000;
+/**
+ * Every edit recomputes in the next frame, unless the last recomputation took longer
+ * than SLOW_REFRESH_MS or the texts exceed HUGE_INPUT_CHARS (about 10,000 poses): then
+ * it waits for a 0.4 s pause in typing, so typing never stalls.
+ */
+const SLOW_REFRESH_MS = 50;
+const HUGE_INPUT_CHARS = 2_000_000;
 let pending = false;
 let pauseTimer = null;
 function schedule() {
   const size = $('in-points').value.length + $('in-readings').value.length + $('in-references').value.length;
-  if (size > LARGE_INPUT_CHARS) {
+  if (lastRefreshMs > SLOW_REFRESH_MS || size > HUGE_INPUT_CHARS) {
     clearTimeout(pauseTimer);
     pauseTimer = setTimeout(refresh, 400);
     return;

@@ -65,30 +65,42 @@ try {
         document.getElementById('in-points').dispatchEvent(new Event('input'));
       });
       await page.waitForFunction(() => document.querySelectorAll('#residuals tbody tr').length === 100);
-      const renders = [];
-      for (let k = 0; k < 10; k += 1) {
-        await page.fill('#opt-tolerance', String(0.02 + k * 0.001));
-        await page.waitForFunction((tol) => document.querySelector('#residuals tfoot').textContent.includes(`${tol}°`), String(0.02 + k * 0.001));
-        renders.push(await page.evaluate(() => { const e = performance.getEntriesByName('compute'); return e[e.length - 1].duration; }));
-      }
-      renders.sort((a, b) => a - b);
-      out({ layer: 'page-render (setting edit)', poses: 1000, median_ms: renders[renders.length >> 1], min_ms: renders[0], runs: renders.length });
-      // A text edit: one reading changed, so everything is parsed and recomputed.
-      const edits = [];
-      for (let k = 0; k < 10; k += 1) {
-        await page.evaluate((kk) => {
-          const box = document.getElementById('in-readings');
+      // Each edit: the work of the recomputation ('refresh': mode, compute, render,
+      // autosave) and the latency from the input event to its end (scheduling included).
+      const edit = (kind, k) => page.evaluate(([which, kk]) => new Promise((resolve) => {
+        performance.clearMeasures('refresh');
+        let box;
+        if (which === 'setting') {
+          box = document.getElementById('opt-tolerance');
+          box.value = String(0.02 + kk * 0.001);
+        } else {
+          box = document.getElementById('in-readings');
           const lines = box.value.split('\n');
           lines[5] = lines[5].replace(/\d(?=\s*$)/, String(kk));
           box.value = lines.join('\n');
-          performance.clearMeasures('compute');
-          box.dispatchEvent(new Event('input'));
-        }, k);
-        await page.waitForFunction(() => performance.getEntriesByName('compute').length > 0);
-        edits.push(await page.evaluate(() => performance.getEntriesByName('compute')[0].duration));
+        }
+        const t0 = performance.now();
+        box.dispatchEvent(new Event('input'));
+        const poll = () => {
+          const e = performance.getEntriesByName('refresh')[0];
+          if (e) resolve({ work: e.duration, latency: e.startTime + e.duration - t0 });
+          else setTimeout(poll, 1);
+        };
+        poll();
+      }), [kind, k]);
+      for (const kind of ['setting', 'text']) {
+        const work = [];
+        const latency = [];
+        for (let k = 0; k < 10; k += 1) {
+          const r = await edit(kind, k);
+          work.push(r.work);
+          latency.push(r.latency);
+        }
+        for (const [suffix, v] of [['', work], [', edit to done', latency]]) {
+          v.sort((x, y) => x - y);
+          out({ layer: `page-render (${kind} edit${suffix})`, poses: 1000, median_ms: v[v.length >> 1], min_ms: v[0], runs: v.length });
+        }
       }
-      edits.sort((a, b) => a - b);
-      out({ layer: 'page-render (text edit)', poses: 1000, median_ms: edits[edits.length >> 1], min_ms: edits[0], runs: edits.length });
     }
     await context.close();
   }
