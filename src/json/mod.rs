@@ -7,8 +7,8 @@
 /// `impl ToJson` writing the listed fields under their own names, in order.
 macro_rules! json_fields {
     ($t:ty { $($f:ident),* $(,)? }) => {
-        impl ToJson for $t {
-            fn write_json(&self, w: &mut Writer) {
+        impl $crate::json::ToJson for $t {
+            fn write_json(&self, w: &mut $crate::json::Writer) {
                 w.object(|o| {
                     $(o.field(stringify!($f), &self.$f);)*
                 });
@@ -16,6 +16,9 @@ macro_rules! json_fields {
         }
     };
 }
+// Also used by the wasm bindings (compiled for wasm32 only).
+#[cfg_attr(not(target_arch = "wasm32"), allow(unused_imports))]
+pub(crate) use json_fields;
 
 /// `impl ToJson` for a unit-only enum written as fixed strings.
 macro_rules! json_names {

@@ -1,7 +1,7 @@
 //! `benchCalibrate`: the whole report timed inside wasm, for `./scripts/bench`.
 
 use super::read::to_js;
-use crate::json::{ToJson, Writer};
+use crate::json::json_fields;
 use crate::synth::{generate, SynthParams};
 use wasm_bindgen::prelude::*;
 
@@ -18,16 +18,12 @@ struct BenchResult {
     min_ms: f64,
 }
 
-impl ToJson for BenchResult {
-    fn write_json(&self, w: &mut Writer) {
-        w.object(|o| {
-            o.field("poses", &self.poses)
-                .field("runs", &self.runs)
-                .field("median_ms", &self.median_ms)
-                .field("min_ms", &self.min_ms);
-        });
-    }
-}
+json_fields!(BenchResult {
+    poses,
+    runs,
+    median_ms,
+    min_ms
+});
 
 /// `benchCalibrate(poses, runs) -> { poses, runs, median_ms, min_ms }`: times the whole
 /// report (all models, leave-one-out, flags) inside wasm on the generator's data, for

@@ -7,7 +7,7 @@ use crate::dataset::{Dataset, Settings, SurveyAccuracy};
 use crate::examples;
 use crate::input::units::AngleUnit;
 use crate::input::{dataset_and_preview, Preview, ReadingKind, TextOptions};
-use crate::json::{FromJson, ToJson, Value, Writer};
+use crate::json::{json_fields, FromJson, Value};
 use crate::problem::Problem;
 use crate::report::calibrate as core_calibrate;
 use crate::report::verify as core_verify;
@@ -48,15 +48,11 @@ struct ParsedText {
     preview: Option<Preview>,
 }
 
-impl ToJson for ParsedText {
-    fn write_json(&self, w: &mut Writer) {
-        w.object(|o| {
-            o.field("dataset", &self.dataset)
-                .field("problems", &self.problems)
-                .field("preview", &self.preview);
-        });
-    }
-}
+json_fields!(ParsedText {
+    dataset,
+    problems,
+    preview
+});
 
 /// `datasetFromText({ points, readings, references, options }) -> { dataset, problems }`.
 #[wasm_bindgen(js_name = datasetFromText)]
@@ -78,15 +74,11 @@ struct TextReport {
     report: crate::report::Report,
 }
 
-impl ToJson for TextReport {
-    fn write_json(&self, w: &mut Writer) {
-        w.object(|o| {
-            o.field("problems", &self.problems)
-                .field("preview", &self.preview)
-                .field("report", &self.report);
-        });
-    }
-}
+json_fields!(TextReport {
+    problems,
+    preview,
+    report
+});
 
 /// `calibrateText({ points, readings, references, options, layout? }) -> { problems,
 /// preview, report }` (with `layout: "columns"` each model's `corrected`, `residuals`
@@ -140,18 +132,14 @@ struct Example {
     options: TextOptions,
 }
 
-impl ToJson for Example {
-    fn write_json(&self, w: &mut Writer) {
-        w.object(|o| {
-            o.field("name", self.name)
-                .field("label", self.label)
-                .field("points", &self.points)
-                .field("readings", &self.readings)
-                .field("references", &self.references)
-                .field("options", &self.options);
-        });
-    }
-}
+json_fields!(Example {
+    name,
+    label,
+    points,
+    readings,
+    references,
+    options
+});
 
 /// `example(name)`: the embedded examples as pasteable texts; names `"paper-table2"`
 /// and `"synthetic"`. Unknown names give `null`.
@@ -203,14 +191,7 @@ struct Simulated {
     problems: Vec<Problem>,
 }
 
-impl ToJson for Simulated {
-    fn write_json(&self, w: &mut Writer) {
-        w.object(|o| {
-            o.field("data", &self.data)
-                .field("problems", &self.problems);
-        });
-    }
-}
+json_fields!(Simulated { data, problems });
 
 /// `simulate(params) -> { data, problems }`: the generator (see `synth`).
 #[wasm_bindgen]
@@ -331,15 +312,11 @@ struct StateCheck {
     problems: Vec<Problem>,
 }
 
-impl ToJson for StateCheck {
-    fn write_json(&self, w: &mut Writer) {
-        w.object(|o| {
-            o.field("ok", &self.ok)
-                .field("state", &self.state)
-                .field("problems", &self.problems);
-        });
-    }
-}
+json_fields!(StateCheck {
+    ok,
+    state,
+    problems
+});
 
 /// `checkState(object) -> { ok, state, problems }`: validates a decoded share-link or
 /// autosaved state before the page uses it.
