@@ -40,6 +40,41 @@ function fillModelChoice(app, report) {
   select.value = app.model;
 }
 
+/** Above this many poses the plots are drawn in the frame after the tables and numbers
+ * (each frame then stays within its 16 ms); smaller reports draw them at once. */
+const DEFER_PLOTS_ABOVE = 200;
+let plotFrame = 0;
+let plotJob = null;
+
+function plotsNow(app, report) {
+  plotJob = null;
+  if (!report.models.length) return;
+  performance.mark('plots-start');
+  showPlot($('plot-fit-roll'), fitPlot(report, app.model, 'roll'), 'fit-roll.svg');
+  showPlot($('plot-fit-pitch'), fitPlot(report, app.model, 'pitch'), 'fit-pitch.svg');
+  showPlot($('plot-res-roll'), residualPlot(report, 'roll'), 'residuals-roll.svg');
+  showPlot($('plot-res-pitch'), residualPlot(report, 'pitch'), 'residuals-pitch.svg');
+  document.body.dataset.plots = 'drawn';
+  performance.measure('plots', 'plots-start');
+}
+
+function drawPlots(app, report) {
+  cancelAnimationFrame(plotFrame);
+  if (report.poses.length <= DEFER_PLOTS_ABOVE) {
+    plotsNow(app, report);
+    return;
+  }
+  document.body.dataset.plots = 'pending';
+  plotJob = () => plotsNow(app, report);
+  plotFrame = requestAnimationFrame(() => plotJob?.());
+}
+
+/** Draws plots still waiting for their frame now (before printing). */
+export function flushPlots() {
+  cancelAnimationFrame(plotFrame);
+  plotJob?.();
+}
+
 /** Renders a fit or verify report. */
 export function renderReport(app, report) {
   renderProblems($('problems'), report.problems);
@@ -56,12 +91,7 @@ export function renderReport(app, report) {
   });
   app.posePage = renderPager($('poses-pager'), n, app.posePage, (p) => { app.posePage = p; rerender(); });
   renderPoses($('poses'), report, app.posePage);
-  if (report.models.length) {
-    showPlot($('plot-fit-roll'), fitPlot(report, app.model, 'roll'), 'fit-roll.svg');
-    showPlot($('plot-fit-pitch'), fitPlot(report, app.model, 'pitch'), 'fit-pitch.svg');
-    showPlot($('plot-res-roll'), residualPlot(report, 'roll'), 'residuals-roll.svg');
-    showPlot($('plot-res-pitch'), residualPlot(report, 'pitch'), 'residuals-pitch.svg');
-  }
+  drawPlots(app, report);
   const withRefl = report.poses.filter((p) => p.reference?.azimuth_deg !== null && p.reference?.azimuth_deg !== undefined).length;
   $('print-summary').textContent = `${report.poses.length} poses (${report.used_count} used; ${withRefl} from reflectors, ${report.poses.length - withRefl} from angles), `
     + `frame ${report.frame}, tolerance ${report.tolerance_deg}°, units: readings ${app.preview?.reading_unit ?? '–'} (${app.preview?.reading_columns?.join(', ') ?? ''}), references ${app.preview?.reference_unit ?? '–'}; `

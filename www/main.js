@@ -1,6 +1,6 @@
 // The page: wiring of inputs, modes, links, autosave, files and exports.
 import init, { example, checkState } from './pkg/inclinocal.js';
-import { compute, renderReport } from './compute.js';
+import { compute, renderReport, flushPlots } from './compute.js';
 import { readState, applyState, readInstruments, fillUnitSelects, currentMode } from './state.js';
 import { encodeState, decodeState } from './share.js';
 import { wireFiles, wireTextFile } from './files.js';
@@ -41,8 +41,12 @@ function showMode() {
   }
 }
 
-/** Main-thread time of the last recomputation, ms. */
+/** Main-thread time of the last two recomputations, ms, and the text size of the last. */
 let lastRefreshMs = 0;
+let previousRefreshMs = 0;
+let lastRefreshChars = 0;
+
+const textChars = () => $('in-points').value.length + $('in-readings').value.length + $('in-references').value.length;
 
 function refresh() {
   performance.mark('refresh-start');
@@ -50,21 +54,29 @@ function refresh() {
   compute(app);
   save(readState(app));
   $('undo').disabled = !canUndo();
+  previousRefreshMs = lastRefreshMs;
   lastRefreshMs = performance.measure('refresh', 'refresh-start').duration;
+  lastRefreshChars = textChars();
 }
 
 /**
- * Every edit recomputes in the next frame, unless the last recomputation took longer
- * than SLOW_REFRESH_MS or the texts exceed HUGE_INPUT_CHARS (about 10,000 poses): then
- * it waits for a 0.4 s pause in typing, so typing never stalls.
+ * Every edit recomputes in the next frame, unless recomputing is slow: the last two
+ * recomputations both took longer than SLOW_REFRESH_MS, the last one scaled to the new
+ * text size would take longer than HUGE_REFRESH_MS (a large paste), or the texts exceed
+ * HUGE_INPUT_CHARS (about 10,000 poses). Then it waits for a 0.4 s pause in typing, so
+ * typing never stalls. One slow recomputation alone (the first after a paste runs cold)
+ * does not switch typing to pauses.
  */
 const SLOW_REFRESH_MS = 50;
+const HUGE_REFRESH_MS = 200;
 const HUGE_INPUT_CHARS = 2_000_000;
 let pending = false;
 let pauseTimer = null;
 function schedule() {
-  const size = $('in-points').value.length + $('in-readings').value.length + $('in-references').value.length;
-  if (lastRefreshMs > SLOW_REFRESH_MS || size > HUGE_INPUT_CHARS) {
+  const size = textChars();
+  const predictedMs = lastRefreshMs * Math.max(1, size / Math.max(lastRefreshChars, 1));
+  const slow = (lastRefreshMs > SLOW_REFRESH_MS && previousRefreshMs > SLOW_REFRESH_MS) || predictedMs > HUGE_REFRESH_MS;
+  if (slow || size > HUGE_INPUT_CHARS) {
     clearTimeout(pauseTimer);
     pauseTimer = setTimeout(refresh, 400);
     return;
@@ -198,11 +210,13 @@ function wire() {
   });
   $('print').addEventListener('click', () => {
     $('print-date').textContent = new Date().toISOString().slice(0, 16).replace('T', ' ');
+    flushPlots();
     window.print();
   });
   addEventListener('hashchange', () => { if (location.hash.length > 1) openLink(location.hash.slice(1)); });
   wireFiles((m) => status(m, false));
   wireFlush();
+  addEventListener('beforeprint', flushPlots);
 }
 
 function runSimulation() {
@@ -245,6 +259,8 @@ async function main() {
     }
   }
   performance.mark('report-ready');
+  // The first recomputation ran cold (code not yet compiled): it says nothing about edits.
+  previousRefreshMs = 0;
   // Offline support is set up once the report is on screen, not in its way.
   if ('serviceWorker' in navigator && location.protocol.startsWith('http')) {
     setTimeout(() => navigator.serviceWorker.register('sw.js').catch(() => { /* offline support is optional */ }), 0);

@@ -11,9 +11,11 @@ export function pairAt(col, i) {
   return Number.isNaN(r) && Number.isNaN(p) ? null : { roll_deg: r, pitch_deg: p };
 }
 
-/** One value (`key` 'roll_deg' or 'pitch_deg') of pose `i`, or null. */
-export function valueAt(col, i, key) {
-  if (Array.isArray(col)) return col[i]?.[key] ?? null;
-  const v = col[key][i];
-  return Number.isNaN(v) ? null : v;
+/** All values (`key`) of a per-pose pair list as numbers, NaN where none: the column
+ * itself for the columns layout (no copy), otherwise a new Float64Array of `n`. */
+export function columnOf(col, key, n) {
+  if (col && !Array.isArray(col)) return col[key];
+  const out = new Float64Array(n).fill(NaN);
+  if (col) for (let i = 0; i < n; i += 1) { const v = col[i]?.[key]; if (typeof v === 'number') out[i] = v; }
+  return out;
 }

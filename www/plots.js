@@ -3,7 +3,7 @@
 // (Fig. 14–15).
 import { el, clear } from './dom.js';
 import { t } from './i18n.js';
-import { valueAt } from './pairs.js';
+import { columnOf } from './pairs.js';
 
 const NS = 'http://www.w3.org/2000/svg';
 const W = 640;
@@ -54,11 +54,18 @@ function frame(title, xLabel, yLabel, xr, yr) {
   return { svg, px, py };
 }
 
-function range(values, pad = 0.08) {
-  const v = values.filter(Number.isFinite);
-  if (!v.length) return [-1, 1];
-  let lo = Math.min(...v);
-  let hi = Math.max(...v);
+/** [lo, hi] of the finite values of one or more number lists, padded by `pad`. */
+function range(lists, pad = 0.08) {
+  let lo = Infinity;
+  let hi = -Infinity;
+  for (const values of lists) {
+    for (let i = 0; i < values.length; i += 1) {
+      const v = values[i];
+      if (v < lo) lo = v;
+      if (v > hi) hi = v;
+    }
+  }
+  if (!(lo <= hi)) return [-1, 1];
   if (hi - lo < 1e-9) { lo -= 0.5; hi += 0.5; }
   const p = (hi - lo) * pad;
   return [lo - p, hi + p];
@@ -87,50 +94,70 @@ function memoized(slot, label, numbers, build) {
   return svg;
 }
 
-const f1 = (v) => (Math.round(v * 10) / 10);
+// Large plots write their paths in quarter pixels, as integers inside a group scaled by
+// 1/4: printing small integers is several times cheaper than printing fractions, and
+// thousands of coordinates are printed per plot on every edit.
+const Q = 4;
+const q = (v) => Math.round(v * Q);
+const quarterGroup = () => s('g', { transform: `scale(${1 / Q})` });
 
 /** Reading vs reference per pose, with the chosen model's corrected values as its line. */
 export function fitPlot(report, modelId, angle) {
   const k = KEY[angle];
   const m = report.models.find((x) => x.id === modelId);
   const n = report.poses.length;
-  const numbers = new Float64Array(3 * n);
-  report.poses.forEach((p, i) => {
-    numbers[3 * i] = p.reading?.[k] ?? NaN;
-    numbers[3 * i + 1] = p.reference?.[k] ?? NaN;
-    numbers[3 * i + 2] = (p.used ? 1 : -1) * (m ? valueAt(m.corrected, i, k) ?? NaN : NaN);
-  });
-  return memoized(`fit-${angle}`, `${t('plot_fit_title')} ${modelId}`, numbers, () => drawFit(report, m, modelId, k, angle));
+  // x (reading), y (reference), c (the model's corrected reading, NaN where none),
+  // and whether the pose is used: the plot's numbers, memo key and drawing input.
+  const numbers = new Float64Array(4 * n);
+  const corrected = m ? columnOf(m.corrected, k, n) : null;
+  for (let i = 0; i < n; i += 1) {
+    const p = report.poses[i];
+    numbers[i] = p.reading?.[k] ?? NaN;
+    numbers[n + i] = p.reference?.[k] ?? NaN;
+    numbers[2 * n + i] = corrected ? corrected[i] : NaN;
+    numbers[3 * n + i] = p.used ? 1 : 0;
+  }
+  return memoized(`fit-${angle}`, `${t('plot_fit_title')} ${modelId}`, numbers, () => drawFit(numbers, n, modelId, angle));
 }
 
-function drawFit(report, m, modelId, k, angle) {
-  const pts = report.poses.map((p, i) => ({ x: p.reading?.[k], y: p.reference?.[k], c: m ? valueAt(m.corrected, i, k) : null, used: p.used }))
-    .filter((p) => Number.isFinite(p.x) && Number.isFinite(p.y));
-  const xr = range(pts.map((p) => p.x));
-  const yr = range(pts.flatMap((p) => [p.y, p.c]));
+function drawFit(numbers, n, modelId, angle) {
+  const xs = numbers.subarray(0, n);
+  const ys = numbers.subarray(n, 2 * n);
+  const cs = numbers.subarray(2 * n, 3 * n);
+  // Poses with both a reading and a reference.
+  const shown = [];
+  for (let i = 0; i < n; i += 1) if (Number.isFinite(xs[i]) && Number.isFinite(ys[i])) shown.push(i);
+  const pick = (values) => Float64Array.from(shown, (i) => values[i]);
+  const xr = range([pick(xs)]);
+  const yr = range([pick(ys), pick(cs)]);
   const { svg, px, py } = frame(`${name(angle)}: ${t('plot_fit_title')} (${modelId})`, `${t('reading')} ${angle === 'roll' ? 'α′' : 'β′'} (°)`, `${t('reference')} ${angle === 'roll' ? 'α' : 'β'} (°)`, xr, yr);
-  const line = pts.filter((p) => Number.isFinite(p.c)).sort((a, b) => a.x - b.x);
+  const line = shown.filter((i) => Number.isFinite(cs[i])).sort((a, b) => xs[a] - xs[b]);
+  const g = quarterGroup();
   if (line.length > 1) {
-    svg.append(s('polyline', { points: line.map((p) => `${f1(px(p.x))},${f1(py(p.c))}`).join(' '), fill: 'none', stroke: MODEL_COLORS[modelId] ?? '#333', 'stroke-width': 2 }));
+    let points = '';
+    for (const i of line) points += `${q(px(xs[i]))},${q(py(cs[i]))} `;
+    g.append(s('polyline', { points: points.trimEnd(), fill: 'none', stroke: MODEL_COLORS[modelId] ?? '#333', 'stroke-width': 2 * Q }));
   }
-  if (pts.length > MANY) {
+  svg.append(g);
+  if (shown.length > MANY) {
     // One path of small squares instead of thousands of circles, one per half-pixel
     // position (points on the same spot are drawn once).
     const seen = new Set();
     let d = '';
-    for (const p of pts) {
-      const x = Math.round(px(p.x) * 2);
-      const y = Math.round(py(p.y) * 2);
+    for (const i of shown) {
+      const x = Math.round(px(xs[i]) * 2) * (Q / 2);
+      const y = Math.round(py(ys[i]) * 2) * (Q / 2);
       const key = x * 8192 + y;
       if (seen.has(key)) continue;
       seen.add(key);
-      d += `M${x / 2} ${y / 2}h2v2h-2z`;
+      d += `M${x} ${y}h${2 * Q}v${2 * Q}h${-2 * Q}z`;
     }
-    svg.append(s('path', { d, fill: '#1d232b' }));
+    g.append(s('path', { d, fill: '#1d232b' }));
     return svg;
   }
-  for (const p of pts) {
-    svg.append(s('circle', { cx: px(p.x), cy: py(p.y), r: 4.5, fill: p.used ? '#1d232b' : '#fff', stroke: '#1d232b', 'stroke-width': 1.5 }));
+  const used = numbers.subarray(3 * n);
+  for (const i of shown) {
+    svg.append(s('circle', { cx: px(xs[i]), cy: py(ys[i]), r: 4.5, fill: used[i] ? '#1d232b' : '#fff', stroke: '#1d232b', 'stroke-width': 1.5 }));
   }
   return svg;
 }
@@ -141,15 +168,15 @@ export function residualPlot(report, angle) {
   const models = report.models.filter((m) => m.ok);
   const n = report.poses.length;
   const numbers = new Float64Array((models.length + 1) * n + 3);
-  report.poses.forEach((p, i) => { numbers[3 + i] = p.used ? 1 : 0; });
-  models.forEach((m, j) => { for (let i = 0; i < n; i += 1) numbers[3 + (j + 1) * n + i] = valueAt(m.residuals, i, k) ?? NaN; });
+  for (let i = 0; i < n; i += 1) numbers[3 + i] = report.poses[i].used ? 1 : 0;
+  models.forEach((m, j) => numbers.set(columnOf(m.residuals, k, n), 3 + (j + 1) * n));
   const tol = report.tolerance_deg;
-  const yr = range([...numbers.subarray(3 + n), tol, -tol]);
+  const yr = range([numbers.subarray(3 + n), [tol, -tol]]);
   [numbers[1], numbers[2]] = yr;
   const label = `${t('plot_residuals')} ${models.map((m) => m.id).join()} ${n <= 40 ? report.poses.map((p) => p.id).join('\u0000') : ''}`;
   // The bars depend on the residuals and the y range only: a new tolerance inside the
   // range redraws the band, not the thousands of bars.
-  const bars = memoized(`res-bars-${angle}`, label, numbers, () => drawBars(report, models, n, k, yr));
+  const bars = memoized(`res-bars-${angle}`, label, numbers, () => drawBars(report, models, numbers, n, yr));
   const withTol = numbers.slice();
   withTol[0] = tol;
   return memoized(`res-${angle}`, label, withTol, () => {
@@ -167,10 +194,13 @@ export function residualPlot(report, angle) {
   });
 }
 
-/** The residual bars (and pose labels for small sets) in the plot's coordinates. */
-function drawBars(report, models, n, k, yr) {
+/** The residual bars (and pose labels for small sets) in the plot's coordinates;
+ * `numbers` as residualPlot lays them out (used flags, then each model's residuals). */
+function drawBars(report, models, numbers, n, yr) {
   const px = (x) => M.l + (x / Math.max(n, 1)) * (W - M.l - M.r);
   const py = (y) => H - M.b - ((y - yr[0]) / (yr[1] - yr[0])) * (H - M.t - M.b);
+  const used = numbers.subarray(3, 3 + n);
+  const residuals = (j) => numbers.subarray(3 + (j + 1) * n, 3 + (j + 2) * n);
   const svg = s('g');
   const slot = models.length ? 0.8 / models.length : 0.8;
   if (n > MANY) {
@@ -178,34 +208,44 @@ function drawBars(report, models, n, k, yr) {
     // bars (0 to residual) that fall in it: what drawing every bar shows, with at most
     // ~1,150 segments however many poses.
     const bins = 2 * (W - M.l - M.r);
+    const g = quarterGroup();
+    const lo = new Float64Array(bins);
+    const hi = new Float64Array(bins);
     models.forEach((m, j) => {
-      const lo = new Float64Array(bins).fill(Infinity);
-      const hi = new Float64Array(bins).fill(-Infinity);
+      const v = residuals(j);
+      lo.fill(Infinity);
+      hi.fill(-Infinity);
+      const scale = (2 * (W - M.l - M.r)) / n;
       for (let i = 0; i < n; i += 1) {
-        const v = valueAt(m.residuals, i, k);
-        if (v === null) continue;
-        const b = Math.min(bins - 1, Math.max(0, Math.floor((px(i + 0.1 + slot * j) - M.l) * 2)));
-        if (Math.min(v, 0) < lo[b]) lo[b] = Math.min(v, 0);
-        if (Math.max(v, 0) > hi[b]) hi[b] = Math.max(v, 0);
+        const r = v[i];
+        if (r !== r) continue; // NaN: no residual
+        const b = Math.min(bins - 1, Math.max(0, Math.floor((i + 0.1 + slot * j) * scale)));
+        const a = r < 0 ? r : 0;
+        const z = r > 0 ? r : 0;
+        if (a < lo[b]) lo[b] = a;
+        if (z > hi[b]) hi[b] = z;
       }
       let d = '';
+      // Bin b's centre, M.l + (b + 0.5) / 2 px, in quarter pixels.
       for (let b = 0; b < bins; b += 1) {
-        if (lo[b] <= hi[b]) d += `M${f1(M.l + (b + 0.5) / 2)} ${f1(py(hi[b]))}V${f1(py(lo[b]))}`;
+        if (lo[b] <= hi[b]) d += `M${Q * M.l + 2 * b + 1} ${q(py(hi[b]))}V${q(py(lo[b]))}`;
       }
-      svg.append(s('path', { d, stroke: MODEL_COLORS[m.id], 'stroke-width': 1, fill: 'none', 'stroke-opacity': 0.8 }));
+      g.append(s('path', { d, stroke: MODEL_COLORS[m.id], 'stroke-width': Q, fill: 'none', 'stroke-opacity': 0.8 }));
+    });
+    svg.append(g);
+  } else {
+    models.forEach((m, j) => {
+      const v = residuals(j);
+      for (let i = 0; i < n; i += 1) {
+        if (!Number.isFinite(v[i])) continue;
+        const x = px(i + 0.1 + slot * j);
+        const wdt = Math.max(1, px(i + 0.1 + slot * (j + 1)) - x - 1);
+        const y0 = py(0);
+        const y1 = py(v[i]);
+        svg.append(s('rect', { x, y: Math.min(y0, y1), width: wdt, height: Math.max(0.5, Math.abs(y1 - y0)), fill: MODEL_COLORS[m.id], 'fill-opacity': used[i] ? 0.9 : 0.3 }));
+      }
     });
   }
-  if (n <= MANY) models.forEach((m, j) => {
-    report.poses.forEach((_, i) => {
-      const v = valueAt(m.residuals, i, k);
-      if (!Number.isFinite(v)) return;
-      const x = px(i + 0.1 + slot * j);
-      const wdt = Math.max(1, px(i + 0.1 + slot * (j + 1)) - x - 1);
-      const y0 = py(0);
-      const y1 = py(v);
-      svg.append(s('rect', { x, y: Math.min(y0, y1), width: wdt, height: Math.max(0.5, Math.abs(y1 - y0)), fill: MODEL_COLORS[m.id], 'fill-opacity': report.poses[i].used ? 0.9 : 0.3 }));
-    });
-  });
   if (n <= 40) {
     const g = s('g', { 'font-size': 11, fill: '#5b6673', 'text-anchor': 'middle', 'font-family': 'system-ui, sans-serif' });
     report.poses.forEach((p, i) => g.append(s('text', { x: px(i + 0.5), y: H - M.b + 30 }, p.id)));

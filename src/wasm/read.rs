@@ -88,14 +88,24 @@ pub(super) fn text_input_from_js(input: &JsValue, problems: &mut Vec<Problem>) -
     let get = |key: &str| {
         js_sys::Reflect::get(input, &JsValue::from_str(key)).unwrap_or(JsValue::UNDEFINED)
     };
-    for (key, slot) in [
+    for (k, (key, slot)) in [
         ("points", &mut text.points),
         ("readings", &mut text.readings),
         ("references", &mut text.references),
-    ] {
+    ]
+    .into_iter()
+    .enumerate()
+    {
         let v = get(key);
+        if let Some(s) = last_text(k, &v) {
+            *slot = s;
+            continue;
+        }
         match v.as_string() {
-            Some(s) => *slot = s,
+            Some(s) => {
+                remember_text(k, &v, &s);
+                *slot = s;
+            }
             None if is_absent(&v) => {}
             None => problems.push(Problem::new(format!("{key} must be a string")).input(key)),
         }
@@ -111,6 +121,31 @@ pub(super) fn text_input_from_js(input: &JsValue, problems: &mut Vec<Problem>) -
         }
     }
     text
+}
+
+thread_local! {
+    /// The last string read per text slot (points, readings, references), as the JS
+    /// value and its copy in wasm memory: an edit of the settings passes the same
+    /// megabytes again, and comparing two JS strings (`===`) is much cheaper than
+    /// copying one into wasm memory.
+    static LAST_TEXTS: std::cell::RefCell<[Option<(JsValue, String)>; 3]> =
+        const { std::cell::RefCell::new([None, None, None]) };
+}
+
+fn last_text(slot: usize, v: &JsValue) -> Option<String> {
+    LAST_TEXTS.with(|cell| {
+        let last = cell.borrow();
+        let (js, s) = last.get(slot)?.as_ref()?;
+        (js == v).then(|| s.clone())
+    })
+}
+
+fn remember_text(slot: usize, v: &JsValue, s: &str) {
+    LAST_TEXTS.with(|cell| {
+        if let Some(entry) = cell.borrow_mut().get_mut(slot) {
+            *entry = Some((v.clone(), s.to_string()));
+        }
+    });
 }
 
 pub(super) fn coefficient_set_from_js(value: &JsValue) -> Result<CoefficientSet, Problem> {

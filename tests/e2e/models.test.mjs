@@ -46,6 +46,37 @@ test('both kinds of plot are drawn as SVG and can be downloaded', async () => {
   await context.close();
 });
 
+test('a 1,000-pose report shows its numbers in one frame and its plots in the next; printing draws them at once', async () => {
+  const { page, errors, context } = await openPage(env.browser, env.url);
+  await page.fill('#sim-poses', '1000');
+  await page.click('#sim-run');
+  await page.waitForFunction(() => document.querySelectorAll('#residuals tbody tr').length === 100 && document.body.dataset.plots === 'drawn');
+  // The large plots: one path of marks, bars binned per half-pixel column (one path per
+  // model), coordinates as integers in quarter pixels.
+  assert.equal(await page.locator('#plot-fit-roll svg circle').count(), 0);
+  assert.equal(await page.locator('#plot-fit-roll svg g[transform="scale(0.25)"] path').count(), 1);
+  assert.equal(await page.locator('#plot-res-roll svg g[transform="scale(0.25)"] path').count(), 5);
+  const d = await page.locator('#plot-res-roll svg g[transform="scale(0.25)"] path').first().getAttribute('d');
+  assert.match(d, /^(M\d+ -?\d+V-?\d+)+$/);
+  const before = await page.locator('#plot-res-roll svg').evaluate((svg) => svg.outerHTML);
+  const state = await page.evaluate(() => {
+    const box = document.getElementById('opt-tolerance');
+    box.value = '0.5';
+    box.dispatchEvent(new Event('input'));
+    return new Promise((resolve) => requestAnimationFrame(() => {
+      // The app's frame callback ran first: numbers updated, plots waiting.
+      const afterRefresh = { plots: document.body.dataset.plots, tolerance: document.getElementById('print-summary').textContent.includes('tolerance 0.5°') };
+      window.dispatchEvent(new Event('beforeprint'));
+      resolve({ afterRefresh, afterPrint: document.body.dataset.plots });
+    }));
+  });
+  assert.deepEqual(state, { afterRefresh: { plots: 'pending', tolerance: true }, afterPrint: 'drawn' });
+  // The new tolerance band is drawn (the bars themselves are reused: same residuals).
+  assert.notEqual(await page.locator('#plot-res-roll svg').evaluate((svg) => svg.outerHTML), before);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
 test('the simulator generates data, calibrates it and shows true vs recovered', async () => {
   const { page, errors, context } = await openPage(env.browser, env.url);
   await page.fill('#sim-poses', '20');
