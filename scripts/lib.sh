@@ -21,8 +21,8 @@ setup_rust() {
 
 setup_node() {
   command -v node >/dev/null || { as_root apt-get update && as_root apt-get install -y nodejs npm; }
-  if [ ! -d tests/e2e/node_modules/playwright-core ]; then
-    echo "== installing npm packages for the browser tests"
+  if [ ! -d tests/e2e/node_modules/playwright-core ] || [ ! -d tests/e2e/node_modules/esbuild ]; then
+    echo "== installing npm packages (bundler, browser tests)"
     (cd tests/e2e && (npm ci --no-audit --no-fund || npm install --no-audit --no-fund))
   fi
 }
@@ -35,8 +35,10 @@ setup_chromium() {
   fi
 }
 
+# The wasm core and its glue (www/pkg), the bundled page (www/app.js) and the single-file
+# offline copy. Needs setup_rust and setup_node.
 build_wasm() {
-  echo "== building the wasm core"
+  echo "== building the wasm core and the page"
   cargo build --release --target wasm32-unknown-unknown --lib
   rm -rf www/pkg
   wasm-bindgen --target web --no-typescript --remove-name-section --remove-producers-section --out-dir www/pkg \
@@ -49,5 +51,6 @@ build_wasm() {
   mv "www/pkg/${snippet}" www/pkg/tape.js
   rm -rf www/pkg/snippets
   sed -i "s#from './${snippet}'#from './tape.js'#" www/pkg/inclinocal.js
+  node scripts/bundle.mjs www
   node scripts/single.mjs www www/inclinocal-offline.html
 }

@@ -240,7 +240,8 @@ function runSimulation() {
 async function main() {
   // The single-file copy carries the wasm bytes; otherwise boot.js has (usually) compiled it.
   const compiled = globalThis.INCLINOCAL_WASM ?? await globalThis.INCLINOCAL_WASM_COMPILE;
-  await init(compiled ? { module_or_path: compiled } : undefined);
+  // (The glue is bundled into app.js, so its default path would miss pkg/.)
+  await init({ module_or_path: compiled ?? new URL('pkg/inclinocal_bg.wasm', document.baseURI) });
   if (globalThis.INCLINOCAL_SINGLE) $('offline-copy').hidden = true;
   fillUnitSelects();
   app.lang = rememberedLang() ?? (navigator.language?.startsWith('zh') ? 'zh-CN' : 'en');

@@ -1,9 +1,8 @@
 // Service worker: keeps the page usable without network after the first visit.
 // Network first (always fresh online), falling back to the versioned cache offline.
-const VERSION = 'inclinocal-v2';
-const FILES = ['./', './index.html', './style.css', './boot.js', './main.js', './compute.js', './dom.js', './render.js', './plots.js',
-  './simulator.js', './state.js', './share.js', './files.js', './exports.js', './autosave.js', './i18n.js',
-  './messages.zh.js', './pairs.js', './icon.svg', './pkg/inclinocal.js', './pkg/tape.js', './pkg/inclinocal_bg.wasm'];
+const VERSION = 'inclinocal-v3';
+// app.js is every module of the page bundled (scripts/bundle.mjs), the wasm glue included.
+const FILES = ['./', './index.html', './style.css', './boot.js', './app.js', './icon.svg', './pkg/inclinocal_bg.wasm'];
 
 self.addEventListener('install', (event) => {
   event.waitUntil(caches.open(VERSION).then((c) => c.addAll(FILES)).then(() => self.skipWaiting()));

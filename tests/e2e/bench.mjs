@@ -49,7 +49,9 @@ try {
     await page.waitForFunction(() => performance.getEntriesByName('report-ready').length > 0);
     colds.push(await page.evaluate(() => performance.getEntriesByName('report-ready')[0].startTime));
     if (i === 0) {
-      await page.evaluate(() => import('./pkg/inclinocal.js').then((m) => m.benchCalibrate(1000, 20)));
+      // The page's own copy of the glue is inside app.js: this is a second instance of
+      // the same module, initialised here.
+      await page.evaluate(() => import('./pkg/inclinocal.js').then(async (m) => { await m.default(); m.benchCalibrate(1000, 20); }));
       for (const n of SIZES) {
         const r = await page.evaluate(([k, runs]) => import('./pkg/inclinocal.js').then((m) => m.benchCalibrate(k, runs)), [n, RUNS[n]]);
         out({ layer: 'wasm-chromium', poses: n, median_ms: r.median_ms, min_ms: r.min_ms, runs: r.runs });
@@ -57,6 +59,7 @@ try {
       // Page recompute + render after an edit, 1,000 poses.
       await page.evaluate(async () => {
         const m = await import('./pkg/inclinocal.js');
+        await m.default();
         const d = m.simulate({ poses: 1000, seed: 2 }).data;
         document.getElementById('opt-reading-kind').value = 'tilts';
         document.getElementById('in-references').value = '';

@@ -123,6 +123,21 @@ test('offline after the first visit (service worker)', async () => {
   await context.close();
 });
 
+test('the page loads the wasm itself when boot.js did not compile it (blocked script)', async () => {
+  const context = await env.browser.newContext();
+  const page = await context.newPage();
+  const errors = [];
+  page.on('pageerror', (e) => errors.push(String(e)));
+  await page.route('**/boot.js', (route) => route.abort());
+  const wasm = page.waitForRequest((r) => r.url().endsWith('/pkg/inclinocal_bg.wasm'));
+  await page.goto(env.url);
+  await wasm;
+  await page.waitForSelector('body[data-ready="true"]');
+  assert.match(await page.textContent('[data-param="M2-k1"]'), /^1\.005962/);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
 test('the single HTML file computes the example from file:// with the network off', async () => {
   const context = await env.browser.newContext();
   await context.setOffline(true);

@@ -45,8 +45,11 @@ test('the shipped wasm carries no name or producers section', () => {
 
 test('shipped sizes stay within the regression guard', () => {
   const wasm = gz('pkg/inclinocal_bg.wasm');
-  const firstView = ['index.html', 'style.css', 'icon.svg', 'pkg/inclinocal.js', 'pkg/tape.js', 'pkg/inclinocal_bg.wasm',
-    ...fs.readdirSync(WWW).filter((f) => f.endsWith('.js') && f !== 'sw.js')].reduce((sum, f) => sum + gz(f), 0);
+  // The first view: index.html and every file its <link>/<script> elements load.
+  const html = fs.readFileSync(path.join(WWW, 'index.html'), 'utf8');
+  const loaded = [...html.matchAll(/<(?:link|script)\b[^>]*\b(?:href|src)="([^"]+)"/g)].map((m) => m[1]);
+  assert.deepEqual([...loaded].sort(), ['app.js', 'boot.js', 'icon.svg', 'pkg/inclinocal_bg.wasm', 'style.css']);
+  const firstView = ['index.html', ...loaded].reduce((sum, f) => sum + gz(f), 0);
   assert.ok(wasm <= 156_000, `wasm ${wasm} B gzipped`);
   assert.ok(firstView <= 200_000, `first view ${firstView} B gzipped`);
 });
