@@ -7,7 +7,7 @@ import { performance } from 'node:perf_hooks';
 import { setup, teardown, WWW } from './helpers.mjs';
 
 const SIZES = [10, 1000, 100000];
-const RUNS = { 10: 200, 1000: 30, 100000: 9 };
+const RUNS = { 10: 2000, 1000: 30, 100000: 9 };
 const out = (o) => console.log(JSON.stringify(o));
 
 // --- node ---
@@ -68,40 +68,55 @@ try {
         document.getElementById('in-points').dispatchEvent(new Event('input'));
       });
       await page.waitForFunction(() => document.querySelectorAll('#residuals tbody tr').length === 100);
-      // Each edit: the work of the recomputation ('refresh': mode, compute, render,
-      // autosave) and the latency from the input event to its end (scheduling included).
-      const edit = (kind, k) => page.evaluate(([which, kk]) => new Promise((resolve) => {
-        performance.clearMeasures('refresh');
-        let box;
-        if (which === 'setting') {
-          box = document.getElementById('opt-tolerance');
-          box.value = String(0.02 + kk * 0.001);
-        } else {
-          box = document.getElementById('in-readings');
-          const lines = box.value.split('\n');
-          lines[5] = lines[5].replace(/\d(?=\s*$)/, String(kk));
-          box.value = lines.join('\n');
-        }
-        const t0 = performance.now();
-        box.dispatchEvent(new Event('input'));
-        const poll = () => {
-          const e = performance.getEntriesByName('refresh')[0];
-          if (e) resolve({ work: e.duration, latency: e.startTime + e.duration - t0 });
-          else setTimeout(poll, 1);
-        };
-        poll();
-      }), [kind, k]);
+      // Each edit, as a user makes it: a setting typed into the tolerance box, or a digit
+      // typed (real key presses) into the 1,000-pose readings text. Per edit:
+      //   work:    the recomputation ('refresh': mode, compute, tables, autosave);
+      //   frame:   from its start until the style and layout it caused are done (a
+      //            frame callback queued after the app's forces them), i.e. its frame;
+      //   plots:   the plots, drawn in the next frame for over 200 poses ('plots');
+      //   latency: from the input event to the end of that frame's work.
+      await page.evaluate(() => {
+        window.benchEdits = [];
+        window.addEventListener('input', () => {
+          const t0 = performance.now();
+          performance.clearMeasures('refresh');
+          performance.clearMeasures('plots');
+          requestAnimationFrame(() => {
+            document.body.offsetHeight;
+            const laid = performance.now();
+            const e = performance.getEntriesByName('refresh')[0];
+            requestAnimationFrame(() => {
+              document.body.offsetHeight;
+              const p = performance.getEntriesByName('plots')[0];
+              window.benchEdits.push({ work: e?.duration ?? NaN, frame: e ? laid - e.startTime : NaN, plots: p ? performance.now() - p.startTime : NaN, latency: laid - t0 });
+            });
+          });
+        });
+      });
+      const results = {};
       for (const kind of ['setting', 'text']) {
-        const work = [];
-        const latency = [];
-        for (let k = 0; k < 10; k += 1) {
-          const r = await edit(kind, k);
-          work.push(r.work);
-          latency.push(r.latency);
+        await page.evaluate(() => { window.benchEdits.length = 0; });
+        if (kind === 'setting') await page.focus('#opt-tolerance');
+        else {
+          await page.focus('#in-readings');
+          await page.evaluate(() => {
+            const box = document.getElementById('in-readings');
+            const at = box.value.split('\n').slice(0, 6).join('\n').length;
+            box.setSelectionRange(at, at);
+          });
         }
-        for (const [suffix, v] of [['', work], [', edit to done', latency]]) {
-          v.sort((x, y) => x - y);
-          out({ layer: `page-render (${kind} edit${suffix})`, poses: 1000, median_ms: v[v.length >> 1], min_ms: v[0], runs: v.length });
+        for (let k = 0; k < 12; k += 1) {
+          const before = await page.evaluate(() => window.benchEdits.length);
+          if (kind === 'setting') await page.fill('#opt-tolerance', String(0.02 + k * 0.001));
+          else await page.keyboard.press(k % 2 ? 'Backspace' : 'Digit7');
+          await page.waitForFunction((n) => window.benchEdits.length > n, before);
+        }
+        results[kind] = (await page.evaluate(() => window.benchEdits)).slice(2);
+      }
+      for (const kind of ['setting', 'text']) {
+        for (const [suffix, key] of [['', 'work'], [', its frame', 'frame'], [', plots in the next frame', 'plots'], [', input to frame done', 'latency']]) {
+          const v = results[kind].map((r) => r[key]).filter(Number.isFinite).sort((x, y) => x - y);
+          if (v.length) out({ layer: `page-render (${kind} edit${suffix})`, poses: 1000, median_ms: v[v.length >> 1], min_ms: v[0], runs: v.length });
         }
       }
     }
