@@ -35,22 +35,34 @@ setup_chromium() {
   fi
 }
 
+# wasm-bindgen's glue for a built core ($1) into a directory of www ($2), with the
+# result decoder (src/wasm/tape.js) moved from its content-hashed snippets path to a
+# fixed one next to the glue.
+bindgen_into() {
+  local wasm="$1" out="www/$2" snippet
+  rm -rf "$out"
+  wasm-bindgen --target web --no-typescript --remove-name-section --remove-producers-section --out-dir "$out" "$wasm"
+  snippet="$(cd "$out" && ls snippets/*/src/wasm/tape.js)"
+  grep -q "from './${snippet}'" "$out/inclinocal.js" || { echo "wasm-bindgen glue: unexpected snippet import" >&2; exit 1; }
+  mv "$out/${snippet}" "$out/tape.js"
+  rm -rf "$out/snippets"
+  sed -i "s#from './${snippet}'#from './tape.js'#" "$out/inclinocal.js"
+}
+
 # The wasm core and its glue (www/pkg), the bundled page (www/app.js) and the single-file
 # offline copy. Needs setup_rust and setup_node.
 build_wasm() {
   echo "== building the wasm core and the page"
   cargo build --release --target wasm32-unknown-unknown --lib
-  rm -rf www/pkg
-  wasm-bindgen --target web --no-typescript --remove-name-section --remove-producers-section --out-dir www/pkg \
-    target/wasm32-unknown-unknown/release/inclinocal.wasm
-  # The glue imports the result decoder (src/wasm/tape.js) from a content-hashed
-  # snippets path; give it a fixed one so index.html can preload it and sw.js cache it.
-  local snippet
-  snippet="$(cd www/pkg && ls snippets/*/src/wasm/tape.js)"
-  grep -q "from './${snippet}'" www/pkg/inclinocal.js || { echo "wasm-bindgen glue: unexpected snippet import" >&2; exit 1; }
-  mv "www/pkg/${snippet}" www/pkg/tape.js
-  rm -rf www/pkg/snippets
-  sed -i "s#from './${snippet}'#from './tape.js'#" www/pkg/inclinocal.js
+  bindgen_into target/wasm32-unknown-unknown/release/inclinocal.wasm pkg
   node scripts/bundle.mjs www
   node scripts/single.mjs www www/inclinocal-offline.html
+}
+
+# The benchmark's build of the core: the shipped code plus `benchCalibrate` (the report
+# timed inside wasm), in www/bench-pkg (not shipped; its own target dir so the two
+# builds do not rebuild each other).
+build_bench_wasm() {
+  cargo build --release --target wasm32-unknown-unknown --lib --features bench --target-dir target/bench
+  bindgen_into target/bench/wasm32-unknown-unknown/release/inclinocal.wasm bench-pkg
 }

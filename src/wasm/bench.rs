@@ -27,7 +27,7 @@ json_fields!(BenchResult {
 
 /// `benchCalibrate(poses, runs) -> { poses, runs, median_ms, min_ms }`: times the whole
 /// report (all models, leave-one-out, flags) inside wasm on the generator's data, for
-/// the benchmark command. Not used by the page.
+/// the benchmark command (`--features bench` only). Not used by the page.
 #[wasm_bindgen(js_name = benchCalibrate)]
 pub fn bench_calibrate(poses: usize, runs: usize) -> Result<JsValue, JsError> {
     let data = generate(&SynthParams {

@@ -15,10 +15,13 @@ use crate::share::{validate_state, ShareState};
 use crate::synth::{generate, SynthParams};
 use wasm_bindgen::prelude::*;
 
+/// `benchCalibrate`, only in the benchmark's build (`--features bench`): not shipped.
+#[cfg(feature = "bench")]
 mod bench;
 mod cache;
 mod read;
 
+#[cfg(feature = "bench")]
 pub use bench::bench_calibrate;
 use cache::parsed_text;
 use read::{

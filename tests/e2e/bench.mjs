@@ -11,13 +11,17 @@ const RUNS = { 10: 2000, 1000: 30, 100000: 9 };
 const out = (o) => console.log(JSON.stringify(o));
 
 // --- node ---
+// The shipped module (www/pkg) for the JS API; the benchmark's build (www/bench-pkg:
+// the same code plus benchCalibrate, see scripts/lib.sh) for the timings inside wasm.
 const pkg = await import(path.join(WWW, 'pkg/inclinocal.js'));
 pkg.initSync({ module: fs.readFileSync(path.join(WWW, 'pkg/inclinocal_bg.wasm')) });
+const benchPkg = await import(path.join(WWW, 'bench-pkg/inclinocal.js'));
+benchPkg.initSync({ module: fs.readFileSync(path.join(WWW, 'bench-pkg/inclinocal_bg.wasm')) });
 // Warm-up: V8 first runs wasm in its baseline tier and optimises hot functions later;
 // the budgets compare steady-state speed, so every size is measured after this.
-pkg.benchCalibrate(1000, 20);
+benchPkg.benchCalibrate(1000, 20);
 for (const n of SIZES) {
-  const r = pkg.benchCalibrate(n, RUNS[n]);
+  const r = benchPkg.benchCalibrate(n, RUNS[n]);
   out({ layer: 'wasm-node', poses: n, median_ms: r.median_ms, min_ms: r.min_ms, runs: r.runs });
 }
 // The JS API round trips: calibrate(dataset object) and calibrateText (the page's path).
@@ -49,11 +53,10 @@ try {
     await page.waitForFunction(() => performance.getEntriesByName('report-ready').length > 0);
     colds.push(await page.evaluate(() => performance.getEntriesByName('report-ready')[0].startTime));
     if (i === 0) {
-      // The page's own copy of the glue is inside app.js: this is a second instance of
-      // the same module, initialised here.
-      await page.evaluate(() => import('./pkg/inclinocal.js').then(async (m) => { await m.default(); m.benchCalibrate(1000, 20); }));
+      // The benchmark's build of the module (www/bench-pkg), initialised here.
+      await page.evaluate(() => import('./bench-pkg/inclinocal.js').then(async (m) => { await m.default(); m.benchCalibrate(1000, 20); }));
       for (const n of SIZES) {
-        const r = await page.evaluate(([k, runs]) => import('./pkg/inclinocal.js').then((m) => m.benchCalibrate(k, runs)), [n, RUNS[n]]);
+        const r = await page.evaluate(([k, runs]) => import('./bench-pkg/inclinocal.js').then((m) => m.benchCalibrate(k, runs)), [n, RUNS[n]]);
         out({ layer: 'wasm-chromium', poses: n, median_ms: r.median_ms, min_ms: r.min_ms, runs: r.runs });
       }
       // Page recompute + render after an edit, 1,000 poses.
