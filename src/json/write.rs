@@ -14,7 +14,7 @@ pub fn to_string<T: ToJson + ?Sized>(value: &T) -> String {
     let mut w = Writer::default();
     value.write_json(&mut w);
     match w.sink {
-        Sink::Text(s) => s,
+        Sink::Text(s, _) => s,
         Sink::Tape(_) => String::new(),
     }
 }
@@ -30,12 +30,15 @@ pub fn to_tape<T: ToJson + ?Sized>(value: &T, columns: bool) -> Tape {
     value.write_json(&mut w);
     match w.sink {
         Sink::Tape(t) => *t,
-        Sink::Text(_) => Tape::default(),
+        Sink::Text(..) => Tape::default(),
     }
 }
 
 enum Sink {
-    Text(String),
+    /// The text and its number printer ([`number_text`]), passed in by the text writer's
+    /// constructor: builds that only ever write tapes (the wasm) then do not carry the
+    /// printer's code and tables (~19 KB).
+    Text(String, fn(f64, &mut String)),
     Tape(Box<Tape>),
 }
 
@@ -49,7 +52,7 @@ pub struct Writer {
 impl Default for Writer {
     fn default() -> Self {
         Writer {
-            sink: Sink::Text(String::new()),
+            sink: Sink::Text(String::new(), number_text),
             columns: false,
         }
     }
@@ -74,7 +77,7 @@ impl Members<'_> {
     #[inline(never)]
     fn key(&mut self, key: &str) {
         match &mut self.w.sink {
-            Sink::Text(out) => {
+            Sink::Text(out, _) => {
                 if self.count > 0 {
                     out.push(',');
                 }
@@ -102,7 +105,7 @@ impl Writer {
     /// Writes an object whose members `f` adds.
     pub fn object(&mut self, f: impl FnOnce(&mut Members)) {
         let slot = match &mut self.sink {
-            Sink::Text(out) => {
+            Sink::Text(out, _) => {
                 out.push('{');
                 None
             }
@@ -116,7 +119,7 @@ impl Writer {
         f(&mut m);
         let count = m.count;
         match (&mut self.sink, slot) {
-            (Sink::Text(out), _) => out.push('}'),
+            (Sink::Text(out, _), _) => out.push('}'),
             (Sink::Tape(t), Some(i)) => t.ints[i] = count,
             (Sink::Tape(_), None) => {}
         }
@@ -125,7 +128,7 @@ impl Writer {
     #[inline(never)]
     fn null(&mut self) {
         match &mut self.sink {
-            Sink::Text(out) => out.push_str("null"),
+            Sink::Text(out, _) => out.push_str("null"),
             Sink::Tape(t) => t.ops.push(Tape::NULL),
         }
     }
@@ -133,7 +136,7 @@ impl Writer {
     #[inline(never)]
     fn number(&mut self, x: f64) {
         match &mut self.sink {
-            Sink::Text(out) => number_text(x, out),
+            Sink::Text(out, print) => print(x, out),
             Sink::Tape(t) if x.is_finite() => {
                 t.ops.push(Tape::NUMBER);
                 t.nums.push(x);
@@ -145,7 +148,7 @@ impl Writer {
     #[inline(never)]
     fn integer(&mut self, x: u64) {
         match &mut self.sink {
-            Sink::Text(out) => {
+            Sink::Text(out, _) => {
                 use std::fmt::Write;
                 let _ = write!(out, "{x}");
             }
@@ -159,7 +162,7 @@ impl Writer {
     #[inline(never)]
     fn string(&mut self, s: &str) {
         match &mut self.sink {
-            Sink::Text(out) => write_str(out, s),
+            Sink::Text(out, _) => write_str(out, s),
             Sink::Tape(t) => {
                 t.ops.push(Tape::STRING);
                 t.ints.push(Tape::utf16_len(s));
@@ -171,7 +174,7 @@ impl Writer {
     #[inline(never)]
     fn boolean(&mut self, b: bool) {
         match &mut self.sink {
-            Sink::Text(out) => out.push_str(if b { "true" } else { "false" }),
+            Sink::Text(out, _) => out.push_str(if b { "true" } else { "false" }),
             Sink::Tape(t) => t.ops.push(if b { Tape::TRUE } else { Tape::FALSE }),
         }
     }
@@ -207,19 +210,19 @@ impl Writer {
 
     fn array<T: ToJson>(&mut self, items: &[T]) {
         match &mut self.sink {
-            Sink::Text(out) => out.push('['),
+            Sink::Text(out, _) => out.push('['),
             Sink::Tape(t) => {
                 t.ops.push(Tape::ARRAY);
                 t.ints.push(items.len() as u32);
             }
         }
         for (i, v) in items.iter().enumerate() {
-            if let (Sink::Text(out), true) = (&mut self.sink, i > 0) {
+            if let (Sink::Text(out, _), true) = (&mut self.sink, i > 0) {
                 out.push(',');
             }
             v.write_json(self);
         }
-        if let Sink::Text(out) = &mut self.sink {
+        if let Sink::Text(out, _) = &mut self.sink {
             out.push(']');
         }
     }
