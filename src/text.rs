@@ -167,7 +167,7 @@ mod tests {
             1e21,
             123456.789,
             0.1 + 0.2,
-            f64::from_bits(0x44b5_2d02_c7e1_4af5), // 9.999999999999999e22, just below 1e23
+            f64::from_bits(0x44b5_2d02_c7e1_4af5), // the float just below 1e23
             0.02,
             1.005962,
             8.712195,
