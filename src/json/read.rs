@@ -127,7 +127,11 @@ impl<'a> Obj<'a> {
         self.value.get(key).filter(|v| !v.is_null())
     }
 
+    // The generic readers are not inlined either: one copy per member type instead of
+    // one per member.
+
     /// A member that must be present.
+    #[inline(never)]
     pub fn req<T: FromJson>(&self, key: &str) -> Result<T, String> {
         match self.get(key) {
             Some(v) => T::from_json(v).map_err(|e| in_field(key, e)),
@@ -136,6 +140,7 @@ impl<'a> Obj<'a> {
     }
 
     /// An optional member (`None` when absent or `null`).
+    #[inline(never)]
     pub fn opt<T: FromJson>(&self, key: &str) -> Result<Option<T>, String> {
         self.get(key)
             .map(|v| T::from_json(v).map_err(|e| in_field(key, e)))
@@ -143,6 +148,7 @@ impl<'a> Obj<'a> {
     }
 
     /// A member with a default.
+    #[inline(never)]
     pub fn or<T: FromJson>(&self, key: &str, default: T) -> Result<T, String> {
         Ok(self.opt(key)?.unwrap_or(default))
     }

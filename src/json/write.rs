@@ -66,6 +66,7 @@ pub struct Members<'a> {
 
 impl Members<'_> {
     /// Writes `"key": value`.
+    #[inline(never)]
     pub fn field<T: ToJson + ?Sized>(&mut self, key: &str, value: &T) -> &mut Self {
         self.key(key);
         value.write_json(self.w);
@@ -93,6 +94,7 @@ impl Members<'_> {
     }
 
     /// Writes `"key": value` only when `value` is `Some`.
+    #[inline(never)]
     pub fn some<T: ToJson>(&mut self, key: &str, value: &Option<T>) -> &mut Self {
         if let Some(v) = value {
             self.field(key, v);

@@ -27,12 +27,14 @@ extern "C" {
 /// value `JSON.parse` would give for the JSON text: one boundary crossing, and no
 /// numbers printed or parsed (measured: a 1,000-pose report 2.5× faster than through
 /// JSON text, see the README's "Size and speed").
-pub(super) fn to_js<T: ToJson + ?Sized>(value: &T) -> Result<JsValue, JsError> {
+pub(super) fn to_js(value: &dyn ToJson) -> Result<JsValue, JsError> {
     to_js_with(value, false)
 }
 
 /// As [`to_js`]; with `columns`, the report's per-pose pairs as number columns.
-pub(super) fn to_js_with<T: ToJson + ?Sized>(value: &T, columns: bool) -> Result<JsValue, JsError> {
+/// (Both take `&dyn ToJson`: one copy of the tape-and-decode code, not one per result
+/// type.)
+pub(super) fn to_js_with(value: &dyn ToJson, columns: bool) -> Result<JsValue, JsError> {
     let t = json::to_tape(value, columns);
     decode_tape(&t.ops, &t.nums, &t.ints, &t.text, &t.keys, &t.key_lens)
         .map_err(|_| JsError::new("result tape could not be decoded"))
