@@ -2,7 +2,7 @@
 //! than std's SipHash, whose protection against adversarial keys the user's own data
 //! does not need (measured: ~1 % of a 100,000-pose report, ~15 % of writing a result).
 
-use std::collections::{HashMap, HashSet};
+use std::collections::HashMap;
 use std::hash::{BuildHasherDefault, Hasher};
 
 /// The FNV-1a hasher.
@@ -30,8 +30,18 @@ impl Hasher for Fnv {
 /// A `HashMap` hashed with [`Fnv`].
 pub type FnvMap<K, V> = HashMap<K, V, BuildHasherDefault<Fnv>>;
 
-/// A `HashSet` hashed with [`Fnv`].
-pub type FnvSet<K> = HashSet<K, BuildHasherDefault<Fnv>>;
+/// Insertion-ordered grouping by string key: `index` maps a key to its slot in the
+/// caller's vector of groups. The slot of `key`, adding it as slot `len` when new:
+/// `(slot, added)`. (The tool keeps one map type, `String → usize`, for all its string
+/// keys: every other key or value type would be another copy of the hash table's code
+/// in the wasm.)
+pub fn slot_of(index: &mut FnvMap<String, usize>, key: &str, len: usize) -> (usize, bool) {
+    if let Some(slot) = index.get(key) {
+        return (*slot, false);
+    }
+    index.insert(key.to_string(), len);
+    (len, true)
+}
 
 /// An empty [`FnvMap`] with room for `n` entries.
 pub fn map_with_capacity<K, V>(n: usize) -> FnvMap<K, V> {

@@ -141,19 +141,22 @@ fn median(v: &mut [f64]) -> f64 {
 /// or more samples and MAD > 0), then gives mean, standard deviation, standard error
 /// and count. Poses keep the order of their first line.
 pub fn aggregate(rows: Vec<AngleRow>) -> Vec<Aggregated> {
-    let mut order: Vec<String> = Vec::new();
-    let mut groups: HashMap<String, Vec<AngleRow>> = HashMap::default();
+    let mut index: HashMap<String, usize> = HashMap::default();
+    let mut groups: Vec<Vec<AngleRow>> = Vec::new();
     for r in rows {
-        if !groups.contains_key(&r.pose) {
-            order.push(r.pose.clone());
+        let (slot, added) = crate::fnv::slot_of(&mut index, &r.pose, groups.len());
+        if added {
+            groups.push(Vec::new());
         }
-        groups.entry(r.pose.clone()).or_default().push(r);
+        if let Some(g) = groups.get_mut(slot) {
+            g.push(r);
+        }
     }
-    order
+    groups
         .into_iter()
-        .filter_map(|pose| {
-            let samples = groups.remove(&pose)?;
-            let line = samples.first()?.line;
+        .filter_map(|samples| {
+            let first = samples.first()?;
+            let (line, pose) = (first.line, first.pose.clone());
             let mut keep = vec![true; samples.len()];
             if samples.len() >= OUTLIER_MIN_SAMPLES {
                 for k in 0..2 {

@@ -5,7 +5,7 @@ use super::points::{parse_points, Grouping};
 use super::table::Separator;
 use super::{ReadingKind, TextInput, INPUT_READINGS, INPUT_REFERENCES};
 use crate::dataset::{Dataset, PoseInput, Reading, ReadingStats, ReferenceAngles, Reflectors};
-use crate::fnv::{FnvMap as HashMap, FnvSet as HashSet};
+use crate::fnv::FnvMap as HashMap;
 use crate::problem::Problem;
 
 /// How the texts were read, for the preview shown before trusting the numbers.
@@ -70,19 +70,31 @@ struct Gathered {
     stats: Option<ReadingStats>,
 }
 
-fn entry<'a>(
-    poses: &'a mut HashMap<String, Gathered>,
-    order: &mut Vec<String>,
-    id: &str,
-) -> &'a mut Gathered {
-    let k = key(id);
-    if !poses.contains_key(&k) {
-        order.push(k.clone());
+/// The poses gathered so far, in the order first seen: key (see [`key`]) and contents.
+#[derive(Default)]
+struct Poses {
+    index: HashMap<String, usize>,
+    gathered: Vec<(String, Gathered)>,
+}
+
+impl Poses {
+    fn entry(&mut self, id: &str) -> &mut Gathered {
+        let k = key(id);
+        let (slot, added) = crate::fnv::slot_of(&mut self.index, &k, self.gathered.len());
+        if added {
+            self.gathered.push((
+                k,
+                Gathered {
+                    id: id.trim().to_string(),
+                    ..Gathered::default()
+                },
+            ));
+        }
+        // `slot` is always in range (added just now or earlier); the fallback only
+        // keeps this free of a panic path.
+        let last = self.gathered.len().saturating_sub(1);
+        &mut self.gathered[slot.min(last)].1
     }
-    poses.entry(k).or_insert_with(|| Gathered {
-        id: id.trim().to_string(),
-        ..Gathered::default()
-    })
 }
 
 /// Parses the three texts and builds a data set. Poses lacking a reference or a reading
@@ -138,10 +150,9 @@ pub fn dataset_and_preview(input: &TextInput) -> (Dataset, Vec<Problem>, Preview
     );
     let references = first_per_pose(reference_rows, INPUT_REFERENCES, &mut problems);
 
-    let mut order: Vec<String> = Vec::new();
-    let mut poses: HashMap<String, Gathered> = HashMap::default();
+    let mut poses = Poses::default();
     for pp in &pts.poses {
-        let g = entry(&mut poses, &mut order, &pp.pose);
+        let g = poses.entry(&pp.pose);
         g.has_points = true;
         g.reflectors = pp.reflectors();
         if g.reflectors.is_none() {
@@ -172,7 +183,7 @@ pub fn dataset_and_preview(input: &TextInput) -> (Dataset, Vec<Problem>, Preview
         }
     }
     for AngleRow { line, pose, values } in &references {
-        let g = entry(&mut poses, &mut order, pose);
+        let g = poses.entry(pose);
         if g.has_points {
             problems.push(
                 Problem::at_line(
@@ -190,7 +201,7 @@ pub fn dataset_and_preview(input: &TextInput) -> (Dataset, Vec<Problem>, Preview
         }
     }
     for r in &readings {
-        let g = entry(&mut poses, &mut order, &r.pose);
+        let g = poses.entry(&r.pose);
         g.reading = Some(opts.reading_kind.reading(r.mean));
         g.stats = (r.count + r.rejected > 1).then_some(ReadingStats {
             count: r.count,
@@ -200,17 +211,16 @@ pub fn dataset_and_preview(input: &TextInput) -> (Dataset, Vec<Problem>, Preview
         });
     }
 
-    let excluded: HashSet<String> = opts.excluded.iter().map(|s| key(s)).collect();
+    let excluded: HashMap<String, usize> = opts.excluded.iter().map(|s| (key(s), 0)).collect();
     let mut dataset = Dataset {
-        poses: Vec::with_capacity(order.len()),
+        poses: Vec::with_capacity(poses.gathered.len()),
         settings: opts.settings.clone(),
     };
-    for k in &order {
-        let Some(g) = poses.remove(k) else { continue };
+    for (k, g) in poses.gathered {
         let has_reference = g.reflectors.is_some() || g.reference.is_some();
         match (g.reading, has_reference) {
             (Some(reading), true) => dataset.poses.push(PoseInput {
-                excluded: excluded.contains(k),
+                excluded: excluded.contains_key(&k),
                 id: g.id,
                 reflectors: g.reflectors,
                 reference: g.reference,

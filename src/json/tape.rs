@@ -16,7 +16,7 @@ pub struct Tape {
     pub text: String,
     pub keys: String,
     pub key_lens: Vec<u32>,
-    key_ids: FnvMap<String, u32>,
+    key_ids: FnvMap<String, usize>,
     /// Byte range of each interned key in `keys`.
     key_spans: Vec<(usize, usize)>,
     key_cache: [Option<(usize, usize, u32)>; KEY_CACHE],
@@ -84,15 +84,13 @@ impl Tape {
     }
 
     fn intern(&mut self, key: &str) -> u32 {
-        if let Some(id) = self.key_ids.get(key) {
-            return *id;
+        let (id, added) = crate::fnv::slot_of(&mut self.key_ids, key, self.key_lens.len());
+        if added {
+            self.key_spans
+                .push((self.keys.len(), self.keys.len() + key.len()));
+            self.keys.push_str(key);
+            self.key_lens.push(Self::utf16_len(key));
         }
-        let id = self.key_lens.len() as u32;
-        self.key_spans
-            .push((self.keys.len(), self.keys.len() + key.len()));
-        self.keys.push_str(key);
-        self.key_lens.push(Self::utf16_len(key));
-        self.key_ids.insert(key.to_string(), id);
-        id
+        id as u32
     }
 }
