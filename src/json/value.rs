@@ -188,9 +188,13 @@ impl Parser<'_> {
             }
         }
         let text = std::str::from_utf8(&self.s[start..self.i]).map_err(|_| self.err("number"))?;
-        text.parse::<f64>()
-            .map(Value::Num)
-            .map_err(|_| self.err("bad number"))
+        match text.parse::<f64>() {
+            // JSON has no infinity: a number beyond f64's range (±1.8e308) is refused
+            // here rather than read as infinite (it could not be written back).
+            Ok(x) if x.is_finite() => Ok(Value::Num(x)),
+            Ok(_) => Err(self.err("number out of range")),
+            Err(_) => Err(self.err("bad number")),
+        }
     }
 
     fn hex4(&mut self) -> Result<u32, String> {
