@@ -287,7 +287,14 @@ fn tape_results_equal_json_text_results() {
 /// are Float64Arrays holding exactly the numbers of the object layout, NaN for null.
 #[wasm_bindgen_test]
 fn column_layout_holds_the_same_numbers() {
-    let ex = example("paper-table2").unwrap();
+    // Reference angles (no azimuth) and reflectors (azimuth, four-point checks).
+    for name in ["paper-table2", "synthetic"] {
+        column_layout_case(name);
+    }
+}
+
+fn column_layout_case(name: &str) {
+    let ex = example(name).unwrap();
     let objects = calibrate_text(ex.clone()).unwrap();
     Reflect::set(
         &ex,
@@ -316,9 +323,48 @@ fn column_layout_holds_the_same_numbers() {
             }
         }
     }
-    // Nothing else changes shape.
+    // The poses come as a list built on demand: the same records (its toJSON gives the
+    // array), with `length` and `at(i)`.
     assert_eq!(
         String::from(JSON::stringify(&get(&objects, "report.poses")).unwrap()),
         String::from(JSON::stringify(&get(&columns, "report.poses")).unwrap())
     );
+    let n = len(&objects, "report.poses");
+    assert_eq!(
+        get(&columns, "report.poses.length").as_f64(),
+        Some(n as f64)
+    );
+    let rows = get(&columns, "report.poses");
+    let at = js_sys::Function::from(Reflect::get(&rows, &JsValue::from_str("at")).unwrap());
+    let third = at.call1(&rows, &JsValue::from(2)).unwrap();
+    assert_eq!(
+        String::from(JSON::stringify(&third).unwrap()),
+        String::from(JSON::stringify(&get(&objects, "report.poses.2")).unwrap())
+    );
+    // And `pose_columns` holds each pose's reading, reference and use, NaN for none.
+    for (column, path) in [
+        ("reading_roll_deg", "reading.roll_deg"),
+        ("reading_pitch_deg", "reading.pitch_deg"),
+        ("reference_roll_deg", "reference.roll_deg"),
+        ("reference_pitch_deg", "reference.pitch_deg"),
+        ("reference_azimuth_deg", "reference.azimuth_deg"),
+        ("used", "used"),
+    ] {
+        let col =
+            js_sys::Float64Array::from(get(&columns, &format!("report.pose_columns.{column}")));
+        assert_eq!(col.length(), n, "{column}");
+        for i in 0..n {
+            let v = get(&objects, &format!("report.poses.{i}.{path}"));
+            let want = v
+                .as_f64()
+                .or_else(|| v.as_bool().map(|b| if b { 1.0 } else { 0.0 }))
+                .unwrap_or(f64::NAN);
+            let got = col.get_index(i);
+            assert!(
+                want.to_bits() == got.to_bits() || (want.is_nan() && got.is_nan()),
+                "{column} {i}: {want} vs {got}"
+            );
+        }
+    }
+    assert!(get(&objects, "report.pose_columns").is_undefined());
 }

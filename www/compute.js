@@ -4,6 +4,7 @@ import { renderProblems, renderComparison, renderParameters, renderResiduals, re
 import { fitPlot, residualPlot, showPlot } from './plots.js';
 import { readOptions, currentMode } from './state.js';
 import { el } from './dom.js';
+import { poseColumns } from './pairs.js';
 import { t } from './i18n.js';
 
 const $ = (id) => document.getElementById(id);
@@ -92,7 +93,7 @@ export function renderReport(app, report) {
   app.posePage = renderPager($('poses-pager'), n, app.posePage, (p) => { app.posePage = p; rerender(); });
   renderPoses($('poses'), report, app.posePage);
   drawPlots(app, report);
-  const withRefl = report.poses.filter((p) => p.reference?.azimuth_deg !== null && p.reference?.azimuth_deg !== undefined).length;
+  const withRefl = poseColumns(report).reference_azimuth_deg.reduce((c, v) => c + (Number.isNaN(v) ? 0 : 1), 0);
   $('print-summary').textContent = `${report.poses.length} poses (${report.used_count} used; ${withRefl} from reflectors, ${report.poses.length - withRefl} from angles), `
     + `frame ${report.frame}, tolerance ${report.tolerance_deg}°, units: readings ${app.preview?.reading_unit ?? '–'} (${app.preview?.reading_columns?.join(', ') ?? ''}), references ${app.preview?.reference_unit ?? '–'}; `
     + `recommended ${report.recommended ?? '–'}: ${report.recommendation ?? ''}`;

@@ -3,7 +3,7 @@
 // (Fig. 14–15).
 import { el, clear } from './dom.js';
 import { t } from './i18n.js';
-import { columnOf } from './pairs.js';
+import { columnOf, poseColumns } from './pairs.js';
 
 const NS = 'http://www.w3.org/2000/svg';
 const W = 640;
@@ -108,15 +108,12 @@ export function fitPlot(report, modelId, angle) {
   const n = report.poses.length;
   // x (reading), y (reference), c (the model's corrected reading, NaN where none),
   // and whether the pose is used: the plot's numbers, memo key and drawing input.
-  const numbers = new Float64Array(4 * n);
-  const corrected = m ? columnOf(m.corrected, k, n) : null;
-  for (let i = 0; i < n; i += 1) {
-    const p = report.poses[i];
-    numbers[i] = p.reading?.[k] ?? NaN;
-    numbers[n + i] = p.reference?.[k] ?? NaN;
-    numbers[2 * n + i] = corrected ? corrected[i] : NaN;
-    numbers[3 * n + i] = p.used ? 1 : 0;
-  }
+  const numbers = new Float64Array(4 * n).fill(NaN);
+  const cols = poseColumns(report);
+  numbers.set(cols[`reading_${k}`], 0);
+  numbers.set(cols[`reference_${k}`], n);
+  if (m) numbers.set(columnOf(m.corrected, k, n), 2 * n);
+  numbers.set(cols.used, 3 * n);
   return memoized(`fit-${angle}`, `${t('plot_fit_title')} ${modelId}`, numbers, () => drawFit(numbers, n, modelId, angle));
 }
 
@@ -168,7 +165,7 @@ export function residualPlot(report, angle) {
   const models = report.models.filter((m) => m.ok);
   const n = report.poses.length;
   const numbers = new Float64Array((models.length + 1) * n + 3);
-  for (let i = 0; i < n; i += 1) numbers[3 + i] = report.poses[i].used ? 1 : 0;
+  numbers.set(poseColumns(report).used, 3);
   models.forEach((m, j) => numbers.set(columnOf(m.residuals, k, n), 3 + (j + 1) * n));
   const tol = report.tolerance_deg;
   const yr = range([numbers.subarray(3 + n), [tol, -tol]]);

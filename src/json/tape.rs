@@ -54,6 +54,10 @@ impl Tape {
     pub const OBJECT: u8 = 6;
     /// A `Float64Array`: its length in `ints`, its values (NaN where none) in `nums`.
     pub const FLOATS: u8 = 7;
+    /// As [`Tape::ARRAY`], for a long list of records the decoder builds on demand (a
+    /// list with `length`, `at(i)`, `slice`, `map`, `forEach`, `filter`, `some`,
+    /// iteration and `toJSON`), so that a page showing 100 of them does not build all.
+    pub const ROWS: u8 = 8;
 
     pub(super) fn utf16_len(s: &str) -> u32 {
         if s.is_ascii() {

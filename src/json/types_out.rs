@@ -207,18 +207,68 @@ json_fields!(Accuracy {
     measurable,
     message
 });
-json_fields!(Report {
-    poses,
-    models,
-    problems,
-    tolerance_deg,
-    frame,
-    used_count,
-    flag_threshold,
-    recommended,
-    recommendation,
-    accuracy,
-});
+impl ToJson for Report {
+    /// For a tape that wants columns, `poses` is a list built on demand
+    /// ([`crate::json::Tape::ROWS`]) and `pose_columns` carries what plots of every pose
+    /// need as `Float64Array`s: `reading_roll_deg`, `reading_pitch_deg`,
+    /// `reference_roll_deg`, `reference_pitch_deg`, `reference_azimuth_deg` (NaN where
+    /// none) and `used` (1 or 0).
+    fn write_json(&self, w: &mut Writer) {
+        let columns = w.wants_columns();
+        w.object(|o| {
+            o.field("poses", &PoseRows(&self.poses));
+            if columns {
+                o.field("pose_columns", &PoseColumns(&self.poses));
+            }
+            o.field("models", &self.models)
+                .field("problems", &self.problems)
+                .field("tolerance_deg", &self.tolerance_deg)
+                .field("frame", &self.frame)
+                .field("used_count", &self.used_count)
+                .field("flag_threshold", &self.flag_threshold)
+                .field("recommended", &self.recommended)
+                .field("recommendation", &self.recommendation)
+                .field("accuracy", &self.accuracy);
+        });
+    }
+}
+
+struct PoseRows<'a>(&'a [PoseReport]);
+
+impl ToJson for PoseRows<'_> {
+    fn write_json(&self, w: &mut Writer) {
+        w.rows(self.0);
+    }
+}
+
+struct PoseColumns<'a>(&'a [PoseReport]);
+
+impl ToJson for PoseColumns<'_> {
+    fn write_json(&self, w: &mut Writer) {
+        let names = [
+            "reading_roll_deg",
+            "reading_pitch_deg",
+            "reference_roll_deg",
+            "reference_pitch_deg",
+            "reference_azimuth_deg",
+            "used",
+        ];
+        w.float_columns(names, self.0.len(), |c, i| {
+            let Some(p) = self.0.get(i) else {
+                return f64::NAN;
+            };
+            let value = match c {
+                0 => p.reading.map(|r| r.roll_deg),
+                1 => p.reading.map(|r| r.pitch_deg),
+                2 => p.reference.map(|r| r.roll_deg),
+                3 => p.reference.map(|r| r.pitch_deg),
+                4 => p.reference.and_then(|r| r.azimuth_deg),
+                _ => Some(if p.used { 1.0 } else { 0.0 }),
+            };
+            value.unwrap_or(f64::NAN)
+        });
+    }
+}
 
 json_fields!(PreviewGroup { pose, lines });
 json_fields!(Preview {

@@ -210,6 +210,21 @@ impl Writer {
         }
     }
 
+    /// Writes `items` as an array, or as a [`Tape::ROWS`] list (built on demand by the
+    /// decoder) for a tape that wants columns.
+    pub fn rows<T: ToJson>(&mut self, items: &[T]) {
+        if !self.wants_columns() {
+            return self.array(items);
+        }
+        if let Sink::Tape(t) = &mut self.sink {
+            t.ops.push(Tape::ROWS);
+            t.ints.push(items.len() as u32);
+        }
+        for v in items {
+            v.write_json(self);
+        }
+    }
+
     fn array<T: ToJson>(&mut self, items: &[T]) {
         match &mut self.sink {
             Sink::Text(out, _) => out.push('['),

@@ -1,14 +1,21 @@
 // Rebuilds a value written by the core as a tape (src/json/write.rs, `Tape`): the same
 // JS value JSON.parse would give for the core's JSON text, without printing or parsing
-// numbers (number columns, written only on request, become Float64Arrays). The
-// arrays are views into wasm memory, read before this call returns.
-const NULL = 0, TRUE = 1, FALSE = 2, NUMBER = 3, STRING = 4, ARRAY = 5, OBJECT = 6, FLOATS = 7;
+// numbers. Only on request (`layout: "columns"`): number columns become Float64Arrays,
+// and a long list of records (ROWS, the report's poses) becomes a list whose items are
+// built when first asked for (see `lazyRows`). The arrays passed in are views into wasm
+// memory, valid only during this call: a tape with ROWS is copied first.
+const NULL = 0, TRUE = 1, FALSE = 2, NUMBER = 3, STRING = 4, ARRAY = 5, OBJECT = 6, FLOATS = 7, ROWS = 8;
 
 export function decodeTape(ops, nums, ints, text, keyText, keyLens) {
   const keys = new Array(keyLens.length);
   for (let k = 0, at = 0; k < keyLens.length; k += 1) {
     keys[k] = keyText.slice(at, at + keyLens[k]);
     at += keyLens[k];
+  }
+  if (ops.includes(ROWS)) {
+    ops = ops.slice();
+    nums = nums.slice();
+    ints = ints.slice();
   }
   let o = 0, n = 0, i = 0, t = 0;
   const value = () => {
@@ -44,8 +51,97 @@ export function decodeTape(ops, nums, ints, text, keyText, keyLens) {
         }
         return obj;
       }
+      case ROWS: {
+        const len = ints[i++];
+        // Where each item starts (positions in ops, nums, ints, text); items are skipped.
+        const starts = new Float64Array(4 * len);
+        for (let j = 0; j < len; j += 1) {
+          starts[4 * j] = o;
+          starts[4 * j + 1] = n;
+          starts[4 * j + 2] = i;
+          starts[4 * j + 3] = t;
+          skip();
+        }
+        return lazyRows(len, (j) => {
+          const saved = [o, n, i, t];
+          [o, n, i, t] = [starts[4 * j], starts[4 * j + 1], starts[4 * j + 2], starts[4 * j + 3]];
+          const item = value();
+          [o, n, i, t] = saved;
+          return item;
+        });
+      }
+      default: throw new Error('corrupt result tape');
+    }
+  };
+  // Moves past one value without building it.
+  const skip = () => {
+    switch (ops[o++]) {
+      case NULL: case TRUE: case FALSE: return;
+      case NUMBER: n += 1; return;
+      case STRING: t += ints[i++]; return;
+      case FLOATS: n += ints[i++]; return;
+      case ARRAY: case ROWS: {
+        const len = ints[i++];
+        for (let j = 0; j < len; j += 1) skip();
+        return;
+      }
+      case OBJECT: {
+        const len = ints[i++];
+        for (let j = 0; j < len; j += 1) {
+          i += 1;
+          skip();
+        }
+        return;
+      }
       default: throw new Error('corrupt result tape');
     }
   };
   return value();
+}
+
+/** A read-only list of `length` items, item `k` built by `build(k)` when first used. */
+function lazyRows(length, build) {
+  const built = new Array(length);
+  const get = (k) => {
+    if (built[k] === undefined) built[k] = build(k);
+    return built[k];
+  };
+  return {
+    length,
+    at(k) {
+      const j = k < 0 ? k + length : k;
+      return j >= 0 && j < length ? get(j) : undefined;
+    },
+    slice(start = 0, end = length) {
+      const norm = (x) => Math.min(length, Math.max(0, x < 0 ? x + length : x));
+      const a = norm(start);
+      const b = norm(end);
+      const out = [];
+      for (let k = a; k < b; k += 1) out.push(get(k));
+      return out;
+    },
+    map(f) {
+      const out = new Array(length);
+      for (let k = 0; k < length; k += 1) out[k] = f(get(k), k);
+      return out;
+    },
+    forEach(f) {
+      for (let k = 0; k < length; k += 1) f(get(k), k);
+    },
+    filter(f) {
+      const out = [];
+      for (let k = 0; k < length; k += 1) if (f(get(k), k)) out.push(get(k));
+      return out;
+    },
+    some(f) {
+      for (let k = 0; k < length; k += 1) if (f(get(k), k)) return true;
+      return false;
+    },
+    *[Symbol.iterator]() {
+      for (let k = 0; k < length; k += 1) yield get(k);
+    },
+    toJSON() {
+      return this.slice();
+    },
+  };
 }
