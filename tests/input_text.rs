@@ -27,7 +27,7 @@ fn separators_are_detected() {
     assert_eq!(split_text("1a,1.5,2,3").separator, Separator::Comma);
     assert_eq!(split_text("1a 1,5 2 3").separator, Separator::Whitespace);
     assert_eq!(
-        split_text("1a   1.5  2 3").rows[0].fields,
+        *split_text("1a   1.5  2 3").rows[0].fields,
         ["1a", "1.5", "2", "3"]
     );
 }

@@ -21,7 +21,82 @@ pub struct Row<'a> {
     /// 1-based line number in the text.
     pub line: usize,
     /// Trimmed fields, borrowed from the text.
-    pub fields: Vec<&'a str>,
+    pub fields: Fields<'a>,
+}
+
+/// Fields inline in the row.
+const INLINE_FIELDS: usize = 8;
+
+/// The fields of a row, used as a slice (`&[&str]`): up to eight are kept inline, so
+/// that splitting a 1,000-pose text does not allocate once per line (measured: a third
+/// of the parse time went to the allocator); longer lines spill to a vector.
+#[derive(Clone)]
+pub struct Fields<'a> {
+    inline: [&'a str; INLINE_FIELDS],
+    len: usize,
+    /// All the fields once there are more than fit inline (`spilled`).
+    spill: Vec<&'a str>,
+    spilled: bool,
+}
+
+impl<'a> Fields<'a> {
+    fn new() -> Self {
+        Fields {
+            inline: [""; INLINE_FIELDS],
+            len: 0,
+            spill: Vec::new(),
+            spilled: false,
+        }
+    }
+
+    fn push(&mut self, f: &'a str) {
+        if self.spilled {
+            self.spill.push(f);
+        } else if let Some(slot) = self.inline.get_mut(self.len) {
+            *slot = f;
+            self.len += 1;
+        } else {
+            self.spill.extend_from_slice(&self.inline);
+            self.spill.push(f);
+            self.spilled = true;
+        }
+    }
+
+    fn pop_empty_tail(&mut self) {
+        if self.spilled {
+            while self.spill.last().is_some_and(|f| f.is_empty()) {
+                self.spill.pop();
+            }
+        } else {
+            while self.len > 0 && self.inline.get(self.len - 1).is_some_and(|f| f.is_empty()) {
+                self.len -= 1;
+            }
+        }
+    }
+}
+
+impl<'a> std::ops::Deref for Fields<'a> {
+    type Target = [&'a str];
+
+    fn deref(&self) -> &[&'a str] {
+        if self.spilled {
+            &self.spill
+        } else {
+            self.inline.get(..self.len).unwrap_or(&[])
+        }
+    }
+}
+
+impl std::fmt::Debug for Fields<'_> {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_list().entries(self.iter()).finish()
+    }
+}
+
+impl PartialEq for Fields<'_> {
+    fn eq(&self, other: &Self) -> bool {
+        **self == **other
+    }
 }
 
 /// Rows of a text and the separator used.
@@ -53,16 +128,15 @@ fn detect(lines: &[(usize, &str)]) -> Separator {
     }
 }
 
-fn split(line: &str, sep: Separator) -> Vec<&str> {
-    let mut fields: Vec<&str> = match sep {
-        Separator::Tab => line.split('\t').map(str::trim).collect(),
-        Separator::Semicolon => line.split(';').map(str::trim).collect(),
-        Separator::Comma => line.split(',').map(str::trim).collect(),
-        Separator::Whitespace => line.split_whitespace().collect(),
-    };
-    while fields.last().is_some_and(|f| f.is_empty()) {
-        fields.pop();
+fn split(line: &str, sep: Separator) -> Fields<'_> {
+    let mut fields = Fields::new();
+    match sep {
+        Separator::Tab => line.split('\t').for_each(|f| fields.push(f.trim())),
+        Separator::Semicolon => line.split(';').for_each(|f| fields.push(f.trim())),
+        Separator::Comma => line.split(',').for_each(|f| fields.push(f.trim())),
+        Separator::Whitespace => line.split_whitespace().for_each(|f| fields.push(f)),
     }
+    fields.pop_empty_tail();
     fields
 }
 
@@ -120,5 +194,63 @@ pub fn parse_number(field: &str, sep: Separator) -> Result<f64, String> {
         Ok(v) if looks_numeric && v.is_finite() => Ok(v),
         Ok(_) => Err(format!("'{f}' is not a finite number")),
         Err(_) => Err(format!("'{f}' is not a number")),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The plain way: split into a vector, trim, drop empty trailing fields.
+    fn reference(line: &str, sep: Separator) -> Vec<&str> {
+        let mut v: Vec<&str> = match sep {
+            Separator::Tab => line.split('\t').map(str::trim).collect(),
+            Separator::Semicolon => line.split(';').map(str::trim).collect(),
+            Separator::Comma => line.split(',').map(str::trim).collect(),
+            Separator::Whitespace => line.split_whitespace().collect(),
+        };
+        while v.last().is_some_and(|f| f.is_empty()) {
+            v.pop();
+        }
+        v
+    }
+
+    /// Inline and spilled rows (0 to 30 fields, empty tails) split as the plain way does.
+    #[test]
+    fn fields_split_like_a_vector() {
+        let alphabet = ['a', '1', ',', ';', '\t', ' ', ' ', '.', ','];
+        let mut state = 0x2545_f491_4f6c_dd1du64;
+        let mut next = || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            state
+        };
+        let mut lines: Vec<String> = vec![
+            String::new(),
+            ",,,,,,,,,,".into(),
+            "a,b,c,d,e,f,g,h".into(),
+            "a,b,c,d,e,f,g,h,i".into(),
+            "a,b,c,d,e,f,g,h,,,".into(),
+            "1 2 3 4 5 6 7 8 9 10 11 12".into(),
+        ];
+        for _ in 0..5_000 {
+            let len = (next() % 40) as usize;
+            lines.push((0..len).map(|_| alphabet[(next() % 9) as usize]).collect());
+        }
+        for line in &lines {
+            for sep in [
+                Separator::Tab,
+                Separator::Semicolon,
+                Separator::Comma,
+                Separator::Whitespace,
+            ] {
+                assert_eq!(
+                    &*split(line, sep),
+                    reference(line, sep).as_slice(),
+                    "{line:?} {sep:?}"
+                );
+            }
+        }
     }
 }
