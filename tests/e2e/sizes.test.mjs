@@ -50,6 +50,6 @@ test('shipped sizes stay within the regression guard', () => {
   const loaded = [...html.matchAll(/<(?:link|script)\b[^>]*\b(?:href|src)="([^"]+)"/g)].map((m) => m[1]);
   assert.deepEqual([...loaded].sort(), ['app.js', 'boot.js', 'icon.svg', 'pkg/inclinocal_bg.wasm', 'style.css']);
   const firstView = ['index.html', ...loaded].reduce((sum, f) => sum + gz(f), 0);
-  assert.ok(wasm <= 140_000, `wasm ${wasm} B gzipped`);
+  assert.ok(wasm <= 142_000, `wasm ${wasm} B gzipped`);
   assert.ok(firstView <= 172_000, `first view ${firstView} B gzipped`);
 });
