@@ -53,11 +53,11 @@ fn numbers_with_decimal_comma_and_bad_numbers() {
 
 #[test]
 fn pose_letters_from_ids() {
-    assert_eq!(split_pose_letter("1a"), Some(("1".into(), 0)));
-    assert_eq!(split_pose_letter("P1-a"), Some(("P1".into(), 0)));
-    assert_eq!(split_pose_letter("P1_A"), Some(("P1".into(), 0)));
-    assert_eq!(split_pose_letter("3.b"), Some(("3".into(), 1)));
-    assert_eq!(split_pose_letter("12D"), Some(("12".into(), 3)));
+    assert_eq!(split_pose_letter("1a"), Some(("1", 0)));
+    assert_eq!(split_pose_letter("P1-a"), Some(("P1", 0)));
+    assert_eq!(split_pose_letter("P1_A"), Some(("P1", 0)));
+    assert_eq!(split_pose_letter("3.b"), Some(("3", 1)));
+    assert_eq!(split_pose_letter("12D"), Some(("12", 3)));
     assert_eq!(split_pose_letter("a"), None);
     assert_eq!(split_pose_letter("101"), None);
     assert_eq!(split_pose_letter("1e"), None);

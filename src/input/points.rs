@@ -11,6 +11,7 @@ use super::{ColumnOrder, PointsFormat, INPUT_POINTS};
 use crate::dataset::Reflectors;
 use crate::fnv::FnvMap as HashMap;
 use crate::problem::Problem;
+use std::borrow::Cow;
 
 /// Reflectors of one pose as parsed (any may be missing).
 #[derive(Debug, Clone, Default, PartialEq)]
@@ -53,8 +54,9 @@ pub struct PointsParse {
     pub count: usize,
 }
 
-/// Splits an id into (pose, reflector index 0–3) when it ends in a letter a–d.
-pub fn split_pose_letter(id: &str) -> Option<(String, usize)> {
+/// Splits an id into (pose, reflector index 0–3) when it ends in a letter a–d; the pose
+/// part is borrowed from `id`.
+pub fn split_pose_letter(id: &str) -> Option<(&str, usize)> {
     let id = id.trim();
     let last = id.chars().last()?;
     let slot = match last.to_ascii_lowercase() {
@@ -74,16 +76,17 @@ pub fn split_pose_letter(id: &str) -> Option<(String, usize)> {
     }
     // "PA" style ids are fine; but a head ending in a letter a-d followed by a letter is
     // still read as pose + letter, so "1ab" is pose "1a", reflector b.
-    Some((head.to_string(), slot))
+    Some((head, slot))
 }
 
-struct Point {
+struct Point<'a> {
     line: usize,
-    id: Option<String>,
+    /// Borrowed from a table's text; owned when read from GSI words.
+    id: Option<Cow<'a, str>>,
     enh: [f64; 3],
 }
 
-fn parse_row(row: &Row, sep: Separator, order: ColumnOrder) -> Result<Point, Problem> {
+fn parse_row<'a>(row: &Row<'a>, sep: Separator, order: ColumnOrder) -> Result<Point<'a>, Problem> {
     let f = &row.fields;
     let (id, coords) = match f.len() {
         0..=2 => {
@@ -94,25 +97,22 @@ fn parse_row(row: &Row, sep: Separator, order: ColumnOrder) -> Result<Point, Pro
             ))
         }
         3 => (None, &f[0..3]),
-        _ => (Some(f[0].to_string()), &f[1..4]),
+        _ => (Some(f[0]), &f[1..4]),
     };
     let names = order.names();
-    let pose = id
-        .as_deref()
-        .map(|i| split_pose_letter(i).map_or_else(|| i.to_string(), |(p, _)| p));
     let mut v = [0.0; 3];
     for (k, field) in coords.iter().enumerate() {
         v[k] = parse_number(field, sep).map_err(|m| {
             let p = Problem::at_line(INPUT_POINTS, row.line, m).field(names[k]);
-            match &pose {
-                Some(pose) => p.pose(pose.clone()),
+            match id {
+                Some(i) => p.pose(split_pose_letter(i).map_or(i, |(pose, _)| pose).to_string()),
                 None => p,
             }
         })?;
     }
     Ok(Point {
         line: row.line,
-        id,
+        id: id.map(Cow::Borrowed),
         enh: order.to_enh(v),
     })
 }
@@ -150,7 +150,7 @@ pub fn parse_points(
             .filter_map(|p| match p.enh {
                 [Some(e), Some(n), Some(h)] => Some(Point {
                     line: p.line,
-                    id: Some(p.id),
+                    id: Some(Cow::Owned(p.id)),
                     enh: [e, n, h],
                 }),
                 _ => {
@@ -197,9 +197,13 @@ pub fn parse_points(
     }
 }
 
-type TableParse = (Vec<Point>, Separator, Option<Vec<String>>);
+type TableParse<'a> = (Vec<Point<'a>>, Separator, Option<Vec<String>>);
 
-fn parse_table(text: &str, order: ColumnOrder, problems: &mut Vec<Problem>) -> TableParse {
+fn parse_table<'a>(
+    text: &'a str,
+    order: ColumnOrder,
+    problems: &mut Vec<Problem>,
+) -> TableParse<'a> {
     let table = split_text(text);
     let mut rows = table.rows.as_slice();
     let mut header = None;
@@ -235,17 +239,13 @@ fn group_by_id(points: &[Point], problems: &mut Vec<Problem>) -> Vec<PosePoints>
             );
             continue;
         };
-        let idx = match index.get(&pose) {
-            Some(&i) => i,
-            None => {
-                index.insert(pose.clone(), poses.len());
-                poses.push(PosePoints {
-                    pose: pose.clone(),
-                    ..PosePoints::default()
-                });
-                poses.len() - 1
-            }
-        };
+        let (idx, added) = crate::fnv::slot_of(&mut index, pose, poses.len());
+        if added {
+            poses.push(PosePoints {
+                pose: pose.to_string(),
+                ..PosePoints::default()
+            });
+        }
         let entry = &mut poses[idx].slots[slot];
         if let Some((_, first)) = entry {
             problems.push(
@@ -257,7 +257,7 @@ fn group_by_id(points: &[Point], problems: &mut Vec<Problem>) -> Vec<PosePoints>
                         ['a', 'b', 'c', 'd'][slot]
                     ),
                 )
-                .pose(pose.clone()),
+                .pose(pose.to_string()),
             );
         } else {
             *entry = Some((p.enh, p.line));

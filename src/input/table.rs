@@ -174,24 +174,33 @@ pub fn parse_number(field: &str, sep: Separator) -> Result<f64, String> {
     if f.is_empty() {
         return Err("empty field".into());
     }
+    // One pass over the bytes: only digits, signs, points and exponents make a number
+    // (std's parser would also take "inf" and "NaN"); note any comma.
+    let mut numeric = true;
+    let mut commas = 0;
+    for b in f.bytes() {
+        match b {
+            b'0'..=b'9' | b'.' | b'-' | b'+' | b'e' | b'E' => {}
+            b',' => commas += 1,
+            _ => numeric = false,
+        }
+    }
     let normalised;
-    let s = if sep != Separator::Comma && f.contains(',') {
+    let s = if sep != Separator::Comma && commas > 0 {
         if f.contains('.') {
             return Err(format!("'{f}' mixes decimal point and decimal comma"));
         }
-        if f.matches(',').count() > 1 {
+        if commas > 1 {
             return Err(format!("'{f}' is not a number"));
         }
         normalised = f.replace(',', ".");
         normalised.as_str()
     } else {
+        numeric &= commas == 0;
         f
     };
-    let looks_numeric = s
-        .chars()
-        .all(|c| c.is_ascii_digit() || matches!(c, '.' | '-' | '+' | 'e' | 'E'));
     match s.parse::<f64>() {
-        Ok(v) if looks_numeric && v.is_finite() => Ok(v),
+        Ok(v) if numeric && v.is_finite() => Ok(v),
         Ok(_) => Err(format!("'{f}' is not a finite number")),
         Err(_) => Err(format!("'{f}' is not a number")),
     }

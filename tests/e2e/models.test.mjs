@@ -59,17 +59,23 @@ test('a 1,000-pose report shows its numbers in one frame and its plots in the ne
   const d = await page.locator('#plot-res-roll svg g[transform="scale(0.25)"] path').first().getAttribute('d');
   assert.match(d, /^(M\d+ -?\d+V-?\d+)+$/);
   const before = await page.locator('#plot-res-roll svg').evaluate((svg) => svg.outerHTML);
-  const state = await page.evaluate(() => {
+  const state = await page.evaluate(() => new Promise((resolve) => {
+    // Right after the recomputation (a mutation observer runs before the next frame,
+    // whether the edit was recomputed in a frame or after a pause in typing): the
+    // numbers are new and the plots still waiting; printing draws them at once.
+    const summary = document.getElementById('print-summary');
+    const seen = new MutationObserver(() => {
+      if (!summary.textContent.includes('tolerance 0.5°')) return;
+      seen.disconnect();
+      const afterRefresh = { plots: document.body.dataset.plots, tolerance: true };
+      window.dispatchEvent(new Event('beforeprint'));
+      resolve({ afterRefresh, afterPrint: document.body.dataset.plots });
+    });
+    seen.observe(summary, { childList: true, characterData: true, subtree: true });
     const box = document.getElementById('opt-tolerance');
     box.value = '0.5';
     box.dispatchEvent(new Event('input'));
-    return new Promise((resolve) => requestAnimationFrame(() => {
-      // The app's frame callback ran first: numbers updated, plots waiting.
-      const afterRefresh = { plots: document.body.dataset.plots, tolerance: document.getElementById('print-summary').textContent.includes('tolerance 0.5°') };
-      window.dispatchEvent(new Event('beforeprint'));
-      resolve({ afterRefresh, afterPrint: document.body.dataset.plots });
-    }));
-  });
+  }));
   assert.deepEqual(state, { afterRefresh: { plots: 'pending', tolerance: true }, afterPrint: 'drawn' });
   // The new tolerance band is drawn (the bars themselves are reused: same residuals).
   assert.notEqual(await page.locator('#plot-res-roll svg').evaluate((svg) => svg.outerHTML), before);
