@@ -88,10 +88,22 @@ try {
             document.body.offsetHeight;
             const laid = performance.now();
             const e = performance.getEntriesByName('refresh')[0];
+            if (!e) {
+              // Not recomputed in this frame: the page waits for a pause in typing
+              // (after slow recomputations). Counted, with the latency to the end of
+              // the recomputation when it comes.
+              const poll = () => {
+                const late = performance.getEntriesByName('refresh')[0];
+                if (late) window.benchEdits.push({ deferred: true, latency: late.startTime + late.duration - t0 });
+                else setTimeout(poll, 2);
+              };
+              poll();
+              return;
+            }
             requestAnimationFrame(() => {
               document.body.offsetHeight;
               const p = performance.getEntriesByName('plots')[0];
-              window.benchEdits.push({ work: e?.duration ?? NaN, frame: e ? laid - e.startTime : NaN, plots: p ? performance.now() - p.startTime : NaN, latency: laid - t0 });
+              window.benchEdits.push({ work: e.duration, frame: laid - e.startTime, plots: p ? performance.now() - p.startTime : NaN, latency: laid - t0 });
             });
           });
         });
@@ -113,14 +125,20 @@ try {
           if (kind === 'setting') await page.fill('#opt-tolerance', String(0.02 + k * 0.001));
           else await page.keyboard.press(k % 2 ? 'Backspace' : 'Digit7');
           await page.waitForFunction((n) => window.benchEdits.length > n, before);
+          // The first two edits are a warm-up, each followed by a pause in typing (as a
+          // user pauses after pasting), so that a cold start does not decide the rest.
+          if (k < 2) await page.waitForTimeout(600);
         }
         results[kind] = (await page.evaluate(() => window.benchEdits)).slice(2);
       }
       for (const kind of ['setting', 'text']) {
+        const inFrame = results[kind].filter((r) => !r.deferred);
         for (const [suffix, key] of [['', 'work'], [', its frame', 'frame'], [', plots in the next frame', 'plots'], [', input to frame done', 'latency']]) {
-          const v = results[kind].map((r) => r[key]).filter(Number.isFinite).sort((x, y) => x - y);
+          const v = inFrame.map((r) => r[key]).filter(Number.isFinite).sort((x, y) => x - y);
           if (v.length) out({ layer: `page-render (${kind} edit${suffix})`, poses: 1000, median_ms: v[v.length >> 1], min_ms: v[0], runs: v.length });
         }
+        const deferred = results[kind].filter((r) => r.deferred).map((r) => r.latency).sort((x, y) => x - y);
+        if (deferred.length) out({ layer: `page-render (${kind} edit, NOT in the next frame: waited for a pause)`, poses: 1000, median_ms: deferred[deferred.length >> 1], min_ms: deferred[0], runs: deferred.length });
       }
     }
     await context.close();
