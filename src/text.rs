@@ -177,13 +177,8 @@ mod tests {
             299792458.0,
         ];
         specials.extend(specials.clone().iter().map(|x| -x));
-        let mut state = 0x9e37_79b9_7f4a_7c15u64;
-        let mut random = || {
-            state ^= state << 13;
-            state ^= state >> 7;
-            state ^= state << 17;
-            state
-        };
+        let mut rng = crate::synth::Rng::new(11);
+        let mut random = || rng.next_u64();
         let mut values = specials;
         for i in 0..200_000 {
             let bits = random();

@@ -228,13 +228,8 @@ mod tests {
     #[test]
     fn fields_split_like_a_vector() {
         let alphabet = ['a', '1', ',', ';', '\t', ' ', ' ', '.', ','];
-        let mut state = 0x2545_f491_4f6c_dd1du64;
-        let mut next = || {
-            state ^= state << 13;
-            state ^= state >> 7;
-            state ^= state << 17;
-            state
-        };
+        let mut rng = crate::synth::Rng::new(7);
+        let mut next = || rng.next_u64();
         let mut lines: Vec<String> = vec![
             String::new(),
             ",,,,,,,,,,".into(),
