@@ -210,12 +210,12 @@ function wire() {
   });
   $('print').addEventListener('click', () => {
     $('print-date').textContent = new Date().toISOString().slice(0, 16).replace('T', ' ');
-    flushPlots();
     window.print();
   });
   addEventListener('hashchange', () => { if (location.hash.length > 1) openLink(location.hash.slice(1)); });
   wireFiles((m) => status(m, false));
   wireFlush();
+  // Plots waiting for their frame are drawn before any printing (button or browser menu).
   addEventListener('beforeprint', flushPlots);
 }
 
