@@ -80,8 +80,11 @@ struct Poses {
 impl Poses {
     fn entry(&mut self, id: &str) -> &mut Gathered {
         let k = key(id);
-        let (slot, added) = crate::fnv::slot_of(&mut self.index, &k, self.gathered.len());
-        if added {
+        let (slot, _) = crate::fnv::slot_of(&mut self.index, &k, self.gathered.len());
+        // A new key's slot is the vector's length: the entry is pushed there, so the
+        // index below is always in range (`min` makes that hold by construction).
+        let slot = slot.min(self.gathered.len());
+        if slot == self.gathered.len() {
             self.gathered.push((
                 k,
                 Gathered {
@@ -90,10 +93,7 @@ impl Poses {
                 },
             ));
         }
-        // `slot` is always in range (added just now or earlier); the fallback only
-        // keeps this free of a panic path.
-        let last = self.gathered.len().saturating_sub(1);
-        &mut self.gathered[slot.min(last)].1
+        &mut self.gathered[slot].1
     }
 }
 

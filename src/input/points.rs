@@ -246,7 +246,9 @@ fn group_by_id(points: &[Point], problems: &mut Vec<Problem>) -> Vec<PosePoints>
                 ..PosePoints::default()
             });
         }
-        let entry = &mut poses[idx].slots[slot];
+        let Some(entry) = poses.get_mut(idx).and_then(|pp| pp.slots.get_mut(slot)) else {
+            continue;
+        };
         if let Some((_, first)) = entry {
             problems.push(
                 Problem::at_line(
