@@ -7,12 +7,21 @@ cd "$ROOT"
 # The wasm-bindgen CLI must match the crate pinned in Cargo.toml.
 WB_VERSION="$(sed -n 's/^wasm-bindgen = "=\(.*\)"/\1/p' Cargo.toml)"
 
+# The shipped wasm (and the benchmark's build of it) is compiled with this pinned
+# nightly: std is rebuilt with the crate (-Zbuild-std) and a panic aborts at once
+# without formatting its message (-Cpanic=immediate-abort), which removes std's panic
+# printing and most of core::fmt from the module (measured: 135.4 -> 126.8 KB gzipped,
+# same speed). Tests and lints use stable. Pinned, so the build does not change under us.
+SHIP_TOOLCHAIN="nightly-2026-05-19"
+SHIP_RUSTFLAGS="-Zunstable-options -Cpanic=immediate-abort"
+
 as_root() {
   if [ "$(id -u)" -eq 0 ]; then "$@"; else sudo "$@"; fi
 }
 
 setup_rust() {
   rustup target add wasm32-unknown-unknown >/dev/null
+  rustup toolchain install "$SHIP_TOOLCHAIN" --profile minimal --component rust-src >/dev/null
   if ! wasm-bindgen --version 2>/dev/null | grep -q " ${WB_VERSION}\$"; then
     echo "== installing wasm-bindgen-cli ${WB_VERSION} (a few minutes, once)"
     cargo install wasm-bindgen-cli --version "=${WB_VERSION}"
@@ -49,12 +58,22 @@ bindgen_into() {
   sed -i "s#from './${snippet}'#from './tape.js'#" "$out/inclinocal.js"
 }
 
+# The release build of the core for wasm with the shipping toolchain, into target dir $1
+# (its own, so that stable's builds and this one do not rebuild each other); more
+# cargo arguments after it.
+ship_build() {
+  local dir="$1"
+  shift
+  RUSTFLAGS="$SHIP_RUSTFLAGS" cargo "+$SHIP_TOOLCHAIN" build --release --target wasm32-unknown-unknown --lib \
+    -Zbuild-std=std,panic_abort --target-dir "$dir" "$@"
+}
+
 # The wasm core and its glue (www/pkg), the bundled page (www/app.js) and the single-file
 # offline copy. Needs setup_rust and setup_node.
 build_wasm() {
   echo "== building the wasm core and the page"
-  cargo build --release --target wasm32-unknown-unknown --lib
-  bindgen_into target/wasm32-unknown-unknown/release/inclinocal.wasm pkg
+  ship_build target/ship
+  bindgen_into target/ship/wasm32-unknown-unknown/release/inclinocal.wasm pkg
   node scripts/bundle.mjs www
   node scripts/single.mjs www www/inclinocal-offline.html
 }
@@ -63,6 +82,6 @@ build_wasm() {
 # timed inside wasm), in www/bench-pkg (not shipped; its own target dir so the two
 # builds do not rebuild each other).
 build_bench_wasm() {
-  cargo build --release --target wasm32-unknown-unknown --lib --features bench --target-dir target/bench
+  ship_build target/bench --features bench
   bindgen_into target/bench/wasm32-unknown-unknown/release/inclinocal.wasm bench-pkg
 }
