@@ -5,12 +5,15 @@
 import fs from 'node:fs';
 import path from 'node:path';
 import crypto from 'node:crypto';
+import { bundle } from './bundle.mjs';
 
 const root = path.resolve(process.argv[2] ?? 'www');
 const out = path.resolve(process.argv[3] ?? path.join(root, 'inclinocal-offline.html'));
 
-// The page's modules come bundled in app.js (scripts/bundle.mjs runs first).
-const app = fs.readFileSync(path.join(root, 'app.js'), 'utf8');
+// The page's modules bundled as for app.js, but in one piece: the Chinese texts that
+// the site loads from app-zh.js when asked for are inlined (a file:// page cannot fetch).
+const built = await bundle(root, { write: false, outfile: path.join(root, 'app-single.js') });
+const app = built.outputFiles[0].text;
 const wasm = fs.readFileSync(path.join(root, 'pkg/inclinocal_bg.wasm')).toString('base64');
 const script = [
   'globalThis.INCLINOCAL_SINGLE = true;',

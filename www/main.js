@@ -6,7 +6,7 @@ import { encodeState, decodeState } from './share.js';
 import { wireFiles, wireTextFile } from './files.js';
 import { download, residualCsv, coefficientJson } from './exports.js';
 import { save, saved, pushUndo, popUndo, canUndo, wireFlush, seedUndoFromPreviousVisit } from './autosave.js';
-import { setLang, rememberedLang, t, msg } from './i18n.js';
+import { useLang, rememberedLang, t, msg } from './i18n.js';
 import { simulatorParams, runSimulator, renderTruth } from './simulator.js';
 
 const $ = (id) => document.getElementById(id);
@@ -145,10 +145,16 @@ async function openLink(fragment) {
   applyState(app, state);
   // Later edits are autosaved; a reload must restore them, not the link again.
   history.replaceState(null, '', location.pathname + location.search);
-  if (state.lang) { app.lang = state.lang; $('lang').value = app.lang; setLang(app.lang); }
+  if (state.lang) await chooseLang(state.lang);
   refresh();
   status(t('link_loaded'));
   return true;
+}
+
+/** Sets the page language (the selector follows what could be set). */
+async function chooseLang(value) {
+  app.lang = await useLang(value);
+  $('lang').value = app.lang;
 }
 
 function restoreAutosave() {
@@ -184,9 +190,8 @@ function wire() {
     status(t('undo_done'));
   });
   $('clear-all').addEventListener('click', () => replaceState({ ...readState(app), points: '', readings: '', references: '', options: { ...readState(app).options, excluded: [] } }, t('cleared')));
-  $('lang').addEventListener('change', () => {
-    app.lang = $('lang').value;
-    setLang(app.lang);
+  $('lang').addEventListener('change', async () => {
+    await chooseLang($('lang').value);
     refresh();
   });
   $('coef-from-fit').addEventListener('click', () => {
@@ -244,9 +249,7 @@ async function main() {
   await init({ module_or_path: compiled ?? new URL('pkg/inclinocal_bg.wasm', document.baseURI) });
   if (globalThis.INCLINOCAL_SINGLE) $('offline-copy').hidden = true;
   fillUnitSelects();
-  app.lang = rememberedLang() ?? (navigator.language?.startsWith('zh') ? 'zh-CN' : 'en');
-  $('lang').value = app.lang;
-  setLang(app.lang);
+  await chooseLang(rememberedLang() ?? (navigator.language?.startsWith('zh') ? 'zh-CN' : 'en'));
   wire();
   seedUndoFromPreviousVisit();
   const linkTried = location.hash.length > 1;

@@ -149,13 +149,23 @@ test('the single HTML file computes the example from file:// with the network of
   await page.waitForSelector('body[data-ready="true"]');
   assert.match(await page.textContent('[data-param="M2-k1"]'), /^1\.005962/);
   assert.equal(await page.isVisible('#offline-copy'), false);
+  // The Chinese texts are inside the file (the site fetches them from app-zh.js).
+  await page.selectOption('#lang', 'zh-CN');
+  await page.waitForFunction(() => document.documentElement.lang === 'zh-CN');
+  assert.equal(await page.textContent('h1'), '倾斜仪安装误差标定');
   assert.deepEqual(errors, []);
   await context.close();
 });
 
 test('language switch covers labels and messages and is remembered', async () => {
   const { page, context } = await openPage(env.browser, env.url);
+  // The Chinese texts are a file of their own, fetched only when asked for.
+  const fetched = () => page.evaluate(() => performance.getEntriesByType('resource').map((e) => new URL(e.name).pathname));
+  assert.ok((await fetched()).some((p) => p.endsWith('/app.js')));
+  assert.ok(!(await fetched()).some((p) => p.endsWith('/app-zh.js')));
   await page.selectOption('#lang', 'zh-CN');
+  await page.waitForFunction(() => document.documentElement.lang === 'zh-CN');
+  assert.ok((await fetched()).some((p) => p.endsWith('/app-zh.js')));
   assert.equal(await page.textContent('h1'), '倾斜仪安装误差标定');
   await page.fill('#in-readings', '1 x 0\n');
   await page.waitForFunction(() => document.querySelector('#problems').textContent.includes('不是数字'));
