@@ -1,20 +1,26 @@
-// Bundles the page's ES modules (www/main.js, everything it imports and the wasm glue)
-// into one minified module, www/app.js: one request instead of seventeen on a slow
-// connection, and a third fewer bytes. What is imported dynamically (the Chinese texts,
-// zh.js) goes into its own file, www/app-zh.js, fetched only when that language is
-// chosen. node scripts/bundle.mjs [www]
-// The modules stay as they are in www/ (they are the source); app*.js are generated.
-// `bundle(root, options)` is also used by scripts/single.mjs.
+// Bundles the page's ES modules into minified files: one request instead of seventeen on
+// a slow connection, and a third fewer bytes. node scripts/bundle.mjs [www]
+//   www/app.js        main.js and everything it imports statically (the first view,
+//                     with the glue of the first wasm module, pkg-core)
+//   www/app-zh.js     zh.js: the Chinese texts, fetched when that language is chosen
+//   www/app-whole.js  pkg/inclinocal.js: the glue of the whole module, fetched when the
+//                     verify or apply mode is first used
+// The dynamic imports of zh.js and pkg/inclinocal.js in the sources are pointed at the
+// bundled files. The modules stay as they are in www/ (they are the source); app*.js are
+// generated. `bundle(root, entry, options)` is also used by scripts/single.mjs.
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 import esbuild from '../tests/e2e/node_modules/esbuild/lib/main.js';
 
 const here = path.dirname(fileURLToPath(import.meta.url));
 
-/** esbuild's build of `root`/main.js, minified; `more` are further esbuild options. */
-export function bundle(root, more) {
+/** What a dynamic import of a lazily loaded source becomes in the bundle. */
+export const LAZY = { './zh.js': './app-zh.js', './pkg/inclinocal.js': './app-whole.js' };
+
+/** esbuild's minified bundle of `root`/`entry`; `more` are further esbuild options. */
+export function bundle(root, entry, more) {
   return esbuild.build({
-    entryPoints: [path.join(root, 'main.js')],
+    entryPoints: [path.join(root, entry)],
     bundle: true,
     minify: true,
     format: 'esm',
@@ -27,12 +33,27 @@ export function bundle(root, more) {
   });
 }
 
+/** Leaves the lazily loaded sources out of a bundle, imported from their own files. */
+const lazyApart = {
+  name: 'lazy-apart',
+  setup(build) {
+    build.onResolve({ filter: /^\.\/(zh|pkg\/inclinocal)\.js$/ }, (args) => (args.kind === 'dynamic-import'
+      ? { path: LAZY[args.path], external: true }
+      : undefined));
+  },
+};
+
 if (process.argv[1] === fileURLToPath(import.meta.url)) {
   const root = path.resolve(process.argv[2] ?? path.join(here, '../www'));
-  const result = await bundle(root, { outdir: root, splitting: true, entryNames: 'app', chunkNames: 'app-[name]' });
-  const outputs = Object.entries(result.metafile.outputs).map(([f, o]) => `${path.basename(f)} ${o.bytes} bytes, ${Object.keys(o.inputs).length} modules`);
-  const expected = ['app.js', 'app-zh.js'];
-  const names = Object.keys(result.metafile.outputs).map((f) => path.basename(f)).sort();
-  if (names.join() !== expected.sort().join()) throw new Error(`bundle: expected ${expected.join(', ')}, got ${names.join(', ')}`);
-  console.log(`wrote ${outputs.join('; ')}`);
+  const jobs = [['main.js', 'app.js', [lazyApart]], ['zh.js', 'app-zh.js', []], ['pkg/inclinocal.js', 'app-whole.js', []]];
+  const lines = [];
+  for (const [entry, out, plugins] of jobs) {
+    const result = await bundle(root, entry, { outfile: path.join(root, out), plugins });
+    const o = Object.values(result.metafile.outputs)[0];
+    lines.push(`${out} ${o.bytes} bytes, ${Object.keys(o.inputs).length} modules`);
+    const lazy = o.imports.filter((i) => i.kind === 'dynamic-import').map((i) => i.path);
+    if (o.imports.some((i) => i.kind !== 'dynamic-import')) throw new Error(`${out} imports statically: ${JSON.stringify(o.imports)}`);
+    if (out === 'app.js' && lazy.sort().join() !== Object.values(LAZY).sort().join()) throw new Error(`app.js: lazy imports ${lazy.join(', ')}`);
+  }
+  console.log(`wrote ${lines.join('; ')}`);
 }

@@ -68,10 +68,15 @@ ship_build() {
     -Zbuild-std=std,panic_abort --target-dir "$dir" "$@"
 }
 
-# The wasm core and its glue (www/pkg), the bundled page (www/app.js) and the single-file
-# offline copy. Needs setup_rust and setup_node.
+# The wasm core in its two builds with their glue: www/pkg-core (what the page's first
+# view needs: fit mode, examples, simulator, link checks; `--no-default-features`) and
+# www/pkg (the whole JS API, which the page loads for verify and apply); the bundled page
+# (www/app.js, www/app-zh.js) and the single-file offline copy. Needs setup_rust and
+# setup_node.
 build_wasm() {
   echo "== building the wasm core and the page"
+  ship_build target/ship --no-default-features
+  bindgen_into target/ship/wasm32-unknown-unknown/release/inclinocal.wasm pkg-core
   ship_build target/ship
   bindgen_into target/ship/wasm32-unknown-unknown/release/inclinocal.wasm pkg
   node scripts/bundle.mjs www

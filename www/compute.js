@@ -1,5 +1,5 @@
 // One recomputation: parse, fit / verify / apply, render. Pure wiring over the wasm API.
-import { calibrateText, verifyText, correct } from './pkg/inclinocal.js';
+import { firstApi, wholeApi, loadWhole } from './engine.js';
 import { renderProblems, renderComparison, renderParameters, renderResiduals, renderPoses, renderAccuracy, renderPreview, renderApply, renderPager } from './render.js';
 import { fitPlot, residualPlot, showPlot } from './plots.js';
 import { readOptions, currentMode } from './state.js';
@@ -108,10 +108,19 @@ export function compute(app) {
   const mode = currentMode();
   performance.mark('compute-start');
   let out;
-  if (mode === 'apply') {
+  const whole = mode === 'fit' ? null : wholeApi();
+  if (mode !== 'fit' && !whole) {
+    // Verify and apply live in the whole module: fetched once, then this runs again.
+    // Nothing of the last fit may pass for a verdict or corrections meanwhile.
+    $('verify-verdict').textContent = '';
+    $('apply-result').replaceChildren();
+    renderProblems($('problems'), [{ message: t('loading_whole') }]);
+    loadWhole().then(() => app.schedule(), (e) => renderProblems($('problems'), [{ message: `${t('loading_whole_failed')}: ${e.message}` }]));
+    out = null;
+  } else if (mode === 'apply') {
     const { coef, problem } = coefficientsFromText();
     const result = coef
-      ? correct(coef, $('in-apply').value, { reading_kind: $('apply-kind').value, reading_unit: $('apply-unit').value })
+      ? whole.correct(coef, $('in-apply').value, { reading_kind: $('apply-kind').value, reading_unit: $('apply-unit').value })
       : { model: null, corrected: [], problems: [problem] };
     renderProblems($('problems'), result.problems);
     renderApply($('apply-result'), result);
@@ -120,10 +129,10 @@ export function compute(app) {
     let parsed;
     if (mode === 'verify') {
       const { coef, problem } = coefficientsFromText();
-      parsed = verifyText({ ...textInput(app), layout: 'columns' }, coef);
+      parsed = whole.verifyText({ ...textInput(app), layout: 'columns' }, coef);
       if (problem) parsed.problems.unshift(problem);
     } else {
-      parsed = calibrateText({ ...textInput(app), layout: 'columns' });
+      parsed = firstApi().calibrateText({ ...textInput(app), layout: 'columns' });
     }
     renderPreview($('preview-summary'), $('preview'), parsed.preview);
     app.preview = parsed.preview;

@@ -1,5 +1,5 @@
 // The page: wiring of inputs, modes, links, autosave, files and exports.
-import init, { example, checkState } from './pkg/inclinocal.js';
+import { startCore, firstApi } from './engine.js';
 import { compute, renderReport, flushPlots } from './compute.js';
 import { readState, applyState, readInstruments, fillUnitSelects, currentMode } from './state.js';
 import { encodeState, decodeState } from './share.js';
@@ -100,7 +100,7 @@ function replaceState(next, note) {
 }
 
 function loadExample(name, initial = false) {
-  const ex = example(name);
+  const ex = firstApi().example(name);
   if (!ex) return;
   const next = { ...readState(app), points: ex.points, readings: ex.readings, references: ex.references, mode: 'fit',
     options: { ...ex.options, excluded: [] } };
@@ -132,7 +132,7 @@ async function openLink(fragment) {
   let state;
   try {
     const obj = await decodeState(fragment);
-    const checked = checkState(obj);
+    const checked = firstApi().checkState(obj);
     if (!checked.ok) throw new Error(checked.problems.map((p) => p.message).join('; '));
     state = checked.state;
   } catch (e) {
@@ -140,7 +140,7 @@ async function openLink(fragment) {
     return false;
   }
   const local = saved();
-  const localChecked = local ? checkState(local) : null;
+  const localChecked = local ? firstApi().checkState(local) : null;
   if (localChecked?.ok && JSON.stringify(localChecked.state) !== JSON.stringify(state)) pushUndo(localChecked.state);
   applyState(app, state);
   // Later edits are autosaved; a reload must restore them, not the link again.
@@ -160,7 +160,7 @@ async function chooseLang(value) {
 function restoreAutosave() {
   const local = saved();
   if (!local) return false;
-  const checked = checkState(local);
+  const checked = firstApi().checkState(local);
   if (!checked.ok) return false;
   applyState(app, checked.state);
   return true;
@@ -243,10 +243,7 @@ function runSimulation() {
 }
 
 async function main() {
-  // The single-file copy carries the wasm bytes; otherwise boot.js has (usually) compiled it.
-  const compiled = globalThis.INCLINOCAL_WASM ?? await globalThis.INCLINOCAL_WASM_COMPILE;
-  // (The glue is bundled into app.js, so its default path would miss pkg/.)
-  await init({ module_or_path: compiled ?? new URL('pkg/inclinocal_bg.wasm', document.baseURI) });
+  await startCore();
   if (globalThis.INCLINOCAL_SINGLE) $('offline-copy').hidden = true;
   fillUnitSelects();
   await chooseLang(rememberedLang() ?? (navigator.language?.startsWith('zh') ? 'zh-CN' : 'en'));

@@ -1,6 +1,6 @@
 // The paper's §2.1 in the page: generate a full data set with known mounting errors
 // and noise, push it through the same pipeline, and compare true vs recovered values.
-import { simulate } from './pkg/inclinocal.js';
+import { firstApi } from './engine.js';
 import { fillTable, num } from './dom.js';
 import { t } from './i18n.js';
 
@@ -28,7 +28,7 @@ export function simulatorParams(doc = document) {
 
 /** Runs the generator; returns { data, problems }. */
 export function runSimulator(params) {
-  return simulate(params);
+  return firstApi().simulate(params);
 }
 
 /** True vs recovered parameters. */

@@ -1,9 +1,11 @@
 // Service worker: keeps the page usable without network after the first visit.
 // Network first (always fresh online), falling back to the versioned cache offline.
-const VERSION = 'inclinocal-v4';
-// app.js is every module of the page bundled (scripts/bundle.mjs), the wasm glue included;
-// app-zh.js the Chinese texts, cached too so that the language can be switched offline.
-const FILES = ['./', './index.html', './style.css', './boot.js', './app.js', './app-zh.js', './icon.svg', './pkg/inclinocal_bg.wasm'];
+const VERSION = 'inclinocal-v5';
+// app.js is the page's modules bundled (scripts/bundle.mjs) with the first wasm module's
+// glue; app-zh.js (the Chinese texts) and app-whole.js with pkg/ (the whole module, for
+// verify and apply) are cached too, so that they work offline without a visit first.
+const FILES = ['./', './index.html', './style.css', './boot.js', './app.js', './icon.svg', './pkg-core/inclinocal_bg.wasm',
+  './app-zh.js', './app-whole.js', './pkg/inclinocal_bg.wasm'];
 
 self.addEventListener('install', (event) => {
   event.waitUntil(caches.open(VERSION).then((c) => c.addAll(FILES)).then(() => self.skipWaiting()));

@@ -2,15 +2,11 @@
 //! types. Bad data comes back as `problems` inside the returned object; nothing here
 //! panics or throws on user input. See the README's "JS API" for the shapes.
 
-use crate::apply::{correct as core_correct, correct_text, ReadingIn};
 use crate::dataset::{Dataset, Settings, SurveyAccuracy};
 use crate::examples;
-use crate::input::units::AngleUnit;
-use crate::input::{dataset_and_preview, Preview, ReadingKind, TextOptions};
-use crate::json::{json_fields, FromJson, Value};
+use crate::input::{Preview, ReadingKind, TextOptions};
+use crate::json::{json_fields, FromJson};
 use crate::problem::Problem;
-use crate::report::calibrate as core_calibrate;
-use crate::report::verify as core_verify;
 use crate::share::{validate_state, ShareState};
 use crate::synth::{generate, SynthParams};
 use wasm_bindgen::prelude::*;
@@ -20,56 +16,16 @@ use wasm_bindgen::prelude::*;
 mod bench;
 mod cache;
 mod read;
+/// Verify, apply and the data-set-object entries: not in the page's first module.
+#[cfg(feature = "tools")]
+mod tools;
 
 #[cfg(feature = "bench")]
 pub use bench::bench_calibrate;
 use cache::parsed_text;
-use read::{
-    coefficient_set_from_js, dataset_from_js, is_absent, text_input_from_js, to_js, to_js_with,
-    to_value,
-};
-
-/// The problems met while reading the JS value, then the core's.
-fn read_first(mut read: Vec<Problem>, mut core: Vec<Problem>) -> Vec<Problem> {
-    read.append(&mut core);
-    read
-}
-
-/// `calibrate(dataset) -> report`: fits every model and reports residuals per pose.
-#[wasm_bindgen]
-pub fn calibrate(dataset: JsValue) -> Result<JsValue, JsError> {
-    let mut problems = Vec::new();
-    let ds = dataset_from_js(&dataset, &mut problems);
-    let mut report = core_calibrate(&ds);
-    report.problems = read_first(problems, report.problems);
-    to_js(&report)
-}
-
-struct ParsedText {
-    dataset: Dataset,
-    problems: Vec<Problem>,
-    preview: Option<Preview>,
-}
-
-json_fields!(ParsedText {
-    dataset,
-    problems,
-    preview
-});
-
-/// `datasetFromText({ points, readings, references, options }) -> { dataset, problems }`.
-#[wasm_bindgen(js_name = datasetFromText)]
-pub fn dataset_from_text_js(input: JsValue) -> Result<JsValue, JsError> {
-    let mut problems = Vec::new();
-    let text = text_input_from_js(&input, &mut problems);
-    let (dataset, mut more, preview) = dataset_and_preview(&text);
-    problems.append(&mut more);
-    to_js(&ParsedText {
-        dataset,
-        problems,
-        preview: Some(preview),
-    })
-}
+use read::{is_absent, text_input_from_js, to_js, to_js_with, to_value};
+#[cfg(feature = "tools")]
+pub use tools::{calibrate, correct, dataset_from_text_js, verify, verify_text};
 
 struct TextReport {
     problems: Vec<Problem>,
@@ -113,17 +69,6 @@ fn text_report(
         },
         read::wants_columns(input),
     )
-}
-
-/// `verifyText(input, coefficients) -> { problems, preview, report }`: as
-/// `calibrateText` with `verify`.
-#[wasm_bindgen(js_name = verifyText)]
-pub fn verify_text(input: JsValue, coefficients: JsValue) -> Result<JsValue, JsError> {
-    let set = coefficient_set_from_js(&coefficients);
-    text_report(&input, |dataset| match set {
-        Ok(set) => core_verify(dataset, &set),
-        Err(p) => crate::report::without_models(dataset, p),
-    })
 }
 
 struct Example {
@@ -216,96 +161,6 @@ pub fn simulate(params: JsValue) -> Result<JsValue, JsError> {
             problems: vec![Problem::new(e).input("simulator")],
         },
     };
-    to_js(&out)
-}
-
-/// `verify(dataset, coefficients) -> report`: residuals of a given coefficient set, no
-/// fitting. The report has one model (or none, with a problem, for a bad set).
-#[wasm_bindgen]
-pub fn verify(dataset: JsValue, coefficients: JsValue) -> Result<JsValue, JsError> {
-    let mut problems = Vec::new();
-    let ds = dataset_from_js(&dataset, &mut problems);
-    let mut report = match coefficient_set_from_js(&coefficients) {
-        Ok(set) => core_verify(&ds, &set),
-        Err(p) => crate::report::without_models(&ds, p),
-    };
-    report.problems = read_first(problems, report.problems);
-    to_js(&report)
-}
-
-#[derive(Default)]
-struct CorrectOptions {
-    reading_kind: ReadingKind,
-    reading_unit: AngleUnit,
-}
-
-impl FromJson for CorrectOptions {
-    fn from_json(v: &Value) -> Result<Self, String> {
-        let o = crate::json::Obj::new(v)?;
-        Ok(CorrectOptions {
-            reading_kind: o.or("reading_kind", ReadingKind::Angles)?,
-            reading_unit: o.or("reading_unit", AngleUnit::Deg)?,
-        })
-    }
-}
-
-/// `correct(coefficients, readings, options?) -> { model, corrected, problems }`:
-/// `readings` is an array of `{ id?, roll_deg, pitch_deg }` / `{ id?, tilt_x_deg,
-/// tilt_y_deg }`, or a pasted text (`id v1 v2` per line) read with
-/// `options = { reading_kind, reading_unit }`.
-#[wasm_bindgen]
-pub fn correct(
-    coefficients: JsValue,
-    readings: JsValue,
-    options: JsValue,
-) -> Result<JsValue, JsError> {
-    let set = match coefficient_set_from_js(&coefficients) {
-        Ok(s) => s,
-        Err(p) => {
-            return to_js(&crate::apply::Corrected {
-                model: None,
-                corrected: Vec::new(),
-                problems: vec![p],
-            })
-        }
-    };
-    if let Some(text) = readings.as_string() {
-        let opts: CorrectOptions = if is_absent(&options) {
-            CorrectOptions::default()
-        } else {
-            to_value(&options, "options")
-                .ok()
-                .and_then(|v| CorrectOptions::from_json(&v).ok())
-                .unwrap_or_default()
-        };
-        return to_js(&correct_text(
-            &set,
-            &text,
-            opts.reading_kind,
-            opts.reading_unit,
-        ));
-    }
-    let mut problems = Vec::new();
-    let mut list = Vec::new();
-    match to_value(&readings, "readings") {
-        Ok(Value::Arr(items)) => {
-            for (i, item) in items.iter().enumerate() {
-                match ReadingIn::from_json(item) {
-                    Ok(r) => list.push(r),
-                    Err(e) => problems.push(
-                        Problem::new(format!("reading {} is malformed: {e}", i + 1))
-                            .input("readings"),
-                    ),
-                }
-            }
-        }
-        Ok(_) => {
-            problems.push(Problem::new("readings must be an array or a text").input("readings"))
-        }
-        Err(p) => problems.push(p),
-    }
-    let mut out = core_correct(&set, &list);
-    out.problems = read_first(problems, out.problems);
     to_js(&out)
 }
 

@@ -3,8 +3,6 @@
 //! `JSON.parse` out. Malformed input becomes `Problem`s naming the pose or field;
 //! nothing here throws on user data.
 
-use crate::coefficient_set::CoefficientSet;
-use crate::dataset::Dataset;
 use crate::input::TextInput;
 use crate::json::{self, FromJson, ToJson, Value};
 use crate::problem::Problem;
@@ -63,18 +61,6 @@ pub(super) fn wants_columns(input: &JsValue) -> bool {
 
 pub(super) fn is_absent(v: &JsValue) -> bool {
     v.is_undefined() || v.is_null()
-}
-
-/// Reads a dataset object pose by pose, so one malformed pose names itself and the
-/// others still compute.
-pub(super) fn dataset_from_js(value: &JsValue, problems: &mut Vec<Problem>) -> Dataset {
-    match to_value(value, "dataset") {
-        Ok(v) => json::dataset_lenient(&v, problems),
-        Err(p) => {
-            problems.push(p);
-            Dataset::default()
-        }
-    }
 }
 
 pub(super) fn text_input_from_js(input: &JsValue, problems: &mut Vec<Problem>) -> TextInput {
@@ -148,19 +134,4 @@ fn remember_text(slot: usize, v: &JsValue, s: &str) {
             *entry = Some((v.clone(), s.to_string()));
         }
     });
-}
-
-pub(super) fn coefficient_set_from_js(value: &JsValue) -> Result<CoefficientSet, Problem> {
-    let v = to_value(value, "coefficients")?;
-    if !matches!(v, Value::Obj(_)) {
-        return Err(
-            Problem::new("coefficients must be a coefficient-set object").input("coefficients"),
-        );
-    }
-    let set = CoefficientSet::from_json(&v).map_err(|e| {
-        Problem::new(format!("not a valid coefficient set: {e}")).input("coefficients")
-    })?;
-    set.coefficients()
-        .map_err(|e| Problem::new(e).input("coefficients"))?;
-    Ok(set)
 }

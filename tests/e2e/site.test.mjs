@@ -59,6 +59,37 @@ test('verify a coefficient set taken from the fit: same residuals, a verdict', a
   await context.close();
 });
 
+test('the first view loads only the first wasm module; verify fetches the whole one, and retries after a failed load', async () => {
+  // (The service worker fetches every file for offline use once the report is on
+  // screen; blocked here so that the page's own requests are seen and can be failed.)
+  const context = await env.browser.newContext({ serviceWorkers: 'block' });
+  const page = await context.newPage();
+  const errors = [];
+  page.on('pageerror', (e) => errors.push(String(e)));
+  await page.goto(env.url);
+  await page.waitForSelector('body[data-ready="true"]');
+  const fetched = () => page.evaluate(() => performance.getEntriesByType('resource').map((e) => new URL(e.name).pathname));
+  const first = await fetched();
+  assert.ok(first.includes('/pkg-core/inclinocal_bg.wasm'), first.join(' '));
+  assert.ok(!first.some((p) => p.endsWith('/pkg/inclinocal_bg.wasm') || p.endsWith('/app-whole.js')), first.join(' '));
+  // The whole module cannot be fetched (as offline before it was ever cached): the page
+  // says so instead of a report, and the fit mode keeps working.
+  await context.route('**/app-whole.js', (route) => route.abort());
+  await page.check('input[name=mode][value=verify]');
+  await page.click('#coef-from-fit');
+  await page.waitForFunction(() => document.querySelector('#problems').textContent.includes('could not be loaded'));
+  assert.equal(await page.textContent('#verify-verdict'), '');
+  await context.unroute('**/app-whole.js');
+  // The next edit tries again, and the verify report comes.
+  await page.fill('#opt-tolerance', '0.05');
+  await page.waitForFunction(() => document.querySelector('#verify-verdict').textContent.length > 0);
+  assert.match(await page.textContent('#verify-verdict'), /the tolerance/);
+  const after = await fetched();
+  assert.ok(after.some((p) => p.endsWith('/pkg/inclinocal_bg.wasm')) && after.some((p) => p.endsWith('/app-whole.js')), after.join(' '));
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
 test('apply a pasted coefficient set to pasted readings', async () => {
   const { page, context } = await openPage(env.browser, env.url);
   await page.check('input[name=mode][value=apply]');
@@ -129,7 +160,7 @@ test('the page loads the wasm itself when boot.js did not compile it (blocked sc
   const errors = [];
   page.on('pageerror', (e) => errors.push(String(e)));
   await page.route('**/boot.js', (route) => route.abort());
-  const wasm = page.waitForRequest((r) => r.url().endsWith('/pkg/inclinocal_bg.wasm'));
+  const wasm = page.waitForRequest((r) => r.url().endsWith('/pkg-core/inclinocal_bg.wasm'));
   await page.goto(env.url);
   await wasm;
   await page.waitForSelector('body[data-ready="true"]');

@@ -38,18 +38,30 @@ function customSections(bytes) {
   return names;
 }
 
-test('the shipped wasm carries no name or producers section', () => {
-  const names = customSections(fs.readFileSync(path.join(WWW, 'pkg/inclinocal_bg.wasm')));
-  assert.ok(!names.includes('name') && !names.includes('producers'), names.join(', '));
+test('the shipped wasm modules carry no name or producers section', () => {
+  for (const f of ['pkg-core/inclinocal_bg.wasm', 'pkg/inclinocal_bg.wasm']) {
+    const names = customSections(fs.readFileSync(path.join(WWW, f)));
+    assert.ok(!names.includes('name') && !names.includes('producers'), `${f}: ${names.join(', ')}`);
+  }
+});
+
+test('the first module has the fit-mode entries only; the whole module has all', () => {
+  const exported = (f) => [...fs.readFileSync(path.join(WWW, f), 'utf8').matchAll(/^export function (\w+)/gm)].map((m) => m[1]).sort();
+  assert.deepEqual(exported('pkg-core/inclinocal.js'), ['calibrateText', 'checkState', 'example', 'simulate', 'version']);
+  assert.deepEqual(exported('pkg/inclinocal.js'), ['calibrate', 'calibrateText', 'checkState', 'correct', 'datasetFromText', 'example', 'simulate', 'verify', 'verifyText', 'version']);
 });
 
 test('shipped sizes stay within the regression guard', () => {
-  const wasm = gz('pkg/inclinocal_bg.wasm');
+  const firstWasm = gz('pkg-core/inclinocal_bg.wasm');
+  const wholeWasm = gz('pkg/inclinocal_bg.wasm');
   // The first view: index.html and every file its <link>/<script> elements load.
   const html = fs.readFileSync(path.join(WWW, 'index.html'), 'utf8');
   const loaded = [...html.matchAll(/<(?:link|script)\b[^>]*\b(?:href|src)="([^"]+)"/g)].map((m) => m[1]);
-  assert.deepEqual([...loaded].sort(), ['app.js', 'boot.js', 'icon.svg', 'pkg/inclinocal_bg.wasm', 'style.css']);
+  assert.deepEqual([...loaded].sort(), ['app.js', 'boot.js', 'icon.svg', 'pkg-core/inclinocal_bg.wasm', 'style.css']);
   const firstView = ['index.html', ...loaded].reduce((sum, f) => sum + gz(f), 0);
-  assert.ok(wasm <= 142_000, `wasm ${wasm} B gzipped`);
-  assert.ok(firstView <= 172_000, `first view ${firstView} B gzipped`);
+  assert.ok(firstWasm <= 122_000, `first wasm module ${firstWasm} B gzipped`);
+  assert.ok(wholeWasm <= 131_000, `whole wasm module ${wholeWasm} B gzipped`);
+  // The first module is the whole one less verify, apply and the data-set-object entries.
+  assert.ok(firstWasm < wholeWasm - 5_000, `${firstWasm} vs ${wholeWasm}`);
+  assert.ok(firstView <= 146_000, `first view ${firstView} B gzipped`);
 });

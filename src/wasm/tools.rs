@@ -1,0 +1,188 @@
+//! The rest of the JS API, in the whole module (`www/pkg`) but not in the page's first
+//! module (`www/pkg-core`, built without the `tools` feature): `calibrate` and
+//! `datasetFromText` (the data set as an object), `verify`/`verifyText` and `correct`.
+//! The page loads the whole module when the verify or apply mode is first used.
+
+use super::read::{is_absent, text_input_from_js, to_js, to_value};
+use super::text_report;
+use crate::apply::{correct as core_correct, correct_text, ReadingIn};
+use crate::coefficient_set::CoefficientSet;
+use crate::dataset::Dataset;
+use crate::input::units::AngleUnit;
+use crate::input::{dataset_and_preview, Preview, ReadingKind};
+use crate::json;
+use crate::json::{json_fields, FromJson, Value};
+use crate::problem::Problem;
+use crate::report::calibrate as core_calibrate;
+use crate::report::verify as core_verify;
+use wasm_bindgen::prelude::*;
+
+/// The problems met while reading the JS value, then the core's.
+fn read_first(mut read: Vec<Problem>, mut core: Vec<Problem>) -> Vec<Problem> {
+    read.append(&mut core);
+    read
+}
+
+/// `calibrate(dataset) -> report`: fits every model and reports residuals per pose.
+#[wasm_bindgen]
+pub fn calibrate(dataset: JsValue) -> Result<JsValue, JsError> {
+    let mut problems = Vec::new();
+    let ds = dataset_from_js(&dataset, &mut problems);
+    let mut report = core_calibrate(&ds);
+    report.problems = read_first(problems, report.problems);
+    to_js(&report)
+}
+
+struct ParsedText {
+    dataset: Dataset,
+    problems: Vec<Problem>,
+    preview: Option<Preview>,
+}
+
+json_fields!(ParsedText {
+    dataset,
+    problems,
+    preview
+});
+
+/// `datasetFromText({ points, readings, references, options }) -> { dataset, problems }`.
+#[wasm_bindgen(js_name = datasetFromText)]
+pub fn dataset_from_text_js(input: JsValue) -> Result<JsValue, JsError> {
+    let mut problems = Vec::new();
+    let text = text_input_from_js(&input, &mut problems);
+    let (dataset, mut more, preview) = dataset_and_preview(&text);
+    problems.append(&mut more);
+    to_js(&ParsedText {
+        dataset,
+        problems,
+        preview: Some(preview),
+    })
+}
+
+/// `verifyText(input, coefficients) -> { problems, preview, report }`: as
+/// `calibrateText` with `verify`.
+#[wasm_bindgen(js_name = verifyText)]
+pub fn verify_text(input: JsValue, coefficients: JsValue) -> Result<JsValue, JsError> {
+    let set = coefficient_set_from_js(&coefficients);
+    text_report(&input, |dataset| match set {
+        Ok(set) => core_verify(dataset, &set),
+        Err(p) => crate::report::without_models(dataset, p),
+    })
+}
+
+/// `verify(dataset, coefficients) -> report`: residuals of a given coefficient set, no
+/// fitting. The report has one model (or none, with a problem, for a bad set).
+#[wasm_bindgen]
+pub fn verify(dataset: JsValue, coefficients: JsValue) -> Result<JsValue, JsError> {
+    let mut problems = Vec::new();
+    let ds = dataset_from_js(&dataset, &mut problems);
+    let mut report = match coefficient_set_from_js(&coefficients) {
+        Ok(set) => core_verify(&ds, &set),
+        Err(p) => crate::report::without_models(&ds, p),
+    };
+    report.problems = read_first(problems, report.problems);
+    to_js(&report)
+}
+
+#[derive(Default)]
+struct CorrectOptions {
+    reading_kind: ReadingKind,
+    reading_unit: AngleUnit,
+}
+
+impl FromJson for CorrectOptions {
+    fn from_json(v: &Value) -> Result<Self, String> {
+        let o = crate::json::Obj::new(v)?;
+        Ok(CorrectOptions {
+            reading_kind: o.or("reading_kind", ReadingKind::Angles)?,
+            reading_unit: o.or("reading_unit", AngleUnit::Deg)?,
+        })
+    }
+}
+
+/// `correct(coefficients, readings, options?) -> { model, corrected, problems }`:
+/// `readings` is an array of `{ id?, roll_deg, pitch_deg }` / `{ id?, tilt_x_deg,
+/// tilt_y_deg }`, or a pasted text (`id v1 v2` per line) read with
+/// `options = { reading_kind, reading_unit }`.
+#[wasm_bindgen]
+pub fn correct(
+    coefficients: JsValue,
+    readings: JsValue,
+    options: JsValue,
+) -> Result<JsValue, JsError> {
+    let set = match coefficient_set_from_js(&coefficients) {
+        Ok(s) => s,
+        Err(p) => {
+            return to_js(&crate::apply::Corrected {
+                model: None,
+                corrected: Vec::new(),
+                problems: vec![p],
+            })
+        }
+    };
+    if let Some(text) = readings.as_string() {
+        let opts: CorrectOptions = if is_absent(&options) {
+            CorrectOptions::default()
+        } else {
+            to_value(&options, "options")
+                .ok()
+                .and_then(|v| CorrectOptions::from_json(&v).ok())
+                .unwrap_or_default()
+        };
+        return to_js(&correct_text(
+            &set,
+            &text,
+            opts.reading_kind,
+            opts.reading_unit,
+        ));
+    }
+    let mut problems = Vec::new();
+    let mut list = Vec::new();
+    match to_value(&readings, "readings") {
+        Ok(Value::Arr(items)) => {
+            for (i, item) in items.iter().enumerate() {
+                match ReadingIn::from_json(item) {
+                    Ok(r) => list.push(r),
+                    Err(e) => problems.push(
+                        Problem::new(format!("reading {} is malformed: {e}", i + 1))
+                            .input("readings"),
+                    ),
+                }
+            }
+        }
+        Ok(_) => {
+            problems.push(Problem::new("readings must be an array or a text").input("readings"))
+        }
+        Err(p) => problems.push(p),
+    }
+    let mut out = core_correct(&set, &list);
+    out.problems = read_first(problems, out.problems);
+    to_js(&out)
+}
+
+/// Reads a dataset object pose by pose, so one malformed pose names itself and the
+/// others still compute.
+fn dataset_from_js(value: &JsValue, problems: &mut Vec<Problem>) -> Dataset {
+    match to_value(value, "dataset") {
+        Ok(v) => json::dataset_lenient(&v, problems),
+        Err(p) => {
+            problems.push(p);
+            Dataset::default()
+        }
+    }
+}
+
+fn coefficient_set_from_js(value: &JsValue) -> Result<CoefficientSet, Problem> {
+    let v = to_value(value, "coefficients")?;
+    if !matches!(v, Value::Obj(_)) {
+        return Err(
+            Problem::new("coefficients must be a coefficient-set object").input("coefficients"),
+        );
+    }
+    let set = CoefficientSet::from_json(&v).map_err(|e| {
+        Problem::new(format!("not a valid coefficient set: {e}")).input("coefficients")
+    })?;
+    set.coefficients()
+        .map_err(|e| Problem::new(e).input("coefficients"))?;
+    Ok(set)
+}
