@@ -34,6 +34,7 @@
 pub mod apply;
 pub mod coefficient_set;
 pub mod dataset;
+pub mod decimal;
 pub mod examples;
 pub mod fnv;
 pub mod geometry;

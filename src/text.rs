@@ -1,7 +1,9 @@
 //! Numbers in messages and generated texts, without std's float formatting (which would
 //! add ~25 KB to the wasm) or a float-printing library's tables (~19 KB): [`num`] is the
-//! shortest round-trip text, found by checking candidates with the float parser the
-//! input side needs anyway; [`fixed`] rounds to a number of decimals.
+//! shortest round-trip text, found by checking candidates with the float reader the
+//! input side needs anyway ([`crate::decimal`]); [`fixed`] rounds to a number of decimals.
+
+use crate::decimal::read_f64;
 
 /// Shortest text that reads back as `x` (fewest significant digits, like JavaScript's
 /// `String(x)`); whole numbers below 10¹⁵ without a decimal point (`3`, `0.02`, `-1.5`),
@@ -20,7 +22,7 @@ pub fn num(x: f64) -> String {
     let neg = x < 0.0;
     let reads_back = |m: u64, shift: i32| {
         let text = decimal_text(neg, m, shift);
-        (text.parse::<f64>() == Ok(x), text)
+        (read_f64(&text) == Some(x), text)
     };
     // 1. Seventeen significant digits always read back: find them. The scaling by a
     //    power of ten is off by a few units in the 17th digit for large exponents, so the
@@ -38,9 +40,9 @@ pub fn num(x: f64) -> String {
     let mut m17 = m.clamp(1.0, 99_999_999_999_999_999.0) as u64;
     for _ in 0..200 {
         let text = decimal_text(neg, m17, shift);
-        match text.parse::<f64>() {
-            Ok(v) if v == x => break,
-            Ok(v) if (v.abs() < a) => m17 += 1,
+        match read_f64(&text) {
+            Some(v) if v == x => break,
+            Some(v) if (v.abs() < a) => m17 += 1,
             _ => m17 = m17.saturating_sub(1).max(1),
         }
     }

@@ -199,10 +199,10 @@ pub fn parse_number(field: &str, sep: Separator) -> Result<f64, String> {
         numeric &= commas == 0;
         f
     };
-    match s.parse::<f64>() {
-        Ok(v) if numeric && v.is_finite() => Ok(v),
-        Ok(_) => Err(format!("'{f}' is not a finite number")),
-        Err(_) => Err(format!("'{f}' is not a number")),
+    match crate::decimal::read_f64(s) {
+        Some(v) if numeric && v.is_finite() => Ok(v),
+        Some(_) => Err(format!("'{f}' is not a finite number")),
+        None => Err(format!("'{f}' is not a number")),
     }
 }
 

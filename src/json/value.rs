@@ -188,12 +188,12 @@ impl Parser<'_> {
             }
         }
         let text = std::str::from_utf8(&self.s[start..self.i]).map_err(|_| self.err("number"))?;
-        match text.parse::<f64>() {
+        match crate::decimal::read_f64(text) {
             // JSON has no infinity: a number beyond f64's range (±1.8e308) is refused
             // here rather than read as infinite (it could not be written back).
-            Ok(x) if x.is_finite() => Ok(Value::Num(x)),
-            Ok(_) => Err(self.err("number out of range")),
-            Err(_) => Err(self.err("bad number")),
+            Some(x) if x.is_finite() => Ok(Value::Num(x)),
+            Some(_) => Err(self.err("number out of range")),
+            None => Err(self.err("bad number")),
         }
     }
 
