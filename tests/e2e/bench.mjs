@@ -18,8 +18,10 @@ pkg.initSync({ module: fs.readFileSync(path.join(WWW, 'pkg/inclinocal_bg.wasm'))
 const benchPkg = await import(path.join(WWW, 'bench-pkg/inclinocal.js'));
 benchPkg.initSync({ module: fs.readFileSync(path.join(WWW, 'bench-pkg/inclinocal_bg.wasm')) });
 // Warm-up: V8 first runs wasm in its baseline tier and optimises hot functions later;
-// the budgets compare steady-state speed, so every size is measured after this.
+// the budgets compare steady-state speed, so every size is measured after this (the
+// 10-pose runs too: 2,000 of them right after the 1,000-pose warm-up still tiered up).
 benchPkg.benchCalibrate(1000, 20);
+benchPkg.benchCalibrate(10, 2000);
 for (const n of SIZES) {
   const r = benchPkg.benchCalibrate(n, RUNS[n]);
   out({ layer: 'wasm-node', poses: n, median_ms: r.median_ms, min_ms: r.min_ms, runs: r.runs });
@@ -54,7 +56,7 @@ try {
     colds.push(await page.evaluate(() => performance.getEntriesByName('report-ready')[0].startTime));
     if (i === 0) {
       // The benchmark's build of the module (www/bench-pkg), initialised here.
-      await page.evaluate(() => import('./bench-pkg/inclinocal.js').then(async (m) => { await m.default(); m.benchCalibrate(1000, 20); }));
+      await page.evaluate(() => import('./bench-pkg/inclinocal.js').then(async (m) => { await m.default(); m.benchCalibrate(1000, 20); m.benchCalibrate(10, 2000); }));
       for (const n of SIZES) {
         const r = await page.evaluate(([k, runs]) => import('./bench-pkg/inclinocal.js').then((m) => m.benchCalibrate(k, runs)), [n, RUNS[n]]);
         out({ layer: 'wasm-chromium', poses: n, median_ms: r.median_ms, min_ms: r.min_ms, runs: r.runs });
