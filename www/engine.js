@@ -9,15 +9,21 @@ let first = null;
 let whole = null;
 let wholeLoading = null;
 
-/** Loads the first module (boot.js has usually compiled it already). */
+const FIRST_WASM = 'pkg-core/inclinocal_bg.wasm';
+
+/** Loads the first module (boot.js has usually started compiling it). */
 export async function startCore() {
   if (globalThis.INCLINOCAL_SINGLE) {
     first = await loadWhole();
     return;
   }
+  // As in boot.js: started here only if boot.js has not run yet (or never will).
+  globalThis.INCLINOCAL_WASM_COMPILE ??= WebAssembly.compileStreaming
+    ? WebAssembly.compileStreaming(fetch(FIRST_WASM)).catch(() => null)
+    : null;
   const compiled = await globalThis.INCLINOCAL_WASM_COMPILE;
   // (The glue is bundled into app.js, so its default path would miss pkg-core/.)
-  await initCore({ module_or_path: compiled ?? new URL('pkg-core/inclinocal_bg.wasm', document.baseURI) });
+  await initCore({ module_or_path: compiled ?? new URL(FIRST_WASM, document.baseURI) });
   first = { calibrateText, example, simulate, checkState };
 }
 

@@ -154,6 +154,27 @@ test('offline after the first visit (service worker)', async () => {
   await context.close();
 });
 
+test('the first wasm module is fetched once even when boot.js runs after the page module', async () => {
+  const context = await env.browser.newContext({ serviceWorkers: 'block' });
+  const page = await context.newPage();
+  const errors = [];
+  page.on('pageerror', (e) => errors.push(String(e)));
+  // boot.js held back until the page module has started the compilation itself.
+  await page.route('**/boot.js', async (route) => {
+    await new Promise((r) => setTimeout(r, 400));
+    await route.continue();
+  });
+  await page.goto(env.url);
+  await page.waitForSelector('body[data-ready="true"]');
+  await page.waitForFunction(() => performance.getEntriesByType('resource').some((e) => e.name.endsWith('/boot.js')));
+  await page.waitForTimeout(200);
+  const wasm = await page.evaluate(() => performance.getEntriesByType('resource').filter((e) => e.name.endsWith('/pkg-core/inclinocal_bg.wasm')).length);
+  assert.equal(wasm, 1);
+  assert.match(await page.textContent('[data-param="M2-k1"]'), /^1\.005962/);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
 test('the page loads the wasm itself when boot.js did not compile it (blocked script)', async () => {
   const context = await env.browser.newContext();
   const page = await context.newPage();
