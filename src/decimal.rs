@@ -382,55 +382,36 @@ impl Big {
     }
 
     fn mul_small(&mut self, k: u32) {
-        let mut carry = 0u64;
+        self.mul_u64(k as u64);
+    }
+
+    fn mul_u64(&mut self, k: u64) {
+        let mut carry = 0u128;
         for limb in &mut self.0 {
-            let v = *limb as u64 * k as u64 + carry;
+            let v = *limb as u128 * k as u128 + carry;
+            *limb = v as u32;
+            carry = v >> 32;
+        }
+        while carry > 0 {
+            self.0.push(carry as u32);
+            carry >>= 32;
+        }
+        self.trim();
+    }
+
+    fn add_small(&mut self, k: u32) {
+        let mut carry = k as u64;
+        for limb in &mut self.0 {
+            if carry == 0 {
+                return;
+            }
+            let v = *limb as u64 + carry;
             *limb = v as u32;
             carry = v >> 32;
         }
         if carry > 0 {
             self.0.push(carry as u32);
         }
-        self.trim();
-    }
-
-    fn mul_u64(&mut self, k: u64) {
-        let lo = Big::times(self, k as u32);
-        let mut hi = Big::times(self, (k >> 32) as u32);
-        hi.0.insert(0, 0);
-        hi.trim();
-        *self = lo.add(&hi);
-    }
-
-    fn times(&self, k: u32) -> Big {
-        let mut b = self.clone();
-        b.mul_small(k);
-        b
-    }
-
-    fn add(&self, other: &Big) -> Big {
-        let (a, b) = if self.0.len() >= other.0.len() {
-            (self, other)
-        } else {
-            (other, self)
-        };
-        let mut out = Vec::with_capacity(a.0.len() + 1);
-        let mut carry = 0u64;
-        for (i, &x) in a.0.iter().enumerate() {
-            let v = x as u64 + b.0.get(i).copied().unwrap_or(0) as u64 + carry;
-            out.push(v as u32);
-            carry = v >> 32;
-        }
-        if carry > 0 {
-            out.push(carry as u32);
-        }
-        let mut r = Big(out);
-        r.trim();
-        r
-    }
-
-    fn add_small(&mut self, k: u32) {
-        *self = self.add(&Big::from_u64(k as u64));
     }
 
     fn mul_pow10(&mut self, mut n: u32) {

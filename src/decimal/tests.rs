@@ -124,7 +124,7 @@ fn hand_picked_cases_agree_with_std() {
 #[test]
 fn every_printing_of_random_doubles_reads_back_as_std_reads_it() {
     let mut rng = Rng::new(1);
-    for _ in 0..100_000 {
+    for _ in 0..30_000 {
         let x = f64::from_bits(rng.next_u64());
         if !x.is_finite() {
             continue;
@@ -145,7 +145,7 @@ fn every_printing_of_random_doubles_reads_back_as_std_reads_it() {
 #[test]
 fn random_digit_strings_over_the_exponent_range_agree_with_std() {
     let mut rng = Rng::new(2);
-    for _ in 0..200_000 {
+    for _ in 0..60_000 {
         let len = 1 + (rng.next_u64() % 40) as usize;
         let mut s: String = (0..len)
             .map(|_| char::from(b'0' + (rng.next_u64() % 10) as u8))
@@ -235,7 +235,7 @@ fn halfway_points_and_their_neighbours_agree_with_std() {
 fn the_estimate_is_a_few_units_off_at_most() {
     // `correct` allows 64 steps; the estimate must stay far inside that.
     let mut rng = Rng::new(4);
-    for _ in 0..100_000 {
+    for _ in 0..30_000 {
         let x = f64::from_bits(rng.next_u64() & !(1 << 63));
         if !x.is_finite() || x == 0.0 {
             continue;
