@@ -189,27 +189,30 @@ fn scan(b: &[u8]) -> Option<Decimal<'_>> {
 
 /// An f64 near the value (a few units in the last place at most, see the tests), finite.
 fn estimate(d: &Decimal) -> f64 {
-    let mut v = d.w as f64;
-    let mut k = d.exp10 + (d.n_digits - d.w_digits) as i64;
-    while k > 22 {
-        v *= 1e22;
-        k -= 22;
-    }
-    // Dividing by powers of ten of the exact table keeps the error to one rounding each;
-    // very small results are approached from above, not flushed through zero.
-    while k < -22 {
-        v /= 1e22;
-        k += 22;
-    }
-    v = if k >= 0 {
-        v * POW10[k as usize]
-    } else {
-        v / POW10[(-k) as usize]
-    };
+    let v = times_pow10(d.w as f64, d.exp10 + (d.n_digits - d.w_digits) as i64);
     if v.is_finite() {
         v
     } else {
         f64::MAX
+    }
+}
+
+/// `v · 10^k` for any k, one rounding per step of 10²² (the powers of ten up to 10²² are
+/// exact); tiny results are approached from above rather than flushed through zero on
+/// the way, large ones may overflow to infinity.
+pub(crate) fn times_pow10(mut v: f64, mut k: i64) -> f64 {
+    while k > 22 {
+        v *= 1e22;
+        k -= 22;
+    }
+    while k < -22 {
+        v /= 1e22;
+        k += 22;
+    }
+    if k >= 0 {
+        v * POW10[k as usize]
+    } else {
+        v / POW10[(-k) as usize]
     }
 }
 

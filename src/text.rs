@@ -3,7 +3,7 @@
 //! shortest round-trip text, found by checking candidates with the float reader the
 //! input side needs anyway ([`crate::decimal`]); [`fixed`] rounds to a number of decimals.
 
-use crate::decimal::read_f64;
+use crate::decimal::{read_f64, times_pow10};
 
 /// Shortest text that reads back as `x` (fewest significant digits, like JavaScript's
 /// `String(x)`); whole numbers below 10¹⁵ without a decimal point (`3`, `0.02`, `-1.5`),
@@ -29,13 +29,13 @@ pub fn num(x: f64) -> String {
     //    integer is walked (the parser is monotonic) until it reads back.
     let a = x.abs();
     let mut shift = a.log10().floor() as i32 - 16;
-    let mut m = times_pow10(a, -shift).round();
+    let mut m = times_pow10(a, -i64::from(shift)).round();
     if m >= 1e17 {
         shift += 1;
-        m = times_pow10(a, -shift).round();
+        m = times_pow10(a, -i64::from(shift)).round();
     } else if m < 1e16 {
         shift -= 1;
-        m = times_pow10(a, -shift).round();
+        m = times_pow10(a, -i64::from(shift)).round();
     }
     let mut m17 = m.clamp(1.0, 99_999_999_999_999_999.0) as u64;
     for _ in 0..200 {
@@ -62,25 +62,6 @@ pub fn num(x: f64) -> String {
         }
     }
     decimal_text(neg, m17, shift)
-}
-
-/// `a · 10^k` for |k| up to ~650 without overflowing the power on the way.
-fn times_pow10(a: f64, k: i32) -> f64 {
-    let mut v = a;
-    let mut k = k;
-    while k > 300 {
-        v *= 1e300;
-        k -= 300;
-    }
-    while k < -300 {
-        v /= 1e300;
-        k += 300;
-    }
-    if k >= 0 {
-        v * 10f64.powi(k)
-    } else {
-        v / 10f64.powi(-k)
-    }
 }
 
 /// The text of `m · 10^shift` (m > 0), plain or scientific as [`num`] describes.
