@@ -21,7 +21,10 @@ as_root() {
 
 setup_rust() {
   rustup target add wasm32-unknown-unknown >/dev/null
-  rustup toolchain install "$SHIP_TOOLCHAIN" --profile minimal --component rust-src >/dev/null
+  if ! rustup component list --toolchain "$SHIP_TOOLCHAIN" --installed 2>/dev/null | grep -q '^rust-src'; then
+    echo "== installing the shipping toolchain ${SHIP_TOOLCHAIN} with rust-src (once)"
+    rustup toolchain install "$SHIP_TOOLCHAIN" --profile minimal --component rust-src
+  fi
   if ! wasm-bindgen --version 2>/dev/null | grep -q " ${WB_VERSION}\$"; then
     echo "== installing wasm-bindgen-cli ${WB_VERSION} (a few minutes, once)"
     cargo install wasm-bindgen-cli --version "=${WB_VERSION}"
