@@ -11,7 +11,10 @@ WB_VERSION="$(sed -n 's/^wasm-bindgen = "=\(.*\)"/\1/p' Cargo.toml)"
 # nightly: std is rebuilt with the crate (-Zbuild-std) and a panic aborts at once
 # without formatting its message (-Cpanic=immediate-abort), which removes std's panic
 # printing and most of core::fmt from the module (measured: 135.4 -> 126.8 KB gzipped,
-# same speed). Tests and lints use stable. Pinned, so the build does not change under us.
+# same speed), and std's smaller variants of its algorithms (sorting above all) are
+# chosen (optimize_for_size: a further -1.6 KB on the first module, the 100,000-pose report
+# as fast).
+# Tests and lints use stable. Pinned, so the build does not change under us.
 SHIP_TOOLCHAIN="nightly-2026-05-19"
 SHIP_RUSTFLAGS="-Zunstable-options -Cpanic=immediate-abort"
 
@@ -68,7 +71,7 @@ ship_build() {
   local dir="$1"
   shift
   RUSTFLAGS="$SHIP_RUSTFLAGS" cargo "+$SHIP_TOOLCHAIN" build --release --target wasm32-unknown-unknown --lib \
-    -Zbuild-std=std,panic_abort --target-dir "$dir" "$@"
+    -Zbuild-std=std,panic_abort -Zbuild-std-features=optimize_for_size --target-dir "$dir" "$@"
 }
 
 # The wasm core in its two builds with their glue: www/pkg-core (what the page's first

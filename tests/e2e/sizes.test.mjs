@@ -59,9 +59,9 @@ test('shipped sizes stay within the regression guard', () => {
   const loaded = [...html.matchAll(/<(?:link|script)\b[^>]*\b(?:href|src)="([^"]+)"/g)].map((m) => m[1]);
   assert.deepEqual([...loaded].sort(), ['app.js', 'boot.js', 'icon.svg', 'pkg-core/inclinocal_bg.wasm', 'style.css']);
   const firstView = ['index.html', ...loaded].reduce((sum, f) => sum + gz(f), 0);
-  assert.ok(firstWasm <= 122_000, `first wasm module ${firstWasm} B gzipped`);
-  assert.ok(wholeWasm <= 131_000, `whole wasm module ${wholeWasm} B gzipped`);
+  assert.ok(firstWasm <= 110_000, `first wasm module ${firstWasm} B gzipped`);
+  assert.ok(wholeWasm <= 119_000, `whole wasm module ${wholeWasm} B gzipped`);
   // The first module is the whole one less verify, apply and the data-set-object entries.
   assert.ok(firstWasm < wholeWasm - 5_000, `${firstWasm} vs ${wholeWasm}`);
-  assert.ok(firstView <= 146_000, `first view ${firstView} B gzipped`);
+  assert.ok(firstView <= 134_000, `first view ${firstView} B gzipped`);
 });
