@@ -56,15 +56,17 @@ export async function useLang(value) {
     try {
       zh = await import('./zh.js');
     } catch {
-      value = 'en';
+      // Shown in English for now; the choice itself is kept for the next visit.
+      setLang('en', false);
+      return lang;
     }
   }
-  setLang(value);
+  setLang(value, true);
   return lang;
 }
 
 /** Sets the page language (the Chinese texts must be loaded: see `useLang`). */
-function setLang(value) {
+function setLang(value, remember) {
   lang = value === 'zh-CN' && zh ? 'zh-CN' : 'en';
   document.documentElement.lang = lang;
   for (const el of document.querySelectorAll('[data-i18n]')) {
@@ -74,7 +76,7 @@ function setLang(value) {
     // Unchanged text is left alone (no style or layout work for English at start-up).
     if (el.textContent !== text) el.textContent = text;
   }
-  try { localStorage.setItem('inclinocal.lang', lang); } catch { /* private mode */ }
+  if (remember) try { localStorage.setItem('inclinocal.lang', lang); } catch { /* private mode */ }
 }
 
 export function rememberedLang() {

@@ -232,6 +232,29 @@ test('language switch covers labels and messages and is remembered', async () =>
   await context.close();
 });
 
+test('remembered Chinese that cannot be fetched: the page opens in English, keeps the choice, and is Chinese once it can be fetched', async () => {
+  const context = await env.browser.newContext({ serviceWorkers: 'block' });
+  const page = await context.newPage();
+  const errors = [];
+  page.on('pageerror', (e) => errors.push(String(e)));
+  await page.goto(env.url);
+  await page.waitForSelector('body[data-ready="true"]');
+  await page.evaluate(() => localStorage.setItem('inclinocal.lang', 'zh-CN'));
+  await context.route('**/app-zh.js', (route) => route.abort());
+  await page.reload();
+  await page.waitForSelector('body[data-ready="true"]');
+  assert.equal(await page.inputValue('#lang'), 'en');
+  assert.equal(await page.textContent('h1'), 'Inclinometer installation-error calibration');
+  assert.equal(await page.evaluate(() => localStorage.getItem('inclinocal.lang')), 'zh-CN');
+  await context.unroute('**/app-zh.js');
+  await page.reload();
+  await page.waitForSelector('body[data-ready="true"]');
+  assert.equal(await page.textContent('h1'), '倾斜仪安装误差标定');
+  assert.equal(await page.inputValue('#lang'), 'zh-CN');
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
 test('exports: residual CSV and coefficient JSON', async () => {
   const { page, context } = await openPage(env.browser, env.url);
   await page.fill('#inst-inclinometer', 'SST-460 #17');
