@@ -43,10 +43,20 @@ function setAttr(node, name, value) {
  */
 function patchCell(td, c) {
   const spec = c && typeof c === 'object' && !(c instanceof Node) ? c : { text: c };
-  setAttr(td, 'class', spec.class || null);
-  setAttr(td, 'title', spec.title);
-  setAttr(td, 'colspan', spec.colspan);
+  // What this function last gave the cell is kept on it (tables are only ever written
+  // through here), so an unchanged cell costs no DOM reads at all.
+  const memo = td.inclinocal ?? (td.inclinocal = { class: undefined, title: undefined, colspan: undefined, text: undefined });
+  const cls = spec.class || null;
+  if (memo.class !== cls || memo.title !== spec.title || memo.colspan !== spec.colspan) {
+    setAttr(td, 'class', cls);
+    setAttr(td, 'title', spec.title);
+    setAttr(td, 'colspan', spec.colspan);
+    memo.class = cls;
+    memo.title = spec.title;
+    memo.colspan = spec.colspan;
+  }
   if (spec.checkbox) {
+    memo.text = undefined;
     const b = spec.checkbox;
     let box = td.firstChild;
     if (!(box instanceof HTMLInputElement) || td.childNodes.length !== 1) {
@@ -62,12 +72,15 @@ function patchCell(td, c) {
   }
   const node = spec.node ?? (spec.text instanceof Node ? spec.text : null);
   if (node) {
+    memo.text = undefined;
     if (td.firstChild !== node || td.childNodes.length !== 1) td.replaceChildren(node);
     return;
   }
   const text = spec.text === null || spec.text === undefined ? '' : String(spec.text);
+  if (memo.text === text) return;
+  memo.text = text;
   if (td.childNodes.length !== 1 || td.firstChild.nodeType !== Node.TEXT_NODE) td.textContent = text;
-  else if (td.firstChild.data !== text) td.firstChild.data = text;
+  else td.firstChild.data = text;
 }
 
 /** Makes table section `tag` hold `rows` ({ class, cells }), reusing its rows and cells. */
