@@ -93,15 +93,23 @@ function patchSection(table, tag, rows, cellTag) {
   while (sec.rows.length > rows.length) sec.lastElementChild.remove();
   rows.forEach((row, r) => {
     const tr = sec.rows[r] ?? sec.appendChild(document.createElement('tr'));
-    setAttr(tr, 'class', row.class || null);
-    while (tr.cells.length > row.cells.length) tr.lastElementChild.remove();
+    const cls = row.class || null;
+    // The row's cells and class as this function left them, kept on the row (see
+    // patchCell); a row met for the first time keeps the cells it has of the right kind.
+    if (!tr.inclinocalCells) {
+      for (const cell of [...tr.cells]) if (cell.localName !== cellTag) cell.remove();
+      tr.inclinocalCells = [...tr.cells];
+      tr.inclinocalClass = undefined;
+    }
+    if (tr.inclinocalClass !== cls) {
+      setAttr(tr, 'class', cls);
+      tr.inclinocalClass = cls;
+    }
+    const cells = tr.inclinocalCells;
+    while (cells.length > row.cells.length) cells.pop().remove();
     row.cells.forEach((c, k) => {
-      let td = tr.cells[k];
-      if (td && td.localName !== cellTag) {
-        td.remove();
-        td = undefined;
-      }
-      patchCell(td ?? tr.insertBefore(document.createElement(cellTag), tr.cells[k] ?? null), c);
+      if (!cells[k]) cells[k] = tr.appendChild(document.createElement(cellTag));
+      patchCell(cells[k], c);
     });
   });
 }
