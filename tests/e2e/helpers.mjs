@@ -26,22 +26,29 @@ export async function teardown({ server, browser }) {
   await new Promise((r) => server.close(r));
 }
 
-/** A fresh page that records console errors, page errors and requests to other origins. */
-export async function openPage(browser, url) {
-  const context = await browser.newContext();
+/**
+ * A fresh page that records console errors and page errors (`errors`), page errors
+ * alone (`pageErrors`: for tests that fail requests on purpose, which the console
+ * reports) and requests to other origins. `options.context` are the browser context's
+ * options; `options.beforeGoto(page, context)` runs before the page is opened.
+ */
+export async function openPage(browser, url, options = {}) {
+  const context = await browser.newContext(options.context ?? {});
   const page = await context.newPage();
   const errors = [];
+  const pageErrors = [];
   const foreign = [];
   const origin = new URL(url).origin;
   page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
-  page.on('pageerror', (e) => errors.push(String(e)));
+  page.on('pageerror', (e) => { errors.push(String(e)); pageErrors.push(String(e)); });
   page.on('request', (r) => {
     const u = r.url();
     if (!u.startsWith(origin) && !u.startsWith('data:') && !u.startsWith('blob:')) foreign.push(u);
   });
+  await options.beforeGoto?.(page, context);
   await page.goto(url);
   await page.waitForSelector('body[data-ready="true"]');
-  return { context, page, errors, foreign };
+  return { context, page, errors, pageErrors, foreign };
 }
 
 /** Replaces a textarea's content as a paste would, firing an input event. */

@@ -62,12 +62,7 @@ test('verify a coefficient set taken from the fit: same residuals, a verdict', a
 test('the first view loads only the first wasm module; verify fetches the whole one, and retries after a failed load', async () => {
   // (The service worker fetches every file for offline use once the report is on
   // screen; blocked here so that the page's own requests are seen and can be failed.)
-  const context = await env.browser.newContext({ serviceWorkers: 'block' });
-  const page = await context.newPage();
-  const errors = [];
-  page.on('pageerror', (e) => errors.push(String(e)));
-  await page.goto(env.url);
-  await page.waitForSelector('body[data-ready="true"]');
+  const { page, context, pageErrors: errors } = await openPage(env.browser, env.url, { context: { serviceWorkers: 'block' } });
   const fetched = () => page.evaluate(() => performance.getEntriesByType('resource').map((e) => new URL(e.name).pathname));
   const first = await fetched();
   assert.ok(first.includes('/pkg-core/inclinocal_bg.wasm'), first.join(' '));
@@ -155,17 +150,12 @@ test('offline after the first visit (service worker)', async () => {
 });
 
 test('the first wasm module is fetched once even when boot.js runs after the page module', async () => {
-  const context = await env.browser.newContext({ serviceWorkers: 'block' });
-  const page = await context.newPage();
-  const errors = [];
-  page.on('pageerror', (e) => errors.push(String(e)));
   // boot.js held back until the page module has started the compilation itself.
-  await page.route('**/boot.js', async (route) => {
+  const holdBoot = (page) => page.route('**/boot.js', async (route) => {
     await new Promise((r) => setTimeout(r, 400));
     await route.continue();
   });
-  await page.goto(env.url);
-  await page.waitForSelector('body[data-ready="true"]');
+  const { page, context, errors } = await openPage(env.browser, env.url, { context: { serviceWorkers: 'block' }, beforeGoto: holdBoot });
   await page.waitForFunction(() => performance.getEntriesByType('resource').some((e) => e.name.endsWith('/boot.js')));
   await page.waitForTimeout(200);
   const wasm = await page.evaluate(() => performance.getEntriesByType('resource').filter((e) => e.name.endsWith('/pkg-core/inclinocal_bg.wasm')).length);
@@ -233,12 +223,7 @@ test('language switch covers labels and messages and is remembered', async () =>
 });
 
 test('remembered Chinese that cannot be fetched: the page opens in English, keeps the choice, and is Chinese once it can be fetched', async () => {
-  const context = await env.browser.newContext({ serviceWorkers: 'block' });
-  const page = await context.newPage();
-  const errors = [];
-  page.on('pageerror', (e) => errors.push(String(e)));
-  await page.goto(env.url);
-  await page.waitForSelector('body[data-ready="true"]');
+  const { page, context, pageErrors: errors } = await openPage(env.browser, env.url, { context: { serviceWorkers: 'block' } });
   await page.evaluate(() => localStorage.setItem('inclinocal.lang', 'zh-CN'));
   await context.route('**/app-zh.js', (route) => route.abort());
   await page.reload();
