@@ -191,6 +191,11 @@ test('the single HTML file computes the example from file:// with the network of
   await page.waitForSelector('body[data-ready="true"]');
   assert.match(await page.textContent('[data-param="M2-k1"]'), /^1\.005962/);
   assert.equal(await page.isVisible('#offline-copy'), false);
+  // Verify works from the file too: it carries the whole module and uses it for all.
+  await page.check('input[name=mode][value=verify]');
+  await page.click('#coef-from-fit');
+  await page.waitForFunction(() => document.querySelector('#verify-verdict').textContent.length > 0);
+  assert.match(await page.textContent('#verify-verdict'), /the tolerance/);
   // The Chinese texts are inside the file (the site fetches them from app-zh.js).
   await page.selectOption('#lang', 'zh-CN');
   await page.waitForFunction(() => document.documentElement.lang === 'zh-CN');
