@@ -12,9 +12,9 @@ WB_VERSION="$(sed -n 's/^wasm-bindgen = "=\(.*\)"/\1/p' Cargo.toml)"
 # without formatting its message (-Cpanic=immediate-abort), which removes std's panic
 # printing and most of core::fmt from the module (measured: 135.4 -> 126.8 KB gzipped,
 # same speed), and std's smaller variants of its algorithms (sorting above all) are
-# chosen (optimize_for_size: a further -1.6 KB on the first module, the 100,000-pose report
-# as fast).
-# Tests and lints use stable. Pinned, so the build does not change under us.
+# chosen (optimize_for_size: a further -1.6 KB on the first module, the 100,000-pose
+# report as fast). Tests and lints use stable. Pinned, so the build does not change
+# under us.
 SHIP_TOOLCHAIN="nightly-2026-05-19"
 SHIP_RUSTFLAGS="-Zunstable-options -Cpanic=immediate-abort"
 
