@@ -1,9 +1,9 @@
 // The wasm core comes in two builds (scripts/lib.sh): pkg-core, what the first view
-// needs (fit mode, the examples, the simulator, link and autosave checks), loaded at
-// start; and pkg, the whole JS API (verify and apply as well), loaded when one of those
-// modes is first used. The single-file copy carries only the whole module and uses it
+// needs (fit mode, the paper's example, link and autosave checks), loaded at start; and
+// pkg, the whole JS API (verify, apply, the simulator and its example as well), loaded
+// when one of those is first used. The single-file copy carries only the whole module and uses it
 // for both.
-import initCore, { calibrateText, example, simulate, checkState } from './pkg-core/inclinocal.js';
+import initCore, { calibrateText, example, checkState } from './pkg-core/inclinocal.js';
 
 let first = null;
 let whole = null;
@@ -24,10 +24,10 @@ export async function startCore() {
   const compiled = await globalThis.INCLINOCAL_WASM_COMPILE;
   // (The glue is bundled into app.js, so its default path would miss pkg-core/.)
   await initCore({ module_or_path: compiled ?? new URL(FIRST_WASM, document.baseURI) });
-  first = { calibrateText, example, simulate, checkState };
+  first = { calibrateText, example, checkState };
 }
 
-/** The first module's API: calibrateText, example, simulate, checkState. */
+/** The first module's API: calibrateText, example (the paper's), checkState. */
 export function firstApi() {
   return first;
 }

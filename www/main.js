@@ -1,5 +1,5 @@
 // The page: wiring of inputs, modes, links, autosave, files and exports.
-import { startCore, firstApi } from './engine.js';
+import { startCore, firstApi, loadWhole } from './engine.js';
 import { compute, renderReport, flushPlots } from './compute.js';
 import { readState, applyState, readInstruments, fillUnitSelects, currentMode } from './state.js';
 import { encodeState, decodeState } from './share.js';
@@ -99,8 +99,21 @@ function replaceState(next, note) {
   if (note) status(note);
 }
 
-function loadExample(name, initial = false) {
+/** An embedded example by name: the paper's from the first module, the generator's from
+ * the whole one (fetched if need be); null if unknown or the whole module cannot load. */
+async function exampleNamed(name) {
   const ex = firstApi().example(name);
+  if (ex) return ex;
+  try {
+    return (await loadWhole()).example(name);
+  } catch (e) {
+    status(`${t('loading_whole_failed')}: ${e.message}`, false);
+    return null;
+  }
+}
+
+async function loadExample(name, initial = false) {
+  const ex = await exampleNamed(name);
   if (!ex) return;
   const next = { ...readState(app), points: ex.points, readings: ex.readings, references: ex.references, mode: 'fit',
     options: { ...ex.options, excluded: [] } };
@@ -224,9 +237,18 @@ function wire() {
   addEventListener('beforeprint', flushPlots);
 }
 
-function runSimulation() {
+async function runSimulation() {
   const params = simulatorParams();
-  const out = runSimulator(params);
+  let out;
+  try {
+    $('sim-status').textContent = t('loading_whole');
+    $('sim-status').className = 'note';
+    out = await runSimulator(params);
+  } catch (e) {
+    $('sim-status').textContent = `${t('loading_whole_failed')}: ${e.message}`;
+    $('sim-status').className = 'note fail';
+    return;
+  }
   if (!out.data) {
     $('sim-status').textContent = out.problems.map((p) => msg(p.message)).join('; ');
     $('sim-status').className = 'note fail';
@@ -256,7 +278,7 @@ async function main() {
       refresh();
       if (!linkTried) status(t('restored'));
     } else {
-      loadExample($('example').value, true);
+      await loadExample($('example').value, true);
     }
   }
   performance.mark('report-ready');

@@ -1,6 +1,6 @@
 // The paper's §2.1 in the page: generate a full data set with known mounting errors
 // and noise, push it through the same pipeline, and compare true vs recovered values.
-import { firstApi } from './engine.js';
+import { loadWhole } from './engine.js';
 import { fillTable, num } from './dom.js';
 import { t } from './i18n.js';
 
@@ -26,9 +26,10 @@ export function simulatorParams(doc = document) {
   return params;
 }
 
-/** Runs the generator; returns { data, problems }. */
-export function runSimulator(params) {
-  return firstApi().simulate(params);
+/** Runs the generator (in the whole wasm module, fetched if need be); resolves to
+ * { data, problems }. */
+export async function runSimulator(params) {
+  return (await loadWhole()).simulate(params);
 }
 
 /** True vs recovered parameters. */

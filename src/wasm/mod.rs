@@ -2,13 +2,12 @@
 //! types. Bad data comes back as `problems` inside the returned object; nothing here
 //! panics or throws on user input. See the README's "JS API" for the shapes.
 
-use crate::dataset::{Dataset, Settings, SurveyAccuracy};
+use crate::dataset::Dataset;
 use crate::examples;
-use crate::input::{Preview, ReadingKind, TextOptions};
+use crate::input::{Preview, TextOptions};
 use crate::json::{json_fields, FromJson};
 use crate::problem::Problem;
 use crate::share::{validate_state, ShareState};
-use crate::synth::{generate, SynthParams};
 use wasm_bindgen::prelude::*;
 
 /// `benchCalibrate`, only in the benchmark's build (`--features bench`): not shipped.
@@ -23,9 +22,9 @@ mod tools;
 #[cfg(feature = "bench")]
 pub use bench::bench_calibrate;
 use cache::parsed_text;
-use read::{is_absent, text_input_from_js, to_js, to_js_with, to_value};
+use read::{text_input_from_js, to_js, to_js_with, to_value};
 #[cfg(feature = "tools")]
-pub use tools::{calibrate, correct, dataset_from_text_js, verify, verify_text};
+pub use tools::{calibrate, correct, dataset_from_text_js, simulate, verify, verify_text};
 
 struct TextReport {
     problems: Vec<Problem>,
@@ -90,7 +89,7 @@ json_fields!(Example {
 });
 
 /// `example(name)`: the embedded examples as pasteable texts; names `"paper-table2"`
-/// and `"synthetic"`. Unknown names give `null`.
+/// and (in the whole module) `"synthetic"`. Unknown names give `null`.
 #[wasm_bindgen]
 pub fn example(name: &str) -> Result<JsValue, JsError> {
     let ex = match name {
@@ -102,66 +101,12 @@ pub fn example(name: &str) -> Result<JsValue, JsError> {
             references: examples::PAPER_TABLE2_REFERENCES.into(),
             options: TextOptions::default(),
         },
-        "synthetic" => {
-            let params = SynthParams::default();
-            let data = generate(&params).map_err(|e| JsError::new(&e))?;
-            Example {
-                name: "synthetic",
-                label: "Synthetic reflector data made by the built-in generator (not measured)",
-                points: data.points_text,
-                readings: data.readings_text,
-                references: String::new(),
-                options: TextOptions {
-                    reading_kind: if params.raw_tilts {
-                        ReadingKind::Tilts
-                    } else {
-                        ReadingKind::Angles
-                    },
-                    settings: Settings {
-                        survey: Some(SurveyAccuracy {
-                            point_sigma_mm: Some(params.point_sigma_mm),
-                            ..SurveyAccuracy::default()
-                        }),
-                        inclinometer_sigma_deg: Some(params.reading_sigma_deg),
-                        ..Settings::default()
-                    },
-                    ..TextOptions::default()
-                },
-            }
-        }
+        // The generator is only in the whole module (see tools.rs).
+        #[cfg(feature = "tools")]
+        "synthetic" => tools::synthetic_example()?,
         _ => return Ok(JsValue::NULL),
     };
     to_js(&ex)
-}
-
-struct Simulated {
-    data: Option<crate::synth::SynthData>,
-    problems: Vec<Problem>,
-}
-
-json_fields!(Simulated { data, problems });
-
-/// `simulate(params) -> { data, problems }`: the generator (see `synth`).
-#[wasm_bindgen]
-pub fn simulate(params: JsValue) -> Result<JsValue, JsError> {
-    let parsed = if is_absent(&params) {
-        Ok(SynthParams::default())
-    } else {
-        to_value(&params, "simulator")
-            .map_err(|p| p.message)
-            .and_then(|v| SynthParams::from_json(&v))
-    };
-    let out = match parsed.and_then(|p| generate(&p)) {
-        Ok(d) => Simulated {
-            data: Some(d),
-            problems: Vec::new(),
-        },
-        Err(e) => Simulated {
-            data: None,
-            problems: vec![Problem::new(e).input("simulator")],
-        },
-    };
-    to_js(&out)
 }
 
 struct StateCheck {

@@ -1,20 +1,22 @@
 //! The rest of the JS API, in the whole module (`www/pkg`) but not in the page's first
 //! module (`www/pkg-core`, built without the `tools` feature): `calibrate` and
-//! `datasetFromText` (the data set as an object), `verify`/`verifyText` and `correct`.
-//! The page loads the whole module when the verify or apply mode is first used.
+//! `datasetFromText` (the data set as an object), `verify`/`verifyText`, `correct`,
+//! `simulate` and the `"synthetic"` example (the generator). The page loads the whole
+//! module when one of these is first used.
 
 use super::read::{is_absent, text_input_from_js, to_js, to_value};
-use super::text_report;
+use super::{text_report, Example};
 use crate::apply::{correct as core_correct, correct_text, ReadingIn};
 use crate::coefficient_set::CoefficientSet;
-use crate::dataset::Dataset;
+use crate::dataset::{Dataset, Settings, SurveyAccuracy};
 use crate::input::units::AngleUnit;
-use crate::input::{dataset_and_preview, Preview, ReadingKind};
+use crate::input::{dataset_and_preview, Preview, ReadingKind, TextOptions};
 use crate::json;
 use crate::json::{json_fields, FromJson, Value};
 use crate::problem::Problem;
 use crate::report::calibrate as core_calibrate;
 use crate::report::verify as core_verify;
+use crate::synth::{generate, SynthParams};
 use wasm_bindgen::prelude::*;
 
 /// The problems met while reading the JS value, then the core's.
@@ -185,4 +187,63 @@ fn coefficient_set_from_js(value: &JsValue) -> Result<CoefficientSet, Problem> {
     set.coefficients()
         .map_err(|e| Problem::new(e).input("coefficients"))?;
     Ok(set)
+}
+
+/// The `"synthetic"` example: the generator's default data set.
+pub(super) fn synthetic_example() -> Result<Example, JsError> {
+    let params = SynthParams::default();
+    let data = generate(&params).map_err(|e| JsError::new(&e))?;
+    Ok(Example {
+        name: "synthetic",
+        label: "Synthetic reflector data made by the built-in generator (not measured)",
+        points: data.points_text,
+        readings: data.readings_text,
+        references: String::new(),
+        options: TextOptions {
+            reading_kind: if params.raw_tilts {
+                ReadingKind::Tilts
+            } else {
+                ReadingKind::Angles
+            },
+            settings: Settings {
+                survey: Some(SurveyAccuracy {
+                    point_sigma_mm: Some(params.point_sigma_mm),
+                    ..SurveyAccuracy::default()
+                }),
+                inclinometer_sigma_deg: Some(params.reading_sigma_deg),
+                ..Settings::default()
+            },
+            ..TextOptions::default()
+        },
+    })
+}
+
+struct Simulated {
+    data: Option<crate::synth::SynthData>,
+    problems: Vec<Problem>,
+}
+
+json_fields!(Simulated { data, problems });
+
+/// `simulate(params) -> { data, problems }`: the generator (see `synth`).
+#[wasm_bindgen]
+pub fn simulate(params: JsValue) -> Result<JsValue, JsError> {
+    let parsed = if is_absent(&params) {
+        Ok(SynthParams::default())
+    } else {
+        to_value(&params, "simulator")
+            .map_err(|p| p.message)
+            .and_then(|v| SynthParams::from_json(&v))
+    };
+    let out = match parsed.and_then(|p| generate(&p)) {
+        Ok(d) => Simulated {
+            data: Some(d),
+            problems: Vec::new(),
+        },
+        Err(e) => Simulated {
+            data: None,
+            problems: vec![Problem::new(e).input("simulator")],
+        },
+    };
+    to_js(&out)
 }

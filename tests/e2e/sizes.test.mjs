@@ -47,7 +47,7 @@ test('the shipped wasm modules carry no name or producers section', () => {
 
 test('the first module has the fit-mode entries only; the whole module has all', () => {
   const exported = (f) => [...fs.readFileSync(path.join(WWW, f), 'utf8').matchAll(/^export function (\w+)/gm)].map((m) => m[1]).sort();
-  assert.deepEqual(exported('pkg-core/inclinocal.js'), ['calibrateText', 'checkState', 'example', 'simulate', 'version']);
+  assert.deepEqual(exported('pkg-core/inclinocal.js'), ['calibrateText', 'checkState', 'example', 'version']);
   assert.deepEqual(exported('pkg/inclinocal.js'), ['calibrate', 'calibrateText', 'checkState', 'correct', 'datasetFromText', 'example', 'simulate', 'verify', 'verifyText', 'version']);
 });
 
@@ -59,9 +59,10 @@ test('shipped sizes stay within the regression guard', () => {
   const loaded = [...html.matchAll(/<(?:link|script)\b[^>]*\b(?:href|src)="([^"]+)"/g)].map((m) => m[1]);
   assert.deepEqual([...loaded].sort(), ['app.js', 'boot.js', 'icon.svg', 'pkg-core/inclinocal_bg.wasm', 'style.css']);
   const firstView = ['index.html', ...loaded].reduce((sum, f) => sum + gz(f), 0);
-  assert.ok(firstWasm <= 110_000, `first wasm module ${firstWasm} B gzipped`);
+  assert.ok(firstWasm <= 105_000, `first wasm module ${firstWasm} B gzipped`);
   assert.ok(wholeWasm <= 119_000, `whole wasm module ${wholeWasm} B gzipped`);
-  // The first module is the whole one less verify, apply and the data-set-object entries.
+  // The first module is the whole one less verify, apply, the generator and the
+  // data-set-object entries.
   assert.ok(firstWasm < wholeWasm - 5_000, `${firstWasm} vs ${wholeWasm}`);
-  assert.ok(firstView <= 134_000, `first view ${firstView} B gzipped`);
+  assert.ok(firstView <= 129_000, `first view ${firstView} B gzipped`);
 });
