@@ -166,29 +166,21 @@ test('the first wasm module is fetched once even when boot.js runs after the pag
 });
 
 test('the page loads the wasm itself when boot.js did not compile it (blocked script)', async () => {
-  const context = await env.browser.newContext();
-  const page = await context.newPage();
-  const errors = [];
-  page.on('pageerror', (e) => errors.push(String(e)));
-  await page.route('**/boot.js', (route) => route.abort());
-  const wasm = page.waitForRequest((r) => r.url().endsWith('/pkg-core/inclinocal_bg.wasm'));
-  await page.goto(env.url);
+  let wasm;
+  const blockBoot = async (page) => {
+    await page.route('**/boot.js', (route) => route.abort());
+    wasm = page.waitForRequest((r) => r.url().endsWith('/pkg-core/inclinocal_bg.wasm'));
+  };
+  const { page, context, pageErrors: errors } = await openPage(env.browser, env.url, { beforeGoto: blockBoot });
   await wasm;
-  await page.waitForSelector('body[data-ready="true"]');
   assert.match(await page.textContent('[data-param="M2-k1"]'), /^1\.005962/);
   assert.deepEqual(errors, []);
   await context.close();
 });
 
 test('the single HTML file computes the example from file:// with the network off', async () => {
-  const context = await env.browser.newContext();
-  await context.setOffline(true);
-  const page = await context.newPage();
-  const errors = [];
-  page.on('pageerror', (e) => errors.push(String(e)));
-  page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
-  await page.goto(pathToFileURL(path.join(WWW, 'inclinocal-offline.html')).href);
-  await page.waitForSelector('body[data-ready="true"]');
+  const file = pathToFileURL(path.join(WWW, 'inclinocal-offline.html')).href;
+  const { page, context, errors } = await openPage(env.browser, file, { beforeGoto: (_, c) => c.setOffline(true) });
   assert.match(await page.textContent('[data-param="M2-k1"]'), /^1\.005962/);
   assert.equal(await page.isVisible('#offline-copy'), false);
   // Verify works from the file too: it carries the whole module and uses it for all.
