@@ -114,7 +114,8 @@ pub enum FrameKind {
 pub struct PoseInput {
     /// Pose identifier (a string; numbers are accepted and turned into strings).
     pub id: String,
-    /// Reflector coordinates `[E, N, H]` in metres.
+    /// Reflector coordinates `[E, N, H]` in metres (read through
+    /// [`PoseInput::reflectors_in_use`]).
     pub reflectors: Option<Reflectors>,
     /// Reference angles given directly (instead of reflectors), degrees.
     pub reference: Option<ReferenceAngles>,
@@ -124,6 +125,18 @@ pub struct PoseInput {
     pub excluded: bool,
     /// Spread of repeated readings when `inclinometer` is their mean.
     pub reading_stats: Option<ReadingStats>,
+}
+
+impl PoseInput {
+    /// The reflectors, as the report reads them. Without the `points` feature (the
+    /// page's first wasm module, whose texts never give reflectors) this is always
+    /// `None`, so the frames, the rigid-target check and the survey uncertainty are left
+    /// out of that build (a pose with reflectors is then reported as not usable).
+    pub fn reflectors_in_use(&self) -> Option<&Reflectors> {
+        self.reflectors
+            .as_ref()
+            .filter(|_| cfg!(feature = "points"))
+    }
 }
 
 /// Statistics of the samples averaged into one reading (both columns, degrees).

@@ -1,6 +1,7 @@
 // Nothing lost: the state is saved locally (debounced) and restored on reload, and
 // destructive actions (clear, load example, open a link) can be undone.
 
+// (boot.js reads this key too, to choose the wasm module to start with.)
 const KEY = 'inclinocal.autosave.v1';
 const PREVIOUS = 'inclinocal.previous.v1';
 const DELAY_MS = 400;

@@ -108,9 +108,11 @@ export function compute(app) {
   const mode = currentMode();
   performance.mark('compute-start');
   let out;
-  const whole = mode === 'fit' ? null : wholeApi();
-  if (mode !== 'fit' && !whole) {
-    // Verify and apply live in the whole module: fetched once, then this runs again.
+  // Reflector points, verify and apply are in the whole module.
+  const needsWhole = mode !== 'fit' || $('in-points').value.trim() !== '';
+  const whole = needsWhole ? wholeApi() : null;
+  if (needsWhole && !whole) {
+    // Fetched once, then this runs again.
     // Nothing of the last fit may pass for a verdict or corrections meanwhile.
     $('verify-verdict').textContent = '';
     $('apply-result').replaceChildren();
@@ -132,7 +134,7 @@ export function compute(app) {
       parsed = whole.verifyText({ ...textInput(app), layout: 'columns' }, coef);
       if (problem) parsed.problems.unshift(problem);
     } else {
-      parsed = firstApi().calibrateText({ ...textInput(app), layout: 'columns' });
+      parsed = (whole ?? firstApi()).calibrateText({ ...textInput(app), layout: 'columns' });
     }
     renderPreview($('preview-summary'), $('preview'), parsed.preview);
     app.preview = parsed.preview;

@@ -1,33 +1,33 @@
-// The wasm core comes in two builds (scripts/lib.sh): pkg-core, what the first view
-// needs (fit mode, the paper's example, link and autosave checks), loaded at start; and
-// pkg, the whole JS API (verify, apply, the simulator and its example as well), loaded
-// when one of those is first used. The single-file copy carries only the whole module and uses it
-// for both.
-import initCore, { calibrateText, example, checkState } from './pkg-core/inclinocal.js';
+// The wasm core comes in two builds (scripts/lib.sh): pkg-core, what a fresh visit's
+// first view needs (fit mode on angle tables, the paper's example); and pkg, the whole
+// JS API (reflector points, verify, apply, link and autosave checks, the simulator and
+// its example as well), loaded when one of those is first used, or at start when the
+// page opens a link or restores autosaved work (see boot.js). The single-file copy
+// carries only the whole module and uses it for both.
+import './boot.js';
+import initCore, { calibrateText, example } from './pkg-core/inclinocal.js';
 
 let first = null;
 let whole = null;
 let wholeLoading = null;
 
 const FIRST_WASM = 'pkg-core/inclinocal_bg.wasm';
+const WHOLE_WASM = 'pkg/inclinocal_bg.wasm';
 
-/** Loads the first module (boot.js has usually started compiling it). */
+/** Loads the module the page starts with (boot.js has usually started compiling it). */
 export async function startCore() {
-  if (globalThis.INCLINOCAL_SINGLE) {
+  const boot = globalThis.INCLINOCAL_BOOT;
+  if (globalThis.INCLINOCAL_SINGLE || boot.dir === 'pkg') {
     first = await loadWhole();
     return;
   }
-  // As in boot.js: started here only if boot.js has not run yet (or never will).
-  globalThis.INCLINOCAL_WASM_COMPILE ??= WebAssembly.compileStreaming
-    ? WebAssembly.compileStreaming(fetch(FIRST_WASM)).catch(() => null)
-    : null;
-  const compiled = await globalThis.INCLINOCAL_WASM_COMPILE;
+  const compiled = await boot.compile;
   // (The glue is bundled into app.js, so its default path would miss pkg-core/.)
   await initCore({ module_or_path: compiled ?? new URL(FIRST_WASM, document.baseURI) });
-  first = { calibrateText, example, checkState };
+  first = { calibrateText, example };
 }
 
-/** The first module's API: calibrateText, example (the paper's), checkState. */
+/** The API the page started with: calibrateText and example (the paper's) at least. */
 export function firstApi() {
   return first;
 }
@@ -37,11 +37,20 @@ export function wholeApi() {
   return whole;
 }
 
+/** The wasm the whole module is instantiated from: inline in the single file, else the
+ * compilation boot.js started when the page began with it, else fetched now. */
+async function wholeWasm() {
+  if (globalThis.INCLINOCAL_WASM) return globalThis.INCLINOCAL_WASM;
+  const boot = globalThis.INCLINOCAL_BOOT;
+  const compiled = boot.dir === 'pkg' ? await boot.compile : null;
+  return compiled ?? new URL(WHOLE_WASM, document.baseURI);
+}
+
 /** Loads the whole module once; a failed load (offline, never cached) can be retried. */
 export function loadWhole() {
   wholeLoading ??= import('./pkg/inclinocal.js')
     .then(async (m) => {
-      await m.default({ module_or_path: globalThis.INCLINOCAL_WASM ?? new URL('pkg/inclinocal_bg.wasm', document.baseURI) });
+      await m.default({ module_or_path: await wholeWasm() });
       whole = m;
       return m;
     })

@@ -24,7 +24,7 @@ const EN_DYNAMIC = {
   grouping_by_id: 'grouped by point id', grouping_by_order: 'grouped by order', preview_points: 'points read', preview_poses: 'poses', preview_format: 'format', preview_columns: 'columns',
   preview_readings: 'reading lines', preview_reading_poses: 'poses after averaging', preview_separator: 'separator', preview_header: 'header', unit: 'unit',
   verify_pass: 'This coefficient set passes the tolerance on these poses', verify_fail: 'This coefficient set fails the tolerance on these poses',
-  apply_id: 'id', apply_reading: 'reading α′, β′ (°)', apply_corrected: 'corrected α, β (°)', loading_whole: 'Loading the rest of the calculator (verify, apply, simulator)…', loading_whole_failed: 'The rest of the calculator (verify, apply, simulator) could not be loaded (offline, and never cached?)',
+  apply_id: 'id', apply_reading: 'reading α′, β′ (°)', apply_corrected: 'corrected α, β (°)', loading_whole: 'Loading the rest of the calculator (reflector points, verify, apply, simulator)…', loading_whole_failed: 'The rest of the calculator (reflector points, verify, apply, simulator) could not be loaded (offline, and never cached?)',
   coef_loaded: 'Coefficient set loaded', coef_invalid: 'The coefficient set is not valid JSON',
   sample_stats: 'samples', all_poses: 'all poses', print_summary: 'Data', undo_done: 'Undone', cleared: 'Cleared (Undo brings it back)', example_loaded: 'Example loaded (Undo brings back what was there)',
 };

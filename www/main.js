@@ -1,5 +1,5 @@
 // The page: wiring of inputs, modes, links, autosave, files and exports.
-import { startCore, firstApi, loadWhole } from './engine.js';
+import { startCore, firstApi, wholeApi, loadWhole } from './engine.js';
 import { compute, renderReport, flushPlots } from './compute.js';
 import { readState, applyState, readInstruments, fillUnitSelects, currentMode } from './state.js';
 import { encodeState, decodeState } from './share.js';
@@ -143,9 +143,13 @@ async function copyLink() {
 /** Opens a link's state; keeps any local work for Undo. Returns true when applied. */
 async function openLink(fragment) {
   let state;
+  let api;
   try {
     const obj = await decodeState(fragment);
-    const checked = firstApi().checkState(obj);
+    // The checks are in the whole module (loaded at start when the page opened with a
+    // link; fetched here for a link pasted into an open page).
+    api = await loadWhole();
+    const checked = api.checkState(obj);
     if (!checked.ok) throw new Error(checked.problems.map((p) => p.message).join('; '));
     state = checked.state;
   } catch (e) {
@@ -153,7 +157,7 @@ async function openLink(fragment) {
     return false;
   }
   const local = saved();
-  const localChecked = local ? firstApi().checkState(local) : null;
+  const localChecked = local ? api.checkState(local) : null;
   if (localChecked?.ok && JSON.stringify(localChecked.state) !== JSON.stringify(state)) pushUndo(localChecked.state);
   applyState(app, state);
   // Later edits are autosaved; a reload must restore them, not the link again.
@@ -170,10 +174,12 @@ async function chooseLang(value) {
   $('lang').value = app.lang;
 }
 
+/** Autosaved work, checked (the page started with the whole module when there was some). */
 function restoreAutosave() {
   const local = saved();
-  if (!local) return false;
-  const checked = firstApi().checkState(local);
+  const api = wholeApi();
+  if (!local || !api) return false;
+  const checked = api.checkState(local);
   if (!checked.ok) return false;
   applyState(app, checked.state);
   return true;

@@ -43,6 +43,6 @@ export const ZH = {
   grouping_by_id: '按点号分组', grouping_by_order: '按顺序分组', preview_points: '读取点数', preview_poses: '姿态', preview_format: '格式', preview_columns: '列',
   preview_readings: '读数行', preview_reading_poses: '平均后的姿态', preview_separator: '分隔符', preview_header: '表头', unit: '单位',
   verify_pass: '该系数组在这些姿态上通过容差', verify_fail: '该系数组在这些姿态上未通过容差', apply_id: '编号', apply_reading: '读数 α′, β′ (°)', apply_corrected: '修正后 α, β (°)',
-  loading_whole: '正在载入其余功能（验证、应用、仿真器）…', loading_whole_failed: '无法载入其余功能（验证、应用、仿真器）（离线且从未缓存？）',
+  loading_whole: '正在载入其余功能（反射片坐标、验证、应用、仿真器）…', loading_whole_failed: '无法载入其余功能（反射片坐标、验证、应用、仿真器）（离线且从未缓存？）',
   coef_loaded: '已载入系数组', coef_invalid: '系数组不是有效的 JSON', sample_stats: '样本', undo_done: '已撤销', cleared: '已清空（可撤销）', example_loaded: '已载入示例（可撤销）',
 };

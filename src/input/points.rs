@@ -125,7 +125,9 @@ fn is_header(row: &Row, sep: Separator) -> bool {
             .all(|f| parse_number(f, sep).is_err())
 }
 
-/// Parses the points text into poses.
+/// Parses the points text into poses. Without the `points` feature (the page's first
+/// wasm module) no points are read: a text that is not blank is reported as a problem
+/// and the rest is as for an empty text.
 pub fn parse_points(
     text: &str,
     order: ColumnOrder,
@@ -133,6 +135,9 @@ pub fn parse_points(
     per_pose: usize,
     problems: &mut Vec<Problem>,
 ) -> PointsParse {
+    if !cfg!(feature = "points") {
+        return no_points(text, problems);
+    }
     let gsi = match format {
         PointsFormat::Gsi => true,
         PointsFormat::Table => false,
@@ -194,6 +199,26 @@ pub fn parse_points(
         separator,
         header,
         count,
+    }
+}
+
+/// What [`parse_points`] gives for an empty text; a text that is not blank is refused.
+fn no_points(text: &str, problems: &mut Vec<Problem>) -> PointsParse {
+    if !text.trim().is_empty() {
+        problems.push(
+            Problem::new(
+                "reflector points are read by the whole module (this one reads angle tables only); the points are ignored",
+            )
+            .input(INPUT_POINTS),
+        );
+    }
+    PointsParse {
+        poses: Vec::new(),
+        grouping: Grouping::ByOrder,
+        format: "table",
+        separator: Some(split_text("").separator),
+        header: None,
+        count: 0,
     }
 }
 

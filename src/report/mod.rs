@@ -70,10 +70,12 @@ fn evaluate(dataset: &Dataset) -> Evaluated {
         for msg in &report.problems {
             problems.push(Problem::at_pose(&pose.id, msg.clone()));
         }
-        dists.push(match (&pose.reflectors, report.reference.is_some()) {
-            (Some(f), true) => pair_distances(&[Some(f.a), Some(f.b), Some(f.c), f.d]),
-            _ => [f64::NAN; 6],
-        });
+        dists.push(
+            match (pose.reflectors_in_use(), report.reference.is_some()) {
+                (Some(f), true) => pair_distances(&[Some(f.a), Some(f.b), Some(f.c), f.d]),
+                _ => [f64::NAN; 6],
+            },
+        );
         used.push(report.used);
         if let (true, Some(o)) = (report.used, o) {
             used_obs.push(o);
@@ -81,12 +83,15 @@ fn evaluate(dataset: &Dataset) -> Evaluated {
         pose_reports.push(report);
         obs.push(o);
     }
-    rigid(
-        &dists,
-        &mut pose_reports,
-        cfg.rigid_tolerance_mm,
-        &mut problems,
-    );
+    if cfg!(feature = "points") {
+        // (Without reflectors every pose's check is `None`, its default.)
+        rigid(
+            &dists,
+            &mut pose_reports,
+            cfg.rigid_tolerance_mm,
+            &mut problems,
+        );
+    }
     Evaluated {
         cfg,
         poses: pose_reports,

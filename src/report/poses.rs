@@ -35,7 +35,7 @@ struct RefRad {
 
 fn reference_of(pose: &PoseInput, cfg: &Resolved, problems: &mut Vec<String>) -> Option<RefRad> {
     let frame = cfg.frame;
-    if let Some(r) = &pose.reflectors {
+    if let Some(r) = pose.reflectors_in_use() {
         let (a, b, c) = (vec3(&r.a), vec3(&r.b), vec3(&r.c));
         let three = match three_point_frame(&a, &b, &c) {
             Ok(m) => m,
@@ -87,6 +87,12 @@ fn reference_of(pose: &PoseInput, cfg: &Resolved, problems: &mut Vec<String>) ->
             sigma,
             up: Some(chosen.column(2).into_owned()),
         });
+    }
+    if pose.reflectors.is_some() {
+        // Only without the `points` feature (see `reflectors_in_use`).
+        problems
+            .push("reflectors are not read by this build (without its `points` feature)".into());
+        return None;
     }
     let Some(r) = &pose.reference else {
         problems.push("no reference: give reflectors or reference angles".into());

@@ -5,9 +5,8 @@
 use crate::dataset::Dataset;
 use crate::examples;
 use crate::input::{Preview, TextOptions};
-use crate::json::{json_fields, FromJson};
+use crate::json::json_fields;
 use crate::problem::Problem;
-use crate::share::{validate_state, ShareState};
 use wasm_bindgen::prelude::*;
 
 /// `benchCalibrate`, only in the benchmark's build (`--features bench`): not shipped.
@@ -15,14 +14,19 @@ use wasm_bindgen::prelude::*;
 mod bench;
 mod cache;
 mod read;
-/// Verify, apply and the data-set-object entries: not in the page's first module.
+/// `checkState`: not in the page's first module.
+#[cfg(feature = "tools")]
+mod state;
+/// Verify, apply and the data-set-object entries: not in the page's first module either.
 #[cfg(feature = "tools")]
 mod tools;
 
 #[cfg(feature = "bench")]
 pub use bench::bench_calibrate;
 use cache::parsed_text;
-use read::{text_input_from_js, to_js, to_js_with, to_value};
+use read::{text_input_from_js, to_js, to_js_with};
+#[cfg(feature = "tools")]
+pub use state::check_state;
 #[cfg(feature = "tools")]
 pub use tools::{calibrate, correct, dataset_from_text_js, simulate, verify, verify_text};
 
@@ -107,41 +111,6 @@ pub fn example(name: &str) -> Result<JsValue, JsError> {
         _ => return Ok(JsValue::NULL),
     };
     to_js(&ex)
-}
-
-struct StateCheck {
-    ok: bool,
-    state: Option<ShareState>,
-    problems: Vec<Problem>,
-}
-
-json_fields!(StateCheck {
-    ok,
-    state,
-    problems
-});
-
-/// `checkState(object) -> { ok, state, problems }`: validates a decoded share-link or
-/// autosaved state before the page uses it.
-#[wasm_bindgen(js_name = checkState)]
-pub fn check_state(value: JsValue) -> Result<JsValue, JsError> {
-    let parsed = to_value(&value, "link")
-        .map_err(|p| p.message)
-        .and_then(|v| ShareState::from_json(&v))
-        .map_err(|e| format!("the link does not hold a valid state: {e}"))
-        .and_then(|s| validate_state(&s).map(|_| s));
-    to_js(&match parsed {
-        Ok(s) => StateCheck {
-            ok: true,
-            state: Some(s),
-            problems: Vec::new(),
-        },
-        Err(m) => StateCheck {
-            ok: false,
-            state: None,
-            problems: vec![Problem::new(m).input("link")],
-        },
-    })
 }
 
 /// The crate version.

@@ -1,6 +1,6 @@
-//! Reading JS values into the core's types, and writing results back, through JSON
-//! text: `JSON.stringify` in, the core's own reader (`crate::json`), and one
-//! `JSON.parse` out. Malformed input becomes `Problem`s naming the pose or field;
+//! Reading JS values into the core's types (as a JSON tree read straight from the JS
+//! value, then the core's own readers, `crate::json`), and writing results back (one
+//! tape, rebuilt by `tape.js`). Malformed input becomes `Problem`s naming the pose or field;
 //! nothing here throws on user data.
 
 use crate::input::TextInput;
@@ -38,17 +38,77 @@ pub(super) fn to_js_with(value: &dyn ToJson, columns: bool) -> Result<JsValue, J
         .map_err(|_| JsError::new("result tape could not be decoded"))
 }
 
-/// The JS value as a parsed JSON tree: `undefined` and `null` are `Null`; values that
-/// `JSON.stringify` refuses (cycles, BigInt) are an `Err` naming the argument.
+/// The JS value as the JSON tree `JSON.parse(JSON.stringify(v))` would give, read
+/// directly from the JS value (no JSON text: the wasm needs no JSON parser, and large
+/// strings are copied once). As with `JSON.stringify`: `undefined` and `null` are `Null`,
+/// non-finite numbers are `null`, members whose value is `undefined`, a function or a
+/// symbol are left out (`null` in arrays), a `toJSON` method is used; a BigInt, a
+/// function at the top, or nesting deeper than [`json::MAX_DEPTH`] (a cycle) are an
+/// `Err` naming the argument.
 pub(super) fn to_value(v: &JsValue, what: &str) -> Result<Value, Problem> {
-    if v.is_undefined() || v.is_null() {
+    if is_absent(v) {
         return Ok(Value::Null);
     }
-    let text = js_sys::JSON::stringify(v)
-        .ok()
-        .and_then(|s| s.as_string())
-        .ok_or_else(|| Problem::new(format!("{what} cannot be read as JSON")).input(what))?;
-    json::parse(&text).map_err(|e| Problem::new(format!("{what}: {e}")).input(what))
+    js_value(v, 0)
+        .and_then(|x| x.ok_or("not a JSON value"))
+        .map_err(|e| Problem::new(format!("{what} cannot be read as JSON ({e})")).input(what))
+}
+
+/// `None` for what `JSON.stringify` leaves out (`undefined`, functions, symbols).
+fn js_value(v: &JsValue, depth: usize) -> Result<Option<Value>, &'static str> {
+    if depth > json::MAX_DEPTH {
+        return Err("nested too deeply, or a cycle");
+    }
+    if v.is_null() {
+        return Ok(Some(Value::Null));
+    }
+    if let Some(b) = v.as_bool() {
+        return Ok(Some(Value::Bool(b)));
+    }
+    if let Some(x) = v.as_f64() {
+        return Ok(Some(if x.is_finite() {
+            Value::Num(x)
+        } else {
+            Value::Null
+        }));
+    }
+    if let Some(s) = v.as_string() {
+        return Ok(Some(Value::Str(s)));
+    }
+    if v.is_bigint() {
+        return Err("a BigInt");
+    }
+    if !v.is_object() {
+        // undefined, a function, a symbol.
+        return Ok(None);
+    }
+    let to_json =
+        js_sys::Reflect::get(v, &JsValue::from_str("toJSON")).unwrap_or(JsValue::UNDEFINED);
+    if let Some(f) = to_json.dyn_ref::<js_sys::Function>() {
+        let inner = f.call0(v).map_err(|_| "its toJSON method threw")?;
+        return if inner.is_object() && inner == *v {
+            Err("a toJSON method that returns its own object")
+        } else {
+            js_value(&inner, depth + 1)
+        };
+    }
+    if js_sys::Array::is_array(v) {
+        let items = js_sys::Array::from(v);
+        let mut out = Vec::with_capacity(items.length() as usize);
+        for i in 0..items.length() {
+            out.push(js_value(&items.get(i), depth + 1)?.unwrap_or(Value::Null));
+        }
+        return Ok(Some(Value::Arr(out)));
+    }
+    let keys = js_sys::Object::keys(v.unchecked_ref::<js_sys::Object>());
+    let mut members = Vec::with_capacity(keys.length() as usize);
+    for key in keys.iter() {
+        let member = js_sys::Reflect::get(v, &key).map_err(|_| "a member that cannot be read")?;
+        if let (Some(k), Some(x)) = (key.as_string(), js_value(&member, depth + 1)?) {
+            members.push((k, x));
+        }
+    }
+    Ok(Some(Value::Obj(members)))
 }
 
 /// `input.layout === "columns"`.

@@ -59,32 +59,6 @@ test('verify a coefficient set taken from the fit: same residuals, a verdict', a
   await context.close();
 });
 
-test('the first view loads only the first wasm module; verify fetches the whole one, and retries after a failed load', async () => {
-  // (The service worker fetches every file for offline use once the report is on
-  // screen; blocked here so that the page's own requests are seen and can be failed.)
-  const { page, context, pageErrors: errors } = await openPage(env.browser, env.url, { context: { serviceWorkers: 'block' } });
-  const fetched = () => page.evaluate(() => performance.getEntriesByType('resource').map((e) => new URL(e.name).pathname));
-  const first = await fetched();
-  assert.ok(first.includes('/pkg-core/inclinocal_bg.wasm'), first.join(' '));
-  assert.ok(!first.some((p) => p.endsWith('/pkg/inclinocal_bg.wasm') || p.endsWith('/app-whole.js')), first.join(' '));
-  // The whole module cannot be fetched (as offline before it was ever cached): the page
-  // says so instead of a report, and the fit mode keeps working.
-  await context.route('**/app-whole.js', (route) => route.abort());
-  await page.check('input[name=mode][value=verify]');
-  await page.click('#coef-from-fit');
-  await page.waitForFunction(() => document.querySelector('#problems').textContent.includes('could not be loaded'));
-  assert.equal(await page.textContent('#verify-verdict'), '');
-  await context.unroute('**/app-whole.js');
-  // The next edit tries again, and the verify report comes.
-  await page.fill('#opt-tolerance', '0.05');
-  await page.waitForFunction(() => document.querySelector('#verify-verdict').textContent.length > 0);
-  assert.match(await page.textContent('#verify-verdict'), /the tolerance/);
-  const after = await fetched();
-  assert.ok(after.some((p) => p.endsWith('/pkg/inclinocal_bg.wasm')) && after.some((p) => p.endsWith('/app-whole.js')), after.join(' '));
-  assert.deepEqual(errors, []);
-  await context.close();
-});
-
 test('apply a pasted coefficient set to pasted readings', async () => {
   const { page, context } = await openPage(env.browser, env.url);
   await page.check('input[name=mode][value=apply]');
@@ -146,35 +120,6 @@ test('offline after the first visit (service worker)', async () => {
   await page.reload();
   await page.waitForSelector('body[data-ready="true"]');
   assert.match(await page.textContent('[data-param="M2-k1"]'), /^1\.005962/);
-  await context.close();
-});
-
-test('the first wasm module is fetched once even when boot.js runs after the page module', async () => {
-  // boot.js held back until the page module has started the compilation itself.
-  const holdBoot = (page) => page.route('**/boot.js', async (route) => {
-    await new Promise((r) => setTimeout(r, 400));
-    await route.continue();
-  });
-  const { page, context, errors } = await openPage(env.browser, env.url, { context: { serviceWorkers: 'block' }, beforeGoto: holdBoot });
-  await page.waitForFunction(() => performance.getEntriesByType('resource').some((e) => e.name.endsWith('/boot.js')));
-  await page.waitForTimeout(200);
-  const wasm = await page.evaluate(() => performance.getEntriesByType('resource').filter((e) => e.name.endsWith('/pkg-core/inclinocal_bg.wasm')).length);
-  assert.equal(wasm, 1);
-  assert.match(await page.textContent('[data-param="M2-k1"]'), /^1\.005962/);
-  assert.deepEqual(errors, []);
-  await context.close();
-});
-
-test('the page loads the wasm itself when boot.js did not compile it (blocked script)', async () => {
-  let wasm;
-  const blockBoot = async (page) => {
-    await page.route('**/boot.js', (route) => route.abort());
-    wasm = page.waitForRequest((r) => r.url().endsWith('/pkg-core/inclinocal_bg.wasm'));
-  };
-  const { page, context, pageErrors: errors } = await openPage(env.browser, env.url, { beforeGoto: blockBoot });
-  await wasm;
-  assert.match(await page.textContent('[data-param="M2-k1"]'), /^1\.005962/);
-  assert.deepEqual(errors, []);
   await context.close();
 });
 
@@ -288,8 +233,10 @@ test('opening a link keeps earlier local work recoverable, even after a reload',
   await page.fill('#in-references', 'L1 1 1\nL2 2 2\n');
   await page.waitForTimeout(700);
   const url = `${env.url}#${await page.evaluate(() => import('./share.js').then((m) => m.encodeState({ v: 1, mode: 'fit', readings: '1 0 0\n', references: '1 0 0\n' })))}`;
+  // Same document, new fragment: opened on `hashchange` (after the whole module, which
+  // checks links, has been fetched).
   await page.goto(url);
-  await page.waitForSelector('body[data-ready="true"]');
+  await page.waitForFunction(() => document.querySelector('#link-status').textContent.startsWith('Loaded from the link'));
   assert.equal(await page.inputValue('#in-references'), '1 0 0\n');
   await page.reload();
   await page.waitForSelector('body[data-ready="true"]');

@@ -47,18 +47,20 @@ test('the shipped wasm modules carry no name or producers section', () => {
 
 test('the first module has the fit-mode entries only; the whole module has all', () => {
   const exported = (f) => [...fs.readFileSync(path.join(WWW, f), 'utf8').matchAll(/^export function (\w+)/gm)].map((m) => m[1]).sort();
-  assert.deepEqual(exported('pkg-core/inclinocal.js'), ['calibrateText', 'checkState', 'example', 'version']);
+  assert.deepEqual(exported('pkg-core/inclinocal.js'), ['calibrateText', 'example', 'version']);
   assert.deepEqual(exported('pkg/inclinocal.js'), ['calibrate', 'calibrateText', 'checkState', 'correct', 'datasetFromText', 'example', 'simulate', 'verify', 'verifyText', 'version']);
 });
 
 test('shipped sizes stay within the regression guard', () => {
   const firstWasm = gz('pkg-core/inclinocal_bg.wasm');
   const wholeWasm = gz('pkg/inclinocal_bg.wasm');
-  // The first view: index.html and every file its <link>/<script> elements load.
+  // The first view: index.html, every file its <link>/<script> elements load, and the
+  // wasm boot.js fetches on a fresh visit (site.test.mjs checks in Chromium that a fresh
+  // visit fetches exactly these).
   const html = fs.readFileSync(path.join(WWW, 'index.html'), 'utf8');
   const loaded = [...html.matchAll(/<(?:link|script)\b[^>]*\b(?:href|src)="([^"]+)"/g)].map((m) => m[1]);
-  assert.deepEqual([...loaded].sort(), ['app.js', 'boot.js', 'icon.svg', 'pkg-core/inclinocal_bg.wasm', 'style.css']);
-  const firstView = ['index.html', ...loaded].reduce((sum, f) => sum + gz(f), 0);
+  assert.deepEqual([...loaded].sort(), ['app.js', 'boot.js', 'icon.svg', 'style.css']);
+  const firstView = ['index.html', ...loaded, 'pkg-core/inclinocal_bg.wasm'].reduce((sum, f) => sum + gz(f), 0);
   assert.ok(firstWasm <= 105_000, `first wasm module ${firstWasm} B gzipped`);
   assert.ok(wholeWasm <= 119_000, `whole wasm module ${wholeWasm} B gzipped`);
   // The first module is the whole one less verify, apply, the generator and the
