@@ -51,3 +51,9 @@ pub mod text;
 
 #[cfg(target_arch = "wasm32")]
 pub mod wasm;
+
+/// The wasm's allocator: talc instead of std's dlmalloc (measured: 2.8 KB smaller and no
+/// slower; README, "Size and speed"). Single-threaded wasm, so the lock is a no-op.
+#[cfg(target_arch = "wasm32")]
+#[global_allocator]
+static ALLOCATOR: talc::TalckWasm = unsafe { talc::TalckWasm::new_global() };

@@ -4,7 +4,7 @@
 use inclinocal::dataset::Dataset;
 use inclinocal::geometry::{
     attitude_from_matrix, matrix_from_attitude, rot_z, smallest_eigenvector_for_tests,
-    three_point_frame, Attitude,
+    symmetric_eigenvalues, three_point_frame, Attitude,
 };
 use inclinocal::report::calibrate;
 use inclinocal::synth::{generate, SynthParams};
@@ -76,6 +76,28 @@ proptest! {
         let ours = smallest_eigenvector_for_tests(&s).unwrap();
         let theirs = eig.eigenvectors.column(idx[0]).into_owned();
         prop_assert!(ours.dot(&theirs).abs() > 1.0 - 1e-6, "{} vs {}", ours, theirs);
+    }
+
+    /// Against nalgebra's iterative solver, on symmetric matrices `Rᵀ·diag(λ)·R` with
+    /// eigenvalues spread over twelve orders of magnitude (as M4's `JᵀJ` test needs,
+    /// which compares the smallest with 1e-12 of the largest), some repeated or negative.
+    #[test]
+    fn closed_form_symmetric_eigenvalues_match_nalgebra(
+        roll in -3.0..3.0f64, pitch in -1.5..1.5f64, az in -3.0..3.0f64,
+        l in proptest::array::uniform3(prop_oneof![-1.0..1.0f64, 1e-14..1e-10f64, Just(0.5)]),
+        scale in prop_oneof![Just(1.0), Just(1e-6), Just(1e8)],
+    ) {
+        let r = matrix_from_attitude(&Attitude { roll_rad: roll, pitch_rad: pitch, azimuth_rad: az });
+        let s = r.transpose() * Matrix3::from_diagonal(&Vector3::from(l)) * r * scale;
+        let s = (s + s.transpose()) * 0.5;
+        let ours = symmetric_eigenvalues(&s).unwrap();
+        let mut theirs: Vec<f64> = s.symmetric_eigen().eigenvalues.iter().copied().collect();
+        theirs.sort_by(f64::total_cmp);
+        let spread = theirs[2].abs().max(theirs[0].abs());
+        for k in 0..3 {
+            prop_assert!((ours[k] - theirs[k]).abs() <= 1e-14 * spread, "{:?} vs {:?}", ours, theirs);
+        }
+        prop_assert!(ours[0] <= ours[1] && ours[1] <= ours[2]);
     }
 
     #[test]

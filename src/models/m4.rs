@@ -1,5 +1,5 @@
 //! M4, mounting rotation: `u_q = Q·u_s`, Q the rotation minimising Σ‖u_q − Q·u_s‖²
-//! (Wahba's problem, closed form by SVD of `B = Σ u_q·u_sᵀ`), decomposed as
+//! (Wahba's problem: the polar factor, or by SVD, of `B = Σ u_q·u_sᵀ`), decomposed as
 //! `Q = Ry(δβ)·Rx(δα)·Rz(ψ)`. A reading is corrected exactly: `u_s = Qᵀ·u_q`.
 //!
 //! Leave-one-out refits downdate B (`B − u_q,i·u_s,iᵀ`) and solve again: one 3×3 SVD per
@@ -120,24 +120,23 @@ fn rodrigues(w: &Vector3<f64>) -> Matrix3<f64> {
     Matrix3::identity() + k * a + k * k * b
 }
 
+/// Wahba's solution `U·diag(1, 1, det U·det V)·Vᵀ` from the singular vectors of the two
+/// largest singular values (`V` from the eigenvectors of `BᵀB`, `uₖ = B·vₖ/σₖ`; the third
+/// pair are their cross products, which makes the product a rotation). `None` when the
+/// second singular value is below 1e-7 of the first (B of rank below 2 within what
+/// `BᵀB` resolves): then no rotation is determined.
 fn wahba_svd(b: &Matrix3<f64>) -> Option<Matrix3<f64>> {
-    let svd = b.svd(true, true);
-    let (u, v_t) = (svd.u?, svd.v_t?);
-    let s = svd.singular_values;
-    let (mut imin, mut smin, smax) = (0, f64::INFINITY, s.max());
-    for (i, v) in s.iter().enumerate() {
-        if *v < smin {
-            smin = *v;
-            imin = i;
-        }
-    }
-    let middle = s.sum() - smin - smax;
-    if smax.is_nan() || smax <= 0.0 || middle < 1e-12 * smax {
+    let ([_, s2_sq, s1_sq], v) = crate::geometry::symmetric_eigen(&(b.transpose() * b))?;
+    let (s1, s2) = (s1_sq.max(0.0).sqrt(), s2_sq.max(0.0).sqrt());
+    if s1.is_nan() || s1 <= 0.0 || s2 < 1e-7 * s1 {
         return None;
     }
-    let mut d = Vector3::new(1.0, 1.0, 1.0);
-    d[imin] = (u.determinant() * v_t.determinant()).signum();
-    Some(u * Matrix3::from_diagonal(&d) * v_t)
+    let (v1, v2) = (v.column(2).into_owned(), v.column(1).into_owned());
+    let u1 = (b * v1).normalize();
+    let u2 = b * v2;
+    let u2 = (u2 - u1 * u1.dot(&u2)).normalize();
+    let v2 = (v2 - v1 * v1.dot(&v2)).normalize();
+    Some(u1 * v1.transpose() + u2 * v2.transpose() + u1.cross(&u2) * v1.cross(&v2).transpose())
 }
 
 fn parameters_of(q: &Matrix3<f64>) -> Option<Coefficients> {
@@ -210,8 +209,7 @@ pub(super) fn fit(obs: &[Obs]) -> Result<ModelFit, String> {
     let jtj = normal_matrix(&p, obs);
     let mut notes = Vec::new();
     let cov = jtj.try_inverse().filter(|_| {
-        let e = jtj.symmetric_eigen().eigenvalues;
-        e.min() > 1e-12 * e.max()
+        crate::geometry::symmetric_eigenvalues(&jtj).is_some_and(|[lo, _, hi]| lo > 1e-12 * hi)
     });
     if cov.is_none() {
         notes.push(
@@ -273,5 +271,44 @@ mod tests {
             let (r, s) = (refine_rotation(&p, &bi).unwrap(), wahba_svd(&bi).unwrap());
             assert!((r - s).norm() < 1e-12, "{}", (r - s).norm());
         }
+    }
+
+    /// The SVD solution against nalgebra's SVD (`U·diag(1, 1, d)·Vᵀ`, `d = det U·det V`):
+    /// near-rotations, reflections (det B < 0, where the polar factor is refused), B of
+    /// rank 2 (two poses), and B of rank 1, which has no solution.
+    #[test]
+    fn svd_solution_matches_nalgebra() {
+        let reference = |b: &Matrix3<f64>| {
+            let svd = b.svd(true, true);
+            let (u, v_t) = (svd.u.unwrap(), svd.v_t.unwrap());
+            let imin = svd.singular_values.imin();
+            let mut d = Vector3::new(1.0, 1.0, 1.0);
+            d[imin] = (u.determinant() * v_t.determinant()).signum();
+            u * Matrix3::from_diagonal(&d) * v_t
+        };
+        let mut rng = crate::synth::Rng::new(9);
+        for case in 0..400 {
+            let q = rot_y(rng.normal() * 0.05) * rot_x(rng.normal() * 0.05) * rot_z(rng.normal());
+            let poses = if case % 4 == 0 { 2 } else { 8 };
+            let mut b = Matrix3::zeros();
+            for _ in 0..poses {
+                let u = crate::geometry::up_from_roll_pitch(rng.normal() * 0.2, rng.normal() * 0.2);
+                let noise = Vector3::new(rng.normal(), rng.normal(), rng.normal()) * 1e-3;
+                b += (q * u + noise) * u.transpose();
+            }
+            if case % 4 == 1 {
+                b *= Matrix3::from_diagonal(&Vector3::new(1.0, 1.0, -1.0));
+            }
+            let ours = wahba_svd(&b).unwrap();
+            assert!(
+                (ours - reference(&b)).norm() < 1e-9,
+                "case {case}: {}",
+                (ours - reference(&b)).norm()
+            );
+            assert!((ours.determinant() - 1.0).abs() < 1e-12);
+        }
+        let u = Vector3::new(0.1, -0.2, 1.0);
+        assert!(wahba_svd(&(u * u.transpose())).is_none());
+        assert!(wahba_svd(&Matrix3::zeros()).is_none());
     }
 }
