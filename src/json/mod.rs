@@ -35,6 +35,7 @@ macro_rules! json_names {
 mod files_out;
 mod read;
 mod tape;
+mod tape_in;
 pub mod types_in;
 mod types_out;
 mod value;
@@ -42,6 +43,7 @@ mod write;
 
 pub use read::{from_str, one_of, FromJson, Obj};
 pub use tape::Tape;
+pub use tape_in::from_tape;
 pub use types_in::dataset_lenient;
 pub use value::{parse, Value, MAX_DEPTH};
 pub use write::{number_text, to_string, to_tape, Members, ToJson, Writer};

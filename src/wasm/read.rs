@@ -1,6 +1,6 @@
-//! Reading JS values into the core's types (as a JSON tree read straight from the JS
-//! value, then the core's own readers, `crate::json`), and writing results back (one
-//! tape, rebuilt by `tape.js`). Malformed input becomes `Problem`s naming the pose or field;
+//! Reading JS values into the core's types (as a JSON tree passed as a tape, then the
+//! core's own readers, `crate::json`), and writing results back (a tape too, rebuilt by
+//! `tape.js`). Malformed input becomes `Problem`s naming the pose or field;
 //! nothing here throws on user data.
 
 use crate::input::TextInput;
@@ -19,6 +19,14 @@ extern "C" {
         key_text: &str,
         key_lens: &[u32],
     ) -> Result<JsValue, JsValue>;
+    #[wasm_bindgen(js_name = encodeTape)]
+    fn encode_tape(value: &JsValue, max_depth: u32) -> Option<String>;
+    #[wasm_bindgen(js_name = tapeError)]
+    fn tape_error() -> String;
+    #[wasm_bindgen(js_name = tapeInts)]
+    fn tape_ints() -> Vec<u32>;
+    #[wasm_bindgen(js_name = tapeNums)]
+    fn tape_nums() -> Vec<f64>;
 }
 
 /// Results go out as a tape (`crate::json::Tape`) that `tape.js` turns into the same
@@ -38,77 +46,21 @@ pub(super) fn to_js_with(value: &dyn ToJson, columns: bool) -> Result<JsValue, J
         .map_err(|_| JsError::new("result tape could not be decoded"))
 }
 
-/// The JS value as the JSON tree `JSON.parse(JSON.stringify(v))` would give, read
-/// directly from the JS value (no JSON text: the wasm needs no JSON parser, and large
-/// strings are copied once). As with `JSON.stringify`: `undefined` and `null` are `Null`,
-/// non-finite numbers are `null`, members whose value is `undefined`, a function or a
-/// symbol are left out (`null` in arrays), a `toJSON` method is used; a BigInt, a
-/// function at the top, or nesting deeper than [`json::MAX_DEPTH`] (a cycle) are an
-/// `Err` naming the argument.
+/// The JS value as the JSON tree `JSON.parse(JSON.stringify(v))` would give, passed as an
+/// input tape (`encodeTape` in `tape.js`, read by [`json::from_tape`]): one crossing
+/// for an argument of any size, no JSON text, and no JSON parser in the wasm. As with
+/// `JSON.stringify`, `undefined` and `null` are `Null`; a BigInt, a function or symbol
+/// at the top, or nesting deeper than [`json::MAX_DEPTH`] (a cycle) are an `Err` naming
+/// the argument.
 pub(super) fn to_value(v: &JsValue, what: &str) -> Result<Value, Problem> {
     if is_absent(v) {
         return Ok(Value::Null);
     }
-    js_value(v, 0)
-        .and_then(|x| x.ok_or("not a JSON value"))
-        .map_err(|e| Problem::new(format!("{what} cannot be read as JSON ({e})")).input(what))
-}
-
-/// `None` for what `JSON.stringify` leaves out (`undefined`, functions, symbols).
-fn js_value(v: &JsValue, depth: usize) -> Result<Option<Value>, &'static str> {
-    if depth > json::MAX_DEPTH {
-        return Err("nested too deeply, or a cycle");
-    }
-    if v.is_null() {
-        return Ok(Some(Value::Null));
-    }
-    if let Some(b) = v.as_bool() {
-        return Ok(Some(Value::Bool(b)));
-    }
-    if let Some(x) = v.as_f64() {
-        return Ok(Some(if x.is_finite() {
-            Value::Num(x)
-        } else {
-            Value::Null
-        }));
-    }
-    if let Some(s) = v.as_string() {
-        return Ok(Some(Value::Str(s)));
-    }
-    if v.is_bigint() {
-        return Err("a BigInt");
-    }
-    if !v.is_object() {
-        // undefined, a function, a symbol.
-        return Ok(None);
-    }
-    let to_json =
-        js_sys::Reflect::get(v, &JsValue::from_str("toJSON")).unwrap_or(JsValue::UNDEFINED);
-    if let Some(f) = to_json.dyn_ref::<js_sys::Function>() {
-        let inner = f.call0(v).map_err(|_| "its toJSON method threw")?;
-        return if inner.is_object() && inner == *v {
-            Err("a toJSON method that returns its own object")
-        } else {
-            js_value(&inner, depth + 1)
-        };
-    }
-    if js_sys::Array::is_array(v) {
-        let items = js_sys::Array::from(v);
-        let mut out = Vec::with_capacity(items.length() as usize);
-        for i in 0..items.length() {
-            out.push(js_value(&items.get(i), depth + 1)?.unwrap_or(Value::Null));
-        }
-        return Ok(Some(Value::Arr(out)));
-    }
-    let keys = js_sys::Object::keys(v.unchecked_ref::<js_sys::Object>());
-    let mut members = Vec::with_capacity(keys.length() as usize);
-    for key in keys.iter() {
-        let member = js_sys::Reflect::get(v, &key).map_err(|_| "a member that cannot be read")?;
-        if let (Some(k), Some(x)) = (key.as_string(), js_value(&member, depth + 1)?) {
-            members.push((k, x));
-        }
-    }
-    Ok(Some(Value::Obj(members)))
+    let read = || -> Result<Value, String> {
+        let text = encode_tape(v, json::MAX_DEPTH as u32).ok_or_else(tape_error)?;
+        json::from_tape(&tape_ints(), &tape_nums(), &text)
+    };
+    read().map_err(|e| Problem::new(format!("{what} cannot be read as JSON ({e})")).input(what))
 }
 
 /// `input.layout === "columns"`.
@@ -160,12 +112,12 @@ pub(super) fn text_input_from_js(input: &JsValue, problems: &mut Vec<Problem>) -
     }
     let opts = get("options");
     if !is_absent(&opts) {
-        match to_value(&opts, "options")
-            .map_err(|p| p.message)
-            .and_then(|v| crate::input::TextOptions::from_json(&v))
-        {
+        match to_value(&opts, "options").and_then(|v| {
+            crate::input::TextOptions::from_json(&v)
+                .map_err(|e| Problem::new(format!("options: {e}")).input("options"))
+        }) {
             Ok(o) => text.options = o,
-            Err(e) => problems.push(Problem::new(format!("options: {e}")).input("options")),
+            Err(p) => problems.push(p),
         }
     }
     text

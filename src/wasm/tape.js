@@ -1,4 +1,5 @@
-// Rebuilds a value written by the core as a tape (src/json/write.rs, `Tape`): the same
+// Values cross the boundary as tapes, both ways. Results: decodeTape rebuilds a value
+// written by the core as a tape (src/json/write.rs, `Tape`): the same
 // JS value JSON.parse would give for the core's JSON text, without printing or parsing
 // numbers. Only on request (`layout: "columns"`): number columns become Float64Arrays,
 // and a long list of records (ROWS, the report's poses) becomes a list whose items are
@@ -144,4 +145,87 @@ function lazyRows(length, build) {
       return this.slice();
     },
   };
+}
+
+// Arguments: encodeTape writes a JS value as the core's input tape (src/json/tape_in.rs)
+// with JSON.stringify's rules: toJSON used, boxed primitives unwrapped, non-finite
+// numbers null, undefined, functions and symbols left out of objects (null in arrays);
+// a BigInt, or nesting deeper than maxDepth (a cycle), is refused. The text is returned
+// (undefined when refused, or when a toJSON method or getter threw: then tapeError says
+// why); the two number arrays are fetched next by tapeInts and tapeNums. Never throws.
+let inInts = [];
+let inNums = [];
+let inError = '';
+
+export function encodeTape(root, maxDepth) {
+  try {
+    return encode(root, maxDepth);
+  } catch (e) {
+    inError = 'an exception';
+    try {
+      if (typeof e?.message === 'string') inError = e.message;
+    } catch {
+      // (a message that cannot be read)
+    }
+    return undefined;
+  }
+}
+
+export function tapeError() {
+  return inError;
+}
+
+function encode(root, maxDepth) {
+  const ints = [];
+  const nums = [];
+  const texts = [];
+  // False for what JSON.stringify leaves out.
+  const put = (value, depth) => {
+    let v = value;
+    if (v !== null && (typeof v === 'object' || typeof v === 'bigint') && typeof v.toJSON === 'function') v = v.toJSON();
+    if (v instanceof Number) v = Number(v);
+    else if (v instanceof String) v = String(v);
+    else if (v instanceof Boolean) v = v.valueOf();
+    switch (typeof v) {
+      case 'string': ints.push(STRING, v.length); texts.push(v); return true;
+      case 'number': if (Number.isFinite(v)) { ints.push(NUMBER); nums.push(v); } else ints.push(NULL); return true;
+      case 'boolean': ints.push(v ? TRUE : FALSE); return true;
+      case 'bigint': throw new TypeError('a BigInt');
+      case 'object': break;
+      default: return false;
+    }
+    if (v === null) { ints.push(NULL); return true; }
+    if (depth > maxDepth) throw new TypeError('nested too deeply, or a cycle');
+    if (Array.isArray(v)) {
+      ints.push(ARRAY, v.length);
+      for (let k = 0; k < v.length; k += 1) if (!put(v[k], depth + 1)) ints.push(NULL);
+      return true;
+    }
+    ints.push(OBJECT, 0);
+    const countAt = ints.length - 1;
+    for (const key of Object.keys(v)) {
+      const marks = [ints.length, nums.length, texts.length];
+      ints.push(key.length);
+      texts.push(key);
+      if (put(v[key], depth + 1)) ints[countAt] += 1;
+      else [ints.length, nums.length, texts.length] = marks;
+    }
+    return true;
+  };
+  if (!put(root, 0)) throw new TypeError('not a JSON value');
+  inInts = ints;
+  inNums = nums;
+  return texts.join('');
+}
+
+export function tapeInts() {
+  const a = new Uint32Array(inInts);
+  inInts = [];
+  return a;
+}
+
+export function tapeNums() {
+  const a = new Float64Array(inNums);
+  inNums = [];
+  return a;
 }

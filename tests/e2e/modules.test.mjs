@@ -137,6 +137,48 @@ test('both modules give the same report for angle tables; the first refuses refl
   await context.close();
 });
 
+test('arguments are read with JSON.stringify\'s rules, and what it refuses is a problem, never an exception', async () => {
+  const { page, context, errors } = await openPage(env.browser, env.url);
+  const out = await page.evaluate(async () => {
+    const core = await import('./pkg-core/inclinocal.js');
+    await core.default({ module_or_path: new URL('pkg-core/inclinocal_bg.wasm', document.baseURI) });
+    const ex = core.example('paper-table2');
+    const run = (options) => JSON.stringify(core.calibrateText({ readings: ex.readings, references: ex.references, options }));
+    // Members JSON.stringify leaves out or changes: toJSON (a Date, an own method),
+    // boxed primitives, NaN and Infinity (null: the default), undefined, functions and
+    // symbols (left out), holes and undefined in arrays (null; in a member the core
+    // ignores), non-ASCII and lone-surrogate strings.
+    const odd = {
+      tolerance_deg: new Number(0.05), inclinometer_sigma_deg: NaN, reference_sigma_deg: Infinity,
+      survey: { toJSON: () => ({ angle_sigma_arcsec: 1 }) }, reading_unit: new String('deg'),
+      excluded: ['3', new String('5')], frame: undefined, f: () => 1, s: Symbol('x'), [Symbol('k')]: 1,
+      extra: [undefined, () => 1, , new Date(0), 'π𝛼\ud800', Infinity, { toJSON: () => undefined }],
+    };
+    const cyclic = { excluded: [] };
+    cyclic.self = cyclic;
+    const bad = [{ tolerance_deg: 1n }, cyclic, { get tolerance_deg() { throw new Error('getter'); } }, { toJSON() { throw null; } }];
+    return {
+      same: run(odd) === run(JSON.parse(JSON.stringify(odd))),
+      problems: JSON.parse(run(odd)).problems,
+      tolerance: JSON.parse(run(odd)).report.tolerance_deg,
+      unused: JSON.parse(run(odd)).report.poses.filter((p) => !p.used).map((p) => p.id),
+      refused: bad.map((o) => JSON.parse(run(o)).problems.map((p) => p.message).join('; ')),
+      stillWorks: JSON.parse(run({})).report.models.length,
+    };
+  });
+  assert.equal(out.same, true);
+  assert.deepEqual(out.problems, []);
+  assert.equal(out.tolerance, 0.05);
+  assert.deepEqual(out.unused, ['3', '5']);
+  assert.deepEqual(out.refused.map((m) => /^options cannot be read as JSON/.test(m)), [true, true, true, true], out.refused.join(' | '));
+  assert.match(out.refused[0], /BigInt/);
+  assert.match(out.refused[1], /nested too deeply, or a cycle/);
+  assert.match(out.refused[2], /getter/);
+  assert.equal(out.stillWorks, 5);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
 test('a returning visit (autosaved work) and a link start with the whole module alone', async () => {
   const { page, context, errors } = await openPage(env.browser, env.url, { context: { serviceWorkers: 'block' } });
   await page.fill('#in-references', 'A 1 2\nB 2 3\nC 0 1\n');
