@@ -4,7 +4,8 @@
 //                     with the glue of the first wasm module, pkg-core)
 //   www/app-zh.js     zh.js: the Chinese texts, fetched when that language is chosen
 //   www/app-whole.js  pkg/inclinocal.js: the glue of the whole module, fetched when the
-//                     verify or apply mode is first used
+//                     page first needs that module (see www/engine.js)
+//   www/app-extras.js extras.js: links and exports, fetched when first used
 // The dynamic imports of zh.js and pkg/inclinocal.js in the sources are pointed at the
 // bundled files. The modules stay as they are in www/ (they are the source); app*.js are
 // generated. `bundle(root, entry, options)` is also used by scripts/single.mjs.
@@ -15,7 +16,7 @@ import esbuild from '../tests/e2e/node_modules/esbuild/lib/main.js';
 const here = path.dirname(fileURLToPath(import.meta.url));
 
 /** What a dynamic import of a lazily loaded source becomes in the bundle. */
-export const LAZY = { './zh.js': './app-zh.js', './pkg/inclinocal.js': './app-whole.js' };
+export const LAZY = { './zh.js': './app-zh.js', './pkg/inclinocal.js': './app-whole.js', './extras.js': './app-extras.js' };
 
 /** esbuild's minified bundle of `root`/`entry`; `more` are further esbuild options. */
 export function bundle(root, entry, more) {
@@ -37,7 +38,7 @@ export function bundle(root, entry, more) {
 const lazyApart = {
   name: 'lazy-apart',
   setup(build) {
-    build.onResolve({ filter: /^\.\/(zh|pkg\/inclinocal)\.js$/ }, (args) => (args.kind === 'dynamic-import'
+    build.onResolve({ filter: /^\.\/(zh|pkg\/inclinocal|extras)\.js$/ }, (args) => (args.kind === 'dynamic-import'
       ? { path: LAZY[args.path], external: true }
       : undefined));
   },
@@ -45,7 +46,7 @@ const lazyApart = {
 
 if (process.argv[1] === fileURLToPath(import.meta.url)) {
   const root = path.resolve(process.argv[2] ?? path.join(here, '../www'));
-  const jobs = [['main.js', 'app.js', [lazyApart]], ['zh.js', 'app-zh.js', []], ['pkg/inclinocal.js', 'app-whole.js', []]];
+  const jobs = [['main.js', 'app.js', [lazyApart]], ['zh.js', 'app-zh.js', []], ['pkg/inclinocal.js', 'app-whole.js', []], ['extras.js', 'app-extras.js', []]];
   const lines = [];
   for (const [entry, out, plugins] of jobs) {
     const result = await bundle(root, entry, { outfile: path.join(root, out), plugins });

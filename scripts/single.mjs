@@ -11,7 +11,8 @@ const root = path.resolve(process.argv[2] ?? 'www');
 const out = path.resolve(process.argv[3] ?? path.join(root, 'inclinocal-offline.html'));
 
 // The page's modules bundled as for app.js, but in one piece: the Chinese texts and the
-// whole wasm module's glue, which the site loads from app-zh.js and app-whole.js when
+// whole wasm module's glue, and links and exports, which the site loads from app-zh.js,
+// app-whole.js and app-extras.js when
 // asked for, are inlined (a file:// page cannot fetch them). The file carries only the
 // whole module's wasm, used for everything (see www/engine.js).
 const built = await bundle(root, 'main.js', { write: false, outfile: path.join(root, 'app-single.js') });

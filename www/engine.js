@@ -2,8 +2,15 @@
 // first view needs (fit mode on angle tables, the paper's example); and pkg, the whole
 // JS API (reflector points, verify, apply, link and autosave checks, the simulator and
 // its example as well), loaded when one of those is first used, or at start when the
-// page opens a link or restores autosaved work (see boot.js). The single-file copy
-// carries only the whole module and uses it for both.
+// page opens a link or restores autosaved work (their checks are in it, and such work
+// usually holds reflector points). The single-file copy carries only the whole module and
+// uses it for both.
+//
+// boot.js, a small script of its own in index.html, starts fetching and compiling the
+// module the page starts with while the page is still being parsed and laid out. It is
+// imported here too (bundled into app.js): whichever copy runs first starts the
+// compilation (`??=`), the other reuses it, so the module is fetched and compiled once;
+// a failed start (null) makes startCore load the module itself.
 import './boot.js';
 import initCore, { calibrateText, example } from './pkg-core/inclinocal.js';
 

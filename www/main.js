@@ -2,14 +2,15 @@
 import { startCore, firstApi, wholeApi, loadWhole } from './engine.js';
 import { compute, renderReport, flushPlots } from './compute.js';
 import { readState, applyState, readInstruments, fillUnitSelects, currentMode } from './state.js';
-import { encodeState, decodeState } from './share.js';
 import { wireFiles, wireTextFile } from './files.js';
-import { download, residualCsv, coefficientJson } from './exports.js';
 import { save, saved, pushUndo, popUndo, canUndo, wireFlush, seedUndoFromPreviousVisit } from './autosave.js';
 import { useLang, rememberedLang, t, msg } from './i18n.js';
 import { simulatorParams, runSimulator, renderTruth } from './simulator.js';
 
 const $ = (id) => document.getElementById(id);
+
+/** Links and exports (extras.js), fetched when first used. */
+const extras = () => import('./extras.js');
 
 const app = {
   excluded: new Set(),
@@ -128,7 +129,7 @@ async function loadExample(name, initial = false) {
 
 async function copyLink() {
   try {
-    const fragment = await encodeState(readState(app));
+    const fragment = await (await extras()).encodeState(readState(app));
     history.replaceState(null, '', `#${fragment}`);
     const url = location.href;
     let copied = true;
@@ -145,7 +146,7 @@ async function openLink(fragment) {
   let state;
   let api;
   try {
-    const obj = await decodeState(fragment);
+    const obj = await (await extras()).decodeState(fragment);
     // The checks are in the whole module (loaded at start when the page opened with a
     // link; fetched here for a link pasted into an open page).
     api = await loadWhole();
@@ -213,9 +214,10 @@ function wire() {
     await chooseLang($('lang').value);
     refresh();
   });
-  $('coef-from-fit').addEventListener('click', () => {
+  $('coef-from-fit').addEventListener('click', async () => {
     const m = app.lastFit?.models.find((x) => x.id === app.model && x.ok) ?? app.lastFit?.models.find((x) => x.id === app.lastFit.recommended);
     if (!m) return;
+    const { coefficientJson } = await extras();
     $('in-coefficients').value = coefficientJson(app.lastFit, m.id, readInstruments());
     $('coef-status').textContent = `${t('coef_loaded')}: ${m.id}`;
     schedule();
@@ -225,11 +227,13 @@ function wire() {
     $('coef-status').textContent = `${t('coef_loaded')}: ${name}`;
     schedule();
   });
-  $('export-json').addEventListener('click', () => {
+  $('export-json').addEventListener('click', async () => {
+    const { coefficientJson, download } = await extras();
     const json = coefficientJson(app.last, app.model, readInstruments());
     if (json) download(`coefficients-${app.model}.json`, 'application/json', json);
   });
-  $('export-csv').addEventListener('click', () => {
+  $('export-csv').addEventListener('click', async () => {
+    const { residualCsv, download } = await extras();
     if (app.last) download(`residuals-${app.model}.csv`, 'text/csv', residualCsv(app.last, app.model));
   });
   $('print').addEventListener('click', () => {

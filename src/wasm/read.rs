@@ -8,6 +8,16 @@ use crate::json::{self, FromJson, ToJson, Value};
 use crate::problem::Problem;
 use wasm_bindgen::prelude::*;
 
+// The two JS built-ins the readers use, declared here (js-sys, for two functions, adds
+// its closure support to the module).
+#[wasm_bindgen]
+extern "C" {
+    #[wasm_bindgen(js_namespace = Reflect, js_name = get, catch)]
+    fn reflect_get(target: &JsValue, key: &JsValue) -> Result<JsValue, JsValue>;
+    #[wasm_bindgen(js_namespace = Array, js_name = isArray)]
+    fn is_array(value: &JsValue) -> bool;
+}
+
 #[wasm_bindgen(module = "/src/wasm/tape.js")]
 extern "C" {
     #[wasm_bindgen(js_name = decodeTape, catch)]
@@ -65,7 +75,7 @@ pub(super) fn to_value(v: &JsValue, what: &str) -> Result<Value, Problem> {
 
 /// `input.layout === "columns"`.
 pub(super) fn wants_columns(input: &JsValue) -> bool {
-    js_sys::Reflect::get(input, &JsValue::from_str("layout"))
+    reflect_get(input, &JsValue::from_str("layout"))
         .ok()
         .and_then(|v| v.as_string())
         .is_some_and(|s| s == "columns")
@@ -77,7 +87,7 @@ pub(super) fn is_absent(v: &JsValue) -> bool {
 
 pub(super) fn text_input_from_js(input: &JsValue, problems: &mut Vec<Problem>) -> TextInput {
     let mut text = TextInput::default();
-    if !input.is_object() || js_sys::Array::is_array(input) {
+    if !input.is_object() || is_array(input) {
         problems.push(Problem::new(
             "input must be an object { points, readings, references, options }",
         ));
@@ -85,9 +95,7 @@ pub(super) fn text_input_from_js(input: &JsValue, problems: &mut Vec<Problem>) -
     }
     // The texts are read as strings directly (they can be megabytes); only the small
     // options object goes through JSON.
-    let get = |key: &str| {
-        js_sys::Reflect::get(input, &JsValue::from_str(key)).unwrap_or(JsValue::UNDEFINED)
-    };
+    let get = |key: &str| reflect_get(input, &JsValue::from_str(key)).unwrap_or(JsValue::UNDEFINED);
     for (k, (key, slot)) in [
         ("points", &mut text.points),
         ("readings", &mut text.readings),
