@@ -7,9 +7,13 @@
 //                     page first needs that module (see www/engine.js)
 //   www/app-extras.js extras.js: links and exports, fetched when first used
 // The dynamic imports of zh.js and pkg/inclinocal.js in the sources are pointed at the
-// bundled files. The modules stay as they are in www/ (they are the source); app*.js are
+// bundled files. boot.js is also inlined into index.html (its own script element, allowed
+// by its hash in the page's CSP), so that the wasm fetch starts while the page is parsed:
+// `inlineBoot` brings index.html's copy and hash up to date when boot.js has changed. The modules stay as they are in www/ (they are the source); app*.js are
 // generated. `bundle(root, entry, options)` is also used by scripts/single.mjs.
 import path from 'node:path';
+import fs from 'node:fs';
+import crypto from 'node:crypto';
 import { fileURLToPath } from 'node:url';
 import esbuild from '../tests/e2e/node_modules/esbuild/lib/main.js';
 
@@ -44,6 +48,18 @@ const lazyApart = {
   },
 };
 
+/** index.html with boot.js's text `source`, minified, as its inline boot script and that
+ * script's hash in its CSP. */
+export function inlineBoot(html, source) {
+  const boot = esbuild.transformSync(source, { minify: true, target: 'es2022' }).code.trim();
+  const script = /<script id="boot">[\s\S]*?<\/script>/;
+  const csp = /'sha256-[A-Za-z0-9+/=]+'/;
+  if (!script.test(html) || !csp.test(html)) throw new Error('index.html: no <script id="boot"> or no script hash in its CSP');
+  if (/<\/script/i.test(boot)) throw new Error('boot.js contains "</script": it cannot be inlined');
+  const hash = crypto.createHash('sha256').update(boot).digest('base64');
+  return html.replace(script, () => `<script id="boot">${boot}</script>`).replace(csp, `'sha256-${hash}'`);
+}
+
 if (process.argv[1] === fileURLToPath(import.meta.url)) {
   const root = path.resolve(process.argv[2] ?? path.join(here, '../www'));
   const jobs = [['main.js', 'app.js', [lazyApart]], ['zh.js', 'app-zh.js', []], ['pkg/inclinocal.js', 'app-whole.js', []], ['extras.js', 'app-extras.js', []]];
@@ -55,6 +71,13 @@ if (process.argv[1] === fileURLToPath(import.meta.url)) {
     const lazy = o.imports.filter((i) => i.kind === 'dynamic-import').map((i) => i.path);
     if (o.imports.some((i) => i.kind !== 'dynamic-import')) throw new Error(`${out} imports statically: ${JSON.stringify(o.imports)}`);
     if (out === 'app.js' && lazy.sort().join() !== Object.values(LAZY).sort().join()) throw new Error(`app.js: lazy imports ${lazy.join(', ')}`);
+  }
+  const indexPath = path.join(root, 'index.html');
+  const html = fs.readFileSync(indexPath, 'utf8');
+  const synced = inlineBoot(html, fs.readFileSync(path.join(root, 'boot.js'), 'utf8'));
+  if (synced !== html) {
+    fs.writeFileSync(indexPath, synced);
+    lines.push('index.html: inline boot.js and its CSP hash updated');
   }
   console.log(`wrote ${lines.join('; ')}`);
 }

@@ -34,7 +34,7 @@ html = html
   .replace('<link rel="icon" href="icon.svg" type="image/svg+xml">', `<link rel="icon" href="${icon}" type="image/svg+xml">`)
   .replace('<link rel="stylesheet" href="style.css">', () => `<style>${css}</style>`)
   .replace(/<link rel="(?:modulepreload|preload)"[^>]*>\n/g, '')
-  .replace('<script src="boot.js" async></script>\n', '')
+  .replace(/<script id="boot">[\s\S]*?<\/script>\n/, '')
   .replace('<script type="module" src="app.js"></script>', () => `<script type="module">${script}</script>`);
 fs.writeFileSync(out, html);
 console.log(`wrote ${path.relative(process.cwd(), out)} (${html.length} bytes)`);

@@ -1,11 +1,11 @@
 // Service worker: keeps the page usable without network after the first visit.
 // Network first (always fresh online), falling back to the versioned cache offline.
-const VERSION = 'inclinocal-v7';
+const VERSION = 'inclinocal-v8';
 // app.js is the page's modules bundled (scripts/bundle.mjs) with the first wasm module's
 // glue; app-zh.js (the Chinese texts) and app-whole.js with pkg/ (the whole module, for
 // reflector points, verify, apply, links and autosaved work) and app-extras.js (links,
 // exports) are cached too, so that they work offline without a visit first.
-const FILES = ['./', './index.html', './style.css', './boot.js', './app.js', './icon.svg', './pkg-core/inclinocal_bg.wasm',
+const FILES = ['./', './index.html', './style.css', './app.js', './icon.svg', './pkg-core/inclinocal_bg.wasm',
   './app-zh.js', './app-whole.js', './pkg/inclinocal_bg.wasm', './app-extras.js'];
 
 self.addEventListener('install', (event) => {

@@ -1,6 +1,6 @@
 // The two wasm modules in Chromium: what a fresh visit fetches (the first module only),
 // when the page switches to the whole one (reflector points, verify, links, autosaved
-// work), that both give the same report where both can, and the boot.js races.
+// work), that both give the same report where both can, and the early start of the wasm.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { setup, teardown, openPage } from './helpers.mjs';
@@ -10,7 +10,7 @@ before(async () => { env = await setup(); });
 after(async () => { await teardown(env); });
 
 /** The files a fresh visit loads besides the page (sizes.test.mjs counts these). */
-const FIRST_VIEW = ['/app.js', '/boot.js', '/icon.svg', '/pkg-core/inclinocal_bg.wasm', '/style.css'];
+const FIRST_VIEW = ['/app.js', '/icon.svg', '/pkg-core/inclinocal_bg.wasm', '/style.css'];
 
 const wasmFetched = (page) => page.evaluate(() => performance.getEntriesByType('resource')
   .map((e) => new URL(e.name).pathname).filter((p) => p.endsWith('.wasm')));
@@ -50,35 +50,30 @@ test('the first view loads only the first wasm module; verify fetches the whole 
   await context.close();
 });
 
-test('the first wasm module is fetched once even when boot.js runs after the page module', async () => {
-  // boot.js held back until the page module has started the compilation itself.
-  const holdBoot = (page) => page.route('**/boot.js', async (route) => {
-    await new Promise((r) => setTimeout(r, 400));
-    await route.continue();
+test('the first wasm module is fetched and compiled once (the inline boot script starts it, the page reuses it)', async () => {
+  const { page, context, errors } = await openPage(env.browser, env.url, { context: { serviceWorkers: 'block' } });
+  const fetches = await page.evaluate(() => performance.getEntriesByType('resource').filter((e) => e.name.endsWith('.wasm')).map((e) => new URL(e.name).pathname));
+  assert.deepEqual(fetches, ['/pkg-core/inclinocal_bg.wasm']);
+  assert.equal(await page.evaluate(() => globalThis.INCLINOCAL_BOOT.dir), 'pkg-core');
+  assert.match(await page.textContent('[data-param="M2-k1"]'), /^1\.005962/);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('the page loads the wasm itself when the early start failed (wasm sent with a wrong type)', async () => {
+  let served = 0;
+  const wrongTypeOnce = (page) => page.route('**/pkg-core/inclinocal_bg.wasm', async (route) => {
+    served += 1;
+    const response = await route.fetch();
+    await route.fulfill({ response, headers: { ...response.headers(), 'content-type': served === 1 ? 'text/plain' : 'application/wasm' } });
   });
-  const { page, context, errors } = await openPage(env.browser, env.url, { context: { serviceWorkers: 'block' }, beforeGoto: holdBoot });
-  await page.waitForFunction(() => performance.getEntriesByType('resource').some((e) => e.name.endsWith('/boot.js')));
-  await page.waitForTimeout(200);
-  const wasm = await page.evaluate(() => performance.getEntriesByType('resource').filter((e) => e.name.endsWith('/pkg-core/inclinocal_bg.wasm')).length);
-  assert.equal(wasm, 1);
+  const { page, context, pageErrors } = await openPage(env.browser, env.url, { context: { serviceWorkers: 'block' }, beforeGoto: wrongTypeOnce });
   assert.match(await page.textContent('[data-param="M2-k1"]'), /^1\.005962/);
-  assert.deepEqual(errors, []);
+  // The streaming compile refused the first response; the page fetched the module again.
+  assert.equal(served, 2);
+  assert.deepEqual(pageErrors, []);
   await context.close();
 });
-
-test('the page loads the wasm itself when boot.js did not compile it (blocked script)', async () => {
-  let wasm;
-  const blockBoot = async (page) => {
-    await page.route('**/boot.js', (route) => route.abort());
-    wasm = page.waitForRequest((r) => r.url().endsWith('/pkg-core/inclinocal_bg.wasm'));
-  };
-  const { page, context, pageErrors: errors } = await openPage(env.browser, env.url, { beforeGoto: blockBoot });
-  await wasm;
-  assert.match(await page.textContent('[data-param="M2-k1"]'), /^1\.005962/);
-  assert.deepEqual(errors, []);
-  await context.close();
-});
-
 
 test('reflector points switch the page to the whole module, which reads them', async () => {
   const { page, context, errors } = await openPage(env.browser, env.url, { context: { serviceWorkers: 'block' } });

@@ -7,7 +7,9 @@ import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import path from 'node:path';
 import zlib from 'node:zlib';
+import crypto from 'node:crypto';
 import { WWW } from './helpers.mjs';
+import { inlineBoot } from '../../scripts/bundle.mjs';
 
 const gz = (f) => zlib.gzipSync(fs.readFileSync(path.join(WWW, f)), { level: 9 }).length;
 
@@ -55,11 +57,11 @@ test('shipped sizes stay within the regression guard', () => {
   const firstWasm = gz('pkg-core/inclinocal_bg.wasm');
   const wholeWasm = gz('pkg/inclinocal_bg.wasm');
   // The first view: index.html, every file its <link>/<script> elements load, and the
-  // wasm boot.js fetches on a fresh visit (site.test.mjs checks in Chromium that a fresh
-  // visit fetches exactly these).
+  // wasm its inline boot script fetches on a fresh visit (modules.test.mjs checks in
+  // Chromium that a fresh visit fetches exactly these).
   const html = fs.readFileSync(path.join(WWW, 'index.html'), 'utf8');
   const loaded = [...html.matchAll(/<(?:link|script)\b[^>]*\b(?:href|src)="([^"]+)"/g)].map((m) => m[1]);
-  assert.deepEqual([...loaded].sort(), ['app.js', 'boot.js', 'icon.svg', 'style.css']);
+  assert.deepEqual([...loaded].sort(), ['app.js', 'icon.svg', 'style.css']);
   const firstView = ['index.html', ...loaded, 'pkg-core/inclinocal_bg.wasm'].reduce((sum, f) => sum + gz(f), 0);
   assert.ok(firstWasm <= 105_000, `first wasm module ${firstWasm} B gzipped`);
   assert.ok(wholeWasm <= 119_000, `whole wasm module ${wholeWasm} B gzipped`);
@@ -67,4 +69,13 @@ test('shipped sizes stay within the regression guard', () => {
   // data-set-object entries.
   assert.ok(firstWasm < wholeWasm - 5_000, `${firstWasm} vs ${wholeWasm}`);
   assert.ok(firstView <= 129_000, `first view ${firstView} B gzipped`);
+});
+
+test('index.html carries boot.js inline, allowed by its hash in the CSP', () => {
+  const html = fs.readFileSync(path.join(WWW, 'index.html'), 'utf8');
+  assert.equal(inlineBoot(html, fs.readFileSync(path.join(WWW, 'boot.js'), 'utf8')), html, 'run node scripts/bundle.mjs');
+  const inline = html.match(/<script id="boot">([\s\S]*?)<\/script>/)[1];
+  const hash = crypto.createHash('sha256').update(inline).digest('base64');
+  assert.ok(html.includes(`script-src 'self' 'sha256-${hash}'`));
+  assert.match(inline, /pkg-core\/inclinocal_bg\.wasm|inclinocal_bg\.wasm/);
 });
