@@ -292,12 +292,17 @@ async function main() {
     }
   }
   performance.mark('report-ready');
+  // The frame showing the report is produced right after this frame callback (its style,
+  // layout and paint): a task queued from the callback runs once that is done. Offline
+  // support is set up then, not in the report's way.
+  requestAnimationFrame(() => setTimeout(() => {
+    performance.mark('report-painted');
+    if ('serviceWorker' in navigator && location.protocol.startsWith('http')) {
+      navigator.serviceWorker.register('sw.js').catch(() => { /* offline support is optional */ });
+    }
+  }, 0));
   // The first recomputation ran cold (code not yet compiled): it says nothing about edits.
   previousRefreshMs = 0;
-  // Offline support is set up once the report is on screen, not in its way.
-  if ('serviceWorker' in navigator && location.protocol.startsWith('http')) {
-    setTimeout(() => navigator.serviceWorker.register('sw.js').catch(() => { /* offline support is optional */ }), 0);
-  }
 }
 
 main();

@@ -47,13 +47,15 @@ for (const n of [10, 1000, 100000]) {
 const env = await setup();
 try {
   const colds = [];
-  for (let i = 0; i < 9; i += 1) {
+  const painted = [];
+  for (let i = 0; i < 15; i += 1) {
     const context = await env.browser.newContext();
     const page = await context.newPage();
     await page.goto(env.url);
     await page.waitForSelector('body[data-ready="true"]');
-    await page.waitForFunction(() => performance.getEntriesByName('report-ready').length > 0);
+    await page.waitForFunction(() => performance.getEntriesByName('report-painted').length > 0);
     colds.push(await page.evaluate(() => performance.getEntriesByName('report-ready')[0].startTime));
+    painted.push(await page.evaluate(() => performance.getEntriesByName('report-painted')[0].startTime));
     if (i === 0) {
       // The benchmark's build of the module (www/bench-pkg), initialised here.
       await page.evaluate(() => import('./bench-pkg/inclinocal.js').then(async (m) => { await m.default(); m.benchCalibrate(1000, 20); m.benchCalibrate(10, 2000); }));
@@ -146,7 +148,11 @@ try {
     await context.close();
   }
   colds.sort((a, b) => a - b);
-  out({ layer: 'cold-load', poses: 10, median_ms: colds[colds.length >> 1], min_ms: colds[0], runs: colds.length });
+  painted.sort((a, b) => a - b);
+  // From navigation start: the report in the page ('report-ready'), and the frame showing
+  // it produced ('report-painted': its style, layout and paint done, see www/main.js).
+  out({ layer: 'cold-load (report ready)', poses: 10, median_ms: colds[colds.length >> 1], min_ms: colds[0], runs: colds.length });
+  out({ layer: 'cold-load (report painted)', poses: 10, median_ms: painted[painted.length >> 1], min_ms: painted[0], runs: painted.length });
 } finally {
   await teardown(env);
 }
