@@ -50,6 +50,7 @@ let lastRefreshChars = 0;
 const textChars = () => $('in-points').value.length + $('in-readings').value.length + $('in-references').value.length;
 
 function refresh() {
+  if (!firstApi()) return;
   performance.mark('refresh-start');
   showMode();
   compute(app);
@@ -275,12 +276,16 @@ async function runSimulation() {
 }
 
 async function main() {
-  await startCore();
+  // The page is set up while the wasm is still being fetched and compiled; edits made
+  // meanwhile are computed once it is there (refresh waits for it).
+  const started = startCore();
   if (globalThis.INCLINOCAL_SINGLE) $('offline-copy').hidden = true;
   fillUnitSelects();
-  await chooseLang(rememberedLang() ?? (navigator.language?.startsWith('zh') ? 'zh-CN' : 'en'));
+  const lang = chooseLang(rememberedLang() ?? (navigator.language?.startsWith('zh') ? 'zh-CN' : 'en'));
   wire();
   seedUndoFromPreviousVisit();
+  await started;
+  await lang;
   const linkTried = location.hash.length > 1;
   const fromLink = linkTried && await openLink(location.hash.slice(1));
   if (!fromLink) {

@@ -151,7 +151,8 @@ pub fn dataset_and_preview(input: &TextInput) -> (Dataset, Vec<Problem>, Preview
     let references = first_per_pose(reference_rows, INPUT_REFERENCES, &mut problems);
 
     let mut poses = Poses::default();
-    for pp in &pts.poses {
+    // (Without the `points` feature there are none: the filter lets the compiler see it.)
+    for pp in pts.poses.iter().filter(|_| cfg!(feature = "points")) {
         let g = poses.entry(&pp.pose);
         g.has_points = true;
         g.reflectors = pp.reflectors();
