@@ -1,7 +1,8 @@
 // Shipped sizes (issue 6 allows asserting sizes, never timings): the release wasm has no
-// name or producers section, and the gzipped sizes stay within a regression guard a few
-// per cent above what they are now. The issue's budgets (60 KB wasm, 100 KB first view)
-// are not met; the README's "Size and speed" says where the bytes are.
+// name or producers section, the first view stays within its budget (100 KB gzipped),
+// and the wasm modules within a regression guard a few per cent above what they are now
+// (the 60 KB wasm budget is not met; the README's "Size and speed" says where the bytes
+// are).
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
@@ -53,7 +54,7 @@ test('the first module has the fit-mode entries only; the whole module has all',
   assert.deepEqual(exported('pkg/inclinocal.js'), ['calibrate', 'calibrateText', 'checkState', 'correct', 'datasetFromText', 'example', 'simulate', 'verify', 'verifyText', 'version']);
 });
 
-test('shipped sizes stay within the regression guard', () => {
+test('the first view stays within its budget; the wasm modules within the regression guard', () => {
   const firstWasm = gz('pkg-core/inclinocal_bg.wasm');
   const wholeWasm = gz('pkg/inclinocal_bg.wasm');
   // The first view: index.html, every file its <link>/<script> elements load, and the
@@ -63,12 +64,12 @@ test('shipped sizes stay within the regression guard', () => {
   const loaded = [...html.matchAll(/<(?:link|script)\b[^>]*\b(?:href|src)="([^"]+)"/g)].map((m) => m[1]);
   assert.deepEqual([...loaded].sort(), ['app.js', 'icon.svg', 'style.css']);
   const firstView = ['index.html', ...loaded, 'pkg-core/inclinocal_bg.wasm'].reduce((sum, f) => sum + gz(f), 0);
-  assert.ok(firstWasm <= 105_000, `first wasm module ${firstWasm} B gzipped`);
-  assert.ok(wholeWasm <= 119_000, `whole wasm module ${wholeWasm} B gzipped`);
-  // The first module is the whole one less verify, apply, the generator and the
-  // data-set-object entries.
-  assert.ok(firstWasm < wholeWasm - 5_000, `${firstWasm} vs ${wholeWasm}`);
-  assert.ok(firstView <= 129_000, `first view ${firstView} B gzipped`);
+  assert.ok(firstWasm <= 76_500, `first wasm module ${firstWasm} B gzipped`);
+  assert.ok(wholeWasm <= 111_500, `whole wasm module ${wholeWasm} B gzipped`);
+  // The first module is the whole one less reflector points, verify, apply, the link
+  // checks, the generator and the data-set-object entries.
+  assert.ok(firstWasm < wholeWasm - 25_000, `${firstWasm} vs ${wholeWasm}`);
+  assert.ok(firstView <= 100_000, `first view ${firstView} B gzipped (budget: 100 KB)`);
 });
 
 test('index.html carries boot.js inline, allowed by its hash in the CSP', () => {
