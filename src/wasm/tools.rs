@@ -123,20 +123,25 @@ pub fn correct(
         }
     };
     if let Some(text) = readings.as_string() {
-        let opts: CorrectOptions = if is_absent(&options) {
+        // Malformed options are a problem, and the defaults are used (as in calibrateText).
+        let mut read = Vec::new();
+        let opts = if is_absent(&options) {
             CorrectOptions::default()
         } else {
-            to_value(&options, "options")
-                .ok()
-                .and_then(|v| CorrectOptions::from_json(&v).ok())
-                .unwrap_or_default()
+            match to_value(&options, "options").and_then(|v| {
+                CorrectOptions::from_json(&v)
+                    .map_err(|e| Problem::new(format!("options: {e}")).input("options"))
+            }) {
+                Ok(o) => o,
+                Err(p) => {
+                    read.push(p);
+                    CorrectOptions::default()
+                }
+            }
         };
-        return to_js(&correct_text(
-            &set,
-            &text,
-            opts.reading_kind,
-            opts.reading_unit,
-        ));
+        let mut out = correct_text(&set, &text, opts.reading_kind, opts.reading_unit);
+        out.problems = read_first(read, out.problems);
+        return to_js(&out);
     }
     let mut problems = Vec::new();
     let mut list = Vec::new();
