@@ -6,6 +6,7 @@ import { readOptions, currentMode } from './state.js';
 import { el } from './dom.js';
 import { poseColumns } from './pairs.js';
 import { t } from './i18n.js';
+import { textOf } from './texts.js';
 
 const $ = (id) => document.getElementById(id);
 
@@ -21,9 +22,9 @@ function coefficientsFromText() {
 
 function textInput(app) {
   return {
-    points: $('in-points').value,
-    readings: $('in-readings').value,
-    references: $('in-references').value,
+    points: textOf('in-points'),
+    readings: textOf('in-readings'),
+    references: textOf('in-references'),
     options: readOptions(app.excluded),
   };
 }
@@ -109,7 +110,7 @@ export function compute(app) {
   performance.mark('compute-start');
   let out;
   // Reflector points, verify and apply are in the whole module.
-  const needsWhole = mode !== 'fit' || $('in-points').value.trim() !== '';
+  const needsWhole = mode !== 'fit' || textOf('in-points').trim() !== '';
   const whole = needsWhole ? wholeApi() : null;
   if (needsWhole && !whole) {
     // Fetched once, then this runs again.

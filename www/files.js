@@ -1,5 +1,7 @@
 // CSV/TXT/GSI files into the text areas: file picker and drag-and-drop. Files are read
-// locally; nothing is uploaded.
+// locally; nothing is uploaded. A large file is kept out of its text box (texts.js).
+
+import { setText } from './texts.js';
 
 const MAX_FILE_BYTES = 20 * 1024 * 1024;
 
@@ -16,7 +18,7 @@ async function readInto(file, textarea, onError) {
       try { text = new TextDecoder(enc, { fatal: true }).decode(buf); break; } catch { /* next */ }
     }
   }
-  textarea.value = text;
+  setText(textarea.id, text, file.name);
   textarea.dispatchEvent(new Event('input', { bubbles: true }));
 }
 

@@ -6,6 +6,7 @@ import { wireFiles, wireTextFile } from './files.js';
 import { save, saved, pushUndo, popUndo, canUndo, wireFlush, seedUndoFromPreviousVisit } from './autosave.js';
 import { useLang, rememberedLang, t, msg } from './i18n.js';
 import { simulatorParams, runSimulator, renderTruth } from './simulator.js';
+import { textOf, TEXT_IDS, wireLargePaste, describeAside } from './texts.js';
 
 const $ = (id) => document.getElementById(id);
 
@@ -47,7 +48,7 @@ let lastRefreshMs = 0;
 let previousRefreshMs = 0;
 let lastRefreshChars = 0;
 
-const textChars = () => $('in-points').value.length + $('in-readings').value.length + $('in-references').value.length;
+const textChars = () => TEXT_IDS.reduce((n, id) => n + textOf(id).length, 0);
 
 function refresh() {
   if (!firstApi()) return;
@@ -174,6 +175,7 @@ async function openLink(fragment) {
 async function chooseLang(value) {
   app.lang = await useLang(value);
   $('lang').value = app.lang;
+  describeAside();
 }
 
 /** Autosaved work, checked (the page started with the whole module when there was some). */
@@ -243,6 +245,7 @@ function wire() {
   });
   addEventListener('hashchange', () => { if (location.hash.length > 1) openLink(location.hash.slice(1)); });
   wireFiles((m) => status(m, false));
+  wireLargePaste();
   wireFlush();
   // Plots waiting for their frame are drawn before any printing (button or browser menu).
   addEventListener('beforeprint', flushPlots);

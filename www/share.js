@@ -47,7 +47,10 @@ async function pipe(bytes, stream, cap) {
 export async function encodeState(state) {
   const json = new TextEncoder().encode(JSON.stringify(state));
   const packed = await pipe(json, new CompressionStream('deflate-raw'), Infinity);
-  return LINK_PREFIX + toBase64Url(packed);
+  const fragment = LINK_PREFIX + toBase64Url(packed);
+  // What decodeState would refuse is not made.
+  if (fragment.length > MAX_LINK_CHARS) throw new Error(`the data is too large for a link (${fragment.length} characters; at most ${MAX_LINK_CHARS})`);
+  return fragment;
 }
 
 /** Fragment text (without '#') → plain object; throws an Error with a user message. */

@@ -2,6 +2,9 @@
 // link's payload and the autosave (see share.js, autosave.js); Rust checks it
 // (checkState) before it is applied.
 
+import { textOf, setText } from './texts.js';
+import { t } from './i18n.js';
+
 const $ = (id) => document.getElementById(id);
 
 export const UNITS = [
@@ -61,9 +64,9 @@ export function readState(app) {
   return {
     v: 1,
     mode: currentMode(),
-    points: $('in-points').value,
-    readings: $('in-readings').value,
-    references: $('in-references').value,
+    points: textOf('in-points'),
+    readings: textOf('in-readings'),
+    references: textOf('in-references'),
     options: readOptions(app.excluded),
     model: app.model,
     model_chosen: app.modelChosen,
@@ -83,9 +86,9 @@ function setSelect(id, value) {
 
 /** Writes a (checked) state into the form and the app. */
 export function applyState(app, s) {
-  $('in-points').value = s.points ?? '';
-  $('in-readings').value = s.readings ?? '';
-  $('in-references').value = s.references ?? '';
+  setText('in-points', s.points ?? '', t('large_text_saved'));
+  setText('in-readings', s.readings ?? '', t('large_text_saved'));
+  setText('in-references', s.references ?? '', t('large_text_saved'));
   const o = s.options ?? {};
   for (const [k, id] of Object.entries(SELECTS)) if (o[k] !== undefined) setSelect(id, o[k]);
   setSelect('opt-reflectors', o.reflectors ?? 4);

@@ -4,6 +4,8 @@
 export { translateMessage } from './messages.zh.js';
 
 export const ZH = {
+  large_text_mchars: '百万字符', large_text_lines: '行', large_text_pasted: '粘贴的文本', large_text_saved: '保存的文本',
+  large_text_kept: '未放入此框（太大，无法在此显示），按原样使用；“清空输入”、示例或另一个文件可替换它',
   title: '倾斜仪安装误差标定', language: '语言',
   subtitle: '顶管导向双相机标靶中的双轴倾斜仪，依据全站仪反射片测量进行标定。所有计算都在本页面内完成，不向任何地方发送数据。',
   mode_fit: '标定（拟合）', mode_verify: '验证系数', mode_apply: '应用系数', copy_link: '复制链接', undo: '撤销', clear: '清空输入',
