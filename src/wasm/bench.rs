@@ -25,9 +25,21 @@ json_fields!(BenchResult {
     min_ms
 });
 
+/// Reports timed together per sample: one report of 100 poses or fewer takes ~15 µs,
+/// within the jitter of the timer and of the machine, so such samples time 50 in a row
+/// (per report: the sample / 50). The native harness does the same.
+fn batch_of(poses: usize) -> usize {
+    if poses <= 100 {
+        50
+    } else {
+        1
+    }
+}
+
 /// `benchCalibrate(poses, runs) -> { poses, runs, median_ms, min_ms }`: times the whole
 /// report (all models, leave-one-out, flags) inside wasm on the generator's data, for
-/// the benchmark command (`--features bench` only). Not used by the page.
+/// the benchmark command (`--features bench` only): `runs` samples, per report. Not
+/// used by the page.
 #[wasm_bindgen(js_name = benchCalibrate)]
 pub fn bench_calibrate(poses: usize, runs: usize) -> Result<JsValue, JsError> {
     let data = generate(&SynthParams {
@@ -36,14 +48,17 @@ pub fn bench_calibrate(poses: usize, runs: usize) -> Result<JsValue, JsError> {
     })
     .map_err(|e| JsError::new(&e))?;
     let ds = data.dataset();
+    let batch = batch_of(ds.poses.len());
     let mut times = Vec::with_capacity(runs.max(1));
     for _ in 0..runs.max(1) {
         let t0 = performance_now();
-        let report = crate::report::calibrate(&ds);
-        times.push(performance_now() - t0);
-        if report.poses.len() != ds.poses.len() {
-            return Err(JsError::new("benchmark report lost poses"));
+        for _ in 0..batch {
+            let report = crate::report::calibrate(&ds);
+            if report.poses.len() != ds.poses.len() {
+                return Err(JsError::new("benchmark report lost poses"));
+            }
         }
+        times.push((performance_now() - t0) / batch as f64);
     }
     times.sort_by(f64::total_cmp);
     to_js(&BenchResult {

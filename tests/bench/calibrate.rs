@@ -30,15 +30,19 @@ fn main() {
         .unwrap_or_else(|| vec![10, 1_000, 100_000]);
     for n in sizes {
         let ds = dataset(n);
-        // Warm up, then repeat until ~1 s or at least 5 runs.
+        // Warm up, then repeat until ~1 s or at least 5 samples. As in the wasm harness
+        // (src/wasm/bench.rs), a sample of 100 poses or fewer times 50 reports in a row.
+        let batch = if n <= 100 { 50 } else { 1 };
         let _ = calibrate(&ds);
         let mut times = Vec::new();
         let start = Instant::now();
         while times.len() < 5 || (start.elapsed().as_secs_f64() < 1.0 && times.len() < 2000) {
             let t = Instant::now();
-            let r = calibrate(&ds);
-            times.push(t.elapsed().as_secs_f64() * 1000.0);
-            assert_eq!(r.poses.len(), n);
+            for _ in 0..batch {
+                let r = calibrate(&ds);
+                assert_eq!(r.poses.len(), n);
+            }
+            times.push(t.elapsed().as_secs_f64() * 1000.0 / batch as f64);
         }
         println!(
             "{{\"layer\":\"native\",\"poses\":{n},\"median_ms\":{:.4},\"runs\":{}}}",

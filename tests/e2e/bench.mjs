@@ -7,7 +7,7 @@ import { performance } from 'node:perf_hooks';
 import { setup, teardown, WWW } from './helpers.mjs';
 
 const SIZES = [10, 1000, 100000];
-const RUNS = { 10: 2000, 1000: 30, 100000: 9 };
+const RUNS = { 10: 400, 1000: 30, 100000: 9 };
 const out = (o) => console.log(JSON.stringify(o));
 
 // --- node ---
@@ -18,10 +18,14 @@ pkg.initSync({ module: fs.readFileSync(path.join(WWW, 'pkg/inclinocal_bg.wasm'))
 const benchPkg = await import(path.join(WWW, 'bench-pkg/inclinocal.js'));
 benchPkg.initSync({ module: fs.readFileSync(path.join(WWW, 'bench-pkg/inclinocal_bg.wasm')) });
 // Warm-up: V8 first runs wasm in its baseline tier and optimises hot functions later;
-// the budgets compare steady-state speed, so every size is measured after this (the
-// 10-pose runs too: 2,000 of them right after the 1,000-pose warm-up still tiered up).
-benchPkg.benchCalibrate(1000, 20);
-benchPkg.benchCalibrate(10, 2000);
+// the budgets compare steady-state speed, so each size is measured once two rounds in a
+// row agree within 5 % (at most 12 rounds; the 10-pose path keeps tiering up long after
+// the 1,000-pose one: in Chromium its first rounds took 24 µs per report, later 14–16).
+const STEADY = `(run) => { let last = Infinity; for (let k = 0; k < 12; k += 1) { const m = run(); if (Math.abs(m - last) <= 0.05 * last) return k + 1; last = m; } return 12; }`;
+// eslint-disable-next-line no-eval
+const steady = eval(STEADY);
+steady(() => benchPkg.benchCalibrate(1000, 20).median_ms);
+steady(() => benchPkg.benchCalibrate(10, 400).median_ms);
 for (const n of SIZES) {
   const r = benchPkg.benchCalibrate(n, RUNS[n]);
   out({ layer: 'wasm-node', poses: n, median_ms: r.median_ms, min_ms: r.min_ms, runs: r.runs });
@@ -58,7 +62,15 @@ try {
     painted.push(await page.evaluate(() => performance.getEntriesByName('report-painted')[0].startTime));
     if (i === 0) {
       // The benchmark's build of the module (www/bench-pkg), initialised here.
-      await page.evaluate(() => import('./bench-pkg/inclinocal.js').then(async (m) => { await m.default(); m.benchCalibrate(1000, 20); m.benchCalibrate(10, 2000); }));
+      // (An expression text: evaluated by the DevTools protocol, so the page's CSP, which
+      // has no 'unsafe-eval', does not apply to it.)
+      await page.evaluate(`(async () => {
+        const m = await import('./bench-pkg/inclinocal.js');
+        await m.default();
+        const steady = ${STEADY};
+        steady(() => m.benchCalibrate(1000, 20).median_ms);
+        steady(() => m.benchCalibrate(10, 400).median_ms);
+      })()`);
       for (const n of SIZES) {
         const r = await page.evaluate(([k, runs]) => import('./bench-pkg/inclinocal.js').then((m) => m.benchCalibrate(k, runs)), [n, RUNS[n]]);
         out({ layer: 'wasm-chromium', poses: n, median_ms: r.median_ms, min_ms: r.min_ms, runs: r.runs });
