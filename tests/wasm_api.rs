@@ -2,34 +2,13 @@
 //! and bad data answered with problems while the next good call still works.
 #![cfg(target_arch = "wasm32")]
 
-use inclinocal::wasm::{
-    calibrate, calibrate_text, correct, dataset_from_text_js, example, simulate,
-};
+use inclinocal::wasm::{calibrate, calibrate_text, dataset_from_text_js, example, simulate};
 use js_sys::{Array, Reflect, JSON};
 use wasm_bindgen::JsValue;
 use wasm_bindgen_test::*;
 
-fn get(v: &JsValue, path: &str) -> JsValue {
-    path.split('.')
-        .fold(v.clone(), |acc, key| match key.parse::<u32>() {
-            Ok(i) if Array::is_array(&acc) => Array::from(&acc).get(i),
-            _ => Reflect::get(&acc, &JsValue::from_str(key)).unwrap_or(JsValue::UNDEFINED),
-        })
-}
-
-fn num(v: &JsValue, path: &str) -> f64 {
-    get(v, path)
-        .as_f64()
-        .unwrap_or_else(|| panic!("{path} is not a number"))
-}
-
-fn len(v: &JsValue, path: &str) -> u32 {
-    Array::from(&get(v, path)).length()
-}
-
-fn js(json: &str) -> JsValue {
-    JSON::parse(json).expect("test JSON")
-}
+mod js_helpers;
+use js_helpers::{get, js, len, num};
 
 /// A three-pose data set: pose A from reflectors at α = β = 0 (a, b, c in the E–H plane,
 /// facing north), poses B and C from reference angles; readings = reference + (0.1°, −0.2°).
@@ -196,37 +175,6 @@ fn examples_and_simulator_answer() {
     let bad = simulate(js(r#"{ "poses": 0 }"#)).unwrap();
     assert!(get(&bad, "data").is_null());
     assert_eq!(len(&bad, "problems"), 1);
-}
-
-/// Correcting a pasted text: malformed options are a problem (the defaults are used),
-/// not silently replaced; good options are applied (gon: 100 gon = 90°).
-#[wasm_bindgen_test]
-fn correct_reports_malformed_options() {
-    let set = js(
-        r#"{ "format": "inclinocal-coefficients", "version": 1, "model": "M0",
-        "parameters": { "b1": 0.5, "b2": -0.25 } }"#,
-    );
-    let ok = correct(
-        set.clone(),
-        JsValue::from_str("P1 1 2\n"),
-        js(r#"{ "reading_unit": "gon" }"#),
-    )
-    .unwrap();
-    assert_eq!(len(&ok, "problems"), 0, "{:?}", JSON::stringify(&ok));
-    assert!((num(&ok, "corrected.0.roll_deg") - (0.9 + 0.5)).abs() < 1e-12);
-    let bad = correct(
-        set,
-        JsValue::from_str("P1 1 2\n"),
-        js(r#"{ "reading_unit": "gonn" }"#),
-    )
-    .unwrap();
-    assert_eq!(len(&bad, "problems"), 1);
-    let m = get(&bad, "problems.0.message").as_string().unwrap();
-    assert!(
-        m.starts_with("options: reading_unit: unknown value \"gonn\""),
-        "{m}"
-    );
-    assert!((num(&bad, "corrected.0.roll_deg") - (1.0 + 0.5)).abs() < 1e-12);
 }
 
 /// The bad-input matrix through the JS API: each answer carries a problem, never a
