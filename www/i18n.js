@@ -10,6 +10,7 @@ const EN_DYNAMIC = {
   plot_roll: 'α roll', plot_pitch: 'β pitch', plot_fit_title: 'reading vs reference', plot_residuals: 'residual per pose', plot_pose: 'pose', download_svg: 'Download SVG',
   sim_about_x: 'about target X', sim_about_y: 'about target Y', sim_about_z: 'heading, about the vertical', sim_from_k: 'implied by K', sim_scale_row: 'scale error (k − 1),',
   sim_parameter: 'parameter', sim_true: 'true', sim_recovered: 'recovered', sim_from: 'from',
+  extras_failed: 'Links and exports could not be loaded (offline, and never cached?)',
   large_text_mchars: 'million characters', large_text_lines: 'lines', large_text_pasted: 'pasted text', large_text_saved: 'saved text',
   large_text_kept: 'kept out of this box (too large to show here) and used as it is; Clear inputs, an example or another file replaces it',
   input_points: 'points', input_readings: 'readings', input_references: 'references', input_options: 'options', input_dataset: 'dataset', input_coefficients: 'coefficients', input_link: 'link', input_simulator: 'simulator',

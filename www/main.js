@@ -10,8 +10,16 @@ import { textOf, TEXT_IDS, wireLargePaste, describeAside } from './texts.js';
 
 const $ = (id) => document.getElementById(id);
 
-/** Links and exports (extras.js), fetched when first used. */
-const extras = () => import('./extras.js');
+/** Links and exports (extras.js), fetched when first used; null, and said so, when it
+ * cannot be (offline before it was ever cached). */
+async function extras() {
+  try {
+    return await import('./extras.js');
+  } catch (e) {
+    status(`${t('extras_failed')}: ${e.message}`, false);
+    return null;
+  }
+}
 
 const app = {
   excluded: new Set(),
@@ -131,7 +139,9 @@ async function loadExample(name, initial = false) {
 
 async function copyLink() {
   try {
-    const fragment = await (await extras()).encodeState(readState(app));
+    const x = await extras();
+    if (!x) return;
+    const fragment = await x.encodeState(readState(app));
     history.replaceState(null, '', `#${fragment}`);
     const url = location.href;
     let copied = true;
@@ -148,7 +158,9 @@ async function openLink(fragment) {
   let state;
   let api;
   try {
-    const obj = await (await extras()).decodeState(fragment);
+    const x = await extras();
+    if (!x) return false;
+    const obj = await x.decodeState(fragment);
     // The checks are in the whole module (loaded at start when the page opened with a
     // link; fetched here for a link pasted into an open page).
     api = await loadWhole();
@@ -220,8 +232,9 @@ function wire() {
   $('coef-from-fit').addEventListener('click', async () => {
     const m = app.lastFit?.models.find((x) => x.id === app.model && x.ok) ?? app.lastFit?.models.find((x) => x.id === app.lastFit.recommended);
     if (!m) return;
-    const { coefficientJson } = await extras();
-    $('in-coefficients').value = coefficientJson(app.lastFit, m.id, readInstruments());
+    const x = await extras();
+    if (!x) return;
+    $('in-coefficients').value = x.coefficientJson(app.lastFit, m.id, readInstruments());
     $('coef-status').textContent = `${t('coef_loaded')}: ${m.id}`;
     schedule();
   });
@@ -231,13 +244,13 @@ function wire() {
     schedule();
   });
   $('export-json').addEventListener('click', async () => {
-    const { coefficientJson, download } = await extras();
-    const json = coefficientJson(app.last, app.model, readInstruments());
-    if (json) download(`coefficients-${app.model}.json`, 'application/json', json);
+    const x = await extras();
+    const json = x?.coefficientJson(app.last, app.model, readInstruments());
+    if (json) x.download(`coefficients-${app.model}.json`, 'application/json', json);
   });
   $('export-csv').addEventListener('click', async () => {
-    const { residualCsv, download } = await extras();
-    if (app.last) download(`residuals-${app.model}.csv`, 'text/csv', residualCsv(app.last, app.model));
+    const x = await extras();
+    if (x && app.last) x.download(`residuals-${app.model}.csv`, 'text/csv', x.residualCsv(app.last, app.model));
   });
   $('print').addEventListener('click', () => {
     $('print-date').textContent = new Date().toISOString().slice(0, 16).replace('T', ' ');

@@ -94,7 +94,7 @@ pub(super) fn text_input_from_js(input: &JsValue, problems: &mut Vec<Problem>) -
         return text;
     }
     // The texts are read as strings directly (they can be megabytes); only the small
-    // options object goes through JSON.
+    // options object goes through the tape.
     let get = |key: &str| reflect_get(input, &JsValue::from_str(key)).unwrap_or(JsValue::UNDEFINED);
     for (k, (key, slot)) in [
         ("points", &mut text.points),

@@ -29,7 +29,9 @@ test('the first view loads only the first wasm module; verify fetches the whole 
   const { page, context, pageErrors: errors } = await openPage(env.browser, env.url, { context: { serviceWorkers: 'block' } });
   const fetched = () => page.evaluate(() => performance.getEntriesByType('resource').map((e) => new URL(e.name).pathname));
   // Exactly the files the size test counts as the first view (the page itself is the
-  // navigation, not a resource entry).
+  // navigation, not a resource entry; the icon is fetched last, sometimes after the
+  // report is ready).
+  await page.waitForFunction(() => performance.getEntriesByType('resource').some((e) => e.name.endsWith('/icon.svg')));
   const first = await fetched();
   assert.deepEqual([...new Set(first)].sort(), FIRST_VIEW, first.join(' '));
   // The whole module cannot be fetched (as offline before it was ever cached): the page
@@ -171,6 +173,22 @@ test('arguments are read with JSON.stringify\'s rules, and what it refuses is a 
   assert.match(out.refused[2], /getter/);
   assert.equal(out.stillWorks, 5);
   assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('links and exports come in their own bundle, fetched when first used; a failed fetch is said', async () => {
+  const { page, context, pageErrors } = await openPage(env.browser, env.url, { context: { serviceWorkers: 'block' } });
+  const scripts = () => page.evaluate(() => performance.getEntriesByType('resource').map((e) => new URL(e.name).pathname).filter((p) => p.endsWith('.js')));
+  assert.ok(!(await scripts()).includes('/app-extras.js'));
+  await context.route('**/app-extras.js', (route) => route.abort());
+  await page.click('#copy-link');
+  await page.waitForFunction(() => document.querySelector('#link-status').textContent.startsWith('Links and exports could not be loaded'));
+  assert.equal(await page.evaluate(() => location.hash), '');
+  await context.unroute('**/app-extras.js');
+  await page.click('#copy-link');
+  await page.waitForFunction(() => location.hash.startsWith('#v1.'));
+  assert.ok((await scripts()).includes('/app-extras.js'));
+  assert.deepEqual(pageErrors, []);
   await context.close();
 });
 
