@@ -68,6 +68,7 @@ pub struct CoefficientSet {
     pub instruments: Instruments,
 }
 
+#[cfg_attr(ship, optimize(size))]
 fn need(v: Option<f64>, name: &str) -> Result<f64, String> {
     match v {
         Some(x) if x.is_finite() => Ok(x),
@@ -78,6 +79,7 @@ fn need(v: Option<f64>, name: &str) -> Result<f64, String> {
 
 impl CoefficientSet {
     /// The coefficients in radians; `Err` names what is wrong.
+    #[cfg_attr(ship, optimize(size))]
     pub fn coefficients(&self) -> Result<Coefficients, String> {
         if self.format != FORMAT {
             return Err(format!(
@@ -132,6 +134,7 @@ impl CoefficientSet {
     }
 
     /// A set (parameters in degrees) from coefficients.
+    #[cfg_attr(ship, optimize(size))]
     pub fn from_coefficients(c: &Coefficients) -> CoefficientSet {
         let d = f64::to_degrees;
         let mut p = SetParameters::default();
@@ -188,6 +191,7 @@ impl CoefficientSet {
 }
 
 /// The coefficients in words, angles in degrees: `k1 1.005962, b1 0.689335°, …`.
+#[cfg_attr(ship, optimize(size))]
 pub fn describe(c: &Coefficients) -> String {
     let p = CoefficientSet::from_coefficients(c).parameters;
     let angle = |name: &str, v: Option<f64>| v.map(|v| format!("{name} {}°", fixed(v, 6)));

@@ -62,6 +62,7 @@ pub struct SurveyAccuracy {
 }
 
 impl Default for SurveyAccuracy {
+    #[cfg_attr(ship, optimize(size))]
     fn default() -> Self {
         SurveyAccuracy {
             angle_sigma_arcsec: 2.0,
@@ -76,6 +77,7 @@ impl Default for SurveyAccuracy {
 
 impl SurveyAccuracy {
     /// `Err` names the first setting out of range.
+    #[cfg_attr(ship, optimize(size))]
     pub fn validate(&self) -> Result<(), &'static str> {
         let non_neg = [
             self.angle_sigma_arcsec,
@@ -132,6 +134,7 @@ impl PoseInput {
     /// page's first wasm module, whose texts never give reflectors) this is always
     /// `None`, so the frames, the rigid-target check and the survey uncertainty are left
     /// out of that build (a pose with reflectors is then reported as not usable).
+    #[cfg_attr(ship, optimize(size))]
     pub fn reflectors_in_use(&self) -> Option<&Reflectors> {
         self.reflectors
             .as_ref()

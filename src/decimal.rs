@@ -21,20 +21,21 @@
 /// assert_eq!(read_f64("1e400"), Some(f64::INFINITY));
 /// assert_eq!(read_f64("1,5"), None);
 /// ```
+#[cfg_attr(ship, optimize(size))]
 pub fn read_f64(text: &str) -> Option<f64> {
-    let b = text.as_bytes();
-    let (negative, rest) = match b.first() {
-        Some(b'-') => (true, &b[1..]),
-        Some(b'+') => (false, &b[1..]),
-        _ => (false, b),
+    let (negative, rest) = match text.as_bytes().first() {
+        Some(b'-') => (true, &text[1..]),
+        Some(b'+') => (false, &text[1..]),
+        _ => (false, text),
     };
-    let v = match special(rest) {
+    let v = match special(rest.as_bytes()) {
         Some(v) => v,
         None => unsigned(rest)?,
     };
     Some(if negative { -v } else { v })
 }
 
+#[cfg_attr(ship, optimize(size))]
 fn special(b: &[u8]) -> Option<f64> {
     if b.eq_ignore_ascii_case(b"inf") || b.eq_ignore_ascii_case(b"infinity") {
         Some(f64::INFINITY)
@@ -71,20 +72,9 @@ struct Decimal<'a> {
     mantissa: &'a [u8],
 }
 
-impl Decimal<'_> {
-    /// The kept significant digits (each 0–9), most significant first.
-    fn digits(&self) -> impl Iterator<Item = u8> + '_ {
-        self.mantissa
-            .iter()
-            .filter(|c| c.is_ascii_digit())
-            .map(|c| c - b'0')
-            .skip_while(|&d| d == 0)
-            .take(self.n_digits)
-    }
-}
-
-fn unsigned(b: &[u8]) -> Option<f64> {
-    let d = scan(b)?;
+#[cfg_attr(ship, optimize(size))]
+fn unsigned(text: &str) -> Option<f64> {
+    let d = scan(text.as_bytes())?;
     if d.n_digits == 0 {
         return Some(0.0);
     }
@@ -104,10 +94,11 @@ fn unsigned(b: &[u8]) -> Option<f64> {
         let p = POW10[d.exp10.unsigned_abs() as usize];
         return Some(if d.exp10 >= 0 { w * p } else { w / p });
     }
-    Some(correct(&d, estimate(&d)))
+    Some(exact_value(text, &d))
 }
 
 /// Reads the digits, point and exponent; `None` if the grammar is not met.
+#[cfg_attr(ship, optimize(size))]
 fn scan(b: &[u8]) -> Option<Decimal<'_>> {
     let mut d = Decimal {
         w: 0,
@@ -187,19 +178,10 @@ fn scan(b: &[u8]) -> Option<Decimal<'_>> {
     (i == b.len()).then_some(d)
 }
 
-/// An f64 near the value (a few units in the last place at most, see the tests), finite.
-fn estimate(d: &Decimal) -> f64 {
-    let v = times_pow10(d.w as f64, d.exp10 + (d.n_digits - d.w_digits) as i64);
-    if v.is_finite() {
-        v
-    } else {
-        f64::MAX
-    }
-}
-
 /// `v · 10^k` for any k, one rounding per step of 10²² (the powers of ten up to 10²² are
 /// exact); tiny results are approached from above rather than flushed through zero on
 /// the way, large ones may overflow to infinity.
+#[cfg_attr(ship, optimize(size))]
 pub(crate) fn times_pow10(mut v: f64, mut k: i64) -> f64 {
     while k > 22 {
         v *= 1e22;
@@ -216,142 +198,37 @@ pub(crate) fn times_pow10(mut v: f64, mut k: i64) -> f64 {
     }
 }
 
-/// Moves `z` by one unit in the last place while the exact value says it must.
-fn correct(d: &Decimal, z: f64) -> f64 {
-    if let Some(z) = correct_small(d, z) {
-        return z;
-    }
-    // The value as a fraction num/den of big integers.
-    let mut num = Big::from_digits(d.digits());
-    if d.sticky {
-        // A nonzero tail beyond the kept digits: a bit above, below the next digit.
-        num.mul_small(10);
-        num.add_small(1);
-    }
-    let exp10 = d.exp10 - i64::from(d.sticky);
-    let mut den = Big::from_u64(1);
-    if exp10 >= 0 {
-        num.mul_pow10(exp10 as u32);
-    } else {
-        den.mul_pow10((-exp10) as u32);
-    }
-    walk(z, |lo, hi| Some(compare_to_midpoint(&num, &den, lo, hi))).unwrap_or(z)
+/// The exact value of a number the fast path cannot take, correctly rounded.
+#[cfg(not(target_arch = "wasm32"))]
+fn exact_value(_text: &str, d: &Decimal) -> f64 {
+    exact::correct(d, exact::estimate(d))
 }
 
-/// As [`correct`] in 128-bit integers, for at most 19 digits and a power of ten up to
-/// 10³⁸ (the usual 16 to 19-digit numbers); `None` where they might overflow.
-fn correct_small(d: &Decimal, z: f64) -> Option<f64> {
-    if d.w_digits != d.n_digits || d.sticky || d.exp10.abs() > 38 {
-        return None;
-    }
-    let p = 10u128.pow(d.exp10.unsigned_abs() as u32);
-    let (num, den) = if d.exp10 >= 0 {
-        ((d.w as u128).checked_mul(p)?, 1)
-    } else {
-        (d.w as u128, p)
-    };
-    walk(z, |lo, hi| {
-        let (m, q) = midpoint(lo, hi);
-        let (lhs, rhs) = if q >= 0 {
-            (num, shl_checked(den.checked_mul(m as u128)?, q as u32)?)
-        } else {
-            (shl_checked(num, (-q) as u32)?, den.checked_mul(m as u128)?)
-        };
-        Some(lhs.cmp(&rhs))
-    })
+/// The exact value of a number the fast path cannot take, correctly rounded: in the
+/// wasm build by the JS engine's own reader (`Number(text)`; `text` is the unsigned
+/// number, already checked against the grammar, which is a subset of JS's), which
+/// leaves the big-integer path out of the module (README, "Size and speed").
+#[cfg(target_arch = "wasm32")]
+fn exact_value(text: &str, _d: &Decimal) -> f64 {
+    js::number(text)
 }
 
-fn shl_checked(v: u128, bits: u32) -> Option<u128> {
-    (bits < 128 && v.leading_zeros() >= bits).then(|| v << bits)
-}
+#[cfg(target_arch = "wasm32")]
+mod js {
+    use wasm_bindgen::prelude::*;
 
-/// From `z`, the nearest f64 to the value that `cmp(lo, hi)` compares with
-/// `(lo + hi)/2` (`None` if it cannot tell).
-fn walk(mut z: f64, cmp: impl Fn(f64, f64) -> Option<std::cmp::Ordering>) -> Option<f64> {
-    // Each step moves one unit; the estimate is within a few (bounded here for safety).
-    for _ in 0..64 {
-        if z.is_infinite() {
-            return Some(z);
-        }
-        let up = next_up(z);
-        match cmp(z, up)? {
-            std::cmp::Ordering::Greater => {
-                z = up;
-                continue;
-            }
-            std::cmp::Ordering::Equal => return Some(if is_even(z) { z } else { up }),
-            std::cmp::Ordering::Less => {}
-        }
-        if z == 0.0 {
-            return Some(z);
-        }
-        let down = next_down(z);
-        match cmp(down, z)? {
-            std::cmp::Ordering::Less => z = down,
-            std::cmp::Ordering::Equal => return Some(if is_even(z) { z } else { down }),
-            std::cmp::Ordering::Greater => return Some(z),
-        }
-    }
-    Some(z)
-}
-
-/// `(m, q)` with `x = m · 2^q` for finite x ≥ 0; infinity as 2^1024.
-fn parts(x: f64) -> (u64, i64) {
-    if x.is_infinite() {
-        return (1 << 52, 1024 - 52);
-    }
-    let bits = x.to_bits();
-    let exp = ((bits >> 52) & 0x7ff) as i64;
-    let frac = bits & ((1 << 52) - 1);
-    if exp == 0 {
-        (frac, -1074)
-    } else {
-        (frac | 1 << 52, exp - 1075)
+    #[wasm_bindgen]
+    extern "C" {
+        /// JS `Number(text)`.
+        #[wasm_bindgen(js_name = Number)]
+        pub fn number(text: &str) -> f64;
     }
 }
 
-/// `(m, q)` with `(lo + hi)/2 = m · 2^q` for neighbours lo < hi.
-fn midpoint(lo: f64, hi: f64) -> (u64, i64) {
-    let (ml, ql) = parts(lo);
-    let (mh, qh) = parts(hi);
-    let q = ql.min(qh);
-    // The shifts are 0 or 1 (neighbours differ in exponent by one at most).
-    ((ml << (ql - q)) + (mh << (qh - q)), q - 1)
-}
-
-/// The sign of `num/den − (lo + hi)/2`, exactly.
-fn compare_to_midpoint(num: &Big, den: &Big, lo: f64, hi: f64) -> std::cmp::Ordering {
-    let (m, q) = midpoint(lo, hi);
-    let mut lhs = num.clone();
-    let mut rhs = den.clone();
-    rhs.mul_u64(m);
-    if q >= 0 {
-        rhs.shl(q as u32);
-    } else {
-        lhs.shl((-q) as u32);
-    }
-    lhs.cmp(&rhs)
-}
-
-fn next_up(x: f64) -> f64 {
-    if x == f64::MAX {
-        f64::INFINITY
-    } else {
-        f64::from_bits(x.to_bits() + 1)
-    }
-}
-
-/// For x > 0.
-fn next_down(x: f64) -> f64 {
-    f64::from_bits(x.to_bits() - 1)
-}
-
-fn is_even(x: f64) -> bool {
-    x.to_bits() & 1 == 0
-}
-
+#[cfg(not(target_arch = "wasm32"))]
 mod big;
-use big::Big;
+#[cfg(not(target_arch = "wasm32"))]
+mod exact;
 
 #[cfg(test)]
 mod tests;

@@ -31,6 +31,8 @@
 //! assert!(max.roll < 1e-12 && max.pitch < 1e-12);
 //! ```
 
+#![cfg_attr(ship, feature(optimize_attribute))]
+
 pub mod apply;
 pub mod coefficient_set;
 pub mod dataset;
@@ -41,6 +43,7 @@ pub mod geometry;
 pub mod inclinometer;
 pub mod input;
 pub mod json;
+pub mod math;
 pub mod models;
 pub mod problem;
 pub mod quality;

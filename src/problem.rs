@@ -17,6 +17,7 @@ pub struct Problem {
 
 impl Problem {
     /// A problem with a message only.
+    #[cfg_attr(ship, optimize(size))]
     pub fn new(message: impl Into<String>) -> Self {
         Problem {
             input: None,
@@ -28,6 +29,7 @@ impl Problem {
     }
 
     /// A problem at a line of an input.
+    #[cfg_attr(ship, optimize(size))]
     pub fn at_line(input: &str, line: usize, message: impl Into<String>) -> Self {
         Problem {
             input: Some(input.to_string()),
@@ -37,6 +39,7 @@ impl Problem {
     }
 
     /// A problem about a pose.
+    #[cfg_attr(ship, optimize(size))]
     pub fn at_pose(pose: &str, message: impl Into<String>) -> Self {
         Problem {
             pose: Some(pose.to_string()),
@@ -45,18 +48,21 @@ impl Problem {
     }
 
     /// Names the field.
+    #[cfg_attr(ship, optimize(size))]
     pub fn field(mut self, field: impl Into<String>) -> Self {
         self.field = Some(field.into());
         self
     }
 
     /// Names the pose.
+    #[cfg_attr(ship, optimize(size))]
     pub fn pose(mut self, pose: impl Into<String>) -> Self {
         self.pose = Some(pose.into());
         self
     }
 
     /// Names the input.
+    #[cfg_attr(ship, optimize(size))]
     pub fn input(mut self, input: impl Into<String>) -> Self {
         self.input = Some(input.into());
         self

@@ -9,6 +9,7 @@ use crate::decimal::{read_f64, times_pow10};
 /// `String(x)`); whole numbers below 10¹⁵ without a decimal point (`3`, `0.02`, `-1.5`),
 /// scientific below 10⁻⁵ and from 10¹⁶ (`1e-7`, `1.5e+21`). `NaN`, `inf`, `-inf` for
 /// non-finite values.
+#[cfg_attr(ship, optimize(size))]
 pub fn num(x: f64) -> String {
     if x.is_nan() {
         return "NaN".into();
@@ -28,7 +29,7 @@ pub fn num(x: f64) -> String {
     //    power of ten is off by a few units in the 17th digit for large exponents, so the
     //    integer is walked (the parser is monotonic) until it reads back.
     let a = x.abs();
-    let mut shift = a.log10().floor() as i32 - 16;
+    let mut shift = crate::math::log10(a).floor() as i32 - 16;
     let mut m = times_pow10(a, -i64::from(shift)).round();
     if m >= 1e17 {
         shift += 1;
@@ -65,6 +66,7 @@ pub fn num(x: f64) -> String {
 }
 
 /// The text of `m · 10^shift` (m > 0), plain or scientific as [`num`] describes.
+#[cfg_attr(ship, optimize(size))]
 fn decimal_text(negative: bool, m: u64, shift: i32) -> String {
     let digits = m.to_string();
     let digits = digits.trim_end_matches('0');
@@ -106,6 +108,7 @@ fn decimal_text(negative: bool, m: u64, shift: i32) -> String {
 /// `x` rounded to `decimals` (≤ 9) places, e.g. `fixed(0.0201784, 4) == "0.0202"`, with
 /// no minus sign on a value that rounds to zero. Falls back to [`num`] for |x| ≥ 1e9 and
 /// non-finite values.
+#[cfg_attr(ship, optimize(size))]
 pub fn fixed(x: f64, decimals: u32) -> String {
     let decimals = decimals.min(9);
     let scale = 10u64.pow(decimals);

@@ -6,6 +6,7 @@ use inclinocal::geometry::{
     attitude_from_matrix, matrix_from_attitude, rot_z, smallest_eigenvector_for_tests,
     symmetric_eigenvalues, three_point_frame, Attitude,
 };
+use inclinocal::quality::rigid::median;
 use inclinocal::report::calibrate;
 use inclinocal::synth::{generate, SynthParams};
 use nalgebra::{Matrix3, Vector3};
@@ -42,8 +43,76 @@ fn map_points(ds: &Dataset, f: impl Fn([f64; 3]) -> [f64; 3]) -> Dataset {
     out
 }
 
+/// The median by sorting a copy (the independent reference for `median`).
+fn median_by_sorting(values: &[f64]) -> Option<f64> {
+    let mut v = values.to_vec();
+    v.sort_by(f64::total_cmp);
+    let n = v.len();
+    match n {
+        0 => None,
+        _ if n % 2 == 1 => Some(v[n / 2]),
+        _ => Some(0.5 * (v[n / 2 - 1] + v[n / 2])),
+    }
+}
+
+/// Values with many repeats, signed zeros, infinities and NaN among them.
+fn median_input() -> impl Strategy<Value = Vec<f64>> {
+    let value = prop_oneof![
+        4 => (-5i32..5).prop_map(f64::from),
+        4 => -1e3..1e3f64,
+        1 => Just(-0.0),
+        1 => Just(f64::INFINITY),
+        1 => Just(f64::NEG_INFINITY),
+        1 => Just(f64::NAN),
+    ];
+    proptest::collection::vec(value, 0..300)
+}
+
+fn same(a: Option<f64>, b: Option<f64>) -> bool {
+    match (a, b) {
+        (Some(x), Some(y)) => x == y || (x.is_nan() && y.is_nan()),
+        (None, None) => true,
+        _ => false,
+    }
+}
+
+#[test]
+fn median_of_patterns_built_against_pivot_rules_matches_sorting() {
+    // Sorted, reversed, organ pipe, all equal, sawtooth, and the middle value moved to the ends
+    // (each large enough to leave the small-range sort), compared exactly.
+    let n = 10_001;
+    let patterns: Vec<Vec<f64>> = vec![
+        (0..n).map(f64::from).collect(),
+        (0..n).rev().map(f64::from).collect(),
+        (0..n).map(|i| f64::from(i.min(n - 1 - i))).collect(),
+        vec![0.25; n as usize],
+        (0..n).map(|i| f64::from(i % 7)).collect(),
+        (0..n).map(|i| f64::from(if i % 2 == 0 { i } else { n - i })).collect(),
+    ];
+    for (k, p) in patterns.iter().enumerate() {
+        for len in [p.len(), p.len() - 1] {
+            let slice = &p[..len];
+            let mut v = slice.to_vec();
+            assert!(same(median(&mut v), median_by_sorting(slice)), "pattern {k}, {len} values");
+        }
+    }
+}
+
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(256))]
+
+    #[test]
+    fn median_matches_sorting(values in median_input()) {
+        let mut v = values.clone();
+        let got = median(&mut v);
+        prop_assert!(same(got, median_by_sorting(&values)), "{got:?} for {values:?}");
+        // Reordered only: the same values.
+        let mut a = values.clone();
+        let mut b = v.clone();
+        a.sort_by(f64::total_cmp);
+        b.sort_by(f64::total_cmp);
+        prop_assert!(a.iter().zip(&b).all(|(x, y)| x.to_bits() == y.to_bits()));
+    }
 
     #[test]
     fn frame_is_orthonormal_with_det_one(a in vec3(), b in vec3(), c in vec3()) {

@@ -7,12 +7,14 @@
 pub(super) struct Big(Vec<u32>);
 
 impl Big {
+    #[cfg_attr(ship, optimize(size))]
     pub(super) fn from_u64(v: u64) -> Big {
         let mut b = Big(vec![v as u32, (v >> 32) as u32]);
         b.trim();
         b
     }
 
+    #[cfg_attr(ship, optimize(size))]
     pub(super) fn from_digits(digits: impl Iterator<Item = u8>) -> Big {
         let mut b = Big(Vec::new());
         let (mut v, mut n) = (0u32, 0u32);
@@ -30,16 +32,19 @@ impl Big {
         b
     }
 
+    #[cfg_attr(ship, optimize(size))]
     fn trim(&mut self) {
         while self.0.last() == Some(&0) {
             self.0.pop();
         }
     }
 
+    #[cfg_attr(ship, optimize(size))]
     pub(super) fn mul_small(&mut self, k: u32) {
         self.mul_u64(k as u64);
     }
 
+    #[cfg_attr(ship, optimize(size))]
     pub(super) fn mul_u64(&mut self, k: u64) {
         let mut carry = 0u128;
         for limb in &mut self.0 {
@@ -54,6 +59,7 @@ impl Big {
         self.trim();
     }
 
+    #[cfg_attr(ship, optimize(size))]
     pub(super) fn add_small(&mut self, k: u32) {
         let mut carry = k as u64;
         for limb in &mut self.0 {
@@ -69,6 +75,7 @@ impl Big {
         }
     }
 
+    #[cfg_attr(ship, optimize(size))]
     pub(super) fn mul_pow10(&mut self, mut n: u32) {
         while n >= 9 {
             self.mul_small(1_000_000_000);
@@ -77,6 +84,7 @@ impl Big {
         self.mul_small(10u32.pow(n));
     }
 
+    #[cfg_attr(ship, optimize(size))]
     pub(super) fn shl(&mut self, bits: u32) {
         if self.0.is_empty() {
             return;
@@ -97,6 +105,7 @@ impl Big {
         self.0.splice(0..0, std::iter::repeat_n(0, limbs));
     }
 
+    #[cfg_attr(ship, optimize(size))]
     pub(super) fn cmp(&self, other: &Big) -> std::cmp::Ordering {
         self.0
             .len()

@@ -206,9 +206,9 @@ fn halfway_points_and_their_neighbours_agree_with_std() {
         if !x.is_finite() || x == f64::MAX {
             continue;
         }
-        let (m, q) = super::parts(x);
+        let (m, q) = super::exact::parts(x);
         // (x + next)/2 = (2m + 1) · 2^(q − 1) when both share the exponent q.
-        let (mn, qn) = super::parts(super::next_up(x));
+        let (mn, qn) = super::exact::parts(super::exact::next_up(x));
         if qn != q {
             continue;
         }
@@ -242,7 +242,7 @@ fn the_estimate_is_a_few_units_off_at_most() {
         }
         let text = format!("{x:.30e}");
         let d = super::scan(text.as_bytes()).unwrap();
-        let z = super::estimate(&d);
+        let z = super::exact::estimate(&d);
         let ulps = (z.to_bits() as i64 - x.to_bits() as i64).abs();
         assert!(ulps <= 8, "{text}: estimate {z:e} is {ulps} units off");
     }

@@ -177,8 +177,8 @@ pub fn smallest_eigenvector(s: &Matrix3<f64>) -> Option<Vector3<f64>> {
     }
     let b = (s - Matrix3::identity() * q) / p;
     let r = (b.determinant() / 2.0).clamp(-1.0, 1.0);
-    let phi = r.acos() / 3.0;
-    let lambda_min = q + 2.0 * p * (phi + 2.0 * std::f64::consts::FRAC_PI_3).cos();
+    let phi = crate::math::acos(r) / 3.0;
+    let lambda_min = q + 2.0 * p * crate::math::cos(phi + 2.0 * std::f64::consts::FRAC_PI_3);
     let m = s - Matrix3::identity() * lambda_min;
     let rows = [
         m.row(0).transpose(),
@@ -199,7 +199,7 @@ pub fn smallest_eigenvector(s: &Matrix3<f64>) -> Option<Vector3<f64>> {
 /// Angle in radians of the rotation taking frame `r1` to frame `r2`.
 pub fn rotation_angle_between(r1: &Matrix3<f64>, r2: &Matrix3<f64>) -> f64 {
     let m = r2 * r1.transpose();
-    ((m.trace() - 1.0) / 2.0).clamp(-1.0, 1.0).acos()
+    crate::math::acos(((m.trace() - 1.0) / 2.0).clamp(-1.0, 1.0))
 }
 
 #[cfg(test)]

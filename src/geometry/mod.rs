@@ -81,8 +81,17 @@ pub fn symmetric_eigen(s: &Matrix3<f64>) -> Option<([f64; 3], Matrix3<f64>)> {
             }
         }
     }
-    let mut order = [0, 1, 2];
-    order.sort_by(|&i, &j| a[i][i].total_cmp(&a[j][j]));
+    // Ascending, ties in index order: a bubble sort of three (std's sort would bring its
+    // own code into the wasm for this one use).
+    let mut order = [0usize, 1, 2];
+    for (i, j) in [(0, 1), (1, 2), (0, 1)] {
+        if a[order[i]][order[i]]
+            .total_cmp(&a[order[j]][order[j]])
+            .is_gt()
+        {
+            order.swap(i, j);
+        }
+    }
     let vectors = Matrix3::from_columns(&order.map(|k| v.column(k).into_owned()));
     Some((order.map(|k| a[k][k]), vectors))
 }

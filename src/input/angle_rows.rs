@@ -14,6 +14,7 @@ pub struct AngleRow {
     pub values: [f64; 2],
 }
 
+#[cfg_attr(ship, optimize(size))]
 fn is_header(row: &Row, sep: Separator) -> bool {
     row.fields.len() >= 3
         && row.fields[1..3]
@@ -27,6 +28,7 @@ fn is_header(row: &Row, sep: Separator) -> bool {
 
 /// Parses every line of `text`; `input` names the text in problems, `names` the two
 /// value columns. Repeated pose ids are kept (see [`first_per_pose`], [`aggregate`]).
+#[cfg_attr(ship, optimize(size))]
 pub fn parse_angle_rows(
     text: &str,
     input: &str,
@@ -82,6 +84,7 @@ pub fn parse_angle_rows(
 }
 
 /// Keeps the first row of each pose; later repeats are reported and ignored.
+#[cfg_attr(ship, optimize(size))]
 pub fn first_per_pose(
     rows: Vec<AngleRow>,
     input: &str,
@@ -132,6 +135,7 @@ pub const OUTLIER_Z: f64 = 3.5;
 /// Samples a pose needs before the outlier rule applies.
 pub const OUTLIER_MIN_SAMPLES: usize = 5;
 
+#[cfg_attr(ship, optimize(size))]
 fn median(v: &mut [f64]) -> f64 {
     crate::quality::rigid::median(v).unwrap_or(0.0)
 }
@@ -140,6 +144,7 @@ fn median(v: &mut [f64]) -> f64 {
 /// modified z-score `0.6745·|x − median|/MAD` exceeds 3.5 on either angle (only with 5
 /// or more samples and MAD > 0), then gives mean, standard deviation, standard error
 /// and count. Poses keep the order of their first line.
+#[cfg_attr(ship, optimize(size))]
 pub fn aggregate(rows: Vec<AngleRow>) -> Vec<Aggregated> {
     let mut index: HashMap<String, usize> = HashMap::default();
     let mut groups: Vec<Vec<AngleRow>> = Vec::new();
@@ -152,57 +157,57 @@ pub fn aggregate(rows: Vec<AngleRow>) -> Vec<Aggregated> {
             g.push(r);
         }
     }
-    groups
-        .into_iter()
-        .filter_map(|samples| {
-            let first = samples.first()?;
-            let (line, pose) = (first.line, first.pose.clone());
-            let mut keep = vec![true; samples.len()];
-            if samples.len() >= OUTLIER_MIN_SAMPLES {
-                for k in 0..2 {
-                    let mut v: Vec<f64> = samples.iter().map(|s| s.values[k]).collect();
-                    let med = median(&mut v);
-                    let mut dev: Vec<f64> =
-                        samples.iter().map(|s| (s.values[k] - med).abs()).collect();
-                    let mad = median(&mut dev);
-                    if mad > 0.0 {
-                        for (i, s) in samples.iter().enumerate() {
-                            if 0.6745 * (s.values[k] - med).abs() / mad > OUTLIER_Z {
-                                keep[i] = false;
-                            }
-                        }
+    groups.into_iter().filter_map(aggregate_pose).collect()
+}
+
+/// One pose's samples (in line order, at least one) averaged as [`aggregate`] says.
+#[cfg_attr(ship, optimize(size))]
+fn aggregate_pose(samples: Vec<AngleRow>) -> Option<Aggregated> {
+    let first = samples.first()?;
+    let (line, pose) = (first.line, first.pose.clone());
+    let mut keep = vec![true; samples.len()];
+    if samples.len() >= OUTLIER_MIN_SAMPLES {
+        for k in 0..2 {
+            let mut v: Vec<f64> = samples.iter().map(|s| s.values[k]).collect();
+            let med = median(&mut v);
+            let mut dev: Vec<f64> = samples.iter().map(|s| (s.values[k] - med).abs()).collect();
+            let mad = median(&mut dev);
+            if mad > 0.0 {
+                for (i, s) in samples.iter().enumerate() {
+                    if 0.6745 * (s.values[k] - med).abs() / mad > OUTLIER_Z {
+                        keep[i] = false;
                     }
                 }
             }
-            let kept: Vec<&AngleRow> = samples
+        }
+    }
+    let kept: Vec<&AngleRow> = samples
+        .iter()
+        .zip(&keep)
+        .filter(|(_, k)| **k)
+        .map(|(s, _)| s)
+        .collect();
+    let n = kept.len();
+    let mean = [0, 1].map(|k| kept.iter().map(|s| s.values[k]).sum::<f64>() / n as f64);
+    let std = [0, 1].map(|k| {
+        if n < 2 {
+            0.0
+        } else {
+            (kept
                 .iter()
-                .zip(&keep)
-                .filter(|(_, k)| **k)
-                .map(|(s, _)| s)
-                .collect();
-            let n = kept.len();
-            let mean = [0, 1].map(|k| kept.iter().map(|s| s.values[k]).sum::<f64>() / n as f64);
-            let std = [0, 1].map(|k| {
-                if n < 2 {
-                    0.0
-                } else {
-                    (kept
-                        .iter()
-                        .map(|s| (s.values[k] - mean[k]).powi(2))
-                        .sum::<f64>()
-                        / (n - 1) as f64)
-                        .sqrt()
-                }
-            });
-            Some(Aggregated {
-                line,
-                pose,
-                mean,
-                std,
-                se: std.map(|s| s / (n as f64).sqrt()),
-                count: n,
-                rejected: samples.len() - n,
-            })
-        })
-        .collect()
+                .map(|s| (s.values[k] - mean[k]).powi(2))
+                .sum::<f64>()
+                / (n - 1) as f64)
+                .sqrt()
+        }
+    });
+    Some(Aggregated {
+        line,
+        pose,
+        mean,
+        std,
+        se: std.map(|s| s / (n as f64).sqrt()),
+        count: n,
+        rejected: samples.len() - n,
+    })
 }

@@ -39,6 +39,7 @@ pub struct PreviewGroup {
     pub lines: [Option<usize>; 4],
 }
 
+#[cfg_attr(ship, optimize(size))]
 fn separator_name(s: Separator) -> &'static str {
     match s {
         Separator::Tab => "tab",
@@ -50,6 +51,7 @@ fn separator_name(s: Separator) -> &'static str {
 
 /// Key under which pose ids are matched: trimmed, and all-digit ids without leading
 /// zeros (so `01` and `1` are the same pose).
+#[cfg_attr(ship, optimize(size))]
 fn key(id: &str) -> String {
     let t = id.trim();
     if !t.is_empty() && t.bytes().all(|b| b.is_ascii_digit()) {
@@ -78,6 +80,7 @@ struct Poses {
 }
 
 impl Poses {
+    #[cfg_attr(ship, optimize(size))]
     fn entry(&mut self, id: &str) -> &mut Gathered {
         let k = key(id);
         let (slot, _) = crate::fnv::slot_of(&mut self.index, &k, self.gathered.len());
@@ -99,12 +102,14 @@ impl Poses {
 
 /// Parses the three texts and builds a data set. Poses lacking a reference or a reading
 /// are left out and reported; everything else goes in.
+#[cfg_attr(ship, optimize(size))]
 pub fn dataset_from_text(input: &TextInput) -> (Dataset, Vec<Problem>) {
     let (ds, problems, _) = dataset_and_preview(input);
     (ds, problems)
 }
 
 /// As [`dataset_from_text`], with the preview of how the texts were read.
+#[cfg_attr(ship, optimize(size))]
 pub fn dataset_and_preview(input: &TextInput) -> (Dataset, Vec<Problem>, Preview) {
     let mut problems = Vec::new();
     let opts = &input.options;

@@ -31,6 +31,7 @@ pub enum ColumnOrder {
 
 impl ColumnOrder {
     /// Column names in file order.
+    #[cfg_attr(ship, optimize(size))]
     pub fn names(self) -> [&'static str; 3] {
         match self {
             ColumnOrder::ENH => ["E", "N", "H"],
@@ -39,6 +40,7 @@ impl ColumnOrder {
     }
 
     /// File-order values to `[E, N, H]`.
+    #[cfg_attr(ship, optimize(size))]
     pub fn to_enh(self, v: [f64; 3]) -> [f64; 3] {
         match self {
             ColumnOrder::ENH => v,
@@ -71,6 +73,7 @@ pub enum ReadingKind {
 
 impl ReadingKind {
     /// The reading with these two column values (degrees).
+    #[cfg_attr(ship, optimize(size))]
     pub fn reading(self, values: [f64; 2]) -> crate::dataset::Reading {
         use crate::dataset::Reading;
         match self {
@@ -108,6 +111,7 @@ pub struct TextOptions {
 }
 
 impl Default for TextOptions {
+    #[cfg_attr(ship, optimize(size))]
     fn default() -> Self {
         TextOptions {
             columns: ColumnOrder::ENH,

@@ -26,6 +26,7 @@ pub enum AngleUnit {
 
 impl AngleUnit {
     /// Short label for reports.
+    #[cfg_attr(ship, optimize(size))]
     pub fn label(self) -> &'static str {
         match self {
             AngleUnit::Deg => "degrees",
@@ -38,6 +39,7 @@ impl AngleUnit {
     }
 
     /// Degrees from a value in this unit (not for the DMS text forms).
+    #[cfg_attr(ship, optimize(size))]
     pub fn to_deg(self, v: f64) -> f64 {
         match self {
             AngleUnit::Deg | AngleUnit::Dms | AngleUnit::DddMmss => v,
@@ -48,6 +50,7 @@ impl AngleUnit {
     }
 
     /// A value in this unit from degrees (inverse of [`AngleUnit::to_deg`]).
+    #[cfg_attr(ship, optimize(size))]
     pub fn from_deg(self, deg: f64) -> f64 {
         match self {
             AngleUnit::Deg | AngleUnit::Dms | AngleUnit::DddMmss => deg,
@@ -58,6 +61,7 @@ impl AngleUnit {
     }
 }
 
+#[cfg_attr(ship, optimize(size))]
 fn dms_parts(field: &str) -> Result<f64, String> {
     let f = field.trim();
     let (neg, body) = match f.strip_prefix('-').or_else(|| f.strip_prefix('−')) {
@@ -101,6 +105,7 @@ fn dms_parts(field: &str) -> Result<f64, String> {
     Ok(if neg { -deg } else { deg })
 }
 
+#[cfg_attr(ship, optimize(size))]
 fn ddd_mmss(v: f64, field: &str) -> Result<f64, String> {
     let a = v.abs();
     let d = a.trunc();
@@ -118,6 +123,7 @@ fn ddd_mmss(v: f64, field: &str) -> Result<f64, String> {
 }
 
 /// Parses one angle field in `unit` to degrees.
+#[cfg_attr(ship, optimize(size))]
 pub fn parse_angle(field: &str, unit: AngleUnit, sep: Separator) -> Result<f64, String> {
     match unit {
         AngleUnit::Dms => {

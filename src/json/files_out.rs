@@ -14,6 +14,7 @@ use crate::synth::{SynthData, SynthParams, SynthPose};
 
 impl ToJson for SetParameters {
     /// Only the model's parameters (absent ones omitted).
+    #[cfg_attr(ship, optimize(size))]
     fn write_json(&self, w: &mut Writer) {
         w.object(|o| {
             o.some("b1", &self.b1)
@@ -48,6 +49,7 @@ json_fields!(Instruments {
 
 impl ToJson for CoefficientSet {
     /// `tolerance_deg`, `fit`, `created` omitted when absent.
+    #[cfg_attr(ship, optimize(size))]
     fn write_json(&self, w: &mut Writer) {
         w.object(|o| {
             o.field("format", &self.format)
@@ -64,6 +66,7 @@ impl ToJson for CoefficientSet {
 }
 
 /// The settings members (absent ones omitted), flat inside the enclosing object.
+#[cfg_attr(ship, optimize(size))]
 fn settings_members(s: &Settings, o: &mut Members) {
     o.some("tolerance_deg", &s.tolerance_deg)
         .some("frame", &s.frame)
@@ -74,6 +77,7 @@ fn settings_members(s: &Settings, o: &mut Members) {
 }
 
 impl ToJson for SurveyAccuracy {
+    #[cfg_attr(ship, optimize(size))]
     fn write_json(&self, w: &mut Writer) {
         w.object(|o| {
             o.field("angle_sigma_arcsec", &self.angle_sigma_arcsec)
@@ -87,12 +91,14 @@ impl ToJson for SurveyAccuracy {
 }
 
 impl ToJson for Settings {
+    #[cfg_attr(ship, optimize(size))]
     fn write_json(&self, w: &mut Writer) {
         w.object(|o| settings_members(self, o));
     }
 }
 
 impl ToJson for Reflectors {
+    #[cfg_attr(ship, optimize(size))]
     fn write_json(&self, w: &mut Writer) {
         w.object(|o| {
             o.field("a", &self.a)
@@ -109,6 +115,7 @@ json_fields!(ReferenceAngles {
 });
 
 /// The reading's two members, flat inside the enclosing object.
+#[cfg_attr(ship, optimize(size))]
 fn reading_members(r: &Reading, o: &mut Members) {
     match *r {
         Reading::Angles {
@@ -127,6 +134,7 @@ fn reading_members(r: &Reading, o: &mut Members) {
 }
 
 impl ToJson for Reading {
+    #[cfg_attr(ship, optimize(size))]
     fn write_json(&self, w: &mut Writer) {
         w.object(|o| reading_members(self, o));
     }
@@ -134,6 +142,7 @@ impl ToJson for Reading {
 
 impl ToJson for PoseInput {
     /// `reflectors`, `reference`, `reading_stats` omitted when absent, `excluded` when false.
+    #[cfg_attr(ship, optimize(size))]
     fn write_json(&self, w: &mut Writer) {
         w.object(|o| {
             o.field("id", &self.id)
@@ -149,6 +158,7 @@ impl ToJson for PoseInput {
 }
 
 impl ToJson for Dataset {
+    #[cfg_attr(ship, optimize(size))]
     fn write_json(&self, w: &mut Writer) {
         w.object(|o| {
             o.field("poses", &self.poses);
@@ -158,6 +168,7 @@ impl ToJson for Dataset {
 }
 
 impl ToJson for TextOptions {
+    #[cfg_attr(ship, optimize(size))]
     fn write_json(&self, w: &mut Writer) {
         w.object(|o| {
             o.field("columns", &self.columns)

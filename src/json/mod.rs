@@ -8,6 +8,7 @@
 macro_rules! json_fields {
     ($t:ty { $($f:ident),* $(,)? }) => {
         impl $crate::json::ToJson for $t {
+            #[cfg_attr(ship, optimize(size))]
             fn write_json(&self, w: &mut $crate::json::Writer) {
                 w.object(|o| {
                     $(o.field(stringify!($f), &self.$f);)*
@@ -24,6 +25,7 @@ pub(crate) use json_fields;
 macro_rules! json_names {
     ($t:ty { $($v:path => $s:literal),* $(,)? }) => {
         impl ToJson for $t {
+            #[cfg_attr(ship, optimize(size))]
             fn write_json(&self, w: &mut Writer) {
                 let s: &str = match self { $($v => $s,)* };
                 s.write_json(w);

@@ -10,26 +10,31 @@ pub trait FromJson: Sized {
 }
 
 /// Parses `text` and reads a `T` from it.
+#[cfg_attr(ship, optimize(size))]
 pub fn from_str<T: FromJson>(text: &str) -> Result<T, String> {
     T::from_json(&super::parse(text)?)
 }
 
 #[inline(never)]
+#[cfg_attr(ship, optimize(size))]
 fn in_field(key: &str, e: String) -> String {
     format!("{key}: {e}")
 }
 
 #[inline(never)]
+#[cfg_attr(ship, optimize(size))]
 fn missing(key: &str) -> String {
     format!("missing field `{key}`")
 }
 
 #[inline(never)]
+#[cfg_attr(ship, optimize(size))]
 fn expected(what: &str, v: &Value) -> String {
     format!("expected {what}, found {}", v.kind())
 }
 
 impl FromJson for f64 {
+    #[cfg_attr(ship, optimize(size))]
     fn from_json(v: &Value) -> Result<Self, String> {
         match v {
             Value::Num(x) => Ok(*x),
@@ -41,6 +46,7 @@ impl FromJson for f64 {
 macro_rules! int_from_json {
     ($($t:ty),*) => {$(
         impl FromJson for $t {
+            #[cfg_attr(ship, optimize(size))]
             fn from_json(v: &Value) -> Result<Self, String> {
                 match v {
                     Value::Num(x) if x.fract() == 0.0 && *x >= 0.0 && *x <= <$t>::MAX as f64 => {
@@ -55,6 +61,7 @@ macro_rules! int_from_json {
 int_from_json!(u8, u32, u64, usize);
 
 impl FromJson for bool {
+    #[cfg_attr(ship, optimize(size))]
     fn from_json(v: &Value) -> Result<Self, String> {
         match v {
             Value::Bool(b) => Ok(*b),
@@ -64,6 +71,7 @@ impl FromJson for bool {
 }
 
 impl FromJson for String {
+    #[cfg_attr(ship, optimize(size))]
     fn from_json(v: &Value) -> Result<Self, String> {
         match v {
             Value::Str(s) => Ok(s.clone()),
@@ -73,6 +81,7 @@ impl FromJson for String {
 }
 
 impl<T: FromJson> FromJson for Option<T> {
+    #[cfg_attr(ship, optimize(size))]
     fn from_json(v: &Value) -> Result<Self, String> {
         match v {
             Value::Null => Ok(None),
@@ -82,6 +91,7 @@ impl<T: FromJson> FromJson for Option<T> {
 }
 
 impl<T: FromJson> FromJson for Vec<T> {
+    #[cfg_attr(ship, optimize(size))]
     fn from_json(v: &Value) -> Result<Self, String> {
         match v {
             Value::Arr(items) => items
@@ -95,6 +105,7 @@ impl<T: FromJson> FromJson for Vec<T> {
 }
 
 impl<T: FromJson + Copy + Default, const N: usize> FromJson for [T; N] {
+    #[cfg_attr(ship, optimize(size))]
     fn from_json(v: &Value) -> Result<Self, String> {
         let items: Vec<T> = Vec::from_json(v)?;
         if items.len() != N {
@@ -113,6 +124,7 @@ pub struct Obj<'a> {
 
 impl<'a> Obj<'a> {
     /// `Err` when `v` is not an object.
+    #[cfg_attr(ship, optimize(size))]
     pub fn new(v: &'a Value) -> Result<Self, String> {
         match v {
             Value::Obj(_) => Ok(Obj { value: v }),
@@ -123,6 +135,7 @@ impl<'a> Obj<'a> {
     /// The member `key`, `None` when absent or `null`. (Not inlined, like the other
     /// non-generic helpers here: the readers call them hundreds of times.)
     #[inline(never)]
+    #[cfg_attr(ship, optimize(size))]
     pub fn get(&self, key: &str) -> Option<&'a Value> {
         self.value.get(key).filter(|v| !v.is_null())
     }
@@ -132,6 +145,7 @@ impl<'a> Obj<'a> {
 
     /// A member that must be present.
     #[inline(never)]
+    #[cfg_attr(ship, optimize(size))]
     pub fn req<T: FromJson>(&self, key: &str) -> Result<T, String> {
         match self.get(key) {
             Some(v) => T::from_json(v).map_err(|e| in_field(key, e)),
@@ -141,6 +155,7 @@ impl<'a> Obj<'a> {
 
     /// An optional member (`None` when absent or `null`).
     #[inline(never)]
+    #[cfg_attr(ship, optimize(size))]
     pub fn opt<T: FromJson>(&self, key: &str) -> Result<Option<T>, String> {
         self.get(key)
             .map(|v| T::from_json(v).map_err(|e| in_field(key, e)))
@@ -149,12 +164,14 @@ impl<'a> Obj<'a> {
 
     /// A member with a default.
     #[inline(never)]
+    #[cfg_attr(ship, optimize(size))]
     pub fn or<T: FromJson>(&self, key: &str, default: T) -> Result<T, String> {
         Ok(self.opt(key)?.unwrap_or(default))
     }
 }
 
 /// Reads one of the named string values.
+#[cfg_attr(ship, optimize(size))]
 pub fn one_of<T: Copy>(v: &Value, names: &[(&str, T)]) -> Result<T, String> {
     let Value::Str(s) = v else {
         return Err(expected("a string", v));

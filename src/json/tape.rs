@@ -26,6 +26,7 @@ pub struct Tape {
 const KEY_CACHE: usize = 64;
 
 impl Default for Tape {
+    #[cfg_attr(ship, optimize(size))]
     fn default() -> Self {
         Tape {
             ops: Vec::new(),
@@ -59,6 +60,7 @@ impl Tape {
     /// iteration and `toJSON`), so that a page showing 100 of them does not build all.
     pub const ROWS: u8 = 8;
 
+    #[cfg_attr(ship, optimize(size))]
     pub(super) fn utf16_len(s: &str) -> u32 {
         if s.is_ascii() {
             s.len() as u32
@@ -67,6 +69,7 @@ impl Tape {
         }
     }
 
+    #[cfg_attr(ship, optimize(size))]
     pub(super) fn key(&mut self, key: &str) -> u32 {
         // Member names are mostly literals: a direct-mapped cache on the address (the
         // bytes are compared too, so a reused address cannot give a wrong key).
@@ -82,11 +85,13 @@ impl Tape {
     }
 
     /// The text of interned key `id`.
+    #[cfg_attr(ship, optimize(size))]
     fn key_text(&self, id: u32) -> Option<&str> {
         let (start, end) = *self.key_spans.get(id as usize)?;
         self.keys.get(start..end)
     }
 
+    #[cfg_attr(ship, optimize(size))]
     fn intern(&mut self, key: &str) -> u32 {
         let (id, added) = crate::fnv::slot_of(&mut self.key_ids, key, self.key_lens.len());
         if added {

@@ -12,6 +12,7 @@
 use super::{Tape, Value, MAX_DEPTH};
 
 /// Reads one value that must use up the whole tape.
+#[cfg_attr(ship, optimize(size))]
 pub fn from_tape(ints: &[u32], nums: &[f64], text: &str) -> Result<Value, String> {
     let mut r = Reader {
         ints,
@@ -44,6 +45,7 @@ struct Reader<'a> {
 }
 
 impl Reader<'_> {
+    #[cfg_attr(ship, optimize(size))]
     fn int(&mut self) -> Result<u32, String> {
         let v = *self.ints.get(self.i).ok_or(CORRUPT)?;
         self.i += 1;
@@ -52,6 +54,7 @@ impl Reader<'_> {
 
     /// A length, which cannot exceed what is left of `ints` (every item takes at least
     /// its code there): no allocation is ever sized beyond the tape.
+    #[cfg_attr(ship, optimize(size))]
     fn len(&mut self) -> Result<usize, String> {
         let len = self.int()? as usize;
         if len > self.ints.len() - self.i {
@@ -60,6 +63,7 @@ impl Reader<'_> {
         Ok(len)
     }
 
+    #[cfg_attr(ship, optimize(size))]
     fn string(&mut self) -> Result<String, String> {
         let units = self.int()? as usize;
         let rest = self.text.get(self.t..).ok_or(CORRUPT)?;
@@ -85,6 +89,7 @@ impl Reader<'_> {
         Ok(s.to_string())
     }
 
+    #[cfg_attr(ship, optimize(size))]
     fn value(&mut self, depth: usize) -> Result<Value, String> {
         if depth > MAX_DEPTH {
             return Err(CORRUPT.into());

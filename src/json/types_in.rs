@@ -17,6 +17,7 @@ use crate::synth::SynthParams;
 macro_rules! from_names {
     ($t:ty { $($s:literal => $v:path),* $(,)? }) => {
         impl FromJson for $t {
+            #[cfg_attr(ship, optimize(size))]
             fn from_json(v: &Value) -> Result<Self, String> {
                 one_of(v, &[$(($s, $v)),*])
             }
@@ -36,6 +37,7 @@ from_names!(PointsFormat { "auto" => PointsFormat::Auto, "table" => PointsFormat
 from_names!(ReadingKind { "angles" => ReadingKind::Angles, "tilts" => ReadingKind::Tilts });
 
 impl FromJson for SurveyAccuracy {
+    #[cfg_attr(ship, optimize(size))]
     fn from_json(v: &Value) -> Result<Self, String> {
         let o = Obj::new(v)?;
         let d = SurveyAccuracy::default();
@@ -53,6 +55,7 @@ impl FromJson for SurveyAccuracy {
 /// Reads the settings members of an object. A malformed member is reported in
 /// `problems` (naming the field) and left at its default; `None` there collects nothing
 /// and fails on the first malformed member instead.
+#[cfg_attr(ship, optimize(size))]
 fn settings_members(o: &Obj, mut problems: Option<&mut Vec<Problem>>) -> Result<Settings, String> {
     let mut s = Settings::default();
     macro_rules! member {
@@ -83,12 +86,14 @@ fn settings_members(o: &Obj, mut problems: Option<&mut Vec<Problem>>) -> Result<
 }
 
 impl FromJson for Settings {
+    #[cfg_attr(ship, optimize(size))]
     fn from_json(v: &Value) -> Result<Self, String> {
         settings_members(&Obj::new(v)?, None)
     }
 }
 
 impl FromJson for Reflectors {
+    #[cfg_attr(ship, optimize(size))]
     fn from_json(v: &Value) -> Result<Self, String> {
         let o = Obj::new(v)?;
         Ok(Reflectors {
@@ -101,6 +106,7 @@ impl FromJson for Reflectors {
 }
 
 impl FromJson for ReferenceAngles {
+    #[cfg_attr(ship, optimize(size))]
     fn from_json(v: &Value) -> Result<Self, String> {
         let o = Obj::new(v)?;
         Ok(ReferenceAngles {
@@ -111,6 +117,7 @@ impl FromJson for ReferenceAngles {
 }
 
 /// `{roll_deg, pitch_deg}` (angles) or `{tilt_x_deg, tilt_y_deg}` (raw tilts).
+#[cfg_attr(ship, optimize(size))]
 fn reading_members(o: &Obj) -> Result<Reading, String> {
     if o.get("roll_deg").is_some() || o.get("pitch_deg").is_some() {
         Ok(Reading::Angles {
@@ -128,12 +135,14 @@ fn reading_members(o: &Obj) -> Result<Reading, String> {
 }
 
 impl FromJson for Reading {
+    #[cfg_attr(ship, optimize(size))]
     fn from_json(v: &Value) -> Result<Self, String> {
         reading_members(&Obj::new(v)?)
     }
 }
 
 impl FromJson for ReadingStats {
+    #[cfg_attr(ship, optimize(size))]
     fn from_json(v: &Value) -> Result<Self, String> {
         let o = Obj::new(v)?;
         Ok(ReadingStats {
@@ -146,6 +155,7 @@ impl FromJson for ReadingStats {
 }
 
 /// A pose id: a string, or a number turned into its shortest text (`3`, `2.5`).
+#[cfg_attr(ship, optimize(size))]
 fn pose_id(v: &Value) -> Result<String, String> {
     match v {
         Value::Str(s) => Ok(s.clone()),
@@ -155,6 +165,7 @@ fn pose_id(v: &Value) -> Result<String, String> {
 }
 
 impl FromJson for PoseInput {
+    #[cfg_attr(ship, optimize(size))]
     fn from_json(v: &Value) -> Result<Self, String> {
         let o = Obj::new(v)?;
         Ok(PoseInput {
@@ -172,6 +183,7 @@ impl FromJson for PoseInput {
 }
 
 impl FromJson for Dataset {
+    #[cfg_attr(ship, optimize(size))]
     fn from_json(v: &Value) -> Result<Self, String> {
         let o = Obj::new(v)?;
         Ok(Dataset {
@@ -183,6 +195,7 @@ impl FromJson for Dataset {
 
 /// Reads a data set pose by pose: a malformed pose is named in `problems` and left
 /// out, a malformed setting is named and left at its default; the rest computes.
+#[cfg_attr(ship, optimize(size))]
 pub fn dataset_lenient(v: &Value, problems: &mut Vec<Problem>) -> Dataset {
     let mut dataset = Dataset::default();
     let Ok(o) = Obj::new(v) else {
@@ -220,6 +233,7 @@ pub fn dataset_lenient(v: &Value, problems: &mut Vec<Problem>) -> Dataset {
 }
 
 impl FromJson for TextOptions {
+    #[cfg_attr(ship, optimize(size))]
     fn from_json(v: &Value) -> Result<Self, String> {
         let o = Obj::new(v)?;
         let d = TextOptions::default();
@@ -237,6 +251,7 @@ impl FromJson for TextOptions {
 }
 
 impl FromJson for TextInput {
+    #[cfg_attr(ship, optimize(size))]
     fn from_json(v: &Value) -> Result<Self, String> {
         let o = Obj::new(v)?;
         Ok(TextInput {
@@ -249,6 +264,7 @@ impl FromJson for TextInput {
 }
 
 impl FromJson for SetParameters {
+    #[cfg_attr(ship, optimize(size))]
     fn from_json(v: &Value) -> Result<Self, String> {
         let o = Obj::new(v)?;
         Ok(SetParameters {
@@ -266,6 +282,7 @@ impl FromJson for SetParameters {
 }
 
 impl FromJson for FitSummary {
+    #[cfg_attr(ship, optimize(size))]
     fn from_json(v: &Value) -> Result<Self, String> {
         let o = Obj::new(v)?;
         Ok(FitSummary {
@@ -281,6 +298,7 @@ impl FromJson for FitSummary {
 }
 
 impl FromJson for Instruments {
+    #[cfg_attr(ship, optimize(size))]
     fn from_json(v: &Value) -> Result<Self, String> {
         let o = Obj::new(v)?;
         let s = |k: &str| o.or(k, String::new());
@@ -295,6 +313,7 @@ impl FromJson for Instruments {
 }
 
 impl FromJson for CoefficientSet {
+    #[cfg_attr(ship, optimize(size))]
     fn from_json(v: &Value) -> Result<Self, String> {
         let o = Obj::new(v)?;
         Ok(CoefficientSet {
@@ -312,6 +331,7 @@ impl FromJson for CoefficientSet {
 }
 
 impl FromJson for ShareState {
+    #[cfg_attr(ship, optimize(size))]
     fn from_json(v: &Value) -> Result<Self, String> {
         let o = Obj::new(v)?;
         let s = |k: &str| o.or(k, String::new());
@@ -335,6 +355,7 @@ impl FromJson for ShareState {
 }
 
 impl FromJson for SynthParams {
+    #[cfg_attr(ship, optimize(size))]
     fn from_json(v: &Value) -> Result<Self, String> {
         let o = Obj::new(v)?;
         let d = SynthParams::default();
@@ -359,6 +380,7 @@ impl FromJson for SynthParams {
 }
 
 impl FromJson for ReadingIn {
+    #[cfg_attr(ship, optimize(size))]
     fn from_json(v: &Value) -> Result<Self, String> {
         let o = Obj::new(v)?;
         Ok(ReadingIn {

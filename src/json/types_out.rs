@@ -34,6 +34,7 @@ json_names!(Grouping { Grouping::ById => "by_id", Grouping::ByOrder => "by_order
 
 impl ToJson for Problem {
     /// `input`, `line`, `pose`, `field` omitted when absent.
+    #[cfg_attr(ship, optimize(size))]
     fn write_json(&self, w: &mut Writer) {
         w.object(|o| {
             o.some("input", &self.input)
@@ -142,6 +143,7 @@ json_fields!(M4Params {
 
 impl ToJson for Parameters {
     /// The model's own parameter object (no tag: `models[i].id` says which).
+    #[cfg_attr(ship, optimize(size))]
     fn write_json(&self, w: &mut Writer) {
         match self {
             Parameters::M0(p) => p.write_json(w),
@@ -159,6 +161,7 @@ impl ToJson for Parameters {
 struct PairColumn<'a>(&'a [Option<AnglePair>]);
 
 impl ToJson for PairColumn<'_> {
+    #[cfg_attr(ship, optimize(size))]
     fn write_json(&self, w: &mut Writer) {
         if !w.wants_columns() {
             return self.0.write_json(w);
@@ -175,6 +178,7 @@ impl ToJson for PairColumn<'_> {
 
 impl ToJson for ModelReport {
     /// The per-pose pairs as columns when the writer asks for them.
+    #[cfg_attr(ship, optimize(size))]
     fn write_json(&self, w: &mut Writer) {
         w.object(|o| {
             o.field("id", &self.id)
@@ -213,6 +217,7 @@ impl ToJson for Report {
     /// need as `Float64Array`s: `reading_roll_deg`, `reading_pitch_deg`,
     /// `reference_roll_deg`, `reference_pitch_deg`, `reference_azimuth_deg` (NaN where
     /// none) and `used` (1 or 0).
+    #[cfg_attr(ship, optimize(size))]
     fn write_json(&self, w: &mut Writer) {
         let columns = w.wants_columns();
         w.object(|o| {
@@ -236,6 +241,7 @@ impl ToJson for Report {
 struct PoseRows<'a>(&'a [PoseReport]);
 
 impl ToJson for PoseRows<'_> {
+    #[cfg_attr(ship, optimize(size))]
     fn write_json(&self, w: &mut Writer) {
         w.rows(self.0);
     }
@@ -244,6 +250,7 @@ impl ToJson for PoseRows<'_> {
 struct PoseColumns<'a>(&'a [PoseReport]);
 
 impl ToJson for PoseColumns<'_> {
+    #[cfg_attr(ship, optimize(size))]
     fn write_json(&self, w: &mut Writer) {
         let names = [
             "reading_roll_deg",

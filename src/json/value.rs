@@ -18,6 +18,7 @@ pub enum Value {
 
 impl Value {
     /// The member `key` of an object (`None` for other values or a missing key).
+    #[cfg_attr(ship, optimize(size))]
     pub fn get(&self, key: &str) -> Option<&Value> {
         match self {
             Value::Obj(m) => m.iter().rev().find(|(k, _)| k == key).map(|(_, v)| v),
@@ -26,11 +27,13 @@ impl Value {
     }
 
     /// `null` or absent.
+    #[cfg_attr(ship, optimize(size))]
     pub fn is_null(&self) -> bool {
         matches!(self, Value::Null)
     }
 
     /// What kind of value this is, for messages: "a number", "a string", ….
+    #[cfg_attr(ship, optimize(size))]
     pub fn kind(&self) -> &'static str {
         match self {
             Value::Null => "null",
@@ -44,6 +47,7 @@ impl Value {
 }
 
 /// Parses a whole JSON text.
+#[cfg_attr(ship, optimize(size))]
 pub fn parse(text: &str) -> Result<Value, String> {
     let mut p = Parser {
         s: text.as_bytes(),
@@ -64,20 +68,24 @@ struct Parser<'a> {
 }
 
 impl Parser<'_> {
+    #[cfg_attr(ship, optimize(size))]
     fn err(&self, what: &str) -> String {
         format!("invalid JSON at byte {}: {what}", self.i)
     }
 
+    #[cfg_attr(ship, optimize(size))]
     fn peek(&self) -> Option<u8> {
         self.s.get(self.i).copied()
     }
 
+    #[cfg_attr(ship, optimize(size))]
     fn ws(&mut self) {
         while matches!(self.peek(), Some(b' ' | b'\t' | b'\n' | b'\r')) {
             self.i += 1;
         }
     }
 
+    #[cfg_attr(ship, optimize(size))]
     fn literal(&mut self, word: &str, v: Value) -> Result<Value, String> {
         if self.s[self.i..].starts_with(word.as_bytes()) {
             self.i += word.len();
@@ -87,6 +95,7 @@ impl Parser<'_> {
         }
     }
 
+    #[cfg_attr(ship, optimize(size))]
     fn value(&mut self, depth: usize) -> Result<Value, String> {
         if depth > MAX_DEPTH {
             return Err(self.err("nested too deeply"));
@@ -156,6 +165,7 @@ impl Parser<'_> {
         }
     }
 
+    #[cfg_attr(ship, optimize(size))]
     fn digits(&mut self) -> usize {
         let start = self.i;
         while matches!(self.peek(), Some(b'0'..=b'9')) {
@@ -164,6 +174,7 @@ impl Parser<'_> {
         self.i - start
     }
 
+    #[cfg_attr(ship, optimize(size))]
     fn number(&mut self) -> Result<Value, String> {
         let start = self.i;
         if self.peek() == Some(b'-') {
@@ -197,6 +208,7 @@ impl Parser<'_> {
         }
     }
 
+    #[cfg_attr(ship, optimize(size))]
     fn hex4(&mut self) -> Result<u32, String> {
         let Some(h) = self.s.get(self.i..self.i + 4) else {
             return Err(self.err("short \\u escape"));
@@ -207,6 +219,7 @@ impl Parser<'_> {
         Ok(v)
     }
 
+    #[cfg_attr(ship, optimize(size))]
     fn string(&mut self) -> Result<String, String> {
         self.i += 1; // opening quote
         let mut out = String::new();

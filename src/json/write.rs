@@ -10,6 +10,7 @@ pub trait ToJson {
 }
 
 /// The JSON text of `value`.
+#[cfg_attr(ship, optimize(size))]
 pub fn to_string<T: ToJson + ?Sized>(value: &T) -> String {
     let mut w = Writer::default();
     value.write_json(&mut w);
@@ -22,6 +23,7 @@ pub fn to_string<T: ToJson + ?Sized>(value: &T) -> String {
 /// `value` as a [`Tape`]. With `columns`, values that support it (the per-pose
 /// roll/pitch arrays of the report) are written as number columns ([`Tape::FLOATS`])
 /// instead of arrays of objects.
+#[cfg_attr(ship, optimize(size))]
 pub fn to_tape<T: ToJson + ?Sized>(value: &T, columns: bool) -> Tape {
     let mut w = Writer {
         sink: Sink::Tape(Box::default()),
@@ -50,6 +52,7 @@ pub struct Writer {
 }
 
 impl Default for Writer {
+    #[cfg_attr(ship, optimize(size))]
     fn default() -> Self {
         Writer {
             sink: Sink::Text(String::new(), number_text),
@@ -67,6 +70,7 @@ pub struct Members<'a> {
 impl Members<'_> {
     /// Writes `"key": value`.
     #[inline(never)]
+    #[cfg_attr(ship, optimize(size))]
     pub fn field<T: ToJson + ?Sized>(&mut self, key: &str, value: &T) -> &mut Self {
         self.key(key);
         value.write_json(self.w);
@@ -76,6 +80,7 @@ impl Members<'_> {
     /// Writes the separator and key of the next member (not inlined: it is the same
     /// code for every member of every type).
     #[inline(never)]
+    #[cfg_attr(ship, optimize(size))]
     fn key(&mut self, key: &str) {
         match &mut self.w.sink {
             Sink::Text(out, _) => {
@@ -95,6 +100,7 @@ impl Members<'_> {
 
     /// Writes `"key": value` only when `value` is `Some`.
     #[inline(never)]
+    #[cfg_attr(ship, optimize(size))]
     pub fn some<T: ToJson>(&mut self, key: &str, value: &Option<T>) -> &mut Self {
         if let Some(v) = value {
             self.field(key, v);
@@ -105,6 +111,7 @@ impl Members<'_> {
 
 impl Writer {
     /// Writes an object whose members `f` adds.
+    #[cfg_attr(ship, optimize(size))]
     pub fn object(&mut self, f: impl FnOnce(&mut Members)) {
         let slot = match &mut self.sink {
             Sink::Text(out, _) => {
@@ -128,6 +135,7 @@ impl Writer {
     }
 
     #[inline(never)]
+    #[cfg_attr(ship, optimize(size))]
     fn null(&mut self) {
         match &mut self.sink {
             Sink::Text(out, _) => out.push_str("null"),
@@ -136,6 +144,7 @@ impl Writer {
     }
 
     #[inline(never)]
+    #[cfg_attr(ship, optimize(size))]
     fn number(&mut self, x: f64) {
         match &mut self.sink {
             Sink::Text(out, print) => print(x, out),
@@ -148,6 +157,7 @@ impl Writer {
     }
 
     #[inline(never)]
+    #[cfg_attr(ship, optimize(size))]
     fn integer(&mut self, x: u64) {
         match &mut self.sink {
             Sink::Text(out, _) => {
@@ -162,6 +172,7 @@ impl Writer {
     }
 
     #[inline(never)]
+    #[cfg_attr(ship, optimize(size))]
     fn string(&mut self, s: &str) {
         match &mut self.sink {
             Sink::Text(out, _) => write_str(out, s),
@@ -174,6 +185,7 @@ impl Writer {
     }
 
     #[inline(never)]
+    #[cfg_attr(ship, optimize(size))]
     fn boolean(&mut self, b: bool) {
         match &mut self.sink {
             Sink::Text(out, _) => out.push_str(if b { "true" } else { "false" }),
@@ -183,6 +195,7 @@ impl Writer {
 
     /// Whether values that can should be written as number columns (a tape asked for
     /// columns; see [`to_tape`]).
+    #[cfg_attr(ship, optimize(size))]
     pub fn wants_columns(&self) -> bool {
         self.columns && matches!(self.sink, Sink::Tape(_))
     }
@@ -190,6 +203,7 @@ impl Writer {
     /// Writes `{ names[0]: Float64Array, … }` of `len` values each, `value(column, i)`
     /// (NaN where there is none). Only for a tape that wants columns; otherwise nothing
     /// is written (callers check [`Writer::wants_columns`]).
+    #[cfg_attr(ship, optimize(size))]
     pub fn float_columns<const N: usize>(
         &mut self,
         names: [&str; N],
@@ -212,6 +226,7 @@ impl Writer {
 
     /// Writes `items` as an array, or as a [`Tape::ROWS`] list (built on demand by the
     /// decoder) for a tape that wants columns.
+    #[cfg_attr(ship, optimize(size))]
     pub fn rows<T: ToJson>(&mut self, items: &[T]) {
         if !self.wants_columns() {
             return self.array(items);
@@ -225,6 +240,7 @@ impl Writer {
         }
     }
 
+    #[cfg_attr(ship, optimize(size))]
     fn array<T: ToJson>(&mut self, items: &[T]) {
         match &mut self.sink {
             Sink::Text(out, _) => out.push('['),
@@ -246,6 +262,7 @@ impl Writer {
 }
 
 /// Shortest text that reads back as the same `f64` (`null` when not finite).
+#[cfg_attr(ship, optimize(size))]
 pub fn number_text(x: f64, out: &mut String) {
     if x.is_finite() {
         let mut b = zmij::Buffer::new();
@@ -255,6 +272,7 @@ pub fn number_text(x: f64, out: &mut String) {
     }
 }
 
+#[cfg_attr(ship, optimize(size))]
 fn write_str(out: &mut String, s: &str) {
     out.push('"');
     let mut start = 0;
@@ -284,6 +302,7 @@ fn write_str(out: &mut String, s: &str) {
 }
 
 impl ToJson for f64 {
+    #[cfg_attr(ship, optimize(size))]
     fn write_json(&self, w: &mut Writer) {
         w.number(*self);
     }
@@ -292,6 +311,7 @@ impl ToJson for f64 {
 macro_rules! int_to_json {
     ($($t:ty),*) => {$(
         impl ToJson for $t {
+            #[cfg_attr(ship, optimize(size))]
             fn write_json(&self, w: &mut Writer) {
                 w.integer(*self as u64);
             }
@@ -301,30 +321,35 @@ macro_rules! int_to_json {
 int_to_json!(u8, u32, u64, usize);
 
 impl ToJson for bool {
+    #[cfg_attr(ship, optimize(size))]
     fn write_json(&self, w: &mut Writer) {
         w.boolean(*self);
     }
 }
 
 impl ToJson for str {
+    #[cfg_attr(ship, optimize(size))]
     fn write_json(&self, w: &mut Writer) {
         w.string(self);
     }
 }
 
 impl ToJson for String {
+    #[cfg_attr(ship, optimize(size))]
     fn write_json(&self, w: &mut Writer) {
         w.string(self);
     }
 }
 
 impl ToJson for &str {
+    #[cfg_attr(ship, optimize(size))]
     fn write_json(&self, w: &mut Writer) {
         w.string(self);
     }
 }
 
 impl ToJson for char {
+    #[cfg_attr(ship, optimize(size))]
     fn write_json(&self, w: &mut Writer) {
         let mut buf = [0u8; 4];
         w.string(self.encode_utf8(&mut buf));
@@ -332,6 +357,7 @@ impl ToJson for char {
 }
 
 impl<T: ToJson> ToJson for Option<T> {
+    #[cfg_attr(ship, optimize(size))]
     fn write_json(&self, w: &mut Writer) {
         match self {
             Some(v) => v.write_json(w),
@@ -341,24 +367,28 @@ impl<T: ToJson> ToJson for Option<T> {
 }
 
 impl<T: ToJson> ToJson for [T] {
+    #[cfg_attr(ship, optimize(size))]
     fn write_json(&self, w: &mut Writer) {
         w.array(self);
     }
 }
 
 impl<T: ToJson> ToJson for Vec<T> {
+    #[cfg_attr(ship, optimize(size))]
     fn write_json(&self, w: &mut Writer) {
         w.array(self);
     }
 }
 
 impl<T: ToJson, const N: usize> ToJson for [T; N] {
+    #[cfg_attr(ship, optimize(size))]
     fn write_json(&self, w: &mut Writer) {
         w.array(self);
     }
 }
 
 impl ToJson for super::Value {
+    #[cfg_attr(ship, optimize(size))]
     fn write_json(&self, w: &mut Writer) {
         use super::Value;
         match self {

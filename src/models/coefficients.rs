@@ -204,5 +204,5 @@ impl Coefficients {
 /// part, `atan2(K₂₁ − K₁₂, K₁₁ + K₂₂)`. A sensor turned by ψ about the vertical reads
 /// `[α′, β′] ≈ [[cos ψ, sin ψ], [−sin ψ, cos ψ]]·[α, β]`, so `K ≈ [[cos ψ, −sin ψ], [sin ψ, cos ψ]]`.
 pub fn psi_from_k(k: &Matrix2<f64>) -> f64 {
-    (k[(1, 0)] - k[(0, 1)]).atan2(k[(0, 0)] + k[(1, 1)])
+    crate::math::atan2(k[(1, 0)] - k[(0, 1)], k[(0, 0)] + k[(1, 1)])
 }

@@ -115,7 +115,10 @@ fn rodrigues(w: &Vector3<f64>) -> Matrix3<f64> {
     let (a, b) = if t < 1e-4 {
         (1.0 - t * t / 6.0, 0.5 - t * t / 24.0)
     } else {
-        (t.sin() / t, (1.0 - t.cos()) / (t * t))
+        (
+            crate::math::sin(t) / t,
+            (1.0 - crate::math::cos(t)) / (t * t),
+        )
     };
     Matrix3::identity() + k * a + k * k * b
 }

@@ -29,20 +29,74 @@ fn distance(p: &[f64; 3], q: &[f64; 3]) -> f64 {
     ((p[0] - q[0]).powi(2) + (p[1] - q[1]).powi(2) + (p[2] - q[2]).powi(2)).sqrt()
 }
 
-/// Median (reorders in place, O(n)); `None` when empty.
+/// Median (reorders in place, O(n) expected, O(n log n) at worst); `None` when empty.
+/// Values are ordered by `f64::total_cmp` (NaN above +∞); for an even count the mean
+/// of the two middle values.
 pub fn median(values: &mut [f64]) -> Option<f64> {
     let n = values.len();
     if n == 0 {
         return None;
     }
-    let (lower, upper, _) = values.select_nth_unstable_by(n / 2, f64::total_cmp);
-    let upper = *upper;
+    select(values, n / 2);
+    let upper = values[n / 2];
     Some(if n % 2 == 1 {
         upper
     } else {
-        let below = lower.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+        let below = values[..n / 2]
+            .iter()
+            .copied()
+            .fold(f64::NEG_INFINITY, f64::max);
         0.5 * (below + upper)
     })
+}
+
+/// Reorders `v` so that `v[k]` is the k-th smallest by `f64::total_cmp`, with none
+/// larger before it and none smaller after it (what std's `select_nth_unstable_by`
+/// does; this one is a fraction of its code in the wasm). Quickselect with a
+/// median-of-three pivot and a three-way partition, so that equal values (every pose
+/// with the same σ) cost one pass; a range still large after 2·log₂n + 4 rounds (inputs
+/// built against the pivot rule) is sorted instead. `k < v.len()`.
+fn select(v: &mut [f64], k: usize) {
+    use std::cmp::Ordering::{Equal, Greater, Less};
+    let (mut lo, mut hi) = (0, v.len());
+    let mut rounds = 2 * (usize::BITS - v.len().leading_zeros()) + 4;
+    while hi - lo > 16 && rounds > 0 {
+        rounds -= 1;
+        let (a, b, c) = (v[lo], v[lo + (hi - lo) / 2], v[hi - 1]);
+        let pivot = if a.total_cmp(&b).is_lt() == b.total_cmp(&c).is_lt() {
+            b
+        } else if a.total_cmp(&b).is_lt() == a.total_cmp(&c).is_lt() {
+            c
+        } else {
+            a
+        };
+        // [lo, lt) < pivot, [lt, i) == pivot, [gt, hi) > pivot.
+        let (mut lt, mut i, mut gt) = (lo, lo, hi);
+        while i < gt {
+            match v[i].total_cmp(&pivot) {
+                Less => {
+                    v.swap(lt, i);
+                    lt += 1;
+                    i += 1;
+                }
+                Greater => {
+                    gt -= 1;
+                    v.swap(i, gt);
+                }
+                Equal => i += 1,
+            }
+        }
+        if k < lt {
+            hi = lt;
+        } else if k >= gt {
+            lo = gt;
+        } else {
+            return;
+        }
+    }
+    if let Some(rest) = v.get_mut(lo..hi) {
+        rest.sort_unstable_by(f64::total_cmp);
+    }
 }
 
 /// The six pairwise distances of a pose's reflectors a, b, c, d in [`PAIRS`] order,

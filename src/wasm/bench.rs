@@ -28,6 +28,7 @@ json_fields!(BenchResult {
 /// Reports timed together per sample: one report of 100 poses or fewer takes ~15 µs,
 /// within the jitter of the timer and of the machine, so such samples time 50 in a row
 /// (per report: the sample / 50). The native harness does the same.
+#[cfg_attr(ship, optimize(size))]
 fn batch_of(poses: usize) -> usize {
     if poses <= 100 {
         50
@@ -41,6 +42,7 @@ fn batch_of(poses: usize) -> usize {
 /// the benchmark command (`--features bench` only): `runs` samples, per report. Not
 /// used by the page.
 #[wasm_bindgen(js_name = benchCalibrate)]
+#[cfg_attr(ship, optimize(size))]
 pub fn bench_calibrate(poses: usize, runs: usize) -> Result<JsValue, JsError> {
     let data = generate(&SynthParams {
         poses: poses.clamp(1, 200_000),

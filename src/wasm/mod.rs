@@ -49,12 +49,14 @@ json_fields!(TextReport {
 /// and back (the page's path; the report's own `problems` are the
 /// calibration's, `problems` the parser's).
 #[wasm_bindgen(js_name = calibrateText)]
+#[cfg_attr(ship, optimize(size))]
 pub fn calibrate_text(input: JsValue) -> Result<JsValue, JsError> {
     text_report(&input, crate::report::calibrate)
 }
 
 /// Reads the texts (parser problems first), makes the report with `make`, and returns
 /// `{ problems, preview, report }` in the layout the input asks for.
+#[cfg_attr(ship, optimize(size))]
 fn text_report(
     input: &JsValue,
     make: impl FnOnce(&Dataset) -> crate::report::Report,
@@ -95,6 +97,7 @@ json_fields!(Example {
 /// `example(name)`: the embedded examples as pasteable texts; names `"paper-table2"`
 /// and (in the whole module) `"synthetic"`. Unknown names give `null`.
 #[wasm_bindgen]
+#[cfg_attr(ship, optimize(size))]
 pub fn example(name: &str) -> Result<JsValue, JsError> {
     let ex = match name {
         "paper-table2" => Example {
@@ -115,6 +118,7 @@ pub fn example(name: &str) -> Result<JsValue, JsError> {
 
 /// The crate version.
 #[wasm_bindgen]
+#[cfg_attr(ship, optimize(size))]
 pub fn version() -> String {
     env!("CARGO_PKG_VERSION").to_string()
 }

@@ -43,6 +43,7 @@ extern "C" {
 /// value `JSON.parse` would give for the JSON text: one boundary crossing, and no
 /// numbers printed or parsed (measured: a 1,000-pose report 2.5× faster than through
 /// JSON text, see the README's "Size and speed").
+#[cfg_attr(ship, optimize(size))]
 pub(super) fn to_js(value: &dyn ToJson) -> Result<JsValue, JsError> {
     to_js_with(value, false)
 }
@@ -50,6 +51,7 @@ pub(super) fn to_js(value: &dyn ToJson) -> Result<JsValue, JsError> {
 /// As [`to_js`]; with `columns`, the report's per-pose pairs as number columns.
 /// (Both take `&dyn ToJson`: one copy of the tape-and-decode code, not one per result
 /// type.)
+#[cfg_attr(ship, optimize(size))]
 pub(super) fn to_js_with(value: &dyn ToJson, columns: bool) -> Result<JsValue, JsError> {
     let t = json::to_tape(value, columns);
     decode_tape(&t.ops, &t.nums, &t.ints, &t.text, &t.keys, &t.key_lens)
@@ -62,6 +64,7 @@ pub(super) fn to_js_with(value: &dyn ToJson, columns: bool) -> Result<JsValue, J
 /// `JSON.stringify`, `undefined` and `null` are `Null`; a BigInt, a function or symbol
 /// at the top, or nesting deeper than [`json::MAX_DEPTH`] (a cycle) are an `Err` naming
 /// the argument.
+#[cfg_attr(ship, optimize(size))]
 pub(super) fn to_value(v: &JsValue, what: &str) -> Result<Value, Problem> {
     if is_absent(v) {
         return Ok(Value::Null);
@@ -74,6 +77,7 @@ pub(super) fn to_value(v: &JsValue, what: &str) -> Result<Value, Problem> {
 }
 
 /// `input.layout === "columns"`.
+#[cfg_attr(ship, optimize(size))]
 pub(super) fn wants_columns(input: &JsValue) -> bool {
     reflect_get(input, &JsValue::from_str("layout"))
         .ok()
@@ -81,10 +85,12 @@ pub(super) fn wants_columns(input: &JsValue) -> bool {
         .is_some_and(|s| s == "columns")
 }
 
+#[cfg_attr(ship, optimize(size))]
 pub(super) fn is_absent(v: &JsValue) -> bool {
     v.is_undefined() || v.is_null()
 }
 
+#[cfg_attr(ship, optimize(size))]
 pub(super) fn text_input_from_js(input: &JsValue, problems: &mut Vec<Problem>) -> TextInput {
     let mut text = TextInput::default();
     if !input.is_object() || is_array(input) {
@@ -140,6 +146,7 @@ thread_local! {
         const { std::cell::RefCell::new([None, None, None]) };
 }
 
+#[cfg_attr(ship, optimize(size))]
 fn last_text(slot: usize, v: &JsValue) -> Option<String> {
     LAST_TEXTS.with(|cell| {
         let last = cell.borrow();
@@ -148,6 +155,7 @@ fn last_text(slot: usize, v: &JsValue) -> Option<String> {
     })
 }
 
+#[cfg_attr(ship, optimize(size))]
 fn remember_text(slot: usize, v: &JsValue, s: &str) {
     LAST_TEXTS.with(|cell| {
         if let Some(entry) = cell.borrow_mut().get_mut(slot) {

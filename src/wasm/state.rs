@@ -23,6 +23,7 @@ json_fields!(StateCheck {
 /// `checkState(object) -> { ok, state, problems }`: validates a decoded share-link or
 /// autosaved state before the page uses it.
 #[wasm_bindgen(js_name = checkState)]
+#[cfg_attr(ship, optimize(size))]
 pub fn check_state(value: JsValue) -> Result<JsValue, JsError> {
     let parsed = to_value(&value, "link")
         .map_err(|p| p.message)

@@ -20,6 +20,7 @@ use crate::synth::{generate, SynthParams};
 use wasm_bindgen::prelude::*;
 
 /// The problems met while reading the JS value, then the core's.
+#[cfg_attr(ship, optimize(size))]
 fn read_first(mut read: Vec<Problem>, mut core: Vec<Problem>) -> Vec<Problem> {
     read.append(&mut core);
     read
@@ -27,6 +28,7 @@ fn read_first(mut read: Vec<Problem>, mut core: Vec<Problem>) -> Vec<Problem> {
 
 /// `calibrate(dataset) -> report`: fits every model and reports residuals per pose.
 #[wasm_bindgen]
+#[cfg_attr(ship, optimize(size))]
 pub fn calibrate(dataset: JsValue) -> Result<JsValue, JsError> {
     let mut problems = Vec::new();
     let ds = dataset_from_js(&dataset, &mut problems);
@@ -49,6 +51,7 @@ json_fields!(ParsedText {
 
 /// `datasetFromText({ points, readings, references, options }) -> { dataset, problems }`.
 #[wasm_bindgen(js_name = datasetFromText)]
+#[cfg_attr(ship, optimize(size))]
 pub fn dataset_from_text_js(input: JsValue) -> Result<JsValue, JsError> {
     let mut problems = Vec::new();
     let text = text_input_from_js(&input, &mut problems);
@@ -64,6 +67,7 @@ pub fn dataset_from_text_js(input: JsValue) -> Result<JsValue, JsError> {
 /// `verifyText(input, coefficients) -> { problems, preview, report }`: as
 /// `calibrateText` with `verify`.
 #[wasm_bindgen(js_name = verifyText)]
+#[cfg_attr(ship, optimize(size))]
 pub fn verify_text(input: JsValue, coefficients: JsValue) -> Result<JsValue, JsError> {
     let set = coefficient_set_from_js(&coefficients);
     text_report(&input, |dataset| match set {
@@ -75,6 +79,7 @@ pub fn verify_text(input: JsValue, coefficients: JsValue) -> Result<JsValue, JsE
 /// `verify(dataset, coefficients) -> report`: residuals of a given coefficient set, no
 /// fitting. The report has one model (or none, with a problem, for a bad set).
 #[wasm_bindgen]
+#[cfg_attr(ship, optimize(size))]
 pub fn verify(dataset: JsValue, coefficients: JsValue) -> Result<JsValue, JsError> {
     let mut problems = Vec::new();
     let ds = dataset_from_js(&dataset, &mut problems);
@@ -93,6 +98,7 @@ struct CorrectOptions {
 }
 
 impl FromJson for CorrectOptions {
+    #[cfg_attr(ship, optimize(size))]
     fn from_json(v: &Value) -> Result<Self, String> {
         let o = crate::json::Obj::new(v)?;
         Ok(CorrectOptions {
@@ -107,6 +113,7 @@ impl FromJson for CorrectOptions {
 /// tilt_y_deg }`, or a pasted text (`id v1 v2` per line) read with
 /// `options = { reading_kind, reading_unit }`.
 #[wasm_bindgen]
+#[cfg_attr(ship, optimize(size))]
 pub fn correct(
     coefficients: JsValue,
     readings: JsValue,
@@ -169,6 +176,7 @@ pub fn correct(
 
 /// Reads a dataset object pose by pose, so one malformed pose names itself and the
 /// others still compute.
+#[cfg_attr(ship, optimize(size))]
 fn dataset_from_js(value: &JsValue, problems: &mut Vec<Problem>) -> Dataset {
     match to_value(value, "dataset") {
         Ok(v) => json::dataset_lenient(&v, problems),
@@ -179,6 +187,7 @@ fn dataset_from_js(value: &JsValue, problems: &mut Vec<Problem>) -> Dataset {
     }
 }
 
+#[cfg_attr(ship, optimize(size))]
 fn coefficient_set_from_js(value: &JsValue) -> Result<CoefficientSet, Problem> {
     let v = to_value(value, "coefficients")?;
     if !matches!(v, Value::Obj(_)) {
@@ -195,6 +204,7 @@ fn coefficient_set_from_js(value: &JsValue) -> Result<CoefficientSet, Problem> {
 }
 
 /// The `"synthetic"` example: the generator's default data set.
+#[cfg_attr(ship, optimize(size))]
 pub(super) fn synthetic_example() -> Result<Example, JsError> {
     let params = SynthParams::default();
     let data = generate(&params).map_err(|e| JsError::new(&e))?;
@@ -232,6 +242,7 @@ json_fields!(Simulated { data, problems });
 
 /// `simulate(params) -> { data, problems }`: the generator (see `synth`).
 #[wasm_bindgen]
+#[cfg_attr(ship, optimize(size))]
 pub fn simulate(params: JsValue) -> Result<JsValue, JsError> {
     let parsed = if is_absent(&params) {
         Ok(SynthParams::default())
