@@ -13,10 +13,13 @@ WB_VERSION="$(sed -n 's/^wasm-bindgen = "=\(.*\)"/\1/p' Cargo.toml)"
 # printing and most of core::fmt from the module (measured: 135.4 -> 126.8 KB gzipped,
 # same speed), and std's smaller variants of its algorithms (sorting above all) are
 # chosen (optimize_for_size: a further -1.6 KB on the first module, the 100,000-pose
-# report as fast). Tests and lints use stable. Pinned, so the build does not change
-# under us.
+# report as fast). `--cfg ship` turns on `#[optimize(size)]` on the code that runs once
+# per call rather than per pose (parsing options, messages, the result writers, the JS
+# entries: src/input, src/json, src/wasm, ...; README, "Size and speed"), and std's
+# `alloc` and `hashbrown` crates are built at opt-level z. Tests and lints use stable.
+# Pinned, so the build does not change under us.
 SHIP_TOOLCHAIN="nightly-2026-05-19"
-SHIP_RUSTFLAGS="-Zunstable-options -Cpanic=immediate-abort"
+SHIP_RUSTFLAGS="-Zunstable-options -Cpanic=immediate-abort --cfg ship"
 
 as_root() {
   if [ "$(id -u)" -eq 0 ]; then "$@"; else sudo "$@"; fi
@@ -62,6 +65,7 @@ bindgen_into() {
   mv "$out/${snippet}" "$out/tape.js"
   rm -rf "$out/snippets"
   sed -i "s#from './${snippet}'#from './tape.js'#" "$out/inclinocal.js"
+  node scripts/direct-math.mjs "$out/inclinocal.js"
 }
 
 # The release build of the core for wasm with the shipping toolchain, into target dir $1
@@ -71,7 +75,9 @@ ship_build() {
   local dir="$1"
   shift
   RUSTFLAGS="$SHIP_RUSTFLAGS" cargo "+$SHIP_TOOLCHAIN" build --release --target wasm32-unknown-unknown --lib \
-    -Zbuild-std=std,panic_abort -Zbuild-std-features=optimize_for_size --target-dir "$dir" "$@"
+    -Zbuild-std=std,panic_abort -Zbuild-std-features=optimize_for_size --target-dir "$dir" \
+    --config 'profile.release.package.alloc.opt-level="z"' \
+    --config 'profile.release.package.hashbrown.opt-level="z"' "$@"
 }
 
 # The wasm core in its two builds with their glue: www/pkg-core (what the page's first

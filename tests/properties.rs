@@ -65,7 +65,7 @@ fn median_input() -> impl Strategy<Value = Vec<f64>> {
         1 => Just(f64::NEG_INFINITY),
         1 => Just(f64::NAN),
     ];
-    proptest::collection::vec(value, 0..300)
+    proptest::collection::vec(value, 0..2000)
 }
 
 fn same(a: Option<f64>, b: Option<f64>) -> bool {
@@ -87,13 +87,17 @@ fn median_of_patterns_built_against_pivot_rules_matches_sorting() {
         (0..n).map(|i| f64::from(i.min(n - 1 - i))).collect(),
         vec![0.25; n as usize],
         (0..n).map(|i| f64::from(i % 7)).collect(),
-        (0..n).map(|i| f64::from(if i % 2 == 0 { i } else { n - i })).collect(),
+        (0..n)
+            .map(|i| f64::from(if i % 2 == 0 { i } else { n - i }))
+            .collect(),
     ];
     for (k, p) in patterns.iter().enumerate() {
         for len in [p.len(), p.len() - 1] {
             let slice = &p[..len];
-            let mut v = slice.to_vec();
-            assert!(same(median(&mut v), median_by_sorting(slice)), "pattern {k}, {len} values");
+            assert!(
+                same(median(slice), median_by_sorting(slice)),
+                "pattern {k}, {len} values"
+            );
         }
     }
 }
@@ -103,15 +107,8 @@ proptest! {
 
     #[test]
     fn median_matches_sorting(values in median_input()) {
-        let mut v = values.clone();
-        let got = median(&mut v);
+        let got = median(&values);
         prop_assert!(same(got, median_by_sorting(&values)), "{got:?} for {values:?}");
-        // Reordered only: the same values.
-        let mut a = values.clone();
-        let mut b = v.clone();
-        a.sort_by(f64::total_cmp);
-        b.sort_by(f64::total_cmp);
-        prop_assert!(a.iter().zip(&b).all(|(x, y)| x.to_bits() == y.to_bits()));
     }
 
     #[test]

@@ -72,6 +72,8 @@ pub fn fit_model(id: ModelId, obs: &[Obs]) -> Result<ModelFit, String> {
 }
 
 /// Message for a failed linear fit.
+#[inline(never)]
+#[cfg_attr(ship, optimize(size))]
 pub(crate) fn fit_error_message(e: linear::FitError, what: &str) -> String {
     match e {
         linear::FitError::TooFewPoses { needed, got } => {

@@ -29,74 +29,74 @@ fn distance(p: &[f64; 3], q: &[f64; 3]) -> f64 {
     ((p[0] - q[0]).powi(2) + (p[1] - q[1]).powi(2) + (p[2] - q[2]).powi(2)).sqrt()
 }
 
-/// Median (reorders in place, O(n) expected, O(n log n) at worst); `None` when empty.
-/// Values are ordered by `f64::total_cmp` (NaN above +∞); for an even count the mean
-/// of the two middle values.
-pub fn median(values: &mut [f64]) -> Option<f64> {
+/// Median, O(n) expected and O(n log n) at worst; `None` when empty. Values are ordered
+/// by `f64::total_cmp` (NaN above +∞); for an even count the mean of the two middle
+/// values.
+pub fn median(values: &[f64]) -> Option<f64> {
     let n = values.len();
     if n == 0 {
         return None;
     }
-    select(values, n / 2);
-    let upper = values[n / 2];
+    let mut keys: Vec<i64> = values
+        .iter()
+        .map(|&x| total_key(x.to_bits() as i64))
+        .collect();
+    let upper = select(&mut keys, n / 2);
+    let value = |key: i64| f64::from_bits(total_key(key) as u64);
     Some(if n % 2 == 1 {
-        upper
+        value(upper)
     } else {
-        let below = values[..n / 2]
-            .iter()
-            .copied()
-            .fold(f64::NEG_INFINITY, f64::max);
-        0.5 * (below + upper)
+        // After `select` the lower half holds the n/2 smallest.
+        let below = keys[..n / 2].iter().copied().max().unwrap_or(upper);
+        0.5 * (value(below) + value(upper))
     })
 }
 
-/// Reorders `v` so that `v[k]` is the k-th smallest by `f64::total_cmp`, with none
-/// larger before it and none smaller after it (what std's `select_nth_unstable_by`
-/// does; this one is a fraction of its code in the wasm). Quickselect with a
-/// median-of-three pivot and a three-way partition, so that equal values (every pose
-/// with the same σ) cost one pass; a range still large after 2·log₂n + 4 rounds (inputs
-/// built against the pivot rule) is sorted instead. `k < v.len()`.
-fn select(v: &mut [f64], k: usize) {
-    use std::cmp::Ordering::{Equal, Greater, Less};
-    let (mut lo, mut hi) = (0, v.len());
+/// `f64::total_cmp`'s integer key of an f64's bits (and back: it is its own inverse).
+fn total_key(bits: i64) -> i64 {
+    bits ^ ((((bits >> 63) as u64) >> 1) as i64)
+}
+
+/// The k-th smallest of `v` (`k < v.len()`), reordering `v` so that none larger comes
+/// before index k. What std's `select_nth_unstable` does, in a fraction of its code in
+/// the wasm: quickselect with a median-of-three pivot and Hoare's partition (values
+/// equal to the pivot go to both sides, so many equal values cost no more than distinct
+/// ones); a range still large after 2·log₂n + 4 rounds (inputs built against the pivot
+/// rule) is sorted instead, as are small ones.
+fn select(v: &mut [i64], k: usize) -> i64 {
+    let (mut lo, mut hi) = (0, v.len() - 1);
     let mut rounds = 2 * (usize::BITS - v.len().leading_zeros()) + 4;
-    while hi - lo > 16 && rounds > 0 {
+    while hi - lo >= 16 && rounds > 0 {
         rounds -= 1;
-        let (a, b, c) = (v[lo], v[lo + (hi - lo) / 2], v[hi - 1]);
-        let pivot = if a.total_cmp(&b).is_lt() == b.total_cmp(&c).is_lt() {
-            b
-        } else if a.total_cmp(&b).is_lt() == a.total_cmp(&c).is_lt() {
-            c
-        } else {
-            a
-        };
-        // [lo, lt) < pivot, [lt, i) == pivot, [gt, hi) > pivot.
-        let (mut lt, mut i, mut gt) = (lo, lo, hi);
-        while i < gt {
-            match v[i].total_cmp(&pivot) {
-                Less => {
-                    v.swap(lt, i);
-                    lt += 1;
-                    i += 1;
-                }
-                Greater => {
-                    gt -= 1;
-                    v.swap(i, gt);
-                }
-                Equal => i += 1,
+        let (a, b, c) = (v[lo], v[lo + (hi - lo) / 2], v[hi]);
+        let pivot = a.min(b).max(a.max(b).min(c));
+        // Afterwards v[lo..=j] ≤ pivot ≤ v[j + 1..=hi], with lo ≤ j < hi (the pivot is
+        // the median of three positions, so each side holds one of them).
+        let (mut i, mut j) = (lo, hi);
+        loop {
+            while v[i] < pivot {
+                i += 1;
             }
+            while v[j] > pivot {
+                j -= 1;
+            }
+            if i >= j {
+                break;
+            }
+            v.swap(i, j);
+            i += 1;
+            j -= 1;
         }
-        if k < lt {
-            hi = lt;
-        } else if k >= gt {
-            lo = gt;
+        if k <= j {
+            hi = j;
         } else {
-            return;
+            lo = j + 1;
         }
     }
-    if let Some(rest) = v.get_mut(lo..hi) {
-        rest.sort_unstable_by(f64::total_cmp);
+    if let Some(rest) = v.get_mut(lo..=hi) {
+        rest.sort_unstable();
     }
+    v[k]
 }
 
 /// The six pairwise distances of a pose's reflectors a, b, c, d in [`PAIRS`] order,
@@ -127,7 +127,7 @@ pub fn rigid_check_distances(dists: &[[f64; 6]], tolerance_mm: f64) -> Vec<Optio
     let medians: [Option<f64>; 6] = std::array::from_fn(|k| {
         column.clear();
         column.extend(dists.iter().map(|d| d[k]).filter(|d| d.is_finite()));
-        median(&mut column)
+        median(&column)
     });
     dists
         .iter()

@@ -57,12 +57,14 @@ pub fn goodness_of_fit(m: &mut ModelReport, used: &[bool], var: &[[f64; 2]]) {
 
 /// The noise budget: median reference σ, inclinometer σ, and whether 3σ fits inside
 /// the tolerance.
+#[inline(never)]
+#[cfg_attr(ship, optimize(size))]
 pub fn accuracy(poses: &[PoseReport], incl_sigma_deg: f64, tolerance_deg: f64) -> Accuracy {
     let used = poses.iter().filter(|p| p.used);
     let sig: Vec<_> = used.filter_map(|p| p.reference_sigma_deg).collect();
     let reference = match (
-        median(&mut sig.iter().map(|s| s.roll_deg).collect::<Vec<_>>()),
-        median(&mut sig.iter().map(|s| s.pitch_deg).collect::<Vec<_>>()),
+        median(&sig.iter().map(|s| s.roll_deg).collect::<Vec<_>>()),
+        median(&sig.iter().map(|s| s.pitch_deg).collect::<Vec<_>>()),
     ) {
         (Some(roll), Some(pitch)) => Some(PerAngle { roll, pitch }),
         _ => None,

@@ -6,6 +6,8 @@ use crate::text::fixed;
 /// Relative margin within which a simpler model is preferred.
 const SIMPLER_MARGIN: f64 = 0.05;
 
+#[inline(never)]
+#[cfg_attr(ship, optimize(size))]
 fn score(m: &ModelReport) -> Option<f64> {
     let r = m.loo_rms_deg?;
     Some((r.roll * r.roll + r.pitch * r.pitch).sqrt())
@@ -14,6 +16,8 @@ fn score(m: &ModelReport) -> Option<f64> {
 /// The model with the smallest combined leave-one-out RMS `√(roll² + pitch²)`; among
 /// models within 5 % of the best, the first (simplest) in the list M0, M1, M4, M2, M3
 /// (ordered by number of parameters).
+#[inline(never)]
+#[cfg_attr(ship, optimize(size))]
 pub fn recommend(models: &[ModelReport]) -> Option<(&'static str, String)> {
     let order = ["M0", "M1", "M4", "M2", "M3"];
     let scored: Vec<(&ModelReport, f64)> = order

@@ -1,8 +1,8 @@
 // Shipped sizes (issue 6 allows asserting sizes, never timings): the release wasm has no
-// name or producers section, the first view stays within its budget (100 KB gzipped),
-// and the wasm modules within a regression guard a few per cent above what they are now
-// (the 60 KB wasm budget is not met; the README's "Size and speed" says where the bytes
-// are).
+// name or producers section, the first wasm module and the first view stay within their
+// budgets (60 KB and 100 KB gzipped, node's zlib at level 9), the whole module within a
+// regression guard a few per cent above what it is now, and the glue hands the core
+// the JS engine's Math functions themselves (scripts/direct-math.mjs).
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
@@ -54,7 +54,7 @@ test('the first module has the fit-mode entries only; the whole module has all',
   assert.deepEqual(exported('pkg/inclinocal.js'), ['calibrate', 'calibrateText', 'checkState', 'correct', 'datasetFromText', 'example', 'simulate', 'verify', 'verifyText', 'version']);
 });
 
-test('the first view stays within its budget; the wasm modules within the regression guard', () => {
+test('the first wasm module and the first view stay within their budgets; the whole module within the regression guard', () => {
   const firstWasm = gz('pkg-core/inclinocal_bg.wasm');
   const wholeWasm = gz('pkg/inclinocal_bg.wasm');
   // The first view: index.html, every file its <link>/<script> elements load, and the
@@ -64,12 +64,23 @@ test('the first view stays within its budget; the wasm modules within the regres
   const loaded = [...html.matchAll(/<(?:link|script)\b[^>]*\b(?:href|src)="([^"]+)"/g)].map((m) => m[1]);
   assert.deepEqual([...loaded].sort(), ['app.js', 'icon.svg', 'style.css']);
   const firstView = ['index.html', ...loaded, 'pkg-core/inclinocal_bg.wasm'].reduce((sum, f) => sum + gz(f), 0);
-  assert.ok(firstWasm <= 76_500, `first wasm module ${firstWasm} B gzipped`);
-  assert.ok(wholeWasm <= 111_500, `whole wasm module ${wholeWasm} B gzipped`);
+  assert.ok(firstWasm <= 60_000, `first wasm module ${firstWasm} B gzipped (budget: 60 KB)`);
+  assert.ok(wholeWasm <= 96_500, `whole wasm module ${wholeWasm} B gzipped`);
   // The first module is the whole one less reflector points, verify, apply, the link
   // checks, the generator and the data-set-object entries.
   assert.ok(firstWasm < wholeWasm - 25_000, `${firstWasm} vs ${wholeWasm}`);
   assert.ok(firstView <= 100_000, `first view ${firstView} B gzipped (budget: 100 KB)`);
+});
+
+test('the glue passes Math functions to the wasm directly, with no wrapper left', () => {
+  // The core's elementary functions (src/math.rs) and nothing else come from Math.
+  const want = { 'pkg-core': ['asin', 'atan2', 'cos', 'log10', 'sin'], pkg: ['acos', 'asin', 'atan2', 'cos', 'log10', 'sin'] };
+  for (const [dir, fns] of Object.entries(want)) {
+    const glue = fs.readFileSync(path.join(WWW, dir, 'inclinocal.js'), 'utf8');
+    const direct = [...glue.matchAll(/^\s*__wbg_\w+: Math\.(\w+),$/gm)].map((m) => m[1]).sort();
+    assert.deepEqual(direct, fns, dir);
+    assert.doesNotMatch(glue, /Math\.\w+\(/, `${dir}: a wrapper calling Math is left`);
+  }
 });
 
 test('index.html carries boot.js inline, allowed by its hash in the CSP', () => {
