@@ -230,5 +230,6 @@ mod big;
 #[cfg(not(target_arch = "wasm32"))]
 mod exact;
 
-#[cfg(test)]
+// (Native only: they compare with std and walk the exact path, which is not in the wasm.)
+#[cfg(all(test, not(target_arch = "wasm32")))]
 mod tests;
