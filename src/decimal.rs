@@ -21,7 +21,6 @@
 /// assert_eq!(read_f64("1e400"), Some(f64::INFINITY));
 /// assert_eq!(read_f64("1,5"), None);
 /// ```
-#[cfg_attr(ship, optimize(size))]
 pub fn read_f64(text: &str) -> Option<f64> {
     let (negative, rest) = match text.as_bytes().first() {
         Some(b'-') => (true, &text[1..]),
@@ -35,7 +34,6 @@ pub fn read_f64(text: &str) -> Option<f64> {
     Some(if negative { -v } else { v })
 }
 
-#[cfg_attr(ship, optimize(size))]
 fn special(b: &[u8]) -> Option<f64> {
     if b.eq_ignore_ascii_case(b"inf") || b.eq_ignore_ascii_case(b"infinity") {
         Some(f64::INFINITY)
@@ -72,7 +70,6 @@ struct Decimal<'a> {
     mantissa: &'a [u8],
 }
 
-#[cfg_attr(ship, optimize(size))]
 fn unsigned(text: &str) -> Option<f64> {
     let d = scan(text.as_bytes())?;
     if d.n_digits == 0 {
@@ -98,7 +95,6 @@ fn unsigned(text: &str) -> Option<f64> {
 }
 
 /// Reads the digits, point and exponent; `None` if the grammar is not met.
-#[cfg_attr(ship, optimize(size))]
 fn scan(b: &[u8]) -> Option<Decimal<'_>> {
     let mut d = Decimal {
         w: 0,

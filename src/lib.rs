@@ -31,6 +31,10 @@
 //! assert!(max.roll < 1e-12 && max.pitch < 1e-12);
 //! ```
 
+// The shipped wasm's build (`--cfg ship`, a pinned nightly: scripts/lib.sh) marks the
+// code that runs once per call rather than once per pose (parsing options, messages,
+// the result writers, the JS entries) `#[optimize(size)]`; everything else is built
+// for speed. Other builds ignore the marks.
 #![cfg_attr(ship, feature(optimize_attribute))]
 
 pub mod apply;

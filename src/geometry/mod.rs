@@ -32,6 +32,9 @@ pub fn symmetric_eigenvalues(s: &Matrix3<f64>) -> Option<[f64; 3]> {
 /// cyclic Jacobi rotations: eigenvalues to a few units of rounding of the largest
 /// |eigenvalue|, also when repeated or clustered (where the closed trigonometric form
 /// loses half the digits). `None` when an element is not finite.
+// Once per M4 fit (its condition test) and in Wahba's fallback: not per pose.
+#[inline(never)]
+#[cfg_attr(ship, optimize(size))]
 pub fn symmetric_eigen(s: &Matrix3<f64>) -> Option<([f64; 3], Matrix3<f64>)> {
     let mut a = [[0.0; 3]; 3];
     for i in 0..3 {

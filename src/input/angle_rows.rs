@@ -161,6 +161,8 @@ pub fn aggregate(rows: Vec<AngleRow>) -> Vec<Aggregated> {
 }
 
 /// One pose's samples (in line order, at least one) averaged as [`aggregate`] says.
+// (Not inlined into the iterator, whose code would not carry the size mark.)
+#[inline(never)]
 #[cfg_attr(ship, optimize(size))]
 fn aggregate_pose(samples: Vec<AngleRow>) -> Option<Aggregated> {
     let first = samples.first()?;

@@ -40,7 +40,6 @@ pub struct Fields<'a> {
 }
 
 impl<'a> Fields<'a> {
-    #[cfg_attr(ship, optimize(size))]
     fn new() -> Self {
         Fields {
             inline: [""; INLINE_FIELDS],
@@ -50,7 +49,6 @@ impl<'a> Fields<'a> {
         }
     }
 
-    #[cfg_attr(ship, optimize(size))]
     fn push(&mut self, f: &'a str) {
         if self.spilled {
             self.spill.push(f);
@@ -64,7 +62,6 @@ impl<'a> Fields<'a> {
         }
     }
 
-    #[cfg_attr(ship, optimize(size))]
     fn pop_empty_tail(&mut self) {
         if self.spilled {
             while self.spill.last().is_some_and(|f| f.is_empty()) {
@@ -81,7 +78,6 @@ impl<'a> Fields<'a> {
 impl<'a> std::ops::Deref for Fields<'a> {
     type Target = [&'a str];
 
-    #[cfg_attr(ship, optimize(size))]
     fn deref(&self) -> &[&'a str] {
         if self.spilled {
             &self.spill
@@ -112,7 +108,6 @@ pub struct Table<'a> {
     pub separator: Separator,
 }
 
-#[cfg_attr(ship, optimize(size))]
 fn is_skipped(line: &str) -> bool {
     let t = line.trim();
     t.is_empty() || t.starts_with('#') || t.starts_with("//")
@@ -136,7 +131,6 @@ fn detect(lines: &[(usize, &str)]) -> Separator {
     }
 }
 
-#[cfg_attr(ship, optimize(size))]
 fn split(line: &str, sep: Separator) -> Fields<'_> {
     let mut fields = Fields::new();
     match sep {
@@ -150,14 +144,12 @@ fn split(line: &str, sep: Separator) -> Fields<'_> {
 }
 
 /// The lines of a text: `\r\n`, `\n` and a lone `\r` each end one line.
-#[cfg_attr(ship, optimize(size))]
 fn lines(text: &str) -> impl Iterator<Item = &str> {
     text.split('\n')
         .flat_map(|l| l.strip_suffix('\r').unwrap_or(l).split('\r'))
 }
 
 /// Splits a text into rows (fields borrowed from it, nothing copied).
-#[cfg_attr(ship, optimize(size))]
 pub fn split_text(text: &str) -> Table<'_> {
     let text = text.strip_prefix('\u{feff}').unwrap_or(text);
     let data: Vec<(usize, &str)> = lines(text)
@@ -180,7 +172,6 @@ pub fn split_text(text: &str) -> Table<'_> {
 
 /// Parses one numeric field. With a non-comma separator a single decimal comma is
 /// accepted. NaN and infinities are refused.
-#[cfg_attr(ship, optimize(size))]
 pub fn parse_number(field: &str, sep: Separator) -> Result<f64, String> {
     let f = field.trim();
     if f.is_empty() {

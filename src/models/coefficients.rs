@@ -31,6 +31,7 @@ impl ModelId {
     ];
 
     /// "M0" … "M4".
+    #[cfg_attr(ship, optimize(size))]
     pub fn as_str(self) -> &'static str {
         match self {
             ModelId::M0 => "M0",
@@ -42,6 +43,7 @@ impl ModelId {
     }
 
     /// Parses "M0" … "M4" (case-insensitive).
+    #[cfg_attr(ship, optimize(size))]
     pub fn parse(s: &str) -> Option<ModelId> {
         ModelId::ALL
             .into_iter()
@@ -49,6 +51,7 @@ impl ModelId {
     }
 
     /// Number of fitted parameters, both angles together.
+    #[cfg_attr(ship, optimize(size))]
     pub fn parameter_count(self) -> usize {
         match self {
             ModelId::M0 | ModelId::M1 => 2,
@@ -59,6 +62,7 @@ impl ModelId {
     }
 
     /// Human-readable name.
+    #[cfg_attr(ship, optimize(size))]
     pub fn name(self) -> &'static str {
         match self {
             ModelId::M0 => "Mean offset (the paper's existing method)",
@@ -188,6 +192,7 @@ fn finite(v: (f64, f64)) -> Option<(f64, f64)> {
 
 impl Coefficients {
     /// M4's `Q = Ry(δβ)·Rx(δα)·Rz(ψ)`; `None` for the other models.
+    #[cfg_attr(ship, optimize(size))]
     pub fn mounting_rotation(&self) -> Option<Matrix3<f64>> {
         match *self {
             Coefficients::M4 {
