@@ -80,7 +80,7 @@ fn same(a: Option<f64>, b: Option<f64>) -> bool {
 fn median_of_patterns_built_against_pivot_rules_matches_sorting() {
     // Sorted, reversed, organ pipe, all equal, sawtooth, and the middle value moved to the ends
     // (each large enough to leave the small-range sort), compared exactly.
-    let n = 10_001;
+    let n: i32 = 10_001;
     let patterns: Vec<Vec<f64>> = vec![
         (0..n).map(f64::from).collect(),
         (0..n).rev().map(f64::from).collect(),
@@ -94,8 +94,9 @@ fn median_of_patterns_built_against_pivot_rules_matches_sorting() {
     for (k, p) in patterns.iter().enumerate() {
         for len in [p.len(), p.len() - 1] {
             let slice = &p[..len];
+            let got = median(&mut slice.to_vec());
             assert!(
-                same(median(slice), median_by_sorting(slice)),
+                same(got, median_by_sorting(slice)),
                 "pattern {k}, {len} values"
             );
         }
@@ -107,7 +108,7 @@ proptest! {
 
     #[test]
     fn median_matches_sorting(values in median_input()) {
-        let got = median(&values);
+        let got = median(&mut values.clone());
         prop_assert!(same(got, median_by_sorting(&values)), "{got:?} for {values:?}");
     }
 

@@ -136,7 +136,7 @@ pub const OUTLIER_Z: f64 = 3.5;
 pub const OUTLIER_MIN_SAMPLES: usize = 5;
 
 #[cfg_attr(ship, optimize(size))]
-fn median(v: &[f64]) -> f64 {
+fn median(v: &mut [f64]) -> f64 {
     crate::quality::rigid::median(v).unwrap_or(0.0)
 }
 
@@ -170,10 +170,10 @@ fn aggregate_pose(samples: Vec<AngleRow>) -> Option<Aggregated> {
     let mut keep = vec![true; samples.len()];
     if samples.len() >= OUTLIER_MIN_SAMPLES {
         for k in 0..2 {
-            let v: Vec<f64> = samples.iter().map(|s| s.values[k]).collect();
-            let med = median(&v);
-            let dev: Vec<f64> = samples.iter().map(|s| (s.values[k] - med).abs()).collect();
-            let mad = median(&dev);
+            let mut v: Vec<f64> = samples.iter().map(|s| s.values[k]).collect();
+            let med = median(&mut v);
+            let mut dev: Vec<f64> = samples.iter().map(|s| (s.values[k] - med).abs()).collect();
+            let mad = median(&mut dev);
             if mad > 0.0 {
                 for (i, s) in samples.iter().enumerate() {
                     if 0.6745 * (s.values[k] - med).abs() / mad > OUTLIER_Z {

@@ -29,55 +29,56 @@ fn distance(p: &[f64; 3], q: &[f64; 3]) -> f64 {
     ((p[0] - q[0]).powi(2) + (p[1] - q[1]).powi(2) + (p[2] - q[2]).powi(2)).sqrt()
 }
 
-/// Median, O(n) expected and O(n log n) at worst; `None` when empty. Values are ordered
-/// by `f64::total_cmp` (NaN above +∞); for an even count the mean of the two middle
-/// values.
-pub fn median(values: &[f64]) -> Option<f64> {
+/// Median (reorders `values` in place), O(n) expected and O(n log n) at worst; `None`
+/// when empty. Values are ordered by `f64::total_cmp` (NaN above +∞); for an even count
+/// the mean of the two middle values.
+pub fn median(values: &mut [f64]) -> Option<f64> {
     let n = values.len();
     if n == 0 {
         return None;
     }
-    let mut keys: Vec<i64> = values
-        .iter()
-        .map(|&x| total_key(x.to_bits() as i64))
-        .collect();
-    let upper = select(&mut keys, n / 2);
-    let value = |key: i64| f64::from_bits(total_key(key) as u64);
+    let upper = select(values, n / 2);
     Some(if n % 2 == 1 {
-        value(upper)
+        upper
     } else {
         // After `select` the lower half holds the n/2 smallest.
-        let below = keys[..n / 2].iter().copied().max().unwrap_or(upper);
-        0.5 * (value(below) + value(upper))
+        let below = values[..n / 2]
+            .iter()
+            .copied()
+            .max_by(f64::total_cmp)
+            .unwrap_or(upper);
+        0.5 * (below + upper)
     })
 }
 
-/// `f64::total_cmp`'s integer key of an f64's bits (and back: it is its own inverse).
-fn total_key(bits: i64) -> i64 {
+/// `f64::total_cmp`'s order as integers: `key(x) < key(y)` exactly when `x.total_cmp(y)`
+/// is `Less`.
+fn key(x: f64) -> i64 {
+    let bits = x.to_bits() as i64;
     bits ^ ((((bits >> 63) as u64) >> 1) as i64)
 }
 
-/// The k-th smallest of `v` (`k < v.len()`), reordering `v` so that none larger comes
-/// before index k. What std's `select_nth_unstable` does, in a fraction of its code in
-/// the wasm: quickselect with a median-of-three pivot and Hoare's partition (values
-/// equal to the pivot go to both sides, so many equal values cost no more than distinct
-/// ones); a range still large after 2·log₂n + 4 rounds (inputs built against the pivot
-/// rule) is sorted instead, as are small ones.
-fn select(v: &mut [i64], k: usize) -> i64 {
+/// The k-th smallest of `v` by `f64::total_cmp` (`k < v.len()`), reordering `v` so
+/// that none larger comes before index k. What std's `select_nth_unstable_by` does, in
+/// a fraction of its code in the wasm: quickselect with a median-of-three pivot and
+/// Hoare's partition (values equal to the pivot go to both sides, so many equal values
+/// cost no more than distinct ones); a range still large after 2·log₂n + 4 rounds
+/// (inputs built against the pivot rule) is sorted instead, as are small ones.
+fn select(v: &mut [f64], k: usize) -> f64 {
     let (mut lo, mut hi) = (0, v.len() - 1);
     let mut rounds = 2 * (usize::BITS - v.len().leading_zeros()) + 4;
     while hi - lo >= 16 && rounds > 0 {
         rounds -= 1;
-        let (a, b, c) = (v[lo], v[lo + (hi - lo) / 2], v[hi]);
+        let (a, b, c) = (key(v[lo]), key(v[lo + (hi - lo) / 2]), key(v[hi]));
         let pivot = a.min(b).max(a.max(b).min(c));
         // Afterwards v[lo..=j] ≤ pivot ≤ v[j + 1..=hi], with lo ≤ j < hi (the pivot is
         // the median of three positions, so each side holds one of them).
         let (mut i, mut j) = (lo, hi);
         loop {
-            while v[i] < pivot {
+            while key(v[i]) < pivot {
                 i += 1;
             }
-            while v[j] > pivot {
+            while key(v[j]) > pivot {
                 j -= 1;
             }
             if i >= j {
@@ -94,7 +95,7 @@ fn select(v: &mut [i64], k: usize) -> i64 {
         }
     }
     if let Some(rest) = v.get_mut(lo..=hi) {
-        rest.sort_unstable();
+        rest.sort_unstable_by(f64::total_cmp);
     }
     v[k]
 }
@@ -127,7 +128,7 @@ pub fn rigid_check_distances(dists: &[[f64; 6]], tolerance_mm: f64) -> Vec<Optio
     let medians: [Option<f64>; 6] = std::array::from_fn(|k| {
         column.clear();
         column.extend(dists.iter().map(|d| d[k]).filter(|d| d.is_finite()));
-        median(&column)
+        median(&mut column)
     });
     dists
         .iter()

@@ -63,8 +63,8 @@ pub fn accuracy(poses: &[PoseReport], incl_sigma_deg: f64, tolerance_deg: f64) -
     let used = poses.iter().filter(|p| p.used);
     let sig: Vec<_> = used.filter_map(|p| p.reference_sigma_deg).collect();
     let reference = match (
-        median(&sig.iter().map(|s| s.roll_deg).collect::<Vec<_>>()),
-        median(&sig.iter().map(|s| s.pitch_deg).collect::<Vec<_>>()),
+        median(&mut sig.iter().map(|s| s.roll_deg).collect::<Vec<_>>()),
+        median(&mut sig.iter().map(|s| s.pitch_deg).collect::<Vec<_>>()),
     ) {
         (Some(roll), Some(pitch)) => Some(PerAngle { roll, pitch }),
         _ => None,
