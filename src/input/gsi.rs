@@ -24,7 +24,6 @@ pub struct GsiPoint {
 }
 
 /// True when the first data token looks like a GSI word (`11....+…` or `*11....+…`).
-#[cfg_attr(ship, optimize(size))]
 pub fn looks_like_gsi(text: &str) -> bool {
     let Some(first) = text
         .lines()
@@ -45,7 +44,6 @@ struct Word<'a> {
     data: &'a str,
 }
 
-#[cfg_attr(ship, optimize(size))]
 fn split_word(word: &str) -> Result<Word<'_>, String> {
     let b = word.as_bytes();
     if b.len() < 7 || !word.is_ascii() {
@@ -74,7 +72,6 @@ fn split_word(word: &str) -> Result<Word<'_>, String> {
     })
 }
 
-#[cfg_attr(ship, optimize(size))]
 fn length_m(w: &Word) -> Result<f64, String> {
     if !w.data.bytes().all(|c| c.is_ascii_digit()) {
         return Err(format!("data '{}' is not a number", w.data));
@@ -100,7 +97,6 @@ fn length_m(w: &Word) -> Result<f64, String> {
 }
 
 /// Parses GSI text into points; problems name line and word (1-based within the line).
-#[cfg_attr(ship, optimize(size))]
 pub fn parse_gsi(text: &str, problems: &mut Vec<Problem>) -> Vec<GsiPoint> {
     let mut points: Vec<GsiPoint> = Vec::new();
     for (i, raw_line) in text.lines().enumerate() {

@@ -23,7 +23,6 @@ pub struct PosePoints {
 
 impl PosePoints {
     /// Complete reflectors (a, b, c present), else `None`.
-    #[cfg_attr(ship, optimize(size))]
     pub fn reflectors(&self) -> Option<Reflectors> {
         Some(Reflectors {
             a: self.slots[0]?.0,
@@ -57,7 +56,6 @@ pub struct PointsParse {
 
 /// Splits an id into (pose, reflector index 0–3) when it ends in a letter a–d; the pose
 /// part is borrowed from `id`.
-#[cfg_attr(ship, optimize(size))]
 pub fn split_pose_letter(id: &str) -> Option<(&str, usize)> {
     let id = id.trim();
     let last = id.chars().last()?;
@@ -88,7 +86,6 @@ struct Point<'a> {
     enh: [f64; 3],
 }
 
-#[cfg_attr(ship, optimize(size))]
 fn parse_row<'a>(row: &Row<'a>, sep: Separator, order: ColumnOrder) -> Result<Point<'a>, Problem> {
     let f = &row.fields;
     let (id, coords) = match f.len() {
@@ -120,7 +117,6 @@ fn parse_row<'a>(row: &Row<'a>, sep: Separator, order: ColumnOrder) -> Result<Po
     })
 }
 
-#[cfg_attr(ship, optimize(size))]
 fn is_header(row: &Row, sep: Separator) -> bool {
     let n = row.fields.len();
     n >= 3
@@ -230,7 +226,6 @@ fn no_points(text: &str, problems: &mut Vec<Problem>) -> PointsParse {
 
 type TableParse<'a> = (Vec<Point<'a>>, Separator, Option<Vec<String>>);
 
-#[cfg_attr(ship, optimize(size))]
 fn parse_table<'a>(
     text: &'a str,
     order: ColumnOrder,
@@ -256,7 +251,6 @@ fn parse_table<'a>(
     (points, table.separator, header)
 }
 
-#[cfg_attr(ship, optimize(size))]
 fn group_by_id(points: &[Point], problems: &mut Vec<Problem>) -> Vec<PosePoints> {
     let mut poses: Vec<PosePoints> = Vec::new();
     let mut index: HashMap<String, usize> = HashMap::default();
@@ -301,7 +295,6 @@ fn group_by_id(points: &[Point], problems: &mut Vec<Problem>) -> Vec<PosePoints>
     poses
 }
 
-#[cfg_attr(ship, optimize(size))]
 fn group_by_order(
     points: &[Point],
     per_pose: usize,
