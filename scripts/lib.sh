@@ -16,7 +16,7 @@ WB_VERSION="$(sed -n 's/^wasm-bindgen = "=\(.*\)"/\1/p' Cargo.toml)"
 # report as fast). `--cfg ship` turns on `#[optimize(size)]` on the code that runs once
 # per call rather than per pose (parsing options, messages, the result writers, the JS
 # entries: src/input, src/json, src/wasm, ...; README, "Size and speed"), and std's
-# `alloc` and `hashbrown` crates are built at opt-level z. Tests and lints use stable.
+# `alloc` crate is built at opt-level z. Tests and lints use stable.
 # Pinned, so the build does not change under us.
 SHIP_TOOLCHAIN="nightly-2026-05-19"
 SHIP_RUSTFLAGS="-Zunstable-options -Cpanic=immediate-abort --cfg ship"
@@ -76,8 +76,7 @@ ship_build() {
   shift
   RUSTFLAGS="$SHIP_RUSTFLAGS" cargo "+$SHIP_TOOLCHAIN" build --release --target wasm32-unknown-unknown --lib \
     -Zbuild-std=std,panic_abort -Zbuild-std-features=optimize_for_size --target-dir "$dir" \
-    --config 'profile.release.package.alloc.opt-level="z"' \
-    --config 'profile.release.package.hashbrown.opt-level="z"' "$@"
+    --config 'profile.release.package.alloc.opt-level="z"' "$@"
 }
 
 # The wasm core in its two builds with their glue: www/pkg-core (what the page's first

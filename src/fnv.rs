@@ -43,7 +43,67 @@ pub fn slot_of(index: &mut FnvMap<String, usize>, key: &str, len: usize) -> (usi
     (len, true)
 }
 
-/// An empty [`FnvMap`] with room for `n` entries.
-pub fn map_with_capacity<K, V>(n: usize) -> FnvMap<K, V> {
-    HashMap::with_capacity_and_hasher(n, BuildHasherDefault::default())
+/// FNV-1a of `bytes`.
+fn fnv1a(bytes: &[u8]) -> u64 {
+    let mut h = Fnv(0);
+    h.write(bytes);
+    h.finish()
+}
+
+/// For each id in order, whether it is the first with its text (`false` for a repeat of
+/// an earlier one). An open-addressing set of indices of its own (FNV-1a, linear
+/// probing, at most half full): linear time like a hash map, and neither hashbrown's
+/// code for one more key type in the wasm nor an allocation per id.
+pub fn first_occurrences(ids: &[&str]) -> Vec<bool> {
+    let cap = (2 * ids.len()).max(2).next_power_of_two();
+    let mask = cap - 1;
+    // The index of the first id seen at each slot; usize::MAX where empty.
+    let mut slots = vec![usize::MAX; cap];
+    let mut first = Vec::with_capacity(ids.len());
+    for (i, id) in ids.iter().enumerate() {
+        let mut h = fnv1a(id.as_bytes()) as usize & mask;
+        loop {
+            match slots[h] {
+                usize::MAX => {
+                    slots[h] = i;
+                    first.push(true);
+                    break;
+                }
+                j if ids[j] == *id => {
+                    first.push(false);
+                    break;
+                }
+                _ => h = (h + 1) & mask,
+            }
+        }
+    }
+    first
+}
+
+#[cfg(test)]
+mod tests {
+    use super::first_occurrences;
+    use std::collections::HashSet;
+
+    /// Against std's `HashSet`: ids with many repeats, the empty id, and more ids than
+    /// a small table would hold (the table grows with the input).
+    #[test]
+    fn first_occurrences_match_a_hash_set() {
+        let ids: Vec<String> = (0..5000u64)
+            .map(|i| match i % 7 {
+                0 => String::new(),
+                1 | 2 => format!("P{}", (i * 2_654_435_761) % 97),
+                _ => format!("{i}"),
+            })
+            .collect();
+        let refs: Vec<&str> = ids.iter().map(String::as_str).collect();
+        let mut seen = HashSet::new();
+        let want: Vec<bool> = refs.iter().map(|id| seen.insert(*id)).collect();
+        assert_eq!(first_occurrences(&refs), want);
+        assert_eq!(first_occurrences(&[]), Vec::<bool>::new());
+        assert_eq!(
+            first_occurrences(&["a", "a", "b", "a"]),
+            [true, false, true, false]
+        );
+    }
 }

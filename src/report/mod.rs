@@ -48,7 +48,8 @@ fn evaluate(dataset: &Dataset) -> Evaluated {
     let mut problems = Vec::new();
     let cfg = settings::resolve(&dataset.settings, &mut problems);
     let n = dataset.poses.len();
-    let mut seen: crate::fnv::FnvMap<&str, usize> = crate::fnv::map_with_capacity(n);
+    let ids: Vec<&str> = dataset.poses.iter().map(|p| p.id.as_str()).collect();
+    let first = crate::fnv::first_occurrences(&ids);
     let mut pose_reports = Vec::with_capacity(n);
     let mut obs = Vec::with_capacity(n);
     let mut usable = Vec::with_capacity(n);
@@ -56,12 +57,10 @@ fn evaluate(dataset: &Dataset) -> Evaluated {
     let mut used_obs = Vec::with_capacity(n);
     // Reflector distances for the rigid-target check, while the pose is at hand.
     let mut dists = Vec::with_capacity(n);
-    for pose in &dataset.poses {
+    for (pose, &first) in dataset.poses.iter().zip(&first) {
         let (mut report, o) = poses::evaluate_pose(pose, &cfg);
-        let count = seen.entry(pose.id.as_str()).or_insert(0);
-        *count += 1;
-        usable.push(o.is_some() && *count == 1);
-        if *count > 1 {
+        usable.push(o.is_some() && first);
+        if !first {
             report
                 .problems
                 .push("duplicate pose id: this pose is left out".into());
