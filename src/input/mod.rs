@@ -1,4 +1,4 @@
-//! Input parsing: pasted texts → a [`Dataset`] plus the problems found.
+//! Input parsing: pasted texts → a [`Dataset`](crate::dataset::Dataset) plus the problems found.
 //!
 //! Three texts: reflector points (`points`), inclinometer readings (`readings`) and,
 //! optionally, reference angles (`references`). See the README's "Input formats".
