@@ -48,6 +48,30 @@ const DEFER_PLOTS_ABOVE = 200;
 let plotFrame = 0;
 let plotJob = null;
 
+/**
+ * The plots are drawn only while their section is within one screen height of the
+ * viewport (an IntersectionObserver keeps `plotsNear`), else when it comes near, or
+ * before printing. They sit three screens below the inputs: at load, and while the
+ * inputs are edited, drawing four plots nobody sees was the largest part of the page's
+ * script after the wasm.
+ */
+let plotsNear = false;
+let plotWatch = null;
+
+function watchPlots() {
+  if (plotWatch) return;
+  if (typeof IntersectionObserver === 'undefined') {
+    plotsNear = true;
+    plotWatch = true;
+    return;
+  }
+  plotWatch = new IntersectionObserver((entries) => {
+    plotsNear = entries[entries.length - 1].isIntersecting;
+    if (plotsNear) plotJob?.();
+  }, { rootMargin: '100% 0px' });
+  plotWatch.observe($('plots-section'));
+}
+
 function plotsNow(app, report) {
   plotJob = null;
   if (!report.models.length) return;
@@ -62,16 +86,18 @@ function plotsNow(app, report) {
 
 function drawPlots(app, report) {
   cancelAnimationFrame(plotFrame);
-  if (report.poses.length <= DEFER_PLOTS_ABOVE) {
-    plotsNow(app, report);
+  watchPlots();
+  plotJob = () => plotsNow(app, report);
+  if (plotsNear && report.poses.length <= DEFER_PLOTS_ABOVE) {
+    plotJob();
     return;
   }
   document.body.dataset.plots = 'pending';
-  plotJob = () => plotsNow(app, report);
-  plotFrame = requestAnimationFrame(() => plotJob?.());
+  if (plotsNear) plotFrame = requestAnimationFrame(() => plotJob?.());
 }
 
-/** Draws plots still waiting for their frame now (before printing). */
+/** Draws plots still waiting (for their frame, or to come near the viewport) now:
+ * before printing. */
 export function flushPlots() {
   cancelAnimationFrame(plotFrame);
   plotJob?.();

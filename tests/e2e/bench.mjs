@@ -3,12 +3,94 @@
 // turns them into the table. Usage: node bench.mjs
 import fs from 'node:fs';
 import path from 'node:path';
+import os from 'node:os';
 import { performance } from 'node:perf_hooks';
+import { spawn } from 'node:child_process';
 import { setup, teardown, WWW } from './helpers.mjs';
 
 const SIZES = [10, 1000, 100000];
 const RUNS = { 10: 400, 1000: 30, 100000: 9 };
 const out = (o) => console.log(JSON.stringify(o));
+
+/** A static server for `root` in a process of its own; resolves to { url, stop }. */
+function serveApart(root) {
+  const child = spawn(process.execPath, [path.resolve(WWW, '../scripts/serve.mjs'), root, '0'], { stdio: ['ignore', 'pipe', 'inherit'] });
+  return new Promise((resolve, reject) => {
+    child.on('error', reject);
+    child.stdout.on('data', (chunk) => {
+      const m = String(chunk).match(/at (http\S+)/);
+      if (m) resolve({ url: m[1], stop: () => child.kill() });
+    });
+  });
+}
+
+/** CPU time (clock ticks) of every Chromium process so far, from /proc; null without it. */
+function chromiumTicks() {
+  let pids;
+  try {
+    pids = fs.readdirSync('/proc').filter((p) => /^\d+$/.test(p));
+  } catch {
+    return null;
+  }
+  let ticks = 0;
+  for (const pid of pids) {
+    try {
+      if (!fs.readFileSync(`/proc/${pid}/cmdline`, 'utf8').includes('chrom')) continue;
+      const stat = fs.readFileSync(`/proc/${pid}/stat`, 'utf8');
+      const fields = stat.slice(stat.lastIndexOf(')') + 2).split(' ');
+      ticks += Number(fields[11]) + Number(fields[12]); // utime, stime
+    } catch {
+      // the process has gone
+    }
+  }
+  return ticks;
+}
+
+/**
+ * Waits until Chromium is idle: no Chromium process used CPU for two 50 ms windows in a
+ * row (at most 3 s; a fixed 1 s where /proc cannot be read). A new browser context's
+ * renderer spends ~0.6 s of CPU starting up, on both of this machine's cores; a load
+ * begun meanwhile measured that start-up, not the page.
+ */
+async function settle() {
+  const sleep = (ms) => new Promise((r) => { setTimeout(r, ms); });
+  let last = chromiumTicks();
+  if (last === null) return sleep(1000);
+  const until = Date.now() + 3000;
+  let quiet = 0;
+  while (quiet < 2 && Date.now() < until) {
+    await sleep(50);
+    const now = chromiumTicks();
+    quiet = now - last <= 1 ? quiet + 1 : 0;
+    last = now;
+  }
+  return undefined;
+}
+
+/**
+ * One cold load of `url` in a fresh browser context (no cache, storage or service
+ * worker): the start times of the performance entries `names`, from navigation start.
+ * It starts once Chromium is idle, and nothing is asked of the page while it loads (a
+ * waitForFunction injects Playwright's script into the page, ~20 ms of its main thread):
+ * the entries are read 1 s after the navigation, or as soon as they are there after that.
+ */
+async function coldLoad(browser, url, names) {
+  const context = await browser.newContext();
+  const page = await context.newPage();
+  await settle();
+  await page.goto(url, { waitUntil: 'commit' });
+  await new Promise((r) => { setTimeout(r, 1000); });
+  const times = await page.evaluate((wanted) => new Promise((resolve) => {
+    const look = () => {
+      const found = wanted.map((n) => performance.getEntriesByName(n)[0]?.startTime);
+      if (found.every((v) => v !== undefined)) resolve(found);
+      else setTimeout(look, 20);
+    };
+    look();
+  }), names);
+  await context.close();
+  return times;
+}
 
 // --- node ---
 // The shipped module (www/pkg) for the JS API; the benchmark's build (www/bench-pkg:
@@ -49,81 +131,89 @@ for (const n of [10, 1000, 100000]) {
 
 // --- Chromium ---
 const env = await setup();
+// Cold loads are served by a server in a process of its own, as a real one would be (the
+// one in this process shares its event loop with Playwright's protocol traffic).
+const coldServer = await serveApart(WWW);
+const blank = fs.mkdtempSync(path.join(os.tmpdir(), 'inclinocal-blank-'));
+fs.writeFileSync(path.join(blank, 'index.html'), '<!doctype html><html lang="en"><head><meta charset="utf-8"><title>blank</title></head><body><p>One paragraph.</p></body></html>');
+const blankServer = await serveApart(blank);
 try {
-  const colds = [];
-  const painted = [];
-  for (let i = 0; i < 15; i += 1) {
+  {
     const context = await env.browser.newContext();
     const page = await context.newPage();
     await page.goto(env.url);
     await page.waitForSelector('body[data-ready="true"]');
-    await page.waitForFunction(() => performance.getEntriesByName('report-painted').length > 0);
-    colds.push(await page.evaluate(() => performance.getEntriesByName('report-ready')[0].startTime));
-    painted.push(await page.evaluate(() => performance.getEntriesByName('report-painted')[0].startTime));
-    if (i === 0) {
-      // The benchmark's build of the module (www/bench-pkg), initialised here.
-      // (An expression text: evaluated by the DevTools protocol, so the page's CSP, which
-      // has no 'unsafe-eval', does not apply to it.)
-      await page.evaluate(`(async () => {
-        const m = await import('./bench-pkg/inclinocal.js');
-        await m.default();
-        const steady = ${STEADY};
-        steady(() => m.benchCalibrate(1000, 20).median_ms);
-        steady(() => m.benchCalibrate(10, 400).median_ms);
-      })()`);
-      for (const n of SIZES) {
-        const r = await page.evaluate(([k, runs]) => import('./bench-pkg/inclinocal.js').then((m) => m.benchCalibrate(k, runs)), [n, RUNS[n]]);
-        out({ layer: 'wasm-chromium', poses: n, median_ms: r.median_ms, min_ms: r.min_ms, runs: r.runs });
-      }
-      // Page recompute + render after an edit, 1,000 poses.
-      await page.evaluate(async () => {
-        const m = await import('./pkg/inclinocal.js');
-        await m.default();
-        const d = m.simulate({ poses: 1000, seed: 2 }).data;
-        document.getElementById('opt-reading-kind').value = 'tilts';
-        document.getElementById('in-references').value = '';
-        document.getElementById('in-readings').value = d.readings_text;
-        document.getElementById('in-points').value = d.points_text;
-        document.getElementById('in-points').dispatchEvent(new Event('input'));
-      });
-      await page.waitForFunction(() => document.querySelectorAll('#residuals tbody tr').length === 100);
-      // Each edit, as a user makes it: a setting typed into the tolerance box, or a digit
-      // typed (real key presses) into the 1,000-pose readings text. Per edit:
-      //   work:    the recomputation ('refresh': mode, compute, tables, autosave);
-      //   frame:   from its start until the style and layout it caused are done (a
-      //            frame callback queued after the app's forces them), i.e. its frame;
-      //   plots:   the plots, drawn in the next frame for over 200 poses ('plots');
-      //   latency: from the input event to the end of that frame's work.
-      await page.evaluate(() => {
-        window.benchEdits = [];
-        window.addEventListener('input', () => {
-          const t0 = performance.now();
-          performance.clearMeasures('refresh');
-          performance.clearMeasures('plots');
+    // The benchmark's build of the module (www/bench-pkg), initialised here.
+    // (An expression text: evaluated by the DevTools protocol, so the page's CSP, which
+    // has no 'unsafe-eval', does not apply to it.)
+    await page.evaluate(`(async () => {
+      const m = await import('./bench-pkg/inclinocal.js');
+      await m.default();
+      const steady = ${STEADY};
+      steady(() => m.benchCalibrate(1000, 20).median_ms);
+      steady(() => m.benchCalibrate(10, 400).median_ms);
+    })()`);
+    for (const n of SIZES) {
+      const r = await page.evaluate(([k, runs]) => import('./bench-pkg/inclinocal.js').then((m) => m.benchCalibrate(k, runs)), [n, RUNS[n]]);
+      out({ layer: 'wasm-chromium', poses: n, median_ms: r.median_ms, min_ms: r.min_ms, runs: r.runs });
+    }
+    // Page recompute + render after an edit, 1,000 poses.
+    await page.evaluate(async () => {
+      const m = await import('./pkg/inclinocal.js');
+      await m.default();
+      const d = m.simulate({ poses: 1000, seed: 2 }).data;
+      document.getElementById('opt-reading-kind').value = 'tilts';
+      document.getElementById('in-references').value = '';
+      document.getElementById('in-readings').value = d.readings_text;
+      document.getElementById('in-points').value = d.points_text;
+      document.getElementById('in-points').dispatchEvent(new Event('input'));
+    });
+    await page.waitForFunction(() => document.querySelectorAll('#residuals tbody tr').length === 100);
+    // Each edit, as a user makes it: a setting typed into the tolerance box, or a digit
+    // typed (real key presses) into the 1,000-pose readings text. Per edit:
+    //   work:    the recomputation ('refresh': mode, compute, tables, autosave);
+    //   frame:   from its start until the style and layout it caused are done (a
+    //            frame callback queued after the app's forces them), i.e. its frame;
+    //   plots:   the plots, drawn in the next frame for over 200 poses ('plots');
+    //   latency: from the input event to the end of that frame's work.
+    await page.evaluate(() => {
+      window.benchEdits = [];
+      window.addEventListener('input', () => {
+        const t0 = performance.now();
+        performance.clearMeasures('refresh');
+        performance.clearMeasures('plots');
+        requestAnimationFrame(() => {
+          document.body.offsetHeight;
+          const laid = performance.now();
+          const e = performance.getEntriesByName('refresh')[0];
+          if (!e) {
+            // Not recomputed in this frame: the page waits for a pause in typing
+            // (after slow recomputations). Counted, with the latency to the end of
+            // the recomputation when it comes.
+            const poll = () => {
+              const late = performance.getEntriesByName('refresh')[0];
+              if (late) window.benchEdits.push({ deferred: true, latency: late.startTime + late.duration - t0 });
+              else setTimeout(poll, 2);
+            };
+            poll();
+            return;
+          }
           requestAnimationFrame(() => {
             document.body.offsetHeight;
-            const laid = performance.now();
-            const e = performance.getEntriesByName('refresh')[0];
-            if (!e) {
-              // Not recomputed in this frame: the page waits for a pause in typing
-              // (after slow recomputations). Counted, with the latency to the end of
-              // the recomputation when it comes.
-              const poll = () => {
-                const late = performance.getEntriesByName('refresh')[0];
-                if (late) window.benchEdits.push({ deferred: true, latency: late.startTime + late.duration - t0 });
-                else setTimeout(poll, 2);
-              };
-              poll();
-              return;
-            }
-            requestAnimationFrame(() => {
-              document.body.offsetHeight;
-              const p = performance.getEntriesByName('plots')[0];
-              window.benchEdits.push({ work: e.duration, frame: laid - e.startTime, plots: p ? performance.now() - p.startTime : NaN, latency: laid - t0 });
-            });
+            const p = performance.getEntriesByName('plots')[0];
+            window.benchEdits.push({ work: e.duration, frame: laid - e.startTime, plots: p ? performance.now() - p.startTime : NaN, latency: laid - t0 });
           });
         });
       });
+    });
+    // Twice: at the top of the page, where the inputs are edited and the plots are far
+    // below (not drawn until they come near, see www/compute.js), and in a viewport tall
+    // enough to hold the whole report, plots and all.
+    for (const where of ['', ', whole report in view']) {
+      if (where) {
+        await page.setViewportSize({ width: 1280, height: 4400 });
+        await page.waitForFunction(() => document.body.dataset.plots === 'drawn');
+      }
       const results = {};
       for (const kind of ['setting', 'text']) {
         await page.evaluate(() => { window.benchEdits.length = 0; });
@@ -151,20 +241,37 @@ try {
         const inFrame = results[kind].filter((r) => !r.deferred);
         for (const [suffix, key] of [['', 'work'], [', its frame', 'frame'], [', plots in the next frame', 'plots'], [', input to frame done', 'latency']]) {
           const v = inFrame.map((r) => r[key]).filter(Number.isFinite).sort((x, y) => x - y);
-          if (v.length) out({ layer: `page-render (${kind} edit${suffix})`, poses: 1000, median_ms: v[v.length >> 1], min_ms: v[0], runs: v.length });
+          if (v.length) out({ layer: `page-render (${kind} edit${suffix}${where})`, poses: 1000, median_ms: v[v.length >> 1], min_ms: v[0], runs: v.length });
         }
         const deferred = results[kind].filter((r) => r.deferred).map((r) => r.latency).sort((x, y) => x - y);
-        if (deferred.length) out({ layer: `page-render (${kind} edit, NOT in the next frame: waited for a pause)`, poses: 1000, median_ms: deferred[deferred.length >> 1], min_ms: deferred[0], runs: deferred.length });
+        if (deferred.length) out({ layer: `page-render (${kind} edit${where}, NOT in the next frame: waited for a pause)`, poses: 1000, median_ms: deferred[deferred.length >> 1], min_ms: deferred[0], runs: deferred.length });
       }
     }
     await context.close();
   }
+  // Cold loads, each in a fresh browser context (no cache, storage or service worker),
+  // interleaved with loads of a one-paragraph page from the same kind of server: its
+  // first paint is this machine's floor at that moment.
+  const colds = [];
+  const painted = [];
+  const floor = [];
+  for (let i = 0; i < 15; i += 1) {
+    const [ready, shown] = await coldLoad(env.browser, coldServer.url, ['report-ready', 'report-painted']);
+    colds.push(ready);
+    painted.push(shown);
+    floor.push((await coldLoad(env.browser, blankServer.url, ['first-contentful-paint']))[0]);
+  }
   colds.sort((a, b) => a - b);
   painted.sort((a, b) => a - b);
+  floor.sort((a, b) => a - b);
   // From navigation start: the report in the page ('report-ready'), and the frame showing
   // it produced ('report-painted': its style, layout and paint done, see www/main.js).
   out({ layer: 'cold-load (report ready)', poses: 10, median_ms: colds[colds.length >> 1], min_ms: colds[0], runs: colds.length });
   out({ layer: 'cold-load (report painted)', poses: 10, median_ms: painted[painted.length >> 1], min_ms: painted[0], runs: painted.length });
+  out({ layer: 'cold-load reference: a one-paragraph page, first paint', poses: 0, median_ms: floor[floor.length >> 1], min_ms: floor[0], runs: floor.length });
 } finally {
+  coldServer.stop();
+  blankServer.stop();
+  fs.rmSync(blank, { recursive: true, force: true });
   await teardown(env);
 }

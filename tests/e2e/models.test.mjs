@@ -31,8 +31,49 @@ test('the paper table flags pitch pose 1 under eq. 13 and excluding it changes k
   await context.close();
 });
 
+/** Scrolls the plots into view (they are drawn only near the viewport) and waits for them. */
+async function showPlots(page) {
+  await page.locator('#plots-section').scrollIntoViewIfNeeded();
+  await page.waitForFunction(() => document.body.dataset.plots === 'drawn');
+}
+
+test('the plots are drawn when they come near the viewport, or for printing, not while they are far below it', async () => {
+  const { page, errors, context } = await openPage(env.browser, env.url);
+  // At load the page is at its top: the plots section is screens below it.
+  assert.equal(await page.evaluate(() => document.body.dataset.plots), 'pending');
+  assert.equal(await page.locator('.plots svg').count(), 0);
+  // An edit recomputes the numbers; the plots stay undrawn.
+  await page.fill('#opt-tolerance', '0.03');
+  await page.waitForFunction(() => document.getElementById('print-summary').textContent.includes('tolerance 0.03°'));
+  assert.equal(await page.locator('.plots svg').count(), 0);
+  // Printing draws them wherever they are.
+  assert.equal(await page.evaluate(() => { window.dispatchEvent(new Event('beforeprint')); return document.body.dataset.plots; }), 'drawn');
+  assert.equal(await page.locator('.plots svg').count(), 4);
+  const band = () => page.locator('#plot-res-roll svg').evaluate((svg) => svg.outerHTML);
+  const printed = await band();
+  // Edited again, far from the viewport: pending again (the old plots left as they
+  // were), and drawn once scrolled to, with the new tolerance band.
+  await page.fill('#opt-tolerance', '0.05');
+  await page.waitForFunction(() => document.getElementById('print-summary').textContent.includes('tolerance 0.05°'));
+  assert.equal(await page.evaluate(() => document.body.dataset.plots), 'pending');
+  assert.equal(await band(), printed);
+  await showPlots(page);
+  assert.notEqual(await band(), printed);
+  // Near the viewport, a small report's plots are redrawn with its numbers, at once.
+  const drawnWithNumbers = await page.evaluate(() => {
+    const box = document.getElementById('opt-tolerance');
+    box.value = '0.04';
+    box.dispatchEvent(new Event('input'));
+    return new Promise((resolve) => requestAnimationFrame(() => setTimeout(() => resolve(document.body.dataset.plots), 0)));
+  });
+  assert.equal(drawnWithNumbers, 'drawn');
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
 test('both kinds of plot are drawn as SVG and can be downloaded', async () => {
   const { page, context } = await openPage(env.browser, env.url);
+  await showPlots(page);
   assert.equal(await page.locator('.plots svg').count(), 4);
   assert.equal(await page.locator('#plot-fit-roll svg circle').count(), 10);
   assert.ok(await page.locator('#plot-res-pitch svg rect').count() >= 50);
@@ -50,7 +91,8 @@ test('a 1,000-pose report shows its numbers in one frame and its plots in the ne
   const { page, errors, context } = await openPage(env.browser, env.url);
   await page.fill('#sim-poses', '1000');
   await page.click('#sim-run');
-  await page.waitForFunction(() => document.querySelectorAll('#residuals tbody tr').length === 100 && document.body.dataset.plots === 'drawn');
+  await page.waitForFunction(() => document.querySelectorAll('#residuals tbody tr').length === 100);
+  await showPlots(page);
   // The large plots: one path of marks, bars binned per half-pixel column (one path per
   // model), coordinates as integers in quarter pixels.
   assert.equal(await page.locator('#plot-fit-roll svg circle').count(), 0);

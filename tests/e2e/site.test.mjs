@@ -154,6 +154,8 @@ test('language switch covers labels and messages and is remembered', async () =>
   await page.fill('#in-readings', '1 x 0\n');
   await page.waitForFunction(() => document.querySelector('#problems').textContent.includes('不是数字'));
   assert.match(await page.textContent('#problems'), /^读数, 第 1, 姿态 1, 字段 roll α′: “x”不是数字/);
+  await page.locator('#plots-section').scrollIntoViewIfNeeded();
+  await page.waitForFunction(() => document.body.dataset.plots === 'drawn');
   assert.match(await page.textContent('#plot-fit-roll svg'), /α 滚转角: 读数与参考值/);
   assert.equal(await page.textContent('#plot-fit-roll button'), '下载 SVG');
   await page.reload();

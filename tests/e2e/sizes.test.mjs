@@ -61,7 +61,8 @@ test('the first wasm module and the first view stay within their budgets; the wh
   // wasm its inline boot script fetches on a fresh visit (modules.test.mjs checks in
   // Chromium that a fresh visit fetches exactly these).
   const html = fs.readFileSync(path.join(WWW, 'index.html'), 'utf8');
-  const loaded = [...html.matchAll(/<(?:link|script)\b[^>]*\b(?:href|src)="([^"]+)"/g)].map((m) => m[1]);
+  // (app.js is named twice: preloaded before the stylesheet, and run.)
+  const loaded = new Set([...html.matchAll(/<(?:link|script)\b[^>]*\b(?:href|src)="([^"]+)"/g)].map((m) => m[1]));
   assert.deepEqual([...loaded].sort(), ['app.js', 'icon.svg', 'style.css']);
   const firstView = ['index.html', ...loaded, 'pkg-core/inclinocal_bg.wasm'].reduce((sum, f) => sum + gz(f), 0);
   assert.ok(firstWasm <= 60_000, `first wasm module ${firstWasm} B gzipped (budget: 60 KB)`);
