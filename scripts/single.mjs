@@ -35,6 +35,7 @@ html = html
   .replace('<link rel="stylesheet" href="style.css">', () => `<style>${css}</style>`)
   .replace(/<link rel="(?:modulepreload|preload)"[^>]*>\n/g, '')
   .replace(/<script id="boot">[\s\S]*?<\/script>\n/, '')
-  .replace('<script type="module" src="app.js"></script>', () => `<script type="module">${script}</script>`);
+  .replace(/<script type="module" src="app.js"[^>]*><\/script>/, () => `<script type="module">${script}</script>`);
+if (!html.includes(`<script type="module">${script}</script>`)) throw new Error('index.html: no <script type="module" src="app.js"> to inline the bundle into');
 fs.writeFileSync(out, html);
 console.log(`wrote ${path.relative(process.cwd(), out)} (${html.length} bytes)`);

@@ -77,6 +77,43 @@ fn same(a: Option<f64>, b: Option<f64>) -> bool {
 }
 
 #[test]
+fn median_of_few_values_matches_sorting_bit_for_bit() {
+    // Fewer than 16 values are ordered by insertion: every length up to 20, 500 arrays
+    // each from a fixed generator, drawn from a small set with repeats, both zeros, both
+    // infinities and NaN. The same bits as sorting (so -0.0 and 0.0 are told apart).
+    const POOL: [f64; 9] = [
+        -0.0,
+        0.0,
+        1.0,
+        -1.0,
+        2.5,
+        f64::INFINITY,
+        f64::NEG_INFINITY,
+        f64::NAN,
+        1e-300,
+    ];
+    let mut state: u64 = 0x9E37_79B9_7F4A_7C15;
+    let mut next = move || {
+        state = state
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        (state >> 33) as usize
+    };
+    for len in 1..=20 {
+        for _ in 0..500 {
+            let v: Vec<f64> = (0..len).map(|_| POOL[next() % POOL.len()]).collect();
+            let got = median(&mut v.clone()).map(f64::to_bits);
+            let want = median_by_sorting(&v).map(f64::to_bits);
+            let nan = |b: Option<u64>| b.is_some_and(|b| f64::from_bits(b).is_nan());
+            assert!(
+                got == want || (nan(got) && nan(want)),
+                "{v:?}: {got:?} vs {want:?}"
+            );
+        }
+    }
+}
+
+#[test]
 fn median_of_patterns_built_against_pivot_rules_matches_sorting() {
     // Sorted, reversed, organ pipe, all equal, sawtooth, and the middle value moved to the ends
     // (each large enough to leave the small-range sort), compared exactly.

@@ -63,7 +63,9 @@ fn key(x: f64) -> i64 {
 /// a fraction of its code in the wasm: quickselect with a median-of-three pivot and
 /// Hoare's partition (values equal to the pivot go to both sides, so many equal values
 /// cost no more than distinct ones); a range still large after 2·log₂n + 4 rounds
-/// (inputs built against the pivot rule) is sorted instead, as are small ones.
+/// (inputs built against the pivot rule) is sorted instead, and one of fewer than 16
+/// values by insertion (std's sort in the size-optimised std of the shipped wasm is a
+/// heapsort, which took 5 % of a 10-pose report).
 fn select(v: &mut [f64], k: usize) -> f64 {
     let (mut lo, mut hi) = (0, v.len() - 1);
     let mut rounds = 2 * (usize::BITS - v.len().leading_zeros()) + 4;
@@ -95,9 +97,27 @@ fn select(v: &mut [f64], k: usize) -> f64 {
         }
     }
     if let Some(rest) = v.get_mut(lo..=hi) {
-        rest.sort_unstable_by(f64::total_cmp);
+        if rest.len() < 16 {
+            insertion_sort(rest);
+        } else {
+            rest.sort_unstable_by(f64::total_cmp);
+        }
     }
     v[k]
+}
+
+/// Sorts `v` by `f64::total_cmp`, by insertion: for the few values `select` leaves.
+fn insertion_sort(v: &mut [f64]) {
+    for i in 1..v.len() {
+        let x = v[i];
+        let kx = key(x);
+        let mut j = i;
+        while j > 0 && key(v[j - 1]) > kx {
+            v[j] = v[j - 1];
+            j -= 1;
+        }
+        v[j] = x;
+    }
 }
 
 /// The six pairwise distances of a pose's reflectors a, b, c, d in [`PAIRS`] order,

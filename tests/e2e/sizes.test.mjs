@@ -92,3 +92,12 @@ test('index.html carries boot.js inline, allowed by its hash in the CSP', () => 
   assert.ok(html.includes(`script-src 'self' 'sha256-${hash}'`));
   assert.match(inline, /pkg-core\/inclinocal_bg\.wasm|inclinocal_bg\.wasm/);
 });
+
+test('the head starts the wasm before the stylesheet, preloads app.js and lets app.js block the first frame', () => {
+  const head = fs.readFileSync(path.join(WWW, 'index.html'), 'utf8').split('</head>')[0];
+  const at = (re) => head.search(re);
+  // A script after a stylesheet waits for it: the boot script (the wasm's fetch) comes first.
+  assert.ok(at(/<script id="boot">/) >= 0 && at(/<script id="boot">/) < at(/<link rel="stylesheet"/));
+  assert.ok(at(/<link rel="modulepreload" href="app.js">/) < at(/<link rel="stylesheet"/));
+  assert.ok(at(/<script type="module" src="app.js" blocking="render"><\/script>/) > 0);
+});
