@@ -56,20 +56,19 @@ let plotJob = null;
  * script after the wasm.
  */
 let plotsNear = false;
-let plotWatch = null;
+let watching = false;
 
 function watchPlots() {
-  if (plotWatch) return;
+  if (watching) return;
+  watching = true;
   if (typeof IntersectionObserver === 'undefined') {
     plotsNear = true;
-    plotWatch = true;
     return;
   }
-  plotWatch = new IntersectionObserver((entries) => {
+  new IntersectionObserver((entries) => {
     plotsNear = entries[entries.length - 1].isIntersecting;
     if (plotsNear) plotJob?.();
-  }, { rootMargin: '100% 0px' });
-  plotWatch.observe($('plots-section'));
+  }, { rootMargin: '100% 0px' }).observe($('plots-section'));
 }
 
 function plotsNow(app, report) {
