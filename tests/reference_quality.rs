@@ -77,6 +77,96 @@ fn first_order_sigma_agrees_with_monte_carlo_within_ten_percent() {
     assert!(first.roll_rad.to_degrees() > 0.05 && first.roll_rad.to_degrees() < 0.3);
 }
 
+/// The analytic first-order σ against a Jacobian by central differences of the frame's
+/// angles (each of the 9 coordinates moved by ±1 µm), propagated through each point's
+/// covariance (`point_covariance`): 900 random screens (any heading, roll and pitch
+/// within ±40°, reflectors 0.1–1 m apart), a third each with the station given, without
+/// it and with an isotropic σ. Tolerance 1e-5 relative: the differences' truncation error is
+/// ~(1 µm / 0.1 m)² = 1e-10, their rounding ~1e-16 m / 1e-6 m = 1e-10.
+#[test]
+fn first_order_sigma_matches_a_finite_difference_jacobian() {
+    let mut rng = Rng::new(77);
+    let angles = |p: &[Vector3<f64>; 3]| {
+        let a = attitude_from_matrix(&three_point_frame(&p[0], &p[1], &p[2]).unwrap()).unwrap();
+        [a.roll_rad, a.pitch_rad, a.azimuth_rad]
+    };
+    for case in 0..900 {
+        let r = matrix_from_attitude(&Attitude {
+            roll_rad: (rng.uniform() - 0.5) * 80f64.to_radians(),
+            pitch_rad: (rng.uniform() - 0.5) * 80f64.to_radians(),
+            azimuth_rad: rng.uniform() * std::f64::consts::TAU,
+        });
+        let centre = Vector3::new(500.0, -300.0, 40.0)
+            + Vector3::new(rng.normal(), rng.normal(), rng.normal());
+        let size = 0.1 + 0.9 * rng.uniform();
+        let pts = [(-0.5, -0.5), (0.5, -0.5), (-0.5, 0.5)].map(|(x, z): (f64, f64)| {
+            let jitter = 0.2 * size;
+            r.transpose()
+                * Vector3::new(
+                    x * size + jitter * rng.normal(),
+                    0.0,
+                    z * size + jitter * rng.normal(),
+                )
+                + centre
+        });
+        let r0 = three_point_frame(&pts[0], &pts[1], &pts[2]).unwrap();
+        let normal = Vector3::new(r0[(1, 0)], r0[(1, 1)], r0[(1, 2)]);
+        let station = centre - normal * (5.0 + 30.0 * rng.uniform())
+            + Vector3::new(rng.normal(), rng.normal(), 0.0) * 3.0;
+        let acc = match case % 3 {
+            0 => SurveyAccuracy {
+                station_enh: Some([station.x, station.y, station.z]),
+                ..SurveyAccuracy::default()
+            },
+            1 => SurveyAccuracy {
+                distance_m: 3.0 + 50.0 * rng.uniform(),
+                ..SurveyAccuracy::default()
+            },
+            _ => SurveyAccuracy {
+                point_sigma_mm: Some(0.2 + rng.uniform()),
+                ..SurveyAccuracy::default()
+            },
+        };
+        let h = 1e-6;
+        let mut var = [0.0f64; 3];
+        for k in 0..3 {
+            // Rows: the angles; columns: point k's coordinates.
+            let mut jac = Matrix3::zeros();
+            for c in 0..3 {
+                let (mut lo, mut hi) = (pts, pts);
+                lo[k][c] -= h;
+                hi[k][c] += h;
+                let (a_lo, a_hi) = (angles(&lo), angles(&hi));
+                for i in 0..3 {
+                    let mut d = a_hi[i] - a_lo[i];
+                    if i == 2 {
+                        // γ may wrap at ±180°.
+                        d = (d + std::f64::consts::PI).rem_euclid(std::f64::consts::TAU)
+                            - std::f64::consts::PI;
+                    }
+                    jac[(i, c)] = d / (2.0 * h);
+                }
+            }
+            let cov = point_covariance(&pts[k], &normal, &acc);
+            let jcj = jac * cov * jac.transpose();
+            for i in 0..3 {
+                var[i] += jcj[(i, i)];
+            }
+        }
+        let s = attitude_sigma(&pts, &acc).unwrap();
+        for (i, got) in [s.roll_rad, s.pitch_rad, s.azimuth_rad]
+            .into_iter()
+            .enumerate()
+        {
+            let want = var[i].sqrt();
+            assert!(
+                ((got - want) / want).abs() < 1e-5,
+                "case {case}, angle {i}: analytic {got}, finite differences {want}"
+            );
+        }
+    }
+}
+
 #[test]
 fn isotropic_half_millimetre_noise_gives_about_a_tenth_of_a_degree() {
     let acc = SurveyAccuracy {

@@ -3,12 +3,15 @@
 
 use super::linear::{fit as ls_fit, Block, LinearFit};
 use super::stats::{r_squared, studentized};
-use super::{fit_error_message, Coefficients, Corrector, Obs};
+use super::{fit_error_message, Corrector, Obs};
 use nalgebra::SVector;
 
-/// A fitted response with its studentized residuals and R².
+/// A fitted response with its leave-one-out and studentized residuals per pose (radians
+/// and dimensionless, in the order of the observations) and R².
 pub struct AxisFit<const P: usize> {
     pub fit: LinearFit<P>,
+    /// `y − xᵀθ₋ᵢ` ([`LinearFit::loo_residual`]).
+    pub loo: Vec<Option<f64>>,
     pub studentized: Vec<Option<f64>>,
     pub r2: Option<f64>,
 }
@@ -21,11 +24,19 @@ pub fn axis_fit<const P: usize>(
 ) -> Result<AxisFit<P>, String> {
     let blocks: Vec<Block<P, 1>> = obs.iter().map(|o| [row(o)]).collect();
     let fit = ls_fit(&blocks).map_err(|e| fit_error_message(e, what))?;
-    let studentized = studentized(&fit, blocks.iter().map(|b| b[0]));
+    // One pass for both: the residual eᵢ and 1 − hᵢᵢ of each pose.
+    let (mut loo, mut stud) = (Vec::with_capacity(obs.len()), Vec::with_capacity(obs.len()));
+    for [(x, y)] in &blocks {
+        let e = y - x.dot(&fit.theta);
+        let one_minus_h = 1.0 - fit.leverage(x);
+        loo.push(fit.loo_residual(x, *y));
+        stud.push(studentized(&fit, e, one_minus_h));
+    }
     let r2 = r_squared(fit.sse, blocks.iter().map(|b| b[0].1));
     Ok(AxisFit {
         fit,
-        studentized,
+        loo,
+        studentized: stud,
         r2,
     })
 }
@@ -42,16 +53,13 @@ pub fn pair_studentized<const P: usize>(
         .collect()
 }
 
-/// Pairs roll and pitch leave-one-out parameters per pose into coefficients.
-pub fn pair_loo<const P: usize>(
-    obs: &[Obs],
-    roll: &AxisFit<P>,
-    pitch: &AxisFit<P>,
-    make: impl Fn(&SVector<f64, P>, &SVector<f64, P>) -> Coefficients,
-) -> Vec<Option<(f64, f64)>> {
-    obs.iter()
-        .zip(roll.fit.loo_theta.iter().zip(&pitch.fit.loo_theta))
-        .map(|(o, (r, p))| loo_residual(o, &make(r.as_ref()?, p.as_ref()?).corrector()))
+/// Pairs roll and pitch leave-one-out residuals per pose (radians): `None` where either
+/// refit is undetermined.
+pub fn pair_loo<const P: usize>(roll: &AxisFit<P>, pitch: &AxisFit<P>) -> Vec<Option<(f64, f64)>> {
+    roll.loo
+        .iter()
+        .zip(&pitch.loo)
+        .map(|(r, p)| Some(((*r)?, (*p)?)))
         .collect()
 }
 

@@ -3,8 +3,9 @@
 //! Each pose contributes `M` rows `xᵀ·θ = y` to a problem with `P` unknowns. The fit
 //! solves the normal equations `N·θ = g` (`N = ΣXᵢᵀXᵢ`, `g = ΣXᵢᵀyᵢ`). Leaving pose i
 //! out is a rank-M downdate, `θ₋ᵢ = (N − XᵢᵀXᵢ)⁻¹(g − Xᵢᵀyᵢ)`, which is the closed form
-//! of refitting without it (for M = 1 its residual is `eᵢ/(1 − hᵢᵢ)`): O(P³) per pose,
-//! never n refits.
+//! of refitting without it: O(P³) per pose, never n refits ([`LinearFit::loo_theta`]).
+//! For M = 1 the refit's residual on the pose left out is `eᵢ/(1 − hᵢᵢ)`
+//! ([`LinearFit::loo_residual`]), O(P²) per pose with no refit at all.
 
 use nalgebra::{SMatrix, SVector};
 
@@ -31,8 +32,9 @@ pub struct LinearFit<const P: usize> {
     pub sse: f64,
     /// Degrees of freedom, rows − P.
     pub dof: usize,
-    /// θ refitted without each pose, `None` when the rest cannot determine θ.
-    pub loo_theta: Vec<Option<SVector<f64, P>>>,
+    /// `N` and `g` of the normal equations, for the leave-one-out downdates.
+    normal: SMatrix<f64, P, P>,
+    rhs: SVector<f64, P>,
 }
 
 impl<const P: usize> LinearFit<P> {
@@ -50,6 +52,34 @@ impl<const P: usize> LinearFit<P> {
     /// Leverage `hᵢᵢ = xᵢᵀN⁻¹xᵢ` of a single design row.
     pub fn leverage(&self, x: &SVector<f64, P>) -> f64 {
         (x.transpose() * self.n_inv * x).x
+    }
+
+    /// Residual `y − xᵀθ₋ᵢ` of the pose with the one row `(x, y)` under θ refitted
+    /// without it: `eᵢ/(1 − hᵢᵢ)` with `eᵢ = y − xᵀθ` (Sherman–Morrison). `None` when
+    /// the other poses cannot determine θ (`1 − hᵢᵢ` at rounding level).
+    pub fn loo_residual(&self, x: &SVector<f64, P>, y: f64) -> Option<f64> {
+        let one_minus_h = 1.0 - self.leverage(x);
+        (one_minus_h > LEVERAGE_ONE).then(|| (y - x.dot(&self.theta)) / one_minus_h)
+    }
+
+    /// θ refitted without each pose (the downdate of its rows), `None` where the rest
+    /// cannot determine θ; `blocks` are those the fit was made from.
+    pub fn loo_theta<const M: usize>(
+        &self,
+        blocks: &[Block<P, M>],
+    ) -> Vec<Option<SVector<f64, P>>> {
+        blocks
+            .iter()
+            .map(|block| {
+                let mut ni = self.normal;
+                let mut gi = self.rhs;
+                for (x, y) in block {
+                    ni -= x * x.transpose();
+                    gi -= x * *y;
+                }
+                invert_spd(&ni).map(|inv| inv * gi)
+            })
+            .collect()
     }
 }
 
@@ -117,38 +147,12 @@ pub fn fit<const P: usize, const M: usize>(
         .flat_map(|b| b.iter())
         .map(|(x, y)| (y - x.dot(&theta)).powi(2))
         .sum();
-    let loo_theta = if M == 1 {
-        // Sherman–Morrison: θ₋ᵢ = θ − N⁻¹xᵢ·eᵢ/(1 − hᵢᵢ), eᵢ = yᵢ − xᵢᵀθ, hᵢᵢ = xᵢᵀN⁻¹xᵢ.
-        // A pose the others cannot do without (hᵢᵢ → 1) has no refit.
-        blocks
-            .iter()
-            .map(|block| {
-                let (x, y) = &block[0];
-                let nx = n_inv * x;
-                let one_minus_h = 1.0 - x.dot(&nx);
-                (one_minus_h > LEVERAGE_ONE)
-                    .then(|| theta - nx * ((y - x.dot(&theta)) / one_minus_h))
-            })
-            .collect()
-    } else {
-        blocks
-            .iter()
-            .map(|block| {
-                let mut ni = n;
-                let mut gi = g;
-                for (x, y) in block {
-                    ni -= x * x.transpose();
-                    gi -= x * *y;
-                }
-                invert_spd(&ni).map(|inv| inv * gi)
-            })
-            .collect()
-    };
     Ok(LinearFit {
         theta,
         n_inv,
         sse,
         dof: rows - P,
-        loo_theta,
+        normal: n,
+        rhs: g,
     })
 }

@@ -28,7 +28,7 @@ pub(super) fn fit(obs: &[Obs]) -> Result<ModelFit, String> {
     };
     Ok(ModelFit {
         coefficients: make(&roll.fit.theta, &pitch.fit.theta),
-        loo_residual_rad: pair_loo(obs, &roll, &pitch, make),
+        loo_residual_rad: pair_loo(&roll, &pitch),
         parameters: Parameters::M0(M0Params {
             b1_deg: deg(roll.fit.theta.x),
             b2_deg: deg(pitch.fit.theta.x),

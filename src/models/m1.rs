@@ -47,7 +47,8 @@ fn make(theta: &SVector<f64, 2>) -> Coefficients {
 }
 
 pub(super) fn fit(obs: &[Obs]) -> Result<ModelFit, String> {
-    let fit = ls_fit(&blocks(obs)).map_err(|e| fit_error_message(e, "M1"))?;
+    let blocks = blocks(obs);
+    let fit = ls_fit(&blocks).map_err(|e| fit_error_message(e, "M1"))?;
     let (da, db) = (fit.theta.x, fit.theta.y);
     let exact = rot_y(db) * rot_x(da);
     let delta_exact = [0, 1, 2].map(|i| [0, 1, 2].map(|j| exact[(i, j)]));
@@ -55,7 +56,7 @@ pub(super) fn fit(obs: &[Obs]) -> Result<ModelFit, String> {
         coefficients: make(&fit.theta),
         loo_residual_rad: obs
             .iter()
-            .zip(&fit.loo_theta)
+            .zip(&fit.loo_theta(&blocks))
             .map(|(o, t)| super::axis::loo_residual(o, &make(t.as_ref()?).corrector()))
             .collect(),
         parameters: Parameters::M1(M1Params {

@@ -41,7 +41,7 @@ pub(super) fn fit(obs: &[Obs]) -> Result<ModelFit, String> {
     };
     Ok(ModelFit {
         coefficients: make(&roll.fit.theta, &pitch.fit.theta),
-        loo_residual_rad: pair_loo(obs, &roll, &pitch, make),
+        loo_residual_rad: pair_loo(&roll, &pitch),
         parameters: Parameters::M2(M2Params {
             k1: roll.fit.theta.x,
             b1_deg: deg(roll.fit.theta.y),

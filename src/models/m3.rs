@@ -85,7 +85,7 @@ pub(super) fn fit(obs: &[Obs]) -> Result<ModelFit, String> {
     }
     Ok(ModelFit {
         coefficients: coefficients(r, p),
-        loo_residual_rad: pair_loo(obs, &roll, &pitch, coefficients),
+        loo_residual_rad: pair_loo(&roll, &pitch),
         parameters: Parameters::M3(M3Params {
             K: [[r.x, r.y], [p.x, p.y]],
             b_deg: [deg(r.z), deg(p.z)],

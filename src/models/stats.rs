@@ -1,7 +1,6 @@
 //! Small statistics shared by the models.
 
 use super::linear::LinearFit;
-use nalgebra::SVector;
 
 /// Coefficient of determination `1 − SSE/SST`; `None` when the observations are constant.
 pub fn r_squared(sse: f64, ys: impl Iterator<Item = f64> + Clone) -> Option<f64> {
@@ -14,30 +13,19 @@ pub fn r_squared(sse: f64, ys: impl Iterator<Item = f64> + Clone) -> Option<f64>
     (sst > 0.0).then(|| 1.0 - sse / sst)
 }
 
-/// Externally studentized residuals `tᵢ = eᵢ / (s₍ᵢ₎·√(1 − hᵢᵢ))` of a one-row-per-pose
-/// linear fit, with `s₍ᵢ₎² = (SSE − eᵢ²/(1 − hᵢᵢ)) / (dof − 1)`. `None` for a pose
-/// when that is undefined (dof < 2, leverage 1).
-pub fn studentized<const P: usize>(
-    fit: &LinearFit<P>,
-    rows: impl Iterator<Item = (SVector<f64, P>, f64)>,
-) -> Vec<Option<f64>> {
-    rows.map(|(x, y)| {
-        if fit.dof < 2 {
-            return None;
-        }
-        let e = y - x.dot(&fit.theta);
-        let h = fit.leverage(&x);
-        let one_minus_h = 1.0 - h;
-        if one_minus_h.is_nan() || one_minus_h <= 1e-12 {
-            return None;
-        }
-        let s2_i = (fit.sse - e * e / one_minus_h) / (fit.dof - 1) as f64;
-        if s2_i.is_nan() || s2_i <= 0.0 {
-            return None;
-        }
-        Some(e / (s2_i * one_minus_h).sqrt())
-    })
-    .collect()
+/// Externally studentized residual `tᵢ = eᵢ / (s₍ᵢ₎·√(1 − hᵢᵢ))` of one pose of a
+/// one-row-per-pose linear fit, given `eᵢ` and `1 − hᵢᵢ`, with
+/// `s₍ᵢ₎² = (SSE − eᵢ²/(1 − hᵢᵢ)) / (dof − 1)`. `None` when that is undefined (dof < 2,
+/// leverage 1).
+pub fn studentized<const P: usize>(fit: &LinearFit<P>, e: f64, one_minus_h: f64) -> Option<f64> {
+    if fit.dof < 2 || one_minus_h.is_nan() || one_minus_h <= 1e-12 {
+        return None;
+    }
+    let s2_i = (fit.sse - e * e / one_minus_h) / (fit.dof - 1) as f64;
+    if s2_i.is_nan() || s2_i <= 0.0 {
+        return None;
+    }
+    Some(e / (s2_i * one_minus_h).sqrt())
 }
 
 /// Degrees from radians, for the report edge.

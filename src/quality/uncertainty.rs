@@ -86,6 +86,12 @@ pub fn point_covariance(
 /// `dŷ = (I − ŷŷᵀ)·dn/|n|`, `dẑ = dx̂ × ŷ + x̂ × dŷ`, and the angles by
 /// `dα = dr₂₃/cos α`, `dβ = (r₁₃·dr₃₃ − r₃₃·dr₁₃)/(r₁₃² + r₃₃²)`,
 /// `dγ = (r₂₁·dr₂₂ − r₂₂·dr₂₁)/(r₂₁² + r₂₂²)`.
+///
+/// Each angle's gradient is taken in reverse (one pass per angle, not one per
+/// coordinate): an angle changing by `v_x·dx̂ + v_y·dŷ` has, with
+/// `w = (I − ŷŷᵀ)·v_y/|n|`, the gradient `(I − x̂x̂ᵀ)·v_x/|b − a| + w × (c − a)` in
+/// `b − a` and `(b − a) × w` in `c − a` (`w·(p × q) = q·(w × p)`); `dẑ`'s part is moved
+/// onto `dx̂` and `dŷ` by the same identity.
 pub fn attitude_sigma(pts: &[Vector3<f64>; 3], acc: &SurveyAccuracy) -> Option<AttitudeSigma> {
     let r = three_point_frame(&pts[0], &pts[1], &pts[2]).ok()?;
     attitude_from_matrix(&r)?;
@@ -113,42 +119,30 @@ pub fn attitude_sigma_in_frame(
     if cos_alpha < 1e-12 || db_den < 1e-24 || dg_den < 1e-24 {
         return None;
     }
-    let px = Matrix3::identity() - x * x.transpose();
-    let py = Matrix3::identity() - y * y.transpose();
-    // d(angles) for a change d_ab of (b − a) and d_ac of (c − a).
-    let dangles = |d_ab: Vector3<f64>, d_ac: Vector3<f64>| -> Vector3<f64> {
-        let dx = px * d_ab / l_ab;
-        let dn = d_ac.cross(&ab) + ac.cross(&d_ab);
-        let dy = py * dn / n_norm;
-        let dz = dx.cross(&y) + x.cross(&dy);
-        Vector3::new(
-            dy.z / cos_alpha,
-            (r13 * dz.z - r33 * dx.z) / db_den,
-            (r21 * dy.y - r22 * dy.x) / dg_den,
-        )
+    // The gradients in (b − a) and (c − a) of an angle that changes by v_x·dx̂ + v_y·dŷ.
+    let gradients = |v_x: Vector3<f64>, v_y: Vector3<f64>| -> [Vector3<f64>; 2] {
+        let w = (v_y - y * y.dot(&v_y)) / n_norm;
+        [(v_x - x * x.dot(&v_x)) / l_ab + w.cross(&ac), ab.cross(&w)]
     };
-    // The angles are linear in (d_ab, d_ac): their Jacobians once, then point a moves
-    // both differences (−J_ab − J_ac), b only d_ab, c only d_ac.
-    let zero = Vector3::zeros();
-    let e = |i: usize| Vector3::ith(i, 1.0);
-    let j_ab = Matrix3::from_columns(&[
-        dangles(e(0), zero),
-        dangles(e(1), zero),
-        dangles(e(2), zero),
-    ]);
-    let j_ac = Matrix3::from_columns(&[
-        dangles(zero, e(0)),
-        dangles(zero, e(1)),
-        dangles(zero, e(2)),
-    ]);
-    let jac = [-(j_ab + j_ac), j_ab, j_ac];
+    let e_z = Vector3::z();
+    // dα = dŷ_z/cos α.
+    let g_alpha = gradients(Vector3::zeros(), e_z / cos_alpha);
+    // dβ = (r₁₃·dẑ_z − r₃₃·dx̂_z)/(r₁₃² + r₃₃²), with dẑ_z = dx̂·(ŷ × e_z) + dŷ·(e_z × x̂).
+    let g_beta = gradients(
+        (y.cross(&e_z) * r13 - e_z * r33) / db_den,
+        e_z.cross(&x) * (r13 / db_den),
+    );
+    // dγ = (r₂₁·dŷ_y − r₂₂·dŷ_x)/(r₂₁² + r₂₂²).
+    let g_gamma = gradients(Vector3::zeros(), Vector3::new(-r22, r21, 0.0) / dg_den);
+    // Point a moves both differences (−g_ab − g_ac), b only b − a, c only c − a.
+    let jac = [g_alpha, g_beta, g_gamma].map(|[g_ab, g_ac]| [-(g_ab + g_ac), g_ab, g_ac]);
     let mut var = [0.0f64; 3];
-    for (p, j) in pts.iter().zip(&jac) {
-        // row·C·rowᵀ with C = across²·I + (along² − across²)·l·lᵀ.
+    for (k, p) in pts.iter().enumerate() {
+        // g·C·gᵀ with C = across²·I + (along² − across²)·l·lᵀ.
         let n = point_noise(p, &y, acc);
-        for (i, v) in var.iter_mut().enumerate() {
-            let row = j.row(i).transpose();
-            *v += n.across2 * row.norm_squared() + (n.along2 - n.across2) * row.dot(&n.l).powi(2);
+        for (v, g) in var.iter_mut().zip(&jac) {
+            let g = &g[k];
+            *v += n.across2 * g.norm_squared() + (n.along2 - n.across2) * g.dot(&n.l).powi(2);
         }
     }
     Some(AttitudeSigma {
