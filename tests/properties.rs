@@ -140,6 +140,66 @@ fn median_of_patterns_built_against_pivot_rules_matches_sorting() {
     }
 }
 
+#[test]
+fn median_of_many_values_matches_sorting() {
+    // From 8,192 values on, the median is searched in a window picked by a sample: odd and
+    // even counts of random values with repeats, both zeros, infinities and NaN; a narrow
+    // cluster with far outliers (reflector distances); and values whose sampled positions
+    // are all above the rest, so the window misses the middle and the whole is searched.
+    let mut state: u64 = 0x2545_F491_4F6C_DD1D;
+    let mut next = move || {
+        state = state
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        (state >> 11) as f64 / (1u64 << 53) as f64
+    };
+    let mut cases: Vec<Vec<f64>> = Vec::new();
+    for n in [8_191usize, 8_192, 8_193, 50_000, 100_001] {
+        cases.push(
+            (0..n)
+                .map(|i| match i % 97 {
+                    0 => f64::NAN,
+                    1 => f64::INFINITY,
+                    2 => -0.0,
+                    3 => f64::NEG_INFINITY,
+                    _ => (next() * 200.0).round() - 100.0,
+                })
+                .collect(),
+        );
+        cases.push(
+            (0..n)
+                .map(|i| {
+                    if i % 1000 == 7 {
+                        1e3 * next()
+                    } else {
+                        0.4 + 1e-4 * (next() - 0.5)
+                    }
+                })
+                .collect(),
+        );
+        let stride = n / 1024;
+        cases.push(
+            (0..n)
+                .map(|i| {
+                    if i % stride == 0 {
+                        1e9 + i as f64
+                    } else {
+                        i as f64
+                    }
+                })
+                .collect(),
+        );
+    }
+    for (k, v) in cases.iter().enumerate() {
+        let got = median(&mut v.clone());
+        assert!(
+            same(got, median_by_sorting(v)),
+            "case {k} ({} values): {got:?}",
+            v.len()
+        );
+    }
+}
+
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(256))]
 

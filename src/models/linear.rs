@@ -5,7 +5,7 @@
 //! out is a rank-M downdate, `θ₋ᵢ = (N − XᵢᵀXᵢ)⁻¹(g − Xᵢᵀyᵢ)`, which is the closed form
 //! of refitting without it: O(P³) per pose, never n refits ([`LinearFit::loo_theta`]).
 //! For M = 1 the refit's residual on the pose left out is `eᵢ/(1 − hᵢᵢ)`
-//! ([`LinearFit::loo_residual`]), O(P²) per pose with no refit at all.
+//! ([`loo_residual`]), O(P²) per pose with no refit at all.
 
 use nalgebra::{SMatrix, SVector};
 
@@ -52,14 +52,6 @@ impl<const P: usize> LinearFit<P> {
     /// Leverage `hᵢᵢ = xᵢᵀN⁻¹xᵢ` of a single design row.
     pub fn leverage(&self, x: &SVector<f64, P>) -> f64 {
         (x.transpose() * self.n_inv * x).x
-    }
-
-    /// Residual `y − xᵀθ₋ᵢ` of the pose with the one row `(x, y)` under θ refitted
-    /// without it: `eᵢ/(1 − hᵢᵢ)` with `eᵢ = y − xᵀθ` (Sherman–Morrison). `None` when
-    /// the other poses cannot determine θ (`1 − hᵢᵢ` at rounding level).
-    pub fn loo_residual(&self, x: &SVector<f64, P>, y: f64) -> Option<f64> {
-        let one_minus_h = 1.0 - self.leverage(x);
-        (one_minus_h > LEVERAGE_ONE).then(|| (y - x.dot(&self.theta)) / one_minus_h)
     }
 
     /// θ refitted without each pose (the downdate of its rows), `None` where the rest
@@ -121,6 +113,32 @@ fn invert_spd<const P: usize>(n: &SMatrix<f64, P, P>) -> Option<SMatrix<f64, P, 
     Some(chol.inverse() / scale)
 }
 
+/// Residual `y − xᵀθ₋ᵢ` of a pose with one row `(x, y)` under θ refitted without it,
+/// from its residual `eᵢ = y − xᵀθ` and `1 − hᵢᵢ` (`hᵢᵢ` its [`LinearFit::leverage`]):
+/// `eᵢ/(1 − hᵢᵢ)` (Sherman–Morrison). `None` when the other poses cannot determine θ
+/// (`1 − hᵢᵢ` at rounding level).
+pub fn loo_residual(e: f64, one_minus_h: f64) -> Option<f64> {
+    (one_minus_h > LEVERAGE_ONE).then(|| e / one_minus_h)
+}
+
+/// Solves the normal equations `N·θ = g` of a problem with `rows` rows; the fit's
+/// `sse` is left at 0 for the caller, which has the rows, to fill in.
+pub fn solve<const P: usize>(
+    n: &SMatrix<f64, P, P>,
+    g: &SVector<f64, P>,
+    rows: usize,
+) -> Result<LinearFit<P>, FitError> {
+    let n_inv = invert_spd(n).ok_or(FitError::Singular)?;
+    Ok(LinearFit {
+        theta: n_inv * g,
+        n_inv,
+        sse: 0.0,
+        dof: rows.saturating_sub(P),
+        normal: *n,
+        rhs: *g,
+    })
+}
+
 /// Fits θ to all blocks.
 pub fn fit<const P: usize, const M: usize>(
     blocks: &[Block<P, M>],
@@ -140,19 +158,11 @@ pub fn fit<const P: usize, const M: usize>(
             g += x * *y;
         }
     }
-    let n_inv = invert_spd(&n).ok_or(FitError::Singular)?;
-    let theta = n_inv * g;
-    let sse: f64 = blocks
+    let mut fit = solve(&n, &g, rows)?;
+    fit.sse = blocks
         .iter()
         .flat_map(|b| b.iter())
-        .map(|(x, y)| (y - x.dot(&theta)).powi(2))
+        .map(|(x, y)| (y - x.dot(&fit.theta)).powi(2))
         .sum();
-    Ok(LinearFit {
-        theta,
-        n_inv,
-        sse,
-        dof: rows - P,
-        normal: n,
-        rhs: g,
-    })
+    Ok(fit)
 }

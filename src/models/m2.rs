@@ -1,6 +1,6 @@
 //! M2, per-axis linear (eq. 13, the paper's final model): `α = k₁α′ + b₁`, `β = k₂β′ + b₂`.
 
-use super::axis::{axis_fit, pair_loo, pair_studentized};
+use super::axis::pair_fit;
 use super::stats::{deg, opt_deg};
 use super::{Coefficients, ModelFit, Obs, Parameters};
 use nalgebra::SVector;
@@ -21,18 +21,19 @@ pub struct M2Params {
 }
 
 pub(super) fn fit(obs: &[Obs]) -> Result<ModelFit, String> {
-    let roll = axis_fit(obs, "M2 roll", |o| {
-        (
-            SVector::<f64, 2>::new(o.reading_rad.0, 1.0),
-            o.reference_rad.0,
-        )
+    let fit = pair_fit(obs, ["M2 roll", "M2 pitch"], |o| {
+        [
+            (
+                SVector::<f64, 2>::new(o.reading_rad.0, 1.0),
+                o.reference_rad.0,
+            ),
+            (
+                SVector::<f64, 2>::new(o.reading_rad.1, 1.0),
+                o.reference_rad.1,
+            ),
+        ]
     })?;
-    let pitch = axis_fit(obs, "M2 pitch", |o| {
-        (
-            SVector::<f64, 2>::new(o.reading_rad.1, 1.0),
-            o.reference_rad.1,
-        )
-    })?;
+    let (roll, pitch) = (&fit.roll, &fit.pitch);
     let make = |r: &SVector<f64, 2>, p: &SVector<f64, 2>| Coefficients::M2 {
         k1: r.x,
         b1_rad: r.y,
@@ -40,21 +41,21 @@ pub(super) fn fit(obs: &[Obs]) -> Result<ModelFit, String> {
         b2_rad: p.y,
     };
     Ok(ModelFit {
-        coefficients: make(&roll.fit.theta, &pitch.fit.theta),
-        loo_residual_rad: pair_loo(&roll, &pitch),
+        coefficients: make(&roll.theta, &pitch.theta),
+        loo_residual_rad: fit.loo,
         parameters: Parameters::M2(M2Params {
-            k1: roll.fit.theta.x,
-            b1_deg: deg(roll.fit.theta.y),
-            k2: pitch.fit.theta.x,
-            b2_deg: deg(pitch.fit.theta.y),
-            se_k1: roll.fit.se(0),
-            se_b1_deg: opt_deg(roll.fit.se(1)),
-            se_k2: pitch.fit.se(0),
-            se_b2_deg: opt_deg(pitch.fit.se(1)),
-            r2_roll: roll.r2,
-            r2_pitch: pitch.r2,
+            k1: roll.theta.x,
+            b1_deg: deg(roll.theta.y),
+            k2: pitch.theta.x,
+            b2_deg: deg(pitch.theta.y),
+            se_k1: roll.se(0),
+            se_b1_deg: opt_deg(roll.se(1)),
+            se_k2: pitch.se(0),
+            se_b2_deg: opt_deg(pitch.se(1)),
+            r2_roll: fit.r2[0],
+            r2_pitch: fit.r2[1],
         }),
-        studentized: Some(pair_studentized(&roll, &pitch)),
+        studentized: Some(fit.studentized),
         notes: Vec::new(),
     })
 }

@@ -2,7 +2,7 @@
 //! squares on the design row `[α′, β′, 1]`. Unlike eq. 13 it can represent the cross
 //! coupling a heading (azimuth) mounting error ψ causes; ψ is read off K.
 
-use super::axis::{axis_fit, pair_loo, pair_studentized};
+use super::axis::pair_fit;
 use super::stats::{deg, opt_deg};
 use super::{psi_from_k, Coefficients, ModelFit, Obs, Parameters};
 use nalgebra::{Matrix2, SVector, Vector2};
@@ -58,14 +58,14 @@ fn coefficients(r: &SVector<f64, 3>, p: &SVector<f64, 3>) -> Coefficients {
 }
 
 pub(super) fn fit(obs: &[Obs]) -> Result<ModelFit, String> {
-    let roll = axis_fit(obs, "M3", |o| (design(o), o.reference_rad.0))?;
-    let pitch = axis_fit(obs, "M3", |o| (design(o), o.reference_rad.1))?;
-    let (r, p) = (&roll.fit.theta, &pitch.fit.theta);
+    let fit = pair_fit(obs, ["M3", "M3"], |o| {
+        let x = design(o);
+        [(x, o.reference_rad.0), (x, o.reference_rad.1)]
+    })?;
+    let (roll, pitch) = (&fit.roll, &fit.pitch);
+    let (r, p) = (&roll.theta, &pitch.theta);
     let k = Matrix2::new(r.x, r.y, p.x, p.y);
-    let se_k = [
-        [roll.fit.se(0), roll.fit.se(1)],
-        [pitch.fit.se(0), pitch.fit.se(1)],
-    ];
+    let se_k = [[roll.se(0), roll.se(1)], [pitch.se(0), pitch.se(1)]];
     let mut notes = Vec::new();
     if let Some(r) = reading_correlation(obs).filter(|r| r.abs() > COLLINEAR) {
         notes.push(format!(
@@ -85,17 +85,17 @@ pub(super) fn fit(obs: &[Obs]) -> Result<ModelFit, String> {
     }
     Ok(ModelFit {
         coefficients: coefficients(r, p),
-        loo_residual_rad: pair_loo(&roll, &pitch),
+        loo_residual_rad: fit.loo,
         parameters: Parameters::M3(M3Params {
             K: [[r.x, r.y], [p.x, p.y]],
             b_deg: [deg(r.z), deg(p.z)],
             psi_deg: deg(psi_from_k(&k)),
             se_K: se_k,
-            se_b_deg: [opt_deg(roll.fit.se(2)), opt_deg(pitch.fit.se(2))],
-            r2_roll: roll.r2,
-            r2_pitch: pitch.r2,
+            se_b_deg: [opt_deg(roll.se(2)), opt_deg(pitch.se(2))],
+            r2_roll: fit.r2[0],
+            r2_pitch: fit.r2[1],
         }),
-        studentized: Some(pair_studentized(&roll, &pitch)),
+        studentized: Some(fit.studentized),
         notes,
     })
 }

@@ -2,17 +2,6 @@
 
 use super::linear::LinearFit;
 
-/// Coefficient of determination `1 − SSE/SST`; `None` when the observations are constant.
-pub fn r_squared(sse: f64, ys: impl Iterator<Item = f64> + Clone) -> Option<f64> {
-    let n = ys.clone().count() as f64;
-    if n < 1.0 {
-        return None;
-    }
-    let mean = ys.clone().sum::<f64>() / n;
-    let sst: f64 = ys.map(|y| (y - mean).powi(2)).sum();
-    (sst > 0.0).then(|| 1.0 - sse / sst)
-}
-
 /// Externally studentized residual `tᵢ = eᵢ / (s₍ᵢ₎·√(1 − hᵢᵢ))` of one pose of a
 /// one-row-per-pose linear fit, given `eᵢ` and `1 − hᵢᵢ`, with
 /// `s₍ᵢ₎² = (SSE − eᵢ²/(1 − hᵢᵢ)) / (dof − 1)`. `None` when that is undefined (dof < 2,

@@ -37,18 +37,66 @@ pub fn median(values: &mut [f64]) -> Option<f64> {
     if n == 0 {
         return None;
     }
-    let upper = select(values, n / 2);
+    let mut window = Vec::new();
+    // Local rank of the upper middle value within what is searched.
+    let (v, k) = match window_around_middle(values, &mut window) {
+        Some(k) => (&mut window[..], k),
+        None => (values, n / 2),
+    };
+    let upper = select(v, k);
     Some(if n % 2 == 1 {
         upper
     } else {
-        // After `select` the lower half holds the n/2 smallest.
-        let below = values[..n / 2]
+        // After `select` the part below k holds the k smallest (k ≥ 1 here).
+        let below = v[..k]
             .iter()
             .copied()
             .max_by(f64::total_cmp)
             .unwrap_or(upper);
         0.5 * (below + upper)
     })
+}
+
+/// Values from which a sample picks the window; below `WINDOW_FROM` values the search
+/// is over all of them.
+const SAMPLE: usize = 1024;
+const WINDOW_FROM: usize = 8 * SAMPLE;
+
+/// For many values: copies into `window` those between two order statistics of an
+/// evenly spaced sample of 1,024 (its 448th and 576th smallest: the sample's median
+/// ± 4σ of its rank), about an eighth of them, and returns the local rank there of the
+/// upper middle value, when the window holds both middle values (else `None`, and the
+/// whole is searched). One pass of two comparisons per value instead of quickselect's
+/// partitions, whose unpredictable branches were most of the rigid-target check's time.
+fn window_around_middle(values: &[f64], window: &mut Vec<f64>) -> Option<usize> {
+    let n = values.len();
+    if n < WINDOW_FROM {
+        return None;
+    }
+    let stride = n / SAMPLE;
+    let mut sample: Vec<f64> = values
+        .iter()
+        .step_by(stride)
+        .take(SAMPLE)
+        .copied()
+        .collect();
+    let half = SAMPLE / 2;
+    let lo = key(select(&mut sample, half - 64));
+    // `select` left the values above half − 64 at or above it: the 128th of those.
+    let hi = key(select(&mut sample[half - 64..], 128));
+    let mut below = 0;
+    window.reserve(n / 4);
+    for &x in values {
+        let kx = key(x);
+        if kx < lo {
+            below += 1;
+        } else if kx <= hi {
+            window.push(x);
+        }
+    }
+    // Both middle values (ranks (n − 1)/2 and n/2) must lie in the window.
+    let (first, upper) = ((n - 1) / 2, n / 2);
+    (below <= first && upper < below + window.len()).then(|| upper - below)
 }
 
 /// `f64::total_cmp`'s order as integers: `key(x) < key(y)` exactly when `x.total_cmp(y)`
