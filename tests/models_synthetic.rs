@@ -195,3 +195,64 @@ fn poses_all_at_one_attitude_cannot_determine_the_rotation() {
     assert!(m4.notes[0].contains("cannot determine"));
     assert!(model(&r, "M0").ok);
 }
+
+#[test]
+fn m1_parameters_and_standard_errors_match_a_dense_least_squares_solution() {
+    // Eq. 12's three rows per pose stacked into a 3n × 2 design, solved by nalgebra's SVD;
+    // s² = SSE/(3n − 2) and σ(θⱼ) = √(s²·(XᵀX)⁻¹ⱼⱼ). Readings and references in radians,
+    // tilted up to ±10° with noise, so that every row carries weight.
+    let params = SynthParams {
+        poses: 40,
+        point_sigma_mm: 0.3,
+        reading_sigma_deg: 0.02,
+        seed: 5,
+        ..SynthParams::default()
+    };
+    let r = exact(params);
+    let n = r.poses.len();
+    let mut x = nalgebra::DMatrix::<f64>::zeros(3 * n, 2);
+    let mut y = nalgebra::DVector::<f64>::zeros(3 * n);
+    for (i, p) in r.poses.iter().enumerate() {
+        let (a, b) = {
+            let s = p.reference.unwrap();
+            (s.roll_deg.to_radians(), s.pitch_deg.to_radians())
+        };
+        let (ar, br) = {
+            let s = p.reading.unwrap();
+            (s.roll_deg.to_radians(), s.pitch_deg.to_radians())
+        };
+        // θ = (δα, δβ): α − α′ = −δβ, β − β′ = δα, 0 = δβ·α′ − δα·β′.
+        x[(3 * i, 1)] = -1.0;
+        y[3 * i] = a - ar;
+        x[(3 * i + 1, 0)] = 1.0;
+        y[3 * i + 1] = b - br;
+        x[(3 * i + 2, 0)] = -br;
+        x[(3 * i + 2, 1)] = ar;
+    }
+    let theta = x.clone().svd(true, true).solve(&y, 1e-15).unwrap();
+    let e = &y - &x * &theta;
+    let s2 = e.norm_squared() / (3 * n - 2) as f64;
+    let cov = (x.transpose() * &x).try_inverse().unwrap() * s2;
+    let Some(Parameters::M1(p)) = &model(&r, "M1").parameters else {
+        panic!("M1 not fitted");
+    };
+    // Tolerances: 1e-9° on the parameters (~0.5°), 1e-7 relative on the standard errors.
+    for (got, want) in [
+        (p.delta_alpha_deg, theta[0].to_degrees()),
+        (p.delta_beta_deg, theta[1].to_degrees()),
+    ] {
+        assert!((got - want).abs() < 1e-9, "{got} vs {want}");
+    }
+    for (got, want) in [
+        (
+            p.se_delta_alpha_deg.unwrap(),
+            cov[(0, 0)].sqrt().to_degrees(),
+        ),
+        (
+            p.se_delta_beta_deg.unwrap(),
+            cov[(1, 1)].sqrt().to_degrees(),
+        ),
+    ] {
+        assert!(((got - want) / want).abs() < 1e-7, "{got} vs {want}");
+    }
+}

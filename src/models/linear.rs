@@ -1,16 +1,13 @@
 //! Linear least squares over poses, with exact leave-one-out refits in O(n).
 //!
-//! Each pose contributes `M` rows `xᵀ·θ = y` to a problem with `P` unknowns. The fit
+//! Each pose contributes rows `xᵀ·θ = y` to a problem with `P` unknowns; [`solve`]
 //! solves the normal equations `N·θ = g` (`N = ΣXᵢᵀXᵢ`, `g = ΣXᵢᵀyᵢ`). Leaving pose i
-//! out is a rank-M downdate, `θ₋ᵢ = (N − XᵢᵀXᵢ)⁻¹(g − Xᵢᵀyᵢ)`, which is the closed form
-//! of refitting without it: O(P³) per pose, never n refits ([`LinearFit::loo_theta`]).
-//! For M = 1 the refit's residual on the pose left out is `eᵢ/(1 − hᵢᵢ)`
-//! ([`loo_residual`]), O(P²) per pose with no refit at all.
+//! out is the downdate `θ₋ᵢ = (N − XᵢᵀXᵢ)⁻¹(g − Xᵢᵀyᵢ)`, the closed form of refitting
+//! without it: O(P³) per pose, never n refits (M1, with three rows per pose). With one
+//! row per pose the refit's residual on the pose left out is `eᵢ/(1 − hᵢᵢ)`
+//! ([`loo_residual`]): O(P²) per pose, with no refit at all (M0, M2, M3).
 
 use nalgebra::{SMatrix, SVector};
-
-/// Rows of one pose: `M` pairs of (design row, observation).
-pub type Block<const P: usize, const M: usize> = [(SVector<f64, P>, f64); M];
 
 /// Why a linear fit has no unique answer.
 #[derive(Debug, Clone, PartialEq)]
@@ -32,9 +29,6 @@ pub struct LinearFit<const P: usize> {
     pub sse: f64,
     /// Degrees of freedom, rows − P.
     pub dof: usize,
-    /// `N` and `g` of the normal equations, for the leave-one-out downdates.
-    normal: SMatrix<f64, P, P>,
-    rhs: SVector<f64, P>,
 }
 
 impl<const P: usize> LinearFit<P> {
@@ -53,26 +47,6 @@ impl<const P: usize> LinearFit<P> {
     pub fn leverage(&self, x: &SVector<f64, P>) -> f64 {
         (x.transpose() * self.n_inv * x).x
     }
-
-    /// θ refitted without each pose (the downdate of its rows), `None` where the rest
-    /// cannot determine θ; `blocks` are those the fit was made from.
-    pub fn loo_theta<const M: usize>(
-        &self,
-        blocks: &[Block<P, M>],
-    ) -> Vec<Option<SVector<f64, P>>> {
-        blocks
-            .iter()
-            .map(|block| {
-                let mut ni = self.normal;
-                let mut gi = self.rhs;
-                for (x, y) in block {
-                    ni -= x * x.transpose();
-                    gi -= x * *y;
-                }
-                invert_spd(&ni).map(|inv| inv * gi)
-            })
-            .collect()
-    }
 }
 
 /// Relative size below which a symmetric positive semidefinite matrix counts as singular.
@@ -82,7 +56,9 @@ const SINGULAR_RATIO: f64 = 1e-13;
 /// relative size as [`SINGULAR_RATIO`] on the pivots' squares).
 const LEVERAGE_ONE: f64 = 1e-10;
 
-fn invert_spd<const P: usize>(n: &SMatrix<f64, P, P>) -> Option<SMatrix<f64, P, P>> {
+/// `N⁻¹` of a symmetric positive semidefinite `N`, `None` when it is singular to
+/// [`SINGULAR_RATIO`].
+pub fn invert_spd<const P: usize>(n: &SMatrix<f64, P, P>) -> Option<SMatrix<f64, P, P>> {
     let scale = n.diagonal().max();
     if !scale.is_finite() || scale <= 0.0 {
         return None;
@@ -134,35 +110,5 @@ pub fn solve<const P: usize>(
         n_inv,
         sse: 0.0,
         dof: rows.saturating_sub(P),
-        normal: *n,
-        rhs: *g,
     })
-}
-
-/// Fits θ to all blocks.
-pub fn fit<const P: usize, const M: usize>(
-    blocks: &[Block<P, M>],
-) -> Result<LinearFit<P>, FitError> {
-    let rows = blocks.len() * M;
-    if rows < P || blocks.is_empty() {
-        return Err(FitError::TooFewPoses {
-            needed: P.div_ceil(M),
-            got: blocks.len(),
-        });
-    }
-    let mut n = SMatrix::<f64, P, P>::zeros();
-    let mut g = SVector::<f64, P>::zeros();
-    for block in blocks {
-        for (x, y) in block {
-            n += x * x.transpose();
-            g += x * *y;
-        }
-    }
-    let mut fit = solve(&n, &g, rows)?;
-    fit.sse = blocks
-        .iter()
-        .flat_map(|b| b.iter())
-        .map(|(x, y)| (y - x.dot(&fit.theta)).powi(2))
-        .sum();
-    Ok(fit)
 }

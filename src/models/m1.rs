@@ -5,12 +5,16 @@
 //! angles in radians, are solved for (δα, δβ) by linear least squares:
 //! `α − α′ = −δβ`, `β − β′ = δα`, `0 = δβ·α′ − δα·β′`. A reading is corrected by the
 //! first two rows: `α = α′ − δβ`, `β = β′ + δα`.
+//!
+//! With θ = (δα, δβ) the rows of a pose are `(0, −1)`, `(1, 0)` and `(−β′, α′)`, so its
+//! share of the normal equations is `XᵀX = [[1 + β′², −α′β′], [−α′β′, 1 + α′²]]`,
+//! `Xᵀy = (β − β′, α′ − α)`; leaving it out subtracts that share (a 2×2 solve per pose).
 
-use super::linear::{fit as ls_fit, Block};
+use super::linear::{invert_spd, solve, FitError};
 use super::stats::{deg, opt_deg};
 use super::{fit_error_message, Coefficients, ModelFit, Obs, Parameters};
 use crate::geometry::{rot_x, rot_y};
-use nalgebra::SVector;
+use nalgebra::{Matrix2, SVector, Vector2};
 
 /// M1 parameters: δα, δβ in degrees, δ of eq. 11 and the exact `Ry(δβ)·Rx(δα)` of eq. 10.
 #[derive(Debug, Clone, PartialEq)]
@@ -25,18 +29,31 @@ pub struct M1Params {
     pub delta_exact: [[f64; 3]; 3],
 }
 
-fn blocks(obs: &[Obs]) -> Vec<Block<2, 3>> {
-    obs.iter()
-        .map(|o| {
-            let (ar, br) = o.reading_rad;
-            let (a, b) = o.reference_rad;
-            [
-                (SVector::<f64, 2>::new(0.0, -1.0), a - ar),
-                (SVector::<f64, 2>::new(1.0, 0.0), b - br),
-                (SVector::<f64, 2>::new(-br, ar), 0.0),
-            ]
-        })
-        .collect()
+/// A pose's share `(XᵀX, Xᵀy)` of the normal equations.
+fn share(o: &Obs) -> (Matrix2<f64>, Vector2<f64>) {
+    let (ar, br) = o.reading_rad;
+    let (a, b) = o.reference_rad;
+    (
+        Matrix2::new(1.0 + br * br, -ar * br, -ar * br, 1.0 + ar * ar),
+        Vector2::new(b - br, ar - a),
+    )
+}
+
+/// reference − corrected of pose `o` with θ = (δα, δβ), radians; `None` if not finite.
+fn residual(o: &Obs, theta: &SVector<f64, 2>) -> Option<(f64, f64)> {
+    let r = (
+        o.reference_rad.0 - (o.reading_rad.0 - theta.y),
+        o.reference_rad.1 - (o.reading_rad.1 + theta.x),
+    );
+    (r.0.is_finite() && r.1.is_finite()).then_some(r)
+}
+
+/// Squared residuals of a pose's three rows under θ.
+fn squared_residuals(o: &Obs, theta: &SVector<f64, 2>) -> f64 {
+    let (ar, br) = o.reading_rad;
+    let (a, b) = o.reference_rad;
+    let third = br * theta.x - ar * theta.y;
+    (a - ar + theta.y).powi(2) + (b - br - theta.x).powi(2) + third * third
 }
 
 fn make(theta: &SVector<f64, 2>) -> Coefficients {
@@ -47,8 +64,18 @@ fn make(theta: &SVector<f64, 2>) -> Coefficients {
 }
 
 pub(super) fn fit(obs: &[Obs]) -> Result<ModelFit, String> {
-    let blocks = blocks(obs);
-    let fit = ls_fit(&blocks).map_err(|e| fit_error_message(e, "M1"))?;
+    if obs.is_empty() {
+        let e = FitError::TooFewPoses { needed: 1, got: 0 };
+        return Err(fit_error_message(e, "M1"));
+    }
+    let (mut n, mut g) = (Matrix2::zeros(), Vector2::zeros());
+    for o in obs {
+        let (nn, gg) = share(o);
+        n += nn;
+        g += gg;
+    }
+    let mut fit = solve(&n, &g, 3 * obs.len()).map_err(|e| fit_error_message(e, "M1"))?;
+    fit.sse = obs.iter().map(|o| squared_residuals(o, &fit.theta)).sum();
     let (da, db) = (fit.theta.x, fit.theta.y);
     let exact = rot_y(db) * rot_x(da);
     let delta_exact = [0, 1, 2].map(|i| [0, 1, 2].map(|j| exact[(i, j)]));
@@ -56,8 +83,10 @@ pub(super) fn fit(obs: &[Obs]) -> Result<ModelFit, String> {
         coefficients: make(&fit.theta),
         loo_residual_rad: obs
             .iter()
-            .zip(&fit.loo_theta(&blocks))
-            .map(|(o, t)| super::axis::loo_residual(o, &make(t.as_ref()?).corrector()))
+            .map(|o| {
+                let (nn, gg) = share(o);
+                residual(o, &(invert_spd(&(n - nn))? * (g - gg)))
+            })
             .collect(),
         parameters: Parameters::M1(M1Params {
             delta_alpha_deg: deg(da),
