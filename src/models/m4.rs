@@ -65,18 +65,14 @@ fn polar_rotation(b: &Matrix3<f64>) -> Option<Matrix3<f64>> {
 }
 
 /// The rotation maximising `tr(QᵀB)` for a `B` close to one whose solution `q0` is
-/// known (a leave-one-out downdate): Newton steps `Q ← Q·exp([w]×)` with
-/// `w = (tr S·I − S_sym)⁻¹·vee(S − Sᵀ)`, `S = QᵀB` (the second-order expansion of
-/// `tr(QᵀB)` about Q). Quadratic convergence; `None` when the expansion is not concave
-/// or it does not converge, and the caller falls back to [`wahba`].
-fn refine_rotation(q0: &Matrix3<f64>, b: &Matrix3<f64>) -> Option<Matrix3<f64>> {
-    let scale = b.norm();
-    if scale.is_nan() || scale <= 0.0 {
-        return None;
-    }
-    let mut q = *q0;
+/// known (a leave-one-out downdate), given `s0 = q0ᵀ·B/c` for any scale `c > 0`: Newton
+/// steps `Q ← Q·exp([w]×)` with `w = (tr S·I − S_sym)⁻¹·vee(S − Sᵀ)`, `S = QᵀB/c` (the
+/// second-order expansion of `tr(QᵀB)` about Q; w does not depend on c), and
+/// `S ← exp([w]×)ᵀ·S` after each. Quadratic convergence; `None` when the expansion is
+/// not concave or it does not converge, and the caller falls back to [`wahba`].
+fn refine_rotation(q0: &Matrix3<f64>, s0: &Matrix3<f64>) -> Option<Matrix3<f64>> {
+    let (mut q, mut s) = (*q0, *s0);
     for _ in 0..8 {
-        let s = q.transpose() * b / scale;
         let a = Vector3::new(s.m32 - s.m23, s.m13 - s.m31, s.m21 - s.m12);
         let sym = (s + s.transpose()) * 0.5;
         let h = Matrix3::identity() * s.trace() - sym;
@@ -85,11 +81,13 @@ fn refine_rotation(q0: &Matrix3<f64>, b: &Matrix3<f64>) -> Option<Matrix3<f64>> 
         if !angle.is_finite() || angle > 0.5 {
             return None;
         }
-        q *= rodrigues(&w);
+        let r = rodrigues(&w);
+        q *= r;
         // Quadratic convergence: after a step of 1e-9 rad what is left is ~1e-18.
         if angle < 1e-9 {
             return Some(q);
         }
+        s = r.transpose() * s;
     }
     None
 }
@@ -194,15 +192,18 @@ pub(super) fn fit(obs: &[Obs]) -> Result<ModelFit, String> {
     else {
         return Err(UNDETERMINED.into());
     };
+    // Each downdate's S = Qᵀ·(B − u_q·u_sᵀ)/‖B‖ = S₀ − (Qᵀu_q)·u_sᵀ/‖B‖, S₀ = QᵀB/‖B‖.
+    let inv_scale = 1.0 / b.norm();
+    let s0 = q.transpose() * b * inv_scale;
     let loo = obs
         .iter()
         .map(|o| {
             if obs.len() < 3 {
                 return None;
             }
-            let bi = b - o.u_q * o.u_s.transpose();
-            refine_rotation(&q, &bi)
-                .or_else(|| wahba(&bi))
+            let si = s0 - (q.tr_mul(&o.u_q) * inv_scale) * o.u_s.transpose();
+            refine_rotation(&q, &si)
+                .or_else(|| wahba(&(b - o.u_q * o.u_s.transpose())))
                 .and_then(|qi| super::axis::loo_residual(o, &Corrector::rotation(&qi)))
         })
         .collect();
@@ -271,7 +272,8 @@ mod tests {
             // Leaving one pair out: the warm-started Newton steps land on the same rotation.
             let u = crate::geometry::up_from_roll_pitch(0.1, -0.05);
             let bi = b - (q * u) * u.transpose();
-            let (r, s) = (refine_rotation(&p, &bi).unwrap(), wahba_svd(&bi).unwrap());
+            let s0 = p.transpose() * bi / bi.norm();
+            let (r, s) = (refine_rotation(&p, &s0).unwrap(), wahba_svd(&bi).unwrap());
             assert!((r - s).norm() < 1e-12, "{}", (r - s).norm());
         }
     }
