@@ -176,3 +176,72 @@ fn malformed_sets_are_refused_with_a_reason() {
     let r = verify(&ds, &s);
     assert!(r.models.is_empty() && r.problems.iter().any(|p| p.message.contains("version 7")));
 }
+
+#[test]
+fn goodness_of_fit_counts_fitted_parameters_and_none_for_a_given_set() {
+    // √(χ²/ν) recomputed from the report's own residuals and σ: each pose's expected
+    // variance is its reference σ² + the inclinometer σ² (no repeated readings here).
+    // A fit has ν = 2n − p (per angle n − p/2); a given set fitted nothing, ν = 2n.
+    use inclinocal::dataset::{Settings, SurveyAccuracy};
+    use inclinocal::synth::{generate, SynthParams};
+    let mut ds = generate(&SynthParams {
+        poses: 9,
+        point_sigma_mm: 0.05,
+        reading_sigma_deg: 0.01,
+        seed: 3,
+        ..SynthParams::default()
+    })
+    .unwrap()
+    .dataset();
+    ds.settings = Settings {
+        survey: Some(SurveyAccuracy {
+            point_sigma_mm: Some(0.05),
+            ..SurveyAccuracy::default()
+        }),
+        inclinometer_sigma_deg: Some(0.01),
+        ..Settings::default()
+    };
+    let expect = |r: &inclinocal::report::Report, m: &inclinocal::report::ModelReport, p: f64| {
+        let incl = r.accuracy.inclinometer_sigma_deg;
+        let (mut chi, mut n) = ([0.0f64; 2], 0.0);
+        for (pose, res) in r.poses.iter().zip(&m.residuals) {
+            let (s, res) = (pose.reference_sigma_deg.unwrap(), res.unwrap());
+            chi[0] += res.roll_deg.powi(2) / (s.roll_deg.powi(2) + incl * incl);
+            chi[1] += res.pitch_deg.powi(2) / (s.pitch_deg.powi(2) + incl * incl);
+            n += 1.0;
+        }
+        let gof = ((chi[0] + chi[1]) / (2.0 * n - p)).sqrt();
+        let close = |a: f64, b: f64| ((a - b) / b).abs() < 1e-12;
+        assert!(
+            close(m.gof.unwrap(), gof),
+            "{} gof {:?} vs {gof}",
+            m.id,
+            m.gof
+        );
+        let per = m.gof_per_angle.unwrap();
+        assert!(close(per.roll, (chi[0] / (n - p / 2.0)).sqrt()), "{}", m.id);
+        assert!(
+            close(per.pitch, (chi[1] / (n - p / 2.0)).sqrt()),
+            "{}",
+            m.id
+        );
+        let in_set = m
+            .coefficient_set
+            .as_ref()
+            .unwrap()
+            .fit
+            .as_ref()
+            .unwrap()
+            .gof;
+        assert_eq!(in_set, m.gof, "{}", m.id);
+    };
+    let fitted = calibrate(&ds);
+    for m in &fitted.models {
+        expect(&fitted, m, m.parameter_count as f64);
+    }
+    let m4 = fitted.models.iter().find(|m| m.id == "M4").unwrap();
+    assert_eq!(m4.parameter_count, 3);
+    let given = verify(&ds, m4.coefficient_set.as_ref().unwrap());
+    assert_eq!(given.models[0].parameter_count, 0);
+    expect(&given, &given.models[0], 0.0);
+}

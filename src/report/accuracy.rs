@@ -1,6 +1,6 @@
 //! Goodness of fit against the expected noise, and whether the tolerance is measurable.
 
-use super::types::{Accuracy, ModelReport, PerAngle, PoseReport};
+use super::types::{Accuracy, AnglePair, PerAngle, PoseReport};
 use crate::quality::rigid::median;
 use crate::text::{fixed, num};
 
@@ -27,32 +27,45 @@ pub fn variances(poses: &[PoseReport], incl_sigma_deg: f64) -> Vec<[f64; 2]> {
         .collect()
 }
 
-/// Fills `gof` and `gof_per_angle` of a model report; `used` per pose, `var` from
-/// [`variances`].
-pub fn goodness_of_fit(m: &mut ModelReport, used: &[bool], var: &[[f64; 2]]) {
-    let (mut chi, mut n) = ([0.0f64; 2], 0usize);
-    for ((u, r), v) in used.iter().zip(&m.residuals).zip(var) {
-        let (true, Some(r)) = (u, r) else {
-            continue;
-        };
+/// Sums of squared residuals over their expected variances (from [`variances`]) over
+/// the poses in use, per angle: χ² of roll and of pitch. `None` when a pose in use has
+/// no positive variance (then there is no goodness of fit).
+#[derive(Default)]
+pub struct ChiSquared {
+    chi: [f64; 2],
+    n: usize,
+    undefined: bool,
+}
+
+impl ChiSquared {
+    /// Adds a pose in use: its residual (degrees) and expected variances (deg²).
+    pub fn add(&mut self, r: &AnglePair, v: &[f64; 2]) {
         if v[0] <= 0.0 || v[1] <= 0.0 {
-            return;
+            self.undefined = true;
         }
-        chi[0] += r.roll_deg.powi(2) / v[0];
-        chi[1] += r.pitch_deg.powi(2) / v[1];
-        n += 1;
+        self.chi[0] += r.roll_deg.powi(2) / v[0];
+        self.chi[1] += r.pitch_deg.powi(2) / v[1];
+        self.n += 1;
     }
-    let p = m.parameter_count as f64;
-    let nu_all = 2.0 * n as f64 - p;
-    let nu_angle = n as f64 - p / 2.0;
-    if !m.ok || nu_all <= 0.0 || nu_angle <= 0.0 {
-        return;
+
+    /// Goodness of fit `√(χ²/ν)` over both angles (ν = 2n − parameters) and per angle
+    /// (ν = n − parameters/2), for a model with `parameters` fitted parameters; `None`
+    /// without degrees of freedom.
+    pub fn goodness_of_fit(&self, parameters: usize) -> Option<(f64, PerAngle)> {
+        let p = parameters as f64;
+        let nu_all = 2.0 * self.n as f64 - p;
+        let nu_angle = self.n as f64 - p / 2.0;
+        if self.undefined || nu_all <= 0.0 || nu_angle <= 0.0 {
+            return None;
+        }
+        Some((
+            ((self.chi[0] + self.chi[1]) / nu_all).sqrt(),
+            PerAngle {
+                roll: (self.chi[0] / nu_angle).sqrt(),
+                pitch: (self.chi[1] / nu_angle).sqrt(),
+            },
+        ))
     }
-    m.gof = Some(((chi[0] + chi[1]) / nu_all).sqrt());
-    m.gof_per_angle = Some(PerAngle {
-        roll: (chi[0] / nu_angle).sqrt(),
-        pitch: (chi[1] / nu_angle).sqrt(),
-    });
 }
 
 /// The noise budget: median reference σ, inclinometer σ, and whether 3σ fits inside

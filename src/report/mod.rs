@@ -33,12 +33,15 @@ struct Evaluated {
 }
 
 impl Evaluated {
-    fn columns(&self) -> model_report::PoseColumns<'_> {
+    /// The columns the models are reported over, with `var` from
+    /// [`accuracy::variances`].
+    fn columns<'a>(&'a self, var: &'a [[f64; 2]]) -> model_report::PoseColumns<'a> {
         model_report::PoseColumns {
             obs: &self.obs,
             used: &self.used,
             used_obs: &self.used_obs,
             poses: &self.poses,
+            var,
             tolerance_deg: self.cfg.tolerance_deg,
         }
     }
@@ -122,14 +125,6 @@ fn finish(e: Evaluated, models: Vec<ModelReport>, recommend_model: bool) -> Repo
     }
 }
 
-fn with_gof(mut m: ModelReport, used: &[bool], var: &[[f64; 2]]) -> ModelReport {
-    accuracy::goodness_of_fit(&mut m, used, var);
-    if let Some(fit) = m.coefficient_set.as_mut().and_then(|s| s.fit.as_mut()) {
-        fit.gof = m.gof;
-    }
-    m
-}
-
 /// Fits every model to the data set and reports residuals per pose. Never panics; bad
 /// poses are reported in `problems` and left out while the rest computes.
 pub fn calibrate(dataset: &Dataset) -> Report {
@@ -148,13 +143,7 @@ pub fn calibrate(dataset: &Dataset) -> Report {
         .map(|(p, _)| p.id.as_str())
         .collect();
     let var = accuracy::variances(&e.poses, e.cfg.inclinometer_sigma_deg);
-    let mut models: Vec<ModelReport> = ModelId::ALL
-        .iter()
-        .map(|&id| {
-            let m = model_report::model_report(id, &e.columns());
-            with_gof(m, &e.used, &var)
-        })
-        .collect();
+    let mut models = model_report::model_reports(&ModelId::ALL, &e.columns(&var));
     if !excluded.is_empty() {
         let all: Vec<crate::models::Obs> = e
             .obs
@@ -194,9 +183,8 @@ pub fn verify(dataset: &Dataset, set: &CoefficientSet) -> Report {
     let mut e = evaluate(dataset);
     let models = match set.coefficients() {
         Ok(c) => {
-            let m = model_report::given_report(&c, &e.columns());
             let var = accuracy::variances(&e.poses, e.cfg.inclinometer_sigma_deg);
-            vec![with_gof(m, &e.used, &var)]
+            vec![model_report::given_report(&c, &e.columns(&var))]
         }
         Err(msg) => {
             e.problems.push(Problem::new(msg).input("coefficients"));

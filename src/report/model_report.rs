@@ -1,8 +1,9 @@
 //! Residuals, leave-one-out residuals, summary statistics and flags of one model.
 
+use super::accuracy::ChiSquared;
 use super::types::{AnglePair, Flag, ModelReport, PerAngle, PoseReport};
 use crate::coefficient_set::{CoefficientSet, FitSummary};
-use crate::models::{fit_model, parameters_of, Coefficients, ModelFit, ModelId, Obs};
+use crate::models::{fit_model, parameters_of, Coefficients, Corrector, ModelFit, ModelId, Obs};
 
 /// |statistic| above which a pose is flagged.
 pub const FLAG_THRESHOLD: f64 = 3.0;
@@ -105,25 +106,56 @@ pub struct PoseColumns<'a> {
     pub used_obs: &'a [Obs],
     /// The pose reports (for the ids of flagged poses).
     pub poses: &'a [PoseReport],
+    /// Expected variances (deg²) of each pose's residuals, for the goodness of fit.
+    pub var: &'a [[f64; 2]],
     pub tolerance_deg: f64,
 }
 
-/// Fits `id` to the used observations and reports it over all poses.
-pub fn model_report(id: ModelId, poses: &PoseColumns) -> ModelReport {
-    match fit_model(id, poses.used_obs) {
-        Ok(fit) => report_coefficients(id, Some(&fit), &fit.coefficients, poses),
-        Err(msg) => ModelReport {
-            notes: vec![msg],
-            ..empty(id, poses.obs.len())
-        },
-    }
+/// Fits each model to the used observations and reports them all over all poses, in
+/// one pass over the poses (each pose's observation is read once for all the models).
+pub fn model_reports(ids: &[ModelId], poses: &PoseColumns) -> Vec<ModelReport> {
+    let fits: Vec<Result<ModelFit, String>> = ids
+        .iter()
+        .map(|&id| fit_model(id, poses.used_obs))
+        .collect();
+    let subjects: Vec<Subject> = ids
+        .iter()
+        .zip(&fits)
+        .filter_map(|(&id, f)| {
+            let fit = f.as_ref().ok()?;
+            Some(Subject {
+                id,
+                fit: Some(fit),
+                coefficients: &fit.coefficients,
+            })
+        })
+        .collect();
+    let mut reported = report_all(&subjects, poses).into_iter();
+    ids.iter()
+        .zip(fits.iter())
+        .map(|(&id, f)| match f {
+            Ok(_) => reported
+                .next()
+                .unwrap_or_else(|| empty(id, poses.obs.len())),
+            Err(msg) => ModelReport {
+                notes: vec![msg.clone()],
+                ..empty(id, poses.obs.len())
+            },
+        })
+        .collect()
 }
 
 /// Reports given coefficients (no fit): leave-one-out residuals equal the residuals.
 pub fn given_report(c: &Coefficients, poses: &PoseColumns) -> ModelReport {
-    let mut m = report_coefficients(c.model(), None, c, poses);
+    let subject = Subject {
+        id: c.model(),
+        fit: None,
+        coefficients: c,
+    };
+    let mut m = report_all(&[subject], poses)
+        .pop()
+        .unwrap_or_else(|| empty(c.model(), poses.obs.len()));
     m.parameters = Some(parameters_of(c));
-    m.parameter_count = 0;
     m
 }
 
@@ -156,99 +188,153 @@ fn pair_of(p: Option<PerAngle>) -> Option<[f64; 2]> {
     p.map(|v| [v.roll, v.pitch])
 }
 
-fn report_coefficients(
+fn degrees((roll_rad, pitch_rad): (f64, f64)) -> AnglePair {
+    AnglePair {
+        roll_deg: roll_rad.to_degrees(),
+        pitch_deg: pitch_rad.to_degrees(),
+    }
+}
+
+/// A model to report: its coefficients and, when fitted, its fit.
+struct Subject<'a> {
     id: ModelId,
-    fit: Option<&ModelFit>,
-    c: &Coefficients,
-    poses: &PoseColumns,
-) -> ModelReport {
-    let PoseColumns {
-        obs,
-        used,
-        poses: pose_reports,
-        tolerance_deg,
-        ..
-    } = *poses;
-    let used_idx: Vec<usize> = (0..obs.len()).filter(|&i| used[i]).collect();
-    let corrector = c.corrector();
-    let n = obs.len();
-    let (mut corrected, mut residuals, mut loo_residuals) = (
-        Vec::with_capacity(n),
-        Vec::with_capacity(n),
-        Vec::with_capacity(n),
-    );
-    // One pass: corrected angles, residuals and, for used poses of a fit, the
-    // leave-one-out residuals (the k-th used pose has the k-th refit).
-    let mut k = 0;
-    let (mut stats, mut loo_stats) = (Summary::default(), Summary::default());
-    for (o, &u) in obs.iter().zip(used) {
-        let c_rad = o.as_ref().and_then(|o| corrector.correct_obs(o));
-        corrected.push(c_rad.map(|(a, b)| AnglePair {
-            roll_deg: a.to_degrees(),
-            pitch_deg: b.to_degrees(),
-        }));
+    fit: Option<&'a ModelFit>,
+    coefficients: &'a Coefficients,
+}
+
+/// One model's per-pose columns and running sums, filled pose by pose.
+struct Columns<'a> {
+    fit: Option<&'a ModelFit>,
+    corrector: Corrector,
+    /// The fit's leave-one-out residuals: the k-th used pose has the k-th.
+    loo_rad: std::slice::Iter<'a, Option<(f64, f64)>>,
+    corrected: Vec<Option<AnglePair>>,
+    residuals: Vec<Option<AnglePair>>,
+    loo_residuals: Vec<Option<AnglePair>>,
+    stats: Summary,
+    loo_stats: Summary,
+    chi2: ChiSquared,
+}
+
+impl<'a> Columns<'a> {
+    fn new(s: &Subject<'a>, n: usize) -> Self {
+        Columns {
+            fit: s.fit,
+            corrector: s.coefficients.corrector(),
+            loo_rad: s.fit.map(|f| &f.loo_residual_rad[..]).unwrap_or(&[]).iter(),
+            corrected: Vec::with_capacity(n),
+            residuals: Vec::with_capacity(n),
+            loo_residuals: Vec::with_capacity(n),
+            stats: Summary::default(),
+            loo_stats: Summary::default(),
+            chi2: ChiSquared::default(),
+        }
+    }
+
+    /// The next pose: corrected angles, residual and, for a used pose of a fit, its
+    /// leave-one-out residual (without a fit, the residual).
+    #[inline(always)]
+    fn add(&mut self, o: &Option<Obs>, used: bool, var: &[f64; 2]) {
+        let c_rad = o.as_ref().and_then(|o| self.corrector.correct_obs(o));
+        self.corrected.push(c_rad.map(degrees));
         let r = match (o, c_rad) {
-            (Some(o), Some((a, b))) => Some(AnglePair {
-                roll_deg: (o.reference_rad.0 - a).to_degrees(),
-                pitch_deg: (o.reference_rad.1 - b).to_degrees(),
-            }),
+            (Some(o), Some((a, b))) => {
+                Some(degrees((o.reference_rad.0 - a, o.reference_rad.1 - b)))
+            }
             _ => None,
         };
-        residuals.push(r);
-        let loo = match (fit, u) {
-            (Some(fit), true) => {
-                k += 1;
-                fit.loo_residual_rad
-                    .get(k - 1)
-                    .copied()
-                    .flatten()
-                    .map(|(a, b)| AnglePair {
-                        roll_deg: a.to_degrees(),
-                        pitch_deg: b.to_degrees(),
-                    })
-            }
+        self.residuals.push(r);
+        let loo = match (self.fit, used) {
+            (Some(_), true) => self.loo_rad.next().copied().flatten().map(degrees),
             _ => r,
         };
-        if u {
-            r.inspect(|r| stats.add(r));
-            loo.inspect(|l| loo_stats.add(l));
+        if used {
+            if let Some(r) = &r {
+                self.stats.add(r);
+                self.chi2.add(r, var);
+            }
+            loo.inspect(|l| self.loo_stats.add(l));
         }
-        loo_residuals.push(loo);
+        self.loo_residuals.push(loo);
     }
-    let loo_sums = loo_stats;
-    let (stats, loo_stats) = (stats.finish(), loo_sums.finish());
-    let max_abs_deg = stats.map(|s| s.1);
-    let loo_max_abs_deg = loo_stats.map(|s| s.1);
-    let pass = within(&max_abs_deg, tolerance_deg);
-    let mut set = CoefficientSet::from_coefficients(c);
-    set.tolerance_deg = Some(tolerance_deg);
-    set.fit = Some(FitSummary {
-        poses: used_idx.len(),
-        rms_deg: pair_of(stats.map(|s| s.0)),
-        max_abs_deg: pair_of(max_abs_deg),
-        loo_rms_deg: pair_of(loo_stats.map(|s| s.0)),
-        loo_max_abs_deg: pair_of(loo_max_abs_deg),
-        pass: Some(pass),
-        gof: None,
-    });
-    ModelReport {
-        ok: true,
-        parameters: fit.map(|f| f.parameters.clone()),
-        coefficient_set: Some(set),
-        corrected,
-        rms_deg: stats.map(|s| s.0),
-        pass,
-        max_abs_deg,
-        loo_rms_deg: loo_stats.map(|s| s.0),
-        loo_pass: within(&loo_max_abs_deg, tolerance_deg),
-        loo_max_abs_deg,
-        flags: fit
-            .map(|f| flags(f, &loo_residuals, &loo_sums, &used_idx, pose_reports))
-            .unwrap_or_default(),
-        residuals,
-        loo_residuals,
-        notes: fit.map(|f| f.notes.clone()).unwrap_or_default(),
-        // Every per-pose column is set above.
-        ..empty(id, 0)
+
+    fn finish(self, s: &Subject, used_idx: &[usize], poses: &PoseColumns) -> ModelReport {
+        let tolerance_deg = poses.tolerance_deg;
+        let (stats, loo_stats) = (self.stats.finish(), self.loo_stats.finish());
+        let max_abs_deg = stats.map(|s| s.1);
+        let loo_max_abs_deg = loo_stats.map(|s| s.1);
+        let pass = within(&max_abs_deg, tolerance_deg);
+        // Given coefficients (no fit) have no parameters fitted to these poses.
+        let parameter_count = if s.fit.is_some() {
+            s.id.parameter_count()
+        } else {
+            0
+        };
+        let gof = self.chi2.goodness_of_fit(parameter_count);
+        let mut set = CoefficientSet::from_coefficients(s.coefficients);
+        set.tolerance_deg = Some(tolerance_deg);
+        set.fit = Some(FitSummary {
+            poses: used_idx.len(),
+            rms_deg: pair_of(stats.map(|s| s.0)),
+            max_abs_deg: pair_of(max_abs_deg),
+            loo_rms_deg: pair_of(loo_stats.map(|s| s.0)),
+            loo_max_abs_deg: pair_of(loo_max_abs_deg),
+            pass: Some(pass),
+            gof: gof.map(|g| g.0),
+        });
+        ModelReport {
+            ok: true,
+            gof: gof.map(|g| g.0),
+            gof_per_angle: gof.map(|g| g.1),
+            parameter_count,
+            parameters: s.fit.map(|f| f.parameters.clone()),
+            coefficient_set: Some(set),
+            rms_deg: stats.map(|s| s.0),
+            pass,
+            max_abs_deg,
+            loo_rms_deg: loo_stats.map(|s| s.0),
+            loo_pass: within(&loo_max_abs_deg, tolerance_deg),
+            loo_max_abs_deg,
+            flags: s
+                .fit
+                .map(|f| {
+                    flags(
+                        f,
+                        &self.loo_residuals,
+                        &self.loo_stats,
+                        used_idx,
+                        poses.poses,
+                    )
+                })
+                .unwrap_or_default(),
+            corrected: self.corrected,
+            residuals: self.residuals,
+            loo_residuals: self.loo_residuals,
+            notes: s.fit.map(|f| f.notes.clone()).unwrap_or_default(),
+            // Every per-pose column is set above.
+            ..empty(s.id, 0)
+        }
     }
+}
+
+/// Reports each subject over all poses, in one pass over the poses.
+fn report_all(subjects: &[Subject], poses: &PoseColumns) -> Vec<ModelReport> {
+    let n = poses.obs.len();
+    let mut columns: Vec<Columns> = subjects.iter().map(|s| Columns::new(s, n)).collect();
+    // (A pose without a variance, which `variances` always gives, counts as having none.)
+    let no_var = [0.0; 2];
+    for (i, (o, &u)) in poses.obs.iter().zip(poses.used).enumerate() {
+        let var = poses.var.get(i).unwrap_or(&no_var);
+        for c in columns.iter_mut() {
+            c.add(o, u, var);
+        }
+    }
+    let used_idx: Vec<usize> = (0..n)
+        .filter(|&i| poses.used.get(i) == Some(&true))
+        .collect();
+    columns
+        .into_iter()
+        .zip(subjects)
+        .map(|(c, s)| c.finish(s, &used_idx, poses))
+        .collect()
 }
