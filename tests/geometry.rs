@@ -108,6 +108,28 @@ fn three_point_frame_recovers_the_placed_attitude() {
 }
 
 #[test]
+fn rotation_angle_between_frames_is_exact_for_small_and_large_angles() {
+    // A frame turned by θ about an oblique axis (Rodrigues' formula written out here):
+    // the angle comes back within 1e-15 rad + 1e-9·θ (the frames' own rounding is
+    // ~1e-16) from 1e-8 rad up to 3 rad. acos((tr − 1)/2) gives 0 at 1e-8 rad: the
+    // trace keeps 1 − θ²/2 to only ~1e-16.
+    let base = eq8(deg(3.0), deg(-2.0), deg(75.0));
+    let axis = Vector3::new(0.3, -0.5, 0.81).normalize();
+    let k = Matrix3::new(
+        0.0, -axis.z, axis.y, axis.z, 0.0, -axis.x, -axis.y, axis.x, 0.0,
+    );
+    for theta in [1e-8f64, 1e-6, 1e-3, 0.1, 1.0, 3.0] {
+        let turn = Matrix3::identity() + k * theta.sin() + k * k * (1.0 - theta.cos());
+        let got = rotation_angle_between(&base, &(turn * base));
+        let tol = 1e-15 + 1e-9 * theta;
+        assert!((got - theta).abs() < tol, "θ = {theta}: {got}");
+        let back = rotation_angle_between(&(turn * base), &base);
+        assert!((back - theta).abs() < tol, "θ = {theta} back: {back}");
+    }
+    assert_eq!(rotation_angle_between(&base, &base), 0.0);
+}
+
+#[test]
 fn grid_coordinates_of_ten_million_metres_lose_no_precision() {
     let r = eq8(deg(1.234), deg(-0.567), deg(10.0));
     let [a, b, c, _] = place(&r, Vector3::new(0.0, 0.0, 0.0));

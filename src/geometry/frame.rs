@@ -106,7 +106,7 @@ pub fn four_point_frame_from(
         return Err(FrameError::NotFinite);
     }
     for (n, p) in [('a', a), ('b', b), ('c', c)] {
-        if (d - p).norm() < MIN_SEPARATION_M {
+        if (d - p).norm_squared() < MIN_SEPARATION_M * MIN_SEPARATION_M {
             return Err(FrameError::Coincident(n, 'd'));
         }
     }
@@ -150,7 +150,7 @@ fn plane_normal_near(s: &Matrix3<f64>, guess: &Vector3<f64>) -> Option<Vector3<f
         if !norm.is_finite() || norm <= 0.0 {
             return None;
         }
-        y = v / norm;
+        y = v * (1.0 / norm);
     }
     // Accept only a converged eigenvector (S·y ∥ y to rounding) with a small eigenvalue
     // (yᵀSy ≤ 10⁻³·trace: nearly coplanar points) that is still close to the guess, so
@@ -196,10 +196,13 @@ pub fn smallest_eigenvector(s: &Matrix3<f64>) -> Option<Vector3<f64>> {
     (norm > 1e-12 * p * p).then(|| best / norm)
 }
 
-/// Angle in radians of the rotation taking frame `r1` to frame `r2`.
+/// Angle in radians (0 to π) of the rotation taking frame `r1` to frame `r2`, for
+/// rotation matrices: `θ = 2·asin(‖R₂ − R₁‖_F / 2√2)`, since `‖R₂ − R₁‖_F² = 6 − 2·tr(R₁ᵀR₂)
+/// = 8·sin²(θ/2)`. Unlike `acos((tr − 1)/2)` it keeps full precision for small angles
+/// (where acos of a value near 1 keeps only about 8 digits of θ), with no matrix product.
 pub fn rotation_angle_between(r1: &Matrix3<f64>, r2: &Matrix3<f64>) -> f64 {
-    let m = r2 * r1.transpose();
-    crate::math::acos(((m.trace() - 1.0) / 2.0).clamp(-1.0, 1.0))
+    let half_chord = (r2 - r1).norm() / (2.0 * std::f64::consts::SQRT_2);
+    2.0 * crate::math::asin(half_chord.min(1.0))
 }
 
 #[cfg(test)]

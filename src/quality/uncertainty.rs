@@ -22,6 +22,7 @@ pub struct AttitudeSigma {
 
 /// Noise of one measured point: variance across the line of sight, along it (m²), and
 /// the unit line of sight `l`; the covariance is `along²·l·lᵀ + across²·(I − l·lᵀ)`.
+#[derive(Clone, Copy)]
 struct PointNoise {
     across2: f64,
     along2: f64,
@@ -137,9 +138,11 @@ pub fn attitude_sigma_in_frame(
     // Point a moves both differences (−g_ab − g_ac), b only b − a, c only c − a.
     let jac = [g_alpha, g_beta, g_gamma].map(|[g_ab, g_ac]| [-(g_ab + g_ac), g_ab, g_ac]);
     let mut var = [0.0f64; 3];
+    // Without a station every point has the same noise (the line of sight is the normal).
+    let shared = acc.station_enh.is_none().then(|| point_noise(a, &y, acc));
     for (k, p) in pts.iter().enumerate() {
         // g·C·gᵀ with C = across²·I + (along² − across²)·l·lᵀ.
-        let n = point_noise(p, &y, acc);
+        let n = shared.unwrap_or_else(|| point_noise(p, &y, acc));
         for (v, g) in var.iter_mut().zip(&jac) {
             let g = &g[k];
             *v += n.across2 * g.norm_squared() + (n.along2 - n.across2) * g.dot(&n.l).powi(2);

@@ -73,12 +73,19 @@ impl ChiSquared {
 #[inline(never)]
 #[cfg_attr(ship, optimize(size))]
 pub fn accuracy(poses: &[PoseReport], incl_sigma_deg: f64, tolerance_deg: f64) -> Accuracy {
-    let used = poses.iter().filter(|p| p.used);
-    let sig: Vec<_> = used.filter_map(|p| p.reference_sigma_deg).collect();
-    let reference = match (
-        median(&mut sig.iter().map(|s| s.roll_deg).collect::<Vec<_>>()),
-        median(&mut sig.iter().map(|s| s.pitch_deg).collect::<Vec<_>>()),
-    ) {
+    let (mut roll, mut pitch) = (
+        Vec::with_capacity(poses.len()),
+        Vec::with_capacity(poses.len()),
+    );
+    for s in poses
+        .iter()
+        .filter(|p| p.used)
+        .filter_map(|p| p.reference_sigma_deg)
+    {
+        roll.push(s.roll_deg);
+        pitch.push(s.pitch_deg);
+    }
+    let reference = match (median(&mut roll), median(&mut pitch)) {
         (Some(roll), Some(pitch)) => Some(PerAngle { roll, pitch }),
         _ => None,
     };
