@@ -36,10 +36,21 @@ impl std::fmt::Display for TiltError {
 
 /// Angles (α′, β′) in radians from raw tilts (θx, θy) in radians.
 pub fn angles_from_tilts(tilt_x_rad: f64, tilt_y_rad: f64) -> Result<(f64, f64), TiltError> {
+    reading_from_tilts(tilt_x_rad, tilt_y_rad).map(|(angles, _)| angles)
+}
+
+/// As [`angles_from_tilts`], with "up" in sensor coordinates from [`up_from_tilts`]: the
+/// same vector as `up_from_roll_pitch(α′, β′)` (`sin α′ = sin θy`,
+/// `−cos α′·sin β′ = sin θx`, `cos α′·cos β′ = √(1 − sin²θx − sin²θy)`), without
+/// computing it again from the angles.
+pub fn reading_from_tilts(
+    tilt_x_rad: f64,
+    tilt_y_rad: f64,
+) -> Result<((f64, f64), Vector3<f64>), TiltError> {
     // Validates range and consistency; the sensor is taken to be upright (|β′| ≤ 90°).
-    up_from_tilts(tilt_x_rad, tilt_y_rad)?;
-    let s = (crate::math::sin(tilt_x_rad) / crate::math::cos(tilt_y_rad)).clamp(-1.0, 1.0);
-    Ok((tilt_y_rad, -crate::math::asin(s)))
+    let up = up_from_tilts(tilt_x_rad, tilt_y_rad)?;
+    let s = (up.x / crate::math::cos(tilt_y_rad)).clamp(-1.0, 1.0);
+    Ok(((tilt_y_rad, -crate::math::asin(s)), up))
 }
 
 /// Raw tilts (θx, θy) in radians that an ideally mounted sensor reads at roll α and

@@ -2,7 +2,9 @@
 #![cfg(not(target_arch = "wasm32"))]
 
 use inclinocal::geometry::*;
-use inclinocal::inclinometer::{angles_from_tilts, tilts_from_angles, TiltError};
+use inclinocal::inclinometer::{
+    angles_from_tilts, reading_from_tilts, tilts_from_angles, TiltError,
+};
 use nalgebra::{Matrix3, Vector3};
 
 /// Round-trip tolerance on angles, degrees.
@@ -180,6 +182,34 @@ fn raw_tilts_to_angles() {
     assert!((eq6_alpha - a).to_degrees().abs() > 0.1);
     let (a2, _) = angles_from_tilts(tx, ty).unwrap();
     assert!((a2 - a).to_degrees().abs() < 1e-12);
+}
+
+#[test]
+fn up_from_raw_tilts_is_up_from_the_angles_they_give() {
+    // `reading_from_tilts` hands back "up" straight from the tilts; it must be the vector
+    // of eq. 8's third column at the angles it returns (to 1e-15 per component), over
+    // tilts up to ±60° on each axis, signs and zero included, wherever the sensor's
+    // vertical is more than ~18° from horizontal (sin²θx + sin²θy ≤ 0.9). Nearer the
+    // horizontal, u_z = √(1 − sin²θx − sin²θy) takes the rounding of a difference near 0
+    // into a square root (u_z ≈ 1e-8 from 1e-16) and asin of a value near 1 loses digits
+    // of β′ the same way: no inclinometer is read there.
+    let mut checked = 0;
+    for i in -12..=12 {
+        for j in -12..=12 {
+            let (tx, ty) = (deg(5.0 * i as f64), deg(5.0 * j as f64));
+            if tx.sin().powi(2) + ty.sin().powi(2) > 0.9 {
+                continue;
+            }
+            let ((a, b), up) = reading_from_tilts(tx, ty).unwrap();
+            let expect = up_from_roll_pitch(a, b);
+            assert!(
+                (up - expect).abs().max() < 1e-15,
+                "{i} {j}: {up} vs {expect}"
+            );
+            checked += 1;
+        }
+    }
+    assert!(checked > 350, "{checked}");
 }
 
 #[test]

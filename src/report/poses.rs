@@ -7,7 +7,7 @@ use crate::geometry::{
     attitude_from_matrix, four_point_frame_from, rotation_angle_between, three_point_frame,
     up_from_roll_pitch,
 };
-use crate::inclinometer::angles_from_tilts;
+use crate::inclinometer::reading_from_tilts;
 use crate::models::Obs;
 use crate::quality::attitude_sigma_in_frame;
 use nalgebra::Vector3;
@@ -120,8 +120,12 @@ fn reference_of(pose: &PoseInput, cfg: &Resolved, problems: &mut Vec<String>) ->
     })
 }
 
-/// Reading (α′, β′) in radians.
-fn reading_of(reading: &Reading, problems: &mut Vec<String>) -> Option<(f64, f64)> {
+/// A reading's (α′, β′) in radians, with "up" in sensor coordinates when it came with
+/// them (from raw tilts).
+type ReadingRad = ((f64, f64), Option<Vector3<f64>>);
+
+/// The reading of a pose, see [`ReadingRad`].
+fn reading_of(reading: &Reading, problems: &mut Vec<String>) -> Option<ReadingRad> {
     match *reading {
         Reading::Angles {
             roll_deg,
@@ -135,13 +139,13 @@ fn reading_of(reading: &Reading, problems: &mut Vec<String>) -> Option<(f64, f64
                 problems.push("inclinometer roll α′ must lie strictly between −90° and 90°".into());
                 return None;
             }
-            Some((roll_deg.to_radians(), pitch_deg.to_radians()))
+            Some(((roll_deg.to_radians(), pitch_deg.to_radians()), None))
         }
         Reading::Tilts {
             tilt_x_deg,
             tilt_y_deg,
-        } => match angles_from_tilts(tilt_x_deg.to_radians(), tilt_y_deg.to_radians()) {
-            Ok(v) => Some(v),
+        } => match reading_from_tilts(tilt_x_deg.to_radians(), tilt_y_deg.to_radians()) {
+            Ok((angles, up)) => Some((angles, Some(up))),
             Err(e) => {
                 problems.push(format!("inclinometer tilts: {e}"));
                 None
@@ -166,10 +170,10 @@ pub fn evaluate_pose(pose: &PoseInput, cfg: &Resolved) -> (PoseReport, Option<Ob
         Reading::Angles { .. } => None,
     };
     let obs = match (reference, reading) {
-        (Some(r), Some((ar, br))) => Some(Obs {
+        (Some(r), Some(((ar, br), up))) => Some(Obs {
             reading_rad: (ar, br),
             reference_rad: (r.roll, r.pitch),
-            u_q: up_from_roll_pitch(ar, br),
+            u_q: up.unwrap_or_else(|| up_from_roll_pitch(ar, br)),
             u_s: r.up.unwrap_or_else(|| up_from_roll_pitch(r.roll, r.pitch)),
         }),
         _ => None,
@@ -181,7 +185,7 @@ pub fn evaluate_pose(pose: &PoseInput, cfg: &Resolved) -> (PoseReport, Option<Ob
             pitch_deg: r.pitch.to_degrees(),
             azimuth_deg: r.azimuth.map(f64::to_degrees),
         }),
-        reading: reading.map(|(a, b)| AnglePair {
+        reading: reading.map(|((a, b), _)| AnglePair {
             roll_deg: a.to_degrees(),
             pitch_deg: b.to_degrees(),
         }),
