@@ -105,6 +105,8 @@ fn evaluate(dataset: &Dataset) -> Evaluated {
     }
 }
 
+#[inline(never)]
+#[cfg_attr(ship, optimize(size))]
 fn finish(e: Evaluated, models: Vec<ModelReport>, recommend_model: bool) -> Report {
     let (recommended, recommendation) =
         match recommend::recommend(&models).filter(|_| recommend_model) {
@@ -127,6 +129,8 @@ fn finish(e: Evaluated, models: Vec<ModelReport>, recommend_model: bool) -> Repo
 
 /// Fits every model to the data set and reports residuals per pose. Never panics; bad
 /// poses are reported in `problems` and left out while the rest computes.
+// Assembly at size; the per-pose work is in `evaluate`, the fits and `model_reports`.
+#[cfg_attr(ship, optimize(size))]
 pub fn calibrate(dataset: &Dataset) -> Report {
     let mut e = evaluate(dataset);
     let used_count = e.used.iter().filter(|u| **u).count();

@@ -52,6 +52,8 @@ fn within(max: &Option<PerAngle>, tol: f64) -> bool {
 
 /// Flags from studentized residuals when the model has them, else from the ratio of a
 /// pose's leave-one-out residual to the RMS of the other poses' leave-one-out residuals.
+// Once per model, but over every pose in use: at speed.
+#[inline(never)]
 fn flags(
     fit: &ModelFit,
     loo: &[Option<AnglePair>],
@@ -113,6 +115,8 @@ pub struct PoseColumns<'a> {
 
 /// Fits each model to the used observations and reports them all over all poses, in
 /// one pass over the poses (each pose's observation is read once for all the models).
+#[inline(never)]
+#[cfg_attr(ship, optimize(size))]
 pub fn model_reports(ids: &[ModelId], poses: &PoseColumns) -> Vec<ModelReport> {
     let fits: Vec<Result<ModelFit, String>> = ids
         .iter()
@@ -130,22 +134,23 @@ pub fn model_reports(ids: &[ModelId], poses: &PoseColumns) -> Vec<ModelReport> {
             })
         })
         .collect();
-    let mut reported = report_all(&subjects, poses).into_iter();
-    ids.iter()
-        .zip(fits.iter())
-        .map(|(&id, f)| match f {
-            Ok(_) => reported
-                .next()
-                .unwrap_or_else(|| empty(id, poses.obs.len())),
-            Err(msg) => ModelReport {
+    let mut reports = report_all(&subjects, poses);
+    // The models that could not be fitted, in their places, with the reason.
+    for (i, (&id, f)) in ids.iter().zip(&fits).enumerate() {
+        if let Err(msg) = f {
+            let failed = ModelReport {
                 notes: vec![msg.clone()],
                 ..empty(id, poses.obs.len())
-            },
-        })
-        .collect()
+            };
+            reports.insert(i.min(reports.len()), failed);
+        }
+    }
+    reports
 }
 
 /// Reports given coefficients (no fit): leave-one-out residuals equal the residuals.
+#[inline(never)]
+#[cfg_attr(ship, optimize(size))]
 pub fn given_report(c: &Coefficients, poses: &PoseColumns) -> ModelReport {
     let subject = Subject {
         id: c.model(),
@@ -159,6 +164,8 @@ pub fn given_report(c: &Coefficients, poses: &PoseColumns) -> ModelReport {
     m
 }
 
+#[inline(never)]
+#[cfg_attr(ship, optimize(size))]
 fn empty(id: ModelId, n: usize) -> ModelReport {
     ModelReport {
         id: id.as_str(),
@@ -167,9 +174,9 @@ fn empty(id: ModelId, n: usize) -> ModelReport {
         parameters: None,
         parameters_all_poses: None,
         coefficient_set: None,
-        corrected: vec![None; n],
-        residuals: vec![None; n],
-        loo_residuals: vec![None; n],
+        corrected: nones(n),
+        residuals: nones(n),
+        loo_residuals: nones(n),
         rms_deg: None,
         max_abs_deg: None,
         loo_rms_deg: None,
@@ -182,6 +189,11 @@ fn empty(id: ModelId, n: usize) -> ModelReport {
         flags: Vec::new(),
         notes: Vec::new(),
     }
+}
+
+/// `n` times `None`, for the columns of a model that could not be fitted.
+fn nones(n: usize) -> Vec<Option<AnglePair>> {
+    (0..n).map(|_| None).collect()
 }
 
 fn pair_of(p: Option<PerAngle>) -> Option<[f64; 2]> {
@@ -217,6 +229,8 @@ struct Columns<'a> {
 }
 
 impl<'a> Columns<'a> {
+    #[inline(never)]
+    #[cfg_attr(ship, optimize(size))]
     fn new(s: &Subject<'a>, n: usize) -> Self {
         Columns {
             fit: s.fit,
@@ -258,6 +272,9 @@ impl<'a> Columns<'a> {
         self.loo_residuals.push(loo);
     }
 
+    // Once per model: at size (README, "Size and speed").
+    #[inline(never)]
+    #[cfg_attr(ship, optimize(size))]
     fn finish(self, s: &Subject, used_idx: &[usize], poses: &PoseColumns) -> ModelReport {
         let tolerance_deg = poses.tolerance_deg;
         let (stats, loo_stats) = (self.stats.finish(), self.loo_stats.finish());
