@@ -111,11 +111,16 @@ pub enum FrameKind {
     FourPoint,
 }
 
+/// A pose identifier: shared text, so that the report's copy of each pose's id is a
+/// count, not an allocation (`"P1".into()` makes one from a `&str` or a `String`).
+pub type PoseId = std::sync::Arc<str>;
+
 /// One pose of the test frame.
 #[derive(Debug, Clone, PartialEq)]
 pub struct PoseInput {
-    /// Pose identifier (a string; numbers are accepted and turned into strings).
-    pub id: String,
+    /// Pose identifier (a string; numbers are accepted and turned into strings). Shared,
+    /// not copied, by the report's pose entries ([`PoseId`]).
+    pub id: PoseId,
     /// Reflector coordinates `[E, N, H]` in metres (read through
     /// [`PoseInput::reflectors_in_use`]).
     pub reflectors: Option<Reflectors>,

@@ -248,7 +248,7 @@ impl SynthData {
                 .poses
                 .iter()
                 .map(|p| PoseInput {
-                    id: p.id.clone(),
+                    id: p.id.as_str().into(),
                     reflectors: match p.points.as_slice() {
                         [a, b, c, rest @ ..] => Some(Reflectors {
                             a: *a,

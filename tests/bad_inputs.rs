@@ -357,7 +357,7 @@ fn grid_coordinates_of_ten_million_metres_compute_like_small_ones() {
         calibrate(&ds)
             .poses
             .iter()
-            .find(|p| p.id == "P1")
+            .find(|p| &*p.id == "P1")
             .unwrap()
             .reference
             .unwrap()

@@ -108,7 +108,7 @@ fn ids_without_letters_are_grouped_by_order() {
     };
     let (ds, problems) = parse(text, "1 0 0\n2 0 0\n", opts);
     assert_eq!(ds.poses.len(), 2);
-    assert_eq!(ds.poses[1].id, "2");
+    assert_eq!(&*ds.poses[1].id, "2");
     assert_eq!(problems.len(), 1, "{problems:?}");
     assert_eq!(problems[0].line, Some(7));
     assert!(problems[0].message.contains("left over"));

@@ -137,7 +137,7 @@ fn a_dataset_reads_pose_by_pose_and_names_the_bad_ones() {
     let ds = json::dataset_lenient(&v, &mut problems);
     assert_eq!(ds.poses.len(), 1);
     assert_eq!(
-        ds.poses[0].id, "1",
+        &*ds.poses[0].id, "1",
         "numeric ids become their shortest text"
     );
     assert_eq!(

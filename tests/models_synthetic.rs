@@ -27,7 +27,7 @@ fn noiseless() -> SynthParams {
 /// A pose from reference angles and reading angles, degrees.
 fn angle_pose(id: String, reference: (f64, f64), reading: (f64, f64)) -> PoseInput {
     PoseInput {
-        id,
+        id: id.into(),
         reflectors: None,
         reference: Some(inclinocal::dataset::ReferenceAngles {
             roll_deg: reference.0,

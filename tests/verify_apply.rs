@@ -33,7 +33,7 @@ fn poses() -> Vec<PoseInput> {
     .iter()
     .enumerate()
     .map(|(i, &(ra, rb, a, b))| PoseInput {
-        id: format!("P{i}"),
+        id: format!("P{i}").into(),
         reflectors: None,
         reference: Some(ReferenceAngles {
             roll_deg: ra,

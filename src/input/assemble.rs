@@ -227,7 +227,7 @@ pub fn dataset_and_preview(input: &TextInput) -> (Dataset, Vec<Problem>, Preview
         match (g.reading, has_reference) {
             (Some(reading), true) => dataset.poses.push(PoseInput {
                 excluded: excluded.contains_key(&k),
-                id: g.id,
+                id: g.id.into(),
                 reflectors: g.reflectors,
                 reference: g.reference,
                 inclinometer: reading,

@@ -170,7 +170,7 @@ impl FromJson for PoseInput {
         let o = Obj::new(v)?;
         Ok(PoseInput {
             id: match o.get("id") {
-                Some(id) => pose_id(id).map_err(|e| format!("id: {e}"))?,
+                Some(id) => pose_id(id).map_err(|e| format!("id: {e}"))?.into(),
                 None => return Err("missing field `id`".into()),
             },
             reflectors: o.opt("reflectors")?,

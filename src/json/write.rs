@@ -341,6 +341,13 @@ impl ToJson for String {
     }
 }
 
+impl ToJson for std::sync::Arc<str> {
+    #[cfg_attr(ship, optimize(size))]
+    fn write_json(&self, w: &mut Writer) {
+        w.string(self);
+    }
+}
+
 impl ToJson for &str {
     #[cfg_attr(ship, optimize(size))]
     fn write_json(&self, w: &mut Writer) {

@@ -51,7 +51,7 @@ fn evaluate(dataset: &Dataset) -> Evaluated {
     let mut problems = Vec::new();
     let cfg = settings::resolve(&dataset.settings, &mut problems);
     let n = dataset.poses.len();
-    let ids: Vec<&str> = dataset.poses.iter().map(|p| p.id.as_str()).collect();
+    let ids: Vec<&str> = dataset.poses.iter().map(|p| &*p.id).collect();
     let first = crate::fnv::first_occurrences(&ids);
     let mut pose_reports = Vec::with_capacity(n);
     let mut obs = Vec::with_capacity(n);
@@ -144,7 +144,7 @@ pub fn calibrate(dataset: &Dataset) -> Report {
         .iter()
         .zip(&e.usable)
         .filter(|(p, u)| **u && p.excluded)
-        .map(|(p, _)| p.id.as_str())
+        .map(|(p, _)| &*p.id)
         .collect();
     let var = accuracy::variances(&e.poses, e.cfg.inclinometer_sigma_deg);
     let mut models = model_report::model_reports(&ModelId::ALL, &e.columns(&var));

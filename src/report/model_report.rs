@@ -67,7 +67,10 @@ fn flags(
             let index = used_idx[k];
             out.push(Flag {
                 index,
-                pose: poses.get(index).map(|p| p.id.clone()).unwrap_or_default(),
+                pose: poses
+                    .get(index)
+                    .map(|p| p.id.to_string())
+                    .unwrap_or_default(),
                 angle,
                 statistic: s,
                 test,

@@ -34,7 +34,7 @@ pub struct ReferenceOut {
 /// One pose in the report.
 #[derive(Debug, Clone, PartialEq)]
 pub struct PoseReport {
-    pub id: String,
+    pub id: crate::dataset::PoseId,
     /// `null` when the reflectors or reference angles are unusable.
     pub reference: Option<ReferenceOut>,
     /// Inclinometer angles α′, β′ (after conversion from raw tilts); `null` when unusable.

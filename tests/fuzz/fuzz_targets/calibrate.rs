@@ -48,7 +48,7 @@ fuzz_target!(|data: &[u8]| {
             Reading::Angles { roll_deg: b.f64(), pitch_deg: b.f64() }
         };
         poses.push(PoseInput {
-            id: if flags & 16 == 16 { "dup".into() } else { i.to_string() },
+            id: if flags & 16 == 16 { "dup".into() } else { i.to_string().into() },
             reflectors,
             reference,
             inclinometer,

@@ -24,7 +24,7 @@ fuzz_target!(|data: &[u8]| {
     let _ = correct_text(&set, "a 1 2\nb 3 4\n", ReadingKind::Angles, AngleUnit::Gon);
     let poses = (0..3)
         .map(|i| PoseInput {
-            id: i.to_string(),
+            id: i.to_string().into(),
             reflectors: None,
             reference: Some(ReferenceAngles { roll_deg: i as f64, pitch_deg: 1.0 - i as f64 }),
             inclinometer: Reading::Angles { roll_deg: i as f64 + 0.1, pitch_deg: 1.0 },
