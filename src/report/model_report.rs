@@ -1,4 +1,5 @@
-//! Residuals, leave-one-out residuals, summary statistics and flags of one model.
+//! Residuals, leave-one-out residuals, summary statistics, goodness of fit and flags of
+//! each model, filled in one pass over the poses for all the models.
 
 use super::accuracy::ChiSquared;
 use super::types::{AnglePair, Flag, ModelReport, PerAngle, PoseReport};
