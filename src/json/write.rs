@@ -327,33 +327,17 @@ impl ToJson for bool {
     }
 }
 
-impl ToJson for str {
-    #[cfg_attr(ship, optimize(size))]
-    fn write_json(&self, w: &mut Writer) {
-        w.string(self);
-    }
+macro_rules! str_to_json {
+    ($($t:ty),*) => {$(
+        impl ToJson for $t {
+            #[cfg_attr(ship, optimize(size))]
+            fn write_json(&self, w: &mut Writer) {
+                w.string(self);
+            }
+        }
+    )*};
 }
-
-impl ToJson for String {
-    #[cfg_attr(ship, optimize(size))]
-    fn write_json(&self, w: &mut Writer) {
-        w.string(self);
-    }
-}
-
-impl ToJson for std::sync::Arc<str> {
-    #[cfg_attr(ship, optimize(size))]
-    fn write_json(&self, w: &mut Writer) {
-        w.string(self);
-    }
-}
-
-impl ToJson for &str {
-    #[cfg_attr(ship, optimize(size))]
-    fn write_json(&self, w: &mut Writer) {
-        w.string(self);
-    }
-}
+str_to_json!(str, String, std::sync::Arc<str>, &str);
 
 impl ToJson for char {
     #[cfg_attr(ship, optimize(size))]
