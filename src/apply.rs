@@ -8,18 +8,21 @@ use crate::input::{ReadingKind, INPUT_READINGS};
 use crate::problem::Problem;
 
 /// One reading to correct.
-#[derive(Debug, Clone, PartialEq)]
+/// In JSON `{ id?, roll_deg, pitch_deg }` or `{ id?, tilt_x_deg, tilt_y_deg }`.
+#[derive(Debug, Clone, PartialEq, serde::Deserialize)]
 pub struct ReadingIn {
-    /// Optional label, echoed back.
-    pub id: Option<String>,
+    /// Optional label, echoed back (a number is turned into its text).
+    #[serde(default, deserialize_with = "crate::dataset::optional_pose_id")]
+    pub id: Option<crate::dataset::PoseId>,
+    #[serde(flatten)]
     pub reading: Reading,
 }
 
 /// One corrected reading, degrees; `null` angles with a `problem` when it cannot be
 /// corrected.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct CorrectedOut {
-    pub id: Option<String>,
+    pub id: Option<crate::dataset::PoseId>,
     /// The reading as angles α′, β′.
     pub reading: Option<[f64; 2]>,
     pub roll_deg: Option<f64>,
@@ -28,7 +31,7 @@ pub struct CorrectedOut {
 }
 
 /// Everything `correct` returns.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct Corrected {
     pub model: Option<String>,
     pub corrected: Vec<CorrectedOut>,
@@ -114,7 +117,7 @@ pub fn correct_text(
     let readings: Vec<ReadingIn> = rows
         .into_iter()
         .map(|r| ReadingIn {
-            id: Some(r.pose),
+            id: Some(r.pose.into()),
             reading: kind.reading(r.values),
         })
         .collect();

@@ -13,23 +13,33 @@ pub const VERSION: u32 = 1;
 
 /// Model parameters in `angle_unit` (k and K dimensionless). Only those of the model
 /// are present.
-#[derive(Debug, Clone, Default, PartialEq)]
+#[derive(Debug, Clone, Default, PartialEq, serde::Serialize, serde::Deserialize)]
 #[allow(non_snake_case)]
 pub struct SetParameters {
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub b1: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub b2: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub k1: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub k2: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub K: Option<[[f64; 2]; 2]>,
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub b: Option<[f64; 2]>,
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub delta_alpha: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub delta_beta: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub psi: Option<f64>,
 }
 
 /// Fit statistics stored with the coefficients (degrees).
-#[derive(Debug, Clone, Default, PartialEq)]
+#[derive(Debug, Clone, Default, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct FitSummary {
+    #[serde(default)]
     pub poses: usize,
     pub rms_deg: Option<[f64; 2]>,
     pub max_abs_deg: Option<[f64; 2]>,
@@ -40,7 +50,8 @@ pub struct FitSummary {
 }
 
 /// Free-text identifiers of the instruments and the job.
-#[derive(Debug, Clone, Default, PartialEq)]
+#[derive(Debug, Clone, Default, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(default)]
 pub struct Instruments {
     pub inclinometer: String,
     pub total_station: String,
@@ -50,7 +61,7 @@ pub struct Instruments {
 }
 
 /// The file.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct CoefficientSet {
     /// Always `"inclinocal-coefficients"`.
     pub format: String,
@@ -59,16 +70,20 @@ pub struct CoefficientSet {
     /// `"M0"` … `"M4"`.
     pub model: String,
     /// Unit of the angular parameters; `deg` when absent.
+    #[serde(default)]
     pub angle_unit: AngleUnit,
     pub parameters: SetParameters,
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub tolerance_deg: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub fit: Option<FitSummary>,
     /// ISO 8601 date-time of the fit.
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub created: Option<String>,
+    #[serde(default)]
     pub instruments: Instruments,
 }
 
-#[cfg_attr(ship, optimize(size))]
 fn need(v: Option<f64>, name: &str) -> Result<f64, String> {
     match v {
         Some(x) if x.is_finite() => Ok(x),
@@ -79,7 +94,6 @@ fn need(v: Option<f64>, name: &str) -> Result<f64, String> {
 
 impl CoefficientSet {
     /// The coefficients in radians; `Err` names what is wrong.
-    #[cfg_attr(ship, optimize(size))]
     pub fn coefficients(&self) -> Result<Coefficients, String> {
         if self.format != FORMAT {
             return Err(format!(
@@ -134,7 +148,6 @@ impl CoefficientSet {
     }
 
     /// A set (parameters in degrees) from coefficients.
-    #[cfg_attr(ship, optimize(size))]
     pub fn from_coefficients(c: &Coefficients) -> CoefficientSet {
         let d = f64::to_degrees;
         let mut p = SetParameters::default();
@@ -191,7 +204,6 @@ impl CoefficientSet {
 }
 
 /// The coefficients in words, angles in degrees: `k1 1.005962, b1 0.689335°, …`.
-#[cfg_attr(ship, optimize(size))]
 pub fn describe(c: &Coefficients) -> String {
     let p = CoefficientSet::from_coefficients(c).parameters;
     let angle = |name: &str, v: Option<f64>| v.map(|v| format!("{name} {}°", fixed(v, 6)));

@@ -4,32 +4,40 @@
 //! (engineering frame X, Y, Z: right-handed, Z up); angles in degrees.
 
 /// A full data set.
-#[derive(Debug, Clone, Default, PartialEq)]
+#[derive(Debug, Clone, Default, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Dataset {
     /// The poses, in the order the report lists them.
     pub poses: Vec<PoseInput>,
     /// Tolerances, frame and accuracies (flat beside `poses` in the JS object).
+    #[serde(flatten)]
     pub settings: Settings,
 }
 
 /// Data-set-wide settings. Every field is optional; defaults as documented.
-#[derive(Debug, Clone, Default, PartialEq)]
+#[derive(Debug, Clone, Default, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(default)]
 pub struct Settings {
     /// Pass/fail tolerance on max |residual|, degrees, > 0; default 0.02°.
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub tolerance_deg: Option<f64>,
     /// Which frame turns reflectors into the reference: `"three_point"` (default) or
     /// `"four_point"` (least-squares plane of a, b, c, d).
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub frame: Option<FrameKind>,
     /// Total-station accuracy, for the reference uncertainty; defaults as documented
     /// on [`SurveyAccuracy`].
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub survey: Option<SurveyAccuracy>,
     /// 1σ of each inclinometer reading, degrees, ≥ 0; default 0.005°.
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub inclinometer_sigma_deg: Option<f64>,
     /// 1σ of reference angles given directly (not from reflectors), degrees, ≥ 0;
     /// default 0 (unknown).
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub reference_sigma_deg: Option<f64>,
     /// Rigid-target tolerance on pairwise reflector distances, millimetres, > 0;
     /// default 2.
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub rigid_tolerance_mm: Option<f64>,
 }
 
@@ -44,7 +52,8 @@ pub const SETTINGS_FIELDS: [&str; 6] = [
 ];
 
 /// Accuracy of the total station that measured the reflectors.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(default)]
 pub struct SurveyAccuracy {
     /// Angle σ, arc seconds, ≥ 0 (the paper's Leica TS12: 2″).
     pub angle_sigma_arcsec: f64,
@@ -56,13 +65,14 @@ pub struct SurveyAccuracy {
     /// line of sight is then the screen normal).
     pub distance_m: f64,
     /// Station position `[E, N, H]`, metres.
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub station_enh: Option<[f64; 3]>,
     /// Isotropic σ per coordinate, millimetres: replaces the angle/distance model.
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub point_sigma_mm: Option<f64>,
 }
 
 impl Default for SurveyAccuracy {
-    #[cfg_attr(ship, optimize(size))]
     fn default() -> Self {
         SurveyAccuracy {
             angle_sigma_arcsec: 2.0,
@@ -77,7 +87,6 @@ impl Default for SurveyAccuracy {
 
 impl SurveyAccuracy {
     /// `Err` names the first setting out of range.
-    #[cfg_attr(ship, optimize(size))]
     pub fn validate(&self) -> Result<(), &'static str> {
         let non_neg = [
             self.angle_sigma_arcsec,
@@ -102,7 +111,8 @@ impl SurveyAccuracy {
 }
 
 /// Reference frame construction.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "snake_case")]
 pub enum FrameKind {
     /// `x̂ = unit(b − a)`, `ŷ = unit((c − a) × (b − a))`, `ẑ = x̂ × ŷ`.
     #[default]
@@ -116,21 +126,26 @@ pub enum FrameKind {
 pub type PoseId = std::sync::Arc<str>;
 
 /// One pose of the test frame.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct PoseInput {
     /// Pose identifier (a string; numbers are accepted and turned into strings). Shared,
     /// not copied, by the report's pose entries ([`PoseId`]).
+    #[serde(deserialize_with = "pose_id")]
     pub id: PoseId,
     /// Reflector coordinates `[E, N, H]` in metres (read through
     /// [`PoseInput::reflectors_in_use`]).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub reflectors: Option<Reflectors>,
     /// Reference angles given directly (instead of reflectors), degrees.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub reference: Option<ReferenceAngles>,
     /// The inclinometer reading.
     pub inclinometer: Reading,
     /// Left out of every fit when true.
+    #[serde(default, skip_serializing_if = "std::ops::Not::not")]
     pub excluded: bool,
     /// Spread of repeated readings when `inclinometer` is their mean.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub reading_stats: Option<ReadingStats>,
 }
 
@@ -139,7 +154,6 @@ impl PoseInput {
     /// page's first wasm module, whose texts never give reflectors) this is always
     /// `None`, so the frames, the rigid-target check and the survey uncertainty are left
     /// out of that build (a pose with reflectors is then reported as not usable).
-    #[cfg_attr(ship, optimize(size))]
     pub fn reflectors_in_use(&self) -> Option<&Reflectors> {
         self.reflectors
             .as_ref()
@@ -148,7 +162,7 @@ impl PoseInput {
 }
 
 /// Statistics of the samples averaged into one reading (both columns, degrees).
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct ReadingStats {
     /// Samples kept.
     pub count: usize,
@@ -157,20 +171,22 @@ pub struct ReadingStats {
     /// Standard error of the mean per column, degrees.
     pub se_deg: [f64; 2],
     /// Samples rejected by the outlier rule.
+    #[serde(default)]
     pub rejected: usize,
 }
 
 /// Reflectors a, b, c (and optionally d) on the front screen, `[E, N, H]` in metres.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Reflectors {
     pub a: [f64; 3],
     pub b: [f64; 3],
     pub c: [f64; 3],
+    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub d: Option<[f64; 3]>,
 }
 
 /// Reference roll α and pitch β in degrees.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct ReferenceAngles {
     /// α, roll about the target X axis, degrees, |α| < 90.
     pub roll_deg: f64,
@@ -179,11 +195,92 @@ pub struct ReferenceAngles {
 }
 
 /// An inclinometer reading, either as angles α′, β′ or as raw axis tilts θx, θy.
-#[derive(Debug, Clone, Copy, PartialEq)]
+/// In JSON the two members of one variant (`{roll_deg, pitch_deg}` or
+/// `{tilt_x_deg, tilt_y_deg}`), no tag.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(untagged, try_from = "ReadingMembers")]
 pub enum Reading {
     /// α′ (roll) and β′ (pitch) in degrees, already in the paper's decomposition.
     Angles { roll_deg: f64, pitch_deg: f64 },
     /// Raw tilts of the sensitive axes against the horizontal, degrees, |θ| < 90:
     /// `α′ = θy`, `β′ = −asin(sin θx / cos θy)`.
     Tilts { tilt_x_deg: f64, tilt_y_deg: f64 },
+}
+
+/// A reading's members as found in an object, before [`Reading`] says which pair it is.
+#[derive(serde::Deserialize)]
+pub struct ReadingMembers {
+    #[serde(default)]
+    roll_deg: Option<f64>,
+    #[serde(default)]
+    pitch_deg: Option<f64>,
+    #[serde(default)]
+    tilt_x_deg: Option<f64>,
+    #[serde(default)]
+    tilt_y_deg: Option<f64>,
+}
+
+impl TryFrom<ReadingMembers> for Reading {
+    type Error = String;
+
+    fn try_from(m: ReadingMembers) -> Result<Self, String> {
+        let both = |a: Option<f64>, b: Option<f64>, na: &str, nb: &str| match (a, b) {
+            (Some(a), Some(b)) => Ok((a, b)),
+            (None, _) => Err(format!("missing field `{na}`")),
+            (_, None) => Err(format!("missing field `{nb}`")),
+        };
+        if m.roll_deg.is_some() || m.pitch_deg.is_some() {
+            let (roll_deg, pitch_deg) = both(m.roll_deg, m.pitch_deg, "roll_deg", "pitch_deg")?;
+            Ok(Reading::Angles {
+                roll_deg,
+                pitch_deg,
+            })
+        } else if m.tilt_x_deg.is_some() || m.tilt_y_deg.is_some() {
+            let (tilt_x_deg, tilt_y_deg) =
+                both(m.tilt_x_deg, m.tilt_y_deg, "tilt_x_deg", "tilt_y_deg")?;
+            Ok(Reading::Tilts {
+                tilt_x_deg,
+                tilt_y_deg,
+            })
+        } else {
+            Err("a reading needs roll_deg and pitch_deg, or tilt_x_deg and tilt_y_deg".into())
+        }
+    }
+}
+
+/// A pose id from a string, or from a number (written as its shortest text: `3`, `2.5`).
+pub fn pose_id<'de, D: serde::Deserializer<'de>>(d: D) -> Result<PoseId, D::Error> {
+    optional_pose_id(d)?.ok_or_else(|| serde::de::Error::custom("expected a string or a number"))
+}
+
+/// As [`pose_id`], `null` allowed.
+pub fn optional_pose_id<'de, D: serde::Deserializer<'de>>(
+    d: D,
+) -> Result<Option<PoseId>, D::Error> {
+    struct Id;
+    impl serde::de::Visitor<'_> for Id {
+        type Value = Option<PoseId>;
+        fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+            f.write_str("a string or a number")
+        }
+        fn visit_str<E>(self, v: &str) -> Result<Self::Value, E> {
+            Ok(Some(v.into()))
+        }
+        fn visit_f64<E>(self, v: f64) -> Result<Self::Value, E> {
+            Ok(Some(crate::text::num(v).into()))
+        }
+        fn visit_i64<E>(self, v: i64) -> Result<Self::Value, E> {
+            Ok(Some(v.to_string().into()))
+        }
+        fn visit_u64<E>(self, v: u64) -> Result<Self::Value, E> {
+            Ok(Some(v.to_string().into()))
+        }
+        fn visit_unit<E>(self) -> Result<Self::Value, E> {
+            Ok(None)
+        }
+        fn visit_none<E>(self) -> Result<Self::Value, E> {
+            Ok(None)
+        }
+    }
+    d.deserialize_any(Id)
 }

@@ -49,18 +49,15 @@ pub fn reading_from_tilts(
 ) -> Result<((f64, f64), Vector3<f64>), TiltError> {
     // Validates range and consistency; the sensor is taken to be upright (|β′| ≤ 90°).
     let up = up_from_tilts(tilt_x_rad, tilt_y_rad)?;
-    let s = (up.x / crate::math::cos(tilt_y_rad)).clamp(-1.0, 1.0);
-    Ok(((tilt_y_rad, -crate::math::asin(s)), up))
+    let s = (up.x / tilt_y_rad.cos()).clamp(-1.0, 1.0);
+    Ok(((tilt_y_rad, -s.asin()), up))
 }
 
 /// Raw tilts (θx, θy) in radians that an ideally mounted sensor reads at roll α and
 /// pitch β (radians).
 pub fn tilts_from_angles(roll_rad: f64, pitch_rad: f64) -> (f64, f64) {
     let u = up_from_roll_pitch(roll_rad, pitch_rad);
-    (
-        crate::math::asin(u.x.clamp(-1.0, 1.0)),
-        crate::math::asin(u.y.clamp(-1.0, 1.0)),
-    )
+    ((u.x.clamp(-1.0, 1.0)).asin(), (u.y.clamp(-1.0, 1.0)).asin())
 }
 
 /// Unit "up" vector in sensor coordinates from raw tilts (radians), assuming the sensor
@@ -73,7 +70,7 @@ pub fn up_from_tilts(tilt_x_rad: f64, tilt_y_rad: f64) -> Result<Vector3<f64>, T
     if tilt_x_rad.abs() >= half_pi || tilt_y_rad.abs() >= half_pi {
         return Err(TiltError::OutOfRange);
     }
-    let (sx, sy) = (crate::math::sin(tilt_x_rad), crate::math::sin(tilt_y_rad));
+    let (sx, sy) = (tilt_x_rad.sin(), tilt_y_rad.sin());
     let zz = 1.0 - sx * sx - sy * sy;
     if zz < -1e-12 {
         return Err(TiltError::Inconsistent);

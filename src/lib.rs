@@ -31,23 +31,13 @@
 //! assert!(max.roll < 1e-12 && max.pitch < 1e-12);
 //! ```
 
-// The shipped wasm's build (`--cfg ship`, a pinned nightly: scripts/lib.sh) marks the
-// code that runs once per call rather than once per pose (parsing options, messages,
-// the result writers, the JS entries) `#[optimize(size)]`; everything else is built
-// for speed. Other builds ignore the marks.
-#![cfg_attr(ship, feature(optimize_attribute))]
-
 pub mod apply;
 pub mod coefficient_set;
 pub mod dataset;
-pub mod decimal;
 pub mod examples;
-pub mod fnv;
 pub mod geometry;
 pub mod inclinometer;
 pub mod input;
-pub mod json;
-pub mod math;
 pub mod models;
 pub mod problem;
 pub mod quality;
@@ -58,9 +48,3 @@ pub mod text;
 
 #[cfg(target_arch = "wasm32")]
 pub mod wasm;
-
-/// The wasm's allocator: talc instead of std's dlmalloc (measured: 2.8 KB smaller and no
-/// slower; README, "Size and speed"). Single-threaded wasm, so the lock is a no-op.
-#[cfg(target_arch = "wasm32")]
-#[global_allocator]
-static ALLOCATOR: talc::TalckWasm = unsafe { talc::TalckWasm::new_global() };

@@ -15,7 +15,9 @@ pub const MAX_TEXT_CHARS: usize = 2_000_000;
 pub const MAX_EXCLUDED: usize = 100_000;
 
 /// The page state.
-#[derive(Debug, Clone, Default, PartialEq)]
+/// Every member is optional in JSON (defaults: empty texts, default options).
+#[derive(Debug, Clone, Default, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(default)]
 pub struct ShareState {
     /// State version, 1.
     pub v: u32,

@@ -17,7 +17,9 @@ use crate::text::fixed;
 use nalgebra::Vector3;
 
 /// Generator settings.
-#[derive(Debug, Clone, PartialEq)]
+/// Every member is optional in JSON (defaults as [`SynthParams::default`]).
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(default)]
 pub struct SynthParams {
     /// Number of poses, 1–200 000.
     pub poses: usize,
@@ -73,7 +75,7 @@ impl Default for SynthParams {
 }
 
 /// One generated pose, with its true values.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct SynthPose {
     pub id: String,
     /// True attitude, degrees.
@@ -87,7 +89,7 @@ pub struct SynthPose {
 }
 
 /// Generated data, also as pasteable texts.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct SynthData {
     pub poses: Vec<SynthPose>,
     /// `id E N H` lines, tab separated, ids `1a 1b 1c (1d)`.

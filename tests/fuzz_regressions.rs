@@ -58,26 +58,19 @@ fn fuzz_regression_overflowing_reflector_coordinates() {
 /// Found by the `coefficient_set` fuzz target (crash-02d95d5c…, kept in
 /// tests/fuzz/seeds): a coefficient of `…e1222…` was read as infinity, written back as
 /// `null` and then refused, so a set read from a file did not survive its own round
-/// trip. JSON has no infinity: the reader now refuses numbers beyond f64's range.
+/// trip. JSON has no infinity: numbers beyond f64's range are refused (serde_json does).
 #[test]
 fn fuzz_regression_number_beyond_f64_range() {
     use inclinocal::coefficient_set::CoefficientSet;
-    use inclinocal::json::{from_str, parse, to_string};
     let text = r#"{"format":"in","version":1,"model":"M3","angle_unit":"gon","parameters":{"K":[[0,0.0222e1222],[-0.02,4.99]],"b":[0.1,-0.2]}}"#;
-    let err = from_str::<CoefficientSet>(text).unwrap_err();
+    let err = serde_json::from_str::<CoefficientSet>(text)
+        .unwrap_err()
+        .to_string();
     assert!(err.contains("number out of range"), "{err}");
-    for bad in ["1e309", "-1e309", "[1, 2e400]"] {
-        assert!(
-            parse(bad).unwrap_err().contains("number out of range"),
-            "{bad}"
-        );
-    }
     // The largest finite numbers are still read, and sets with them round-trip.
-    assert_eq!(
-        parse("1.7976931348623157e308").unwrap(),
-        parse("1.7976931348623157e308").unwrap()
-    );
     let ok = text.replace("0.0222e1222", "1.7976931348623157e308");
-    let set = from_str::<CoefficientSet>(&ok).unwrap();
-    assert_eq!(from_str::<CoefficientSet>(&to_string(&set)).unwrap(), set);
+    let set: CoefficientSet = serde_json::from_str(&ok).unwrap();
+    let again: CoefficientSet =
+        serde_json::from_str(&serde_json::to_string(&set).unwrap()).unwrap();
+    assert_eq!(again, set);
 }

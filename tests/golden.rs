@@ -81,7 +81,7 @@ fn compare(path: &str, want: &Value, got: &Value, d: &mut Diff) {
 }
 
 /// The golden file's content for a case, computed by this build.
-fn run(case: &Case) -> Value {
+fn run(case: &Case, inputs: Option<&Value>) -> Value {
     let mut file = json!({
         "name": case.name,
         "about": case.about,
@@ -93,7 +93,12 @@ fn run(case: &Case) -> Value {
             "options": case.options,
         },
     });
-    let output = golden_cases::output(case);
+    // The golden file's inputs when there is one: it is the source of the texts (a
+    // generator change must not change what is compared).
+    if let Some(i) = inputs {
+        file["input"] = i.clone();
+    }
+    let output = golden_cases::output(case, &file["input"].clone());
     if let Some(c) = &case.coefficients {
         file["coefficients"] = c.clone();
     }
@@ -120,9 +125,9 @@ fn reports_match_the_golden_files() {
     let mut failures = Vec::new();
     let (mut numbers, mut not_bitwise) = (0, 0);
     for case in cases() {
-        let got = run(&case);
         let path = dir().join(format!("{}.json", case.name));
         if write {
+            let got = run(&case, None);
             std::fs::create_dir_all(dir()).unwrap();
             let text = serde_json::to_string_pretty(&got).unwrap();
             std::fs::write(&path, text + "\n").unwrap();
@@ -135,12 +140,7 @@ fn reports_match_the_golden_files() {
             )
         });
         let want: Value = serde_json::from_str(&text).unwrap();
-        // The inputs in the file are what this build read: the file is the source.
-        assert_eq!(
-            want["input"], got["input"],
-            "{}: the case's inputs changed",
-            case.name
-        );
+        let got = run(&case, Some(&want["input"]));
         let mut d = Diff::default();
         compare(&case.name, &want["output"], &got["output"], &mut d);
         numbers += d.numbers;

@@ -104,12 +104,21 @@ fn malformed_dataset_gives_problems_and_the_next_call_works() {
         })
         .collect();
     let joined = messages.join("\n");
-    assert!(joined.contains("X | pose 1 is malformed"), "{joined}");
+    // The malformed member is named by its path, what was expected by serde.
+    assert!(
+        joined.contains(
+            "X | pose 1 is malformed: inclinometer.roll_deg: invalid type: string \"abc\", expected f64"
+        ),
+        "{joined}"
+    );
     assert!(
         joined.contains("W | reflectors: reflectors a and b coincide"),
         "{joined}"
     );
-    assert!(joined.contains("tolerance_deg is malformed"), "{joined}");
+    assert!(
+        joined.contains("tolerance_deg is malformed (invalid type: string \"wide\", expected f64); the default is used"),
+        "{joined}"
+    );
     assert_eq!(len(&r, "poses"), 3);
     assert_eq!(get(&r, "models.0.ok").as_bool(), Some(true));
     // The very next good call still works.
@@ -233,34 +242,50 @@ fn link_states_are_checked() {
     );
 }
 
-/// Results cross the boundary as a tape (`json::Tape`, decoded by `src/wasm/tape.js`):
-/// the value must be exactly what `JSON.parse` gives for the core's JSON text, for a
-/// report with every kind of member (nulls, booleans, nested arrays, non-ASCII strings,
-/// problems) and for generated data.
+/// The JS results are the core's values as serde writes them: the same value
+/// `JSON.parse` gives for the report's JSON text, for a report with every kind of member
+/// (nulls, booleans, nested arrays, non-ASCII strings, problems) and for generated data.
 #[wasm_bindgen_test]
-fn tape_results_equal_json_text_results() {
-    use inclinocal::json::to_string;
-    let ds: inclinocal::dataset::Dataset = inclinocal::json::from_str(GOOD).unwrap();
+fn results_are_the_core_values_as_json() {
+    let ds: inclinocal::dataset::Dataset = serde_wasm_bindgen::from_value(js(GOOD)).unwrap();
     let mut odd = ds.clone();
     odd.poses[1].id = "Ü\"\\\n😀".into();
     odd.poses.push(odd.poses[0].clone());
-    for d in [ds, odd] {
-        let via_tape = calibrate(js(&to_string(&d))).unwrap();
-        let via_text = js(&to_string(&inclinocal::report::calibrate(&d)));
-        let (a, b) = (
-            JSON::stringify(&via_tape).unwrap(),
-            JSON::stringify(&via_text).unwrap(),
+    let text = |v: &JsValue| String::from(JSON::stringify(v).unwrap());
+    let ser = serde_wasm_bindgen::Serializer::new()
+        .serialize_missing_as_null(true)
+        .serialize_maps_as_objects(true);
+    for (d, odd) in [(ds, false), (odd, true)] {
+        let input = serde::Serialize::serialize(&d, &ser).unwrap();
+        let via_api = calibrate(input).unwrap();
+        let direct = inclinocal::report::calibrate(&d);
+        let via_serde = serde::Serialize::serialize(&direct, &ser).unwrap();
+        let (a, b) = (text(&via_api), text(&via_serde));
+        let at = a
+            .bytes()
+            .zip(b.bytes())
+            .position(|(x, y)| x != y)
+            .unwrap_or(0);
+        assert_eq!(
+            a,
+            b,
+            "first difference at {at}: {}",
+            &a[at.saturating_sub(80)..(at + 80).min(a.len())]
         );
-        assert_eq!(String::from(a), String::from(b));
+        assert_eq!(a.contains("Ü\\\"\\\\\\n😀"), odd, "{a}");
     }
     let sim = simulate(js(r#"{"poses": 40, "seed": 3}"#)).unwrap();
     let data = get(&sim, "data");
-    let params: inclinocal::synth::SynthParams =
-        inclinocal::json::from_str(r#"{"poses": 40, "seed": 3}"#).unwrap();
-    let direct = js(&to_string(&inclinocal::synth::generate(&params).unwrap()));
+    let params = inclinocal::synth::SynthParams {
+        poses: 40,
+        seed: 3,
+        ..Default::default()
+    };
+    let direct = inclinocal::synth::generate(&params).unwrap();
+    assert_eq!(num(&data, "poses.39.roll_deg"), direct.poses[39].roll_deg);
     assert_eq!(
-        String::from(JSON::stringify(&data).unwrap()),
-        String::from(JSON::stringify(&direct).unwrap())
+        get(&data, "points_text").as_string().unwrap(),
+        direct.points_text
     );
 }
 

@@ -35,7 +35,7 @@ fn correct_reports_malformed_options() {
     assert_eq!(len(&bad, "problems"), 1);
     let m = get(&bad, "problems.0.message").as_string().unwrap();
     assert!(
-        m.starts_with("options: reading_unit: unknown value \"gonn\""),
+        m.starts_with("options: reading_unit: unknown variant `gonn`"),
         "{m}"
     );
     assert!((num(&bad, "corrected.0.roll_deg") - (1.0 + 0.5)).abs() < 1e-12);

@@ -1,15 +1,15 @@
 //! The wasm build's number reading and elementary functions under node
-//! (wasm-bindgen-test): both come from the JS engine there (src/decimal.rs, src/math.rs).
+//! (wasm-bindgen-test): std's `str::parse::<f64>` and `f64` methods, compiled into the
+//! module, must give the same bits there as natively.
 #![cfg(target_arch = "wasm32")]
 
 use wasm_bindgen_test::*;
 
-/// Numbers beyond Clinger's fast path are read by the JS engine's `Number` in the wasm
-/// build (src/decimal.rs): still correctly rounded. Expected bits from Python's
+/// Numbers are correctly rounded in the wasm build too. Expected bits from Python's
 /// `float`, an independent correctly rounded reader; halfway cases round to even.
 #[wasm_bindgen_test]
 fn numbers_beyond_the_fast_path_are_correctly_rounded() {
-    use inclinocal::decimal::read_f64;
+    let read_f64 = |s: &str| s.parse::<f64>().ok();
     let cases: [(&str, u64); 15] = [
         ("9007199254740993", 0x4340000000000000),
         ("2.2250738585072011e-308", 0x000fffffffffffff),
@@ -40,23 +40,22 @@ fn numbers_beyond_the_fast_path_are_correctly_rounded() {
     assert_eq!(read_f64("1e400"), Some(f64::INFINITY));
 }
 
-/// The elementary functions come from JS `Math` in the wasm build (src/math.rs): exact
-/// where the result is exactly representable, and otherwise within one unit in the last
-/// place of the values printed by Python (glibc).
+/// std's elementary functions in the wasm build (Rust's libm there): exact where the
+/// result is exactly representable, and otherwise within one unit in the last place of
+/// the values printed by Python (glibc).
 #[wasm_bindgen_test]
-fn math_imports_give_the_elementary_functions() {
-    use inclinocal::math;
+fn std_gives_the_elementary_functions() {
     use std::f64::consts::{FRAC_PI_2, FRAC_PI_4, PI};
-    assert_eq!(math::sin(0.0), 0.0);
-    assert_eq!(math::cos(0.0), 1.0);
-    assert_eq!(math::asin(1.0), FRAC_PI_2);
-    assert_eq!(math::acos(-1.0), PI);
-    assert_eq!(math::atan2(1.0, 1.0), FRAC_PI_4);
-    assert_eq!(math::atan2(-0.0, -1.0), -PI);
-    assert_eq!(math::log10(1000.0), 3.0);
-    assert!(math::asin(1.5).is_nan());
+    assert_eq!(0.0f64.sin(), 0.0);
+    assert_eq!(0.0f64.cos(), 1.0);
+    assert_eq!(1.0f64.asin(), FRAC_PI_2);
+    assert_eq!((-1.0f64).acos(), PI);
+    assert_eq!(1.0f64.atan2(1.0), FRAC_PI_4);
+    assert_eq!((-0.0f64).atan2(-1.0), -PI);
+    assert_eq!(1000.0f64.log10(), 3.0);
+    assert!(1.5f64.asin().is_nan());
     let ulps = |x: f64, want: f64| (x.to_bits() as i64 - want.to_bits() as i64).abs();
-    assert!(ulps(math::sin(0.5), 0.479425538604203) <= 1);
-    assert!(ulps(math::cos(2.0), -0.4161468365471424) <= 1);
-    assert!(ulps(math::sin_cos(-3.0).0, -0.1411200080598672) <= 1);
+    assert!(ulps(0.5f64.sin(), 0.479425538604203) <= 1);
+    assert!(ulps(2.0f64.cos(), -0.4161468365471424) <= 1);
+    assert!(ulps((-3.0f64).sin_cos().0, -0.1411200080598672) <= 1);
 }

@@ -19,19 +19,19 @@ pub struct Attitude {
 
 /// `Rx(α) = [[1, 0, 0], [0, cos α, sin α], [0, −sin α, cos α]]`.
 pub fn rot_x(alpha_rad: f64) -> Matrix3<f64> {
-    let (s, c) = crate::math::sin_cos(alpha_rad);
+    let (s, c) = alpha_rad.sin_cos();
     Matrix3::new(1.0, 0.0, 0.0, 0.0, c, s, 0.0, -s, c)
 }
 
 /// `Ry(β) = [[cos β, 0, −sin β], [0, 1, 0], [sin β, 0, cos β]]`.
 pub fn rot_y(beta_rad: f64) -> Matrix3<f64> {
-    let (s, c) = crate::math::sin_cos(beta_rad);
+    let (s, c) = beta_rad.sin_cos();
     Matrix3::new(c, 0.0, -s, 0.0, 1.0, 0.0, s, 0.0, c)
 }
 
 /// `Rz(γ) = [[cos γ, sin γ, 0], [−sin γ, cos γ, 0], [0, 0, 1]]`.
 pub fn rot_z(gamma_rad: f64) -> Matrix3<f64> {
-    let (s, c) = crate::math::sin_cos(gamma_rad);
+    let (s, c) = gamma_rad.sin_cos();
     Matrix3::new(c, s, 0.0, -s, c, 0.0, 0.0, 0.0, 1.0)
 }
 
@@ -49,21 +49,21 @@ pub fn attitude_from_matrix(r: &Matrix3<f64>) -> Option<Attitude> {
         return None;
     }
     let r23 = r[(1, 2)].clamp(-1.0, 1.0);
-    let roll_rad = crate::math::asin(r23);
+    let roll_rad = r23.asin();
     if (std::f64::consts::FRAC_PI_2 - roll_rad.abs()) < 1e-9 {
         return None;
     }
     Some(Attitude {
         roll_rad,
-        pitch_rad: crate::math::atan2(-r[(0, 2)], r[(2, 2)]),
-        azimuth_rad: crate::math::atan2(-r[(1, 0)], r[(1, 1)]),
+        pitch_rad: (-r[(0, 2)]).atan2(r[(2, 2)]),
+        azimuth_rad: (-r[(1, 0)]).atan2(r[(1, 1)]),
     })
 }
 
 /// "Up" in target coordinates: `u = R·(0, 0, 1) = (−cos α sin β, sin α, cos α cos β)`.
 pub fn up_from_roll_pitch(roll_rad: f64, pitch_rad: f64) -> Vector3<f64> {
-    let (sa, ca) = crate::math::sin_cos(roll_rad);
-    let (sb, cb) = crate::math::sin_cos(pitch_rad);
+    let (sa, ca) = roll_rad.sin_cos();
+    let (sb, cb) = pitch_rad.sin_cos();
     Vector3::new(-ca * sb, sa, ca * cb)
 }
 
@@ -76,7 +76,7 @@ pub fn roll_pitch_from_up(u: &Vector3<f64>) -> Option<(f64, f64)> {
         return None;
     }
     let u = u / norm;
-    let roll_rad = crate::math::asin(u.y.clamp(-1.0, 1.0));
-    let pitch_rad = crate::math::atan2(-u.x, u.z);
+    let roll_rad = (u.y.clamp(-1.0, 1.0)).asin();
+    let pitch_rad = (-u.x).atan2(u.z);
     Some((roll_rad, pitch_rad))
 }

@@ -177,8 +177,8 @@ pub fn smallest_eigenvector(s: &Matrix3<f64>) -> Option<Vector3<f64>> {
     }
     let b = (s - Matrix3::identity() * q) / p;
     let r = (b.determinant() / 2.0).clamp(-1.0, 1.0);
-    let phi = crate::math::acos(r) / 3.0;
-    let lambda_min = q + 2.0 * p * crate::math::cos(phi + 2.0 * std::f64::consts::FRAC_PI_3);
+    let phi = r.acos() / 3.0;
+    let lambda_min = q + 2.0 * p * (phi + 2.0 * std::f64::consts::FRAC_PI_3).cos();
     let m = s - Matrix3::identity() * lambda_min;
     let rows = [
         m.row(0).transpose(),
@@ -202,7 +202,7 @@ pub fn smallest_eigenvector(s: &Matrix3<f64>) -> Option<Vector3<f64>> {
 /// (where acos of a value near 1 keeps only about 8 digits of θ), with no matrix product.
 pub fn rotation_angle_between(r1: &Matrix3<f64>, r2: &Matrix3<f64>) -> f64 {
     let half_chord = (r2 - r1).norm() / (2.0 * std::f64::consts::SQRT_2);
-    2.0 * crate::math::asin(half_chord.min(1.0))
+    2.0 * (half_chord.min(1.0)).asin()
 }
 
 #[cfg(test)]

@@ -34,7 +34,6 @@ pub fn symmetric_eigenvalues(s: &Matrix3<f64>) -> Option<[f64; 3]> {
 /// loses half the digits). `None` when an element is not finite.
 // Once per M4 fit (its condition test) and in Wahba's fallback: not per pose.
 #[inline(never)]
-#[cfg_attr(ship, optimize(size))]
 pub fn symmetric_eigen(s: &Matrix3<f64>) -> Option<([f64; 3], Matrix3<f64>)> {
     let mut a = [[0.0; 3]; 3];
     for i in 0..3 {

@@ -3,8 +3,8 @@
 
 use super::table::{parse_number, split_text, Row, Separator};
 use super::units::{parse_angle, AngleUnit};
-use crate::fnv::FnvMap as HashMap;
 use crate::problem::Problem;
+use std::collections::HashMap;
 
 /// One parsed line, values in degrees.
 #[derive(Debug, Clone, PartialEq)]
@@ -14,7 +14,6 @@ pub struct AngleRow {
     pub values: [f64; 2],
 }
 
-#[cfg_attr(ship, optimize(size))]
 fn is_header(row: &Row, sep: Separator) -> bool {
     row.fields.len() >= 3
         && row.fields[1..3]
@@ -28,7 +27,6 @@ fn is_header(row: &Row, sep: Separator) -> bool {
 
 /// Parses every line of `text`; `input` names the text in problems, `names` the two
 /// value columns. Repeated pose ids are kept (see [`first_per_pose`], [`aggregate`]).
-#[cfg_attr(ship, optimize(size))]
 pub fn parse_angle_rows(
     text: &str,
     input: &str,
@@ -84,7 +82,6 @@ pub fn parse_angle_rows(
 }
 
 /// Keeps the first row of each pose; later repeats are reported and ignored.
-#[cfg_attr(ship, optimize(size))]
 pub fn first_per_pose(
     rows: Vec<AngleRow>,
     input: &str,
@@ -135,7 +132,6 @@ pub const OUTLIER_Z: f64 = 3.5;
 /// Samples a pose needs before the outlier rule applies.
 pub const OUTLIER_MIN_SAMPLES: usize = 5;
 
-#[cfg_attr(ship, optimize(size))]
 fn median(v: &mut [f64]) -> f64 {
     crate::quality::rigid::median(v).unwrap_or(0.0)
 }
@@ -144,15 +140,18 @@ fn median(v: &mut [f64]) -> f64 {
 /// modified z-score `0.6745·|x − median|/MAD` exceeds 3.5 on either angle (only with 5
 /// or more samples and MAD > 0), then gives mean, standard deviation, standard error
 /// and count. Poses keep the order of their first line.
-#[cfg_attr(ship, optimize(size))]
 pub fn aggregate(rows: Vec<AngleRow>) -> Vec<Aggregated> {
     let mut index: HashMap<String, usize> = HashMap::default();
     let mut groups: Vec<Vec<AngleRow>> = Vec::new();
     for r in rows {
-        let (slot, added) = crate::fnv::slot_of(&mut index, &r.pose, groups.len());
-        if added {
-            groups.push(Vec::new());
-        }
+        let slot = match index.get(&r.pose) {
+            Some(&slot) => slot,
+            None => {
+                index.insert(r.pose.clone(), groups.len());
+                groups.push(Vec::new());
+                groups.len() - 1
+            }
+        };
         if let Some(g) = groups.get_mut(slot) {
             g.push(r);
         }
@@ -163,7 +162,6 @@ pub fn aggregate(rows: Vec<AngleRow>) -> Vec<Aggregated> {
 /// One pose's samples (in line order, at least one) averaged as [`aggregate`] says.
 // (Not inlined into the iterator, whose code would not carry the size mark.)
 #[inline(never)]
-#[cfg_attr(ship, optimize(size))]
 fn aggregate_pose(samples: Vec<AngleRow>) -> Option<Aggregated> {
     let first = samples.first()?;
     let (line, pose) = (first.line, first.pose.clone());

@@ -5,11 +5,11 @@ use super::points::{parse_points, Grouping};
 use super::table::Separator;
 use super::{ReadingKind, TextInput, INPUT_READINGS, INPUT_REFERENCES};
 use crate::dataset::{Dataset, PoseInput, Reading, ReadingStats, ReferenceAngles, Reflectors};
-use crate::fnv::FnvMap as HashMap;
 use crate::problem::Problem;
+use std::collections::HashMap;
 
 /// How the texts were read, for the preview shown before trusting the numbers.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct Preview {
     /// `"table"`, `"gsi8"` or `"gsi16"`.
     pub points_format: &'static str,
@@ -33,13 +33,12 @@ pub struct Preview {
 }
 
 /// One pose of the preview.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct PreviewGroup {
     pub pose: String,
     pub lines: [Option<usize>; 4],
 }
 
-#[cfg_attr(ship, optimize(size))]
 fn separator_name(s: Separator) -> &'static str {
     match s {
         Separator::Tab => "tab",
@@ -51,7 +50,6 @@ fn separator_name(s: Separator) -> &'static str {
 
 /// Key under which pose ids are matched: trimmed, and all-digit ids without leading
 /// zeros (so `01` and `1` are the same pose).
-#[cfg_attr(ship, optimize(size))]
 fn key(id: &str) -> String {
     let t = id.trim();
     if !t.is_empty() && t.bytes().all(|b| b.is_ascii_digit()) {
@@ -80,13 +78,13 @@ struct Poses {
 }
 
 impl Poses {
-    #[cfg_attr(ship, optimize(size))]
     fn entry(&mut self, id: &str) -> &mut Gathered {
         let k = key(id);
-        let (slot, _) = crate::fnv::slot_of(&mut self.index, &k, self.gathered.len());
+        let len = self.gathered.len();
+        let slot = *self.index.entry(k.clone()).or_insert(len);
         // A new key's slot is the vector's length: the entry is pushed there, so the
         // index below is always in range (`min` makes that hold by construction).
-        let slot = slot.min(self.gathered.len());
+        let slot = slot.min(len);
         if slot == self.gathered.len() {
             self.gathered.push((
                 k,
@@ -102,14 +100,12 @@ impl Poses {
 
 /// Parses the three texts and builds a data set. Poses lacking a reference or a reading
 /// are left out and reported; everything else goes in.
-#[cfg_attr(ship, optimize(size))]
 pub fn dataset_from_text(input: &TextInput) -> (Dataset, Vec<Problem>) {
     let (ds, problems, _) = dataset_and_preview(input);
     (ds, problems)
 }
 
 /// As [`dataset_from_text`], with the preview of how the texts were read.
-#[cfg_attr(ship, optimize(size))]
 pub fn dataset_and_preview(input: &TextInput) -> (Dataset, Vec<Problem>, Preview) {
     let mut problems = Vec::new();
     let opts = &input.options;

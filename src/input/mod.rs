@@ -20,18 +20,19 @@ pub const INPUT_READINGS: &str = "readings";
 pub(crate) const INPUT_REFERENCES: &str = "references";
 
 /// Column order of the coordinates after the point id.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
 pub enum ColumnOrder {
     /// Easting, northing, height.
     #[default]
+    #[serde(alias = "enh")]
     ENH,
     /// Northing, easting, height (as some exporters write); mapped to E, N, H.
+    #[serde(alias = "neh")]
     NEH,
 }
 
 impl ColumnOrder {
     /// Column names in file order.
-    #[cfg_attr(ship, optimize(size))]
     pub fn names(self) -> [&'static str; 3] {
         match self {
             ColumnOrder::ENH => ["E", "N", "H"],
@@ -40,7 +41,6 @@ impl ColumnOrder {
     }
 
     /// File-order values to `[E, N, H]`.
-    #[cfg_attr(ship, optimize(size))]
     pub fn to_enh(self, v: [f64; 3]) -> [f64; 3] {
         match self {
             ColumnOrder::ENH => v,
@@ -50,7 +50,8 @@ impl ColumnOrder {
 }
 
 /// Format of the points text.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "snake_case")]
 pub enum PointsFormat {
     /// GSI when the first word looks like a GSI word, else a table.
     #[default]
@@ -62,7 +63,8 @@ pub enum PointsFormat {
 }
 
 /// What the two reading columns hold.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "snake_case")]
 pub enum ReadingKind {
     /// α′ (roll) and β′ (pitch), degrees.
     #[default]
@@ -73,7 +75,6 @@ pub enum ReadingKind {
 
 impl ReadingKind {
     /// The reading with these two column values (degrees).
-    #[cfg_attr(ship, optimize(size))]
     pub fn reading(self, values: [f64; 2]) -> crate::dataset::Reading {
         use crate::dataset::Reading;
         match self {
@@ -90,7 +91,9 @@ impl ReadingKind {
 }
 
 /// Options of [`dataset_from_text`].
-#[derive(Debug, Clone, PartialEq)]
+/// In JSON the settings sit flat beside the other members; every member is optional.
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(default)]
 pub struct TextOptions {
     /// Coordinate column order.
     pub columns: ColumnOrder,
@@ -105,13 +108,13 @@ pub struct TextOptions {
     /// What the readings' two columns hold.
     pub reading_kind: ReadingKind,
     /// Tolerances, frame and accuracies, passed to the data set.
+    #[serde(flatten)]
     pub settings: Settings,
     /// Pose ids to leave out of the fits.
     pub excluded: Vec<String>,
 }
 
 impl Default for TextOptions {
-    #[cfg_attr(ship, optimize(size))]
     fn default() -> Self {
         TextOptions {
             columns: ColumnOrder::ENH,
@@ -127,7 +130,8 @@ impl Default for TextOptions {
 }
 
 /// The texts a user pastes, and the options.
-#[derive(Debug, Clone, Default, PartialEq)]
+#[derive(Debug, Clone, Default, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(default)]
 pub struct TextInput {
     pub points: String,
     pub readings: String,

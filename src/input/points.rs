@@ -9,9 +9,9 @@ use super::gsi::{looks_like_gsi, parse_gsi};
 use super::table::{parse_number, split_text, Row, Separator};
 use super::{ColumnOrder, PointsFormat, INPUT_POINTS};
 use crate::dataset::Reflectors;
-use crate::fnv::FnvMap as HashMap;
 use crate::problem::Problem;
 use std::borrow::Cow;
+use std::collections::HashMap;
 
 /// Reflectors of one pose as parsed (any may be missing).
 #[derive(Debug, Clone, Default, PartialEq)]
@@ -34,7 +34,8 @@ impl PosePoints {
 }
 
 /// How the points were grouped.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "snake_case")]
 pub enum Grouping {
     ById,
     ByOrder,
@@ -128,7 +129,6 @@ fn is_header(row: &Row, sep: Separator) -> bool {
 /// Parses the points text into poses. Without the `points` feature (the page's first
 /// wasm module) no points are read: a text that is not blank is reported as a problem
 /// and the rest is as for an empty text.
-#[cfg_attr(ship, optimize(size))]
 pub fn parse_points(
     text: &str,
     order: ColumnOrder,
@@ -204,7 +204,6 @@ pub fn parse_points(
 }
 
 /// What [`parse_points`] gives for an empty text; a text that is not blank is refused.
-#[cfg_attr(ship, optimize(size))]
 fn no_points(text: &str, problems: &mut Vec<Problem>) -> PointsParse {
     if !text.trim().is_empty() {
         problems.push(
@@ -266,8 +265,14 @@ fn group_by_id(points: &[Point], problems: &mut Vec<Problem>) -> Vec<PosePoints>
             );
             continue;
         };
-        let (idx, added) = crate::fnv::slot_of(&mut index, pose, poses.len());
-        if added {
+        let idx = match index.get(pose) {
+            Some(&idx) => idx,
+            None => {
+                index.insert(pose.to_string(), poses.len());
+                poses.len()
+            }
+        };
+        if idx == poses.len() {
             poses.push(PosePoints {
                 pose: pose.to_string(),
                 ..PosePoints::default()

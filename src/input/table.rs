@@ -88,14 +88,12 @@ impl<'a> std::ops::Deref for Fields<'a> {
 }
 
 impl std::fmt::Debug for Fields<'_> {
-    #[cfg_attr(ship, optimize(size))]
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         f.debug_list().entries(self.iter()).finish()
     }
 }
 
 impl PartialEq for Fields<'_> {
-    #[cfg_attr(ship, optimize(size))]
     fn eq(&self, other: &Self) -> bool {
         **self == **other
     }
@@ -113,7 +111,6 @@ fn is_skipped(line: &str) -> bool {
     t.is_empty() || t.starts_with('#') || t.starts_with("//")
 }
 
-#[cfg_attr(ship, optimize(size))]
 fn detect(lines: &[(usize, &str)]) -> Separator {
     if lines.iter().any(|(_, l)| l.contains('\t')) {
         Separator::Tab
@@ -202,7 +199,7 @@ pub fn parse_number(field: &str, sep: Separator) -> Result<f64, String> {
         numeric &= commas == 0;
         f
     };
-    match crate::decimal::read_f64(s) {
+    match s.parse::<f64>().ok() {
         Some(v) if numeric && v.is_finite() => Ok(v),
         Some(_) => Err(format!("'{f}' is not a finite number")),
         None => Err(format!("'{f}' is not a number")),

@@ -13,7 +13,8 @@
 use super::table::{parse_number, Separator};
 
 /// An angle unit.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "snake_case")]
 pub enum AngleUnit {
     #[default]
     Deg,
@@ -26,7 +27,6 @@ pub enum AngleUnit {
 
 impl AngleUnit {
     /// Short label for reports.
-    #[cfg_attr(ship, optimize(size))]
     pub fn label(self) -> &'static str {
         match self {
             AngleUnit::Deg => "degrees",
@@ -39,7 +39,6 @@ impl AngleUnit {
     }
 
     /// Degrees from a value in this unit (not for the DMS text forms).
-    #[cfg_attr(ship, optimize(size))]
     pub fn to_deg(self, v: f64) -> f64 {
         match self {
             AngleUnit::Deg | AngleUnit::Dms | AngleUnit::DddMmss => v,
@@ -50,7 +49,6 @@ impl AngleUnit {
     }
 
     /// A value in this unit from degrees (inverse of [`AngleUnit::to_deg`]).
-    #[cfg_attr(ship, optimize(size))]
     pub fn from_deg(self, deg: f64) -> f64 {
         match self {
             AngleUnit::Deg | AngleUnit::Dms | AngleUnit::DddMmss => deg,
@@ -61,7 +59,6 @@ impl AngleUnit {
     }
 }
 
-#[cfg_attr(ship, optimize(size))]
 fn dms_parts(field: &str) -> Result<f64, String> {
     let f = field.trim();
     let (neg, body) = match f.strip_prefix('-').or_else(|| f.strip_prefix('−')) {
@@ -105,7 +102,6 @@ fn dms_parts(field: &str) -> Result<f64, String> {
     Ok(if neg { -deg } else { deg })
 }
 
-#[cfg_attr(ship, optimize(size))]
 fn ddd_mmss(v: f64, field: &str) -> Result<f64, String> {
     let a = v.abs();
     let d = a.trunc();
@@ -123,7 +119,6 @@ fn ddd_mmss(v: f64, field: &str) -> Result<f64, String> {
 }
 
 /// Parses one angle field in `unit` to degrees.
-#[cfg_attr(ship, optimize(size))]
 pub fn parse_angle(field: &str, unit: AngleUnit, sep: Separator) -> Result<f64, String> {
     match unit {
         AngleUnit::Dms => {

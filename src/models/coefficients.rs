@@ -31,7 +31,6 @@ impl ModelId {
     ];
 
     /// "M0" … "M4".
-    #[cfg_attr(ship, optimize(size))]
     pub fn as_str(self) -> &'static str {
         match self {
             ModelId::M0 => "M0",
@@ -43,7 +42,6 @@ impl ModelId {
     }
 
     /// Parses "M0" … "M4" (case-insensitive).
-    #[cfg_attr(ship, optimize(size))]
     pub fn parse(s: &str) -> Option<ModelId> {
         ModelId::ALL
             .into_iter()
@@ -51,7 +49,6 @@ impl ModelId {
     }
 
     /// Number of fitted parameters, both angles together.
-    #[cfg_attr(ship, optimize(size))]
     pub fn parameter_count(self) -> usize {
         match self {
             ModelId::M0 | ModelId::M1 => 2,
@@ -62,7 +59,6 @@ impl ModelId {
     }
 
     /// Human-readable name.
-    #[cfg_attr(ship, optimize(size))]
     pub fn name(self) -> &'static str {
         match self {
             ModelId::M0 => "Mean offset (the paper's existing method)",
@@ -192,7 +188,6 @@ fn finite(v: (f64, f64)) -> Option<(f64, f64)> {
 
 impl Coefficients {
     /// M4's `Q = Ry(δβ)·Rx(δα)·Rz(ψ)`; `None` for the other models.
-    #[cfg_attr(ship, optimize(size))]
     pub fn mounting_rotation(&self) -> Option<Matrix3<f64>> {
         match *self {
             Coefficients::M4 {
@@ -209,5 +204,5 @@ impl Coefficients {
 /// part, `atan2(K₂₁ − K₁₂, K₁₁ + K₂₂)`. A sensor turned by ψ about the vertical reads
 /// `[α′, β′] ≈ [[cos ψ, sin ψ], [−sin ψ, cos ψ]]·[α, β]`, so `K ≈ [[cos ψ, −sin ψ], [sin ψ, cos ψ]]`.
 pub fn psi_from_k(k: &Matrix2<f64>) -> f64 {
-    crate::math::atan2(k[(1, 0)] - k[(0, 1)], k[(0, 0)] + k[(1, 1)])
+    (k[(1, 0)] - k[(0, 1)]).atan2(k[(0, 0)] + k[(1, 1)])
 }

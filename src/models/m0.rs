@@ -6,7 +6,7 @@ use super::{Coefficients, ModelFit, Obs, Parameters};
 use nalgebra::SVector;
 
 /// M0 parameters, degrees.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct M0Params {
     pub b1_deg: f64,
     pub b2_deg: f64,

@@ -6,7 +6,7 @@ use super::{Coefficients, ModelFit, Obs, Parameters};
 use nalgebra::SVector;
 
 /// M2 parameters; k dimensionless, b in degrees, with standard errors and R².
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct M2Params {
     pub k1: f64,
     pub b1_deg: f64,

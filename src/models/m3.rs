@@ -8,7 +8,7 @@ use super::{psi_from_k, Coefficients, ModelFit, Obs, Parameters};
 use nalgebra::{Matrix2, SVector, Vector2};
 
 /// M3 parameters: K dimensionless, b in degrees, with standard errors.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
 #[allow(non_snake_case)]
 pub struct M3Params {
     /// K as rows `[[K₁₁, K₁₂], [K₂₁, K₂₂]]`.

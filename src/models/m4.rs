@@ -16,7 +16,7 @@ use nalgebra::{Matrix3, Vector3};
 const POORLY_DETERMINED_DEG: f64 = 0.1;
 
 /// M4 parameters in degrees with first-order standard errors.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct M4Params {
     pub delta_alpha_deg: f64,
     pub delta_beta_deg: f64,
@@ -113,10 +113,7 @@ fn rodrigues(w: &Vector3<f64>) -> Matrix3<f64> {
     let (a, b) = if t < 1e-4 {
         (1.0 - t * t / 6.0, 0.5 - t * t / 24.0)
     } else {
-        (
-            crate::math::sin(t) / t,
-            (1.0 - crate::math::cos(t)) / (t * t),
-        )
+        (t.sin() / t, (1.0 - t.cos()) / (t * t))
     };
     Matrix3::identity() + k * a + k * k * b
 }

@@ -34,7 +34,9 @@ pub struct Obs {
 }
 
 /// Model parameters as shown to users (degrees where angular).
-#[derive(Debug, Clone, PartialEq)]
+/// Serialized as the model's own parameter object, untagged (`models[i].id` says which).
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+#[serde(untagged)]
 pub enum Parameters {
     M0(m0::M0Params),
     M1(m1::M1Params),
@@ -73,7 +75,6 @@ pub fn fit_model(id: ModelId, obs: &[Obs]) -> Result<ModelFit, String> {
 
 /// Message for a failed linear fit.
 #[inline(never)]
-#[cfg_attr(ship, optimize(size))]
 pub(crate) fn fit_error_message(e: linear::FitError, what: &str) -> String {
     match e {
         linear::FitError::TooFewPoses { needed, got } => {

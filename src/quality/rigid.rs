@@ -8,7 +8,7 @@ pub const PAIRS: [(usize, usize); 6] = [(0, 1), (0, 2), (0, 3), (1, 2), (1, 3), 
 const PAIR_NAMES: [&str; 6] = ["a–b", "a–c", "a–d", "b–c", "b–d", "c–d"];
 
 /// Result of the check for one pose.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct RigidCheck {
     /// Largest |distance − median| over the pose's pairs, millimetres.
     pub max_deviation_mm: f64,

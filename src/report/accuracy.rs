@@ -72,7 +72,6 @@ impl ChiSquared {
 /// The noise budget: median reference σ, inclinometer σ, and whether 3σ fits inside
 /// the tolerance.
 #[inline(never)]
-#[cfg_attr(ship, optimize(size))]
 pub fn accuracy(poses: &[PoseReport], incl_sigma_deg: f64, tolerance_deg: f64) -> Accuracy {
     let (mut roll, mut pitch) = (
         Vec::with_capacity(poses.len()),

@@ -52,7 +52,8 @@ fn evaluate(dataset: &Dataset) -> Evaluated {
     let cfg = settings::resolve(&dataset.settings, &mut problems);
     let n = dataset.poses.len();
     let ids: Vec<&str> = dataset.poses.iter().map(|p| &*p.id).collect();
-    let first = crate::fnv::first_occurrences(&ids);
+    let mut seen = std::collections::HashSet::with_capacity(n);
+    let first: Vec<bool> = ids.iter().map(|id| seen.insert(*id)).collect();
     let mut pose_reports = Vec::with_capacity(n);
     let mut obs = Vec::with_capacity(n);
     let mut usable = Vec::with_capacity(n);
@@ -106,7 +107,6 @@ fn evaluate(dataset: &Dataset) -> Evaluated {
 }
 
 #[inline(never)]
-#[cfg_attr(ship, optimize(size))]
 fn finish(e: Evaluated, models: Vec<ModelReport>, recommend_model: bool) -> Report {
     let (recommended, recommendation) =
         match recommend::recommend(&models).filter(|_| recommend_model) {
@@ -130,7 +130,6 @@ fn finish(e: Evaluated, models: Vec<ModelReport>, recommend_model: bool) -> Repo
 /// Fits every model to the data set and reports residuals per pose. Never panics; bad
 /// poses are reported in `problems` and left out while the rest computes.
 // Assembly at size; the per-pose work is in `evaluate`, the fits and `model_reports`.
-#[cfg_attr(ship, optimize(size))]
 pub fn calibrate(dataset: &Dataset) -> Report {
     let mut e = evaluate(dataset);
     let used_count = e.used.iter().filter(|u| **u).count();

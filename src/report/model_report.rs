@@ -120,7 +120,6 @@ pub struct PoseColumns<'a> {
 /// Fits each model to the used observations and reports them all over all poses, in
 /// one pass over the poses (each pose's observation is read once for all the models).
 #[inline(never)]
-#[cfg_attr(ship, optimize(size))]
 pub fn model_reports(ids: &[ModelId], poses: &PoseColumns) -> Vec<ModelReport> {
     let fits: Vec<Result<ModelFit, String>> = ids
         .iter()
@@ -154,7 +153,6 @@ pub fn model_reports(ids: &[ModelId], poses: &PoseColumns) -> Vec<ModelReport> {
 
 /// Reports given coefficients (no fit): leave-one-out residuals equal the residuals.
 #[inline(never)]
-#[cfg_attr(ship, optimize(size))]
 pub fn given_report(c: &Coefficients, poses: &PoseColumns) -> ModelReport {
     let subject = Subject {
         id: c.model(),
@@ -169,7 +167,6 @@ pub fn given_report(c: &Coefficients, poses: &PoseColumns) -> ModelReport {
 }
 
 #[inline(never)]
-#[cfg_attr(ship, optimize(size))]
 fn empty(id: ModelId, n: usize) -> ModelReport {
     ModelReport {
         id: id.as_str(),
@@ -234,7 +231,6 @@ struct Columns<'a> {
 
 impl<'a> Columns<'a> {
     #[inline(never)]
-    #[cfg_attr(ship, optimize(size))]
     fn new(s: &Subject<'a>, n: usize) -> Self {
         Columns {
             fit: s.fit,
@@ -278,7 +274,6 @@ impl<'a> Columns<'a> {
 
     // Once per model: at size (README, "Size and speed").
     #[inline(never)]
-    #[cfg_attr(ship, optimize(size))]
     fn finish(self, s: &Subject, used_idx: &[usize], poses: &PoseColumns) -> ModelReport {
         let tolerance_deg = poses.tolerance_deg;
         let (stats, loo_stats) = (self.stats.finish(), self.loo_stats.finish());

@@ -7,7 +7,6 @@ use crate::text::fixed;
 const SIMPLER_MARGIN: f64 = 0.05;
 
 #[inline(never)]
-#[cfg_attr(ship, optimize(size))]
 fn score(m: &ModelReport) -> Option<f64> {
     let r = m.loo_rms_deg?;
     Some((r.roll * r.roll + r.pitch * r.pitch).sqrt())
@@ -17,7 +16,6 @@ fn score(m: &ModelReport) -> Option<f64> {
 /// models within 5 % of the best, the first (simplest) in the list M0, M1, M4, M2, M3
 /// (ordered by number of parameters).
 #[inline(never)]
-#[cfg_attr(ship, optimize(size))]
 pub fn recommend(models: &[ModelReport]) -> Option<(&'static str, String)> {
     let order = ["M0", "M1", "M4", "M2", "M3"];
     let scored: Vec<(&ModelReport, f64)> = order

@@ -21,7 +21,6 @@ pub struct Resolved {
     pub rigid_tolerance_mm: f64,
 }
 
-#[cfg_attr(ship, optimize(size))]
 fn pick(
     value: Option<f64>,
     default: f64,
@@ -48,7 +47,6 @@ fn pick(
 }
 
 /// Applies defaults; out-of-range values are reported and replaced by the default.
-#[cfg_attr(ship, optimize(size))]
 pub fn resolve(s: &Settings, problems: &mut Vec<Problem>) -> Resolved {
     let survey = match s.survey {
         None => SurveyAccuracy::default(),

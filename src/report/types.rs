@@ -7,21 +7,21 @@ use crate::problem::Problem;
 use crate::quality::RigidCheck;
 
 /// A roll/pitch pair in degrees.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
 pub struct AnglePair {
     pub roll_deg: f64,
     pub pitch_deg: f64,
 }
 
 /// A per-angle statistic in degrees.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
 pub struct PerAngle {
     pub roll: f64,
     pub pitch: f64,
 }
 
 /// Reference attitude of one pose, degrees.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
 pub struct ReferenceOut {
     /// α, roll about the target X axis.
     pub roll_deg: f64,
@@ -32,7 +32,7 @@ pub struct ReferenceOut {
 }
 
 /// One pose in the report.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct PoseReport {
     pub id: crate::dataset::PoseId,
     /// `null` when the reflectors or reference angles are unusable.
@@ -59,7 +59,7 @@ pub struct PoseReport {
 }
 
 /// 1σ of the reference angles, degrees.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
 pub struct SigmaOut {
     pub roll_deg: f64,
     pub pitch_deg: f64,
@@ -67,14 +67,14 @@ pub struct SigmaOut {
 }
 
 /// Raw axis tilts, degrees.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
 pub struct TiltsOut {
     pub tilt_x_deg: f64,
     pub tilt_y_deg: f64,
 }
 
 /// A pose flagged by a model's outlier test.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct Flag {
     /// Index into `report.poses`.
     pub index: usize,
@@ -88,7 +88,7 @@ pub struct Flag {
 }
 
 /// One compensation model in the report.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct ModelReport {
     /// `"M0"` … `"M4"`.
     pub id: &'static str,
@@ -131,7 +131,7 @@ pub struct ModelReport {
 }
 
 /// The whole report.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct Report {
     pub poses: Vec<PoseReport>,
     pub models: Vec<ModelReport>,
@@ -151,7 +151,7 @@ pub struct Report {
 }
 
 /// The noise budget against the tolerance.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct Accuracy {
     /// Median reference σ over the used poses, degrees (`null` when unknown).
     pub reference_sigma_deg: Option<PerAngle>,
@@ -162,4 +162,9 @@ pub struct Accuracy {
     /// 3 × expected σ ≤ tolerance on both angles.
     pub measurable: bool,
     pub message: String,
+}
+
+impl ModelReport {
+    /// The members holding one entry per pose (in `report.poses` order).
+    pub const POSE_COLUMNS: [&'static str; 3] = ["corrected", "residuals", "loo_residuals"];
 }

@@ -1,7 +1,6 @@
 //! `benchCalibrate`: the whole report timed inside wasm, for `./scripts/bench`.
 
-use super::read::to_js;
-use crate::json::json_fields;
+use super::convert::to_js;
 use crate::synth::{generate, SynthParams};
 use wasm_bindgen::prelude::*;
 
@@ -11,6 +10,7 @@ extern "C" {
     fn performance_now() -> f64;
 }
 
+#[derive(serde::Serialize)]
 struct BenchResult {
     poses: usize,
     runs: usize,
@@ -18,17 +18,9 @@ struct BenchResult {
     min_ms: f64,
 }
 
-json_fields!(BenchResult {
-    poses,
-    runs,
-    median_ms,
-    min_ms
-});
-
 /// Reports timed together per sample: one report of 100 poses or fewer takes ~15 µs,
 /// within the jitter of the timer and of the machine, so such samples time 50 in a row
 /// (per report: the sample / 50). The native harness does the same.
-#[cfg_attr(ship, optimize(size))]
 fn batch_of(poses: usize) -> usize {
     if poses <= 100 {
         50
@@ -42,7 +34,6 @@ fn batch_of(poses: usize) -> usize {
 /// the benchmark command (`--features bench` only): `runs` samples, per report. Not
 /// used by the page.
 #[wasm_bindgen(js_name = benchCalibrate)]
-#[cfg_attr(ship, optimize(size))]
 pub fn bench_calibrate(poses: usize, runs: usize) -> Result<JsValue, JsError> {
     let data = generate(&SynthParams {
         poses: poses.clamp(1, 200_000),

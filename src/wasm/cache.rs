@@ -19,7 +19,6 @@ thread_local! {
 }
 
 /// `dataset_and_preview` with a one-entry cache keyed on everything but the settings.
-#[cfg_attr(ship, optimize(size))]
 pub(super) fn parsed_text(text: TextInput) -> (Dataset, Vec<Problem>, Preview) {
     let settings = text.options.settings.clone();
     let mut key = text;

@@ -5,15 +5,15 @@
 use crate::dataset::Dataset;
 use crate::examples;
 use crate::input::{Preview, TextOptions};
-use crate::json::json_fields;
 use crate::problem::Problem;
+use serde::Serialize;
 use wasm_bindgen::prelude::*;
 
 /// `benchCalibrate`, only in the benchmark's build (`--features bench`): not shipped.
 #[cfg(feature = "bench")]
 mod bench;
 mod cache;
-mod read;
+mod convert;
 /// `checkState`: not in the page's first module.
 #[cfg(feature = "tools")]
 mod state;
@@ -24,23 +24,18 @@ mod tools;
 #[cfg(feature = "bench")]
 pub use bench::bench_calibrate;
 use cache::parsed_text;
-use read::{text_input_from_js, to_js, to_js_with};
+use convert::{put_columns, take_columns, text_input_from_js, to_js, wants_columns};
 #[cfg(feature = "tools")]
 pub use state::check_state;
 #[cfg(feature = "tools")]
 pub use tools::{calibrate, correct, dataset_from_text_js, simulate, verify, verify_text};
 
-struct TextReport {
+#[derive(Serialize)]
+struct TextReport<'a> {
     problems: Vec<Problem>,
     preview: Preview,
-    report: crate::report::Report,
+    report: &'a crate::report::Report,
 }
-
-json_fields!(TextReport {
-    problems,
-    preview,
-    report
-});
 
 /// `calibrateText({ points, readings, references, options, layout? }) -> { problems,
 /// preview, report }` (with `layout: "columns"` each model's `corrected`, `residuals`
@@ -49,14 +44,12 @@ json_fields!(TextReport {
 /// and back (the page's path; the report's own `problems` are the
 /// calibration's, `problems` the parser's).
 #[wasm_bindgen(js_name = calibrateText)]
-#[cfg_attr(ship, optimize(size))]
 pub fn calibrate_text(input: JsValue) -> Result<JsValue, JsError> {
     text_report(&input, crate::report::calibrate)
 }
 
 /// Reads the texts (parser problems first), makes the report with `make`, and returns
 /// `{ problems, preview, report }` in the layout the input asks for.
-#[cfg_attr(ship, optimize(size))]
 fn text_report(
     input: &JsValue,
     make: impl FnOnce(&Dataset) -> crate::report::Report,
@@ -65,17 +58,21 @@ fn text_report(
     let text = text_input_from_js(input, &mut problems);
     let (dataset, mut more, preview) = parsed_text(text);
     problems.append(&mut more);
-    let report = make(&dataset);
-    to_js_with(
-        &TextReport {
-            problems,
-            preview,
-            report,
-        },
-        read::wants_columns(input),
-    )
+    let mut report = make(&dataset);
+    let taken = wants_columns(input).then(|| take_columns(&mut report.models));
+    let js = to_js(&TextReport {
+        problems,
+        preview,
+        report: &report,
+    })?;
+    if let Some(taken) = taken {
+        let report_js = convert::member(&js, "report");
+        put_columns(&report_js, &taken, &report.poses)?;
+    }
+    Ok(js)
 }
 
+#[derive(Serialize)]
 struct Example {
     name: &'static str,
     label: &'static str,
@@ -85,19 +82,9 @@ struct Example {
     options: TextOptions,
 }
 
-json_fields!(Example {
-    name,
-    label,
-    points,
-    readings,
-    references,
-    options
-});
-
 /// `example(name)`: the embedded examples as pasteable texts; names `"paper-table2"`
 /// and (in the whole module) `"synthetic"`. Unknown names give `null`.
 #[wasm_bindgen]
-#[cfg_attr(ship, optimize(size))]
 pub fn example(name: &str) -> Result<JsValue, JsError> {
     let ex = match name {
         "paper-table2" => Example {
@@ -118,7 +105,6 @@ pub fn example(name: &str) -> Result<JsValue, JsError> {
 
 /// The crate version.
 #[wasm_bindgen]
-#[cfg_attr(ship, optimize(size))]
 pub fn version() -> String {
     env!("CARGO_PKG_VERSION").to_string()
 }

@@ -2,32 +2,25 @@
 //! whole module only: the page loads that one when it opens a link or restores
 //! autosaved work).
 
-use super::read::{to_js, to_value};
-use crate::json::{json_fields, FromJson};
+use super::convert::{from_js, json_value, to_js};
 use crate::problem::Problem;
 use crate::share::{validate_state, ShareState};
 use wasm_bindgen::prelude::*;
 
+#[derive(serde::Serialize)]
 struct StateCheck {
     ok: bool,
     state: Option<ShareState>,
     problems: Vec<Problem>,
 }
 
-json_fields!(StateCheck {
-    ok,
-    state,
-    problems
-});
-
 /// `checkState(object) -> { ok, state, problems }`: validates a decoded share-link or
 /// autosaved state before the page uses it.
 #[wasm_bindgen(js_name = checkState)]
-#[cfg_attr(ship, optimize(size))]
 pub fn check_state(value: JsValue) -> Result<JsValue, JsError> {
-    let parsed = to_value(&value, "link")
+    let parsed = json_value(&value, "link")
         .map_err(|p| p.message)
-        .and_then(|v| ShareState::from_json(&v))
+        .and_then(|v| from_js::<ShareState>(&v))
         .map_err(|e| format!("the link does not hold a valid state: {e}"))
         .and_then(|s| validate_state(&s).map(|_| s));
     to_js(&match parsed {

@@ -4,23 +4,22 @@
 //! `simulate` and the `"synthetic"` example (the generator). The page loads the whole
 //! module when one of these is first used.
 
-use super::read::{is_absent, text_input_from_js, to_js, to_value};
+use super::convert::{argument, from_js, is_absent, json_value, member, text_input_from_js, to_js};
 use super::{text_report, Example};
 use crate::apply::{correct as core_correct, correct_text, ReadingIn};
 use crate::coefficient_set::CoefficientSet;
-use crate::dataset::{Dataset, Settings, SurveyAccuracy};
+use crate::dataset::{Dataset, PoseInput, Settings, SurveyAccuracy};
 use crate::input::units::AngleUnit;
 use crate::input::{dataset_and_preview, Preview, ReadingKind, TextOptions};
-use crate::json;
-use crate::json::{json_fields, FromJson, Value};
 use crate::problem::Problem;
 use crate::report::calibrate as core_calibrate;
 use crate::report::verify as core_verify;
 use crate::synth::{generate, SynthParams};
+use js_sys::Array;
+use serde::{Deserialize, Serialize};
 use wasm_bindgen::prelude::*;
 
 /// The problems met while reading the JS value, then the core's.
-#[cfg_attr(ship, optimize(size))]
 fn read_first(mut read: Vec<Problem>, mut core: Vec<Problem>) -> Vec<Problem> {
     read.append(&mut core);
     read
@@ -28,7 +27,6 @@ fn read_first(mut read: Vec<Problem>, mut core: Vec<Problem>) -> Vec<Problem> {
 
 /// `calibrate(dataset) -> report`: fits every model and reports residuals per pose.
 #[wasm_bindgen]
-#[cfg_attr(ship, optimize(size))]
 pub fn calibrate(dataset: JsValue) -> Result<JsValue, JsError> {
     let mut problems = Vec::new();
     let ds = dataset_from_js(&dataset, &mut problems);
@@ -37,21 +35,15 @@ pub fn calibrate(dataset: JsValue) -> Result<JsValue, JsError> {
     to_js(&report)
 }
 
+#[derive(Serialize)]
 struct ParsedText {
     dataset: Dataset,
     problems: Vec<Problem>,
     preview: Option<Preview>,
 }
 
-json_fields!(ParsedText {
-    dataset,
-    problems,
-    preview
-});
-
 /// `datasetFromText({ points, readings, references, options }) -> { dataset, problems }`.
 #[wasm_bindgen(js_name = datasetFromText)]
-#[cfg_attr(ship, optimize(size))]
 pub fn dataset_from_text_js(input: JsValue) -> Result<JsValue, JsError> {
     let mut problems = Vec::new();
     let text = text_input_from_js(&input, &mut problems);
@@ -67,7 +59,6 @@ pub fn dataset_from_text_js(input: JsValue) -> Result<JsValue, JsError> {
 /// `verifyText(input, coefficients) -> { problems, preview, report }`: as
 /// `calibrateText` with `verify`.
 #[wasm_bindgen(js_name = verifyText)]
-#[cfg_attr(ship, optimize(size))]
 pub fn verify_text(input: JsValue, coefficients: JsValue) -> Result<JsValue, JsError> {
     let set = coefficient_set_from_js(&coefficients);
     text_report(&input, |dataset| match set {
@@ -79,7 +70,6 @@ pub fn verify_text(input: JsValue, coefficients: JsValue) -> Result<JsValue, JsE
 /// `verify(dataset, coefficients) -> report`: residuals of a given coefficient set, no
 /// fitting. The report has one model (or none, with a problem, for a bad set).
 #[wasm_bindgen]
-#[cfg_attr(ship, optimize(size))]
 pub fn verify(dataset: JsValue, coefficients: JsValue) -> Result<JsValue, JsError> {
     let mut problems = Vec::new();
     let ds = dataset_from_js(&dataset, &mut problems);
@@ -91,21 +81,11 @@ pub fn verify(dataset: JsValue, coefficients: JsValue) -> Result<JsValue, JsErro
     to_js(&report)
 }
 
-#[derive(Default)]
+#[derive(Default, Deserialize)]
+#[serde(default)]
 struct CorrectOptions {
     reading_kind: ReadingKind,
     reading_unit: AngleUnit,
-}
-
-impl FromJson for CorrectOptions {
-    #[cfg_attr(ship, optimize(size))]
-    fn from_json(v: &Value) -> Result<Self, String> {
-        let o = crate::json::Obj::new(v)?;
-        Ok(CorrectOptions {
-            reading_kind: o.or("reading_kind", ReadingKind::Angles)?,
-            reading_unit: o.or("reading_unit", AngleUnit::Deg)?,
-        })
-    }
 }
 
 /// `correct(coefficients, readings, options?) -> { model, corrected, problems }`:
@@ -113,7 +93,6 @@ impl FromJson for CorrectOptions {
 /// tilt_y_deg }`, or a pasted text (`id v1 v2` per line) read with
 /// `options = { reading_kind, reading_unit }`.
 #[wasm_bindgen]
-#[cfg_attr(ship, optimize(size))]
 pub fn correct(
     coefficients: JsValue,
     readings: JsValue,
@@ -135,10 +114,7 @@ pub fn correct(
         let opts = if is_absent(&options) {
             CorrectOptions::default()
         } else {
-            match to_value(&options, "options").and_then(|v| {
-                CorrectOptions::from_json(&v)
-                    .map_err(|e| Problem::new(format!("options: {e}")).input("options"))
-            }) {
+            match argument::<CorrectOptions>(&options, "options") {
                 Ok(o) => o,
                 Err(p) => {
                     read.push(p);
@@ -152,10 +128,10 @@ pub fn correct(
     }
     let mut problems = Vec::new();
     let mut list = Vec::new();
-    match to_value(&readings, "readings") {
-        Ok(Value::Arr(items)) => {
-            for (i, item) in items.iter().enumerate() {
-                match ReadingIn::from_json(item) {
+    match json_value(&readings, "readings") {
+        Ok(items) if Array::is_array(&items) => {
+            for (i, item) in Array::from(&items).iter().enumerate() {
+                match from_js::<ReadingIn>(&item) {
                     Ok(r) => list.push(r),
                     Err(e) => problems.push(
                         Problem::new(format!("reading {} is malformed: {e}", i + 1))
@@ -175,27 +151,91 @@ pub fn correct(
 }
 
 /// Reads a dataset object pose by pose, so one malformed pose names itself and the
-/// others still compute.
-#[cfg_attr(ship, optimize(size))]
+/// others still compute; a malformed setting is named and left at its default.
 fn dataset_from_js(value: &JsValue, problems: &mut Vec<Problem>) -> Dataset {
-    match to_value(value, "dataset") {
-        Ok(v) => json::dataset_lenient(&v, problems),
+    let mut dataset = Dataset::default();
+    let value = match json_value(value, "dataset") {
+        Ok(v) => v,
         Err(p) => {
             problems.push(p);
-            Dataset::default()
+            return dataset;
         }
+    };
+    let value = &value;
+    if !value.is_object() || Array::is_array(value) {
+        problems
+            .push(Problem::new("dataset must be an object with a 'poses' array").input("dataset"));
+        return dataset;
     }
+    let poses = member(value, "poses");
+    if Array::is_array(&poses) {
+        for (i, item) in Array::from(&poses).iter().enumerate() {
+            match from_js::<PoseInput>(&item) {
+                Ok(p) => dataset.poses.push(p),
+                Err(e) => {
+                    let id = member(&item, "id");
+                    let name = id
+                        .as_string()
+                        .or_else(|| id.as_f64().map(crate::text::num))
+                        .unwrap_or_else(|| format!("#{}", i + 1));
+                    problems.push(
+                        Problem::at_pose(&name, format!("pose {} is malformed: {e}", i + 1))
+                            .input("dataset"),
+                    );
+                }
+            }
+        }
+    } else {
+        problems.push(
+            Problem::new("dataset.poses must be an array")
+                .input("dataset")
+                .field("poses"),
+        );
+    }
+    dataset.settings = settings_from_js(value, problems);
+    dataset
 }
 
-#[cfg_attr(ship, optimize(size))]
+/// The settings members of `obj`, each read on its own.
+fn settings_from_js(obj: &JsValue, problems: &mut Vec<Problem>) -> Settings {
+    let mut s = Settings::default();
+    macro_rules! read {
+        ($($f:ident),*) => {$(
+            let v = member(obj, stringify!($f));
+            if !is_absent(&v) {
+                match from_js(&v) {
+                    Ok(x) => s.$f = Some(x),
+                    Err(e) => problems.push(
+                        Problem::new(format!(
+                            "{} is malformed ({e}); the default is used",
+                            stringify!($f)
+                        ))
+                        .input("dataset")
+                        .field(stringify!($f)),
+                    ),
+                }
+            }
+        )*};
+    }
+    read!(
+        tolerance_deg,
+        frame,
+        survey,
+        inclinometer_sigma_deg,
+        reference_sigma_deg,
+        rigid_tolerance_mm
+    );
+    s
+}
+
 fn coefficient_set_from_js(value: &JsValue) -> Result<CoefficientSet, Problem> {
-    let v = to_value(value, "coefficients")?;
-    if !matches!(v, Value::Obj(_)) {
+    let value = &json_value(value, "coefficients")?;
+    if !value.is_object() || Array::is_array(value) {
         return Err(
             Problem::new("coefficients must be a coefficient-set object").input("coefficients"),
         );
     }
-    let set = CoefficientSet::from_json(&v).map_err(|e| {
+    let set: CoefficientSet = from_js(value).map_err(|e| {
         Problem::new(format!("not a valid coefficient set: {e}")).input("coefficients")
     })?;
     set.coefficients()
@@ -204,7 +244,6 @@ fn coefficient_set_from_js(value: &JsValue) -> Result<CoefficientSet, Problem> {
 }
 
 /// The `"synthetic"` example: the generator's default data set.
-#[cfg_attr(ship, optimize(size))]
 pub(super) fn synthetic_example() -> Result<Example, JsError> {
     let params = SynthParams::default();
     let data = generate(&params).map_err(|e| JsError::new(&e))?;
@@ -233,23 +272,21 @@ pub(super) fn synthetic_example() -> Result<Example, JsError> {
     })
 }
 
+#[derive(Serialize)]
 struct Simulated {
     data: Option<crate::synth::SynthData>,
     problems: Vec<Problem>,
 }
 
-json_fields!(Simulated { data, problems });
-
 /// `simulate(params) -> { data, problems }`: the generator (see `synth`).
 #[wasm_bindgen]
-#[cfg_attr(ship, optimize(size))]
 pub fn simulate(params: JsValue) -> Result<JsValue, JsError> {
     let parsed = if is_absent(&params) {
         Ok(SynthParams::default())
     } else {
-        to_value(&params, "simulator")
+        json_value(&params, "simulator")
             .map_err(|p| p.message)
-            .and_then(|v| SynthParams::from_json(&v))
+            .and_then(|v| from_js::<SynthParams>(&v))
     };
     let out = match parsed.and_then(|p| generate(&p)) {
         Ok(d) => Simulated {

@@ -169,7 +169,7 @@ test('arguments are read with JSON.stringify\'s rules, and what it refuses is a 
   assert.deepEqual(out.unused, ['3', '5']);
   assert.deepEqual(out.refused.map((m) => /^options cannot be read as JSON/.test(m)), [true, true, true, true], out.refused.join(' | '));
   assert.match(out.refused[0], /BigInt/);
-  assert.match(out.refused[1], /nested too deeply, or a cycle/);
+  assert.match(out.refused[1], /circular structure/);
   assert.match(out.refused[2], /getter/);
   assert.equal(out.stillWorks, 5);
   assert.deepEqual(errors, []);

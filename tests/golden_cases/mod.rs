@@ -249,13 +249,20 @@ pub fn cases() -> Vec<Case> {
 }
 
 /// This build's output for a case, in the JS API's shape.
-pub fn output(case: &Case) -> Value {
-    use inclinocal::json::{from_str, to_string};
+pub fn output(case: &Case, inputs: &Value) -> Value {
     let mut input = case.input.clone();
-    input.options = from_str(&case.options.to_string()).expect("options of the corpus");
-    let v = |text: String| -> Value { serde_json::from_str(&text).unwrap() };
+    for (slot, key) in [
+        (&mut input.points, "points"),
+        (&mut input.readings, "readings"),
+        (&mut input.references, "references"),
+    ] {
+        *slot = inputs[key].as_str().unwrap_or_default().to_string();
+    }
+    input.options =
+        serde_json::from_value(inputs["options"].clone()).expect("options of the corpus");
+    let v = |x: &dyn erased::Ser| -> Value { x.value() };
     let set = case.coefficients.as_ref().map(|c| {
-        from_str::<inclinocal::coefficient_set::CoefficientSet>(&c.to_string())
+        serde_json::from_value::<inclinocal::coefficient_set::CoefficientSet>(c.clone())
             .map_err(|e| format!("not a valid coefficient set: {e}"))
             .and_then(|s| s.coefficients().map(|_| s))
     });
@@ -270,11 +277,7 @@ pub fn output(case: &Case) -> Value {
                     inclinocal::problem::Problem::new(e).input("coefficients"),
                 ),
             };
-            json!({
-                "problems": v(to_string(&problems)),
-                "preview": v(to_string(&preview)),
-                "report": v(to_string(&report)),
-            })
+            json!({ "problems": v(&problems), "preview": v(&preview), "report": v(&report) })
         }
         Mode::Apply => {
             let a = case.apply.as_ref().unwrap();
@@ -284,16 +287,27 @@ pub fn output(case: &Case) -> Value {
             };
             let text = a["text"].as_str().unwrap();
             match set.unwrap() {
-                Ok(s) => v(to_string(&inclinocal::apply::correct_text(
+                Ok(s) => v(&inclinocal::apply::correct_text(
                     &s,
                     text,
                     kind,
                     inclinocal::input::units::AngleUnit::Deg,
-                ))),
+                )),
                 Err(e) => {
                     json!({"model": null, "corrected": [], "problems": [{"input": "coefficients", "message": e}]})
                 }
             }
+        }
+    }
+}
+
+mod erased {
+    pub trait Ser {
+        fn value(&self) -> serde_json::Value;
+    }
+    impl<T: serde::Serialize> Ser for T {
+        fn value(&self) -> serde_json::Value {
+            serde_json::to_value(self).expect("serializable")
         }
     }
 }

@@ -1,4 +1,4 @@
-//! Coefficient-set JSON: parsed with the JS boundary's own JSON reader, validated,
+//! Coefficient-set JSON: parsed with serde_json, validated,
 //! then applied to readings and verified against a small data set.
 #![no_main]
 use inclinocal::apply::{correct, correct_text, ReadingIn};
@@ -10,9 +10,10 @@ use libfuzzer_sys::fuzz_target;
 
 fuzz_target!(|data: &[u8]| {
     let Ok(text) = std::str::from_utf8(data) else { return };
-    let Ok(set) = inclinocal::json::from_str::<CoefficientSet>(text) else { return };
+    let Ok(set) = serde_json::from_str::<CoefficientSet>(text) else { return };
     // What is read writes back and reads again to the same set.
-    let again: CoefficientSet = inclinocal::json::from_str(&inclinocal::json::to_string(&set)).expect("round trip");
+    let again: CoefficientSet =
+        serde_json::from_str(&serde_json::to_string(&set).expect("written")).expect("round trip");
     assert!(again.model == set.model && again.version == set.version);
     let _ = set.coefficients();
     let readings = [

@@ -1,5 +1,4 @@
-//! Share-link / autosave state JSON (after decompression): parsed with the boundary's
-//! own JSON reader, validated, then run through the text pipeline when accepted.
+//! Share-link / autosave state JSON (after decompression): parsed with serde_json, validated, then run through the text pipeline when accepted.
 #![no_main]
 use inclinocal::input::{dataset_from_text, TextInput};
 use inclinocal::share::{validate_state, ShareState};
@@ -7,7 +6,7 @@ use libfuzzer_sys::fuzz_target;
 
 fuzz_target!(|data: &[u8]| {
     let Ok(text) = std::str::from_utf8(data) else { return };
-    let Ok(state) = inclinocal::json::from_str::<ShareState>(text) else { return };
+    let Ok(state) = serde_json::from_str::<ShareState>(text) else { return };
     if validate_state(&state).is_ok() {
         let (ds, _) = dataset_from_text(&TextInput {
             points: state.points,
