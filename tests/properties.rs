@@ -228,25 +228,33 @@ proptest! {
         prop_assert!((back.azimuth_rad - att.azimuth_rad).to_degrees().abs() < 1e-9);
     }
 
+    /// Four points on a plane of known normal (up to 1e-9 m off it): the smallest
+    /// eigenvector of their scatter is that normal.
     #[test]
-    fn closed_form_plane_normal_matches_nalgebra_eigen(pts in proptest::collection::vec(vec3(), 4)) {
+    fn plane_normal_is_the_known_normal(
+        roll in -3.0..3.0f64, pitch in -1.5..1.5f64, az in -3.0..3.0f64,
+        xy in proptest::collection::vec((-1.0..1.0f64, -1.0..1.0f64, -1e-9..1e-9f64), 4),
+    ) {
+        let r = matrix_from_attitude(&Attitude { roll_rad: roll, pitch_rad: pitch, azimuth_rad: az });
+        // The plane's points in its own coordinates (x, z in-plane, y along the normal).
+        let pts: Vec<Vector3<f64>> = xy.iter().map(|&(x, z, e)| r.transpose() * Vector3::new(x, e, z)).collect();
         let centroid = pts.iter().sum::<Vector3<f64>>() / 4.0;
         let s: Matrix3<f64> = pts.iter().map(|p| (p - centroid) * (p - centroid).transpose()).sum();
-        let eig = s.symmetric_eigen();
-        let mut idx = [0usize, 1, 2];
-        idx.sort_by(|&i, &j| eig.eigenvalues[i].total_cmp(&eig.eigenvalues[j]));
-        // Only when the smallest eigenvalue is well separated is the normal unique.
-        prop_assume!(eig.eigenvalues[idx[1]] - eig.eigenvalues[idx[0]] > 1e-3 * eig.eigenvalues[idx[2]].max(1e-9));
+        let lambda = s.symmetric_eigen().eigenvalues;
+        let mut l = [lambda[0], lambda[1], lambda[2]];
+        l.sort_by(f64::total_cmp);
+        // Only when the points span the plane is the normal unique.
+        prop_assume!(l[1] > 1e-3 * l[2]);
+        let normal = r.transpose() * Vector3::y();
         let ours = smallest_eigenvector_for_tests(&s).unwrap();
-        let theirs = eig.eigenvectors.column(idx[0]).into_owned();
-        prop_assert!(ours.dot(&theirs).abs() > 1.0 - 1e-6, "{} vs {}", ours, theirs);
+        prop_assert!(ours.dot(&normal).abs() > 1.0 - 1e-9, "{} vs {}", ours, normal);
     }
 
-    /// Against nalgebra's iterative solver, on symmetric matrices `Rᵀ·diag(λ)·R` with
-    /// eigenvalues spread over twelve orders of magnitude (as M4's `JᵀJ` test needs,
-    /// which compares the smallest with 1e-12 of the largest), some repeated or negative.
+    /// On symmetric matrices `Rᵀ·diag(λ)·R` with eigenvalues spread over twelve orders of
+    /// magnitude (as M4's `JᵀJ` test needs, which compares the smallest with 1e-12 of the
+    /// largest), some repeated or negative: the eigenvalues are the λ put in.
     #[test]
-    fn closed_form_symmetric_eigenvalues_match_nalgebra(
+    fn symmetric_eigenvalues_are_those_put_in(
         roll in -3.0..3.0f64, pitch in -1.5..1.5f64, az in -3.0..3.0f64,
         l in proptest::array::uniform3(prop_oneof![-1.0..1.0f64, 1e-14..1e-10f64, Just(0.5)]),
         scale in prop_oneof![Just(1.0), Just(1e-6), Just(1e8)],
@@ -255,11 +263,11 @@ proptest! {
         let s = r.transpose() * Matrix3::from_diagonal(&Vector3::from(l)) * r * scale;
         let s = (s + s.transpose()) * 0.5;
         let ours = symmetric_eigenvalues(&s).unwrap();
-        let mut theirs: Vec<f64> = s.symmetric_eigen().eigenvalues.iter().copied().collect();
-        theirs.sort_by(f64::total_cmp);
-        let spread = theirs[2].abs().max(theirs[0].abs());
+        let mut want: Vec<f64> = l.iter().map(|v| v * scale).collect();
+        want.sort_by(f64::total_cmp);
+        let spread = want[2].abs().max(want[0].abs());
         for k in 0..3 {
-            prop_assert!((ours[k] - theirs[k]).abs() <= 1e-14 * spread, "{:?} vs {:?}", ours, theirs);
+            prop_assert!((ours[k] - want[k]).abs() <= 1e-14 * spread, "{:?} vs {:?}", ours, want);
         }
         prop_assert!(ours[0] <= ours[1] && ours[1] <= ours[2]);
     }

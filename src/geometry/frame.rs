@@ -163,37 +163,22 @@ fn plane_normal_near(s: &Matrix3<f64>, guess: &Vector3<f64>) -> Option<Vector3<f
     (ok && y.dot(guess).abs() >= 0.9).then_some(y)
 }
 
-/// Unit eigenvector of the smallest eigenvalue of a symmetric 3×3 matrix, in closed
-/// form: eigenvalues by the trigonometric method (Smith 1961), the vector as the largest
-/// cross product of two rows of `S − λ_min·I`. `None` when the smallest eigenvalue is
-/// not separated from the others (no unique plane).
+/// Unit eigenvector of the smallest eigenvalue of a symmetric 3×3 matrix (nalgebra's
+/// `SymmetricEigen`). `None` when an element is not finite, or when the smallest
+/// eigenvalue is not separated from the next (no unique plane).
 pub fn smallest_eigenvector(s: &Matrix3<f64>) -> Option<Vector3<f64>> {
-    let p1 = s[(0, 1)].powi(2) + s[(0, 2)].powi(2) + s[(1, 2)].powi(2);
-    let q = s.trace() / 3.0;
-    let p2 = (s[(0, 0)] - q).powi(2) + (s[(1, 1)] - q).powi(2) + (s[(2, 2)] - q).powi(2) + 2.0 * p1;
-    let p = (p2 / 6.0).sqrt();
-    if !p.is_finite() || p <= 0.0 {
+    if s.iter().any(|v| !v.is_finite()) {
         return None;
     }
-    let b = (s - Matrix3::identity() * q) / p;
-    let r = (b.determinant() / 2.0).clamp(-1.0, 1.0);
-    let phi = r.acos() / 3.0;
-    let lambda_min = q + 2.0 * p * (phi + 2.0 * std::f64::consts::FRAC_PI_3).cos();
-    let m = s - Matrix3::identity() * lambda_min;
-    let rows = [
-        m.row(0).transpose(),
-        m.row(1).transpose(),
-        m.row(2).transpose(),
-    ];
-    let best = [
-        rows[0].cross(&rows[1]),
-        rows[0].cross(&rows[2]),
-        rows[1].cross(&rows[2]),
-    ]
-    .into_iter()
-    .max_by(|u, v| u.norm_squared().total_cmp(&v.norm_squared()))?;
-    let norm = best.norm();
-    (norm > 1e-12 * p * p).then(|| best / norm)
+    let eig = nalgebra::SymmetricEigen::try_new(*s, f64::EPSILON, 1000)?;
+    let mut order = [0usize, 1, 2];
+    order.sort_by(|&i, &j| eig.eigenvalues[i].total_cmp(&eig.eigenvalues[j]));
+    let [lo, mid, hi] = order.map(|i| eig.eigenvalues[i]);
+    let scale = hi.abs().max(lo.abs());
+    if scale.is_nan() || scale <= 0.0 || mid - lo <= 1e-12 * scale {
+        return None;
+    }
+    Some(eig.eigenvectors.column(order[0]).normalize())
 }
 
 /// Angle in radians (0 to π) of the rotation taking frame `r1` to frame `r2`, for

@@ -118,23 +118,25 @@ fn rodrigues(w: &Vector3<f64>) -> Matrix3<f64> {
     Matrix3::identity() + k * a + k * k * b
 }
 
-/// Wahba's solution `U·diag(1, 1, det U·det V)·Vᵀ` from the singular vectors of the two
-/// largest singular values (`V` from the eigenvectors of `BᵀB`, `uₖ = B·vₖ/σₖ`; the third
-/// pair are their cross products, which makes the product a rotation). `None` when the
-/// second singular value is below 1e-7 of the first (B of rank below 2 within what
-/// `BᵀB` resolves): then no rotation is determined.
+/// Wahba's solution `U·diag(1, 1, det U·det V)·Vᵀ` (the 1s at the two largest singular
+/// values) from nalgebra's SVD of B. `None` when B is not finite, the SVD does not
+/// converge, or the second singular value is below 1e-7 of the first (B of rank below
+/// 2): then no rotation is determined.
 fn wahba_svd(b: &Matrix3<f64>) -> Option<Matrix3<f64>> {
-    let ([_, s2_sq, s1_sq], v) = crate::geometry::symmetric_eigen(&(b.transpose() * b))?;
-    let (s1, s2) = (s1_sq.max(0.0).sqrt(), s2_sq.max(0.0).sqrt());
-    if s1.is_nan() || s1 <= 0.0 || s2 < 1e-7 * s1 {
+    if b.iter().any(|v| !v.is_finite()) {
         return None;
     }
-    let (v1, v2) = (v.column(2).into_owned(), v.column(1).into_owned());
-    let u1 = (b * v1).normalize();
-    let u2 = b * v2;
-    let u2 = (u2 - u1 * u1.dot(&u2)).normalize();
-    let v2 = (v2 - v1 * v1.dot(&v2)).normalize();
-    Some(u1 * v1.transpose() + u2 * v2.transpose() + u1.cross(&u2) * v1.cross(&v2).transpose())
+    let svd = nalgebra::SVD::try_new(*b, true, true, f64::EPSILON, 1000)?;
+    let s = svd.singular_values;
+    let mut sorted = [s[0], s[1], s[2]];
+    sorted.sort_by(|x, y| y.total_cmp(x));
+    if sorted[0].is_nan() || sorted[0] <= 0.0 || sorted[1] < 1e-7 * sorted[0] {
+        return None;
+    }
+    let (u, v_t) = (svd.u?, svd.v_t?);
+    let mut d = Vector3::repeat(1.0);
+    d[s.imin()] = (u.determinant() * v_t.determinant()).signum();
+    Some(u * Matrix3::from_diagonal(&d) * v_t)
 }
 
 fn parameters_of(q: &Matrix3<f64>) -> Option<Coefficients> {
@@ -275,19 +277,11 @@ mod tests {
         }
     }
 
-    /// The SVD solution against nalgebra's SVD (`U·diag(1, 1, d)·Vᵀ`, `d = det U·det V`):
-    /// near-rotations, reflections (det B < 0, where the polar factor is refused), B of
-    /// rank 2 (two poses), and B of rank 1, which has no solution.
+    /// The SVD solution is the rotation maximising tr(QᵀB), checked against every small
+    /// turn of it about each axis: near-rotations, reflections (det B < 0, where the
+    /// polar factor is refused), B of rank 2 (two poses); B of rank 1 has no solution.
     #[test]
-    fn svd_solution_matches_nalgebra() {
-        let reference = |b: &Matrix3<f64>| {
-            let svd = b.svd(true, true);
-            let (u, v_t) = (svd.u.unwrap(), svd.v_t.unwrap());
-            let imin = svd.singular_values.imin();
-            let mut d = Vector3::new(1.0, 1.0, 1.0);
-            d[imin] = (u.determinant() * v_t.determinant()).signum();
-            u * Matrix3::from_diagonal(&d) * v_t
-        };
+    fn svd_solution_is_the_best_rotation() {
         let mut rng = crate::synth::Rng::new(9);
         for case in 0..400 {
             let q = rot_y(rng.normal() * 0.05) * rot_x(rng.normal() * 0.05) * rot_z(rng.normal());
@@ -302,15 +296,23 @@ mod tests {
                 b *= Matrix3::from_diagonal(&Vector3::new(1.0, 1.0, -1.0));
             }
             let ours = wahba_svd(&b).unwrap();
-            assert!(
-                (ours - reference(&b)).norm() < 1e-9,
-                "case {case}: {}",
-                (ours - reference(&b)).norm()
-            );
             assert!((ours.determinant() - 1.0).abs() < 1e-12);
+            assert!((ours.transpose() * ours - Matrix3::identity()).norm() < 1e-12);
+            let score = |r: &Matrix3<f64>| (r.transpose() * b).trace();
+            for turn in [
+                rot_x(1e-4),
+                rot_y(1e-4),
+                rot_z(1e-4),
+                rot_x(-1e-4),
+                rot_y(-1e-4),
+                rot_z(-1e-4),
+            ] {
+                assert!(score(&ours) >= score(&(ours * turn)) - 1e-12, "case {case}");
+            }
         }
         let u = Vector3::new(0.1, -0.2, 1.0);
         assert!(wahba_svd(&(u * u.transpose())).is_none());
         assert!(wahba_svd(&Matrix3::zeros()).is_none());
+        assert!(wahba_svd(&Matrix3::from_element(f64::NAN)).is_none());
     }
 }
