@@ -25,7 +25,7 @@
 //! assert!(problems.is_empty());
 //! let report = calibrate(&dataset);
 //! let m0 = &report.models[0];
-//! assert_eq!(m0.id, "M0");
+//! assert_eq!(m0.id.as_str(), "M0");
 //! // Mean offsets: roll −0.1°, pitch −(0.2 + 0.2 + 0.2)/3 = −0.2°.
 //! let max = m0.max_abs_deg.unwrap();
 //! assert!(max.roll < 1e-12 && max.pitch < 1e-12);

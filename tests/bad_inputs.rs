@@ -325,7 +325,11 @@ fn every_bad_input_gets_a_clear_located_message_and_the_rest_computes() {
             }
         }
         if c.rest_computes {
-            let m2 = report.models.iter().find(|m| m.id == "M2").unwrap();
+            let m2 = report
+                .models
+                .iter()
+                .find(|m| m.id.as_str() == "M2")
+                .unwrap();
             assert!(
                 m2.ok,
                 "{}: the good poses should still fit ({:?})",
@@ -338,7 +342,13 @@ fn every_bad_input_gets_a_clear_located_message_and_the_rest_computes() {
             references: GOOD_REFS.into(),
             ..TextInput::default()
         });
-        assert!(p.is_empty() && calibrate(&ds).models.iter().all(|m| m.ok || m.id == "M3"));
+        assert!(
+            p.is_empty()
+                && calibrate(&ds)
+                    .models
+                    .iter()
+                    .all(|m| m.ok || m.id.as_str() == "M3")
+        );
     }
 }
 

@@ -50,7 +50,7 @@ fn calibrate_poses(poses: Vec<PoseInput>) -> Report {
 }
 
 fn model<'a>(r: &'a Report, id: &str) -> &'a ModelReport {
-    r.models.iter().find(|m| m.id == id).unwrap()
+    r.models.iter().find(|m| m.id.as_str() == id).unwrap()
 }
 
 fn worst(m: &ModelReport) -> f64 {
@@ -85,7 +85,7 @@ fn heading_error_defeats_eq13_but_not_m3_or_m4() {
         panic!()
     };
     assert!((p3.psi_deg - 2.0).abs() < 0.05, "psi {}", p3.psi_deg);
-    assert_eq!(r.recommended, Some("M4"));
+    assert_eq!(r.recommended.map(|m| m.as_str()), Some("M4"));
 }
 
 #[test]

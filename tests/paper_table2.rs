@@ -24,7 +24,7 @@ fn table2_report() -> Report {
 fn eq13_fit_matches_independent_least_squares() {
     // Values from an independent numpy least-squares fit of the table (issue 2).
     let r = table2_report();
-    let m2 = r.models.iter().find(|m| m.id == "M2").unwrap();
+    let m2 = r.models.iter().find(|m| m.id.as_str() == "M2").unwrap();
     let Some(Parameters::M2(p)) = &m2.parameters else {
         panic!("M2 parameters")
     };
@@ -62,14 +62,15 @@ fn table_difference_column_is_reference_minus_corrected() {
 #[test]
 fn pitch_pose_one_is_flagged_by_eq13() {
     let r = table2_report();
-    let m2 = r.models.iter().find(|m| m.id == "M2").unwrap();
-    let flagged: Vec<(&str, &str)> = m2
+    let m2 = r.models.iter().find(|m| m.id.as_str() == "M2").unwrap();
+    use inclinocal::report::Angle;
+    let flagged: Vec<(&str, Angle)> = m2
         .flags
         .iter()
         .map(|f| (f.pose.as_str(), f.angle))
         .collect();
-    assert!(flagged.contains(&("1", "pitch")), "{flagged:?}");
-    assert!(!flagged.iter().any(|(_, a)| *a == "roll"));
+    assert!(flagged.contains(&("1", Angle::Pitch)), "{flagged:?}");
+    assert!(!flagged.iter().any(|(_, a)| *a == Angle::Roll));
 }
 
 #[test]
@@ -84,7 +85,7 @@ fn excluding_pitch_pose_one_changes_k2() {
     let r = calibrate(&ds);
     assert_eq!(r.used_count, 9);
     assert!(!r.poses[0].used && r.poses[0].excluded);
-    let m2 = r.models.iter().find(|m| m.id == "M2").unwrap();
+    let m2 = r.models.iter().find(|m| m.id.as_str() == "M2").unwrap();
     let Some(Parameters::M2(p)) = &m2.parameters else {
         panic!()
     };

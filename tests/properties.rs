@@ -288,7 +288,7 @@ proptest! {
     #[test]
     fn exact_data_gives_zero_residual_for_the_true_model(seed in 0u64..1000, psi in -3.0..3.0f64) {
         let r = calibrate(&synth_dataset(seed, psi, false));
-        let m4 = r.models.iter().find(|m| m.id == "M4").unwrap();
+        let m4 = r.models.iter().find(|m| m.id.as_str() == "M4").unwrap();
         let x = m4.max_abs_deg.unwrap();
         prop_assert!(x.roll < 1e-9 && x.pitch < 1e-9);
     }

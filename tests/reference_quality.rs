@@ -205,7 +205,7 @@ fn known_noise(p: &SynthParams) -> Settings {
 }
 
 fn model<'a>(r: &'a Report, id: &str) -> &'a inclinocal::report::ModelReport {
-    r.models.iter().find(|m| m.id == id).unwrap()
+    r.models.iter().find(|m| m.id.as_str() == id).unwrap()
 }
 
 #[test]

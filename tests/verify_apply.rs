@@ -69,7 +69,7 @@ fn verify_m2_reproduces_hand_computed_residuals() {
     let r = verify(&ds, &s);
     assert_eq!(r.models.len(), 1);
     let m = &r.models[0];
-    assert_eq!(m.id, "M2");
+    assert_eq!(m.id.as_str(), "M2");
     for (i, p) in poses().iter().enumerate() {
         let Reading::Angles {
             roll_deg,
@@ -239,7 +239,11 @@ fn goodness_of_fit_counts_fitted_parameters_and_none_for_a_given_set() {
     for m in &fitted.models {
         expect(&fitted, m, m.parameter_count as f64);
     }
-    let m4 = fitted.models.iter().find(|m| m.id == "M4").unwrap();
+    let m4 = fitted
+        .models
+        .iter()
+        .find(|m| m.id.as_str() == "M4")
+        .unwrap();
     assert_eq!(m4.parameter_count, 3);
     let given = verify(&ds, m4.coefficient_set.as_ref().unwrap());
     assert_eq!(given.models[0].parameter_count, 0);

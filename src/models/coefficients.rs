@@ -6,7 +6,8 @@ use crate::geometry::{roll_pitch_from_up, rot_x, rot_y, rot_z, up_from_roll_pitc
 use nalgebra::{Matrix2, Matrix3, Vector2};
 
 /// Model identifiers, in the order the report lists them.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+/// In JSON `"M0"` … `"M4"`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, serde::Serialize)]
 pub enum ModelId {
     /// Mean offset, the paper's "existing method".
     M0,
@@ -67,6 +68,12 @@ impl ModelId {
             ModelId::M3 => "Coupled affine K·[α′, β′] + b",
             ModelId::M4 => "Mounting rotation Q (Wahba, exact)",
         }
+    }
+}
+
+impl std::fmt::Display for ModelId {
+    fn fmt(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+        f.write_str(self.as_str())
     }
 }
 

@@ -155,10 +155,7 @@ pub fn calibrate(dataset: &Dataset) -> Report {
             .filter_map(|(o, u)| if *u { *o } else { None })
             .collect();
         for m in models.iter_mut().filter(|m| m.ok) {
-            let Some(id) = ModelId::parse(m.id) else {
-                continue;
-            };
-            if let Ok(fit) = crate::models::fit_model(id, &all) {
+            if let Ok(fit) = crate::models::fit_model(m.id, &all) {
                 m.notes.push(format!(
                     "excluding pose(s) {} changes the parameters; with all poses: {}",
                     excluded.join(", "),

@@ -2,7 +2,7 @@
 //! each model, filled in one pass over the poses for all the models.
 
 use super::accuracy::ChiSquared;
-use super::types::{AnglePair, Flag, ModelReport, PerAngle, PoseReport};
+use super::types::{Angle, AnglePair, Flag, ModelReport, OutlierTest, PerAngle, PoseReport};
 use crate::coefficient_set::{CoefficientSet, FitSummary};
 use crate::models::{fit_model, parameters_of, Coefficients, Corrector, ModelFit, ModelId, Obs};
 
@@ -63,7 +63,7 @@ fn flags(
     poses: &[PoseReport],
 ) -> Vec<Flag> {
     let mut out = Vec::new();
-    let mut push = |k: usize, angle: &'static str, stat: Option<f64>, test: &'static str| {
+    let mut push = |k: usize, angle: Angle, stat: Option<f64>, test: OutlierTest| {
         if let Some(s) = stat.filter(|s| s.abs() > FLAG_THRESHOLD) {
             let index = used_idx[k];
             out.push(Flag {
@@ -80,8 +80,8 @@ fn flags(
     };
     if let Some(t) = &fit.studentized {
         for (k, [tr, tp]) in t.iter().enumerate() {
-            push(k, "roll", *tr, "studentized");
-            push(k, "pitch", *tp, "studentized");
+            push(k, Angle::Roll, *tr, OutlierTest::Studentized);
+            push(k, Angle::Pitch, *tp, OutlierTest::Studentized);
         }
         return out;
     }
@@ -97,8 +97,18 @@ fn flags(
     };
     for (k, &i) in used_idx.iter().enumerate() {
         if let Some(p) = &loo[i] {
-            push(k, "roll", ratio(p.roll_deg, ss_r), "loo_ratio");
-            push(k, "pitch", ratio(p.pitch_deg, ss_p), "loo_ratio");
+            push(
+                k,
+                Angle::Roll,
+                ratio(p.roll_deg, ss_r),
+                OutlierTest::LooRatio,
+            );
+            push(
+                k,
+                Angle::Pitch,
+                ratio(p.pitch_deg, ss_p),
+                OutlierTest::LooRatio,
+            );
         }
     }
     out
@@ -169,7 +179,7 @@ pub fn given_report(c: &Coefficients, poses: &PoseColumns) -> ModelReport {
 #[inline(never)]
 fn empty(id: ModelId, n: usize) -> ModelReport {
     ModelReport {
-        id: id.as_str(),
+        id,
         name: id.name(),
         ok: false,
         parameters: None,

@@ -1,7 +1,7 @@
 //! Turning each input pose into a reference attitude and a reading, with its problems.
 
 use super::settings::Resolved;
-use super::types::{AnglePair, PoseReport, ReferenceOut, SigmaOut, TiltsOut};
+use super::types::{AnglePair, AttitudeDeg, PoseReport, TiltsOut};
 use crate::dataset::{FrameKind, PoseInput, Reading};
 use crate::geometry::{
     attitude_from_matrix, four_point_frame_from, rotation_angle_between, three_point_frame,
@@ -180,7 +180,7 @@ pub fn evaluate_pose(pose: &PoseInput, cfg: &Resolved) -> (PoseReport, Option<Ob
     };
     let report = PoseReport {
         id: pose.id.clone(),
-        reference: reference.map(|r| ReferenceOut {
+        reference: reference.map(|r| AttitudeDeg {
             roll_deg: r.roll.to_degrees(),
             pitch_deg: r.pitch.to_degrees(),
             azimuth_deg: r.azimuth.map(f64::to_degrees),
@@ -193,7 +193,7 @@ pub fn evaluate_pose(pose: &PoseInput, cfg: &Resolved) -> (PoseReport, Option<Ob
         used: obs.is_some() && !pose.excluded,
         excluded: pose.excluded,
         four_vs_three_deg: reference.and_then(|r| r.four_vs_three.map(f64::to_degrees)),
-        reference_sigma_deg: reference.and_then(|r| r.sigma).map(|s| SigmaOut {
+        reference_sigma_deg: reference.and_then(|r| r.sigma).map(|s| AttitudeDeg {
             roll_deg: s[0].to_degrees(),
             pitch_deg: s[1].to_degrees(),
             azimuth_deg: s[2].is_finite().then(|| s[2].to_degrees()),

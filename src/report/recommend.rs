@@ -1,6 +1,7 @@
 //! Picking a model by honest (leave-one-out) accuracy.
 
 use super::types::ModelReport;
+use crate::models::ModelId;
 use crate::text::fixed;
 
 /// Relative margin within which a simpler model is preferred.
@@ -16,8 +17,9 @@ fn score(m: &ModelReport) -> Option<f64> {
 /// models within 5 % of the best, the first (simplest) in the list M0, M1, M4, M2, M3
 /// (ordered by number of parameters).
 #[inline(never)]
-pub fn recommend(models: &[ModelReport]) -> Option<(&'static str, String)> {
-    let order = ["M0", "M1", "M4", "M2", "M3"];
+pub fn recommend(models: &[ModelReport]) -> Option<(ModelId, String)> {
+    use ModelId::*;
+    let order = [M0, M1, M4, M2, M3];
     let scored: Vec<(&ModelReport, f64)> = order
         .iter()
         .filter_map(|id| models.iter().find(|m| m.id == *id))
@@ -34,14 +36,14 @@ pub fn recommend(models: &[ModelReport]) -> Option<(&'static str, String)> {
     let why = if Some(pick.id) == best_model {
         format!(
             "{} predicts left-out poses best: leave-one-out RMS {}° (roll and pitch combined)",
-            pick.id,
+            pick.id.as_str(),
             fixed(*s, 4)
         )
     } else {
         format!(
             "{} has fewer parameters and predicts left-out poses within 5 % of the best ({}): leave-one-out RMS {}° vs {}°",
-            pick.id,
-            best_model.unwrap_or("?"),
+            pick.id.as_str(),
+            best_model.map_or("?", ModelId::as_str),
             fixed(*s, 4),
             fixed(best, 4)
         )

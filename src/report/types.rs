@@ -20,9 +20,9 @@ pub struct PerAngle {
     pub pitch: f64,
 }
 
-/// Reference attitude of one pose, degrees.
+/// An attitude (or its 1σ), degrees: a pose's reference angles and their uncertainty.
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
-pub struct ReferenceOut {
+pub struct AttitudeDeg {
     /// α, roll about the target X axis.
     pub roll_deg: f64,
     /// β, pitch about the target Y axis.
@@ -31,12 +31,30 @@ pub struct ReferenceOut {
     pub azimuth_deg: Option<f64>,
 }
 
+/// One of the two angles a model corrects; in JSON `"roll"` or `"pitch"`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Angle {
+    Roll,
+    Pitch,
+}
+
+/// An outlier test; in JSON `"studentized"` or `"loo_ratio"`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum OutlierTest {
+    /// The externally studentized residual (models fitted per angle).
+    Studentized,
+    /// The leave-one-out residual over the RMS of the others' (M1, M4).
+    LooRatio,
+}
+
 /// One pose in the report.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct PoseReport {
     pub id: crate::dataset::PoseId,
     /// `null` when the reflectors or reference angles are unusable.
-    pub reference: Option<ReferenceOut>,
+    pub reference: Option<AttitudeDeg>,
     /// Inclinometer angles α′, β′ (after conversion from raw tilts); `null` when unusable.
     pub reading: Option<AnglePair>,
     /// The raw tilts θx, θy when the reading was given as tilts.
@@ -49,21 +67,13 @@ pub struct PoseReport {
     pub four_vs_three_deg: Option<f64>,
     /// First-order 1σ of the reference angles, degrees (from the survey accuracy, or
     /// `reference_sigma_deg` for angle references).
-    pub reference_sigma_deg: Option<SigmaOut>,
+    pub reference_sigma_deg: Option<AttitudeDeg>,
     /// Rigid-target check of the reflector distances.
     pub rigid: Option<RigidCheck>,
     /// Spread of the repeated readings averaged into this pose's reading.
     pub reading_stats: Option<ReadingStats>,
     /// Problems of this pose, for a person to read.
     pub problems: Vec<String>,
-}
-
-/// 1σ of the reference angles, degrees.
-#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
-pub struct SigmaOut {
-    pub roll_deg: f64,
-    pub pitch_deg: f64,
-    pub azimuth_deg: Option<f64>,
 }
 
 /// Raw axis tilts, degrees.
@@ -79,19 +89,16 @@ pub struct Flag {
     /// Index into `report.poses`.
     pub index: usize,
     pub pose: String,
-    /// `"roll"` or `"pitch"`.
-    pub angle: &'static str,
+    pub angle: Angle,
     /// The test statistic.
     pub statistic: f64,
-    /// Which test: `"studentized"` (externally studentized residual) or `"loo_ratio"`.
-    pub test: &'static str,
+    pub test: OutlierTest,
 }
 
 /// One compensation model in the report.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct ModelReport {
-    /// `"M0"` … `"M4"`.
-    pub id: &'static str,
+    pub id: crate::models::ModelId,
     pub name: &'static str,
     /// False when the model could not be fitted (see `notes`); its numbers are then null.
     pub ok: bool,
@@ -144,7 +151,7 @@ pub struct Report {
     /// |statistic| above which a pose is flagged.
     pub flag_threshold: f64,
     /// Model with the best leave-one-out accuracy (see `recommendation`).
-    pub recommended: Option<&'static str>,
+    pub recommended: Option<crate::models::ModelId>,
     pub recommendation: Option<String>,
     /// Whether the reference is good enough to judge the tolerance.
     pub accuracy: Accuracy,
