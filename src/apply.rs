@@ -27,7 +27,7 @@ pub struct CorrectedOut {
     pub reading: Option<[f64; 2]>,
     pub roll_deg: Option<f64>,
     pub pitch_deg: Option<f64>,
-    pub problem: Option<String>,
+    pub problem: Option<crate::message::Message>,
 }
 
 /// Everything `correct` returns.
@@ -47,14 +47,17 @@ fn one(c: &crate::models::Coefficients, r: &ReadingIn) -> CorrectedOut {
             if roll_deg.is_finite() && pitch_deg.is_finite() && roll_deg.abs() < 90.0 {
                 Ok((roll_deg.to_radians(), pitch_deg.to_radians()))
             } else {
-                Err("reading must be finite with |roll| < 90°".to_string())
+                Err(crate::message!(
+                    "apply_reading_range",
+                    "reading must be finite with |roll| < 90°"
+                ))
             }
         }
         Reading::Tilts {
             tilt_x_deg,
             tilt_y_deg,
         } => angles_from_tilts(tilt_x_deg.to_radians(), tilt_y_deg.to_radians())
-            .map_err(|e| e.to_string()),
+            .map_err(|e| e.message()),
     };
     let mut out = CorrectedOut {
         id: r.id.clone(),
@@ -71,7 +74,12 @@ fn one(c: &crate::models::Coefficients, r: &ReadingIn) -> CorrectedOut {
                     out.roll_deg = Some(x.to_degrees());
                     out.pitch_deg = Some(y.to_degrees());
                 }
-                None => out.problem = Some("the correction is not defined for this reading".into()),
+                None => {
+                    out.problem = Some(crate::message!(
+                        "apply_undefined",
+                        "the correction is not defined for this reading"
+                    ))
+                }
             }
         }
         Err(m) => out.problem = Some(m),

@@ -2,6 +2,8 @@
 //! exported from a fit and loaded by verify and apply. Documented in the README.
 
 use crate::input::units::AngleUnit;
+use crate::message;
+use crate::message::Message;
 use crate::models::{psi_from_k, Coefficients, ModelId};
 use crate::text::fixed;
 use nalgebra::{Matrix2, Vector2};
@@ -84,35 +86,55 @@ pub struct CoefficientSet {
     pub instruments: Instruments,
 }
 
-fn need(v: Option<f64>, name: &str) -> Result<f64, String> {
+fn need(v: Option<f64>, name: &str) -> Result<f64, Message> {
     match v {
         Some(x) if x.is_finite() => Ok(x),
-        Some(_) => Err(format!("parameter {name} is not a finite number")),
-        None => Err(format!("parameter {name} is missing")),
+        Some(_) => Err(message!(
+            "parameter_not_finite",
+            "parameter {name} is not a finite number",
+            name
+        )),
+        None => Err(missing(name)),
     }
+}
+
+fn missing(name: &str) -> Message {
+    message!("parameter_missing", "parameter {name} is missing", name)
 }
 
 impl CoefficientSet {
     /// The coefficients in radians; `Err` names what is wrong.
-    pub fn coefficients(&self) -> Result<Coefficients, String> {
+    pub fn coefficients(&self) -> Result<Coefficients, Message> {
         if self.format != FORMAT {
-            return Err(format!(
-                "not a coefficient set: format must be \"{FORMAT}\""
+            return Err(message!(
+                "set_format",
+                "not a coefficient set: format must be \"{format}\"",
+                format = FORMAT
             ));
         }
         if self.version != VERSION {
-            return Err(format!(
-                "coefficient-set version {} is not supported (this tool reads version {VERSION})",
-                self.version
+            return Err(message!(
+                "set_version",
+                "coefficient-set version {version} is not supported (this tool reads version {supported})",
+                version = self.version,
+                supported = VERSION
             ));
         }
         if matches!(self.angle_unit, AngleUnit::Dms | AngleUnit::DddMmss) {
-            return Err("angle_unit of a coefficient set must be deg, gon, mrad or arcsec".into());
+            return Err(message!(
+                "set_angle_unit",
+                "angle_unit of a coefficient set must be deg, gon, mrad or arcsec"
+            ));
         }
         let p = &self.parameters;
         let rad = |v: f64| self.angle_unit.to_deg(v).to_radians();
-        let model = ModelId::parse(&self.model)
-            .ok_or_else(|| format!("unknown model '{}': expected M0 … M4", self.model))?;
+        let model = ModelId::parse(&self.model).ok_or_else(|| {
+            message!(
+                "set_model_unknown",
+                "unknown model '{model}': expected M0 … M4",
+                model = &self.model
+            )
+        })?;
         Ok(match model {
             ModelId::M0 => Coefficients::M0 {
                 b1_rad: rad(need(p.b1, "b1")?),
@@ -129,10 +151,13 @@ impl CoefficientSet {
                 b2_rad: rad(need(p.b2, "b2")?),
             },
             ModelId::M3 => {
-                let k = p.K.ok_or("parameter K is missing")?;
-                let b = p.b.ok_or("parameter b is missing")?;
+                let k = p.K.ok_or_else(|| missing("K"))?;
+                let b = p.b.ok_or_else(|| missing("b"))?;
                 if k.iter().flatten().chain(b.iter()).any(|v| !v.is_finite()) {
-                    return Err("parameters K and b must be finite numbers".into());
+                    return Err(message!(
+                        "set_k_b_not_finite",
+                        "parameters K and b must be finite numbers"
+                    ));
                 }
                 Coefficients::M3 {
                     k: Matrix2::new(k[0][0], k[0][1], k[1][0], k[1][1]),

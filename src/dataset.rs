@@ -87,7 +87,7 @@ impl Default for SurveyAccuracy {
 
 impl SurveyAccuracy {
     /// `Err` names the first setting out of range.
-    pub fn validate(&self) -> Result<(), &'static str> {
+    pub fn validate(&self) -> Result<(), crate::message::Message> {
         let non_neg = [
             self.angle_sigma_arcsec,
             self.distance_sigma_mm,
@@ -95,16 +95,25 @@ impl SurveyAccuracy {
             self.point_sigma_mm.unwrap_or(0.0),
         ];
         if non_neg.iter().any(|v| !v.is_finite() || *v < 0.0) {
-            return Err("survey accuracy values must be finite and not negative");
+            return Err(crate::message!(
+                "survey_values",
+                "survey accuracy values must be finite and not negative"
+            ));
         }
         if !self.distance_m.is_finite() || self.distance_m <= 0.0 {
-            return Err("survey distance must be a positive number of metres");
+            return Err(crate::message!(
+                "survey_distance",
+                "survey distance must be a positive number of metres"
+            ));
         }
         if self
             .station_enh
             .is_some_and(|s| s.iter().any(|v| !v.is_finite()))
         {
-            return Err("station coordinates must be finite numbers");
+            return Err(crate::message!(
+                "survey_station",
+                "station coordinates must be finite numbers"
+            ));
         }
         Ok(())
     }

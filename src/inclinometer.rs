@@ -21,16 +21,28 @@ pub enum TiltError {
     Inconsistent,
 }
 
-impl std::fmt::Display for TiltError {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+impl TiltError {
+    /// What is wrong, for a person.
+    pub fn message(&self) -> crate::message::Message {
         match self {
-            TiltError::NotFinite => write!(f, "tilt is not a finite number"),
-            TiltError::OutOfRange => write!(f, "tilt must lie strictly between −90° and 90°"),
-            TiltError::Inconsistent => write!(
-                f,
+            TiltError::NotFinite => {
+                crate::message!("tilt_not_finite", "tilt is not a finite number")
+            }
+            TiltError::OutOfRange => crate::message!(
+                "tilt_out_of_range",
+                "tilt must lie strictly between −90° and 90°"
+            ),
+            TiltError::Inconsistent => crate::message!(
+                "tilts_inconsistent",
                 "sin²θx + sin²θy exceeds 1: no attitude gives these two tilts"
             ),
         }
+    }
+}
+
+impl std::fmt::Display for TiltError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&self.message().message)
     }
 }
 

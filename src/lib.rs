@@ -38,6 +38,7 @@ pub mod examples;
 pub mod geometry;
 pub mod inclinometer;
 pub mod input;
+pub mod message;
 pub mod models;
 pub mod problem;
 pub mod quality;

@@ -1,5 +1,7 @@
 //! Problems found in the input, returned as data (never as a panic or an exception).
 
+use crate::message::Message;
+
 /// One problem, naming where it was found as precisely as possible.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct Problem {
@@ -15,24 +17,36 @@ pub struct Problem {
     /// Field or column.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub field: Option<String>,
-    /// What is wrong, for a person to read.
+    /// Stable identifier of the message (see [`Message`]).
+    pub code: &'static str,
+    /// The values the message names (a JSON object).
+    #[serde(serialize_with = "crate::message::params_as_object")]
+    pub params: Vec<(&'static str, String)>,
+    /// What is wrong, for a person to read (English).
     pub message: String,
 }
 
 impl Problem {
     /// A problem with a message only.
-    pub fn new(message: impl Into<String>) -> Self {
+    pub fn new(message: Message) -> Self {
         Problem {
             input: None,
             line: None,
             pose: None,
             field: None,
-            message: message.into(),
+            code: message.code,
+            params: message.params,
+            message: message.message,
         }
     }
 
+    /// The message of this problem.
+    pub fn text(&self) -> Message {
+        Message::new(self.code, self.params.clone(), self.message.clone())
+    }
+
     /// A problem at a line of an input.
-    pub fn at_line(input: &str, line: usize, message: impl Into<String>) -> Self {
+    pub fn at_line(input: &str, line: usize, message: Message) -> Self {
         Problem {
             input: Some(input.to_string()),
             line: Some(line),
@@ -41,7 +55,7 @@ impl Problem {
     }
 
     /// A problem about a pose.
-    pub fn at_pose(pose: &str, message: impl Into<String>) -> Self {
+    pub fn at_pose(pose: &str, message: Message) -> Self {
         Problem {
             pose: Some(pose.to_string()),
             ..Problem::new(message)

@@ -6,6 +6,8 @@
 
 use crate::coefficient_set::CoefficientSet;
 use crate::input::TextOptions;
+use crate::message;
+use crate::message::Message;
 
 /// Current state version.
 pub const STATE_VERSION: u32 = 1;
@@ -45,24 +47,27 @@ pub struct ShareState {
 }
 
 /// Checks a decoded state; `Err` says why it is refused.
-pub fn validate_state(s: &ShareState) -> Result<(), String> {
+pub fn validate_state(s: &ShareState) -> Result<(), Message> {
     if s.v != STATE_VERSION {
-        return Err(format!(
-            "link version {} is not supported (this page reads version {STATE_VERSION})",
-            s.v
+        return Err(message!(
+            "state_version",
+            "link version {version} is not supported (this page reads version {supported})",
+            version = s.v,
+            supported = STATE_VERSION
         ));
     }
     if !matches!(s.mode.as_str(), "" | "fit" | "verify" | "apply") {
-        return Err(format!(
-            "unknown mode '{}'",
-            s.mode.chars().take(20).collect::<String>()
+        return Err(message!(
+            "state_mode",
+            "unknown mode '{mode}'",
+            mode = s.mode.chars().take(20).collect::<String>()
         ));
     }
     if !matches!(s.lang.as_str(), "" | "en" | "zh-CN") {
-        return Err("unknown language".into());
+        return Err(message!("state_language", "unknown language"));
     }
     if !s.model.is_empty() && crate::models::ModelId::parse(&s.model).is_none() {
-        return Err("unknown model".into());
+        return Err(message!("state_model", "unknown model"));
     }
     for (name, t) in [
         ("points", &s.points),
@@ -71,7 +76,11 @@ pub fn validate_state(s: &ShareState) -> Result<(), String> {
         ("apply_text", &s.apply_text),
     ] {
         if t.chars().count() > MAX_TEXT_CHARS {
-            return Err(format!("{name} is too long for a link"));
+            return Err(message!(
+                "state_text_too_long",
+                "{name} is too long for a link",
+                name
+            ));
         }
     }
     let i = &s.instruments;
@@ -85,13 +94,19 @@ pub fn validate_state(s: &ShareState) -> Result<(), String> {
     .iter()
     .any(|t| t.chars().count() > 1000)
     {
-        return Err("an instrument identifier is too long".into());
+        return Err(message!(
+            "state_instrument_too_long",
+            "an instrument identifier is too long"
+        ));
     }
     if s.options.excluded.len() > MAX_EXCLUDED {
-        return Err("too many excluded poses".into());
+        return Err(message!(
+            "state_too_many_excluded",
+            "too many excluded poses"
+        ));
     }
     if let Some(c) = &s.coefficients {
-        c.coefficients().map_err(|e| format!("coefficients: {e}"))?;
+        c.coefficients().map_err(|e| e.within("coefficients"))?;
     }
     Ok(())
 }

@@ -13,6 +13,8 @@
 
 use crate::geometry::{matrix_from_attitude, rot_x, rot_y, rot_z, up_from_roll_pitch, Attitude};
 use crate::inclinometer::angles_from_tilts;
+use crate::message;
+use crate::message::Message;
 use crate::text::fixed;
 use nalgebra::Vector3;
 
@@ -127,15 +129,21 @@ impl Rng {
 }
 
 /// Generates a data set; `Err` names a setting out of range.
-pub fn generate(p: &SynthParams) -> Result<SynthData, String> {
+pub fn generate(p: &SynthParams) -> Result<SynthData, Message> {
     if p.poses == 0 || p.poses > 200_000 {
-        return Err("poses must be between 1 and 200000".into());
+        return Err(message!(
+            "synth_poses",
+            "poses must be between 1 and 200000"
+        ));
     }
     if !(0.0..=60.0).contains(&p.tilt_range_deg) {
-        return Err("tilt range must be between 0° and 60°".into());
+        return Err(message!(
+            "synth_tilt_range",
+            "tilt range must be between 0° and 60°"
+        ));
     }
     if p.reflectors != 3 && p.reflectors != 4 {
-        return Err("reflectors must be 3 or 4".into());
+        return Err(message!("synth_reflectors", "reflectors must be 3 or 4"));
     }
     let all = [
         p.delta_alpha_deg,
@@ -152,13 +160,19 @@ pub fn generate(p: &SynthParams) -> Result<SynthData, String> {
         p.centre_m[2],
     ];
     if all.iter().any(|v| !v.is_finite()) {
-        return Err("every setting must be a finite number".into());
+        return Err(message!(
+            "synth_not_finite",
+            "every setting must be a finite number"
+        ));
     }
     if p.half_width_m <= 0.0 || p.half_height_m <= 0.0 {
-        return Err("reflector half-width and half-height must be positive".into());
+        return Err(message!(
+            "synth_size",
+            "reflector half-width and half-height must be positive"
+        ));
     }
     if p.point_sigma_mm < 0.0 || p.reading_sigma_deg < 0.0 {
-        return Err("noise must not be negative".into());
+        return Err(message!("synth_noise", "noise must not be negative"));
     }
     let mut rng = Rng::new(p.seed);
     let q = rot_y(p.delta_beta_deg.to_radians())
@@ -219,7 +233,7 @@ pub fn generate(p: &SynthParams) -> Result<SynthData, String> {
         let reading = if p.raw_tilts {
             [tilts[0].to_degrees(), tilts[1].to_degrees()]
         } else {
-            let (a, b) = angles_from_tilts(tilts[0], tilts[1]).map_err(|e| e.to_string())?;
+            let (a, b) = angles_from_tilts(tilts[0], tilts[1]).map_err(|e| e.message())?;
             [a.to_degrees(), b.to_degrees()]
         };
         out.readings_text.push_str(&format!(

@@ -306,7 +306,7 @@ fn every_bad_input_gets_a_clear_located_message_and_the_rest_computes() {
         let note_hit = report
             .models
             .iter()
-            .any(|m| m.notes.iter().any(|n| n.contains(c.message)));
+            .any(|m| m.notes.iter().any(|n| n.message.contains(c.message)));
         assert!(
             hit.is_some() || note_hit,
             "{}: no message containing {:?} in {problems:#?}",

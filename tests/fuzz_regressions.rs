@@ -49,7 +49,7 @@ fn fuzz_regression_overflowing_reflector_coordinates() {
         r.poses[0]
             .problems
             .iter()
-            .any(|p| p.contains("too large to compute with")),
+            .any(|p| p.message.contains("too large to compute with")),
         "{:?}",
         r.poses[0].problems
     );

@@ -55,6 +55,17 @@ fn compare(path: &str, want: &Value, got: &Value, d: &mut Diff) {
                 }
             }
         }
+        // Messages became `{ code, params, message }` on purpose (the golden files hold
+        // the English text alone): the text must be the same, and a code must be there.
+        (Value::String(a), Value::Object(b)) if b.contains_key("code") => {
+            if b.get("message") != Some(&Value::String(a.clone())) {
+                d.errors
+                    .push(format!("{path}: {a:?} → {:?}", b.get("message")));
+            }
+            if b["code"].as_str().is_none_or(|c| c.is_empty()) {
+                d.errors.push(format!("{path}: no code"));
+            }
+        }
         (Value::Object(a), Value::Object(b)) => {
             for (k, va) in a {
                 match b.get(k) {
@@ -62,7 +73,9 @@ fn compare(path: &str, want: &Value, got: &Value, d: &mut Diff) {
                     None => d.errors.push(format!("{path}.{k}: missing")),
                 }
             }
-            for k in b.keys().filter(|k| !a.contains_key(*k)) {
+            // A problem's code and parameters are new beside its message.
+            let added = |k: &str| a.contains_key("message") && (k == "code" || k == "params");
+            for k in b.keys().filter(|k| !a.contains_key(*k) && !added(k)) {
                 d.errors.push(format!("{path}.{k}: not in the golden file"));
             }
         }

@@ -38,15 +38,19 @@ fn numbers_with_decimal_comma_and_bad_numbers() {
     assert_eq!(parse_number("-0,25", Separator::Tab), Ok(-0.25));
     assert!(parse_number("1.234,5", Separator::Tab)
         .unwrap_err()
+        .message
         .contains("mixes"));
     assert!(parse_number("NaN", Separator::Tab)
         .unwrap_err()
+        .message
         .contains("not a finite"));
     assert!(parse_number("inf", Separator::Tab)
         .unwrap_err()
+        .message
         .contains("not a finite"));
     assert!(parse_number("12a", Separator::Tab)
         .unwrap_err()
+        .message
         .contains("not a number"));
     assert_eq!(parse_number("1e-3", Separator::Tab), Ok(0.001));
 }
@@ -199,6 +203,7 @@ fn angle_units_are_converted_to_degrees() {
     assert_eq!(parse_angle("3600", AngleUnit::Arcsec, t), Ok(1.0));
     assert!(parse_angle("1.75", AngleUnit::DddMmss, t)
         .unwrap_err()
+        .message
         .contains("below 60"));
     assert!(parse_angle("1°75′", AngleUnit::Dms, t).is_err());
     let (ds, problems) = dataset_from_text(&TextInput {

@@ -152,7 +152,7 @@ fn constant_readings_make_linear_fits_fail_gracefully() {
     );
     let m2 = model(&r, "M2");
     assert!(!m2.ok);
-    assert!(m2.notes[0].contains("singular"), "{:?}", m2.notes);
+    assert!(m2.notes[0].message.contains("singular"), "{:?}", m2.notes);
     // M0 still fits.
     assert!(model(&r, "M0").ok);
 }
@@ -192,7 +192,7 @@ fn poses_all_at_one_attitude_cannot_determine_the_rotation() {
     );
     let m4 = model(&r, "M4");
     assert!(!m4.ok, "{:?}", m4.parameters);
-    assert!(m4.notes[0].contains("cannot determine"));
+    assert!(m4.notes[0].message.contains("cannot determine"));
     assert!(model(&r, "M0").ok);
 }
 

@@ -100,10 +100,10 @@ fn excluding_pitch_pose_one_changes_k2() {
     };
     assert!((all.k2 - 0.820130).abs() < 1e-6);
     assert!(
-        m2.notes
-            .iter()
-            .any(|n| n.contains("excluding pose(s) 1 changes the parameters")
-                && n.contains("k2 0.820130")),
+        m2.notes.iter().any(|n| n
+            .message
+            .contains("excluding pose(s) 1 changes the parameters")
+            && n.message.contains("k2 0.820130")),
         "{:?}",
         m2.notes
     );

@@ -150,13 +150,22 @@ fn apply_m4_matches_the_exact_rotation_and_units_convert() {
 #[test]
 fn malformed_sets_are_refused_with_a_reason() {
     let mut s = set("M2", Default::default());
-    assert!(s.coefficients().unwrap_err().contains("k1 is missing"));
+    assert!(s
+        .coefficients()
+        .unwrap_err()
+        .message
+        .contains("k1 is missing"));
     s.model = "M9".into();
-    assert!(s.coefficients().unwrap_err().contains("unknown model"));
+    assert!(s
+        .coefficients()
+        .unwrap_err()
+        .message
+        .contains("unknown model"));
     s.format = "something".into();
     assert!(s
         .coefficients()
         .unwrap_err()
+        .message
         .contains("not a coefficient set"));
     let mut s = set(
         "M0",
@@ -166,9 +175,9 @@ fn malformed_sets_are_refused_with_a_reason() {
             ..Default::default()
         },
     );
-    assert!(s.coefficients().unwrap_err().contains("finite"));
+    assert!(s.coefficients().unwrap_err().message.contains("finite"));
     s.version = 7;
-    assert!(s.coefficients().unwrap_err().contains("version 7"));
+    assert!(s.coefficients().unwrap_err().message.contains("version 7"));
     let ds = Dataset {
         poses: poses(),
         ..Dataset::default()

@@ -122,7 +122,7 @@ export function renderReport(app, report) {
   const withRefl = poseColumns(report).reference_azimuth_deg.reduce((c, v) => c + (Number.isNaN(v) ? 0 : 1), 0);
   $('print-summary').textContent = `${report.poses.length} poses (${report.used_count} used; ${withRefl} from reflectors, ${report.poses.length - withRefl} from angles), `
     + `frame ${report.frame}, tolerance ${report.tolerance_deg}°, units: readings ${app.preview?.reading_unit ?? '–'} (${app.preview?.reading_columns?.join(', ') ?? ''}), references ${app.preview?.reference_unit ?? '–'}; `
-    + `recommended ${report.recommended ?? '–'}: ${report.recommendation ?? ''}`;
+    + `recommended ${report.recommended ?? '–'}: ${report.recommendation?.message ?? ''}`;
   const verdict = $('verify-verdict');
   const m = report.models[0];
   verdict.textContent = m ? `${t(m.pass ? 'verify_pass' : 'verify_fail')} (${report.tolerance_deg}°)` : '';

@@ -1,6 +1,6 @@
 // English and Chinese (zh-CN). Static labels carry data-i18n keys (English is read from
 // the page itself); dynamic texts use t(); messages from the core are translated by
-// pattern (messages.zh.js), falling back to English for anything not listed. The
+// code (messages.zh.js), falling back to English for anything not listed. The
 // Chinese texts (zh.js) are loaded when first needed: `useLang`.
 
 /** zh.js once loaded: `{ ZH, translateMessage }`. */
@@ -44,9 +44,11 @@ export function t(key) {
   return (lang === 'zh-CN' ? zh?.ZH[key] : undefined) ?? EN_DYNAMIC[key] ?? EN_STATIC[key] ?? key;
 }
 
-/** A message from the core, in the current language. */
-export function msg(text) {
-  return lang === 'zh-CN' && zh ? zh.translateMessage(text) : text;
+/** A message (`{ code, params, message }`, from the core or the page) in the current
+ * language; a plain string as it is. */
+export function msg(m) {
+  if (m === null || typeof m !== 'object') return String(m ?? '');
+  return lang === 'zh-CN' && zh ? zh.translateMessage(m) : String(m.message ?? '');
 }
 
 /**

@@ -149,7 +149,7 @@ async function copyLink() {
     status(`${copied ? t('link_copied') : url.slice(0, 60) + '…'} (${url.length} ${t('link_chars')})`);
     $('link-status').dataset.length = String(url.length);
   } catch (e) {
-    status(`${t('link_failed')}: ${e.message}`, false);
+    status(`${t('link_failed')}: ${e.problem ? msg(e.problem) : e.message}`, false);
   }
 }
 
@@ -165,10 +165,10 @@ async function openLink(fragment) {
     // link; fetched here for a link pasted into an open page).
     api = await loadWhole();
     const checked = api.checkState(obj);
-    if (!checked.ok) throw new Error(checked.problems.map((p) => p.message).join('; '));
+    if (!checked.ok) throw Object.assign(new Error(checked.problems.map((p) => p.message).join('; ')), { problem: checked.problems[0] });
     state = checked.state;
   } catch (e) {
-    status(`${t('link_refused')}: ${msg(e.message)}`, false);
+    status(`${t('link_refused')}: ${e.problem ? msg(e.problem) : e.message}`, false);
     return false;
   }
   const local = saved();
@@ -277,7 +277,7 @@ async function runSimulation() {
     return;
   }
   if (!out.data) {
-    $('sim-status').textContent = out.problems.map((p) => msg(p.message)).join('; ');
+    $('sim-status').textContent = out.problems.map((p) => msg(p)).join('; ');
     $('sim-status').className = 'note fail';
     return;
   }

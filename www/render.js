@@ -11,7 +11,7 @@ export function describeProblem(p) {
   if (p.line) where.push(`${t('where_line')} ${p.line}`);
   if (p.pose) where.push(`${t('where_pose')} ${p.pose}`);
   if (p.field) where.push(`${t('where_field')} ${p.field}`);
-  return (where.length ? where.join(', ') + ': ' : '') + msg(p.message);
+  return (where.length ? where.join(', ') + ': ' : '') + msg(p);
 }
 
 export function renderProblems(ul, problems) {

@@ -7,6 +7,12 @@ export const MAX_LINK_CHARS = 1_500_000;
 /** Largest decompressed state, bytes. */
 export const MAX_STATE_BYTES = 8_000_000;
 
+/** An Error whose `problem` is a message the page translates by its code (see
+ * messages.zh.js), as the core's are. */
+function linkError(code, message, params = {}) {
+  return Object.assign(new Error(message), { problem: { code, params, message } });
+}
+
 function toBase64Url(bytes) {
   let bin = '';
   for (let i = 0; i < bytes.length; i += 0x8000) bin += String.fromCharCode(...bytes.subarray(i, i + 0x8000));
@@ -14,10 +20,10 @@ function toBase64Url(bytes) {
 }
 
 function fromBase64Url(text) {
-  if (!/^[A-Za-z0-9_-]*$/.test(text)) throw new Error('the link is damaged (not base64url)');
+  if (!/^[A-Za-z0-9_-]*$/.test(text)) throw linkError('link_damaged', 'the link is damaged (not base64url)');
   const b64 = text.replace(/-/g, '+').replace(/_/g, '/') + '==='.slice((text.length + 3) % 4);
   let bin;
-  try { bin = atob(b64); } catch { throw new Error('the link is damaged (bad base64)'); }
+  try { bin = atob(b64); } catch { throw linkError('link_damaged', 'the link is damaged (bad base64)'); }
   const out = new Uint8Array(bin.length);
   for (let i = 0; i < bin.length; i += 1) out[i] = bin.charCodeAt(i);
   return out;
@@ -33,7 +39,7 @@ async function pipe(bytes, stream, cap) {
     total += value.length;
     if (total > cap) {
       await reader.cancel();
-      throw new Error('the link holds more data than this page accepts');
+      throw linkError('link_too_much_data', 'the link holds more data than this page accepts');
     }
     chunks.push(value);
   }
@@ -49,27 +55,27 @@ export async function encodeState(state) {
   const packed = await pipe(json, new CompressionStream('deflate-raw'), Infinity);
   const fragment = LINK_PREFIX + toBase64Url(packed);
   // What decodeState would refuse is not made.
-  if (fragment.length > MAX_LINK_CHARS) throw new Error(`the data is too large for a link (${fragment.length} characters; at most ${MAX_LINK_CHARS})`);
+  if (fragment.length > MAX_LINK_CHARS) throw linkError('link_too_large', `the data is too large for a link (${fragment.length} characters; at most ${MAX_LINK_CHARS})`, { count: String(fragment.length), max: String(MAX_LINK_CHARS) });
   return fragment;
 }
 
 /** Fragment text (without '#') → plain object; throws an Error with a user message. */
 export async function decodeState(fragment) {
-  if (fragment.length > MAX_LINK_CHARS) throw new Error('the link is too long');
+  if (fragment.length > MAX_LINK_CHARS) throw linkError('link_too_long', 'the link is too long');
   const dot = fragment.indexOf('.');
-  if (dot < 0 || !/^v\d+$/.test(fragment.slice(0, dot))) throw new Error('this is not a calibration link');
-  if (fragment.slice(0, dot + 1) !== LINK_PREFIX) throw new Error(`link version ${fragment.slice(1, dot)} is not supported by this page`);
+  if (dot < 0 || !/^v\d+$/.test(fragment.slice(0, dot))) throw linkError('link_not_calibration', 'this is not a calibration link');
+  if (fragment.slice(0, dot + 1) !== LINK_PREFIX) throw linkError('link_version', `link version ${fragment.slice(1, dot)} is not supported by this page`, { version: fragment.slice(1, dot) });
   const bytes = fromBase64Url(fragment.slice(dot + 1));
   let raw;
   try {
     raw = await pipe(bytes, new DecompressionStream('deflate-raw'), MAX_STATE_BYTES);
   } catch (e) {
-    if (String(e.message).includes('more data')) throw e;
-    throw new Error('the link is damaged (cannot be decompressed)');
+    if (e.problem?.code === 'link_too_much_data') throw e;
+    throw linkError('link_damaged', 'the link is damaged (cannot be decompressed)');
   }
   try {
     return JSON.parse(new TextDecoder('utf-8', { fatal: true }).decode(raw));
   } catch {
-    throw new Error('the link is damaged (not a valid state)');
+    throw linkError('link_damaged', 'the link is damaged (not a valid state)');
   }
 }

@@ -17,20 +17,31 @@ pub enum FrameError {
     Collinear,
 }
 
-impl std::fmt::Display for FrameError {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        match self {
-            FrameError::NotFinite => write!(
-                f,
+impl FrameError {
+    /// What is wrong, for a person.
+    pub fn message(&self) -> crate::message::Message {
+        match *self {
+            FrameError::NotFinite => crate::message!(
+                "frame_not_finite",
                 "a reflector coordinate is not a finite number (or too large to compute with)"
             ),
-            FrameError::Coincident(p, q) => {
-                write!(f, "reflectors {p} and {q} coincide: no frame can be built")
-            }
-            FrameError::Collinear => {
-                write!(f, "reflectors a, b, c are collinear: no frame can be built")
-            }
+            FrameError::Coincident(first, second) => crate::message!(
+                "frame_coincident",
+                "reflectors {first} and {second} coincide: no frame can be built",
+                first,
+                second
+            ),
+            FrameError::Collinear => crate::message!(
+                "frame_collinear",
+                "reflectors a, b, c are collinear: no frame can be built"
+            ),
         }
+    }
+}
+
+impl std::fmt::Display for FrameError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&self.message().message)
     }
 }
 

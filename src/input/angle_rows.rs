@@ -3,6 +3,7 @@
 
 use super::table::{parse_number, split_text, Row, Separator};
 use super::units::{parse_angle, AngleUnit};
+use crate::message;
 use crate::problem::Problem;
 use std::collections::HashMap;
 
@@ -45,11 +46,12 @@ pub fn parse_angle_rows(
             problems.push(Problem::at_line(
                 input,
                 row.line,
-                format!(
-                    "expected 'pose-id {} {}', found {} field(s)",
-                    names[0],
-                    names[1],
-                    row.fields.len()
+                message!(
+                    "row_too_few_fields",
+                    "expected 'pose-id {first} {second}', found {count} field(s)",
+                    first = names[0],
+                    second = names[1],
+                    count = row.fields.len()
                 ),
             ));
             continue;
@@ -95,9 +97,11 @@ pub fn first_per_pose(
                 Problem::at_line(
                     input,
                     row.line,
-                    format!(
-                        "pose {} given twice (first on line {first}); this line ignored",
-                        row.pose
+                    message!(
+                        "pose_repeated",
+                        "pose {pose} given twice (first on line {first}); this line ignored",
+                        pose = &row.pose,
+                        first
                     ),
                 )
                 .pose(row.pose.clone()),

@@ -5,6 +5,7 @@ use super::points::{parse_points, Grouping};
 use super::table::Separator;
 use super::{ReadingKind, TextInput, INPUT_READINGS, INPUT_REFERENCES};
 use crate::dataset::{Dataset, PoseInput, Reading, ReadingStats, ReferenceAngles, Reflectors};
+use crate::message;
 use crate::problem::Problem;
 use std::collections::HashMap;
 
@@ -113,8 +114,10 @@ pub fn dataset_and_preview(input: &TextInput) -> (Dataset, Vec<Problem>, Preview
         3 | 4 => opts.reflectors as usize,
         other => {
             problems.push(
-                Problem::new(format!(
-                    "reflectors per pose must be 3 or 4, not {other}; using 4"
+                Problem::new(message!(
+                    "reflector_count_invalid",
+                    "reflectors per pose must be 3 or 4, not {count}; using 4",
+                    count = other
                 ))
                 .input("options")
                 .field("reflectors"),
@@ -167,9 +170,10 @@ pub fn dataset_and_preview(input: &TextInput) -> (Dataset, Vec<Problem>, Preview
             problems.push(
                 Problem::at_pose(
                     &pp.pose,
-                    format!(
-                        "reflector(s) {} missing: no reference for this pose",
-                        missing.join(", ")
+                    message!(
+                        "reflectors_missing",
+                        "reflector(s) {missing} missing: no reference for this pose",
+                        missing = missing.join(", ")
                     ),
                 )
                 .input("points"),
@@ -178,7 +182,10 @@ pub fn dataset_and_preview(input: &TextInput) -> (Dataset, Vec<Problem>, Preview
             problems.push(
                 Problem::at_pose(
                     &pp.pose,
-                    "reflector d missing (4 reflectors per pose chosen); a, b, c used",
+                    message!(
+                        "reflector_d_missing",
+                        "reflector d missing (4 reflectors per pose chosen); a, b, c used"
+                    ),
                 )
                 .input("points"),
             );
@@ -191,7 +198,10 @@ pub fn dataset_and_preview(input: &TextInput) -> (Dataset, Vec<Problem>, Preview
                 Problem::at_line(
                     INPUT_REFERENCES,
                     *line,
-                    "pose has reflectors too: the reflector frame is used, this reference is ignored",
+                    message!(
+                        "reference_and_reflectors",
+                        "pose has reflectors too: the reflector frame is used, this reference is ignored"
+                    ),
                 )
                 .pose(pose.clone()),
             );
@@ -230,13 +240,19 @@ pub fn dataset_and_preview(input: &TextInput) -> (Dataset, Vec<Problem>, Preview
                 reading_stats: g.stats,
             }),
             (None, true) => problems.push(
-                Problem::at_pose(&g.id, "no inclinometer reading for this pose")
+                Problem::at_pose(
+                    &g.id,
+                    message!("reading_missing", "no inclinometer reading for this pose"),
+                )
                     .input(INPUT_READINGS),
             ),
             (Some(_), false) if !g.has_points => problems.push(
                 Problem::at_pose(
                     &g.id,
-                    "reading has no reference: no reflectors and no reference angles for this pose",
+                    message!(
+                        "reference_missing",
+                        "reading has no reference: no reflectors and no reference angles for this pose"
+                    ),
                 )
                 .input(INPUT_READINGS),
             ),

@@ -10,6 +10,8 @@
 //! (they are cut by the instrument): use GSI-16 for grid coordinates.
 
 use super::INPUT_POINTS;
+use crate::message;
+use crate::message::Message;
 use crate::problem::Problem;
 
 const FOOT_M: f64 = 0.3048;
@@ -44,24 +46,40 @@ struct Word<'a> {
     data: &'a str,
 }
 
-fn split_word(word: &str) -> Result<Word<'_>, String> {
+fn split_word(word: &str) -> Result<Word<'_>, Message> {
     let b = word.as_bytes();
     if b.len() < 7 || !word.is_ascii() {
-        return Err(format!("'{word}' is too short or not ASCII"));
+        return Err(message!(
+            "gsi_word_short",
+            "'{word}' is too short or not ASCII",
+            word
+        ));
     }
     if !b[0].is_ascii_digit() || !b[1].is_ascii_digit() {
-        return Err(format!("'{word}' does not start with a 2-digit word index"));
+        return Err(message!(
+            "gsi_word_index",
+            "'{word}' does not start with a 2-digit word index",
+            word
+        ));
     }
     let negative = match b[6] {
         b'+' => false,
         b'-' => true,
-        _ => return Err(format!("'{word}' has no sign at position 7")),
+        _ => {
+            return Err(message!(
+                "gsi_word_sign",
+                "'{word}' has no sign at position 7",
+                word
+            ))
+        }
     };
     let data = &word[7..];
     if data.len() != 8 && data.len() != 16 {
-        return Err(format!(
-            "'{word}' has {} data characters (8 or 16 expected): truncated?",
-            data.len()
+        return Err(message!(
+            "gsi_word_length",
+            "'{word}' has {count} data characters (8 or 16 expected): truncated?",
+            word,
+            count = data.len()
         ));
     }
     Ok(Word {
@@ -72,14 +90,21 @@ fn split_word(word: &str) -> Result<Word<'_>, String> {
     })
 }
 
-fn length_m(w: &Word) -> Result<f64, String> {
+fn length_m(w: &Word) -> Result<f64, Message> {
     if !w.data.bytes().all(|c| c.is_ascii_digit()) {
-        return Err(format!("data '{}' is not a number", w.data));
+        return Err(message!(
+            "gsi_data_unreadable",
+            "data '{data}' is not a number",
+            data = w.data
+        ));
     }
-    let raw: f64 = w
-        .data
-        .parse::<u64>()
-        .map_err(|_| format!("data '{}' is not a number", w.data))? as f64;
+    let raw: f64 = w.data.parse::<u64>().map_err(|_| {
+        message!(
+            "gsi_data_unreadable",
+            "data '{data}' is not a number",
+            data = w.data
+        )
+    })? as f64;
     let m = match w.units {
         b'0' => raw / 1e3,
         b'1' => raw / 1e3 * FOOT_M,
@@ -87,9 +112,10 @@ fn length_m(w: &Word) -> Result<f64, String> {
         b'7' => raw / 1e4 * FOOT_M,
         b'8' => raw / 1e5,
         other => {
-            return Err(format!(
-                "units code '{}' is not a length unit (0, 1, 6, 7 or 8)",
-                other as char
+            return Err(message!(
+                "gsi_units_code",
+                "units code '{code}' is not a length unit (0, 1, 6, 7 or 8)",
+                code = other as char
             ))
         }
     };
@@ -133,7 +159,10 @@ pub fn parse_gsi(text: &str, problems: &mut Vec<Problem>) -> Vec<GsiPoint> {
                             Problem::at_line(
                                 INPUT_POINTS,
                                 line,
-                                "coordinate before any point id (word 11)",
+                                message!(
+                                    "gsi_coordinate_before_id",
+                                    "coordinate before any point id (word 11)"
+                                ),
                             )
                             .field(field),
                         ),

@@ -9,6 +9,7 @@ use super::gsi::{looks_like_gsi, parse_gsi};
 use super::table::{parse_number, split_text, Row, Separator};
 use super::{ColumnOrder, PointsFormat, INPUT_POINTS};
 use crate::dataset::Reflectors;
+use crate::message;
 use crate::problem::Problem;
 use std::borrow::Cow;
 use std::collections::HashMap;
@@ -87,15 +88,23 @@ struct Point<'a> {
     enh: [f64; 3],
 }
 
-fn parse_row<'a>(row: &Row<'a>, sep: Separator, order: ColumnOrder) -> Result<Point<'a>, Problem> {
+fn parse_row<'a>(
+    row: &Row<'a>,
+    sep: Separator,
+    order: ColumnOrder,
+) -> Result<Point<'a>, Box<Problem>> {
     let f = &row.fields;
     let (id, coords) = match f.len() {
         0..=2 => {
-            return Err(Problem::at_line(
+            return Err(Box::new(Problem::at_line(
                 INPUT_POINTS,
                 row.line,
-                format!("expected 'id E N H', found {} field(s)", f.len()),
-            ))
+                message!(
+                    "point_row_too_few_fields",
+                    "expected 'id E N H', found {count} field(s)",
+                    count = f.len()
+                ),
+            )))
         }
         3 => (None, &f[0..3]),
         _ => (Some(f[0]), &f[1..4]),
@@ -105,10 +114,10 @@ fn parse_row<'a>(row: &Row<'a>, sep: Separator, order: ColumnOrder) -> Result<Po
     for (k, field) in coords.iter().enumerate() {
         v[k] = parse_number(field, sep).map_err(|m| {
             let p = Problem::at_line(INPUT_POINTS, row.line, m).field(names[k]);
-            match id {
+            Box::new(match id {
                 Some(i) => p.pose(split_pose_letter(i).map_or(i, |(pose, _)| pose).to_string()),
                 None => p,
-            }
+            })
         })?;
     }
     Ok(Point {
@@ -164,9 +173,10 @@ pub fn parse_points(
                         Problem::at_line(
                             INPUT_POINTS,
                             p.line,
-                            format!(
-                                "point {} lacks easting, northing or height (words 81, 82, 83)",
-                                p.id
+                            message!(
+                                "gsi_point_incomplete",
+                                "point {point} lacks easting, northing or height (words 81, 82, 83)",
+                                point = &p.id
                             ),
                         )
                         .field("81/82/83"),
@@ -207,9 +217,10 @@ pub fn parse_points(
 fn no_points(text: &str, problems: &mut Vec<Problem>) -> PointsParse {
     if !text.trim().is_empty() {
         problems.push(
-            Problem::new(
-                "reflector points are read by the whole module (this one reads angle tables only); the points are ignored",
-            )
+            Problem::new(message!(
+                "points_need_whole_module",
+                "reflector points are read by the whole module (this one reads angle tables only); the points are ignored"
+            ))
             .input(INPUT_POINTS),
         );
     }
@@ -242,7 +253,7 @@ fn parse_table<'a>(
         .filter_map(|r| match parse_row(r, table.separator, order) {
             Ok(p) => Some(p),
             Err(e) => {
-                problems.push(e);
+                problems.push(*e);
                 None
             }
         })
@@ -259,7 +270,10 @@ fn group_by_id(points: &[Point], problems: &mut Vec<Problem>) -> Vec<PosePoints>
                 Problem::at_line(
                     INPUT_POINTS,
                     p.line,
-                    "point id has no reflector letter a–d while the others do; line ignored",
+                    message!(
+                        "point_letter_missing",
+                        "point id has no reflector letter a–d while the others do; line ignored"
+                    ),
                 )
                 .field("id"),
             );
@@ -286,9 +300,12 @@ fn group_by_id(points: &[Point], problems: &mut Vec<Problem>) -> Vec<PosePoints>
                 Problem::at_line(
                     INPUT_POINTS,
                     p.line,
-                    format!(
-                        "reflector {} of pose {pose} given twice (first on line {first}); this line ignored",
-                        ['a', 'b', 'c', 'd'][slot]
+                    message!(
+                        "reflector_repeated",
+                        "reflector {reflector} of pose {pose} given twice (first on line {first}); this line ignored",
+                        reflector = ['a', 'b', 'c', 'd'][slot],
+                        pose,
+                        first = *first
                     ),
                 )
                 .pose(pose.to_string()),
@@ -315,9 +332,11 @@ fn group_by_order(
                     Problem::at_line(
                         INPUT_POINTS,
                         p.line,
-                        format!(
-                            "{} point(s) left over after groups of {per_pose}: ids carry no reflector letter, so points are grouped by order",
-                            chunk.len()
+                        message!(
+                            "points_left_over",
+                            "{count} point(s) left over after groups of {per_pose}: ids carry no reflector letter, so points are grouped by order",
+                            count = chunk.len(),
+                            per_pose
                         ),
                     )
                     .pose(pose.clone()),

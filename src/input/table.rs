@@ -6,6 +6,8 @@
 //! runs of blanks. Lines that are empty or start with `#` or `//` are skipped. When the
 //! separator is not a comma, a decimal comma (`12,345`) is read as a decimal point.
 
+use crate::message;
+use crate::message::Message;
 /// How fields are separated.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Separator {
@@ -169,10 +171,10 @@ pub fn split_text(text: &str) -> Table<'_> {
 
 /// Parses one numeric field. With a non-comma separator a single decimal comma is
 /// accepted. NaN and infinities are refused.
-pub fn parse_number(field: &str, sep: Separator) -> Result<f64, String> {
+pub fn parse_number(field: &str, sep: Separator) -> Result<f64, Message> {
     let f = field.trim();
     if f.is_empty() {
-        return Err("empty field".into());
+        return Err(message!("field_empty", "empty field"));
     }
     // One pass over the bytes: only digits, signs, points and exponents make a number
     // (std's parser would also take "inf" and "NaN"); note any comma.
@@ -188,10 +190,18 @@ pub fn parse_number(field: &str, sep: Separator) -> Result<f64, String> {
     let normalised;
     let s = if sep != Separator::Comma && commas > 0 {
         if f.contains('.') {
-            return Err(format!("'{f}' mixes decimal point and decimal comma"));
+            return Err(message!(
+                "number_mixed_decimal_marks",
+                "'{value}' mixes decimal point and decimal comma",
+                value = f
+            ));
         }
         if commas > 1 {
-            return Err(format!("'{f}' is not a number"));
+            return Err(message!(
+                "number_unreadable",
+                "'{value}' is not a number",
+                value = f
+            ));
         }
         normalised = f.replace(',', ".");
         normalised.as_str()
@@ -201,8 +211,16 @@ pub fn parse_number(field: &str, sep: Separator) -> Result<f64, String> {
     };
     match s.parse::<f64>().ok() {
         Some(v) if numeric && v.is_finite() => Ok(v),
-        Some(_) => Err(format!("'{f}' is not a finite number")),
-        None => Err(format!("'{f}' is not a number")),
+        Some(_) => Err(message!(
+            "number_not_finite",
+            "'{value}' is not a finite number",
+            value = f
+        )),
+        None => Err(message!(
+            "number_unreadable",
+            "'{value}' is not a number",
+            value = f
+        )),
     }
 }
 

@@ -11,6 +11,8 @@
 //! | `arcsec` | arc seconds | `-5158.4` |
 
 use super::table::{parse_number, Separator};
+use crate::message;
+use crate::message::Message;
 
 /// An angle unit.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
@@ -59,7 +61,7 @@ impl AngleUnit {
     }
 }
 
-fn dms_parts(field: &str) -> Result<f64, String> {
+fn dms_parts(field: &str) -> Result<f64, Message> {
     let f = field.trim();
     let (neg, body) = match f.strip_prefix('-').or_else(|| f.strip_prefix('−')) {
         Some(rest) => (true, rest),
@@ -68,19 +70,29 @@ fn dms_parts(field: &str) -> Result<f64, String> {
     let mut parts = [0.0f64; 3];
     let mut count = 0;
     let mut current = String::new();
-    let flush = |cur: &mut String, count: &mut usize, parts: &mut [f64; 3]| -> Result<(), String> {
-        if cur.is_empty() {
-            return Ok(());
-        }
-        if *count >= 3 {
-            return Err(format!("'{f}' has more than degrees, minutes and seconds"));
-        }
-        parts[*count] = parse_number(cur, Separator::Tab)
-            .map_err(|_| format!("'{f}' is not an angle in d°m′s″"))?;
-        *count += 1;
-        cur.clear();
-        Ok(())
-    };
+    let flush =
+        |cur: &mut String, count: &mut usize, parts: &mut [f64; 3]| -> Result<(), Message> {
+            if cur.is_empty() {
+                return Ok(());
+            }
+            if *count >= 3 {
+                return Err(message!(
+                    "dms_too_many_parts",
+                    "'{value}' has more than degrees, minutes and seconds",
+                    value = f
+                ));
+            }
+            parts[*count] = parse_number(cur, Separator::Tab).map_err(|_| {
+                message!(
+                    "dms_unreadable",
+                    "'{value}' is not an angle in d°m′s″",
+                    value = f
+                )
+            })?;
+            *count += 1;
+            cur.clear();
+            Ok(())
+        };
     for ch in body.chars() {
         match ch {
             '°' | '\'' | '′' | '"' | '″' | 'd' | 'm' | 's' | ' ' | ':' => {
@@ -91,18 +103,24 @@ fn dms_parts(field: &str) -> Result<f64, String> {
     }
     flush(&mut current, &mut count, &mut parts)?;
     if count == 0 {
-        return Err(format!("'{f}' is not an angle in d°m′s″"));
+        return Err(message!(
+            "dms_unreadable",
+            "'{value}' is not an angle in d°m′s″",
+            value = f
+        ));
     }
     if parts[1] < 0.0 || parts[1] >= 60.0 || parts[2] < 0.0 || parts[2] >= 60.0 || parts[0] < 0.0 {
-        return Err(format!(
-            "'{f}': minutes and seconds must lie in 0–60, the sign goes in front"
+        return Err(message!(
+            "dms_out_of_range",
+            "'{value}': minutes and seconds must lie in 0–60, the sign goes in front",
+            value = f
         ));
     }
     let deg = parts[0] + parts[1] / 60.0 + parts[2] / 3600.0;
     Ok(if neg { -deg } else { deg })
 }
 
-fn ddd_mmss(v: f64, field: &str) -> Result<f64, String> {
+fn ddd_mmss(v: f64, field: &str) -> Result<f64, Message> {
     let a = v.abs();
     let d = a.trunc();
     let rest = (a - d) * 100.0;
@@ -110,8 +128,10 @@ fn ddd_mmss(v: f64, field: &str) -> Result<f64, String> {
     let m = (rest + 1e-9).trunc();
     let s = (rest - m) * 100.0;
     if m >= 60.0 || s >= 60.0 + 1e-6 {
-        return Err(format!(
-            "'{field}' is not DDD.MMSS: minutes and seconds must be below 60"
+        return Err(message!(
+            "ddd_mmss_out_of_range",
+            "'{value}' is not DDD.MMSS: minutes and seconds must be below 60",
+            value = field
         ));
     }
     let deg = d + m / 60.0 + s.max(0.0) / 3600.0;
@@ -119,7 +139,7 @@ fn ddd_mmss(v: f64, field: &str) -> Result<f64, String> {
 }
 
 /// Parses one angle field in `unit` to degrees.
-pub fn parse_angle(field: &str, unit: AngleUnit, sep: Separator) -> Result<f64, String> {
+pub fn parse_angle(field: &str, unit: AngleUnit, sep: Separator) -> Result<f64, Message> {
     match unit {
         AngleUnit::Dms => {
             if let Ok(v) = parse_number(field, sep) {

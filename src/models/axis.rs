@@ -31,7 +31,7 @@ pub fn pair_fit<const P: usize>(
     obs: &[Obs],
     what: [&str; 2],
     row: impl Fn(&Obs) -> [(SVector<f64, P>, f64); 2],
-) -> Result<PairFit<P>, String> {
+) -> Result<PairFit<P>, crate::message::Message> {
     let rows = obs.len();
     if rows < P || rows == 0 {
         let e = FitError::TooFewPoses {

@@ -14,7 +14,7 @@ pub struct M0Params {
     pub se_b2_deg: Option<f64>,
 }
 
-pub(super) fn fit(obs: &[Obs]) -> Result<ModelFit, String> {
+pub(super) fn fit(obs: &[Obs]) -> Result<ModelFit, crate::message::Message> {
     let one = SVector::<f64, 1>::new(1.0);
     let fit = pair_fit(obs, ["M0 roll", "M0 pitch"], |o| {
         [

@@ -63,7 +63,7 @@ fn make(theta: &SVector<f64, 2>) -> Coefficients {
     }
 }
 
-pub(super) fn fit(obs: &[Obs]) -> Result<ModelFit, String> {
+pub(super) fn fit(obs: &[Obs]) -> Result<ModelFit, crate::message::Message> {
     if obs.is_empty() {
         let e = FitError::TooFewPoses { needed: 1, got: 0 };
         return Err(fit_error_message(e, "M1"));

@@ -20,7 +20,7 @@ pub struct M2Params {
     pub r2_pitch: Option<f64>,
 }
 
-pub(super) fn fit(obs: &[Obs]) -> Result<ModelFit, String> {
+pub(super) fn fit(obs: &[Obs]) -> Result<ModelFit, crate::message::Message> {
     let fit = pair_fit(obs, ["M2 roll", "M2 pitch"], |o| {
         [
             (

@@ -57,7 +57,7 @@ fn coefficients(r: &SVector<f64, 3>, p: &SVector<f64, 3>) -> Coefficients {
     }
 }
 
-pub(super) fn fit(obs: &[Obs]) -> Result<ModelFit, String> {
+pub(super) fn fit(obs: &[Obs]) -> Result<ModelFit, crate::message::Message> {
     let fit = pair_fit(obs, ["M3", "M3"], |o| {
         let x = design(o);
         [(x, o.reference_rad.0), (x, o.reference_rad.1)]
@@ -68,9 +68,10 @@ pub(super) fn fit(obs: &[Obs]) -> Result<ModelFit, String> {
     let se_k = [[roll.se(0), roll.se(1)], [pitch.se(0), pitch.se(1)]];
     let mut notes = Vec::new();
     if let Some(r) = reading_correlation(obs).filter(|r| r.abs() > COLLINEAR) {
-        notes.push(format!(
-            "M3: the readings α′ and β′ move together across the poses (correlation {}): K's columns cannot be told apart; tilt the frame about both axes independently",
-            crate::text::fixed(r, 3)
+        notes.push(crate::message!(
+            "m3_readings_correlated",
+            "M3: the readings α′ and β′ move together across the poses (correlation {correlation}): K's columns cannot be told apart; tilt the frame about both axes independently",
+            correlation = crate::text::fixed(r, 3)
         ));
     } else if se_k
         .iter()
@@ -78,10 +79,10 @@ pub(super) fn fit(obs: &[Obs]) -> Result<ModelFit, String> {
         .flatten()
         .any(|s| *s > POORLY_DETERMINED)
     {
-        notes.push(
+        notes.push(crate::message!(
+            "m3_k_poorly_determined",
             "M3: K is poorly determined by these poses (a standard error above 0.05): tilt the frame about both axes"
-                .to_string(),
-        );
+        ));
     }
     Ok(ModelFit {
         coefficients: coefficients(r, p),

@@ -175,21 +175,31 @@ fn normal_matrix(p: &[f64; 3], obs: &[Obs]) -> Matrix3<f64> {
     jtj
 }
 
-pub(super) fn fit(obs: &[Obs]) -> Result<ModelFit, String> {
-    const UNDETERMINED: &str = "M4: the poses cannot determine the mounting rotation (at least two poses with different attitudes are needed)";
+fn undetermined() -> crate::message::Message {
+    crate::message!(
+        "m4_undetermined",
+        "M4: the poses cannot determine the mounting rotation (at least two poses with different attitudes are needed)"
+    )
+}
+
+pub(super) fn fit(obs: &[Obs]) -> Result<ModelFit, crate::message::Message> {
     if obs.len() < 2 {
-        return Err(format!("{UNDETERMINED}; has {}", obs.len()));
+        return Err(crate::message!(
+            "m4_too_few_poses",
+            "M4: the poses cannot determine the mounting rotation (at least two poses with different attitudes are needed); has {count}",
+            count = obs.len()
+        ));
     }
     let b: Matrix3<f64> = obs.iter().map(|o| o.u_q * o.u_s.transpose()).sum();
-    let q = wahba(&b).ok_or(UNDETERMINED)?;
-    let coefficients = parameters_of(&q).ok_or(UNDETERMINED)?;
+    let q = wahba(&b).ok_or_else(undetermined)?;
+    let coefficients = parameters_of(&q).ok_or_else(undetermined)?;
     let Coefficients::M4 {
         delta_alpha_rad,
         delta_beta_rad,
         psi_rad,
     } = coefficients
     else {
-        return Err(UNDETERMINED.into());
+        return Err(undetermined());
     };
     // Each downdate's S = Qᵀ·(B − u_q·u_sᵀ)/‖B‖ = S₀ − (Qᵀu_q)·u_sᵀ/‖B‖, S₀ = QᵀB/‖B‖.
     let inv_scale = 1.0 / b.norm();
@@ -215,11 +225,10 @@ pub(super) fn fit(obs: &[Obs]) -> Result<ModelFit, String> {
         crate::geometry::symmetric_eigenvalues(&jtj).is_some_and(|[lo, _, hi]| lo > 1e-12 * hi)
     });
     if cov.is_none() {
-        notes.push(
-            "M4: the poses cannot separate δα, δβ and ψ (tilts span too little of both axes); \
-             the rotation found is one of many that fit equally well"
-                .to_string(),
-        );
+        notes.push(crate::message!(
+            "m4_not_separable",
+            "M4: the poses cannot separate δα, δβ and ψ (tilts span too little of both axes); the rotation found is one of many that fit equally well"
+        ));
     }
     let se = |j: usize| -> Option<f64> {
         let c = cov?;
@@ -229,9 +238,10 @@ pub(super) fn fit(obs: &[Obs]) -> Result<ModelFit, String> {
         .map(f64::to_degrees)
         .filter(|s| *s > POORLY_DETERMINED_DEG)
     {
-        notes.push(format!(
-            "M4: ψ is poorly determined by these poses (σ ≈ {}°): tilt the frame about both axes over a wider range",
-            crate::text::fixed(se_psi, 3)
+        notes.push(crate::message!(
+            "m4_psi_poorly_determined",
+            "M4: ψ is poorly determined by these poses (σ ≈ {sigma_deg}°): tilt the frame about both axes over a wider range",
+            sigma_deg = crate::text::fixed(se_psi, 3)
         ));
     }
     Ok(ModelFit {

@@ -59,11 +59,11 @@ pub struct ModelFit {
     /// Externally studentized residuals per pose (roll, pitch), where the model has them.
     pub studentized: Option<Vec<[Option<f64>; 2]>>,
     /// Remarks about the fit (e.g. a parameter the poses cannot determine).
-    pub notes: Vec<String>,
+    pub notes: Vec<crate::message::Message>,
 }
 
 /// Fits one model to the observations; `Err` carries a message for the user.
-pub fn fit_model(id: ModelId, obs: &[Obs]) -> Result<ModelFit, String> {
+pub fn fit_model(id: ModelId, obs: &[Obs]) -> Result<ModelFit, crate::message::Message> {
     match id {
         ModelId::M0 => m0::fit(obs),
         ModelId::M1 => m1::fit(obs),
@@ -75,13 +75,19 @@ pub fn fit_model(id: ModelId, obs: &[Obs]) -> Result<ModelFit, String> {
 
 /// Message for a failed linear fit.
 #[inline(never)]
-pub(crate) fn fit_error_message(e: linear::FitError, what: &str) -> String {
+pub(crate) fn fit_error_message(e: linear::FitError, what: &str) -> crate::message::Message {
     match e {
-        linear::FitError::TooFewPoses { needed, got } => {
-            format!("{what}: needs at least {needed} usable poses, has {got}")
-        }
-        linear::FitError::Singular => format!(
-            "{what}: the readings do not vary enough to determine the parameters (singular fit)"
+        linear::FitError::TooFewPoses { needed, got } => crate::message!(
+            "fit_too_few_poses",
+            "{what}: needs at least {needed} usable poses, has {got}",
+            what,
+            needed,
+            got
+        ),
+        linear::FitError::Singular => crate::message!(
+            "fit_singular",
+            "{what}: the readings do not vary enough to determine the parameters (singular fit)",
+            what
         ),
     }
 }

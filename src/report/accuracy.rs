@@ -97,23 +97,26 @@ pub fn accuracy(poses: &[PoseReport], incl_sigma_deg: f64, tolerance_deg: f64) -
     let worst = expected.roll.max(expected.pitch);
     let measurable = 3.0 * worst <= tolerance_deg;
     let message = match (reference, measurable) {
-        (None, _) => format!(
-            "Reference σ unknown (angles given directly); with the inclinometer σ of {}° alone, 3σ = {}° against the tolerance {}°.",
-            num(incl_sigma_deg),
-            fixed(3.0 * worst, 4),
-            num(tolerance_deg)
+        (None, _) => crate::message!(
+            "accuracy_reference_unknown",
+            "Reference σ unknown (angles given directly); with the inclinometer σ of {inclinometer_sigma_deg}° alone, 3σ = {three_sigma_deg}° against the tolerance {tolerance_deg}°.",
+            inclinometer_sigma_deg = num(incl_sigma_deg),
+            three_sigma_deg = fixed(3.0 * worst, 4),
+            tolerance_deg = num(tolerance_deg)
         ),
-        (Some(_), true) => format!(
-            "Measurable: the expected noise (reference and inclinometer) is σ ≈ {}° roll, {}° pitch; 3σ fits within the tolerance {}°.",
-            fixed(expected.roll, 4),
-            fixed(expected.pitch, 4),
-            num(tolerance_deg)
+        (Some(_), true) => crate::message!(
+            "accuracy_measurable",
+            "Measurable: the expected noise (reference and inclinometer) is σ ≈ {roll_deg}° roll, {pitch_deg}° pitch; 3σ fits within the tolerance {tolerance_deg}°.",
+            roll_deg = fixed(expected.roll, 4),
+            pitch_deg = fixed(expected.pitch, 4),
+            tolerance_deg = num(tolerance_deg)
         ),
-        (Some(_), false) => format!(
-            "Not measurable with this reference: the expected noise is σ ≈ {}° roll, {}° pitch, so 3σ exceeds the tolerance {}°. A pass or fail at this tolerance says little; measure more precisely, or relax the tolerance.",
-            fixed(expected.roll, 4),
-            fixed(expected.pitch, 4),
-            num(tolerance_deg)
+        (Some(_), false) => crate::message!(
+            "accuracy_not_measurable",
+            "Not measurable with this reference: the expected noise is σ ≈ {roll_deg}° roll, {pitch_deg}° pitch, so 3σ exceeds the tolerance {tolerance_deg}°. A pass or fail at this tolerance says little; measure more precisely, or relax the tolerance.",
+            roll_deg = fixed(expected.roll, 4),
+            pitch_deg = fixed(expected.pitch, 4),
+            tolerance_deg = num(tolerance_deg)
         ),
     };
     Accuracy {

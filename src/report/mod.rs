@@ -1,5 +1,6 @@
 //! Report assembly: `calibrate(dataset) → report`.
 
+use crate::message;
 mod accuracy;
 mod model_report;
 mod poses;
@@ -65,9 +66,10 @@ fn evaluate(dataset: &Dataset) -> Evaluated {
         let (mut report, o) = poses::evaluate_pose(pose, &cfg);
         usable.push(o.is_some() && first);
         if !first {
-            report
-                .problems
-                .push("duplicate pose id: this pose is left out".into());
+            report.problems.push(message!(
+                "pose_id_duplicate",
+                "duplicate pose id: this pose is left out"
+            ));
             report.used = false;
         }
         for msg in &report.problems {
@@ -134,8 +136,10 @@ pub fn calibrate(dataset: &Dataset) -> Report {
     let mut e = evaluate(dataset);
     let used_count = e.used.iter().filter(|u| **u).count();
     if used_count < 2 {
-        e.problems.push(Problem::new(format!(
-            "only {used_count} usable pose(s): at least 2 are needed to fit anything"
+        e.problems.push(Problem::new(message!(
+            "too_few_poses",
+            "only {count} usable pose(s): at least 2 are needed to fit anything",
+            count = used_count
         )));
     }
     let excluded: Vec<&str> = e
@@ -156,10 +160,11 @@ pub fn calibrate(dataset: &Dataset) -> Report {
             .collect();
         for m in models.iter_mut().filter(|m| m.ok) {
             if let Ok(fit) = crate::models::fit_model(m.id, &all) {
-                m.notes.push(format!(
-                    "excluding pose(s) {} changes the parameters; with all poses: {}",
-                    excluded.join(", "),
-                    crate::coefficient_set::describe(&fit.coefficients)
+                m.notes.push(message!(
+                    "exclusion_changes_parameters",
+                    "excluding pose(s) {poses} changes the parameters; with all poses: {parameters}",
+                    poses = excluded.join(", "),
+                    parameters = crate::coefficient_set::describe(&fit.coefficients)
                 ));
                 m.parameters_all_poses = Some(fit.parameters);
             }
@@ -201,12 +206,13 @@ fn rigid(dists: &[[f64; 6]], poses: &mut [PoseReport], tol_mm: f64, problems: &m
             if !c.ok {
                 problems.push(Problem::at_pose(
                     &report.id,
-                    format!(
-                        "rigid-target check: distance {} deviates {} mm from its median over all poses (tolerance {} mm); reflector {} is probably mis-sighted",
-                        c.worst_pair,
-                        crate::text::fixed(c.max_deviation_mm, 1),
-                        crate::text::num(tol_mm),
-                        c.suspect.unwrap_or('?')
+                    message!(
+                        "rigid_check_failed",
+                        "rigid-target check: distance {pair} deviates {deviation_mm} mm from its median over all poses (tolerance {tolerance_mm} mm); reflector {suspect} is probably mis-sighted",
+                        pair = c.worst_pair,
+                        deviation_mm = crate::text::fixed(c.max_deviation_mm, 1),
+                        tolerance_mm = crate::text::num(tol_mm),
+                        suspect = c.suspect.unwrap_or('?')
                     ),
                 ).field("reflectors"));
             }

@@ -131,7 +131,7 @@ pub struct PoseColumns<'a> {
 /// one pass over the poses (each pose's observation is read once for all the models).
 #[inline(never)]
 pub fn model_reports(ids: &[ModelId], poses: &PoseColumns) -> Vec<ModelReport> {
-    let fits: Vec<Result<ModelFit, String>> = ids
+    let fits: Vec<Result<ModelFit, crate::message::Message>> = ids
         .iter()
         .map(|&id| fit_model(id, poses.used_obs))
         .collect();

@@ -8,6 +8,8 @@ use crate::geometry::{
     up_from_roll_pitch,
 };
 use crate::inclinometer::reading_from_tilts;
+use crate::message;
+use crate::message::Message;
 use crate::models::Obs;
 use crate::quality::attitude_sigma_in_frame;
 use nalgebra::Vector3;
@@ -33,14 +35,14 @@ struct RefRad {
     up: Option<Vector3<f64>>,
 }
 
-fn reference_of(pose: &PoseInput, cfg: &Resolved, problems: &mut Vec<String>) -> Option<RefRad> {
+fn reference_of(pose: &PoseInput, cfg: &Resolved, problems: &mut Vec<Message>) -> Option<RefRad> {
     let frame = cfg.frame;
     if let Some(r) = pose.reflectors_in_use() {
         let (a, b, c) = (vec3(&r.a), vec3(&r.b), vec3(&r.c));
         let three = match three_point_frame(&a, &b, &c) {
             Ok(m) => m,
             Err(e) => {
-                problems.push(format!("reflectors: {e}"));
+                problems.push(e.message().within("reflectors"));
                 return None;
             }
         };
@@ -49,11 +51,14 @@ fn reference_of(pose: &PoseInput, cfg: &Resolved, problems: &mut Vec<String>) ->
         let chosen = match (frame, &four) {
             (FrameKind::FourPoint, Some(Ok(m))) => *m,
             (FrameKind::FourPoint, Some(Err(e))) => {
-                problems.push(format!("reflectors: {e}"));
+                problems.push(e.message().within("reflectors"));
                 return None;
             }
             (FrameKind::FourPoint, None) => {
-                problems.push("four-point frame chosen but reflector d is missing".into());
+                problems.push(message!(
+                    "four_point_without_d",
+                    "four-point frame chosen but reflector d is missing"
+                ));
                 return None;
             }
             (FrameKind::ThreePoint, _) => three,
@@ -66,17 +71,21 @@ fn reference_of(pose: &PoseInput, cfg: &Resolved, problems: &mut Vec<String>) ->
             let normal = Vector3::new(three[(1, 0)], three[(1, 1)], three[(1, 2)]);
             let off_mm = (vec3(&d) - a).dot(&normal).abs() * 1000.0;
             if off_mm > cfg.rigid_tolerance_mm {
-                problems.push(format!(
-                    "reflector d lies {} mm off the plane of a, b, c (tolerance {} mm): check the reflectors",
-                    crate::text::fixed(off_mm, 1),
-                    crate::text::num(cfg.rigid_tolerance_mm)
+                problems.push(message!(
+                    "reflector_d_off_plane",
+                    "reflector d lies {off_mm} mm off the plane of a, b, c (tolerance {tolerance_mm} mm): check the reflectors",
+                    off_mm = crate::text::fixed(off_mm, 1),
+                    tolerance_mm = crate::text::num(cfg.rigid_tolerance_mm)
                 ));
             }
         }
         let sigma = attitude_sigma_in_frame(&[a, b, c], &three, &cfg.survey)
             .map(|s| [s.roll_rad, s.pitch_rad, s.azimuth_rad]);
         let Some(att) = attitude_from_matrix(&chosen) else {
-            problems.push("reference roll α is ±90°: the screen is horizontal".into());
+            problems.push(message!(
+                "reference_horizontal",
+                "reference roll α is ±90°: the screen is horizontal"
+            ));
             return None;
         };
         return Some(RefRad {
@@ -90,21 +99,32 @@ fn reference_of(pose: &PoseInput, cfg: &Resolved, problems: &mut Vec<String>) ->
     }
     if pose.reflectors.is_some() {
         // Only without the `points` feature (see `reflectors_in_use`).
-        problems
-            .push("reflectors are not read by this build (without its `points` feature)".into());
+        problems.push(message!(
+            "reflectors_not_in_build",
+            "reflectors are not read by this build (without its `points` feature)"
+        ));
         return None;
     }
     let Some(r) = &pose.reference else {
-        problems.push("no reference: give reflectors or reference angles".into());
+        problems.push(message!(
+            "reference_none",
+            "no reference: give reflectors or reference angles"
+        ));
         return None;
     };
     if !r.roll_deg.is_finite() || !r.pitch_deg.is_finite() {
-        problems.push("reference angle is not a finite number".into());
+        problems.push(message!(
+            "reference_not_finite",
+            "reference angle is not a finite number"
+        ));
         return None;
     }
     let roll = r.roll_deg.to_radians();
     if roll.abs() >= HALF_PI {
-        problems.push("reference roll α must lie strictly between −90° and 90°".into());
+        problems.push(message!(
+            "reference_roll_range",
+            "reference roll α must lie strictly between −90° and 90°"
+        ));
         return None;
     }
     Some(RefRad {
@@ -125,18 +145,24 @@ fn reference_of(pose: &PoseInput, cfg: &Resolved, problems: &mut Vec<String>) ->
 type ReadingRad = ((f64, f64), Option<Vector3<f64>>);
 
 /// The reading of a pose, see [`ReadingRad`].
-fn reading_of(reading: &Reading, problems: &mut Vec<String>) -> Option<ReadingRad> {
+fn reading_of(reading: &Reading, problems: &mut Vec<Message>) -> Option<ReadingRad> {
     match *reading {
         Reading::Angles {
             roll_deg,
             pitch_deg,
         } => {
             if !roll_deg.is_finite() || !pitch_deg.is_finite() {
-                problems.push("inclinometer reading is not a finite number".into());
+                problems.push(message!(
+                    "reading_not_finite",
+                    "inclinometer reading is not a finite number"
+                ));
                 return None;
             }
             if roll_deg.abs() >= 90.0 {
-                problems.push("inclinometer roll α′ must lie strictly between −90° and 90°".into());
+                problems.push(message!(
+                    "reading_roll_range",
+                    "inclinometer roll α′ must lie strictly between −90° and 90°"
+                ));
                 return None;
             }
             Some(((roll_deg.to_radians(), pitch_deg.to_radians()), None))
@@ -147,7 +173,7 @@ fn reading_of(reading: &Reading, problems: &mut Vec<String>) -> Option<ReadingRa
         } => match reading_from_tilts(tilt_x_deg.to_radians(), tilt_y_deg.to_radians()) {
             Ok((angles, up)) => Some((angles, Some(up))),
             Err(e) => {
-                problems.push(format!("inclinometer tilts: {e}"));
+                problems.push(e.message().within("inclinometer tilts"));
                 None
             }
         },

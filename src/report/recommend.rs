@@ -17,7 +17,7 @@ fn score(m: &ModelReport) -> Option<f64> {
 /// models within 5 % of the best, the first (simplest) in the list M0, M1, M4, M2, M3
 /// (ordered by number of parameters).
 #[inline(never)]
-pub fn recommend(models: &[ModelReport]) -> Option<(ModelId, String)> {
+pub fn recommend(models: &[ModelReport]) -> Option<(ModelId, crate::message::Message)> {
     use ModelId::*;
     let order = [M0, M1, M4, M2, M3];
     let scored: Vec<(&ModelReport, f64)> = order
@@ -34,18 +34,20 @@ pub fn recommend(models: &[ModelReport]) -> Option<(ModelId, String)> {
         .find(|(_, s)| *s <= best * (1.0 + SIMPLER_MARGIN) + 1e-12)?;
     let best_model = scored.iter().find(|(_, s2)| *s2 == best).map(|(m, _)| m.id);
     let why = if Some(pick.id) == best_model {
-        format!(
-            "{} predicts left-out poses best: leave-one-out RMS {}° (roll and pitch combined)",
-            pick.id.as_str(),
-            fixed(*s, 4)
+        crate::message!(
+            "recommend_best",
+            "{model} predicts left-out poses best: leave-one-out RMS {rms_deg}° (roll and pitch combined)",
+            model = pick.id,
+            rms_deg = fixed(*s, 4)
         )
     } else {
-        format!(
-            "{} has fewer parameters and predicts left-out poses within 5 % of the best ({}): leave-one-out RMS {}° vs {}°",
-            pick.id.as_str(),
-            best_model.map_or("?", ModelId::as_str),
-            fixed(*s, 4),
-            fixed(best, 4)
+        crate::message!(
+            "recommend_simpler",
+            "{model} has fewer parameters and predicts left-out poses within 5 % of the best ({best_model}): leave-one-out RMS {rms_deg}° vs {best_rms_deg}°",
+            model = pick.id,
+            best_model = best_model.map_or("?", ModelId::as_str),
+            rms_deg = fixed(*s, 4),
+            best_rms_deg = fixed(best, 4)
         )
     };
     Some((pick.id, why))

@@ -1,6 +1,7 @@
 //! Data-set settings with their defaults, validated.
 
 use crate::dataset::{FrameKind, Settings, SurveyAccuracy};
+use crate::message;
 use crate::problem::Problem;
 
 /// Default pass/fail tolerance, degrees (the paper's claimed accuracy).
@@ -21,26 +22,48 @@ pub struct Resolved {
     pub rigid_tolerance_mm: f64,
 }
 
+/// What a number setting must be.
+#[derive(Clone, Copy)]
+enum Range {
+    PositiveDeg,
+    NonNegativeDeg,
+    PositiveMm,
+}
+
 fn pick(
     value: Option<f64>,
     default: f64,
-    allow_zero: bool,
     field: &str,
-    what: &str,
+    range: Range,
     problems: &mut Vec<Problem>,
 ) -> f64 {
+    let allow_zero = matches!(range, Range::NonNegativeDeg);
     match value {
         None => default,
         Some(v) if v.is_finite() && (v > 0.0 || (allow_zero && v == 0.0)) => v,
         Some(_) => {
-            problems.push(
-                Problem::new(format!(
-                    "{field} must be {what}; using the default {}",
-                    crate::text::num(default)
-                ))
-                .input("options")
-                .field(field),
-            );
+            let default_text = crate::text::num(default);
+            let m = match range {
+                Range::PositiveDeg => message!(
+                    "setting_positive_deg",
+                    "{field} must be a positive number of degrees; using the default {default}",
+                    field,
+                    default = default_text
+                ),
+                Range::NonNegativeDeg => message!(
+                    "setting_nonnegative_deg",
+                    "{field} must be a number of degrees ≥ 0; using the default {default}",
+                    field,
+                    default = default_text
+                ),
+                Range::PositiveMm => message!(
+                    "setting_positive_mm",
+                    "{field} must be a positive number of millimetres; using the default {default}",
+                    field,
+                    default = default_text
+                ),
+            };
+            problems.push(Problem::new(m).input("options").field(field));
             default
         }
     }
@@ -54,7 +77,7 @@ pub fn resolve(s: &Settings, problems: &mut Vec<Problem>) -> Resolved {
             Ok(()) => acc,
             Err(msg) => {
                 problems.push(
-                    Problem::new(format!("{msg}; using the defaults"))
+                    Problem::new(msg.defaults_used())
                         .input("options")
                         .field("survey"),
                 );
@@ -66,9 +89,8 @@ pub fn resolve(s: &Settings, problems: &mut Vec<Problem>) -> Resolved {
         tolerance_deg: pick(
             s.tolerance_deg,
             DEFAULT_TOLERANCE_DEG,
-            false,
             "tolerance_deg",
-            "a positive number of degrees",
+            Range::PositiveDeg,
             problems,
         ),
         frame: s.frame.unwrap_or_default(),
@@ -76,25 +98,22 @@ pub fn resolve(s: &Settings, problems: &mut Vec<Problem>) -> Resolved {
         inclinometer_sigma_deg: pick(
             s.inclinometer_sigma_deg,
             DEFAULT_INCLINOMETER_SIGMA_DEG,
-            true,
             "inclinometer_sigma_deg",
-            "a number of degrees ≥ 0",
+            Range::NonNegativeDeg,
             problems,
         ),
         reference_sigma_deg: pick(
             s.reference_sigma_deg,
             0.0,
-            true,
             "reference_sigma_deg",
-            "a number of degrees ≥ 0",
+            Range::NonNegativeDeg,
             problems,
         ),
         rigid_tolerance_mm: pick(
             s.rigid_tolerance_mm,
             DEFAULT_RIGID_TOLERANCE_MM,
-            false,
             "rigid_tolerance_mm",
-            "a positive number of millimetres",
+            Range::PositiveMm,
             problems,
         ),
     }

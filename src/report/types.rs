@@ -2,6 +2,7 @@
 
 use crate::coefficient_set::CoefficientSet;
 use crate::dataset::{FrameKind, ReadingStats};
+use crate::message::Message;
 use crate::models::Parameters;
 use crate::problem::Problem;
 use crate::quality::RigidCheck;
@@ -73,7 +74,7 @@ pub struct PoseReport {
     /// Spread of the repeated readings averaged into this pose's reading.
     pub reading_stats: Option<ReadingStats>,
     /// Problems of this pose, for a person to read.
-    pub problems: Vec<String>,
+    pub problems: Vec<Message>,
 }
 
 /// Raw axis tilts, degrees.
@@ -134,7 +135,7 @@ pub struct ModelReport {
     pub loo_pass: bool,
     /// Poses whose outlier statistic exceeds the threshold (`flag_threshold`).
     pub flags: Vec<Flag>,
-    pub notes: Vec<String>,
+    pub notes: Vec<Message>,
 }
 
 /// The whole report.
@@ -152,7 +153,7 @@ pub struct Report {
     pub flag_threshold: f64,
     /// Model with the best leave-one-out accuracy (see `recommendation`).
     pub recommended: Option<crate::models::ModelId>,
-    pub recommendation: Option<String>,
+    pub recommendation: Option<Message>,
     /// Whether the reference is good enough to judge the tolerance.
     pub accuracy: Accuracy,
 }
@@ -168,7 +169,7 @@ pub struct Accuracy {
     pub expected_sigma_deg: PerAngle,
     /// 3 × expected σ ≤ tolerance on both angles.
     pub measurable: bool,
-    pub message: String,
+    pub message: Message,
 }
 
 impl ModelReport {

@@ -39,7 +39,7 @@ pub fn bench_calibrate(poses: usize, runs: usize) -> Result<JsValue, JsError> {
         poses: poses.clamp(1, 200_000),
         ..SynthParams::default()
     })
-    .map_err(|e| JsError::new(&e))?;
+    .map_err(|e| JsError::new(&e.message))?;
     let ds = data.dataset();
     let batch = batch_of(ds.poses.len());
     let mut times = Vec::with_capacity(runs.max(1));

@@ -5,6 +5,7 @@
 //! nothing here throws on user data.
 
 use crate::input::TextInput;
+use crate::message;
 use crate::problem::Problem;
 use crate::report::{AnglePair, ModelReport, PoseReport};
 use js_sys::{Array, Float64Array, Object, Reflect, JSON};
@@ -44,8 +45,15 @@ pub(super) fn from_js<T: DeserializeOwned>(v: &JsValue) -> Result<T, String> {
 /// and functions left out), and what `JSON.stringify` refuses (a BigInt, a cycle, a
 /// throwing getter) is an `Err` naming the argument, not an exception or a trap.
 pub(super) fn json_value(v: &JsValue, what: &str) -> Result<JsValue, Problem> {
-    let refused =
-        |why: String| Problem::new(format!("{what} cannot be read as JSON ({why})")).input(what);
+    let refused = |why: String| {
+        Problem::new(message!(
+            "argument_not_json",
+            "{what} cannot be read as JSON ({why})",
+            what,
+            why
+        ))
+        .input(what)
+    };
     let text = JSON::stringify(v).map_err(|e| refused(js_error_text(&e)))?;
     if text.is_undefined() {
         return Err(refused("not a JSON value".into()));
@@ -65,7 +73,15 @@ fn js_error_text(e: &JsValue) -> String {
 /// input `what` when it does not fit (`options: tolerance_deg: invalid type: …`).
 pub(super) fn argument<T: DeserializeOwned>(v: &JsValue, what: &str) -> Result<T, Problem> {
     let v = json_value(v, what)?;
-    from_js(&v).map_err(|e| Problem::new(format!("{what}: {e}")).input(what))
+    from_js(&v).map_err(|detail| {
+        Problem::new(message!(
+            "argument_malformed",
+            "{what}: {detail}",
+            what,
+            detail
+        ))
+        .input(what)
+    })
 }
 
 pub(super) fn is_absent(v: &JsValue) -> bool {
@@ -90,9 +106,10 @@ pub(super) fn wants_columns(input: &JsValue) -> bool {
 pub(super) fn text_input_from_js(input: &JsValue, problems: &mut Vec<Problem>) -> TextInput {
     let mut text = TextInput::default();
     if !input.is_object() || Array::is_array(input) {
-        problems.push(Problem::new(
-            "input must be an object { points, readings, references, options }",
-        ));
+        problems.push(Problem::new(message!(
+            "input_not_object",
+            "input must be an object {{ points, readings, references, options }}"
+        )));
         return text;
     }
     // The texts are read as JS strings directly (they can be megabytes); only the small
@@ -116,7 +133,9 @@ pub(super) fn text_input_from_js(input: &JsValue, problems: &mut Vec<Problem>) -
                 *slot = s;
             }
             None if is_absent(&v) => {}
-            None => problems.push(Problem::new(format!("{key} must be a string")).input(key)),
+            None => problems.push(
+                Problem::new(message!("text_not_string", "{key} must be a string", key)).input(key),
+            ),
         }
     }
     let opts = member(input, "options");

@@ -19,9 +19,16 @@ struct StateCheck {
 #[wasm_bindgen(js_name = checkState)]
 pub fn check_state(value: JsValue) -> Result<JsValue, JsError> {
     let parsed = json_value(&value, "link")
-        .map_err(|p| p.message)
-        .and_then(|v| from_js::<ShareState>(&v))
-        .map_err(|e| format!("the link does not hold a valid state: {e}"))
+        .map_err(|p| p.text())
+        .and_then(|v| {
+            from_js::<ShareState>(&v).map_err(|detail| {
+                crate::message!(
+                    "state_malformed",
+                    "the link does not hold a valid state: {detail}",
+                    detail
+                )
+            })
+        })
         .and_then(|s| validate_state(&s).map(|_| s));
     to_js(&match parsed {
         Ok(s) => StateCheck {

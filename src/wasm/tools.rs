@@ -11,6 +11,7 @@ use crate::coefficient_set::CoefficientSet;
 use crate::dataset::{Dataset, PoseInput, Settings, SurveyAccuracy};
 use crate::input::units::AngleUnit;
 use crate::input::{dataset_and_preview, Preview, ReadingKind, TextOptions};
+use crate::message;
 use crate::problem::Problem;
 use crate::report::calibrate as core_calibrate;
 use crate::report::verify as core_verify;
@@ -134,15 +135,24 @@ pub fn correct(
                 match from_js::<ReadingIn>(&item) {
                     Ok(r) => list.push(r),
                     Err(e) => problems.push(
-                        Problem::new(format!("reading {} is malformed: {e}", i + 1))
-                            .input("readings"),
+                        Problem::new(message!(
+                            "reading_malformed",
+                            "reading {index} is malformed: {detail}",
+                            index = i + 1,
+                            detail = e
+                        ))
+                        .input("readings"),
                     ),
                 }
             }
         }
-        Ok(_) => {
-            problems.push(Problem::new("readings must be an array or a text").input("readings"))
-        }
+        Ok(_) => problems.push(
+            Problem::new(message!(
+                "readings_not_array",
+                "readings must be an array or a text"
+            ))
+            .input("readings"),
+        ),
         Err(p) => problems.push(p),
     }
     let mut out = core_correct(&set, &list);
@@ -163,8 +173,13 @@ fn dataset_from_js(value: &JsValue, problems: &mut Vec<Problem>) -> Dataset {
     };
     let value = &value;
     if !value.is_object() || Array::is_array(value) {
-        problems
-            .push(Problem::new("dataset must be an object with a 'poses' array").input("dataset"));
+        problems.push(
+            Problem::new(message!(
+                "dataset_not_object",
+                "dataset must be an object with a 'poses' array"
+            ))
+            .input("dataset"),
+        );
         return dataset;
     }
     let poses = member(value, "poses");
@@ -179,17 +194,28 @@ fn dataset_from_js(value: &JsValue, problems: &mut Vec<Problem>) -> Dataset {
                         .or_else(|| id.as_f64().map(crate::text::num))
                         .unwrap_or_else(|| format!("#{}", i + 1));
                     problems.push(
-                        Problem::at_pose(&name, format!("pose {} is malformed: {e}", i + 1))
-                            .input("dataset"),
+                        Problem::at_pose(
+                            &name,
+                            message!(
+                                "pose_malformed",
+                                "pose {index} is malformed: {detail}",
+                                index = i + 1,
+                                detail = e
+                            ),
+                        )
+                        .input("dataset"),
                     );
                 }
             }
         }
     } else {
         problems.push(
-            Problem::new("dataset.poses must be an array")
-                .input("dataset")
-                .field("poses"),
+            Problem::new(message!(
+                "poses_not_array",
+                "dataset.poses must be an array"
+            ))
+            .input("dataset")
+            .field("poses"),
         );
     }
     dataset.settings = settings_from_js(value, problems);
@@ -206,9 +232,11 @@ fn settings_from_js(obj: &JsValue, problems: &mut Vec<Problem>) -> Settings {
                 match from_js(&v) {
                     Ok(x) => s.$f = Some(x),
                     Err(e) => problems.push(
-                        Problem::new(format!(
-                            "{} is malformed ({e}); the default is used",
-                            stringify!($f)
+                        Problem::new(message!(
+                            "setting_malformed",
+                            "{field} is malformed ({detail}); the default is used",
+                            field = stringify!($f),
+                            detail = e
                         ))
                         .input("dataset")
                         .field(stringify!($f)),
@@ -231,12 +259,19 @@ fn settings_from_js(obj: &JsValue, problems: &mut Vec<Problem>) -> Settings {
 fn coefficient_set_from_js(value: &JsValue) -> Result<CoefficientSet, Problem> {
     let value = &json_value(value, "coefficients")?;
     if !value.is_object() || Array::is_array(value) {
-        return Err(
-            Problem::new("coefficients must be a coefficient-set object").input("coefficients"),
-        );
+        return Err(Problem::new(message!(
+            "coefficients_not_object",
+            "coefficients must be a coefficient-set object"
+        ))
+        .input("coefficients"));
     }
     let set: CoefficientSet = from_js(value).map_err(|e| {
-        Problem::new(format!("not a valid coefficient set: {e}")).input("coefficients")
+        Problem::new(message!(
+            "coefficients_malformed",
+            "not a valid coefficient set: {detail}",
+            detail = e
+        ))
+        .input("coefficients")
     })?;
     set.coefficients()
         .map_err(|e| Problem::new(e).input("coefficients"))?;
@@ -246,7 +281,7 @@ fn coefficient_set_from_js(value: &JsValue) -> Result<CoefficientSet, Problem> {
 /// The `"synthetic"` example: the generator's default data set.
 pub(super) fn synthetic_example() -> Result<Example, JsError> {
     let params = SynthParams::default();
-    let data = generate(&params).map_err(|e| JsError::new(&e))?;
+    let data = generate(&params).map_err(|e| JsError::new(&e.message))?;
     Ok(Example {
         name: "synthetic",
         label: "Synthetic reflector data made by the built-in generator (not measured)",
@@ -285,8 +320,17 @@ pub fn simulate(params: JsValue) -> Result<JsValue, JsError> {
         Ok(SynthParams::default())
     } else {
         json_value(&params, "simulator")
-            .map_err(|p| p.message)
-            .and_then(|v| from_js::<SynthParams>(&v))
+            .map_err(|p| p.text())
+            .and_then(|v| {
+                from_js::<SynthParams>(&v).map_err(|detail| {
+                    message!(
+                        "argument_malformed",
+                        "{what}: {detail}",
+                        what = "simulator",
+                        detail
+                    )
+                })
+            })
     };
     let out = match parsed.and_then(|p| generate(&p)) {
         Ok(d) => Simulated {

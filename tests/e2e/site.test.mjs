@@ -154,6 +154,12 @@ test('language switch covers labels and messages and is remembered', async () =>
   await page.fill('#in-readings', '1 x 0\n');
   await page.waitForFunction(() => document.querySelector('#problems').textContent.includes('不是数字'));
   assert.match(await page.textContent('#problems'), /^读数, 第 1, 姿态 1, 字段 roll α′: “x”不是数字/);
+  // The verdicts come translated by their codes, with their values filled in.
+  await page.fill('#in-readings', '');
+  await page.click('#load-example');
+  await page.waitForFunction(() => document.querySelector('#recommendation').textContent.includes('对留出姿态的预测最好'));
+  assert.match(await page.textContent('#recommendation'), /M2 对留出姿态的预测最好：留一 RMS 0\.1153°/);
+  assert.match(await page.textContent('#accuracy'), /参考值 σ 未知（直接给定角度）；仅按倾斜仪 σ 0\.005°，3σ = 0\.0150°，容差 0\.02°/);
   await page.locator('#plots-section').scrollIntoViewIfNeeded();
   await page.waitForFunction(() => document.body.dataset.plots === 'drawn');
   assert.match(await page.textContent('#plot-fit-roll svg'), /α 滚转角: 读数与参考值/);

@@ -263,7 +263,13 @@ pub fn output(case: &Case, inputs: &Value) -> Value {
     let v = |x: &dyn erased::Ser| -> Value { x.value() };
     let set = case.coefficients.as_ref().map(|c| {
         serde_json::from_value::<inclinocal::coefficient_set::CoefficientSet>(c.clone())
-            .map_err(|e| format!("not a valid coefficient set: {e}"))
+            .map_err(|e| {
+                inclinocal::message!(
+                    "coefficients_malformed",
+                    "not a valid coefficient set: {detail}",
+                    detail = e
+                )
+            })
             .and_then(|s| s.coefficients().map(|_| s))
     });
     match case.mode {
@@ -293,9 +299,11 @@ pub fn output(case: &Case, inputs: &Value) -> Value {
                     kind,
                     inclinocal::input::units::AngleUnit::Deg,
                 )),
-                Err(e) => {
-                    json!({"model": null, "corrected": [], "problems": [{"input": "coefficients", "message": e}]})
-                }
+                Err(e) => v(&inclinocal::apply::Corrected {
+                    model: None,
+                    corrected: Vec::new(),
+                    problems: vec![inclinocal::problem::Problem::new(e).input("coefficients")],
+                }),
             }
         }
     }
