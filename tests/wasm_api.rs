@@ -374,3 +374,42 @@ fn column_layout_case(name: &str) {
     }
     assert!(get(&objects, "report.pose_columns").is_undefined());
 }
+
+/// With `rows`, `report.poses` keeps its length and holds exactly the poses of the
+/// ranges asked for (the same objects as without `rows`), nothing elsewhere; a range
+/// beyond the end is cut; everything else is unchanged.
+#[wasm_bindgen_test]
+fn pose_windows_hold_the_same_poses_and_only_them() {
+    let sim = simulate(js(r#"{"poses": 30, "seed": 2}"#)).unwrap();
+    let data = get(&sim, "data");
+    let input = |rows: &str| {
+        js(&format!(
+            r#"{{"points": {}, "readings": {}, "options": {{"reading_kind": "tilts"}}, "layout": "columns"{rows}}}"#,
+            String::from(JSON::stringify(&get(&data, "points_text")).unwrap()),
+            String::from(JSON::stringify(&get(&data, "readings_text")).unwrap()),
+        ))
+    };
+    let all = calibrate_text(input("")).unwrap();
+    let some = calibrate_text(input(r#", "rows": [[3, 5], [28, 40]]"#)).unwrap();
+    assert_eq!(len(&some, "report.poses"), 30);
+    let text = |v: JsValue| String::from(JSON::stringify(&v).unwrap());
+    for i in 0..30u32 {
+        let p = get(&some, &format!("report.poses.{i}"));
+        if (3..5).contains(&i) || i >= 28 {
+            assert_eq!(
+                text(p),
+                text(get(&all, &format!("report.poses.{i}"))),
+                "pose {i}"
+            );
+        } else {
+            assert!(p.is_undefined(), "pose {i} should not be converted");
+        }
+    }
+    // The plots' columns and the models still cover every pose.
+    let used = js_sys::Float64Array::from(get(&some, "report.pose_columns.used"));
+    assert_eq!(used.length(), 30);
+    assert_eq!(
+        text(get(&some, "report.models.2.parameters")),
+        text(get(&all, "report.models.2.parameters"))
+    );
+}

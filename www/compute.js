@@ -1,6 +1,6 @@
 // One recomputation: parse, fit / verify / apply, render. Pure wiring over the wasm API.
 import { firstApi, wholeApi, loadWhole } from './engine.js';
-import { renderProblems, renderComparison, renderParameters, renderResiduals, renderPoses, renderAccuracy, renderPreview, renderApply, renderPager } from './render.js';
+import { renderProblems, renderComparison, renderParameters, renderResiduals, renderPoses, renderAccuracy, renderPreview, renderApply, renderPager, PAGE_ROWS } from './render.js';
 import { fitPlot, residualPlot, showPlot } from './plots.js';
 import { readOptions, currentMode } from './state.js';
 import { el } from './dom.js';
@@ -110,7 +110,8 @@ export function renderReport(app, report) {
   renderParameters($('parameters'), report);
   fillModelChoice(app, report);
   const n = report.poses.length;
-  const rerender = () => renderReport(app, report);
+  // A report holding only the shown rows is asked again for another page.
+  const rerender = () => (report.windowed ? app.schedule() : renderReport(app, report));
   app.residualPage = renderPager($('residual-pager'), n, app.residualPage, (p) => { app.residualPage = p; rerender(); });
   renderResiduals($('residuals'), report, app.model, app.residualPage, (id, exclude) => {
     if (exclude) app.excluded.add(id); else app.excluded.delete(id);
@@ -127,6 +128,37 @@ export function renderReport(app, report) {
   const m = report.models[0];
   verdict.textContent = m ? `${t(m.pass ? 'verify_pass' : 'verify_fail')} (${report.tolerance_deg}°)` : '';
   verdict.className = `mode-verify ${m?.pass ? 'pass' : 'fail'}`;
+}
+
+/** Above this many poses the page asks the core for the rows its two tables show only
+ * (`rows` of calibrateText): converting every pose to a JS object was most of a
+ * 1,000-pose edit. */
+const WINDOW_ABOVE = 200;
+
+/** The row ranges of the residual and pose tables' current pages, for `n` poses. */
+function windowsFor(app, n) {
+  const page = (p) => Math.min(p ?? 0, Math.max(0, Math.ceil(n / PAGE_ROWS) - 1));
+  return [app.residualPage, app.posePage].map((p) => [page(p) * PAGE_ROWS, (page(p) + 1) * PAGE_ROWS]);
+}
+
+/** The fit or verify call of `mode` (`rows` as calibrateText's); the parser's problems
+ * before the report's. */
+function textReport(app, api, mode, rows) {
+  const input = { ...textInput(app), layout: 'columns', rows };
+  if (mode === 'verify') {
+    const { coef, problem } = coefficientsFromText();
+    const parsed = api.verifyText(input, coef);
+    if (problem) parsed.problems.unshift(problem);
+    return parsed;
+  }
+  return api.calibrateText(input);
+}
+
+/** A fit or verify report of the current inputs with every pose (for exports). */
+export function fullReport(app) {
+  if (!app.last?.windowed) return app.last;
+  const needsWhole = currentMode() !== 'fit' || textOf('in-points').trim() !== '';
+  return textReport(app, needsWhole ? wholeApi() : firstApi(), currentMode()).report;
 }
 
 /** Recomputes for the current mode; returns the report (fit/verify) or the corrections (apply). */
@@ -154,14 +186,16 @@ export function compute(app) {
     renderApply($('apply-result'), result);
     out = result;
   } else {
-    let parsed;
-    if (mode === 'verify') {
-      const { coef, problem } = coefficientsFromText();
-      parsed = whole.verifyText({ ...textInput(app), layout: 'columns' }, coef);
-      if (problem) parsed.problems.unshift(problem);
-    } else {
-      parsed = (whole ?? firstApi()).calibrateText({ ...textInput(app), layout: 'columns' });
+    const before = app.last?.poses.length ?? 0;
+    const api = whole ?? firstApi();
+    let parsed = textReport(app, api, mode, before > WINDOW_ABOVE ? windowsFor(app, before) : undefined);
+    const n = parsed.report.poses.length;
+    const windowed = before > WINDOW_ABOVE;
+    // The data changed size: ask again with the rows the tables will show.
+    if (windowed && (n <= WINDOW_ABOVE || windowsFor(app, n).join() !== windowsFor(app, before).join())) {
+      parsed = textReport(app, api, mode, n > WINDOW_ABOVE ? windowsFor(app, n) : undefined);
     }
+    parsed.report.windowed = n > WINDOW_ABOVE && windowed;
     renderPreview($('preview-summary'), $('preview'), parsed.preview);
     app.preview = parsed.preview;
     const { report } = parsed;

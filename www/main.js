@@ -1,6 +1,6 @@
 // The page: wiring of inputs, modes, links, autosave, files and exports.
 import { startCore, firstApi, wholeApi, loadWhole } from './engine.js';
-import { compute, renderReport, flushPlots } from './compute.js';
+import { compute, renderReport, flushPlots, fullReport } from './compute.js';
 import { readState, applyState, readInstruments, fillUnitSelects, currentMode } from './state.js';
 import { wireFiles, wireTextFile } from './files.js';
 import { save, saved, pushUndo, popUndo, canUndo, wireFlush, seedUndoFromPreviousVisit } from './autosave.js';
@@ -250,7 +250,7 @@ function wire() {
   });
   $('export-csv').addEventListener('click', async () => {
     const x = await extras();
-    if (x && app.last) x.download(`residuals-${app.model}.csv`, 'text/csv', x.residualCsv(app.last, app.model));
+    if (x && app.last) x.download(`residuals-${app.model}.csv`, 'text/csv', x.residualCsv(fullReport(app), app.model));
   });
   $('print').addEventListener('click', () => {
     $('print-date').textContent = new Date().toISOString().slice(0, 16).replace('T', ' ');

@@ -263,3 +263,40 @@ pub(super) fn put_columns(
     Reflect::set(report, &"pose_columns".into(), &cols).map_err(fail)?;
     Ok(())
 }
+
+/// `input.rows`: index ranges `[start, end)` of the poses to convert (the rows a page
+/// shows); `None` when absent or not an array of pairs of numbers (then every pose).
+pub(super) fn pose_windows(input: &JsValue) -> Option<Vec<(usize, usize)>> {
+    let rows = member(input, "rows");
+    if !Array::is_array(&rows) {
+        return None;
+    }
+    Array::from(&rows)
+        .iter()
+        .map(|w| {
+            let pair = Array::is_array(&w).then(|| Array::from(&w))?;
+            let at = |i| pair.get(i).as_f64().filter(|v| v.is_finite() && *v >= 0.0);
+            Some((at(0)? as usize, at(1)? as usize))
+        })
+        .collect()
+}
+
+/// `report.poses` as an array of `poses.len()` entries in which only those in
+/// `windows` are set: a page showing 100 of 1,000 poses converts 100 (measured: the
+/// conversion of every pose was most of a 1,000-pose edit; see docs/performance.md).
+pub(super) fn put_poses(
+    report: &JsValue,
+    poses: &[PoseReport],
+    windows: &[(usize, usize)],
+) -> Result<(), JsError> {
+    let fail = |_| JsError::new("report poses could not be set");
+    let list = Array::new_with_length(poses.len() as u32);
+    for &(start, end) in windows {
+        let end = end.min(poses.len());
+        for (i, p) in poses.iter().enumerate().take(end).skip(start) {
+            list.set(i as u32, to_js(p)?);
+        }
+    }
+    Reflect::set(report, &"poses".into(), &list).map_err(fail)?;
+    Ok(())
+}

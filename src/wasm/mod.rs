@@ -24,7 +24,9 @@ mod tools;
 #[cfg(feature = "bench")]
 pub use bench::bench_calibrate;
 use cache::parsed_text;
-use convert::{put_columns, take_columns, text_input_from_js, to_js, wants_columns};
+use convert::{
+    pose_windows, put_columns, put_poses, take_columns, text_input_from_js, to_js, wants_columns,
+};
 #[cfg(feature = "tools")]
 pub use state::check_state;
 #[cfg(feature = "tools")]
@@ -37,9 +39,11 @@ struct TextReport<'a> {
     report: &'a crate::report::Report,
 }
 
-/// `calibrateText({ points, readings, references, options, layout? }) -> { problems,
-/// preview, report }` (with `layout: "columns"` each model's `corrected`, `residuals`
-/// and `loo_residuals` come as `{ roll_deg, pitch_deg }` Float64Arrays, NaN for none):
+/// `calibrateText({ points, readings, references, options, layout?, rows? }) -> {
+/// problems, preview, report }` (with `layout: "columns"` each model's `corrected`,
+/// `residuals` and `loo_residuals` come as `{ roll_deg, pitch_deg }` Float64Arrays, NaN
+/// for none, and with `rows: [[start, end], …]` too, `report.poses` holds only the poses
+/// of those index ranges, the rest of its `length` entries empty):
 /// `datasetFromText` and `calibrate` in one call, without handing the data set to JS
 /// and back (the page's path; the report's own `problems` are the
 /// calibration's, `problems` the parser's).
@@ -59,7 +63,14 @@ fn text_report(
     let (dataset, mut more, preview) = parsed_text(text);
     problems.append(&mut more);
     let mut report = make(&dataset);
-    let taken = wants_columns(input).then(|| take_columns(&mut report.models));
+    let columns = wants_columns(input);
+    let taken = columns.then(|| take_columns(&mut report.models));
+    // With pose windows only the poses in them are converted (see `put_poses`).
+    let windows = if columns { pose_windows(input) } else { None };
+    let poses = match windows {
+        Some(_) => std::mem::take(&mut report.poses),
+        None => Vec::new(),
+    };
     let js = to_js(&TextReport {
         problems,
         preview,
@@ -67,7 +78,15 @@ fn text_report(
     })?;
     if let Some(taken) = taken {
         let report_js = convert::member(&js, "report");
-        put_columns(&report_js, &taken, &report.poses)?;
+        let all = if windows.is_some() {
+            &poses
+        } else {
+            &report.poses
+        };
+        put_columns(&report_js, &taken, all)?;
+        if let Some(w) = &windows {
+            put_poses(&report_js, &poses, w)?;
+        }
     }
     Ok(js)
 }

@@ -252,3 +252,37 @@ test('opening a link keeps earlier local work recoverable, even after a reload',
   assert.equal(await page.inputValue('#in-references'), 'L1 1 1\nL2 2 2\n');
   await context.close();
 });
+
+test('with hundreds of poses the tables page through the core\'s rows, and the CSV holds every pose', async () => {
+  const pkg = await import(path.join(WWW, 'pkg/inclinocal.js'));
+  pkg.initSync({ module: fs.readFileSync(path.join(WWW, 'pkg/inclinocal_bg.wasm')) });
+  const data = pkg.simulate({ poses: 450, seed: 6 }).data;
+  const { page, context, errors } = await openPage(env.browser, env.url);
+  await page.selectOption('#opt-reading-kind', 'tilts');
+  await page.fill('#in-references', '');
+  const put = (sel, text) => page.$eval(sel, (el, t) => { el.value = t; el.dispatchEvent(new Event('input', { bubbles: true })); }, text);
+  await put('#in-readings', data.readings_text);
+  await put('#in-points', data.points_text);
+  await page.waitForFunction(() => document.querySelector('#print-summary').textContent.startsWith('450 poses'), null, { timeout: 30_000 });
+  // A second edit: now only the shown rows are asked of the core.
+  await page.fill('#opt-tolerance', '0.03');
+  await page.waitForFunction(() => document.querySelector('#print-summary').textContent.includes('tolerance 0.03'));
+  const firstIds = (sel) => page.$$eval(`${sel} tbody tr`, (rows) => rows.map((r) => r.cells[0].textContent));
+  assert.deepEqual((await firstIds('#residuals')).slice(0, 2), ['1', '2']);
+  await page.click('#residual-pager button:last-of-type');
+  await page.waitForFunction(() => document.querySelector('#residuals tbody tr')?.cells[0].textContent === '101');
+  const ids = await firstIds('#residuals');
+  assert.equal(ids.length, 100);
+  assert.deepEqual([ids[0], ids[99]], ['101', '200']);
+  await page.click('#poses-pager button:last-of-type');
+  await page.click('#poses-pager button:last-of-type');
+  await page.waitForFunction(() => document.querySelector('#poses tbody tr')?.cells[0].textContent === '201');
+  assert.equal((await firstIds('#residuals'))[0], '101');
+  const [csv] = await Promise.all([page.waitForEvent('download'), page.click('#export-csv')]);
+  const lines = fs.readFileSync(await csv.path(), 'utf8').trim().split('\n');
+  assert.equal(lines.length, 452);
+  assert.match(lines[2], /^1,true,/);
+  assert.match(lines[451], /^450,true,/);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
