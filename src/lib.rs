@@ -7,7 +7,7 @@
 //! decomposition) → [`inclinometer`] (raw tilts) → [`models`] (M0–M4) → [`report`].
 //! The wasm binding layer (`wasm`, compiled for wasm32 only) is a thin shell over these.
 //!
-//! Conventions (README, "Conventions"): engineering frame X = E, Y = N, Z = H
+//! Conventions (docs/method.md, "Frames and angles"): engineering frame X = E, Y = N, Z = H
 //! (right-handed, Z up); `R = Ry(β)·Rx(α)·Rz(γ)` maps engineering vectors into target
 //! coordinates; α roll (滚转角) about target X, β pitch (俯仰角) about target Y, γ azimuth
 //! (方位角) about the vertical. Radians inside, degrees at the edges.

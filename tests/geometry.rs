@@ -1,4 +1,4 @@
-//! Frames and angles against matrices built directly from METHOD.md.
+//! Frames and angles against matrices built directly from the conventions in docs/method.md.
 #![cfg(not(target_arch = "wasm32"))]
 
 use inclinocal::geometry::*;
@@ -90,7 +90,7 @@ fn up_vector_is_third_column_of_r() {
 }
 
 /// Places reflectors a = (−w, 0, −h), b = (w, 0, −h), c = (−w, 0, h) (d = (w, 0, h))
-/// with p = Rᵀ·p_s + t, as METHOD.md's Fig. 5 layout.
+/// with p = Rᵀ·p_s + t, as the Fig. 5 layout of docs/method.md.
 fn place(r: &Matrix3<f64>, t: Vector3<f64>) -> [Vector3<f64>; 4] {
     let (w, h) = (0.2, 0.15);
     [(-w, -h), (w, -h), (-w, h), (w, h)].map(|(x, z)| r.transpose() * Vector3::new(x, 0.0, z) + t)
@@ -167,7 +167,7 @@ fn degenerate_reflectors_are_errors_not_panics() {
 
 #[test]
 fn raw_tilts_to_angles() {
-    // Ideal sensor: θy = α, sin θx = −cos α · sin β (METHOD.md).
+    // Ideal sensor: θy = α, sin θx = −cos α · sin β (docs/method.md).
     let (a, b) = (deg(6.0), deg(-9.0));
     let tx = (-a.cos() * b.sin()).asin();
     let ty = a;

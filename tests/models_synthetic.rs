@@ -1,4 +1,4 @@
-//! Models on simulated data with known mounting errors (METHOD.md's M3/M4 claims).
+//! Models on simulated data with known mounting errors (the M3/M4 claims of docs/method.md).
 #![cfg(not(target_arch = "wasm32"))]
 
 use inclinocal::dataset::{Dataset, PoseInput, Reading};

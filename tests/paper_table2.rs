@@ -22,7 +22,7 @@ fn table2_report() -> Report {
 
 #[test]
 fn eq13_fit_matches_independent_least_squares() {
-    // Values from an independent numpy least-squares fit of the table (issue 2).
+    // Values from an independent numpy least-squares fit of the table.
     let r = table2_report();
     let m2 = r.models.iter().find(|m| m.id.as_str() == "M2").unwrap();
     let Some(Parameters::M2(p)) = &m2.parameters else {

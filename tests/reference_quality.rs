@@ -73,7 +73,7 @@ fn first_order_sigma_agrees_with_monte_carlo_within_ten_percent() {
             mc[k]
         );
     }
-    // METHOD.md: 1 mm along the line of sight over 0.4 m is of order 0.1°.
+    // 1 mm along the line of sight over 0.4 m is of order 0.1°.
     assert!(first.roll_rad.to_degrees() > 0.05 && first.roll_rad.to_degrees() < 0.3);
 }
 

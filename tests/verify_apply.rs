@@ -1,5 +1,5 @@
 //! Verify and apply a coefficient set: residuals and corrections computed
-//! independently here from the formulas of METHOD.md.
+//! independently here from the formulas of docs/method.md.
 #![cfg(not(target_arch = "wasm32"))]
 
 use inclinocal::apply::{correct, correct_text, ReadingIn};

@@ -1,6 +1,6 @@
 // Service worker: keeps the page usable without network after the first visit.
 // Network first (always fresh online), falling back to the versioned cache offline.
-const VERSION = 'inclinocal-v10';
+const VERSION = 'inclinocal-v11';
 // app.js is the page's modules bundled (scripts/bundle.mjs) with the first wasm module's
 // glue; app-zh.js (the Chinese texts) and app-whole.js with pkg/ (the whole module, for
 // reflector points, verify, apply, links and autosaved work) and app-extras.js (links,

@@ -1,7 +1,7 @@
 //! Input parsing: pasted texts → a [`Dataset`](crate::dataset::Dataset) plus the problems found.
 //!
 //! Three texts: reflector points (`points`), inclinometer readings (`readings`) and,
-//! optionally, reference angles (`references`). See the README's "Input formats".
+//! optionally, reference angles (`references`). See the README's "Entering data".
 
 pub mod angle_rows;
 pub(crate) mod assemble;

@@ -1,4 +1,4 @@
-//! Compensation models M0–M4 (METHOD.md, "Compensation models").
+//! Compensation models M0–M4 (docs/method.md, "Compensation models").
 //!
 //! Every model is fitted in radians to the poses in use and returns its coefficients,
 //! the coefficients refitted without each pose (leave-one-out), and its parameters in

@@ -282,7 +282,7 @@ impl<'a> Columns<'a> {
         self.loo_residuals.push(loo);
     }
 
-    // Once per model: at size (README, "Size and speed").
+    // Once per model.
     #[inline(never)]
     fn finish(self, s: &Subject, used_idx: &[usize], poses: &PoseColumns) -> ModelReport {
         let tolerance_deg = poses.tolerance_deg;
