@@ -39,16 +39,21 @@ pub struct Settings {
     /// default 2.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub rigid_tolerance_mm: Option<f64>,
+    /// The user confirms that the sensor is mounted with an axis reversed: a fitted scale
+    /// near −1 is then expected and not reported as mirrored data; default false.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub sensor_reversed_confirmed: Option<bool>,
 }
 
 /// Names of the [`Settings`] fields, as in the JS object.
-pub const SETTINGS_FIELDS: [&str; 6] = [
+pub const SETTINGS_FIELDS: [&str; 7] = [
     "tolerance_deg",
     "frame",
     "survey",
     "inclinometer_sigma_deg",
     "reference_sigma_deg",
     "rigid_tolerance_mm",
+    "sensor_reversed_confirmed",
 ];
 
 /// Accuracy of the total station that measured the reflectors.
@@ -156,6 +161,10 @@ pub struct PoseInput {
     /// Spread of repeated readings when `inclinometer` is their mean.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub reading_stats: Option<ReadingStats>,
+    /// The reflector (`a`, `b` or `c`) the text did not give and that was computed from
+    /// the other three and the target's rectangle (`b − a = d − c`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub derived_reflector: Option<char>,
 }
 
 impl PoseInput {

@@ -283,6 +283,7 @@ impl SynthData {
                     .reading(p.reading),
                     excluded: false,
                     reading_stats: None,
+                    derived_reflector: None,
                 })
                 .collect(),
             ..Dataset::default()

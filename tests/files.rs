@@ -92,6 +92,7 @@ fn datasets_and_states_read_back_what_was_written() {
             },
             excluded: true,
             reading_stats: None,
+            derived_reflector: None,
         }],
         ..Dataset::default()
     };

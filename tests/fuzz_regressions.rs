@@ -27,6 +27,7 @@ fn fuzz_regression_overflowing_reflector_coordinates() {
         },
         excluded: false,
         reading_stats: None,
+        derived_reflector: None,
     };
     let settings = Settings {
         frame: Some(FrameKind::FourPoint),

@@ -39,6 +39,7 @@ fn angle_pose(id: String, reference: (f64, f64), reading: (f64, f64)) -> PoseInp
         },
         excluded: false,
         reading_stats: None,
+        derived_reflector: None,
     }
 }
 

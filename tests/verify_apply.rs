@@ -45,6 +45,7 @@ fn poses() -> Vec<PoseInput> {
         },
         excluded: false,
         reading_stats: None,
+        derived_reflector: None,
     })
     .collect()
 }

@@ -1,7 +1,7 @@
 //! Joining points, readings and references into poses.
 
 use super::angle_rows::{aggregate, first_per_pose, parse_angle_rows, AngleRow};
-use super::points::{parse_points, Grouping};
+use super::points::{parse_points, Grouping, PointsOptions};
 use super::table::Separator;
 use super::{ReadingKind, TextInput, INPUT_READINGS, INPUT_REFERENCES};
 use crate::dataset::{Dataset, PoseInput, Reading, ReadingStats, ReferenceAngles, Reflectors};
@@ -20,6 +20,9 @@ pub struct Preview {
     pub points_header: Option<Vec<String>>,
     /// What each column was read as, e.g. `["id", "E", "N", "H"]`.
     pub points_columns: Vec<&'static str>,
+    /// How the points were read, in words: columns by header or by order, how bare X/Y
+    /// were taken, records skipped, the handedness assumed.
+    pub points_read_as: Vec<crate::message::Message>,
     pub grouping: Grouping,
     pub points_read: usize,
     /// Per pose: its id and the line of each reflector a, b, c, d (`null` if missing).
@@ -69,6 +72,8 @@ struct Gathered {
     reference: Option<ReferenceAngles>,
     reading: Option<Reading>,
     stats: Option<ReadingStats>,
+    /// A reflector computed from the other three (see [`PosePoints::completed`]).
+    derived: Option<char>,
 }
 
 /// The poses gathered so far, in the order first seen: key (see [`key`]) and contents.
@@ -127,9 +132,12 @@ pub fn dataset_and_preview(input: &TextInput) -> (Dataset, Vec<Problem>, Preview
     };
     let pts = parse_points(
         &input.points,
-        opts.columns,
-        opts.points_format,
-        per_pose,
+        &PointsOptions {
+            order: opts.columns,
+            format: opts.points_format,
+            xy: opts.xy,
+            per_pose,
+        },
         &mut problems,
     );
     let names = match opts.reading_kind {
@@ -160,6 +168,12 @@ pub fn dataset_and_preview(input: &TextInput) -> (Dataset, Vec<Problem>, Preview
         let g = poses.entry(&pp.pose);
         g.has_points = true;
         g.reflectors = pp.reflectors();
+        if g.reflectors.is_none() && per_pose == 4 {
+            if let Some((r, letter)) = pp.completed() {
+                g.reflectors = Some(r);
+                g.derived = Some(letter);
+            }
+        }
         if g.reflectors.is_none() {
             let missing: Vec<String> = ['a', 'b', 'c']
                 .into_iter()
@@ -238,6 +252,7 @@ pub fn dataset_and_preview(input: &TextInput) -> (Dataset, Vec<Problem>, Preview
                 reference: g.reference,
                 inclinometer: reading,
                 reading_stats: g.stats,
+                derived_reflector: g.derived,
             }),
             (None, true) => problems.push(
                 Problem::at_pose(
@@ -263,12 +278,8 @@ pub fn dataset_and_preview(input: &TextInput) -> (Dataset, Vec<Problem>, Preview
         points_format: pts.format,
         points_separator: pts.separator.map(separator_name),
         points_header: pts.header,
-        points_columns: if pts.format == "table" {
-            let n = opts.columns.names();
-            vec!["id", n[0], n[1], n[2]]
-        } else {
-            vec!["11 id", "81 E", "82 N", "83 H"]
-        },
+        points_columns: pts.columns,
+        points_read_as: pts.notes,
         grouping: pts.grouping,
         points_read: pts.count,
         groups: pts

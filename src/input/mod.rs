@@ -5,8 +5,10 @@
 
 pub mod angle_rows;
 pub(crate) mod assemble;
+pub mod columns;
 pub mod gsi;
 pub mod points;
+pub mod records;
 pub mod table;
 pub mod units;
 
@@ -49,7 +51,10 @@ impl ColumnOrder {
     }
 }
 
-/// Format of the points text.
+pub use columns::XyAxes;
+
+/// Format of the points text (auto-detected: GSI words, SDR33 records, South-family
+/// records, CASS rows, else a table).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum PointsFormat {
@@ -60,6 +65,12 @@ pub enum PointsFormat {
     Table,
     /// Leica GSI-8 or GSI-16.
     Gsi,
+    /// South CASS `.dat`: `point,code,E,N,H`, no header.
+    Cass,
+    /// South-family / GeoMax / NWI raw records: a point line, then `NEZ` or `ENZ`.
+    South,
+    /// Sokkia SDR33 `08KI` coordinate records.
+    Sdr33,
 }
 
 /// What the two reading columns hold.
@@ -95,8 +106,10 @@ impl ReadingKind {
 #[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 #[serde(default)]
 pub struct TextOptions {
-    /// Coordinate column order.
+    /// Coordinate column order of a table without a header the tool can read.
     pub columns: ColumnOrder,
+    /// How a header's bare `X` and `Y` are read.
+    pub xy: XyAxes,
     /// Format of the points text.
     pub points_format: PointsFormat,
     /// Reflectors per pose when points are grouped by order: 3 or 4.
@@ -118,6 +131,7 @@ impl Default for TextOptions {
     fn default() -> Self {
         TextOptions {
             columns: ColumnOrder::ENH,
+            xy: XyAxes::XNorth,
             points_format: PointsFormat::Auto,
             reflectors: 4,
             reading_unit: AngleUnit::Deg,

@@ -5,11 +5,14 @@
 //! part (`1a`, `P1-a`, `P1_A`, `3.b`); otherwise by order, in groups of 3 or 4
 //! (a, b, c[, d]) numbered 1, 2, 3, …
 
+use super::columns::{Layout, XyAxes};
 use super::gsi::{looks_like_gsi, parse_gsi};
+use super::records::{looks_like_sdr33, looks_like_south, parse_sdr33, parse_south, RecordPoint};
 use super::table::{parse_number, split_text, Row, Separator};
 use super::{ColumnOrder, PointsFormat, INPUT_POINTS};
 use crate::dataset::Reflectors;
 use crate::message;
+use crate::message::Message;
 use crate::problem::Problem;
 use std::borrow::Cow;
 use std::collections::HashMap;
@@ -23,6 +26,32 @@ pub struct PosePoints {
 }
 
 impl PosePoints {
+    /// With four reflectors configured and one of a, b, c missing: all four, the missing
+    /// one computed from the others and the target's rectangle (`b − a = d − c`, so
+    /// `a = b + c − d`, `b = a + d − c`, `c = a + d − b`), and its letter.
+    pub fn completed(&self) -> Option<(Reflectors, char)> {
+        let s = self.slots.map(|s| s.map(|(p, _)| p));
+        let missing: Vec<usize> = (0..4).filter(|&i| s[i].is_none()).collect();
+        let [k] = missing[..] else { return None };
+        let (a, b, c, d) = (s[0], s[1], s[2], s[3]);
+        let comb = |p: [f64; 3], q: [f64; 3], r: [f64; 3]| [0, 1, 2].map(|i| p[i] + q[i] - r[i]);
+        let (a, b, c, d) = match k {
+            0 => (comb(b?, c?, d?), b?, c?, d?),
+            1 => (a?, comb(a?, d?, c?), c?, d?),
+            2 => (a?, b?, comb(a?, d?, b?), d?),
+            _ => return None,
+        };
+        Some((
+            Reflectors {
+                a,
+                b,
+                c,
+                d: Some(d),
+            },
+            ['a', 'b', 'c'][k],
+        ))
+    }
+
     /// Complete reflectors (a, b, c present), else `None`.
     pub fn reflectors(&self) -> Option<Reflectors> {
         Some(Reflectors {
@@ -54,6 +83,10 @@ pub struct PointsParse {
     pub header: Option<Vec<String>>,
     /// Points read.
     pub count: usize,
+    /// What each column was read as.
+    pub columns: Vec<&'static str>,
+    /// How the text was read, for the preview.
+    pub notes: Vec<Message>,
 }
 
 /// Splits an id into (pose, reflector index 0–3) when it ends in a letter a–d; the pose
@@ -91,29 +124,33 @@ struct Point<'a> {
 fn parse_row<'a>(
     row: &Row<'a>,
     sep: Separator,
-    order: ColumnOrder,
+    layout: &Layout,
 ) -> Result<Point<'a>, Box<Problem>> {
     let f = &row.fields;
-    let (id, coords) = match f.len() {
-        0..=2 => {
-            return Err(Box::new(Problem::at_line(
-                INPUT_POINTS,
-                row.line,
-                message!(
-                    "point_row_too_few_fields",
-                    "expected 'id E N H', found {count} field(s)",
-                    count = f.len()
-                ),
-            )))
-        }
-        3 => (None, &f[0..3]),
-        _ => (Some(f[0]), &f[1..4]),
-    };
-    let names = order.names();
+    let needed = layout
+        .enh
+        .iter()
+        .chain(&layout.id)
+        .max()
+        .map_or(3, |m| m + 1);
+    if f.len() < needed {
+        let expected: Vec<&str> = layout.roles.iter().take(needed).map(|r| r.name()).collect();
+        return Err(Box::new(Problem::at_line(
+            INPUT_POINTS,
+            row.line,
+            message!(
+                "point_row_too_few_fields",
+                "expected '{expected}', found {count} field(s)",
+                expected = expected.join(" "),
+                count = f.len()
+            ),
+        )));
+    }
+    let id = layout.id.map(|i| f[i]);
     let mut v = [0.0; 3];
-    for (k, field) in coords.iter().enumerate() {
-        v[k] = parse_number(field, sep).map_err(|m| {
-            let p = Problem::at_line(INPUT_POINTS, row.line, m).field(names[k]);
+    for (k, &col) in layout.enh.iter().enumerate() {
+        v[k] = parse_number(f[col], sep).map_err(|m| {
+            let p = Problem::at_line(INPUT_POINTS, row.line, m).field(["E", "N", "H"][k]);
             Box::new(match id {
                 Some(i) => p.pose(split_pose_letter(i).map_or(i, |(pose, _)| pose).to_string()),
                 None => p,
@@ -123,10 +160,12 @@ fn parse_row<'a>(
     Ok(Point {
         line: row.line,
         id: id.map(Cow::Borrowed),
-        enh: order.to_enh(v),
+        enh: v,
     })
 }
 
+/// A first row whose coordinate-like fields are not numbers (a header the tool could
+/// not read, skipped).
 fn is_header(row: &Row, sep: Separator) -> bool {
     let n = row.fields.len();
     n >= 3
@@ -135,61 +174,139 @@ fn is_header(row: &Row, sep: Separator) -> bool {
             .all(|f| parse_number(f, sep).is_err())
 }
 
+/// South CASS `.dat` rows: comma-separated `point,code,E,N,H` with a code that is not a
+/// number (often empty), every row.
+fn looks_like_cass(rows: &[Row], sep: Separator) -> bool {
+    sep == Separator::Comma
+        && !rows.is_empty()
+        && rows.iter().all(|r| {
+            r.fields.len() == 5
+                && parse_number(r.fields[1], sep).is_err()
+                && r.fields[2..5].iter().all(|f| parse_number(f, sep).is_ok())
+        })
+}
+
+/// How the points text is to be read.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PointsOptions {
+    pub order: ColumnOrder,
+    pub format: PointsFormat,
+    pub xy: XyAxes,
+    /// Reflectors per pose when grouped by order: 3 or 4.
+    pub per_pose: usize,
+}
+
+/// The format the text says it is in, for [`PointsFormat::Auto`].
+fn detect(text: &str) -> PointsFormat {
+    if looks_like_gsi(text) {
+        PointsFormat::Gsi
+    } else if looks_like_sdr33(text) {
+        PointsFormat::Sdr33
+    } else if looks_like_south(text) {
+        PointsFormat::South
+    } else {
+        // CASS rows are recognised by the table reader.
+        PointsFormat::Auto
+    }
+}
+
 /// Parses the points text into poses. Without the `points` feature (the page's first
 /// wasm module) no points are read: a text that is not blank is reported as a problem
 /// and the rest is as for an empty text.
-pub fn parse_points(
-    text: &str,
-    order: ColumnOrder,
-    format: PointsFormat,
-    per_pose: usize,
-    problems: &mut Vec<Problem>,
-) -> PointsParse {
+pub fn parse_points(text: &str, opts: &PointsOptions, problems: &mut Vec<Problem>) -> PointsParse {
     if !cfg!(feature = "points") {
         return no_points(text, problems);
     }
-    let gsi = match format {
-        PointsFormat::Gsi => true,
-        PointsFormat::Table => false,
-        PointsFormat::Auto => looks_like_gsi(text),
+    let format = match opts.format {
+        PointsFormat::Auto => detect(text),
+        f => f,
     };
-    let (points, fmt, separator, header) = if gsi {
-        let pts = parse_gsi(text, problems);
-        let fmt = if text.trim_start().starts_with('*') {
-            "gsi16"
-        } else {
-            "gsi8"
-        };
-        let points = pts
-            .into_iter()
-            .filter_map(|p| match p.enh {
-                [Some(e), Some(n), Some(h)] => Some(Point {
-                    line: p.line,
-                    id: Some(Cow::Owned(p.id)),
-                    enh: [e, n, h],
-                }),
-                _ => {
-                    problems.push(
-                        Problem::at_line(
-                            INPUT_POINTS,
-                            p.line,
-                            message!(
-                                "gsi_point_incomplete",
-                                "point {point} lacks easting, northing or height (words 81, 82, 83)",
-                                point = &p.id
-                            ),
-                        )
-                        .field("81/82/83"),
-                    );
-                    None
-                }
+    let mut notes = Vec::new();
+    let records = |pts: Vec<RecordPoint>| -> Vec<Point> {
+        pts.into_iter()
+            .map(|p| Point {
+                line: p.line,
+                id: Some(Cow::Owned(p.id)),
+                enh: p.enh,
             })
-            .collect();
-        (points, fmt, None, None)
-    } else {
-        let (points, sep, header) = parse_table(text, order, problems);
-        (points, "table", Some(sep), header)
+            .collect()
     };
+    let (points, fmt, separator, header, columns) = match format {
+        PointsFormat::Gsi => {
+            let pts = parse_gsi(text, problems);
+            let fmt = if text.trim_start().starts_with('*') {
+                "gsi16"
+            } else {
+                "gsi8"
+            };
+            let points = pts
+                .into_iter()
+                .filter_map(|p| match p.enh {
+                    [Some(e), Some(n), Some(h)] => Some(Point {
+                        line: p.line,
+                        id: Some(Cow::Owned(p.id)),
+                        enh: [e, n, h],
+                    }),
+                    _ => {
+                        problems.push(
+                            Problem::at_line(
+                                INPUT_POINTS,
+                                p.line,
+                                message!(
+                                    "gsi_point_incomplete",
+                                    "point {point} lacks easting, northing or height (words 81, 82, 83)",
+                                    point = &p.id
+                                ),
+                            )
+                            .field("81/82/83"),
+                        );
+                        None
+                    }
+                })
+                .collect();
+            (
+                points,
+                fmt,
+                None,
+                None,
+                vec!["11 id", "81 E", "82 N", "83 H"],
+            )
+        }
+        PointsFormat::South => {
+            let pts = records(parse_south(text, problems, &mut notes));
+            (
+                pts,
+                "south",
+                None,
+                None,
+                vec!["point line: id", "NEZ / ENZ: E, N, H by the tag"],
+            )
+        }
+        PointsFormat::Sdr33 => {
+            let pts = records(parse_sdr33(text, problems, &mut notes));
+            (
+                pts,
+                "sdr33",
+                None,
+                None,
+                vec!["5–20 id", "21–36, 37–52 N, E or E, N", "53–68 H"],
+            )
+        }
+        _ => {
+            let t = parse_table(text, &PointsOptions { format, ..*opts }, problems);
+            notes.extend(t.notes);
+            (t.points, t.format, Some(t.separator), t.header, t.columns)
+        }
+    };
+    if !points.is_empty() {
+        notes.push(message!(
+            "handedness",
+            "coordinates are taken as East, North, Height: a right-handed frame with Z up; North read as East would mirror the target and flip the sign of roll"
+        ));
+    }
+    if let Some(m) = swapped_grid(&points) {
+        problems.push(Problem::new(m).input(INPUT_POINTS));
+    }
     let lettered = points
         .iter()
         .filter(|p| p.id.as_deref().and_then(split_pose_letter).is_some())
@@ -199,7 +316,7 @@ pub fn parse_points(
         (group_by_id(&points, problems), Grouping::ById)
     } else {
         (
-            group_by_order(&points, per_pose, problems),
+            group_by_order(&points, opts.per_pose, problems),
             Grouping::ByOrder,
         )
     };
@@ -210,7 +327,35 @@ pub fn parse_points(
         separator,
         header,
         count,
+        columns,
+        notes,
     }
+}
+
+/// Digits before the point of |x|.
+fn integer_digits(x: f64) -> u32 {
+    let a = x.abs();
+    if a < 1.0 {
+        1
+    } else {
+        a.log10().floor() as u32 + 1
+    }
+}
+
+/// Grid coordinates the wrong way round: every E with 7 digits before the point and
+/// every N with 6 is what a national grid's northings and eastings look like (China's
+/// CGCS2000 3° zones, UTM), read into the other columns.
+fn swapped_grid(points: &[Point]) -> Option<Message> {
+    if points.is_empty() {
+        return None;
+    }
+    let all = |col: usize, digits: u32| points.iter().all(|p| integer_digits(p.enh[col]) == digits);
+    (all(0, 7) && all(1, 6)).then(|| {
+        message!(
+            "grid_swapped",
+            "the values read as E look like northings (7 digits) and those read as N like eastings (6 digits): are N and E swapped? Swapping them mirrors the target and flips the sign of roll; check the column order or the header"
+        )
+    })
 }
 
 /// What [`parse_points`] gives for an empty text; a text that is not blank is refused.
@@ -231,34 +376,106 @@ fn no_points(text: &str, problems: &mut Vec<Problem>) -> PointsParse {
         separator: Some(split_text("").separator),
         header: None,
         count: 0,
+        columns: Vec::new(),
+        notes: Vec::new(),
     }
 }
 
-type TableParse<'a> = (Vec<Point<'a>>, Separator, Option<Vec<String>>);
+/// A table's points and how its columns were read.
+struct TableParse<'a> {
+    points: Vec<Point<'a>>,
+    separator: Separator,
+    header: Option<Vec<String>>,
+    format: &'static str,
+    /// The role of each column (by the header, CASS, or the order of the first row).
+    columns: Vec<&'static str>,
+    notes: Vec<Message>,
+}
 
 fn parse_table<'a>(
     text: &'a str,
-    order: ColumnOrder,
+    opts: &PointsOptions,
     problems: &mut Vec<Problem>,
 ) -> TableParse<'a> {
     let table = split_text(text);
+    let sep = table.separator;
     let mut rows = table.rows.as_slice();
     let mut header = None;
-    if let Some(first) = rows.first().filter(|r| is_header(r, table.separator)) {
-        header = Some(first.fields.iter().map(|f| f.to_string()).collect());
-        rows = &rows[1..];
+    let mut layout = None;
+    let mut notes = Vec::new();
+    if let Some(first) = rows.first() {
+        if let Some(l) = Layout::from_header(&first.fields, opts.xy) {
+            header = Some(first.fields.iter().map(|f| f.to_string()).collect());
+            rows = &rows[1..];
+            notes.push(message!(
+                "columns_by_header",
+                "columns read by the header's names (the column-order setting does not apply)"
+            ));
+            if l.bare_xy {
+                notes.push(match opts.xy {
+                    XyAxes::XNorth => message!(
+                        "header_x_north",
+                        "the header's bare X and Y are read as X = North, Y = East (the survey convention in China); choose \"X = East\" if your file means the other"
+                    ),
+                    XyAxes::XEast => message!(
+                        "header_x_east",
+                        "the header's bare X and Y are read as X = East, Y = North; choose \"X = North\" for the survey convention in China"
+                    ),
+                });
+            }
+            layout = Some(l);
+        } else if is_header(first, sep) {
+            header = Some(first.fields.iter().map(|f| f.to_string()).collect());
+            rows = &rows[1..];
+            notes.push(message!(
+                "header_not_recognised",
+                "the header's names were not recognised: columns read by the column-order setting"
+            ));
+        }
     }
+    let cass = layout.is_none()
+        && header.is_none()
+        && (opts.format == PointsFormat::Cass
+            || (opts.format == PointsFormat::Auto && looks_like_cass(rows, sep)));
+    if cass {
+        layout = Some(Layout::cass());
+    }
+    let first_fields = rows.first().map_or(4, |r| r.fields.len());
+    let columns = layout
+        .clone()
+        .unwrap_or_else(|| Layout::by_order(first_fields, opts.order))
+        .roles
+        .iter()
+        .map(|r| r.name())
+        .collect();
     let points = rows
         .iter()
-        .filter_map(|r| match parse_row(r, table.separator, order) {
-            Ok(p) => Some(p),
-            Err(e) => {
-                problems.push(*e);
-                None
+        .filter_map(|r| {
+            let by_order;
+            let l = match &layout {
+                Some(l) => l,
+                None => {
+                    by_order = Layout::by_order(r.fields.len(), opts.order);
+                    &by_order
+                }
+            };
+            match parse_row(r, sep, l) {
+                Ok(p) => Some(p),
+                Err(e) => {
+                    problems.push(*e);
+                    None
+                }
             }
         })
         .collect();
-    (points, table.separator, header)
+    TableParse {
+        points,
+        separator: sep,
+        header,
+        format: if cass { "cass" } else { "table" },
+        columns,
+        notes,
+    }
 }
 
 fn group_by_id(points: &[Point], problems: &mut Vec<Problem>) -> Vec<PosePoints> {

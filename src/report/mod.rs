@@ -2,6 +2,7 @@
 
 use crate::message;
 mod accuracy;
+mod mirror;
 mod model_report;
 mod poses;
 mod recommend;
@@ -109,7 +110,12 @@ fn evaluate(dataset: &Dataset) -> Evaluated {
 }
 
 #[inline(never)]
-fn finish(e: Evaluated, models: Vec<ModelReport>, recommend_model: bool) -> Report {
+fn finish(mut e: Evaluated, mut models: Vec<ModelReport>, recommend_model: bool) -> Report {
+    mirror::warn(
+        &mut models,
+        &mut e.problems,
+        e.cfg.sensor_reversed_confirmed,
+    );
     let (recommended, recommendation) =
         match recommend::recommend(&models).filter(|_| recommend_model) {
             Some((id, why)) => (Some(id), Some(why)),

@@ -183,6 +183,13 @@ fn reading_of(reading: &Reading, problems: &mut Vec<Message>) -> Option<ReadingR
 /// Evaluates one pose: its report entry and, when usable, its observation.
 pub fn evaluate_pose(pose: &PoseInput, cfg: &Resolved) -> (PoseReport, Option<Obs>) {
     let mut problems = Vec::new();
+    if let Some(letter) = pose.derived_reflector {
+        problems.push(message!(
+            "reflector_derived",
+            "reflector {letter} missing: computed from the other three and the target's rectangle",
+            letter
+        ));
+    }
     let reference = reference_of(pose, cfg, &mut problems);
     let reading = reading_of(&pose.inclinometer, &mut problems);
     let tilts = match pose.inclinometer {

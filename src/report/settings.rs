@@ -20,6 +20,8 @@ pub struct Resolved {
     pub inclinometer_sigma_deg: f64,
     pub reference_sigma_deg: f64,
     pub rigid_tolerance_mm: f64,
+    /// The user has confirmed a sensor axis mounted reversed (no mirror warning).
+    pub sensor_reversed_confirmed: bool,
 }
 
 /// What a number setting must be.
@@ -109,6 +111,7 @@ pub fn resolve(s: &Settings, problems: &mut Vec<Problem>) -> Resolved {
             Range::NonNegativeDeg,
             problems,
         ),
+        sensor_reversed_confirmed: s.sensor_reversed_confirmed.unwrap_or(false),
         rigid_tolerance_mm: pick(
             s.rigid_tolerance_mm,
             DEFAULT_RIGID_TOLERANCE_MM,

@@ -251,7 +251,8 @@ fn settings_from_js(obj: &JsValue, problems: &mut Vec<Problem>) -> Settings {
         survey,
         inclinometer_sigma_deg,
         reference_sigma_deg,
-        rigid_tolerance_mm
+        rigid_tolerance_mm,
+        sensor_reversed_confirmed
     );
     s
 }

@@ -54,6 +54,7 @@ fuzz_target!(|data: &[u8]| {
             inclinometer,
             excluded: flags & 32 == 32,
             reading_stats: None,
+ derived_reflector: None,
         });
     }
     let s = b.u8();

@@ -31,6 +31,7 @@ fuzz_target!(|data: &[u8]| {
             inclinometer: Reading::Angles { roll_deg: i as f64 + 0.1, pitch_deg: 1.0 },
             excluded: false,
             reading_stats: None,
+ derived_reflector: None,
         })
         .collect();
     let _ = inclinocal::report::verify(&Dataset { poses, ..Dataset::default() }, &set);
