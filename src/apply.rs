@@ -120,6 +120,7 @@ pub fn correct_text(
         INPUT_READINGS,
         names,
         unit,
+        crate::input::angle_rows::Ids::Optional,
         &mut problems,
     );
     let readings: Vec<ReadingIn> = rows

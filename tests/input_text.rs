@@ -255,3 +255,43 @@ fn repeated_readings_are_averaged_with_an_outlier_rule() {
     );
     assert!(ds.poses[1].reading_stats.is_none());
 }
+
+#[test]
+fn a_value_in_another_unit_says_which_unit_to_choose() {
+    let (_, problems) = dataset_from_text(&TextInput {
+        readings: "1\t-2°37'22.8\"\t0.5\n2\t1.5g\t0.2\n3\tx\t0\n".into(),
+        references: "1\t0\t0\n2\t0\t0\n3\t0\t0\n".into(),
+        ..TextInput::default()
+    });
+    // (Each pose is then also without a reading.)
+    let codes: Vec<(&str, Option<usize>)> = problems
+        .iter()
+        .filter(|p| p.line.is_some())
+        .map(|p| (p.code, p.line))
+        .collect();
+    assert_eq!(
+        codes,
+        [
+            ("unit_looks_dms", Some(1)),
+            ("unit_looks_gon", Some(2)),
+            ("number_unreadable", Some(3))
+        ],
+        "{problems:?}"
+    );
+    assert!(
+        problems[0].message.ends_with("choose the unit d°m′s″"),
+        "{}",
+        problems[0].message
+    );
+    // With the unit chosen, the same text reads.
+    let (_, problems) = dataset_from_text(&TextInput {
+        readings: "1\t-2°37'22.8\"\t0.5\n".into(),
+        references: "1\t0\t0\n".into(),
+        options: TextOptions {
+            reading_unit: inclinocal::input::units::AngleUnit::Dms,
+            ..TextOptions::default()
+        },
+        ..TextInput::default()
+    });
+    assert!(problems.is_empty(), "{problems:?}");
+}

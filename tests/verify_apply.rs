@@ -259,3 +259,31 @@ fn goodness_of_fit_counts_fitted_parameters_and_none_for_a_given_set() {
     assert_eq!(given.models[0].parameter_count, 0);
     expect(&given, &given.models[0], 0.0);
 }
+
+#[test]
+fn apply_reads_lines_without_an_id_numbered_in_order() {
+    let s = set(
+        "M0",
+        inclinocal::coefficient_set::SetParameters {
+            b1: Some(0.5),
+            b2: Some(-0.25),
+            ..Default::default()
+        },
+    );
+    let out = correct_text(
+        &s,
+        "1.0 2.0\nP7 3.0 4.0\n-1.5 0.5\n",
+        ReadingKind::Angles,
+        AngleUnit::Deg,
+    );
+    assert!(out.problems.is_empty(), "{:?}", out.problems);
+    let ids: Vec<&str> = out
+        .corrected
+        .iter()
+        .map(|c| c.id.as_deref().unwrap())
+        .collect();
+    assert_eq!(ids, ["1", "P7", "2"]);
+    // M0 adds b: −1.5 + 0.5, 0.5 − 0.25 (through radians: to rounding).
+    assert!((out.corrected[2].roll_deg.unwrap() + 1.0).abs() < 1e-12);
+    assert!((out.corrected[2].pitch_deg.unwrap() - 0.25).abs() < 1e-12);
+}

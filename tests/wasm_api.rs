@@ -413,3 +413,43 @@ fn pose_windows_hold_the_same_poses_and_only_them() {
         text(get(&all, "report.models.2.parameters"))
     );
 }
+
+/// Columns by header and the swapped-grid warning through the JS API: the problem
+/// carries its code, the preview says how the points were read.
+#[wasm_bindgen_test]
+fn points_by_header_and_a_swapped_grid_through_the_api() {
+    let ne = "Name,Northing,Easting,Elevation,Code\n1a,3401233.8,512344.8,44.78,R\n1b,3401234.1,512345.2,44.82,R\n1c,3401233.9,512344.8,45.18,R\n";
+    let input = |points: &str, columns: &str| {
+        let v = js(r#"{"readings": "1 0.1 0.2\n", "options": {"reflectors": 3}}"#);
+        Reflect::set(&v, &"points".into(), &points.into()).unwrap();
+        let o = get(&v, "options");
+        Reflect::set(&o, &"columns".into(), &columns.into()).unwrap();
+        calibrate_text(v).unwrap()
+    };
+    let r = input(ne, "NEH");
+    let cols: Vec<String> = Array::from(&get(&r, "preview.points_columns"))
+        .iter()
+        .map(|c| c.as_string().unwrap())
+        .collect();
+    assert_eq!(cols, ["id", "N", "E", "H", "code"]);
+    assert!((num(&r, "report.poses.0.reference.roll_deg")).is_finite());
+    let codes = |r: &JsValue| -> Vec<String> {
+        Array::from(&get(r, "problems"))
+            .iter()
+            .map(|p| get(&p, "code").as_string().unwrap())
+            .collect()
+    };
+    assert!(
+        !codes(&r).contains(&"grid_swapped".to_string()),
+        "{:?}",
+        codes(&r)
+    );
+    // The same rows without the header, read as E N H: the grid is the wrong way round.
+    let bare: String = ne.lines().skip(1).map(|l| format!("{l}\n")).collect();
+    let r = input(&bare, "ENH");
+    assert!(
+        codes(&r).contains(&"grid_swapped".to_string()),
+        "{:?}",
+        codes(&r)
+    );
+}

@@ -58,6 +58,8 @@ export const MESSAGES = {
   mirrored_pitch: '镜像：俯仰的拟合比例接近 −1 —— N 与 E 颠倒，或传感器俯仰轴反装；使用前请检查',
   mirrored_both: '镜像：滚转与俯仰的拟合比例均接近 −1 —— 传感器转向安装，或坐标被镜像；使用前请检查',
   mirrored_data: '镜像：有模型拟合出接近 −1 的比例 —— N 与 E 颠倒，或传感器轴反装；使用前请检查（若传感器确实反装，请在设置中确认）',
+  unit_looks_dms: '“{value}”不是所选单位下的数值：它可读作度、分、秒；请选择单位“度°分′秒″”',
+  unit_looks_gon: '“{value}”不是所选单位下的数值：它可读作 gon；请选择单位 gon（数字不要带后缀）',
   number_mixed_decimal_marks: '“{value}”同时使用了小数点和小数逗号',
   number_not_finite: '“{value}”不是有限数值',
   number_unreadable: '“{value}”不是数字',

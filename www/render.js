@@ -218,6 +218,7 @@ export function renderPreview(summary, table, preview) {
     preview.points_separator ? `${t('preview_separator')}: ${preview.points_separator}` : null,
     preview.points_header ? `${t('preview_header')}: ${preview.points_header.join(' | ')}` : null,
     `${t('preview_columns')}: ${preview.points_columns.join(', ')}`,
+    ...(preview.points_read_as ?? []).map(msg),
     `${t('preview_points')}: ${preview.points_read}, ${t(`grouping_${preview.grouping}`)}`,
     `${t('preview_readings')}: ${preview.reading_lines} → ${t('preview_reading_poses')}: ${preview.reading_poses} (${preview.reading_columns.join(', ')}; ${t('unit')} ${preview.reading_unit})`,
   ].filter(Boolean).join(' · ');

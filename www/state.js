@@ -12,7 +12,7 @@ export const UNITS = [
 ];
 
 const SELECTS = {
-  points_format: 'opt-points-format', columns: 'opt-columns', reading_kind: 'opt-reading-kind',
+  points_format: 'opt-points-format', columns: 'opt-columns', xy: 'opt-xy', reading_kind: 'opt-reading-kind',
   reading_unit: 'opt-reading-unit', reference_unit: 'opt-reference-unit', frame: 'opt-frame',
 };
 const NUMBERS = {
@@ -44,6 +44,7 @@ export function readOptions(excluded) {
   const o = { reflectors: Number($('opt-reflectors').value), survey, excluded: [...excluded] };
   for (const [k, id] of Object.entries(SELECTS)) o[k] = $(id).value;
   for (const [k, id] of Object.entries(NUMBERS)) o[k] = numberOf(id);
+  if ($('opt-sensor-reversed').checked) o.sensor_reversed_confirmed = true;
   return o;
 }
 
@@ -93,6 +94,7 @@ export function applyState(app, s) {
   for (const [k, id] of Object.entries(SELECTS)) if (o[k] !== undefined) setSelect(id, o[k]);
   setSelect('opt-reflectors', o.reflectors ?? 4);
   for (const [k, id] of Object.entries(NUMBERS)) $(id).value = o[k] ?? '';
+  $('opt-sensor-reversed').checked = o.sensor_reversed_confirmed === true;
   for (const [k, [id, d]] of Object.entries(SURVEY)) $(id).value = o.survey?.[k] ?? d;
   $('opt-point-sigma').value = o.survey?.point_sigma_mm ?? '';
   ['opt-station-e', 'opt-station-n', 'opt-station-h'].forEach((id, k) => { $(id).value = o.survey?.station_enh?.[k] ?? ''; });

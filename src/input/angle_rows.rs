@@ -26,6 +26,15 @@ fn is_header(row: &Row, sep: Separator) -> bool {
             .is_some_and(|c| c.is_ascii_digit() || c == '-' || c == '+')
 }
 
+/// Whether a row may leave out its pose id.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Ids {
+    /// Every row starts with its pose id (readings and references of a calibration).
+    Required,
+    /// A row of two values alone is numbered 1, 2, … in order (readings to correct).
+    Optional,
+}
+
 /// Parses every line of `text`; `input` names the text in problems, `names` the two
 /// value columns. Repeated pose ids are kept (see [`first_per_pose`], [`aggregate`]).
 pub fn parse_angle_rows(
@@ -33,6 +42,7 @@ pub fn parse_angle_rows(
     input: &str,
     names: [&str; 2],
     unit: AngleUnit,
+    ids: Ids,
     problems: &mut Vec<Problem>,
 ) -> Vec<AngleRow> {
     let table = split_text(text);
@@ -41,8 +51,10 @@ pub fn parse_angle_rows(
         rows = &rows[1..];
     }
     let mut out = Vec::with_capacity(rows.len());
+    let mut unnamed = 0;
     for row in rows {
-        if row.fields.len() < 3 {
+        let values_only = ids == Ids::Optional && row.fields.len() == 2;
+        if row.fields.len() < 3 && !values_only {
             problems.push(Problem::at_line(
                 input,
                 row.line,
@@ -56,11 +68,16 @@ pub fn parse_angle_rows(
             ));
             continue;
         }
-        let pose = row.fields[0].to_string();
+        let (pose, first) = if values_only {
+            unnamed += 1;
+            (unnamed.to_string(), 0)
+        } else {
+            (row.fields[0].to_string(), 1)
+        };
         let mut values = [0.0; 2];
         let mut ok = true;
         for k in 0..2 {
-            match parse_angle(row.fields[k + 1], unit, table.separator) {
+            match parse_angle(row.fields[k + first], unit, table.separator) {
                 Ok(v) => values[k] = v,
                 Err(m) => {
                     problems.push(

@@ -1,6 +1,6 @@
 //! Joining points, readings and references into poses.
 
-use super::angle_rows::{aggregate, first_per_pose, parse_angle_rows, AngleRow};
+use super::angle_rows::{aggregate, first_per_pose, parse_angle_rows, AngleRow, Ids};
 use super::points::{parse_points, Grouping, PointsOptions};
 use super::table::Separator;
 use super::{ReadingKind, TextInput, INPUT_READINGS, INPUT_REFERENCES};
@@ -149,6 +149,7 @@ pub fn dataset_and_preview(input: &TextInput) -> (Dataset, Vec<Problem>, Preview
         INPUT_READINGS,
         names,
         opts.reading_unit,
+        Ids::Required,
         &mut problems,
     );
     let reading_lines = reading_rows.len();
@@ -158,6 +159,7 @@ pub fn dataset_and_preview(input: &TextInput) -> (Dataset, Vec<Problem>, Preview
         INPUT_REFERENCES,
         ["roll α", "pitch β"],
         opts.reference_unit,
+        Ids::Required,
         &mut problems,
     );
     let references = first_per_pose(reference_rows, INPUT_REFERENCES, &mut problems);

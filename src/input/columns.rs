@@ -119,7 +119,9 @@ impl Layout {
 
 /// The role a header name gives its column, and whether it was a bare `X`/`Y`.
 fn role_of(name: &str, xy: XyAxes) -> (Role, bool) {
-    let n = name.trim().to_lowercase();
+    // (ASCII case only: Unicode case tables would add ~20 KB to the wasm for nothing a
+    // header needs.)
+    let n = name.trim().to_ascii_lowercase();
     // Chinese names say the axis in a character: 东 east, 北 north, 高 height.
     if n.contains('东') {
         return (Role::E, false);

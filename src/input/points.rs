@@ -215,7 +215,7 @@ fn detect(text: &str) -> PointsFormat {
 /// and the rest is as for an empty text.
 pub fn parse_points(text: &str, opts: &PointsOptions, problems: &mut Vec<Problem>) -> PointsParse {
     if !cfg!(feature = "points") {
-        return no_points(text, problems);
+        return no_points(text, opts, problems);
     }
     let format = match opts.format {
         PointsFormat::Auto => detect(text),
@@ -359,7 +359,7 @@ fn swapped_grid(points: &[Point]) -> Option<Message> {
 }
 
 /// What [`parse_points`] gives for an empty text; a text that is not blank is refused.
-fn no_points(text: &str, problems: &mut Vec<Problem>) -> PointsParse {
+fn no_points(text: &str, opts: &PointsOptions, problems: &mut Vec<Problem>) -> PointsParse {
     if !text.trim().is_empty() {
         problems.push(
             Problem::new(message!(
@@ -376,7 +376,8 @@ fn no_points(text: &str, problems: &mut Vec<Problem>) -> PointsParse {
         separator: Some(split_text("").separator),
         header: None,
         count: 0,
-        columns: Vec::new(),
+        // As an empty table's.
+        columns: Layout::by_order(4, opts.order).roles.iter().map(|r| r.name()).collect(),
         notes: Vec::new(),
     }
 }

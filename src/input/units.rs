@@ -138,8 +138,39 @@ fn ddd_mmss(v: f64, field: &str) -> Result<f64, Message> {
     Ok(deg.copysign(v))
 }
 
+/// For a field that `unit` cannot read but another unit would: which one to choose.
+fn unit_hint(field: &str, unit: AngleUnit) -> Option<Message> {
+    let f = field.trim();
+    let number = |t: &str| parse_number(t, Separator::Tab).is_ok();
+    if unit != AngleUnit::Dms && f.contains(['°', '′', '″', '\'', '"']) && dms_parts(f).is_ok()
+    {
+        return Some(message!(
+            "unit_looks_dms",
+            "'{value}' is not a number in the unit chosen: it reads as degrees, minutes and seconds; choose the unit d°m′s″",
+            value = f
+        ));
+    }
+    let gon = f
+        .strip_suffix("gon")
+        .or_else(|| f.strip_suffix('g'))
+        .or_else(|| f.strip_suffix('ᵍ'))
+        .map(str::trim);
+    if unit != AngleUnit::Gon && gon.is_some_and(number) {
+        return Some(message!(
+            "unit_looks_gon",
+            "'{value}' is not a number in the unit chosen: it reads as gon; choose the unit gon (and write the numbers without the suffix)",
+            value = f
+        ));
+    }
+    None
+}
+
 /// Parses one angle field in `unit` to degrees.
 pub fn parse_angle(field: &str, unit: AngleUnit, sep: Separator) -> Result<f64, Message> {
+    angle_in(field, unit, sep).map_err(|e| unit_hint(field, unit).unwrap_or(e))
+}
+
+fn angle_in(field: &str, unit: AngleUnit, sep: Separator) -> Result<f64, Message> {
     match unit {
         AngleUnit::Dms => {
             if let Ok(v) = parse_number(field, sep) {

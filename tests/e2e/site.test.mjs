@@ -286,3 +286,36 @@ test('with hundreds of poses the tables page through the core\'s rows, and the C
   assert.deepEqual(errors, []);
   await context.close();
 });
+
+test('every point format the site exports imports from a file into the same report', async () => {
+  const dir = path.join(WWW, '../tests/fixtures/formats');
+  const { page, context, errors } = await openPage(env.browser, env.url);
+  await page.fill('#in-references', '');
+  await page.fill('#in-readings', fs.readFileSync(path.join(dir, 'readings.txt'), 'utf8'));
+  const k1 = {};
+  for (const [file, format] of [['reference_enh.txt', 'table'], ['cass.dat', 'cass'], ['trimble_en.csv', 'table'], ['trimble_ne.csv', 'table'],
+    ['header_cn.csv', 'table'], ['south_nez.txt', 'south'], ['sokkia_ne.sdr', 'sdr33'], ['xy_header.csv', 'table']]) {
+    await page.setInputFiles('input[type=file][data-target="in-points"]', path.join(dir, file));
+    await page.waitForFunction((f) => document.querySelector('#preview-summary').textContent.includes(`format: ${f}`)
+      && document.querySelector('#print-summary').textContent.startsWith('6 poses (6 used; 6 from reflectors'), format, { timeout: 20_000 });
+    assert.match(await page.textContent('#preview-summary'), /right-handed frame with Z up/, file);
+    k1[file] = await page.textContent('[data-param="M2-k1"]');
+  }
+  assert.equal(new Set(Object.values(k1)).size, 1, JSON.stringify(k1));
+  assert.doesNotMatch(await page.textContent('#problems'), /swapped|mirrored/);
+  // The same points pasted N E H under the default "id E N H": said loudly, in the
+  // problems and beside the models.
+  const swapped = fs.readFileSync(path.join(dir, 'reference_enh.txt'), 'utf8').split('\n')
+    .map((l) => { const f = l.split('\t'); return f.length === 4 ? [f[0], f[2], f[1], f[3]].join('\t') : l; }).join('\n');
+  await page.fill('#in-points', swapped);
+  await page.waitForFunction(() => document.querySelector('#problems').textContent.includes('are N and E swapped?'));
+  assert.match(await page.textContent('#problems'), /mirrored: a model fits a scale near −1/);
+  assert.match(await page.textContent('#parameters'), /mirrored: the fitted scale of roll is near −1/);
+  // Confirmed as a sensor really mounted reversed: the mirror warning goes (the grid one stays).
+  await page.click('.options-more summary');
+  await page.check('#opt-sensor-reversed');
+  await page.waitForFunction(() => !document.querySelector('#problems').textContent.includes('mirrored'));
+  assert.match(await page.textContent('#problems'), /are N and E swapped\?/);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
