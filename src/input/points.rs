@@ -377,7 +377,11 @@ fn no_points(text: &str, opts: &PointsOptions, problems: &mut Vec<Problem>) -> P
         header: None,
         count: 0,
         // As an empty table's.
-        columns: Layout::by_order(4, opts.order).roles.iter().map(|r| r.name()).collect(),
+        columns: Layout::by_order(4, opts.order)
+            .roles
+            .iter()
+            .map(|r| r.name())
+            .collect(),
         notes: Vec::new(),
     }
 }
