@@ -4,10 +4,19 @@ use inclinocal::input::units::AngleUnit;
 use inclinocal::input::{dataset_from_text, ReadingKind, TextInput, TextOptions};
 use libfuzzer_sys::fuzz_target;
 
-const UNITS: [AngleUnit; 6] = [AngleUnit::Deg, AngleUnit::Gon, AngleUnit::Dms, AngleUnit::DddMmss, AngleUnit::Mrad, AngleUnit::Arcsec];
+const UNITS: [AngleUnit; 6] = [
+    AngleUnit::Deg,
+    AngleUnit::Gon,
+    AngleUnit::Dms,
+    AngleUnit::DddMmss,
+    AngleUnit::Mrad,
+    AngleUnit::Arcsec,
+];
 
 fuzz_target!(|data: &[u8]| {
-    let Some((&flags, rest)) = data.split_first() else { return };
+    let Some((&flags, rest)) = data.split_first() else {
+        return;
+    };
     let text = String::from_utf8_lossy(rest);
     let (readings, references) = match text.split_once('|') {
         Some((a, b)) => (a.to_string(), b.to_string()),
@@ -16,9 +25,18 @@ fuzz_target!(|data: &[u8]| {
     let options = TextOptions {
         reading_unit: UNITS[(flags % 6) as usize],
         reference_unit: UNITS[((flags / 6) % 6) as usize],
-        reading_kind: if flags & 0x80 == 0 { ReadingKind::Angles } else { ReadingKind::Tilts },
+        reading_kind: if flags & 0x80 == 0 {
+            ReadingKind::Angles
+        } else {
+            ReadingKind::Tilts
+        },
         ..TextOptions::default()
     };
-    let (ds, _) = dataset_from_text(&TextInput { readings, references, options, ..TextInput::default() });
+    let (ds, _) = dataset_from_text(&TextInput {
+        readings,
+        references,
+        options,
+        ..TextInput::default()
+    });
     let _ = inclinocal::report::calibrate(&ds);
 });

@@ -4,11 +4,18 @@ use inclinocal::input::{dataset_from_text, ColumnOrder, PointsFormat, TextInput,
 use libfuzzer_sys::fuzz_target;
 
 fuzz_target!(|data: &[u8]| {
-    let Some((&flags, rest)) = data.split_first() else { return };
+    let Some((&flags, rest)) = data.split_first() else {
+        return;
+    };
     let text = String::from_utf8_lossy(rest);
     let options = TextOptions {
-        points_format: [PointsFormat::Auto, PointsFormat::Table, PointsFormat::Gsi][(flags % 3) as usize],
-        columns: if flags & 4 == 0 { ColumnOrder::ENH } else { ColumnOrder::NEH },
+        points_format: [PointsFormat::Auto, PointsFormat::Table, PointsFormat::Gsi]
+            [(flags % 3) as usize],
+        columns: if flags & 4 == 0 {
+            ColumnOrder::ENH
+        } else {
+            ColumnOrder::NEH
+        },
         reflectors: if flags & 8 == 0 { 3 } else { 4 },
         ..TextOptions::default()
     };

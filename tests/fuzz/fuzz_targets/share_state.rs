@@ -5,8 +5,12 @@ use inclinocal::share::{validate_state, ShareState};
 use libfuzzer_sys::fuzz_target;
 
 fuzz_target!(|data: &[u8]| {
-    let Ok(text) = std::str::from_utf8(data) else { return };
-    let Ok(state) = serde_json::from_str::<ShareState>(text) else { return };
+    let Ok(text) = std::str::from_utf8(data) else {
+        return;
+    };
+    let Ok(state) = serde_json::from_str::<ShareState>(text) else {
+        return;
+    };
     if validate_state(&state).is_ok() {
         let (ds, _) = dataset_from_text(&TextInput {
             points: state.points,
