@@ -1,6 +1,6 @@
 // One recomputation: parse, fit / verify / apply, render. Pure wiring over the wasm API.
 import { firstApi, wholeApi, loadWhole } from './engine.js';
-import { renderProblems, renderComparison, renderParameters, renderResiduals, renderPoses, renderAccuracy, renderPreview, renderApply, renderPager, PAGE_ROWS } from './render.js';
+import { renderProblems, renderComparison, renderParameters, renderResiduals, renderPoses, renderAccuracy, renderPreview, renderApply, renderPager, renderSuggestion, PAGE_ROWS } from './render.js';
 import { fitPlot, residualPlot, showPlot } from './plots.js';
 import { readOptions, currentMode } from './state.js';
 import { el } from './dom.js';
@@ -36,8 +36,13 @@ function fillModelChoice(app, report) {
     select.replaceChildren(...report.models.map((m) => el('option', { value: m.id, text: m.id })));
     select.dataset.ids = ids;
   }
-  // Until the user picks a model, show the recommended one.
-  if (!app.modelChosen && report.recommended) app.model = report.recommended;
+  // Until the user picks a model, show the paper's (M2, the k and b of its eq. 13) when it
+  // could be fitted, else the recommended one; the recommendation is a suggestion beside
+  // it, never a silent switch (renderSuggestion).
+  if (!app.modelChosen) {
+    const m2 = report.models.find((m) => m.id === 'M2' && m.ok);
+    app.model = m2 ? 'M2' : (report.recommended ?? app.model);
+  }
   if (!report.models.some((m) => m.id === app.model) && report.models[0]) app.model = report.models[0].id;
   select.value = app.model;
 }
@@ -105,10 +110,16 @@ export function flushPlots() {
 /** Renders a fit or verify report. */
 export function renderReport(app, report) {
   renderProblems($('problems'), report.problems);
-  renderComparison($('comparison'), $('recommendation'), report);
+  renderComparison($('comparison'), report);
   renderAccuracy($('accuracy'), report);
   renderParameters($('parameters'), report);
   fillModelChoice(app, report);
+  renderSuggestion($('recommendation'), report, app.model, (id) => {
+    app.model = id;
+    app.modelChosen = true;
+    renderReport(app, report);
+  });
+  $('export-json').textContent = `${t('download_model')} ${app.model} ${t('download_model_after')}`.trim();
   const n = report.poses.length;
   // A report holding only the shown rows is asked again for another page.
   const rerender = () => (report.windowed ? app.schedule() : renderReport(app, report));
@@ -123,7 +134,7 @@ export function renderReport(app, report) {
   const withRefl = poseColumns(report).reference_azimuth_deg.reduce((c, v) => c + (Number.isNaN(v) ? 0 : 1), 0);
   $('print-summary').textContent = `${report.poses.length} poses (${report.used_count} used; ${withRefl} from reflectors, ${report.poses.length - withRefl} from angles), `
     + `frame ${report.frame}, tolerance ${report.tolerance_deg}°, units: readings ${app.preview?.reading_unit ?? '–'} (${app.preview?.reading_columns?.join(', ') ?? ''}), references ${app.preview?.reference_unit ?? '–'}; `
-    + `recommended ${report.recommended ?? '–'}: ${report.recommendation?.message ?? ''}`;
+    + `model shown ${app.model}; recommended ${report.recommended ?? '–'}: ${report.recommendation?.message ?? ''}`;
   const verdict = $('verify-verdict');
   const m = report.models[0];
   verdict.textContent = m ? `${t(m.pass ? 'verify_pass' : 'verify_fail')} (${report.tolerance_deg}°)` : '';

@@ -13,7 +13,9 @@ export function download(name, mime, text) {
 
 function csvCell(v) {
   if (v === null || v === undefined) return '';
-  const s = typeof v === 'number' ? String(v) : String(v);
+  // Numbers to 12 significant digits: the binary noise of a computed value (a difference
+  // 2.5140000000000002) is gone, far below any angle or coordinate the report shows.
+  const s = typeof v === 'number' ? String(Number(v.toPrecision(12))) : String(v);
   // Quote, and neutralise spreadsheet formulas from pose ids.
   const safe = /^[=+\-@\t\r]/.test(s) && typeof v !== 'number' ? `'${s}` : s;
   return /[",\n\r]/.test(safe) ? `"${safe.replace(/"/g, '""')}"` : safe;

@@ -43,7 +43,7 @@ export function renderAccuracy(p, report) {
   p.className = a.measurable ? 'note pass' : 'note fail';
 }
 
-export function renderComparison(table, recommendation, report) {
+export function renderComparison(table, report) {
   const head = [[
     t('col_model'), `${t('col_rms')} α (°)`, `${t('col_rms')} β (°)`, `${t('col_max')} α`, `${t('col_max')} β`,
     `${t('col_loo_rms')} α`, `${t('col_loo_rms')} β`, `${t('col_loo_max')} α`, `${t('col_loo_max')} β`,
@@ -61,9 +61,23 @@ export function renderComparison(table, recommendation, report) {
     ],
   }));
   fillTable(table, head, rows);
-  recommendation.textContent = report.recommended
-    ? `${t('recommended')}: ${report.recommended}. ${msg(report.recommendation)}`
-    : t('none_fitted');
+}
+
+/** The recommendation beside the model shown: when another model predicts better, it
+ * says so with a button that shows it (`onShow(id)`); nothing is switched silently. */
+export function renderSuggestion(p, report, shown, onShow) {
+  clear(p);
+  if (!report.recommended) {
+    p.textContent = report.models.length ? t('none_fitted') : '';
+    return;
+  }
+  if (report.recommended === shown) {
+    p.textContent = `${t('recommended')}: ${report.recommended}. ${msg(report.recommendation)}`;
+    return;
+  }
+  const show = el('button', { type: 'button', class: 'secondary', text: `${t('show_model')} ${report.recommended}` });
+  show.addEventListener('click', () => onShow(report.recommended));
+  p.append(`${t('shown_model')}: ${shown}. ${t('suggestion')}: ${msg(report.recommendation)} `, show);
 }
 
 function value(label, v, se, unit, digits, id, all) {

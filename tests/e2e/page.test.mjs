@@ -77,7 +77,14 @@ test('the synthetic reflector example computes with azimuth shown', async () => 
   assert.equal(await page.locator('#problems li.problem').count(), 0);
   const azimuth = await page.locator('#poses tbody tr').first().locator('td').nth(3).textContent();
   assert.ok(Math.abs(Number(azimuth) - 30) <= 5, azimuth);
-  assert.match(await page.textContent('#recommendation'), /Recommended: M[34]/);
+  // The paper's M2 is shown; the better model is a suggestion beside it, one click away.
+  assert.match(await page.textContent('#recommendation'), /^Shown: M2\. Suggestion: M[34] predicts left-out poses best/);
+  assert.equal(await page.textContent('#export-json'), 'Download M2 coefficients (JSON)');
+  const better = (await page.textContent('#recommendation button')).replace('Show ', '');
+  await page.click('#recommendation button');
+  await page.waitForFunction((m) => document.querySelector('#model-choice').value === m, better);
+  assert.match(await page.textContent('#recommendation'), new RegExp(`^Recommended: ${better}\\.`));
+  assert.equal(await page.textContent('#export-json'), `Download ${better} coefficients (JSON)`);
   assert.deepEqual(errors, []);
   await context.close();
 });

@@ -197,6 +197,9 @@ test('exports: residual CSV and coefficient JSON', async () => {
   const csvText = fs.readFileSync(await csv.path(), 'utf8');
   assert.match(csvText.split('\n')[1], /^pose,used,reading_roll_deg/);
   assert.equal(csvText.trim().split('\n').length, 12);
+  // Numbers without binary noise (…00000000004, …99999999998).
+  assert.doesNotMatch(csvText, /\d(0{8,}|9{8,})\d/);
+  assert.match(csvText, /^1,true,-1\.4329,/m);
   const [json] = await Promise.all([page.waitForEvent('download'), page.click('#export-json')]);
   const set = JSON.parse(fs.readFileSync(await json.path(), 'utf8'));
   assert.equal(set.format, 'inclinocal-coefficients');
