@@ -73,11 +73,13 @@ fn compare(path: &str, want: &Value, got: &Value, d: &mut Diff) {
                     None => d.errors.push(format!("{path}.{k}: missing")),
                 }
             }
-            // A problem's code and parameters are new beside its message, and the
-            // preview says in words how the points were read.
+            // A problem's code and parameters are new beside its message, the preview
+            // says in words how the points were read, and each model has a verdict.
             let added = |k: &str| {
                 (a.contains_key("message") && (k == "code" || k == "params"))
                     || (a.contains_key("points_columns") && k == "points_read_as")
+                    || (a.contains_key("parameter_count")
+                        && ["predicted_95_deg", "verdict", "noise_check"].contains(&k))
             };
             for k in b.keys().filter(|k| !a.contains_key(*k) && !added(k)) {
                 d.errors.push(format!("{path}.{k}: not in the golden file"));

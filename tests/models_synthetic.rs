@@ -257,3 +257,87 @@ fn m1_parameters_and_standard_errors_match_a_dense_least_squares_solution() {
         assert!(((got - want) / want).abs() < 1e-7, "{got} vs {want}");
     }
 }
+
+/// One verdict: precise reflectors judged with the default (TS12 at 12 m) σ settings
+/// pass, and the page is told that the σ settings, not the data, are what is off; noisy
+/// readings judged with tight settings are told the opposite.
+#[test]
+fn the_verdict_and_the_noise_check_say_what_the_data_support() {
+    use inclinocal::synth::{generate, SynthParams};
+    let run = |point_sigma_mm: f64, reading_sigma_deg: f64, set_sigma: f64| {
+        let d = generate(&SynthParams {
+            point_sigma_mm,
+            reading_sigma_deg,
+            poses: 20,
+            seed: 9,
+            ..SynthParams::default()
+        })
+        .unwrap();
+        let (mut ds, _) = inclinocal::input::dataset_from_text(&inclinocal::input::TextInput {
+            points: d.points_text,
+            readings: d.readings_text,
+            options: inclinocal::input::TextOptions {
+                reading_kind: inclinocal::input::ReadingKind::Tilts,
+                ..Default::default()
+            },
+            ..Default::default()
+        });
+        ds.settings.inclinometer_sigma_deg = Some(set_sigma);
+        calibrate(&ds)
+    };
+    let r = run(0.02, 0.001, 0.005);
+    let m4 = model(&r, "M4");
+    assert!(m4.pass, "{:?}", m4.max_abs_deg);
+    assert!(
+        !r.accuracy.measurable,
+        "the default survey σ predicts ~0.2° of roll noise"
+    );
+    let v = m4.verdict.as_ref().unwrap();
+    assert_eq!(v.code, "verdict_within", "{}", v.message);
+    let p = m4.predicted_95_deg.unwrap();
+    // Independent: 1.96 · RMS · √(n/(n − p)) · √(1 + p/n) with n = 20, p = 1.5.
+    let rms = m4.rms_deg.unwrap();
+    let want = 1.96 * rms.roll * (20.0f64 / 18.5).sqrt() * (1.0 + 1.5 / 20.0f64).sqrt();
+    assert!((p.roll - want).abs() < 1e-12 * want, "{} vs {want}", p.roll);
+    assert_eq!(
+        m4.noise_check.as_ref().map(|m| m.code),
+        Some("noise_pessimistic"),
+        "gof {:?}",
+        m4.gof
+    );
+    // Noisy readings (0.05°) against a 0.0001° inclinometer σ and precise reflectors.
+    let r = run(0.02, 0.05, 0.0001);
+    let m4 = model(&r, "M4");
+    assert_eq!(
+        m4.noise_check.as_ref().map(|m| m.code),
+        None,
+        "the survey σ still dominates the expected noise"
+    );
+    // With the survey σ tiny too, the scatter is far above what is set.
+    let d = generate(&SynthParams {
+        point_sigma_mm: 0.02,
+        reading_sigma_deg: 0.05,
+        poses: 20,
+        seed: 9,
+        ..SynthParams::default()
+    })
+    .unwrap();
+    let (mut ds, _) = inclinocal::input::dataset_from_text(&inclinocal::input::TextInput {
+        points: d.points_text,
+        readings: d.readings_text,
+        options: inclinocal::input::TextOptions {
+            reading_kind: inclinocal::input::ReadingKind::Tilts,
+            ..Default::default()
+        },
+        ..Default::default()
+    });
+    ds.settings.inclinometer_sigma_deg = Some(0.0001);
+    ds.settings.survey = Some(inclinocal::dataset::SurveyAccuracy {
+        point_sigma_mm: Some(0.001),
+        ..Default::default()
+    });
+    let r = calibrate(&ds);
+    let m4 = model(&r, "M4");
+    assert_eq!(m4.noise_check.as_ref().unwrap().code, "noise_optimistic");
+    assert_eq!(m4.verdict.as_ref().unwrap().code, "verdict_beyond");
+}

@@ -111,7 +111,6 @@ export function flushPlots() {
 export function renderReport(app, report) {
   renderProblems($('problems'), report.problems);
   renderComparison($('comparison'), report);
-  renderAccuracy($('accuracy'), report);
   renderParameters($('parameters'), report);
   fillModelChoice(app, report);
   renderSuggestion($('recommendation'), report, app.model, (id) => {
@@ -119,6 +118,7 @@ export function renderReport(app, report) {
     app.modelChosen = true;
     renderReport(app, report);
   });
+  renderAccuracy($('accuracy'), report, app.model);
   $('export-json').textContent = `${t('download_model')} ${app.model} ${t('download_model_after')}`.trim();
   const n = report.poses.length;
   // A report holding only the shown rows is asked again for another page.

@@ -37,10 +37,22 @@ export function modelName(m) {
   return t(`model_${m.id}`);
 }
 
-export function renderAccuracy(p, report) {
+/** One verdict for the model shown: what its corrected readings achieve (95 %) against
+ * the tolerance, in pass/fail colour; whether the scatter agrees with the σ settings; and
+ * the reference's measurability, in red only when the data do not contradict it (when
+ * the residuals are far smaller than the σ settings predict, the settings are what is
+ * off, and the page says so instead of a warning beside a PASS). */
+export function renderAccuracy(p, report, shown) {
+  clear(p);
   const a = report.accuracy;
-  p.textContent = msg(a.message);
-  p.className = a.measurable ? 'note pass' : 'note fail';
+  const m = report.models.find((x) => x.id === shown && x.ok);
+  const lines = [];
+  if (m?.verdict) lines.push({ text: msg(m.verdict), class: m.verdict.code === 'verdict_within' ? 'pass' : 'fail' });
+  if (m?.noise_check) lines.push({ text: msg(m.noise_check), class: m.noise_check.code === 'noise_optimistic' ? 'fail' : 'advice' });
+  const contradicted = m?.noise_check?.code === 'noise_pessimistic';
+  lines.push({ text: msg(a.message), class: a.measurable ? 'pass' : contradicted ? 'advice' : 'fail' });
+  p.className = 'note';
+  for (const l of lines) p.append(el('span', { class: `verdict-line ${l.class}`, text: l.text }));
 }
 
 export function renderComparison(table, report) {

@@ -8,6 +8,7 @@ mod poses;
 mod recommend;
 pub mod settings;
 pub mod types;
+mod verdict;
 
 pub use model_report::FLAG_THRESHOLD;
 pub use settings::{
@@ -116,6 +117,8 @@ fn finish(mut e: Evaluated, mut models: Vec<ModelReport>, recommend_model: bool)
         &mut e.problems,
         e.cfg.sensor_reversed_confirmed,
     );
+    let used = e.used.iter().filter(|u| **u).count();
+    verdict::judge(&mut models, used, e.cfg.tolerance_deg);
     let (recommended, recommendation) =
         match recommend::recommend(&models).filter(|_| recommend_model) {
             Some((id, why)) => (Some(id), Some(why)),

@@ -199,6 +199,9 @@ fn empty(id: ModelId, n: usize) -> ModelReport {
         loo_pass: false,
         flags: Vec::new(),
         notes: Vec::new(),
+        predicted_95_deg: None,
+        verdict: None,
+        noise_check: None,
     }
 }
 

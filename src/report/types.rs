@@ -136,6 +136,16 @@ pub struct ModelReport {
     /// Poses whose outlier statistic exceeds the threshold (`flag_threshold`).
     pub flags: Vec<Flag>,
     pub notes: Vec<Message>,
+    /// Half-width of the 95 % interval of a corrected reading's error, degrees, per
+    /// angle: `1.96·s·√(1 + p/n)` with s the residual scatter (`RMS·√(n/(n − p))`), p the
+    /// parameters per angle and n the poses used (p/n the mean leverage: the parameters'
+    /// own uncertainty). `null` without enough poses.
+    pub predicted_95_deg: Option<PerAngle>,
+    /// What the coefficients achieve against the tolerance, in one sentence.
+    pub verdict: Option<Message>,
+    /// When the scatter disagrees with the σ settings by more than a factor 3 (goodness
+    /// of fit below 1/3 or above 3): which one the data support and what to change.
+    pub noise_check: Option<Message>,
 }
 
 /// The whole report.

@@ -2,7 +2,8 @@
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import path from 'node:path';
-import { setup, teardown, openPage, ARTIFACTS } from './helpers.mjs';
+import fs from 'node:fs';
+import { setup, teardown, openPage, ARTIFACTS, WWW } from './helpers.mjs';
 
 let env;
 before(async () => { env = await setup(); });
@@ -143,5 +144,26 @@ test('the simulator generates data, calibrates it and shows true vs recovered', 
   assert.equal(await page.inputValue('#in-points'), first);
   assert.deepEqual(errors, []);
   await page.screenshot({ path: path.join(ARTIFACTS, 'simulator.png'), fullPage: true });
+  await context.close();
+});
+
+test('one verdict: a passing fit with precise data is not shown beside a red warning, and the σ settings are named', async () => {
+  const pkg = await import(path.join(WWW, 'pkg/inclinocal.js'));
+  pkg.initSync({ module: fs.readFileSync(path.join(WWW, 'pkg/inclinocal_bg.wasm')) });
+  const d = pkg.simulate({ poses: 20, seed: 9, psi_deg: 0, point_sigma_mm: 0.02, reading_sigma_deg: 0.001 }).data;
+  const { page, context, errors } = await openPage(env.browser, env.url);
+  await page.selectOption('#opt-reading-kind', 'tilts');
+  await page.fill('#in-references', '');
+  await page.fill('#in-readings', d.readings_text);
+  await page.fill('#in-points', d.points_text);
+  await page.waitForFunction(() => document.querySelector('#print-summary').textContent.startsWith('20 poses (20 used'), null, { timeout: 20_000 });
+  const text = await page.textContent('#accuracy');
+  assert.match(text, /^M2 corrects a reading to ±[\d.]+° roll and ±[\d.]+° pitch \(95 %\): within the tolerance 0\.02°/);
+  assert.match(text, /the σ settings are too pessimistic|σ settings are too pessimistic/);
+  assert.match(text, /Not measurable with this reference/);
+  // Nothing in red beside the pass.
+  assert.equal(await page.locator('#accuracy .fail').count(), 0);
+  assert.equal(await page.locator('#accuracy .pass').count(), 1);
+  assert.deepEqual(errors, []);
   await context.close();
 });
