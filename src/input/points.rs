@@ -453,16 +453,19 @@ fn parse_table<'a>(
         .iter()
         .map(|r| r.name())
         .collect();
+    // Without a header or CASS rows, a row of three fields is E N H alone and a longer
+    // one has an id first (made once, not per row).
+    let (three, more) = (
+        Layout::by_order(3, opts.order),
+        Layout::by_order(4, opts.order),
+    );
     let points = rows
         .iter()
         .filter_map(|r| {
-            let by_order;
             let l = match &layout {
                 Some(l) => l,
-                None => {
-                    by_order = Layout::by_order(r.fields.len(), opts.order);
-                    &by_order
-                }
+                None if r.fields.len() <= 3 => &three,
+                None => &more,
             };
             match parse_row(r, sep, l) {
                 Ok(p) => Some(p),
