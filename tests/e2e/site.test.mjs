@@ -304,6 +304,14 @@ test('every point format the site exports imports from a file into the same repo
     assert.match(await page.textContent('#preview-summary'), /right-handed frame with Z up/, file);
     k1[file] = await page.textContent('[data-param="M2-k1"]');
   }
+  // Pasted instead of opened: the same.
+  for (const [file, format] of [['cass.dat', 'cass'], ['south_nez.txt', 'south'], ['sokkia_ne.sdr', 'sdr33'], ['trimble_ne.csv', 'table']]) {
+    await page.fill('#in-points', '');
+    await page.fill('#in-points', fs.readFileSync(path.join(dir, file), 'utf8'));
+    await page.waitForFunction((f) => document.querySelector('#preview-summary').textContent.includes(`format: ${f}`)
+      && document.querySelector('#print-summary').textContent.startsWith('6 poses (6 used; 6 from reflectors'), format, { timeout: 20_000 });
+    k1[`pasted ${file}`] = await page.textContent('[data-param="M2-k1"]');
+  }
   assert.equal(new Set(Object.values(k1)).size, 1, JSON.stringify(k1));
   assert.doesNotMatch(await page.textContent('#problems'), /swapped|mirrored/);
   // The same points pasted N E H under the default "id E N H": said loudly, in the
