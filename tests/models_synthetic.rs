@@ -264,28 +264,35 @@ fn m1_parameters_and_standard_errors_match_a_dense_least_squares_solution() {
 #[test]
 fn the_verdict_and_the_noise_check_say_what_the_data_support() {
     use inclinocal::synth::{generate, SynthParams};
-    let run = |point_sigma_mm: f64, reading_sigma_deg: f64, set_sigma: f64| {
-        let d = generate(&SynthParams {
-            point_sigma_mm,
-            reading_sigma_deg,
-            poses: 20,
-            seed: 9,
-            ..SynthParams::default()
-        })
-        .unwrap();
-        let (mut ds, _) = inclinocal::input::dataset_from_text(&inclinocal::input::TextInput {
-            points: d.points_text,
-            readings: d.readings_text,
-            options: inclinocal::input::TextOptions {
-                reading_kind: inclinocal::input::ReadingKind::Tilts,
+    // A 20-pose set with the given noise, judged with the given inclinometer σ and,
+    // when given, an isotropic survey σ per point.
+    let run =
+        |point_sigma_mm: f64, reading_sigma_deg: f64, set_sigma: f64, survey_mm: Option<f64>| {
+            let d = generate(&SynthParams {
+                point_sigma_mm,
+                reading_sigma_deg,
+                poses: 20,
+                seed: 9,
+                ..SynthParams::default()
+            })
+            .unwrap();
+            let (mut ds, _) = inclinocal::input::dataset_from_text(&inclinocal::input::TextInput {
+                points: d.points_text,
+                readings: d.readings_text,
+                options: inclinocal::input::TextOptions {
+                    reading_kind: inclinocal::input::ReadingKind::Tilts,
+                    ..Default::default()
+                },
                 ..Default::default()
-            },
-            ..Default::default()
-        });
-        ds.settings.inclinometer_sigma_deg = Some(set_sigma);
-        calibrate(&ds)
-    };
-    let r = run(0.02, 0.001, 0.005);
+            });
+            ds.settings.survey = survey_mm.map(|mm| inclinocal::dataset::SurveyAccuracy {
+                point_sigma_mm: Some(mm),
+                ..Default::default()
+            });
+            ds.settings.inclinometer_sigma_deg = Some(set_sigma);
+            calibrate(&ds)
+        };
+    let r = run(0.02, 0.001, 0.005, None);
     let m4 = model(&r, "M4");
     assert!(m4.pass, "{:?}", m4.max_abs_deg);
     assert!(
@@ -306,7 +313,7 @@ fn the_verdict_and_the_noise_check_say_what_the_data_support() {
         m4.gof
     );
     // Noisy readings (0.05°) against a 0.0001° inclinometer σ and precise reflectors.
-    let r = run(0.02, 0.05, 0.0001);
+    let r = run(0.02, 0.05, 0.0001, None);
     let m4 = model(&r, "M4");
     assert_eq!(
         m4.noise_check.as_ref().map(|m| m.code),
@@ -314,29 +321,7 @@ fn the_verdict_and_the_noise_check_say_what_the_data_support() {
         "the survey σ still dominates the expected noise"
     );
     // With the survey σ tiny too, the scatter is far above what is set.
-    let d = generate(&SynthParams {
-        point_sigma_mm: 0.02,
-        reading_sigma_deg: 0.05,
-        poses: 20,
-        seed: 9,
-        ..SynthParams::default()
-    })
-    .unwrap();
-    let (mut ds, _) = inclinocal::input::dataset_from_text(&inclinocal::input::TextInput {
-        points: d.points_text,
-        readings: d.readings_text,
-        options: inclinocal::input::TextOptions {
-            reading_kind: inclinocal::input::ReadingKind::Tilts,
-            ..Default::default()
-        },
-        ..Default::default()
-    });
-    ds.settings.inclinometer_sigma_deg = Some(0.0001);
-    ds.settings.survey = Some(inclinocal::dataset::SurveyAccuracy {
-        point_sigma_mm: Some(0.001),
-        ..Default::default()
-    });
-    let r = calibrate(&ds);
+    let r = run(0.02, 0.05, 0.0001, Some(0.001));
     let m4 = model(&r, "M4");
     assert_eq!(m4.noise_check.as_ref().unwrap().code, "noise_optimistic");
     assert_eq!(m4.verdict.as_ref().unwrap().code, "verdict_beyond");
