@@ -7,6 +7,7 @@ pub mod angle_rows;
 pub(crate) mod assemble;
 pub mod columns;
 pub mod gsi;
+mod point_table;
 pub mod points;
 pub mod records;
 pub mod table;
