@@ -60,6 +60,22 @@ export function inlineBoot(html, source) {
   return html.replace(script, () => `<script id="boot">${boot}</script>`).replace(csp, `'sha256-${hash}'`);
 }
 
+/** What the service worker caches (paths relative to www/): the page, its bundles, both
+ * wasm modules, the Chinese texts and the manifest, so that all of it works offline. */
+export const OFFLINE_FILES = ['./', './index.html', './style.css', './app.js', './icon.svg', './manifest.webmanifest',
+  './pkg-core/inclinocal_bg.wasm', './app-zh.js', './app-whole.js', './pkg/inclinocal_bg.wasm', './app-extras.js'];
+
+/** Writes www/sw-version.js (imported by sw.js): the files to cache and a version that is
+ * a hash of their contents, so that any change to them makes the browser install a new
+ * worker (and the page offer the newer version). */
+function writeWorkerVersion(root) {
+  const hash = crypto.createHash('sha256');
+  for (const f of OFFLINE_FILES.filter((f) => f !== './')) hash.update(f).update(fs.readFileSync(path.join(root, f)));
+  const version = hash.digest('hex').slice(0, 16);
+  fs.writeFileSync(path.join(root, 'sw-version.js'), `// Written by scripts/bundle.mjs.\nself.INCLINOCAL_VERSION = '${version}';\nself.INCLINOCAL_FILES = ${JSON.stringify(OFFLINE_FILES)};\n`);
+  return `sw-version.js ${version}`;
+}
+
 if (process.argv[1] === fileURLToPath(import.meta.url)) {
   const root = path.resolve(process.argv[2] ?? path.join(here, '../www'));
   const jobs = [['main.js', 'app.js', [lazyApart]], ['zh.js', 'app-zh.js', []], ['pkg/inclinocal.js', 'app-whole.js', []], ['extras.js', 'app-extras.js', []]];
@@ -79,5 +95,6 @@ if (process.argv[1] === fileURLToPath(import.meta.url)) {
     fs.writeFileSync(indexPath, synced);
     lines.push('index.html: inline boot.js and its CSP hash updated');
   }
+  lines.push(writeWorkerVersion(root));
   console.log(`wrote ${lines.join('; ')}`);
 }

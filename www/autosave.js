@@ -1,18 +1,39 @@
-// Nothing lost: the state is saved locally (debounced) and restored on reload, and
-// destructive actions (clear, load example, open a link) can be undone.
+// Nothing lost, with any number of tabs. Each tab has its own slot (its id is kept in
+// sessionStorage, which a reload or a restored crash keeps and other tabs do not see);
+// the slot's work is in localStorage, so that it outlives the tab: "Recent work" lists
+// the last RECENT_MAX slots by their job fields and date, across tabs and restarts.
+// Destructive actions (clear, load example, open a link or a recent data set) can be
+// undone; the state they replaced is kept per tab too.
+//
+// boot.js reads TAB and WORK too, to choose the wasm module to start with.
 
-// (boot.js reads this key too, to choose the wasm module to start with.)
-const KEY = 'inclinocal.autosave.v1';
-const PREVIOUS = 'inclinocal.previous.v1';
+const TAB = 'inclinocal.tab';
+const WORK = 'inclinocal.work.';
+const INDEX = 'inclinocal.recent.v2';
+const PREVIOUS = 'inclinocal.previous.v2';
+/** The single origin-wide slot of earlier versions: moved into Recent work once. */
+const LEGACY = 'inclinocal.autosave.v1';
 const DELAY_MS = 400;
 const MAX_UNDO = 20;
+export const RECENT_MAX = 8;
 
 let timer = null;
 let pending = null;
 const undoStack = [];
+let onProblem = () => {};
+let onChange = () => {};
+let channel = null;
+/** Ids other open tabs said they have (answers to `ask`). */
+const heard = new Set();
 
-function write(key, state) {
-  try { localStorage.setItem(key, JSON.stringify(state)); } catch { /* quota or private mode */ }
+const newId = () => `${Date.now().toString(36)}${Math.random().toString(36).slice(2, 8)}`;
+
+function session(key, value) {
+  try {
+    if (value === undefined) return sessionStorage.getItem(key);
+    sessionStorage.setItem(key, value);
+  } catch { /* private mode */ }
+  return null;
 }
 
 function read(key) {
@@ -22,28 +43,106 @@ function read(key) {
   } catch { return null; }
 }
 
-export function flush() {
-  if (pending) write(KEY, pending);
-  pending = null;
-  clearTimeout(timer);
+/** This tab's id (made on first use). */
+function tabId() {
+  let id = session(TAB);
+  if (!id) {
+    id = newId();
+    session(TAB, id);
+  }
+  return id;
 }
 
-/** Saves after a short pause; flushed when the page is hidden or closed. */
+function index() {
+  const list = read(INDEX);
+  return Array.isArray(list) ? list.filter((e) => e && typeof e.id === 'string') : [];
+}
+
+/**
+ * Writes `value` under `key`; when the storage is full, drops the oldest recent entries
+ * (never this tab's) until it fits. Returns false, and says so, when it cannot.
+ */
+function write(key, value) {
+  const text = JSON.stringify(value);
+  for (;;) {
+    try {
+      localStorage.setItem(key, text);
+      return true;
+    } catch (e) {
+      const list = index();
+      const oldest = list.filter((x) => x.id !== session(TAB)).pop();
+      const full = e?.name === 'QuotaExceededError' || e?.code === 22;
+      if (!full || !oldest) {
+        onProblem(full ? 'storage_full' : 'storage_unavailable');
+        return false;
+      }
+      forget(oldest.id);
+      onProblem('storage_trimmed');
+    }
+  }
+}
+
+function forget(id) {
+  try { localStorage.removeItem(WORK + id); } catch { /* nothing to do */ }
+  try { localStorage.setItem(INDEX, JSON.stringify(index().filter((e) => e.id !== id))); } catch { /* idem */ }
+}
+
+/** A name for a data set: its job fields, else the first line of its readings. */
+export function nameOf(state) {
+  const i = state.instruments ?? {};
+  const job = [i.target, i.inclinometer, i.operator].map((s) => (s ?? '').trim()).filter(Boolean).join(' · ');
+  if (job) return job;
+  const first = (state.readings || state.references || state.points || '').split('\n').find((l) => l.trim()) ?? '';
+  return first.trim().slice(0, 40);
+}
+
+function lineCount(text) {
+  return (text ?? '').split('\n').filter((l) => l.trim()).length;
+}
+
+export function flush() {
+  if (!pending) return;
+  const state = pending;
+  pending = null;
+  clearTimeout(timer);
+  const id = tabId();
+  const entry = { id, name: nameOf(state), saved_at: new Date().toISOString(), lines: lineCount(state.readings) + lineCount(state.references), mode: state.mode };
+  if (!write(WORK + id, { ...entry, state })) return;
+  const list = [entry, ...index().filter((e) => e.id !== id)];
+  for (const old of list.splice(RECENT_MAX)) forget(old.id);
+  write(INDEX, list);
+  onChange();
+}
+
+/** Saves this tab's work after a short pause; flushed when the page is hidden or closed. */
 export function save(state) {
   pending = state;
   clearTimeout(timer);
   timer = setTimeout(flush, DELAY_MS);
 }
 
+/** This tab's saved work (after a reload or a restored crash), or null in a new tab. */
 export function saved() {
-  return read(KEY);
+  const id = session(TAB);
+  return id ? read(WORK + id)?.state ?? null : null;
 }
 
-/** Keeps `state` so that Undo can bring it back (also across a reload). */
+/** The recent data sets, newest first: `{ id, name, saved_at, lines, current }`. */
+export function recent() {
+  const here = session(TAB);
+  return index().map((e) => ({ ...e, current: e.id === here }));
+}
+
+/** The state of recent entry `id`, or null. */
+export function recentState(id) {
+  return read(WORK + id)?.state ?? null;
+}
+
+/** Keeps `state` so that Undo can bring it back (also across a reload of this tab). */
 export function pushUndo(state) {
   undoStack.push(state);
   if (undoStack.length > MAX_UNDO) undoStack.shift();
-  write(PREVIOUS, state);
+  try { sessionStorage.setItem(PREVIOUS, JSON.stringify(state)); } catch { /* too large or private mode */ }
 }
 
 export function popUndo() {
@@ -54,14 +153,68 @@ export function canUndo() {
   return undoStack.length > 0;
 }
 
-/** Offers the state kept by an earlier visit (e.g. the work open before a link was
- * followed) to Undo after a reload. */
+/** Offers the state this tab kept before its last destructive action to Undo after a
+ * reload. */
 export function seedUndoFromPreviousVisit() {
-  const prev = read(PREVIOUS);
-  if (prev && !undoStack.length) undoStack.push(prev);
+  try {
+    const prev = JSON.parse(sessionStorage.getItem(PREVIOUS) ?? 'null');
+    if (prev && !undoStack.length) undoStack.push(prev);
+  } catch { /* nothing kept */ }
 }
 
-export function wireFlush() {
+/**
+ * Starts the per-tab slots: moves the old single slot into Recent work, and makes sure no
+ * other open tab shares this tab's id (a duplicated tab copies sessionStorage): tabs
+ * answer on a BroadcastChannel for their ids, and a tab whose id is taken gets a new one
+ * (its work is then saved under that). `problem(code)` hears of a full storage;
+ * `changed()` of a changed list.
+ */
+export function wireAutosave(problem, changed) {
+  onProblem = problem;
+  onChange = changed;
+  const legacy = read(LEGACY);
+  if (legacy && typeof legacy === 'object') {
+    const id = newId();
+    const entry = { id, name: nameOf(legacy), saved_at: new Date().toISOString(), lines: lineCount(legacy.readings) + lineCount(legacy.references) };
+    if (write(WORK + id, { ...entry, state: legacy })) {
+      write(INDEX, [entry, ...index()].slice(0, RECENT_MAX));
+      try { localStorage.removeItem(LEGACY); } catch { /* kept */ }
+    }
+  }
   addEventListener('pagehide', flush);
   document.addEventListener('visibilitychange', () => { if (document.visibilityState === 'hidden') flush(); });
+  addEventListener('storage', (e) => { if (e.key === INDEX) changed(); });
+  if (typeof BroadcastChannel === 'undefined') return;
+  channel = new BroadcastChannel('inclinocal.tabs');
+  channel.onmessage = (e) => {
+    const here = session(TAB);
+    if (e.data?.ask && e.data.ask === here) channel.postMessage({ have: here });
+    if (e.data?.have) heard.add(e.data.have);
+    if (e.data?.have && e.data.have === here) {
+      // Another tab has this id: this one continues under a new id.
+      const state = saved();
+      session(TAB, newId());
+      if (state) save(state);
+    }
+  };
+  const here = session(TAB);
+  if (here) channel.postMessage({ ask: here });
+}
+
+/**
+ * Opens recent entry `id` in this tab: resolves to its state, or null. This tab continues
+ * that entry (takes its id, so that it is not listed twice) unless another open tab has
+ * it; then this tab keeps its own slot and saves a copy there.
+ */
+export async function openRecent(id) {
+  const state = recentState(id);
+  if (!state) return null;
+  flush();
+  if (id !== session(TAB)) {
+    heard.delete(id);
+    channel?.postMessage({ ask: id });
+    await new Promise((r) => setTimeout(r, channel ? 150 : 0));
+    if (!heard.has(id)) session(TAB, id);
+  }
+  return state;
 }

@@ -1,10 +1,12 @@
-// Starts fetching and compiling the wasm early: the whole module for a link or autosaved
-// work, else the first one (www/engine.js says why; it imports this file too).
+// Starts fetching and compiling the wasm early: the whole module for a link or this tab's
+// autosaved work, else the first one (www/engine.js says why; it imports this file too).
 if (!globalThis.INCLINOCAL_SINGLE) {
   globalThis.INCLINOCAL_BOOT ??= (() => {
     let saved = false;
     try {
-      saved = localStorage.getItem('inclinocal.autosave.v1') !== null; // autosave.js's key
+      // autosave.js's keys: this tab's id, and its slot
+      const tab = sessionStorage.getItem('inclinocal.tab');
+      saved = tab !== null && localStorage.getItem(`inclinocal.work.${tab}`) !== null;
     } catch {
       // storage blocked
     }

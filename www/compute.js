@@ -5,7 +5,9 @@ import { fitPlot, residualPlot, showPlot } from './plots.js';
 import { readOptions, currentMode } from './state.js';
 import { el } from './dom.js';
 import { poseColumns } from './pairs.js';
-import { t } from './i18n.js';
+import { t, msg } from './i18n.js';
+import { renderSummary, coefficientTerms, termText } from './summary.js';
+import { readInstruments } from './state.js';
 import { textOf } from './texts.js';
 
 const $ = (id) => document.getElementById(id);
@@ -109,10 +111,11 @@ export function flushPlots() {
 
 /** Renders a fit or verify report. */
 export function renderReport(app, report) {
-  renderProblems($('problems'), report.problems);
+  renderProblems($('problems'), report.problems, app.goTo);
   renderComparison($('comparison'), report);
-  renderParameters($('parameters'), report);
   fillModelChoice(app, report);
+  renderParameters($('parameters'), report, app.model);
+  renderSummary($('summary-body'), currentMode(), report, app.model);
   renderSuggestion($('recommendation'), report, app.model, (id) => {
     app.model = id;
     app.modelChosen = true;
@@ -126,19 +129,34 @@ export function renderReport(app, report) {
   app.residualPage = renderPager($('residual-pager'), n, app.residualPage, (p) => { app.residualPage = p; rerender(); });
   renderResiduals($('residuals'), report, app.model, app.residualPage, (id, exclude) => {
     if (exclude) app.excluded.add(id); else app.excluded.delete(id);
-    app.schedule();
+    app.edited();
   });
   app.posePage = renderPager($('poses-pager'), n, app.posePage, (p) => { app.posePage = p; rerender(); });
   renderPoses($('poses'), report, app.posePage);
   drawPlots(app, report);
-  const withRefl = poseColumns(report).reference_azimuth_deg.reduce((c, v) => c + (Number.isNaN(v) ? 0 : 1), 0);
-  $('print-summary').textContent = `${report.poses.length} poses (${report.used_count} used; ${withRefl} from reflectors, ${report.poses.length - withRefl} from angles), `
-    + `frame ${report.frame}, tolerance ${report.tolerance_deg}°, units: readings ${app.preview?.reading_unit ?? '–'} (${app.preview?.reading_columns?.join(', ') ?? ''}), references ${app.preview?.reference_unit ?? '–'}; `
-    + `model shown ${app.model}; recommended ${report.recommended ?? '–'}: ${report.recommendation?.message ?? ''}`;
+  renderPrintHead(app, report);
   const verdict = $('verify-verdict');
   const m = report.models[0];
   verdict.textContent = m ? `${t(m.pass ? 'verify_pass' : 'verify_fail')} (${report.tolerance_deg}°)` : '';
   verdict.className = `mode-verify ${m?.pass ? 'pass' : 'fail'}`;
+}
+
+/** The printed report's head: the job fields as typed, the data, the model used and why. */
+function renderPrintHead(app, report) {
+  const dl = $('print-job');
+  const fields = readInstruments();
+  dl.replaceChildren(...Object.entries(fields).flatMap(([k, v]) => [el('dt', { text: t(`job_${k}`) }), el('dd', { 'data-field': k, text: v })]));
+  const withRefl = poseColumns(report).reference_azimuth_deg.reduce((c, v) => c + (Number.isNaN(v) ? 0 : 1), 0);
+  $('print-summary').textContent = t('print_data')
+    .replace('{poses}', report.poses.length).replace('{used}', report.used_count).replace('{reflectors}', withRefl)
+    .replace('{angles}', report.poses.length - withRefl).replace('{frame}', t(`frame_name_${report.frame}`))
+    .replace('{tolerance}', report.tolerance_deg).replace('{reading_unit}', app.preview?.reading_unit ?? '–')
+    .replace('{reading_columns}', app.preview?.reading_columns?.join(', ') ?? '–').replace('{reference_unit}', app.preview?.reference_unit ?? '–');
+  const m = report.models.find((x) => x.id === app.model);
+  const why = app.modelChosen ? t('model_why_chosen') : app.model === 'M2' ? t('model_why_paper') : t('model_why_recommended');
+  const terms = m ? coefficientTerms(m).map(termText).join(', ') : '';
+  const rec = report.recommended && report.recommended !== app.model ? ` ${t('suggestion')}${t('colon')}${report.recommended}: ${msg(report.recommendation)}` : '';
+  $('print-model').textContent = m ? `${m.id} ${t(`model_${m.id}`)} (${why}): ${terms}. ${m.verdict ? msg(m.verdict) : ''}.${rec}` : t('none_fitted');
 }
 
 /** Above this many poses the page asks the core for the rows its two tables show only
@@ -193,8 +211,9 @@ export function compute(app) {
     const result = coef
       ? whole.correct(coef, $('in-apply').value, { reading_kind: $('apply-kind').value, reading_unit: $('apply-unit').value })
       : { model: null, corrected: [], problems: [problem] };
-    renderProblems($('problems'), result.problems);
+    renderProblems($('problems'), result.problems, app.goTo);
     renderApply($('apply-result'), result);
+    renderSummary($('summary-body'), 'apply', result);
     out = result;
   } else {
     const before = app.last?.poses.length ?? 0;

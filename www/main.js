@@ -3,7 +3,12 @@ import { startCore, firstApi, wholeApi, loadWhole } from './engine.js';
 import { compute, renderReport, flushPlots, fullReport } from './compute.js';
 import { readState, applyState, readInstruments, fillUnitSelects, currentMode } from './state.js';
 import { wireFiles, wireTextFile } from './files.js';
-import { save, saved, pushUndo, popUndo, canUndo, wireFlush, seedUndoFromPreviousVisit } from './autosave.js';
+import { save, saved, pushUndo, popUndo, canUndo, wireAutosave, seedUndoFromPreviousVisit, recent, openRecent } from './autosave.js';
+import { wireGutters, refreshGutters, boxOf, goToLine } from './editor.js';
+import { wireOverflow } from './overflow.js';
+import { el } from './dom.js';
+import { lineText } from './render.js';
+import { wireUpdates } from './updates.js';
 import { useLang, rememberedLang, t, msg } from './i18n.js';
 import { simulatorParams, runSimulator, renderTruth } from './simulator.js';
 import { textOf, TEXT_IDS, wireLargePaste, describeAside } from './texts.js';
@@ -30,8 +35,26 @@ const app = {
   lastFit: null,
   residualPage: 0,
   posePage: 0,
+  /** True once this tab holds work of the user's (an edit, a link, a file, a recent data
+   * set): only then is it autosaved, so that opening the page does not fill Recent work
+   * with copies of the example. */
+  dirty: false,
   schedule,
+  edited,
+  goTo,
 };
+
+/** A change made by the user: saved from now on, and recomputed. */
+function edited() {
+  app.dirty = true;
+  schedule();
+}
+
+/** Selects line `line` of input `input`'s text box (from a problem). */
+function goTo(input, line) {
+  const box = boxOf(input);
+  if (!box || !goToLine(box, line)) status(`${lineText(line)}: ${t('line_not_in_box')}`, false);
+}
 
 function status(text, ok = true) {
   $('link-status').textContent = text;
@@ -63,7 +86,8 @@ function refresh() {
   performance.mark('refresh-start');
   showMode();
   compute(app);
-  save(readState(app));
+  if (app.dirty) save(readState(app));
+  refreshGutters();
   $('undo').disabled = !canUndo();
   previousRefreshMs = lastRefreshMs;
   lastRefreshMs = performance.measure('refresh', 'refresh-start').duration;
@@ -103,6 +127,7 @@ function schedule() {
 /** Replaces the inputs after keeping the current state for Undo. */
 function replaceState(next, note) {
   pushUndo(readState(app));
+  app.dirty = true;
   applyState(app, next);
   app.residualPage = 0;
   app.posePage = 0;
@@ -130,6 +155,7 @@ async function loadExample(name, initial = false) {
     options: { ...ex.options, excluded: [] } };
   if (initial) {
     applyState(app, next);
+    app.dirty = false;
     refresh();
   } else {
     replaceState(next, t('example_loaded'));
@@ -143,7 +169,18 @@ async function copyLink() {
     if (!x) return;
     const fragment = await x.encodeState(readState(app));
     history.replaceState(null, '', `#${fragment}`);
-    const url = location.href;
+    let url = location.href;
+    if (location.protocol === 'file:') {
+      // A file:// link opens nowhere but on this computer: links made in the offline file
+      // point at the served page's address when the user has given it.
+      const base = $('link-base').value.trim().replace(/#.*$/, '');
+      if (!base) {
+        status(t('link_file_only'), false);
+        $('link-base').focus();
+        return;
+      }
+      url = `${base}#${fragment}`;
+    }
     let copied = true;
     try { await navigator.clipboard.writeText(url); } catch { copied = false; }
     status(`${copied ? t('link_copied') : url.slice(0, 60) + '…'} (${url.length} ${t('link_chars')})`);
@@ -175,6 +212,7 @@ async function openLink(fragment) {
   const localChecked = local ? api.checkState(local) : null;
   if (localChecked?.ok && JSON.stringify(localChecked.state) !== JSON.stringify(state)) pushUndo(localChecked.state);
   applyState(app, state);
+  app.dirty = true;
   // Later edits are autosaved; a reload must restore them, not the link again.
   history.replaceState(null, '', location.pathname + location.search);
   if (state.lang) await chooseLang(state.lang);
@@ -198,19 +236,59 @@ function restoreAutosave() {
   const checked = api.checkState(local);
   if (!checked.ok) return false;
   applyState(app, checked.state);
+  app.dirty = true;
   return true;
+}
+
+/** Opens a recent data set in this tab (what was there is kept for Undo). */
+async function openRecentWork(id) {
+  const state = await openRecent(id);
+  const api = await loadWhole().catch(() => null);
+  const checked = state && api ? api.checkState(state) : null;
+  if (!checked?.ok) {
+    status(t('recent_failed'), false);
+    return;
+  }
+  replaceState(checked.state, t('recent_opened'));
+  $('example-label').textContent = '';
+  renderRecent();
+}
+
+/** The Recent work list: the last data sets of every tab, newest first. */
+function renderRecent() {
+  const list = recent();
+  $('recent-count').textContent = String(list.length);
+  $('recent-list').replaceChildren(...list.map((e) => el('li', {}, [el('button', {
+    type: 'button', class: 'secondary', 'data-recent': e.id, disabled: e.current,
+    text: `${e.name || t('untitled')} — ${e.saved_at.slice(0, 16).replace('T', ' ')} — ${e.lines} ${t('recent_lines')}${e.current ? ` (${t('recent_this_tab')})` : ''}`,
+    onclick: () => openRecentWork(e.id),
+  })])));
+}
+
+function storageProblem(code) {
+  $('recent-status').textContent = t(code);
+  $('recent-status').className = code === 'storage_trimmed' ? 'note' : 'note fail';
+  if (code !== 'storage_trimmed') status(t(code), false);
 }
 
 function wire() {
   const inputs = document.querySelectorAll('#inputs textarea, #inputs select, #inputs input, #job-section input, #in-coefficients, #in-apply, #apply-kind, #apply-unit');
   for (const node of inputs) {
-    node.addEventListener('input', schedule);
-    node.addEventListener('change', schedule);
+    node.addEventListener('input', edited);
+    node.addEventListener('change', edited);
   }
-  for (const r of document.querySelectorAll('input[name=mode]')) r.addEventListener('change', schedule);
+  for (const r of document.querySelectorAll('input[name=mode]')) r.addEventListener('change', edited);
+  // The example's label names the example only until its data are edited.
+  for (const id of TEXT_IDS) $(id).addEventListener('input', () => { $('example-label').textContent = ''; });
+  // A flag's reason on a tap as well as on hover.
+  $('residuals').addEventListener('click', (e) => {
+    const cell = e.target.closest?.('td.flag');
+    if (cell) $('flag-reason').textContent = `⚑ ${cell.title}`;
+  });
   $('model-choice').addEventListener('change', () => {
     app.model = $('model-choice').value;
     app.modelChosen = true;
+    app.dirty = true;
     if (app.last) renderReport(app, app.last);
     save(readState(app));
   });
@@ -236,12 +314,12 @@ function wire() {
     if (!x) return;
     $('in-coefficients').value = x.coefficientJson(app.lastFit, m.id, readInstruments());
     $('coef-status').textContent = `${t('coef_loaded')}: ${m.id}`;
-    schedule();
+    edited();
   });
   wireTextFile($('coef-file'), (text, name) => {
     $('in-coefficients').value = text;
     $('coef-status').textContent = `${t('coef_loaded')}: ${name}`;
-    schedule();
+    edited();
   });
   $('export-json').addEventListener('click', async () => {
     const x = await extras();
@@ -259,7 +337,11 @@ function wire() {
   addEventListener('hashchange', () => { if (location.hash.length > 1) openLink(location.hash.slice(1)); });
   wireFiles((m) => status(m, false));
   wireLargePaste();
-  wireFlush();
+  wireGutters();
+  wireAutosave(storageProblem, renderRecent);
+  $('link-base').addEventListener('change', () => {
+    try { localStorage.setItem('inclinocal.linkbase', $('link-base').value.trim()); } catch { /* private mode */ }
+  });
   // Plots waiting for their frame are drawn before any printing (button or browser menu).
   addEventListener('beforeprint', flushPlots);
 }
@@ -296,10 +378,16 @@ async function main() {
   // meanwhile are computed once it is there (refresh waits for it).
   const started = startCore();
   if (globalThis.INCLINOCAL_SINGLE) $('offline-copy').hidden = true;
+  if (location.protocol === 'file:') {
+    $('link-base-box').hidden = false;
+    try { $('link-base').value = localStorage.getItem('inclinocal.linkbase') ?? ''; } catch { /* private mode */ }
+  }
   fillUnitSelects();
+  wireOverflow();
   const lang = chooseLang(rememberedLang() ?? (navigator.language?.startsWith('zh') ? 'zh-CN' : 'en'));
   wire();
   seedUndoFromPreviousVisit();
+  renderRecent();
   await started;
   await lang;
   const linkTried = location.hash.length > 1;
@@ -318,9 +406,7 @@ async function main() {
   // support is set up then, not in the report's way.
   requestAnimationFrame(() => setTimeout(() => {
     performance.mark('report-painted');
-    if ('serviceWorker' in navigator && location.protocol.startsWith('http')) {
-      navigator.serviceWorker.register('sw.js').catch(() => { /* offline support is optional */ });
-    }
+    wireUpdates($('update-notice'), $('update-reload'));
   }, 0));
   // The first recomputation ran cold (code not yet compiled): it says nothing about edits.
   previousRefreshMs = 0;

@@ -5,23 +5,49 @@ import { pairAt } from './pairs.js';
 
 export const PAGE_ROWS = 100;
 
-export function describeProblem(p) {
-  const where = [];
-  if (p.input) where.push(t(`input_${p.input}`));
-  if (p.line) where.push(`${t('where_line')} ${p.line}`);
-  if (p.pose) where.push(`${t('where_pose')} ${p.pose}`);
-  if (p.field) where.push(`${t('where_field')} ${p.field}`);
-  return (where.length ? where.join(', ') + ': ' : '') + msg(p);
+/** "line 31" in the current language ("第 31 行"). */
+export function lineText(line) {
+  return t('line_n').replace('{n}', line);
 }
 
-export function renderProblems(ul, problems) {
+/** Where a problem is, as text parts: input, line, pose, field. */
+function whereParts(p) {
+  const where = [];
+  if (p.input) where.push(t(`input_${p.input}`));
+  if (p.line) where.push(lineText(p.line));
+  if (p.pose) where.push(`${t('where_pose')} ${p.pose}`);
+  if (p.field) where.push(`${t('where_field')} ${p.field}`);
+  return where;
+}
+
+export function describeProblem(p) {
+  const where = whereParts(p);
+  return (where.length ? where.join(t('list_sep')) + t('colon') : '') + msg(p);
+}
+
+/** A problem as a list item; its line, when it is in a text box, is a button that selects
+ * that line (`goTo(input, line)`). */
+function problemItem(p, goTo) {
+  const li = el('li', { class: 'problem' });
+  const where = whereParts(p);
+  if (p.line && goTo && ['points', 'readings', 'references'].includes(p.input)) {
+    const k = where.indexOf(lineText(p.line));
+    const link = el('button', { type: 'button', class: 'line-link', 'data-input': p.input, 'data-line': p.line, text: where[k], onclick: () => goTo(p.input, p.line) });
+    li.append(where.slice(0, k).map((w) => w + t('list_sep')).join(''), link, where.slice(k + 1).map((w) => t('list_sep') + w).join(''), t('colon') + msg(p));
+  } else {
+    li.textContent = describeProblem(p);
+  }
+  return li;
+}
+
+export function renderProblems(ul, problems, goTo) {
   clear(ul);
   if (!problems.length) {
     ul.append(el('li', { class: 'ok', text: t('no_problems') }));
     return;
   }
   const shown = problems.slice(0, 500);
-  for (const p of shown) ul.append(el('li', { class: 'problem', text: describeProblem(p) }));
+  for (const p of shown) ul.append(problemItem(p, goTo));
   if (problems.length > shown.length) ul.append(el('li', { class: 'problem', text: `… +${problems.length - shown.length}` }));
 }
 
@@ -55,21 +81,26 @@ export function renderAccuracy(p, report, shown) {
   for (const l of lines) p.append(el('span', { class: `verdict-line ${l.class}`, text: l.text }));
 }
 
+/** Why a pose was flagged: "pose 3 roll: studentized residual 4.2 > 3". */
+export function flagReason(f) {
+  return `${t('where_pose')} ${f.pose} ${t(`angle_${f.angle}`)}${t('colon')}${t(`test_${f.test}`)} ${f.statistic.toFixed(1)} > 3`;
+}
+
 export function renderComparison(table, report) {
   const head = [[
-    t('col_model'), `${t('col_rms')} α (°)`, `${t('col_rms')} β (°)`, `${t('col_max')} α`, `${t('col_max')} β`,
-    `${t('col_loo_rms')} α`, `${t('col_loo_rms')} β`, `${t('col_loo_max')} α`, `${t('col_loo_max')} β`,
-    `${t('col_fit_tol')} ${report.tolerance_deg}°`, t('col_loo_tol'), t('col_gof'), t('col_flags'),
+    t('col_model'), `${t('col_fit_tol')} ${report.tolerance_deg}°`, t('col_loo_tol'), t('col_flags'),
+    `${t('col_rms')} α (°)`, `${t('col_rms')} β (°)`, `${t('col_max')} α`, `${t('col_max')} β`,
+    `${t('col_loo_rms')} α`, `${t('col_loo_rms')} β`, `${t('col_loo_max')} α`, `${t('col_loo_max')} β`, t('col_gof'),
   ]];
   const rows = report.models.map((m) => ({
     class: m.id === report.recommended ? 'recommended' : undefined,
     cells: [
       `${m.id} ${modelName(m)}`,
-      ...pair(m.rms_deg), ...pair(m.max_abs_deg), ...pair(m.loo_rms_deg), ...pair(m.loo_max_abs_deg),
       m.ok ? verdict(m.pass) : { text: t('not_fitted'), class: 'fail', title: m.notes.map(msg).join('; ') },
       m.ok ? verdict(m.loo_pass) : '–',
+      { text: String(m.flags.length), title: m.flags.map(flagReason).join('; ') || undefined },
+      ...pair(m.rms_deg), ...pair(m.max_abs_deg), ...pair(m.loo_rms_deg), ...pair(m.loo_max_abs_deg),
       { text: num(m.gof, 2), class: m.gof > 2 ? 'over' : undefined },
-      { text: String(m.flags.length), title: m.flags.map((f) => `pose ${f.pose} ${f.angle}: ${f.test} ${f.statistic.toFixed(1)}`).join('; ') || undefined },
     ],
   }));
   fillTable(table, head, rows);
@@ -145,12 +176,12 @@ function paramBody(m) {
   }
 }
 
-export function renderParameters(div, report) {
+export function renderParameters(div, report, shown) {
   clear(div);
   for (const m of report.models) {
     const body = m.ok && m.parameters ? paramBody(m) : [];
     const notes = m.notes.map((n) => el('p', { class: 'note', text: msg(n) }));
-    div.append(el('article', { class: 'card', 'data-model': m.id }, [el('h3', { text: `${m.id}: ${modelName(m)}` }), ...body, ...notes]));
+    div.append(el('article', { class: m.id === shown ? 'card shown' : 'card', 'data-model': m.id }, [el('h3', { text: `${m.id}: ${modelName(m)}` }), ...body, ...notes]));
   }
 }
 
@@ -173,7 +204,7 @@ export function renderPager(div, total, page, onPage) {
 export function renderResiduals(table, report, modelId, page, onToggle) {
   const m = report.models.find((x) => x.id === modelId) ?? report.models[0];
   if (!m) { clear(table); return; }
-  const flagged = new Set(m.flags.map((f) => `${f.index}:${f.angle}`));
+  const flagged = new Map(m.flags.map((f) => [`${f.index}:${f.angle}`, f]));
   const head = [
     [{ text: '#' }, { text: t('roll'), colspan: 5 }, { text: t('pitch'), colspan: 5 }, { text: t('use') }],
     ['', `${t('reading')} α′`, t('corrected'), `${t('reference')} α`, t('difference'), t('loo_diff'), `${t('reading')} β′`, t('corrected'), `${t('reference')} β`, t('difference'), t('loo_diff'), ''],
@@ -185,9 +216,9 @@ export function renderResiduals(table, report, modelId, page, onToggle) {
     const r = pairAt(m.residuals, i);
     const l = pairAt(m.loo_residuals, i);
     const diffCell = (v, angle) => {
-      const flag = flagged.has(`${i}:${angle}`);
+      const flag = flagged.get(`${i}:${angle}`);
       const over = v !== null && Math.abs(v) > report.tolerance_deg;
-      return { text: num(v) + (flag ? ' ⚑' : ''), class: [flag ? 'flag' : '', over ? 'over' : ''].join(' ').trim() || undefined };
+      return { text: num(v) + (flag ? ' ⚑' : ''), title: flag ? flagReason(flag) : undefined, class: [flag ? 'flag' : '', over ? 'over' : ''].join(' ').trim() || undefined };
     };
     const box = {
       checkbox: {
@@ -248,7 +279,7 @@ export function renderPreview(summary, table, preview) {
     `${t('preview_points')}: ${preview.points_read}, ${t(`grouping_${preview.grouping}`)}`,
     `${t('preview_readings')}: ${preview.reading_lines} → ${t('preview_reading_poses')}: ${preview.reading_poses} (${preview.reading_columns.join(', ')}; ${t('unit')} ${preview.reading_unit})`,
   ].filter(Boolean).join(' · ');
-  const rows = preview.groups.slice(0, PAGE_ROWS).map((g) => ({ cells: [g.pose, ...g.lines.map((l) => (l ? `${t('where_line')} ${l}` : '–'))] }));
+  const rows = preview.groups.slice(0, PAGE_ROWS).map((g) => ({ cells: [g.pose, ...g.lines.map((l) => (l ? lineText(l) : '–'))] }));
   fillTable(table, [[t('preview_poses'), 'a', 'b', 'c', 'd']], rows);
 }
 

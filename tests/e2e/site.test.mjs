@@ -153,7 +153,7 @@ test('language switch covers labels and messages and is remembered', async () =>
   assert.equal(await page.textContent('h1'), '倾斜仪安装误差标定');
   await page.fill('#in-readings', '1 x 0\n');
   await page.waitForFunction(() => document.querySelector('#problems').textContent.includes('不是数字'));
-  assert.match(await page.textContent('#problems'), /^读数, 第 1, 姿态 1, 字段 roll α′: “x”不是数字/);
+  assert.match(await page.textContent('#problems'), /^读数，第 1 行，姿态 1，字段 roll α′：“x”不是数字/);
   // The verdicts come translated by their codes, with their values filled in.
   await page.fill('#in-readings', '');
   await page.click('#load-example');

@@ -62,7 +62,7 @@ test('the first wasm module and the first view stay within their budgets; the wh
   const html = fs.readFileSync(path.join(WWW, 'index.html'), 'utf8');
   // (app.js is named twice: preloaded before the stylesheet, and run.)
   const loaded = new Set([...html.matchAll(/<(?:link|script)\b[^>]*\b(?:href|src)="([^"]+)"/g)].map((m) => m[1]));
-  assert.deepEqual([...loaded].sort(), ['app.js', 'icon.svg', 'style.css']);
+  assert.deepEqual([...loaded].sort(), ['app.js', 'icon.svg', 'manifest.webmanifest', 'style.css']);
   const firstView = ['index.html', ...loaded, 'pkg-core/inclinocal_bg.wasm'].reduce((sum, f) => sum + gz(f), 0);
   assert.ok(wholeWasm <= 215_000, `whole wasm module ${wholeWasm} B gzipped`);
   // The first module is the whole one less reflector points, verify, apply, the link

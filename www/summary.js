@@ -1,0 +1,87 @@
+// The result summary, always in view (a sticky bar above the inputs and results): the
+// model shown, its coefficients with ±, the verdict against the tolerance, and the
+// number of problems and flagged poses, each a button to its place in the page.
+import { el, clear, num } from './dom.js';
+import { t, msg } from './i18n.js';
+
+/** [symbol, value, standard error, unit, digits] of the coefficients that define model `m`. */
+export function coefficientTerms(m) {
+  const p = m.parameters;
+  if (!m.ok || !p) return [];
+  switch (m.id) {
+    case 'M0':
+      return [['b₁', p.b1_deg, p.se_b1_deg, '°', 4], ['b₂', p.b2_deg, p.se_b2_deg, '°', 4]];
+    case 'M1':
+      return [['δα', p.delta_alpha_deg, p.se_delta_alpha_deg, '°', 4], ['δβ', p.delta_beta_deg, p.se_delta_beta_deg, '°', 4]];
+    case 'M2':
+      return [['k₁', p.k1, p.se_k1, '', 6], ['b₁', p.b1_deg, p.se_b1_deg, '°', 4], ['k₂', p.k2, p.se_k2, '', 6], ['b₂', p.b2_deg, p.se_b2_deg, '°', 4]];
+    case 'M3':
+      return [['ψ', p.psi_deg, null, '°', 4], ['b α', p.b_deg?.[0], p.se_b_deg?.[0], '°', 4], ['b β', p.b_deg?.[1], p.se_b_deg?.[1], '°', 4]];
+    case 'M4':
+      return [['δα', p.delta_alpha_deg, p.se_delta_alpha_deg, '°', 4], ['δβ', p.delta_beta_deg, p.se_delta_beta_deg, '°', 4], ['ψ', p.psi_deg, p.se_psi_deg, '°', 4]];
+    default:
+      return [];
+  }
+}
+
+/** "k₁ = 1.000123 ± 0.000045" */
+export function termText([name, v, se, unit, digits]) {
+  return `${name} = ${num(v, digits)}${unit}${se === null || se === undefined ? '' : ` ± ${num(se, digits)}`}`;
+}
+
+function jump(text, cls, target) {
+  return el('button', { type: 'button', class: `secondary ${cls}`, text, onclick: () => target()?.scrollIntoView({ block: 'start' }) });
+}
+
+const $ = (id) => document.getElementById(id);
+
+/** "1 problem", "3 problems" (`kind`_1 and `kind`_n texts). */
+function count(kind, n) {
+  return t(n === 1 ? `${kind}_1` : `${kind}_n`).replace('{n}', n);
+}
+
+/** The number of distinct poses flagged by model `m`. */
+export function flaggedPoses(m) {
+  return new Set((m?.flags ?? []).map((f) => f.index)).size;
+}
+
+/**
+ * Fills the summary for a fit or verify report (`modelId` the model shown) or, in apply
+ * mode, for the corrections (`report` then has `corrected`).
+ */
+export function renderSummary(div, mode, report, modelId) {
+  clear(div);
+  if (!report) return;
+  const problems = report.problems?.length ?? 0;
+  const items = [];
+  if (mode === 'apply') {
+    const done = report.corrected.filter((c) => !c.problem).length;
+    items.push(el('span', { class: 'model', text: `${t('apply_corrected')} ${report.model ?? ''}: ${done} / ${report.corrected.length}` }));
+  } else {
+    const m = report.models.find((x) => x.id === modelId) ?? report.models[0];
+    if (!m) {
+      items.push(el('span', { class: 'model fail', text: t('none_fitted') }));
+    } else {
+      items.push(el('strong', { class: 'model', 'data-model': m.id }, [m.id, el('span', { class: 'model-name', text: ` ${t(`model_${m.id}`)}` })]));
+      for (const term of coefficientTerms(m)) items.push(el('span', { class: 'coef', text: termText(term) }));
+      if (mode === 'verify') {
+        items.push(el('span', { class: `verdict ${m.pass ? 'pass' : 'fail'}`, text: `${t(m.pass ? 'pass' : 'fail').toUpperCase()} (${report.tolerance_deg}°)` }));
+      } else if (m.ok && m.predicted_95_deg) {
+        const within = m.verdict?.code === 'verdict_within';
+        items.push(el('span', {
+          class: `verdict ${within ? 'pass' : 'fail'}`,
+          title: msg(m.verdict),
+          text: `${t(within ? 'pass' : 'fail').toUpperCase()}: 95 % ±${num(m.predicted_95_deg.roll, 4)}° / ±${num(m.predicted_95_deg.pitch, 4)}° (${t('tolerance_short')} ${report.tolerance_deg}°)`,
+        }));
+      } else {
+        items.push(el('span', { class: 'verdict fail', text: t('not_fitted') }));
+      }
+      const flagged = flaggedPoses(m);
+      if (flagged) items.push(jump(`⚑ ${count('flagged', flagged)}`, 'fail', () => $('residuals')));
+    }
+  }
+  items.push(problems
+    ? jump(count('problems', problems), 'fail', () => $('problems-section'))
+    : el('span', { class: 'pass', text: t('no_problems') }));
+  div.append(...items);
+}
