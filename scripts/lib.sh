@@ -27,11 +27,13 @@ setup_node() {
   fi
 }
 
+# Chromium for the browser tests; poppler's pdftoppm renders the printed report page by
+# page; the Noto CJK fonts draw the Chinese page in screenshots and the PDF.
 setup_chromium() {
-  if [ ! -x /usr/bin/chromium ]; then
-    echo "== installing Debian's chromium"
+  if [ ! -x /usr/bin/chromium ] || ! command -v pdftoppm >/dev/null || [ ! -d /usr/share/fonts/opentype/noto ]; then
+    echo "== installing Debian's chromium, poppler-utils and fonts-noto-cjk"
     as_root apt-get update
-    as_root apt-get install -y chromium
+    as_root apt-get install -y chromium poppler-utils fonts-noto-cjk
   fi
 }
 

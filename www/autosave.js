@@ -106,6 +106,8 @@ export function flush() {
   pending = null;
   clearTimeout(timer);
   const id = tabId();
+  // Unchanged work (a reload restoring it) keeps its date in Recent work.
+  if (JSON.stringify(read(WORK + id)?.state) === JSON.stringify(state)) return;
   const entry = { id, name: nameOf(state), saved_at: new Date().toISOString(), lines: lineCount(state.readings) + lineCount(state.references), mode: state.mode };
   if (!write(WORK + id, { ...entry, state })) return;
   const list = [entry, ...index().filter((e) => e.id !== id)];

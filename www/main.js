@@ -330,10 +330,7 @@ function wire() {
     const x = await extras();
     if (x && app.last) x.download(`residuals-${app.model}.csv`, 'text/csv', x.residualCsv(fullReport(app), app.model));
   });
-  $('print').addEventListener('click', () => {
-    $('print-date').textContent = new Date().toISOString().slice(0, 16).replace('T', ' ');
-    window.print();
-  });
+  $('print').addEventListener('click', () => window.print());
   addEventListener('hashchange', () => { if (location.hash.length > 1) openLink(location.hash.slice(1)); });
   wireFiles((m) => status(m, false));
   wireLargePaste();
@@ -343,7 +340,11 @@ function wire() {
     try { localStorage.setItem('inclinocal.linkbase', $('link-base').value.trim()); } catch { /* private mode */ }
   });
   // Plots waiting for their frame are drawn before any printing (button or browser menu).
-  addEventListener('beforeprint', flushPlots);
+  addEventListener('beforeprint', () => {
+    // Local time, as the signer reads a clock (sv-SE writes 2026-12-16 09:30).
+    $('print-date').textContent = new Date().toLocaleString('sv-SE').slice(0, 16);
+    flushPlots();
+  });
 }
 
 async function runSimulation() {

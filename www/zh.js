@@ -27,7 +27,7 @@ export const ZH = {
   sim_poses: '姿态数', sim_range: '倾斜范围 ± (°)', sim_da: 'δα (°)', sim_db: 'δβ (°)', sim_psi: 'ψ 方位 (°)', sim_scale: '比例误差', sim_reflectors: '反射片数',
   sim_point_sigma: '测量噪声 σ (mm)', sim_reading_sigma: '倾斜仪噪声 σ (°)', sim_seed: '随机种子', sim_run: '生成并标定',
   flag_rule: '⚑ 标记：|外部学生化残差| > 3（M0、M2、M3），或留一残差 > 其他姿态留一残差 RMS 的 3 倍（M1、M4）。取消“使用”可排除该姿态，此时显示其预测残差。',
-  printed: '打印日期', sig_calibrated: '标定人', sig_checked: '校核人', sig_approved: '批准人',
+  printed: '打印日期', sig_calibrated: '标定人', sig_checked: '校核人', sig_approved: '批准人', sig_date: '日期',
   footer: '方法：面向双相机标靶的倾斜仪安装误差补偿方法（式 9–13），采用本项目的约定；约定见仓库的 docs/method.md 与上方“姿态”一节。',
   // Dynamic texts.
   plot_roll: 'α 滚转角', plot_pitch: 'β 俯仰角', plot_fit_title: '读数与参考值', plot_residuals: '各姿态残差', plot_pose: '姿态', download_svg: '下载 SVG',

@@ -108,21 +108,6 @@ test('a damaged or foreign link is refused with a message and the page still wor
   }
 });
 
-test('offline after the first visit (service worker)', async () => {
-  const context = await env.browser.newContext();
-  const page = await context.newPage();
-  await page.goto(env.url);
-  await page.waitForSelector('body[data-ready="true"]');
-  await page.evaluate(() => navigator.serviceWorker.ready);
-  await page.reload();
-  await page.waitForSelector('body[data-ready="true"]');
-  await context.setOffline(true);
-  await page.reload();
-  await page.waitForSelector('body[data-ready="true"]');
-  assert.match(await page.textContent('[data-param="M2-k1"]'), /^1\.005962/);
-  await context.close();
-});
-
 test('the single HTML file computes the example from file:// with the network off', async () => {
   const file = pathToFileURL(path.join(WWW, 'inclinocal-offline.html')).href;
   const { page, context, errors } = await openPage(env.browser, file, { beforeGoto: (_, c) => c.setOffline(true) });
@@ -225,17 +210,6 @@ test('autosave restores typed data after a reload; undo brings back cleared work
   assert.equal(await page.inputValue('#in-references'), '');
   await page.click('#undo');
   assert.equal(await page.inputValue('#in-references'), 'A 1 2\nB 2 3\nC 0 1\n');
-  await context.close();
-});
-
-test('the print stylesheet shows the report with signature lines and hides the inputs', async () => {
-  const { page, context } = await openPage(env.browser, env.url);
-  await page.emulateMedia({ media: 'print' });
-  assert.equal(await page.isVisible('.signatures'), true);
-  assert.equal(await page.isVisible('#inputs'), false);
-  assert.equal(await page.isVisible('#residuals'), true);
-  assert.equal(await page.isVisible('#parameters'), true);
-  await page.pdf({ path: path.join(ARTIFACTS, 'report.pdf'), format: 'A4' });
   await context.close();
 });
 

@@ -1,0 +1,158 @@
+// Offline without waiting, and nothing lost with any number of tabs: the page opens from
+// the service worker's cache (every request of a return visit answered by it, offline
+// too), a newer version is installed in the background and offered; each tab keeps its
+// own work, and Recent work reopens any of them.
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import fs from 'node:fs';
+import os from 'node:os';
+import path from 'node:path';
+import { setup, teardown, openPage, WWW } from './helpers.mjs';
+import { startServer } from '../../scripts/serve.mjs';
+
+let env;
+before(async () => { env = await setup(); });
+after(async () => { await teardown(env); });
+
+/** A copy of www/ served on its own port, to change a deployed version under a page. */
+async function servedCopy() {
+  const root = fs.mkdtempSync(path.join(os.tmpdir(), 'inclinocal-www-'));
+  fs.cpSync(WWW, root, { recursive: true, filter: (f) => !f.includes('bench-pkg') });
+  const { server, url } = await startServer(root, 0);
+  return { root, server, url, close: () => new Promise((r) => server.close(r)).then(() => fs.rmSync(root, { recursive: true, force: true })) };
+}
+
+test('a return visit is answered from the cache alone, offline too; a newer version is offered and taken when asked', async () => {
+  const site = await servedCopy();
+  const context = await env.browser.newContext();
+  const page = await context.newPage();
+  await page.goto(site.url);
+  await page.waitForSelector('body[data-ready="true"]');
+  await page.waitForFunction(() => navigator.serviceWorker.controller !== null);
+  const responses = [];
+  page.on('response', (r) => responses.push({ url: r.url(), fromWorker: r.fromServiceWorker() }));
+  await page.reload();
+  await page.waitForSelector('body[data-ready="true"]');
+  const own = responses.filter((r) => r.url.startsWith(site.url) && !r.url.endsWith('/sw.js') && !r.url.endsWith('/sw-version.js'));
+  assert.ok(own.length >= 3, JSON.stringify(own));
+  assert.deepEqual(own.filter((r) => !r.fromWorker), []);
+  await context.setOffline(true);
+  await page.reload();
+  await page.waitForSelector('body[data-ready="true"]');
+  assert.match(await page.textContent('[data-param="M2-k1"]'), /^1\.005962/);
+  // Reflector points and Chinese, which need files the first view did not load.
+  await page.selectOption('#example', 'synthetic');
+  await page.click('#load-example');
+  await page.waitForFunction(() => document.getElementById('example-label').textContent.startsWith('Synthetic'));
+  await context.setOffline(false);
+  // A new version is deployed: the page still opens from the cache, says a newer version
+  // is ready, and switches when asked.
+  const version = path.join(site.root, 'sw-version.js');
+  fs.writeFileSync(version, fs.readFileSync(version, 'utf8').replace(/INCLINOCAL_VERSION = '[^']+'/, "INCLINOCAL_VERSION = 'next'"));
+  const index = path.join(site.root, 'index.html');
+  fs.writeFileSync(index, fs.readFileSync(index, 'utf8').replace('<title>', '<title>Next: '));
+  await page.reload();
+  await page.waitForSelector('body[data-ready="true"]');
+  assert.doesNotMatch(await page.title(), /^Next/);
+  await page.waitForSelector('#update-notice:not([hidden])');
+  await Promise.all([page.waitForEvent('load'), page.click('#update-reload')]);
+  await page.waitForSelector('body[data-ready="true"]');
+  assert.match(await page.title(), /^Next: /);
+  assert.equal(await page.isVisible('#update-notice'), false);
+  assert.deepEqual(await page.evaluate(() => caches.keys()), ['inclinocal-next']);
+  await context.close();
+  await site.close();
+});
+
+test('the page has a web app manifest for the home screen', async () => {
+  const manifest = JSON.parse(fs.readFileSync(path.join(WWW, 'manifest.webmanifest'), 'utf8'));
+  assert.equal(manifest.display, 'standalone');
+  assert.equal(manifest.start_url, './');
+  assert.ok(manifest.icons.every((i) => fs.existsSync(path.join(WWW, i.src))));
+  const { page, context } = await openPage(env.browser, env.url, { context: { serviceWorkers: 'block' } });
+  const res = await page.request.get(`${env.url}manifest.webmanifest`);
+  assert.equal(res.headers()['content-type'], 'application/manifest+json');
+  assert.equal(await page.getAttribute('link[rel=manifest]', 'href'), 'manifest.webmanifest');
+  await context.close();
+});
+
+const A = { refs: 'A1 1 2\nA2 2 3\nA3 0 1\n', reads: 'A1 1.1 2\nA2 2.1 3\nA3 0.1 1\n', target: 'Target A' };
+const B = { refs: 'B1 4 2\nB2 5 3\nB3 6 1\nB4 7 0\n', reads: 'B1 4.2 2\nB2 5.2 3\nB3 6.2 1\nB4 7.2 0\n', target: 'Target B' };
+
+async function type(page, d) {
+  await page.fill('#in-references', d.refs);
+  await page.fill('#in-readings', d.reads);
+  await page.fill('#inst-target', d.target);
+  await page.waitForTimeout(700);
+}
+
+async function opened(context, url) {
+  const page = await context.newPage();
+  await page.goto(url);
+  await page.waitForSelector('body[data-ready="true"]');
+  return page;
+}
+
+test('two tabs keep their own work through reloads; closed, both are in Recent work and reopen', async () => {
+  const context = await env.browser.newContext({ serviceWorkers: 'block' });
+  const a = await opened(context, env.url);
+  const b = await opened(context, env.url);
+  await type(a, A);
+  await type(b, B);
+  for (const [page, d] of [[a, A], [b, B], [a, A]]) {
+    await page.reload();
+    await page.waitForSelector('body[data-ready="true"]');
+    assert.equal(await page.inputValue('#in-references'), d.refs);
+    assert.equal(await page.inputValue('#inst-target'), d.target);
+  }
+  await a.close();
+  await b.close();
+  // A new tab: the example, and both data sets in Recent work, newest first.
+  const c = await opened(context, env.url);
+  assert.equal(await c.inputValue('#in-references'), await c.evaluate(() => document.getElementById('in-references').value));
+  const names = await c.locator('#recent-list button').allTextContents();
+  assert.equal(names.length, 2, names.join(' | '));
+  assert.match(names[0], /^Target B — \d{4}-\d\d-\d\dT?\s?\d\d:\d\d — 8 lines$/);
+  assert.match(names[1], /^Target A — /);
+  await c.click('#recent summary');
+  await c.click('#recent-list button:has-text("Target A")');
+  await c.waitForFunction((refs) => document.getElementById('in-references').value === refs, A.refs);
+  assert.equal(await c.inputValue('#inst-target'), 'Target A');
+  // This tab continues that entry: it is listed once, as this tab's.
+  await c.waitForTimeout(700);
+  const after = await c.locator('#recent-list button').allTextContents();
+  assert.equal(after.length, 2, after.join(' | '));
+  assert.match(after.find((n) => n.startsWith('Target A')), /\(this tab\)$/);
+  await c.reload();
+  await c.waitForSelector('body[data-ready="true"]');
+  assert.equal(await c.inputValue('#in-references'), A.refs);
+  await context.close();
+});
+
+test('a full storage is said, and the oldest recent data sets make room', async () => {
+  const context = await env.browser.newContext({ serviceWorkers: 'block' });
+  const page = await opened(context, env.url);
+  await type(page, A);
+  // Fill the origin's storage with older slots (listed in Recent work), 64 KB at a time.
+  const filled = await page.evaluate(() => {
+    const list = JSON.parse(localStorage.getItem('inclinocal.recent.v2'));
+    const old = Array.from({ length: 200 }, (_, k) => ({ id: `old${k}`, name: `old ${k}`, saved_at: '2020-01-01T00:00:00Z', lines: 1 }));
+    localStorage.setItem('inclinocal.recent.v2', JSON.stringify([...list, ...old]));
+    const chunk = 'x'.repeat(64 * 1024);
+    let k = 0;
+    try { for (; k < 200; k += 1) localStorage.setItem(`inclinocal.work.old${k}`, chunk); } catch { /* full */ }
+    return k;
+  });
+  assert.ok(filled > 10 && filled < 200, `${filled} chunks`);
+  await page.evaluate((text) => {
+    const box = document.getElementById('in-readings');
+    box.value = text;
+    box.dispatchEvent(new Event('input', { bubbles: true }));
+  }, `${A.reads}${'A3 0.1 1\n'.repeat(20_000)}`);
+  await page.waitForFunction(() => document.getElementById('recent-status').textContent !== '', null, { timeout: 5000 });
+  assert.match(await page.textContent('#recent-status'), /storage was full: the oldest recent data sets were removed/);
+  await page.reload();
+  await page.waitForSelector('body[data-ready="true"]');
+  assert.equal((await page.inputValue('#in-readings')).length, A.reads.length + 9 * 20_000);
+  await context.close();
+});
