@@ -92,7 +92,8 @@ export function nameOf(state) {
   const i = state.instruments ?? {};
   const job = [i.target, i.inclinometer, i.operator].map((s) => (s ?? '').trim()).filter(Boolean).join(' · ');
   if (job) return job;
-  const first = (state.readings || state.references || state.points || '').split('\n').find((l) => l.trim()) ?? '';
+  // (Comment lines, as the examples start with, say nothing of the data set.)
+  const first = (state.readings || state.references || state.points || '').split('\n').find((l) => l.trim() && !/^\s*(#|\/\/)/.test(l)) ?? '';
   return first.trim().slice(0, 40);
 }
 

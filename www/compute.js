@@ -5,7 +5,7 @@ import { fitPlot, residualPlot, showPlot } from './plots.js';
 import { readOptions, currentMode } from './state.js';
 import { el } from './dom.js';
 import { poseColumns } from './pairs.js';
-import { t, msg } from './i18n.js';
+import { t, msg, term } from './i18n.js';
 import { renderSummary, coefficientTerms, termText } from './summary.js';
 import { readInstruments } from './state.js';
 import { textOf } from './texts.js';
@@ -14,7 +14,7 @@ const $ = (id) => document.getElementById(id);
 
 function coefficientsFromText() {
   const text = $('in-coefficients').value.trim();
-  if (!text) return { coef: null, problem: { input: 'coefficients', message: 'no coefficient set: load a file, paste one, or use the last fit' } };
+  if (!text) return { coef: null, problem: { input: 'coefficients', message: t('no_coefficients') } };
   try {
     return { coef: JSON.parse(text), problem: null };
   } catch (e) {
@@ -150,8 +150,8 @@ function renderPrintHead(app, report) {
   $('print-summary').textContent = t('print_data')
     .replace('{poses}', report.poses.length).replace('{used}', report.used_count).replace('{reflectors}', withRefl)
     .replace('{angles}', report.poses.length - withRefl).replace('{frame}', t(`frame_name_${report.frame}`))
-    .replace('{tolerance}', report.tolerance_deg).replace('{reading_unit}', app.preview?.reading_unit ?? '–')
-    .replace('{reading_columns}', app.preview?.reading_columns?.join(', ') ?? '–').replace('{reference_unit}', app.preview?.reference_unit ?? '–');
+    .replace('{tolerance}', report.tolerance_deg).replace('{reading_unit}', term(app.preview?.reading_unit ?? '–'))
+    .replace('{reading_columns}', app.preview?.reading_columns?.map(term).join(t('list_sep')) ?? '–').replace('{reference_unit}', term(app.preview?.reference_unit ?? '–'));
   const m = report.models.find((x) => x.id === app.model);
   const why = app.modelChosen ? t('model_why_chosen') : app.model === 'M2' ? t('model_why_paper') : t('model_why_recommended');
   const terms = m ? coefficientTerms(m).map(termText).join(', ') : '';

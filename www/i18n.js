@@ -28,6 +28,7 @@ const EN_DYNAMIC = {
   preview_readings: 'reading lines', preview_reading_poses: 'poses after averaging', preview_separator: 'separator', preview_header: 'header', unit: 'unit',
   verify_pass: 'This coefficient set passes the tolerance on these poses', verify_fail: 'This coefficient set fails the tolerance on these poses',
   apply_id: 'id', apply_reading: 'reading α′, β′ (°)', apply_corrected: 'corrected α, β (°)', loading_whole: 'Loading the rest of the calculator (reflector points, verify, apply, simulator)…', loading_whole_failed: 'The rest of the calculator (reflector points, verify, apply, simulator) could not be loaded (offline, and never cached?)',
+  seed_word: 'seed', no_coefficients: 'no coefficient set: load a file, paste one, or use the last fit',
   coef_loaded: 'Coefficient set loaded', coef_invalid: 'The coefficient set is not valid JSON',
   line_n: 'line {n}', list_sep: ', ', colon: ': ', angle_roll: 'roll', angle_pitch: 'pitch',
   test_studentized: 'externally studentized residual', test_loo_ratio: 'leave-one-out residual over the others\' RMS',
@@ -65,6 +66,11 @@ export function msg(m) {
   return lang === 'zh-CN' && zh ? zh.translateMessage(m) : String(m.message ?? '');
 }
 
+/** A term of the core's (a column, unit, separator or format name) in the current language. */
+export function term(text) {
+  return lang === 'zh-CN' && zh ? zh.translateTerm(text) : String(text ?? '');
+}
+
 /**
  * Sets the page language and remembers it, loading the Chinese texts first when they
  * are asked for. Resolves to the language set: English if they could not be loaded
@@ -94,6 +100,13 @@ function setLang(value, remember) {
     const text = lang === 'zh-CN' ? (zh?.ZH[key] ?? EN_STATIC[key]) : EN_STATIC[key];
     // Unchanged text is left alone (no style or layout work for English at start-up).
     if (el.textContent !== text) el.textContent = text;
+  }
+  // Accessible names: data-i18n-aria keys, English read from the page like the texts.
+  for (const el of document.querySelectorAll('[data-i18n-aria]')) {
+    const key = el.dataset.i18nAria;
+    if (!(key in EN_STATIC)) EN_STATIC[key] = el.getAttribute('aria-label');
+    const text = lang === 'zh-CN' ? (zh?.ZH[key] ?? EN_STATIC[key]) : EN_STATIC[key];
+    if (el.getAttribute('aria-label') !== text) el.setAttribute('aria-label', text);
   }
   if (remember) try { localStorage.setItem('inclinocal.lang', lang); } catch { /* private mode */ }
 }

@@ -160,7 +160,7 @@ async function loadExample(name, initial = false) {
   } else {
     replaceState(next, t('example_loaded'));
   }
-  $('example-label').textContent = t(`label_${ex.name}`);
+  exampleLabel(`label_${ex.name}`);
 }
 
 async function copyLink() {
@@ -221,11 +221,23 @@ async function openLink(fragment) {
   return true;
 }
 
+/** Names the data shown as an example's (text `key` of i18n, then `suffix`), or clears
+ * the name (null): it is re-said in a newly chosen language. */
+function exampleLabel(key, suffix = '') {
+  const label = $('example-label');
+  label.dataset.key = key ?? '';
+  label.dataset.suffix = suffix;
+  label.textContent = key ? `${t(key)}${suffix}` : '';
+}
+
 /** Sets the page language (the selector follows what could be set). */
 async function chooseLang(value) {
   app.lang = await useLang(value);
   $('lang').value = app.lang;
   describeAside();
+  const label = $('example-label');
+  if (label.dataset.key) exampleLabel(label.dataset.key, label.dataset.suffix);
+  renderRecent();
 }
 
 /** Autosaved work, checked (the page started with the whole module when there was some). */
@@ -250,7 +262,7 @@ async function openRecentWork(id) {
     return;
   }
   replaceState(checked.state, t('recent_opened'));
-  $('example-label').textContent = '';
+  exampleLabel(null);
   renderRecent();
 }
 
@@ -279,7 +291,7 @@ function wire() {
   }
   for (const r of document.querySelectorAll('input[name=mode]')) r.addEventListener('change', edited);
   // The example's label names the example only until its data are edited.
-  for (const id of TEXT_IDS) $(id).addEventListener('input', () => { $('example-label').textContent = ''; });
+  for (const id of TEXT_IDS) $(id).addEventListener('input', () => exampleLabel(null));
   // A flag's reason on a tap as well as on hover.
   $('residuals').addEventListener('click', (e) => {
     const cell = e.target.closest?.('td.flag');
@@ -368,9 +380,9 @@ async function runSimulation() {
   replaceState({ ...s, mode: 'fit', points: out.data.points_text, readings: out.data.readings_text, references: '',
     options: { ...s.options, reading_kind: 'tilts', reading_unit: 'deg', points_format: 'auto', reflectors: params.reflectors, excluded: [],
       inclinometer_sigma_deg: params.reading_sigma_deg, survey: { ...s.options.survey, point_sigma_mm: params.point_sigma_mm } } });
-  $('example-label').textContent = `${t('simulated_label')} (seed ${params.seed}, ${params.poses} ${t('preview_poses')})`;
+  exampleLabel('simulated_label', ` (${t('seed_word')} ${params.seed}, ${params.poses} ${t('preview_poses')})`);
   renderTruth($('sim-truth'), params, app.last);
-  $('sim-status').textContent = `${params.poses} poses`;
+  $('sim-status').textContent = `${params.poses} ${t('preview_poses')}`;
   $('sim-status').className = 'note';
 }
 

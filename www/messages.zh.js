@@ -142,6 +142,22 @@ export const MESSAGES = {
 /** What a message's `context` parameter (the part it is about) is called. */
 const CONTEXT = { reflectors: '反射片', 'inclinometer tilts': '倾斜仪倾角', coefficients: '系数' };
 
+/** Words the core names things by (angles, columns, units, separators, formats), in
+ * Chinese: `translateTerm` replaces them where they stand as whole words. */
+const TERMS = {
+  roll: '滚转', pitch: '俯仰', degrees: '度', arcsec: '角秒', id: '点号', code: '编码', ignored: '忽略',
+  blank: '空白', tab: '制表符', comma: '逗号', semicolon: '分号', table: '表格', south: '南方记录', cass: 'CASS', gsi: 'GSI', sdr33: 'SDR33', word: '字',
+};
+const TERM = new RegExp(`(?<![A-Za-z])(${Object.keys(TERMS).join('|')})(?![A-Za-z])`, 'g');
+
+/** `text` with the core's English terms in Chinese ("M0 roll" → "M0 滚转"). */
+export function translateTerm(text) {
+  return String(text ?? '').replace(TERM, (w) => TERMS[w]);
+}
+
+/** Parameters that name a part of the data in the core's words. */
+const TERM_PARAMS = new Set(['what', 'field', 'angle', 'axis']);
+
 /** A message (`{ code, params, message }`) in Chinese; its English text when its code
  * is unknown, and a plain string as it is. */
 export function translateMessage(m) {
@@ -149,7 +165,10 @@ export function translateMessage(m) {
   const template = MESSAGES[m.code];
   if (template === undefined) return String(m.message ?? '');
   const params = m.params ?? {};
-  let text = template.replace(/\{(\w+)\}/g, (whole, k) => (k in params ? String(params[k]) : whole));
+  let text = template.replace(/\{(\w+)\}/g, (whole, k) => {
+    if (!(k in params)) return whole;
+    return TERM_PARAMS.has(k) ? translateTerm(params[k]) : String(params[k]);
+  });
   if (params.context) text = `${CONTEXT[params.context] ?? params.context}：${text}`;
   if (params.then === 'defaults_used') text += '；使用默认值';
   return text;

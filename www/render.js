@@ -1,6 +1,6 @@
 // Renders a report (from the wasm core) into the page. Long tables are paged.
 import { el, clear, num, fillTable } from './dom.js';
-import { t, msg } from './i18n.js';
+import { t, msg, term } from './i18n.js';
 import { pairAt } from './pairs.js';
 
 export const PAGE_ROWS = 100;
@@ -16,7 +16,7 @@ function whereParts(p) {
   if (p.input) where.push(t(`input_${p.input}`));
   if (p.line) where.push(lineText(p.line));
   if (p.pose) where.push(`${t('where_pose')} ${p.pose}`);
-  if (p.field) where.push(`${t('where_field')} ${p.field}`);
+  if (p.field) where.push(`${t('where_field')} ${term(p.field)}`);
   return where;
 }
 
@@ -270,14 +270,16 @@ export function renderPoses(table, report, page) {
 /** How the input was read. */
 export function renderPreview(summary, table, preview) {
   if (!preview) { summary.textContent = ''; clear(table); return; }
+  const c = t('colon');
+  const sep = t('list_sep');
   summary.textContent = [
-    `${t('preview_format')}: ${preview.points_format}`,
-    preview.points_separator ? `${t('preview_separator')}: ${preview.points_separator}` : null,
-    preview.points_header ? `${t('preview_header')}: ${preview.points_header.join(' | ')}` : null,
-    `${t('preview_columns')}: ${preview.points_columns.join(', ')}`,
+    `${t('preview_format')}${c}${term(preview.points_format)}`,
+    preview.points_separator ? `${t('preview_separator')}${c}${term(preview.points_separator)}` : null,
+    preview.points_header ? `${t('preview_header')}${c}${preview.points_header.join(' | ')}` : null,
+    `${t('preview_columns')}${c}${preview.points_columns.map(term).join(sep)}`,
     ...(preview.points_read_as ?? []).map(msg),
-    `${t('preview_points')}: ${preview.points_read}, ${t(`grouping_${preview.grouping}`)}`,
-    `${t('preview_readings')}: ${preview.reading_lines} → ${t('preview_reading_poses')}: ${preview.reading_poses} (${preview.reading_columns.join(', ')}; ${t('unit')} ${preview.reading_unit})`,
+    `${t('preview_points')}${c}${preview.points_read}${sep}${t(`grouping_${preview.grouping}`)}`,
+    `${t('preview_readings')}${c}${preview.reading_lines} → ${t('preview_reading_poses')}${c}${preview.reading_poses} (${preview.reading_columns.map(term).join(sep)}; ${t('unit')} ${term(preview.reading_unit)})`,
   ].filter(Boolean).join(' · ');
   const rows = preview.groups.slice(0, PAGE_ROWS).map((g) => ({ cells: [g.pose, ...g.lines.map((l) => (l ? lineText(l) : '–'))] }));
   fillTable(table, [[t('preview_poses'), 'a', 'b', 'c', 'd']], rows);

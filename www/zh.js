@@ -1,7 +1,7 @@
 // The Chinese texts (zh-CN) of the page: loaded by i18n.js only when that language is
 // chosen, so that English readers do not download them (the bundle puts this module
 // and messages.zh.js in their own file, app-zh.js).
-export { translateMessage } from './messages.zh.js';
+export { translateMessage, translateTerm } from './messages.zh.js';
 
 export const ZH = {
   extras_failed: '无法载入链接与导出功能（离线且从未缓存？）',
@@ -61,6 +61,8 @@ export const ZH = {
   storage_full: '浏览器存储已满：本标签页的工作未保存。请下载系数或复制链接以保留。',
   storage_unavailable: '浏览器存储不可用（隐私模式？）：工作不会保存。',
   storage_trimmed: '浏览器存储已满：已删除最早的数据集以保存当前数据。',
+  station: '测站 E, N, H（米，可选）', print_summary: '数据', aria_mode: '模式', aria_summary: '结果摘要', aria_inputs: '输入', aria_station_e: '测站 E', aria_station_n: '测站 N', aria_station_h: '测站 H', aria_coefficients: '系数组 (JSON)', aria_apply: '待修正的读数',
+  seed_word: '种子', no_coefficients: '没有系数组：请载入文件、粘贴，或使用上次拟合的模型',
   recent: '最近的工作', link_base: '网页的服务地址（用于离线文件生成的链接）', update_ready: '本页面有新版本可用。', update_reload: '重新载入以使用新版',
   scroll_cue: '更多列：请左右滑动 →', print_model: '所用模型',
   coef_loaded: '已载入系数组', coef_invalid: '系数组不是有效的 JSON', sample_stats: '样本', undo_done: '已撤销', cleared: '已清空（可撤销）', example_loaded: '已载入示例（可撤销）',

@@ -138,7 +138,7 @@ test('language switch covers labels and messages and is remembered', async () =>
   assert.equal(await page.textContent('h1'), '倾斜仪安装误差标定');
   await page.fill('#in-readings', '1 x 0\n');
   await page.waitForFunction(() => document.querySelector('#problems').textContent.includes('不是数字'));
-  assert.match(await page.textContent('#problems'), /^读数，第 1 行，姿态 1，字段 roll α′：“x”不是数字/);
+  assert.match(await page.textContent('#problems'), /^读数，第 1 行，姿态 1，字段 滚转 α′：“x”不是数字/);
   // The verdicts come translated by their codes, with their values filled in.
   await page.fill('#in-readings', '');
   await page.click('#load-example');
@@ -301,6 +301,60 @@ test('every point format the site exports imports from a file into the same repo
   await page.check('#opt-sensor-reversed');
   await page.waitForFunction(() => !document.querySelector('#problems').textContent.includes('mirrored'));
   assert.match(await page.textContent('#problems'), /are N and E swapped\?/);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('in Chinese, a walk through every mode, a problem, the plots and the print view finds no English left', async () => {
+  const { page, context, errors } = await openPage(env.browser, env.url, { context: { serviceWorkers: 'block' } });
+  await page.selectOption('#lang', 'zh-CN');
+  await page.waitForFunction(() => document.documentElement.lang === 'zh-CN');
+  // Every text shown (or printed), and every title, placeholder and accessible name.
+  const texts = () => page.evaluate(() => {
+    const out = new Set();
+    const walker = document.createTreeWalker(document.body, NodeFilter.SHOW_TEXT);
+    for (let n = walker.nextNode(); n; n = walker.nextNode()) {
+      const el = n.parentElement;
+      if (!el || el.closest('textarea, option[value="en"]')) continue;
+      if (!el.getClientRects().length && !el.closest('.print-only')) continue;
+      if (n.data.trim()) out.add(n.data.trim());
+    }
+    for (const el of document.querySelectorAll('[title], [placeholder], [aria-label]')) {
+      for (const a of ['title', 'placeholder', 'aria-label']) if (el.getAttribute(a)) out.add(el.getAttribute(a));
+    }
+    return [...out];
+  });
+  const seen = new Set();
+  const look = async () => { for (const s of await texts()) seen.add(s); };
+  // The paper's example has a flagged pose: its reason, tapped.
+  await page.locator('#residuals td.flag').first().click();
+  assert.match(await page.textContent('#flag-reason'), /^⚑ 姿态 \d+ (滚转|俯仰)：/);
+  await look();
+  await page.selectOption('#example', 'synthetic');
+  await page.click('#load-example');
+  await page.waitForFunction(() => document.getElementById('example-label').textContent.startsWith('内置生成器'));
+  await page.click('#preview-box summary');
+  await page.click('#recent summary');
+  await page.locator('#plots-section').scrollIntoViewIfNeeded();
+  await page.waitForFunction(() => document.body.dataset.plots === 'drawn');
+  await look();
+  await page.fill('#in-readings', '1 x 0\n1a 2 3 4\n');
+  await page.waitForFunction(() => document.getElementById('problems').textContent.includes('不是数字'));
+  await look();
+  await page.emulateMedia({ media: 'print' });
+  await look();
+  await page.emulateMedia({ media: 'screen' });
+  for (const mode of ['verify', 'apply']) {
+    await page.check(`input[name=mode][value=${mode}]`);
+    await page.waitForFunction((m) => document.body.dataset.mode === m, mode);
+    await look();
+  }
+  // Names that are the same in Chinese: formats, makers, units, symbols, file types.
+  const KEPT = /\b(RMS|SVG|JSON|CSV|CASS|dat|GSI|SDR33|GeoMax|NWI|NEZ|ENZ|Leica|Sokkia|Wahba|ppm|mrad|gon|DDD|MMSS|docs\/method\.md|English|Ry|Rx|Rz)\b/g;
+  const URL_EXAMPLE = 'https://example.org/inclinocal/';
+  const english = [...seen].filter((s) => /[A-Za-z]{3,}/.test(s.replace(URL_EXAMPLE, '').replace(KEPT, '')));
+  assert.deepEqual(english, []);
+  assert.ok(seen.size > 200, `${seen.size} texts looked at`);
   assert.deepEqual(errors, []);
   await context.close();
 });
