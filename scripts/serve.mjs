@@ -1,9 +1,11 @@
-// Minimal static file server for www/ (sends application/wasm). No dependencies.
+// Minimal static file server for www/ (sends application/wasm; gzip when the browser
+// accepts it, as any real server would). No dependencies.
 // Usage: node scripts/serve.mjs [root] [port]   (port 0 picks a free one)
 import http from 'node:http';
 import fs from 'node:fs';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
+import zlib from 'node:zlib';
 
 const TYPES = {
   '.html': 'text/html; charset=utf-8',
@@ -17,6 +19,19 @@ const TYPES = {
   '.txt': 'text/plain; charset=utf-8',
   '.webmanifest': 'application/manifest+json',
 };
+
+/** Gzipped bodies by file, kept while the file is unchanged (compressed once, not per
+ * request: the benchmark's cold loads measure the page, not this server). */
+const gzipped = new Map();
+
+function gzipOf(file, data) {
+  const stamp = fs.statSync(file).mtimeMs;
+  const hit = gzipped.get(file);
+  if (hit?.stamp === stamp && hit.size === data.length) return hit.body;
+  const body = zlib.gzipSync(data, { level: 6 });
+  gzipped.set(file, { stamp, size: data.length, body });
+  return body;
+}
 
 export function startServer(root, port = 0, host = '127.0.0.1') {
   const base = path.resolve(root);
@@ -39,11 +54,18 @@ export function startServer(root, port = 0, host = '127.0.0.1') {
         res.writeHead(404, { 'content-type': 'text/plain' }).end('not found');
         return;
       }
-      res.writeHead(200, {
+      const headers = {
         'content-type': TYPES[path.extname(file)] ?? 'application/octet-stream',
         'cache-control': 'no-cache',
-      });
-      res.end(data);
+        vary: 'accept-encoding',
+      };
+      let body = data;
+      if (/\bgzip\b/.test(req.headers['accept-encoding'] ?? '') && data.length > 1024) {
+        body = gzipOf(file, data);
+        headers['content-encoding'] = 'gzip';
+      }
+      res.writeHead(200, headers);
+      res.end(body);
     });
   });
   return new Promise((resolve) => {

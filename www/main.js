@@ -185,6 +185,7 @@ async function copyLink() {
     try { await navigator.clipboard.writeText(url); } catch { copied = false; }
     status(`${copied ? t('link_copied') : url.slice(0, 60) + '…'} (${url.length} ${t('link_chars')})`);
     $('link-status').dataset.length = String(url.length);
+    $('link-status').dataset.link = url;
   } catch (e) {
     status(`${t('link_failed')}: ${e.problem ? msg(e.problem) : e.message}`, false);
   }

@@ -122,6 +122,19 @@ test('the single HTML file computes the example from file:// with the network of
   await page.selectOption('#lang', 'zh-CN');
   await page.waitForFunction(() => document.documentElement.lang === 'zh-CN');
   assert.equal(await page.textContent('h1'), '倾斜仪安装误差标定');
+  await page.selectOption('#lang', 'en');
+  // A link made here would be file://: the page says so, and uses the served page's
+  // address once it is given.
+  assert.equal(await page.isVisible('#link-base'), true);
+  await page.click('#copy-link');
+  await page.waitForFunction(() => document.getElementById('link-status').textContent.includes('file://'));
+  assert.match(await page.textContent('#link-status'), /cannot make a link others can open/);
+  await page.fill('#link-base', 'https://survey.example.cn/inclinocal/');
+  await page.dispatchEvent('#link-base', 'change');
+  await page.click('#copy-link');
+  await page.waitForFunction(() => document.getElementById('link-status').dataset.length);
+  const link = await page.evaluate(() => document.getElementById('link-status').dataset.link);
+  assert.match(link, /^https:\/\/survey\.example\.cn\/inclinocal\/#.{40,}/);
   assert.deepEqual(errors, []);
   await context.close();
 });
