@@ -56,11 +56,12 @@ let plotFrame = 0;
 let plotJob = null;
 
 /**
- * The plots are drawn only while their section is within one screen height of the
- * viewport (an IntersectionObserver keeps `plotsNear`), else when it comes near, or
- * before printing. They sit three screens below the inputs: at load, and while the
- * inputs are edited, drawing four plots nobody sees was the largest part of the page's
- * script after the wasm.
+ * The plots are drawn only while their section is within a quarter of a screen height
+ * of the viewport (an IntersectionObserver keeps `plotsNear`), else when it comes near, or
+ * before printing. They sit screens below the first view (under the tables in the
+ * results column): at load, and while the inputs are edited, drawing four plots nobody
+ * sees was the largest part of the page's script after the wasm (with a whole screen of
+ * margin they were drawn at load in the two-column layout: 14 ms of its first paint).
  */
 let plotsNear = false;
 let watching = false;
@@ -75,7 +76,7 @@ function watchPlots() {
   new IntersectionObserver((entries) => {
     plotsNear = entries[entries.length - 1].isIntersecting;
     if (plotsNear) plotJob?.();
-  }, { rootMargin: '100% 0px' }).observe($('plots-section'));
+  }, { rootMargin: '25% 0px' }).observe($('plots-section'));
 }
 
 function plotsNow(app, report) {

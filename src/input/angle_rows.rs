@@ -185,41 +185,45 @@ pub fn aggregate(rows: Vec<AngleRow>) -> Vec<Aggregated> {
 #[inline(never)]
 fn aggregate_pose(samples: Vec<AngleRow>) -> Option<Aggregated> {
     let first = samples.first()?;
-    let (line, pose) = (first.line, first.pose.clone());
-    let mut keep = vec![true; samples.len()];
-    if samples.len() >= OUTLIER_MIN_SAMPLES {
+    let values: Vec<[f64; 2]> = samples.iter().map(|s| s.values).collect();
+    aggregate_values(first.line, first.pose.clone(), &values)
+}
+
+/// The samples `values` of pose `pose` (first on line `line`; at least one) averaged as
+/// [`aggregate`] says: a log's plateau is averaged so too.
+pub fn aggregate_values(line: usize, pose: String, values: &[[f64; 2]]) -> Option<Aggregated> {
+    if values.is_empty() {
+        return None;
+    }
+    let mut keep = vec![true; values.len()];
+    if values.len() >= OUTLIER_MIN_SAMPLES {
         for k in 0..2 {
-            let mut v: Vec<f64> = samples.iter().map(|s| s.values[k]).collect();
+            let mut v: Vec<f64> = values.iter().map(|s| s[k]).collect();
             let med = median(&mut v);
-            let mut dev: Vec<f64> = samples.iter().map(|s| (s.values[k] - med).abs()).collect();
+            let mut dev: Vec<f64> = values.iter().map(|s| (s[k] - med).abs()).collect();
             let mad = median(&mut dev);
             if mad > 0.0 {
-                for (i, s) in samples.iter().enumerate() {
-                    if 0.6745 * (s.values[k] - med).abs() / mad > OUTLIER_Z {
+                for (i, s) in values.iter().enumerate() {
+                    if 0.6745 * (s[k] - med).abs() / mad > OUTLIER_Z {
                         keep[i] = false;
                     }
                 }
             }
         }
     }
-    let kept: Vec<&AngleRow> = samples
+    let kept: Vec<&[f64; 2]> = values
         .iter()
         .zip(&keep)
         .filter(|(_, k)| **k)
         .map(|(s, _)| s)
         .collect();
     let n = kept.len();
-    let mean = [0, 1].map(|k| kept.iter().map(|s| s.values[k]).sum::<f64>() / n as f64);
+    let mean = [0, 1].map(|k| kept.iter().map(|s| s[k]).sum::<f64>() / n as f64);
     let std = [0, 1].map(|k| {
         if n < 2 {
             0.0
         } else {
-            (kept
-                .iter()
-                .map(|s| (s.values[k] - mean[k]).powi(2))
-                .sum::<f64>()
-                / (n - 1) as f64)
-                .sqrt()
+            (kept.iter().map(|s| (s[k] - mean[k]).powi(2)).sum::<f64>() / (n - 1) as f64).sqrt()
         }
     });
     Some(Aggregated {
@@ -229,6 +233,6 @@ fn aggregate_pose(samples: Vec<AngleRow>) -> Option<Aggregated> {
         std,
         se: std.map(|s| s / (n as f64).sqrt()),
         count: n,
-        rejected: samples.len() - n,
+        rejected: values.len() - n,
     })
 }

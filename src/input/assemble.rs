@@ -1,7 +1,9 @@
 //! Joining points, readings and references into poses.
 
 use super::angle_rows::{aggregate, first_per_pose, parse_angle_rows, AngleRow, Ids};
+use super::log_readings::{log_rows, ReadingsFormat};
 use super::points::{parse_points, Grouping, PointsOptions};
+use super::serial_log::looks_like_log;
 use super::table::Separator;
 use super::{ReadingKind, TextInput, INPUT_READINGS, INPUT_REFERENCES};
 use crate::dataset::{Dataset, PoseInput, Reading, ReadingStats, ReferenceAngles, Reflectors};
@@ -34,6 +36,9 @@ pub struct Preview {
     pub reading_columns: [&'static str; 2],
     pub reading_unit: &'static str,
     pub reference_unit: &'static str,
+    /// How a sensor log in the readings was read and cut into poses (`null` for
+    /// readings typed per pose).
+    pub log: Option<super::log_readings::LogPreview>,
 }
 
 /// One pose of the preview.
@@ -144,25 +149,61 @@ pub fn dataset_and_preview(input: &TextInput) -> (Dataset, Vec<Problem>, Preview
         ReadingKind::Angles => ["roll α′", "pitch β′"],
         ReadingKind::Tilts => ["θx", "θy"],
     };
-    let reading_rows = parse_angle_rows(
-        &input.readings,
-        INPUT_READINGS,
-        names,
-        opts.reading_unit,
-        Ids::Required,
-        &mut problems,
-    );
-    let reading_lines = reading_rows.len();
-    let readings = aggregate(reading_rows);
+    // The references come before the readings (a log pairs with their poses); their
+    // problems are said after the readings' still.
+    let mut reference_problems = Vec::new();
     let reference_rows = parse_angle_rows(
         &input.references,
         INPUT_REFERENCES,
         ["roll α", "pitch β"],
         opts.reference_unit,
         Ids::Required,
-        &mut problems,
+        &mut reference_problems,
     );
-    let references = first_per_pose(reference_rows, INPUT_REFERENCES, &mut problems);
+    let references = first_per_pose(reference_rows, INPUT_REFERENCES, &mut reference_problems);
+    let as_log = match opts.readings_format {
+        ReadingsFormat::Log => true,
+        ReadingsFormat::Poses => false,
+        ReadingsFormat::Auto => looks_like_log(&input.readings),
+    };
+    let (readings, reading_lines, log) = if as_log {
+        // The surveyed poses, in order (points first, then reference angles), which the
+        // log's plateaus pair with.
+        let mut seen = std::collections::HashSet::new();
+        let surveyed: Vec<String> = pts
+            .poses
+            .iter()
+            .map(|p| p.pose.as_str())
+            .filter(|_| cfg!(feature = "points"))
+            .chain(references.iter().map(|r| r.pose.as_str()))
+            .filter(|id| seen.insert(key(id)))
+            .map(str::to_string)
+            .collect();
+        let (readings, used, preview) = log_rows(
+            &input.readings,
+            &opts.log,
+            opts.reading_unit,
+            INPUT_READINGS,
+            surveyed,
+            &mut problems,
+        );
+        (readings, used, Some(preview))
+    } else {
+        let reading_rows = parse_angle_rows(
+            &input.readings,
+            INPUT_READINGS,
+            names,
+            opts.reading_unit,
+            Ids::Required,
+            &mut problems,
+        );
+        let lines = reading_rows.len();
+        (aggregate(reading_rows), lines, None)
+    };
+    problems.append(&mut reference_problems);
+    // A log that does not pair with the poses has said so once; its poses are not each
+    // reported without a reading.
+    let log_unpaired = log.as_ref().is_some_and(|l| !l.paired && l.samples > 0);
 
     let mut poses = Poses::default();
     // (Without the `points` feature there are none: the filter lets the compiler see it.)
@@ -256,6 +297,7 @@ pub fn dataset_and_preview(input: &TextInput) -> (Dataset, Vec<Problem>, Preview
                 reading_stats: g.stats,
                 derived_reflector: g.derived,
             }),
+            (None, true) if log_unpaired => {}
             (None, true) => problems.push(
                 Problem::at_pose(
                     &g.id,
@@ -297,6 +339,7 @@ pub fn dataset_and_preview(input: &TextInput) -> (Dataset, Vec<Problem>, Preview
         reading_columns: names,
         reading_unit: opts.reading_unit.label(),
         reference_unit: opts.reference_unit.label(),
+        log,
     };
     (dataset, problems, preview)
 }

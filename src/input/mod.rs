@@ -6,14 +6,19 @@
 pub mod angle_rows;
 pub(crate) mod assemble;
 pub mod columns;
+pub mod frame68;
 pub mod gsi;
+pub mod log_readings;
+pub mod plateaus;
 mod point_table;
 pub mod points;
 pub mod records;
+pub mod serial_log;
 pub mod table;
 pub mod units;
 
 pub use assemble::{dataset_and_preview, dataset_from_text, Preview, PreviewGroup};
+pub use log_readings::{LogOptions, LogPreview, ReadingsFormat};
 
 use crate::dataset::Settings;
 use units::AngleUnit;
@@ -121,6 +126,10 @@ pub struct TextOptions {
     pub reference_unit: AngleUnit,
     /// What the readings' two columns hold.
     pub reading_kind: ReadingKind,
+    /// Whether the readings are typed per pose or a sensor log.
+    pub readings_format: log_readings::ReadingsFormat,
+    /// How a sensor log is read and cut into poses.
+    pub log: log_readings::LogOptions,
     /// Tolerances, frame and accuracies, passed to the data set.
     #[serde(flatten)]
     pub settings: Settings,
@@ -138,6 +147,8 @@ impl Default for TextOptions {
             reading_unit: AngleUnit::Deg,
             reference_unit: AngleUnit::Deg,
             reading_kind: ReadingKind::Angles,
+            readings_format: log_readings::ReadingsFormat::Auto,
+            log: log_readings::LogOptions::default(),
             settings: Settings::default(),
             excluded: Vec::new(),
         }

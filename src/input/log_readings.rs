@@ -1,0 +1,298 @@
+//! A sensor log as the readings of a calibration: its samples ([`super::serial_log`]),
+//! its stationary plateaus ([`super::plateaus`]) paired in order with the surveyed
+//! poses, each plateau's samples then averaged as repeated readings are.
+
+use super::angle_rows::{aggregate_values, Aggregated};
+use super::plateaus::{apply_edits, detect, PlateauEdit};
+use super::serial_log::{parse_log, LogFormat, TimeSource};
+use super::units::AngleUnit;
+use crate::message;
+use crate::problem::Problem;
+
+/// How the readings text is read.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum ReadingsFormat {
+    /// A log when its lines look like one (times, directions, `X=` frames, 68 hex),
+    /// else readings per pose.
+    #[default]
+    Auto,
+    /// `pose-id v1 v2` per line.
+    Poses,
+    /// A sensor log.
+    Log,
+}
+
+/// Settings of a log's reading.
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(default)]
+pub struct LogOptions {
+    /// Digits after the decimal point of 68-protocol values: 2 (`SXXX.XX`, RION
+    /// HCM705B) or 3 (`SXX.XXX`, Jewell DMH).
+    pub frame68_decimals: u8,
+    /// Largest spread (max − min) of either axis within a plateau, degrees, > 0.
+    pub spread_deg: f64,
+    /// Shortest plateau, seconds, ≥ 0.
+    pub min_duration_s: f64,
+    /// Seconds between samples of a log without times, > 0.
+    pub interval_s: f64,
+    /// Merges, splits and drops of the detected plateaus, in order.
+    pub edits: Vec<PlateauEdit>,
+}
+
+impl Default for LogOptions {
+    fn default() -> Self {
+        LogOptions {
+            frame68_decimals: 2,
+            spread_deg: 0.05,
+            min_duration_s: 3.0,
+            interval_s: 0.1,
+            edits: Vec::new(),
+        }
+    }
+}
+
+/// One plateau as shown before anything is fitted.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct PlateauOut {
+    /// 1-based, as the edits name it.
+    pub number: usize,
+    /// On the log's time axis (seconds from its first sample).
+    pub start_s: f64,
+    pub end_s: f64,
+    pub first_line: usize,
+    pub last_line: usize,
+    /// Samples kept and rejected by the outlier rule of repeated readings.
+    pub count: usize,
+    pub rejected: usize,
+    pub mean_deg: [f64; 2],
+    pub std_deg: [f64; 2],
+    pub se_deg: [f64; 2],
+    /// The surveyed pose paired with it (`null` while the counts differ).
+    pub pose: Option<String>,
+}
+
+/// The log, thinned for a time plot: at most about [`SERIES_POINTS`] points, each
+/// stretch of samples by its smallest and largest value per axis.
+#[derive(Debug, Clone, Default, PartialEq, serde::Serialize)]
+pub struct Series {
+    pub t_s: Vec<f64>,
+    pub first: Vec<f64>,
+    pub second: Vec<f64>,
+}
+
+/// Points of [`Series`] at most (two per stretch).
+pub const SERIES_POINTS: usize = 2000;
+
+/// How a log was read: the preview's `log`.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct LogPreview {
+    pub format: Option<LogFormat>,
+    pub samples: usize,
+    /// Frames sent to the sensor (requests), skipped.
+    pub sent_skipped: usize,
+    /// Lines that held no sample; the first of them.
+    pub not_samples: usize,
+    pub first_not_sample: Option<usize>,
+    pub times: TimeSource,
+    pub duration_s: f64,
+    /// The settings used (after the defaults for invalid ones).
+    pub spread_deg: f64,
+    pub min_duration_s: f64,
+    pub plateaus: Vec<PlateauOut>,
+    /// Poses surveyed (points or reference angles), in order, that plateaus pair with.
+    pub surveyed: Vec<String>,
+    /// Whether the plateaus were paired (their count equals the surveyed poses').
+    pub paired: bool,
+    pub series: Series,
+}
+
+fn series(t: &[f64], v: &[[f64; 2]]) -> Series {
+    let n = t.len().min(v.len());
+    let mut s = Series::default();
+    if n <= SERIES_POINTS {
+        s.t_s = t[..n].to_vec();
+        s.first = v[..n].iter().map(|x| x[0]).collect();
+        s.second = v[..n].iter().map(|x| x[1]).collect();
+        return s;
+    }
+    let per = n.div_ceil(SERIES_POINTS / 2);
+    for (tc, vc) in t[..n].chunks(per).zip(v[..n].chunks(per)) {
+        let ends = [
+            tc.first().copied().unwrap_or(0.0),
+            tc.last().copied().unwrap_or(0.0),
+        ];
+        let range = |a: usize| {
+            vc.iter()
+                .map(|x| x[a])
+                .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), x| {
+                    (lo.min(x), hi.max(x))
+                })
+        };
+        let (a, b) = (range(0), range(1));
+        s.t_s.extend(ends);
+        s.first.extend([a.0, a.1]);
+        s.second.extend([b.0, b.1]);
+    }
+    s
+}
+
+/// A setting, or its default (and a problem) when it is out of its range.
+fn setting(v: f64, ok: bool, default: f64, field: &str, problems: &mut Vec<Problem>) -> f64 {
+    if ok {
+        return v;
+    }
+    problems.push(
+        Problem::new(message!(
+            "log_setting_invalid",
+            "{field} = {value} is out of range; using {default}",
+            field,
+            value = v,
+            default
+        ))
+        .input("options")
+        .field(field),
+    );
+    default
+}
+
+/// The readings of log `text`: each plateau's samples averaged under its pose's id, when
+/// the plateaus pair with `surveyed` (none otherwise); the number of samples they hold;
+/// and the preview of how the log was read.
+pub fn log_rows(
+    text: &str,
+    opts: &LogOptions,
+    unit: AngleUnit,
+    input: &str,
+    surveyed: Vec<String>,
+    problems: &mut Vec<Problem>,
+) -> (Vec<Aggregated>, usize, LogPreview) {
+    let d = LogOptions::default();
+    let decimals = match opts.frame68_decimals {
+        2 | 3 => opts.frame68_decimals,
+        other => setting(f64::from(other), false, 2.0, "frame68_decimals", problems) as u8,
+    };
+    let spread = setting(
+        opts.spread_deg,
+        opts.spread_deg > 0.0 && opts.spread_deg.is_finite(),
+        d.spread_deg,
+        "spread_deg",
+        problems,
+    );
+    let min_s = setting(
+        opts.min_duration_s,
+        opts.min_duration_s >= 0.0 && opts.min_duration_s.is_finite(),
+        d.min_duration_s,
+        "min_duration_s",
+        problems,
+    );
+    let interval = setting(
+        opts.interval_s,
+        opts.interval_s > 0.0 && opts.interval_s.is_finite(),
+        d.interval_s,
+        "interval_s",
+        problems,
+    );
+
+    let log = parse_log(text, decimals, unit, input, problems);
+    let n = log.samples.len();
+    let t0 = log.samples.first().and_then(|s| s.t_s).unwrap_or(0.0);
+    let mut t: Vec<f64> = log
+        .samples
+        .iter()
+        .enumerate()
+        .map(|(k, s)| s.t_s.map_or(k as f64 * interval, |v| v - t0))
+        .collect();
+    // Times must not go back: a sample stamped before the one above it takes that time.
+    // (A time that is not a number takes the one before too.)
+    for k in 1..t.len() {
+        if t[k].partial_cmp(&t[k - 1]) != Some(std::cmp::Ordering::Greater) && t[k] != t[k - 1] {
+            t[k] = t[k - 1];
+        }
+    }
+    if log.not_samples > 0 {
+        problems.push(
+            Problem::new(message!(
+                "log_lines_skipped",
+                "{count} line(s) of the log hold no reading and were skipped (the first is line {first})",
+                count = log.not_samples,
+                first = log.first_not_sample.unwrap_or(0)
+            ))
+            .input(input),
+        );
+    }
+    let found = detect(&log.samples, &t, spread, min_s);
+    let (plateaus, edit_errors) = apply_edits(found, &t, &opts.edits);
+    for e in edit_errors {
+        problems.push(
+            Problem::new(message!(
+                "plateau_edit_invalid",
+                "plateau edit {edit} names plateau {plateau}, which cannot be changed so (there are {count}); edit skipped",
+                edit = e.edit,
+                plateau = e.plateau,
+                count = e.count
+            ))
+            .input("options")
+            .field("log.edits"),
+        );
+    }
+    let paired = !plateaus.is_empty() && plateaus.len() == surveyed.len();
+    if n > 0 && !paired {
+        problems.push(
+            Problem::new(message!(
+                "log_count_mismatch",
+                "the log has {plateaus} stationary plateau(s) and {poses} pose(s) were surveyed: merge, split or drop plateaus (or change the plateau settings) until they match; no reading is paired until then",
+                plateaus = plateaus.len(),
+                poses = surveyed.len()
+            ))
+            .input(input),
+        );
+    }
+    let mut readings = Vec::new();
+    let mut used = 0;
+    let mut out = Vec::with_capacity(plateaus.len());
+    for (k, &(start, end)) in plateaus.iter().enumerate() {
+        let pose = paired.then(|| surveyed.get(k).cloned()).flatten();
+        let samples = log.samples.get(start..end).unwrap_or_default();
+        let values: Vec<[f64; 2]> = samples.iter().map(|s| s.values).collect();
+        let first_line = samples.first().map_or(0, |s| s.line);
+        let id = pose.clone().unwrap_or_else(|| format!("plateau {}", k + 1));
+        let Some(stats) = aggregate_values(first_line, id, &values) else {
+            continue;
+        };
+        out.push(PlateauOut {
+            number: k + 1,
+            start_s: t.get(start).copied().unwrap_or(0.0),
+            end_s: t.get(end.saturating_sub(1)).copied().unwrap_or(0.0),
+            first_line,
+            last_line: samples.last().map_or(0, |s| s.line),
+            count: stats.count,
+            rejected: stats.rejected,
+            mean_deg: stats.mean,
+            std_deg: stats.std,
+            se_deg: stats.se,
+            pose,
+        });
+        if paired {
+            used += values.len();
+            readings.push(stats);
+        }
+    }
+    let values: Vec<[f64; 2]> = log.samples.iter().map(|s| s.values).collect();
+    let preview = LogPreview {
+        format: log.format,
+        samples: n,
+        sent_skipped: log.sent,
+        not_samples: log.not_samples,
+        first_not_sample: log.first_not_sample,
+        times: log.times,
+        duration_s: t.last().copied().unwrap_or(0.0),
+        spread_deg: spread,
+        min_duration_s: min_s,
+        plateaus: out,
+        surveyed,
+        paired,
+        series: series(&t, &values),
+    };
+    (readings, used, preview)
+}
