@@ -7,6 +7,7 @@ import { el } from './dom.js';
 import { poseColumns } from './pairs.js';
 import { t, msg, term } from './i18n.js';
 import { renderSummary, coefficientTerms, termText } from './summary.js';
+import { renderLog } from './log.js';
 import { readInstruments } from './state.js';
 import { textOf } from './texts.js';
 
@@ -27,7 +28,7 @@ function textInput(app) {
     points: textOf('in-points'),
     readings: textOf('in-readings'),
     references: textOf('in-references'),
-    options: readOptions(app.excluded),
+    options: readOptions(app.excluded, app.logEdits),
   };
 }
 
@@ -229,6 +230,10 @@ export function compute(app) {
     parsed.report.windowed = n > WINDOW_ABOVE && windowed;
     renderPreview($('preview-summary'), $('preview'), parsed.preview);
     app.preview = parsed.preview;
+    renderLog(parsed.preview?.log ?? null, app.logEdits, (e) => {
+      app.logEdits = e ? [...app.logEdits, e] : [];
+      app.edited();
+    });
     const { report } = parsed;
     report.problems = [...parsed.problems, ...report.problems];
     if (mode === 'fit') app.lastFit = report;

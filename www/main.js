@@ -9,6 +9,7 @@ import { wireOverflow } from './overflow.js';
 import { el } from './dom.js';
 import { lineText } from './render.js';
 import { wireUpdates } from './updates.js';
+import { wireLive } from './live.js';
 import { useLang, rememberedLang, t, msg } from './i18n.js';
 import { simulatorParams, runSimulator, renderTruth } from './simulator.js';
 import { textOf, TEXT_IDS, wireLargePaste, describeAside } from './texts.js';
@@ -28,6 +29,8 @@ async function extras() {
 
 const app = {
   excluded: new Set(),
+  /** Merges, splits and drops of a sensor log's plateaus (options.log.edits). */
+  logEdits: [],
   model: 'M2',
   modelChosen: false,
   lang: 'en',
@@ -48,6 +51,17 @@ const app = {
 function edited() {
   app.dirty = true;
   schedule();
+}
+
+/** The live connection (live.js): relabelled when the language changes. */
+let live = null;
+
+/** Appends the samples recorded live for `pose` to the readings, one line each. */
+function recordPose(pose, values) {
+  const box = $('in-readings');
+  const lines = values.map((v) => `${pose}\t${v[0].toFixed(6)}\t${v[1].toFixed(6)}`).join('\n');
+  box.value = `${box.value}${box.value && !box.value.endsWith('\n') ? '\n' : ''}${lines}\n`;
+  box.dispatchEvent(new Event('input', { bubbles: true }));
 }
 
 /** Selects line `line` of input `input`'s text box (from a problem). */
@@ -239,6 +253,7 @@ async function chooseLang(value) {
   const label = $('example-label');
   if (label.dataset.key) exampleLabel(label.dataset.key, label.dataset.suffix);
   renderRecent();
+  live?.relabel();
 }
 
 /** Autosaved work, checked (the page started with the whole module when there was some). */
@@ -306,6 +321,7 @@ function wire() {
     save(readState(app));
   });
   $('load-example').addEventListener('click', () => loadExample($('example').value));
+  $('log-edits-clear').addEventListener('click', () => { app.logEdits = []; edited(); });
   $('sim-run').addEventListener('click', runSimulation);
   $('copy-link').addEventListener('click', copyLink);
   $('undo').addEventListener('click', () => {
@@ -315,7 +331,7 @@ function wire() {
     refresh();
     status(t('undo_done'));
   });
-  $('clear-all').addEventListener('click', () => replaceState({ ...readState(app), points: '', readings: '', references: '', options: { ...readState(app).options, excluded: [] } }, t('cleared')));
+  $('clear-all').addEventListener('click', () => replaceState({ ...readState(app), points: '', readings: '', references: '', options: { ...readState(app).options, excluded: [], log: { ...readState(app).options.log, edits: [] } } }, t('cleared')));
   $('lang').addEventListener('change', async () => {
     await chooseLang($('lang').value);
     refresh();
@@ -349,6 +365,7 @@ function wire() {
   wireLargePaste();
   wireGutters();
   wireAutosave(storageProblem, renderRecent);
+  live = wireLive(loadWhole, recordPose);
   $('link-base').addEventListener('change', () => {
     try { localStorage.setItem('inclinocal.linkbase', $('link-base').value.trim()); } catch { /* private mode */ }
   });
@@ -379,7 +396,7 @@ async function runSimulation() {
   }
   const s = readState(app);
   replaceState({ ...s, mode: 'fit', points: out.data.points_text, readings: out.data.readings_text, references: '',
-    options: { ...s.options, reading_kind: 'tilts', reading_unit: 'deg', points_format: 'auto', reflectors: params.reflectors, excluded: [],
+    options: { ...s.options, reading_kind: 'tilts', reading_unit: 'deg', points_format: 'auto', reflectors: params.reflectors, excluded: [], log: { ...s.options.log, edits: [] }, readings_format: 'auto',
       inclinometer_sigma_deg: params.reading_sigma_deg, survey: { ...s.options.survey, point_sigma_mm: params.point_sigma_mm } } });
   exampleLabel('simulated_label', ` (${t('seed_word')} ${params.seed}, ${params.poses} ${t('preview_poses')})`);
   renderTruth($('sim-truth'), params, app.last);

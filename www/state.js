@@ -14,6 +14,11 @@ export const UNITS = [
 const SELECTS = {
   points_format: 'opt-points-format', columns: 'opt-columns', xy: 'opt-xy', reading_kind: 'opt-reading-kind',
   reading_unit: 'opt-reading-unit', reference_unit: 'opt-reference-unit', frame: 'opt-frame',
+  readings_format: 'opt-readings-format',
+};
+/** A sensor log's settings (options.log), with their defaults. */
+const LOG = {
+  spread_deg: ['opt-spread', 0.05], min_duration_s: ['opt-min-duration', 3], interval_s: ['opt-interval', 0.1],
 };
 const NUMBERS = {
   tolerance_deg: 'opt-tolerance', inclinometer_sigma_deg: 'opt-incl-sigma', reference_sigma_deg: 'opt-ref-sigma',
@@ -33,8 +38,8 @@ function numberOf(id) {
   return Number.isFinite(v) ? v : null;
 }
 
-/** Options for datasetFromText, from the form. */
-export function readOptions(excluded) {
+/** Options for datasetFromText, from the form; `edits` the plateau edits of a log. */
+export function readOptions(excluded, edits = []) {
   const survey = {};
   for (const [k, [id, d]] of Object.entries(SURVEY)) survey[k] = numberOf(id) ?? d;
   const iso = numberOf('opt-point-sigma');
@@ -45,6 +50,8 @@ export function readOptions(excluded) {
   for (const [k, id] of Object.entries(SELECTS)) o[k] = $(id).value;
   for (const [k, id] of Object.entries(NUMBERS)) o[k] = numberOf(id);
   if ($('opt-sensor-reversed').checked) o.sensor_reversed_confirmed = true;
+  o.log = { frame68_decimals: Number($('opt-frame68').value), edits: [...edits] };
+  for (const [k, [id, d]] of Object.entries(LOG)) o.log[k] = numberOf(id) ?? d;
   return o;
 }
 
@@ -68,7 +75,7 @@ export function readState(app) {
     points: textOf('in-points'),
     readings: textOf('in-readings'),
     references: textOf('in-references'),
-    options: readOptions(app.excluded),
+    options: readOptions(app.excluded, app.logEdits),
     model: app.model,
     model_chosen: app.modelChosen,
     coefficients,
@@ -105,6 +112,9 @@ export function applyState(app, s) {
   if (s.apply_kind) setSelect('apply-kind', s.apply_kind);
   if (s.apply_unit) setSelect('apply-unit', s.apply_unit);
   app.excluded = new Set(o.excluded ?? []);
+  setSelect('opt-frame68', o.log?.frame68_decimals ?? 2);
+  for (const [k, [id, d]] of Object.entries(LOG)) $(id).value = o.log?.[k] ?? d;
+  app.logEdits = Array.isArray(o.log?.edits) ? [...o.log.edits] : [];
   app.model = s.model || 'M2';
   app.modelChosen = Boolean(s.model_chosen);
   const mode = document.querySelector(`input[name=mode][value="${['fit', 'verify', 'apply'].includes(s.mode) ? s.mode : 'fit'}"]`);
