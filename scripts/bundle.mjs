@@ -61,9 +61,10 @@ export function inlineBoot(html, source) {
 }
 
 /** What the service worker caches (paths relative to www/): the page, its bundles, both
- * wasm modules, the Chinese texts and the manifest, so that all of it works offline. */
+ * wasm modules, the Chinese texts, the manifest and the worker for very large inputs,
+ * so that all of it works offline. */
 export const OFFLINE_FILES = ['./', './index.html', './style.css', './app.js', './icon.svg', './manifest.webmanifest',
-  './pkg-core/inclinocal_bg.wasm', './app-zh.js', './app-whole.js', './pkg/inclinocal_bg.wasm', './app-extras.js'];
+  './pkg-core/inclinocal_bg.wasm', './app-zh.js', './app-whole.js', './pkg/inclinocal_bg.wasm', './app-extras.js', './worker.js'];
 
 /** Writes www/sw-version.js (imported by sw.js): the files to cache and a version that is
  * a hash of their contents, so that any change to them makes the browser install a new

@@ -142,7 +142,7 @@ fn the_mismatched_plateaus_of_a_bumped_pose_are_a_problem_until_merged() {
     assert!(ds.poses.is_empty());
     // Merged, the bump's samples are in pose 7 and the outlier rule takes them out.
     let merged = LogOptions {
-        edits: vec![PlateauEdit::Merge { plateau: 7 }],
+        edits: vec![PlateauEdit::merge(7)],
         ..LogOptions::default()
     };
     let (ds, problems, preview) = read(&bumpy, options(merged));
@@ -173,7 +173,7 @@ fn the_mismatched_plateaus_of_a_bumped_pose_are_a_problem_until_merged() {
     // Dropping a plateau instead leaves 12 as well, pairing the wrong ones: the user's
     // choice, shown pose by pose in the preview.
     let dropped = LogOptions {
-        edits: vec![PlateauEdit::Drop { plateau: 8 }],
+        edits: vec![PlateauEdit::drop(8)],
         ..LogOptions::default()
     };
     let (_, _, preview) = read(&bumpy, options(dropped));
@@ -221,10 +221,7 @@ fn bad_settings_and_edits_are_problems_with_the_defaults_used() {
         min_duration_s: f64::NAN,
         interval_s: 0.0,
         frame68_decimals: 7,
-        edits: vec![
-            PlateauEdit::Merge { plateau: 12 },
-            PlateauEdit::Drop { plateau: 0 },
-        ],
+        edits: vec![PlateauEdit::merge(12), PlateauEdit::drop(0)],
     };
     let (ds, problems, p) = read(&fixture("xy-frames.log"), options(opts));
     let c = codes(&problems);

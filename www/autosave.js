@@ -16,6 +16,10 @@ const LEGACY = 'inclinocal.autosave.v1';
 const DELAY_MS = 400;
 const MAX_UNDO = 20;
 export const RECENT_MAX = 8;
+/** Texts longer than this (in all) are not saved: the browser's storage holds about 5
+ * million characters per site, and writing tens of megabytes (a long sensor log) froze
+ * the page for most of a second. */
+export const MAX_SAVED_CHARS = 4_000_000;
 
 let timer = null;
 let pending = null;
@@ -59,11 +63,10 @@ function index() {
 }
 
 /**
- * Writes `value` under `key`; when the storage is full, drops the oldest recent entries
- * (never this tab's) until it fits. Returns false, and says so, when it cannot.
+ * Writes the text `text` under `key`; when the storage is full, drops the oldest recent
+ * entries (never this tab's) until it fits. Returns false, and says so, when it cannot.
  */
-function write(key, value) {
-  const text = JSON.stringify(value);
+function write(key, text) {
   for (;;) {
     try {
       localStorage.setItem(key, text);
@@ -87,33 +90,55 @@ function forget(id) {
   try { localStorage.setItem(INDEX, JSON.stringify(index().filter((e) => e.id !== id))); } catch { /* idem */ }
 }
 
-/** A name for a data set: its job fields, else the first line of its readings. */
+/** The first line of `text` that is not blank or a comment, without reading it all. */
+function firstDataLine(text) {
+  for (let at = 0; at < text.length;) {
+    const end = text.indexOf('\n', at);
+    const line = text.slice(at, end < 0 ? text.length : end).trim();
+    if (line && !line.startsWith('#') && !line.startsWith('//')) return line;
+    if (end < 0) break;
+    at = end + 1;
+  }
+  return '';
+}
+
+/** A name for a data set: its job fields, else the first data line of its readings. */
 export function nameOf(state) {
   const i = state.instruments ?? {};
   const job = [i.target, i.inclinometer, i.operator].map((s) => (s ?? '').trim()).filter(Boolean).join(' · ');
   if (job) return job;
-  // (Comment lines, as the examples start with, say nothing of the data set.)
-  const first = (state.readings || state.references || state.points || '').split('\n').find((l) => l.trim() && !/^\s*(#|\/\/)/.test(l)) ?? '';
-  return first.trim().slice(0, 40);
+  return firstDataLine(state.readings || state.references || state.points || '').slice(0, 40);
 }
 
+/** Non-blank lines of `text`. */
 function lineCount(text) {
-  return (text ?? '').split('\n').filter((l) => l.trim()).length;
+  let n = 0;
+  for (const l of (text ?? '').split('\n')) if (l.trim()) n += 1;
+  return n;
 }
+
+const textChars = (state) => ['points', 'readings', 'references', 'apply_text'].reduce((n, k) => n + (state[k]?.length ?? 0), 0);
 
 export function flush() {
   if (!pending) return;
   const state = pending;
   pending = null;
   clearTimeout(timer);
+  if (textChars(state) > MAX_SAVED_CHARS) {
+    onProblem('storage_too_large');
+    return;
+  }
   const id = tabId();
+  const text = JSON.stringify(state);
   // Unchanged work (a reload restoring it) keeps its date in Recent work.
-  if (JSON.stringify(read(WORK + id)?.state) === JSON.stringify(state)) return;
+  let same = false;
+  try { same = localStorage.getItem(WORK + id) === text; } catch { /* storage blocked */ }
+  if (same) return;
   const entry = { id, name: nameOf(state), saved_at: new Date().toISOString(), lines: lineCount(state.readings) + lineCount(state.references), mode: state.mode };
-  if (!write(WORK + id, { ...entry, state })) return;
+  if (!write(WORK + id, text)) return;
   const list = [entry, ...index().filter((e) => e.id !== id)];
   for (const old of list.splice(RECENT_MAX)) forget(old.id);
-  write(INDEX, list);
+  write(INDEX, JSON.stringify(list));
   onChange();
 }
 
@@ -127,7 +152,7 @@ export function save(state) {
 /** This tab's saved work (after a reload or a restored crash), or null in a new tab. */
 export function saved() {
   const id = session(TAB);
-  return id ? read(WORK + id)?.state ?? null : null;
+  return id ? read(WORK + id) : null;
 }
 
 /** The recent data sets, newest first: `{ id, name, saved_at, lines, current }`. */
@@ -138,7 +163,7 @@ export function recent() {
 
 /** The state of recent entry `id`, or null. */
 export function recentState(id) {
-  return read(WORK + id)?.state ?? null;
+  return read(WORK + id);
 }
 
 /** Keeps `state` so that Undo can bring it back (also across a reload of this tab). */
@@ -179,8 +204,8 @@ export function wireAutosave(problem, changed) {
   if (legacy && typeof legacy === 'object') {
     const id = newId();
     const entry = { id, name: nameOf(legacy), saved_at: new Date().toISOString(), lines: lineCount(legacy.readings) + lineCount(legacy.references) };
-    if (write(WORK + id, { ...entry, state: legacy })) {
-      write(INDEX, [entry, ...index()].slice(0, RECENT_MAX));
+    if (write(WORK + id, JSON.stringify(legacy))) {
+      write(INDEX, JSON.stringify([entry, ...index()].slice(0, RECENT_MAX)));
       try { localStorage.removeItem(LEGACY); } catch { /* kept */ }
     }
   }

@@ -188,8 +188,73 @@ function textReport(app, api, mode, rows) {
 /** A fit or verify report of the current inputs with every pose (for exports). */
 export function fullReport(app) {
   if (!app.last?.windowed) return app.last;
-  const needsWhole = currentMode() !== 'fit' || textOf('in-points').trim() !== '';
+  const needsWhole = currentMode() !== 'fit' || textOf('in-points').trim() !== '' || app.logSeen;
   return textReport(app, needsWhole ? wholeApi() : firstApi(), currentMode()).report;
+}
+
+/** Shows a parsed fit or verify (`{ problems, preview, report }`); returns the report. */
+function showParsed(app, parsed, mode) {
+  renderPreview($('preview-summary'), $('preview'), parsed.preview);
+  app.preview = parsed.preview;
+  renderLog(parsed.preview?.log ?? null, app.logEdits, (e) => {
+    app.logEdits = e ? [...app.logEdits, e] : [];
+    app.edited();
+  });
+  const { report } = parsed;
+  report.problems = [...parsed.problems, ...report.problems];
+  if (mode === 'fit') app.lastFit = report;
+  app.last = report;
+  renderReport(app, report);
+  return report;
+}
+
+/** Above this many characters of input (a sensor log of some hundred thousand samples)
+ * a fit is computed in a worker (worker.js): a million samples take about a second to
+ * read and segment, which the page would otherwise spend frozen. */
+export const OFF_THREAD_CHARS = 2_000_000;
+const textChars = () => ['in-points', 'in-readings', 'in-references'].reduce((n, id) => n + textOf(id).length, 0);
+let worker = null;
+let workerFailed = false;
+let asked = 0;
+
+/**
+ * Sends the fit to the worker; the answer to the latest request is shown when it comes
+ * (earlier ones are dropped). False when there is no worker (the single-file copy, an
+ * old browser), and the page computes itself.
+ */
+function offThread(app) {
+  if (workerFailed || globalThis.INCLINOCAL_SINGLE || typeof Worker === 'undefined') return false;
+  try {
+    worker ??= new Worker('worker.js', { type: 'module' });
+  } catch {
+    workerFailed = true;
+    return false;
+  }
+  const id = ++asked;
+  const before = app.last?.poses.length ?? 0;
+  const input = { ...textInput(app), layout: 'columns', rows: before > WINDOW_ABOVE ? windowsFor(app, before) : undefined };
+  worker.onmessage = (e) => {
+    if (e.data.id !== asked) return;
+    performance.mark('offthread-end');
+    if (e.data.error) {
+      renderProblems($('problems'), [{ message: `${t('offthread_failed')}: ${e.data.error}` }]);
+      return;
+    }
+    const parsed = e.data.out;
+    const n = parsed.report.poses.length;
+    parsed.report.windowed = n > WINDOW_ABOVE && before > WINDOW_ABOVE;
+    // (Another size than asked for: asked again with the rows the tables will show.)
+    if ((n > WINDOW_ABOVE) !== (before > WINDOW_ABOVE)) app.schedule();
+    showParsed(app, parsed, 'fit');
+    document.body.dataset.ready = 'true';
+  };
+  worker.onerror = () => {
+    workerFailed = true;
+    app.schedule();
+  };
+  worker.postMessage({ id, input });
+  document.getElementById('summary-body').textContent = t('offthread_running');
+  return true;
 }
 
 /** Recomputes for the current mode; returns the report (fit/verify) or the corrections (apply). */
@@ -197,8 +262,9 @@ export function compute(app) {
   const mode = currentMode();
   performance.mark('compute-start');
   let out;
-  // Reflector points, verify and apply are in the whole module.
-  const needsWhole = mode !== 'fit' || textOf('in-points').trim() !== '';
+  // Reflector points, verify, apply and sensor logs (once the first module has seen one)
+  // are in the whole module.
+  const needsWhole = mode !== 'fit' || textOf('in-points').trim() !== '' || app.logSeen;
   const whole = needsWhole ? wholeApi() : null;
   if (needsWhole && !whole) {
     // Fetched once, then this runs again.
@@ -217,6 +283,8 @@ export function compute(app) {
     renderApply($('apply-result'), result);
     renderSummary($('summary-body'), 'apply', result);
     out = result;
+  } else if (mode === 'fit' && textChars() > OFF_THREAD_CHARS && offThread(app)) {
+    out = null;
   } else {
     const before = app.last?.poses.length ?? 0;
     const api = whole ?? firstApi();
@@ -228,18 +296,12 @@ export function compute(app) {
       parsed = textReport(app, api, mode, n > WINDOW_ABOVE ? windowsFor(app, n) : undefined);
     }
     parsed.report.windowed = n > WINDOW_ABOVE && windowed;
-    renderPreview($('preview-summary'), $('preview'), parsed.preview);
-    app.preview = parsed.preview;
-    renderLog(parsed.preview?.log ?? null, app.logEdits, (e) => {
-      app.logEdits = e ? [...app.logEdits, e] : [];
-      app.edited();
-    });
-    const { report } = parsed;
-    report.problems = [...parsed.problems, ...report.problems];
-    if (mode === 'fit') app.lastFit = report;
-    app.last = report;
-    renderReport(app, report);
-    out = report;
+    out = showParsed(app, parsed, mode);
+    // A sensor log is read by the whole module: fetched once, then this runs again.
+    if (!whole && parsed.problems.some((p) => p.code === 'log_needs_whole_module')) {
+      app.logSeen = true;
+      loadWhole().then(() => app.schedule(), (e) => renderProblems($('problems'), [{ message: `${t('loading_whole_failed')}: ${e.message}` }]));
+    }
   }
   performance.mark('compute-end');
   performance.measure('compute', 'compute-start', 'compute-end');

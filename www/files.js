@@ -3,11 +3,12 @@
 
 import { setText } from './texts.js';
 
-const MAX_FILE_BYTES = 20 * 1024 * 1024;
+// (A sensor log of a million samples is about 35 MB.)
+const MAX_FILE_BYTES = 64 * 1024 * 1024;
 
 async function readInto(file, textarea, onError) {
   if (file.size > MAX_FILE_BYTES) {
-    onError(`${file.name}: file larger than 20 MB`);
+    onError(`${file.name}: file larger than 64 MB`);
     return;
   }
   let text = await file.text();

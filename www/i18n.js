@@ -38,6 +38,7 @@ const EN_DYNAMIC = {
   live_supported: 'Choose the port the sensor\'s USB adapter is on; nothing leaves this computer.', live_spread: 'spread over', live_rejected: 'frames rejected (checksum)',
   live_nothing: 'No sample arrived while recording', live_recorded: 'Recorded pose', live_failed: 'Could not open the port', live_connected: 'Connected: reading the sensor…',
   live_lost: 'Connection lost', live_disconnected: 'Disconnected', live_pose_needed: 'Give the pose and a time over 0 s', live_recording: 'Recording pose',
+  offthread_running: 'Reading the large input in the background…', offthread_failed: 'The background computation failed',
   seed_word: 'seed', no_coefficients: 'no coefficient set: load a file, paste one, or use the last fit',
   coef_loaded: 'Coefficient set loaded', coef_invalid: 'The coefficient set is not valid JSON',
   line_n: 'line {n}', list_sep: ', ', colon: ': ', angle_roll: 'roll', angle_pitch: 'pitch',
@@ -53,6 +54,7 @@ const EN_DYNAMIC = {
   recent_lines: 'lines', recent_this_tab: 'this tab',
   storage_full: 'The browser storage is full: this tab\'s work is not saved. Download the coefficients or copy a link to keep it.',
   storage_unavailable: 'The browser storage is not available (private mode?): work is not saved.',
+  storage_too_large: 'This data set is too large for the browser\'s storage: it is not autosaved; keep the file it came from.',
   storage_trimmed: 'The browser storage was full: the oldest recent data sets were removed to save this one.',
   sample_stats: 'samples', all_poses: 'all poses', print_summary: 'Data', undo_done: 'Undone', cleared: 'Cleared (Undo brings it back)', example_loaded: 'Example loaded (Undo brings back what was there)',
 };

@@ -34,6 +34,7 @@ export const MESSAGES = {
   exclusion_changes_parameters: '排除姿态 {poses} 会改变参数；使用全部姿态时：{parameters}',
   field_empty: '空字段',
   fit_singular: '{what}：读数变化不足，无法确定参数（奇异拟合）',
+  log_needs_whole_module: '传感器日志由完整模块读取（此模块只读取按姿态输入的读数）',
   log_y_without_x: 'Y 值之前没有 X 值；该行已忽略',
   frame68_checksum: '68 协议帧校验和错误（计算值 {expected}，收到 {found}）：该帧已拒收',
   frame68_truncated: '68 协议帧不完整（缺 {missing} 个字节）：该帧已拒收',

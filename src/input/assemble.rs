@@ -166,7 +166,16 @@ pub fn dataset_and_preview(input: &TextInput) -> (Dataset, Vec<Problem>, Preview
         ReadingsFormat::Poses => false,
         ReadingsFormat::Auto => looks_like_log(&input.readings),
     };
-    let (readings, reading_lines, log) = if as_log {
+    let (readings, reading_lines, log) = if as_log && !cfg!(feature = "logs") {
+        problems.push(
+            Problem::new(message!(
+                "log_needs_whole_module",
+                "sensor logs are read by the whole module (this one reads readings per pose only)"
+            ))
+            .input(INPUT_READINGS),
+        );
+        (Vec::new(), 0, None)
+    } else if as_log {
         // The surveyed poses, in order (points first, then reference angles), which the
         // log's plateaus pair with.
         let mut seen = std::collections::HashSet::new();

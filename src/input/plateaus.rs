@@ -11,22 +11,56 @@
 use super::serial_log::Sample;
 use std::collections::VecDeque;
 
+/// What an edit does to a plateau.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum EditOp {
+    /// The plateau and the next become one (the samples between them included).
+    Merge,
+    /// The plateau is cut in two at `at_s` (seconds on the log's time axis), or at its
+    /// middle.
+    Split,
+    /// The plateau is left out (no pose is paired with it).
+    Drop,
+}
+
 /// A change to the detected plateaus, applied in order (plateaus numbered from 1 as
-/// they stand after the edits before it).
+/// they stand after the edits before it). In JSON `{ "op": "merge", "plateau": 7 }`.
+// (A struct, not an enum tagged by `op`: serde's tagged enums cost 15 KB of wasm.)
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
-#[serde(tag = "op", rename_all = "snake_case")]
-pub enum PlateauEdit {
-    /// Plateau `plateau` and the next become one (the samples between them included).
-    Merge { plateau: usize },
-    /// Plateau `plateau` is cut in two at `at_s` (seconds on the log's time axis), or at
-    /// its middle.
-    Split {
-        plateau: usize,
-        #[serde(default)]
-        at_s: Option<f64>,
-    },
-    /// Plateau `plateau` is left out (no pose is paired with it).
-    Drop { plateau: usize },
+pub struct PlateauEdit {
+    pub op: EditOp,
+    /// 1-based.
+    pub plateau: usize,
+    /// Where a split cuts, seconds; `null` for the middle.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub at_s: Option<f64>,
+}
+
+impl PlateauEdit {
+    pub fn merge(plateau: usize) -> Self {
+        PlateauEdit {
+            op: EditOp::Merge,
+            plateau,
+            at_s: None,
+        }
+    }
+
+    pub fn split(plateau: usize, at_s: Option<f64>) -> Self {
+        PlateauEdit {
+            op: EditOp::Split,
+            plateau,
+            at_s,
+        }
+    }
+
+    pub fn drop(plateau: usize) -> Self {
+        PlateauEdit {
+            op: EditOp::Drop,
+            plateau,
+            at_s: None,
+        }
+    }
 }
 
 /// Running minimum (or maximum, with `sign` −1) of a sliding window.
@@ -150,11 +184,9 @@ pub fn apply_edits(
 ) -> (Vec<(usize, usize)>, Vec<EditError>) {
     let mut errors = Vec::new();
     for (k, e) in edits.iter().enumerate() {
-        let (PlateauEdit::Merge { plateau }
-        | PlateauEdit::Split { plateau, .. }
-        | PlateauEdit::Drop { plateau }) = *e;
+        let plateau = e.plateau;
         let i = plateau.wrapping_sub(1);
-        let needed = if matches!(e, PlateauEdit::Merge { .. }) {
+        let needed = if e.op == EditOp::Merge {
             i.saturating_add(1)
         } else {
             i
@@ -167,18 +199,20 @@ pub fn apply_edits(
             });
             continue;
         }
-        match *e {
-            PlateauEdit::Merge { .. } => {
+        match e.op {
+            EditOp::Merge => {
                 let next = plateaus.remove(i + 1);
                 plateaus[i].1 = next.1;
             }
-            PlateauEdit::Drop { .. } => {
+            EditOp::Drop => {
                 plateaus.remove(i);
             }
-            PlateauEdit::Split { at_s, .. } => {
+            EditOp::Split => {
                 let (start, end) = plateaus[i];
                 let time = |k: usize| t_s.get(k).copied().unwrap_or(0.0);
-                let cut_t = at_s.unwrap_or_else(|| (time(start) + time(end - 1)) / 2.0);
+                let cut_t = e
+                    .at_s
+                    .unwrap_or_else(|| (time(start) + time(end - 1)) / 2.0);
                 let cut = (start..end).find(|&k| time(k) >= cut_t).unwrap_or(end);
                 if cut <= start || cut >= end {
                     errors.push(EditError {
@@ -248,7 +282,7 @@ mod tests {
         let (s, t) = log(&v);
         let found = detect(&s, &t, 0.05, 3.0);
         assert_eq!(found, vec![(0, 50), (51, 100)]);
-        let (merged, e) = apply_edits(found, &t, &[PlateauEdit::Merge { plateau: 1 }]);
+        let (merged, e) = apply_edits(found, &t, &[PlateauEdit::merge(1)]);
         assert_eq!((merged, e), (vec![(0, 100)], vec![]));
     }
 
@@ -259,16 +293,10 @@ mod tests {
             vec![(0, 40), (50, 90)],
             &t,
             &[
-                PlateauEdit::Split {
-                    plateau: 1,
-                    at_s: Some(2.0),
-                },
-                PlateauEdit::Drop { plateau: 3 },
-                PlateauEdit::Merge { plateau: 2 },
-                PlateauEdit::Split {
-                    plateau: 1,
-                    at_s: None,
-                },
+                PlateauEdit::split(1, Some(2.0)),
+                PlateauEdit::drop(3),
+                PlateauEdit::merge(2),
+                PlateauEdit::split(1, None),
             ],
         );
         assert_eq!(p, vec![(0, 10), (10, 20), (20, 40)]);

@@ -160,6 +160,13 @@ fn strip_direction(rest: &str) -> (Direction, &str) {
 /// The bytes of a hex dump (`68 0D 00 84 …` in two-digit tokens, or `680D0084…` in
 /// one), at least five (the shortest 68 frame) and one of them 0x68; else `None`.
 fn hex_bytes(s: &str) -> Option<Vec<u8>> {
+    // (Most lines of a long log are not hex: they are turned away before any allocation.)
+    if !s
+        .bytes()
+        .all(|b| b.is_ascii_hexdigit() || b == b' ' || b == b'\t')
+    {
+        return None;
+    }
     let tokens: Vec<&str> = s.split_ascii_whitespace().collect();
     let pairs = tokens.len() > 1 && tokens.iter().all(|t| t.len() == 2);
     let single = tokens.len() == 1 && tokens[0].len() >= 10 && tokens[0].len().is_multiple_of(2);
@@ -192,9 +199,9 @@ fn time_header(line: &str) -> bool {
 
 /// The value after `axis` (`X=+00.430`, `X: -1.2`), if any, degrees.
 fn axis_value(s: &str, axis: char) -> Option<f64> {
-    let upper = s.to_ascii_uppercase();
+    let lower = axis.to_ascii_lowercase();
     let mut from = 0;
-    while let Some(k) = upper[from..].find(axis) {
+    while let Some(k) = s[from..].find([axis, lower]) {
         let at = from + k;
         let rest = s[at + 1..].trim_start();
         if let Some(v) = rest.strip_prefix(['=', ':']) {

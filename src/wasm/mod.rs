@@ -30,7 +30,9 @@ use convert::{
 #[cfg(feature = "tools")]
 pub use state::check_state;
 #[cfg(feature = "tools")]
-pub use tools::{calibrate, correct, dataset_from_text_js, simulate, verify, verify_text};
+pub use tools::{
+    calibrate, correct, dataset_from_text_js, read_log, simulate, verify, verify_text,
+};
 
 #[derive(Serialize)]
 struct TextReport<'a> {

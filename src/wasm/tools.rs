@@ -353,15 +353,20 @@ pub fn simulate(params: JsValue) -> Result<JsValue, JsError> {
 pub fn read_log(text: &str, frame68_decimals: u8) -> Result<JsValue, JsError> {
     let mut problems = Vec::new();
     let decimals = if frame68_decimals == 3 { 3 } else { 2 };
-    let log = crate::input::serial_log::parse_log(text, decimals, AngleUnit::Deg, "live", &mut problems);
+    let log =
+        crate::input::serial_log::parse_log(text, decimals, AngleUnit::Deg, "live", &mut problems);
     let flat: Vec<f64> = log
         .samples
         .iter()
         .flat_map(|s| [s.t_s.unwrap_or(f64::NAN), s.values[0], s.values[1]])
         .collect();
     let out = js_sys::Object::new();
-    js_sys::Reflect::set(&out, &"samples".into(), &js_sys::Float64Array::from(&flat[..]))
-        .map_err(|_| JsError::new("readLog: could not build the result"))?;
+    js_sys::Reflect::set(
+        &out,
+        &"samples".into(),
+        &js_sys::Float64Array::from(&flat[..]),
+    )
+    .map_err(|_| JsError::new("readLog: could not build the result"))?;
     js_sys::Reflect::set(&out, &"problems".into(), &to_js(&problems)?)
         .map_err(|_| JsError::new("readLog: could not build the result"))?;
     Ok(out.into())

@@ -73,6 +73,18 @@ test('a knocked pose makes 13 plateaus for 12 poses: said once, nothing fitted, 
   await context.close();
 });
 
+test('a log with reference angles on the first module: the whole module is fetched and reads it', async () => {
+  const { page, context, errors } = await openPage(env.browser, env.url);
+  // The paper's example: ten poses of reference angles, and the first module only.
+  assert.equal(await page.evaluate(() => performance.getEntriesByType('resource').some((e) => e.name.endsWith('/pkg/inclinocal_bg.wasm'))), false);
+  await page.fill('#in-readings', fx('xy-frames.log'));
+  await page.waitForFunction(() => document.getElementById('log-summary').textContent.includes('stationary plateaus'));
+  assert.match(await page.textContent('#log-summary'), /12 stationary plateaus .* 10 poses surveyed · not paired/);
+  assert.match(await page.textContent('#problems'), /12 stationary plateau\(s\) and 10 pose\(s\)/);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
 /**
  * A fake Web Serial port (navigator.serial) that streams `chunks` (arrays of byte values,
  * one every 40 ms, repeated `repeat` times), then drops the connection; what the page

@@ -363,7 +363,7 @@ test('in Chinese, a walk through every mode, a problem, the plots and the print 
     await look();
   }
   // Names that are the same in Chinese: formats, makers, units, symbols, file types.
-  const KEPT = /\b(RMS|SVG|JSON|CSV|CASS|dat|GSI|SDR33|GeoMax|NWI|NEZ|ENZ|Leica|Sokkia|Wahba|ppm|mrad|gon|DDD|MMSS|docs\/method\.md|English|Ry|Rx|Rz)\b/g;
+  const KEPT = /\b(RMS|SVG|JSON|CSV|CASS|dat|GSI|SDR33|GeoMax|NWI|NEZ|ENZ|Leica|Sokkia|Wahba|ppm|mrad|gon|DDD|MMSS|docs\/method\.md|English|Ry|Rx|Rz|Web Serial|USB|ASCII|RION|HCM705B|Jewell|DMH|SXXX|SXX|XXX|XX|Chrome|Edge|Android|Firefox|Safari|8N1|8E1|8O1)\b/g;
   const URL_EXAMPLE = 'https://example.org/inclinocal/';
   const english = [...seen].filter((s) => /[A-Za-z]{3,}/.test(s.replace(URL_EXAMPLE, '').replace(KEPT, '')));
   assert.deepEqual(english, []);

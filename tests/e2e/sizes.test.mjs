@@ -64,7 +64,9 @@ test('the first wasm module and the first view stay within their budgets; the wh
   const loaded = new Set([...html.matchAll(/<(?:link|script)\b[^>]*\b(?:href|src)="([^"]+)"/g)].map((m) => m[1]));
   assert.deepEqual([...loaded].sort(), ['app.js', 'icon.svg', 'manifest.webmanifest', 'style.css']);
   const firstView = ['index.html', ...loaded, 'pkg-core/inclinocal_bg.wasm'].reduce((sum, f) => sum + gz(f), 0);
-  assert.ok(wholeWasm <= 215_000, `whole wasm module ${wholeWasm} B gzipped`);
+  // (The whole module is loaded when first needed; sensor logs, their plateaus and the live
+  // connection's reader took it from 210 to 229 KB.)
+  assert.ok(wholeWasm <= 235_000, `whole wasm module ${wholeWasm} B gzipped`);
   // The first module is the whole one less reflector points, verify, apply, the link
   // checks, the generator and the data-set-object entries.
   assert.ok(firstWasm < wholeWasm - 25_000, `${firstWasm} vs ${wholeWasm}`);

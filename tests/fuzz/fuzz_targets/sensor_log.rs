@@ -18,9 +18,9 @@ fuzz_target!(|data: &[u8]| {
     let plateau = usize::from(flags % 7);
     let edits = match flags % 4 {
         0 => vec![],
-        1 => vec![PlateauEdit::Merge { plateau }],
-        2 => vec![PlateauEdit::Split { plateau, at_s: Some(f / 3.0) }, PlateauEdit::Drop { plateau: plateau + 1 }],
-        _ => vec![PlateauEdit::Split { plateau, at_s: None }],
+        1 => vec![PlateauEdit::merge(plateau)],
+        2 => vec![PlateauEdit::split(plateau, Some(f / 3.0)), PlateauEdit::drop(plateau + 1)],
+        _ => vec![PlateauEdit::split(plateau, None)],
     };
     let options = TextOptions {
         readings_format: if flags & 0x80 == 0 { ReadingsFormat::Log } else { ReadingsFormat::Auto },

@@ -1,0 +1,101 @@
+//! Sensor logs through the JS API under node (wasm-bindgen-test): a 12-pose log in each
+//! format gives the report of its samples typed per pose, the preview's log section has
+//! its documented shape, and `readLog` (the live connection's) gives the samples flat.
+#![cfg(target_arch = "wasm32")]
+
+use inclinocal::wasm::{calibrate_text, read_log};
+use js_sys::{Array, Float64Array, Reflect, JSON};
+use wasm_bindgen::JsValue;
+use wasm_bindgen_test::*;
+
+mod js_helpers;
+use js_helpers::{get, js, num};
+
+const POINTS: &str = include_str!("fixtures/logs/points.txt");
+const LOGS: [(&str, &str, &str, u8); 4] = [
+    (
+        "xy-frames",
+        include_str!("fixtures/logs/xy-frames.log"),
+        include_str!("fixtures/logs/xy-frames.by-pose.txt"),
+        2,
+    ),
+    (
+        "frame68-sscom",
+        include_str!("fixtures/logs/frame68-sscom.log"),
+        include_str!("fixtures/logs/frame68-sscom.by-pose.txt"),
+        2,
+    ),
+    (
+        "frame68-txrx",
+        include_str!("fixtures/logs/frame68-txrx.log"),
+        include_str!("fixtures/logs/frame68-txrx.by-pose.txt"),
+        3,
+    ),
+    (
+        "numbers",
+        include_str!("fixtures/logs/numbers.csv"),
+        include_str!("fixtures/logs/numbers.by-pose.txt"),
+        2,
+    ),
+];
+
+fn run(readings: &str, decimals: u8) -> JsValue {
+    let v = js(&format!(
+        r#"{{"options": {{"reading_kind": "tilts", "log": {{"frame68_decimals": {decimals}}}}}}}"#
+    ));
+    Reflect::set(&v, &"points".into(), &POINTS.into()).unwrap();
+    Reflect::set(&v, &"readings".into(), &readings.into()).unwrap();
+    calibrate_text(v).unwrap()
+}
+
+fn json(v: &JsValue) -> String {
+    JSON::stringify(v).unwrap().as_string().unwrap()
+}
+
+#[wasm_bindgen_test]
+fn each_log_gives_the_report_of_its_samples_typed_per_pose() {
+    for (name, log, by_pose, decimals) in LOGS {
+        let from_log = run(log, decimals);
+        let typed = run(by_pose, decimals);
+        assert_eq!(
+            json(&get(&from_log, "report")),
+            json(&get(&typed, "report")),
+            "{name}"
+        );
+        assert!(get(&typed, "preview.log").is_null());
+        assert_eq!(
+            num(&from_log, "preview.log.plateaus.length"),
+            12.0,
+            "{name}"
+        );
+        assert_eq!(get(&from_log, "preview.log.paired").as_bool(), Some(true));
+        assert_eq!(
+            get(&from_log, "preview.log.plateaus.4.pose")
+                .as_string()
+                .as_deref(),
+            Some("5")
+        );
+        let series = Array::from(&get(&from_log, "preview.log.series.t_s"));
+        assert!(
+            series.length() > 100 && series.length() <= 2000,
+            "{name}: {}",
+            series.length()
+        );
+        assert!(num(&from_log, "report.models.2.parameters.k1").is_finite());
+    }
+}
+
+#[wasm_bindgen_test]
+fn read_log_gives_the_samples_flat_and_the_problems() {
+    let out = read_log("[10:00:00.000]68 0D 00 84 10 00 07 10 00 25 00 31 10 1E\n[10:00:00.100]68 0D 00 84 10 00 07 10 00 25 00 31 10 1F\n", 2).unwrap();
+    let samples = Float64Array::from(get(&out, "samples")).to_vec();
+    assert_eq!(samples, vec![36_000.0, -0.07, -0.25]);
+    assert_eq!(
+        get(&out, "problems.0.code").as_string().as_deref(),
+        Some("frame68_checksum")
+    );
+    assert_eq!(num(&out, "problems.0.line"), 2.0);
+    // Garbage in, no samples and no trap.
+    let out = read_log("\u{0}\u{ff}garbage\nX=\n", 3).unwrap();
+    assert_eq!(Float64Array::from(get(&out, "samples")).length(), 0);
+}
