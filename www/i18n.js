@@ -33,7 +33,7 @@ const EN_DYNAMIC = {
   log_samples: 'samples', log_times_clock: 'clock times', log_times_column: 'a time column', log_times_interval: 'no times: the sample interval setting',
   log_sent: 'frames sent to the sensor skipped', log_plateaus: 'stationary plateaus', log_surveyed: 'poses surveyed', log_paired: 'paired in order with the surveyed poses',
   log_not_paired: 'not paired: the counts differ', log_edit_count: 'plateau edit(s)', log_merge: 'merge with next', log_split: 'split', log_drop: 'drop',
-  log_spread_short: 'spread', log_time: 'time', log_lines: 'lines', log_count: 'samples', log_pose: 'pose', log_edit: 'edit',
+  log_spread_short: 'spread', log_split_here: 'click to split this plateau here', log_time: 'time', log_lines: 'lines', log_count: 'samples', log_pose: 'pose', log_edit: 'edit',
   live_record: 'Record pose', live_unsupported: 'This browser has no Web Serial (Chrome and Edge on a computer, and recent Chrome on Android, have it; Firefox and Safari do not): open or paste the sensor\'s log instead.',
   live_supported: 'Choose the port the sensor\'s USB adapter is on; nothing leaves this computer.', live_spread: 'spread over', live_rejected: 'frames rejected (checksum)',
   live_nothing: 'No sample arrived while recording', live_recorded: 'Recorded pose', live_failed: 'Could not open the port', live_connected: 'Connected: reading the sensor…',

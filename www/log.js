@@ -1,6 +1,7 @@
 // A sensor log in the readings: its time plot with the stationary plateaus shaded and
-// numbered, and the pairing of plateaus with the surveyed poses, pose by pose, with the
-// edits that merge, split or drop a plateau (kept in app.logEdits, sent to the core as
+// numbered (a click in a plateau splits it there), and the pairing of plateaus with the
+// surveyed poses, pose by pose, with the edits that merge, split (at the middle) or drop
+// a plateau (kept in app.logEdits, sent to the core as
 // options.log.edits, saved and linked with the rest of the state).
 import { el, clear, num, fillTable } from './dom.js';
 import { t, term } from './i18n.js';
@@ -26,8 +27,9 @@ function extent(values) {
   return [lo - pad, hi + pad];
 }
 
-/** The time plot: the two axes in two panels over one time axis, plateaus shaded. */
-export function logPlot(log) {
+/** The time plot: the two axes in two panels over one time axis, plateaus shaded; a
+ * click in a plateau's shade splits it there (`split(plateau, at_s)`). */
+export function logPlot(log, split) {
   const { t_s: time, first, second } = log.series;
   const H = M.t + 2 * PANEL + 8 + M.b;
   const svg = s('svg', { xmlns: NS, viewBox: `0 0 ${W} ${H}`, role: 'img', class: 'plot' });
@@ -38,7 +40,16 @@ export function logPlot(log) {
   for (const p of log.plateaus) {
     const x = px(p.start_s);
     const w = Math.max(1, px(p.end_s) - x);
-    svg.append(s('rect', { x, y: M.t, width: w, height: 2 * PANEL + 8, fill: p.pose ? '#dcefdc' : '#f6e3c7', 'data-plateau': p.number }));
+    const shade = s('rect', { x, y: M.t, width: w, height: 2 * PANEL + 8, fill: p.pose ? '#dcefdc' : '#f6e3c7', 'data-plateau': p.number, cursor: 'col-resize' });
+    shade.append(s('title', {}, t('log_split_here')));
+    if (split) {
+      shade.addEventListener('click', (e) => {
+        const box = svg.getBoundingClientRect();
+        const at = ((e.clientX - box.left) / box.width * W - M.l) / (W - M.l - M.r) * t1;
+        split(p.number, Math.round(at * 1000) / 1000);
+      });
+    }
+    svg.append(shade);
     labels.append(s('text', { x: x + w / 2, y: M.t + 12, 'text-anchor': 'middle', fill: '#1d232b' }, p.pose ? `${p.number}→${p.pose}` : String(p.number)));
   }
   [first, second].forEach((values, k) => {
@@ -78,7 +89,7 @@ export function renderLog(log, edits, edit) {
     log.paired ? t('log_paired') : t('log_not_paired'),
   ].filter(Boolean).join(' · ');
   const plot = document.getElementById('log-plot');
-  clear(plot).append(logPlot(log));
+  clear(plot).append(logPlot(log, (plateau, at) => edit({ op: 'split', plateau, at_s: at })));
   document.getElementById('log-edits').textContent = edits.length ? `${edits.length} ${t('log_edit_count')}` : '';
   document.getElementById('log-edits-clear').disabled = edits.length === 0;
   const last = log.plateaus.length;

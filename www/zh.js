@@ -68,7 +68,7 @@ export const ZH = {
   log_samples: '个样本', log_times_clock: '时钟时间', log_times_column: '时间列', log_times_interval: '无时间：按采样间隔设置',
   log_sent: '个发往传感器的帧已跳过', log_plateaus: '个静止平台', log_surveyed: '个已测姿态', log_paired: '已按顺序与已测姿态配对',
   log_not_paired: '未配对：数量不一致', log_edit_count: '项平台编辑', log_merge: '与下一个合并', log_split: '拆分', log_drop: '删除',
-  log_spread_short: '波动', log_time: '时间', log_lines: '行', log_count: '样本数', log_pose: '姿态', log_edit: '编辑',
+  log_spread_short: '波动', log_split_here: '点击在此处拆分该平台', log_time: '时间', log_lines: '行', log_count: '样本数', log_pose: '姿态', log_edit: '编辑',
   readings_format: '读数文本', rf_auto: '自动', rf_poses: '按姿态逐行输入', rf_log: '传感器日志（随时间的样本）',
   log_settings: '传感器日志：如何在连续日志中找到姿态', frame68: '68 协议数值格式', plateau_spread: '静止：波动不超过 (°)', plateau_min: '静止至少持续 (s)',
   log_interval: '无时间日志的采样间隔 (s)', log_title: '传感器日志：静止平台及其姿态', log_edits_clear: '撤销平台编辑',

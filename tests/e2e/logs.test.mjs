@@ -63,6 +63,16 @@ test('a knocked pose makes 13 plateaus for 12 poses: said once, nothing fitted, 
   assert.match(await page.textContent('#summary-body'), /k₁ = /);
   await page.locator('#log-section').scrollIntoViewIfNeeded();
   await page.screenshot({ path: path.join(ARTIFACTS, 'log-merged.png') });
+  // A click in plateau 3's shade splits it at that time: 13 again, 3 and 4 its halves.
+  const shade = page.locator('#log-plot rect[data-plateau="3"]');
+  const box = await shade.boundingBox();
+  await page.mouse.click(box.x + box.width / 2, box.y + 20);
+  await page.waitForFunction(() => document.getElementById('log-summary').textContent.includes('13 stationary plateaus'));
+  const halves = await page.locator('#log-plateaus tbody tr').nth(2).locator('td').nth(3).textContent();
+  assert.ok(Number(halves) >= 35 && Number(halves) <= 45, halves);
+  await page.click('button[aria-label="merge with next 3"]');
+  await page.waitForFunction(() => document.getElementById('log-summary').textContent.includes('12 stationary plateaus'));
+  assert.match(await page.textContent('#log-edits'), /3 plateau edit/);
   await page.waitForTimeout(600);
   await page.reload();
   await page.waitForSelector('body[data-ready="true"]');

@@ -354,6 +354,12 @@ test('in Chinese, a walk through every mode, a problem, the plots and the print 
   await page.fill('#in-readings', '1 x 0\n1a 2 3 4\n');
   await page.waitForFunction(() => document.getElementById('problems').textContent.includes('不是数字'));
   await look();
+  // A sensor log with its plateaus, the log settings and the live connection.
+  await page.fill('#in-readings', 'X=+01.000,Y=+02.000\n'.repeat(40) + 'X=+03.000,Y=+02.000\n'.repeat(40));
+  await page.waitForFunction(() => !document.getElementById('log-section').hidden && document.getElementById('log-summary').textContent.includes('平台'));
+  await page.click('#log-settings summary');
+  await page.click('#live summary');
+  await look();
   await page.emulateMedia({ media: 'print' });
   await look();
   await page.emulateMedia({ media: 'screen' });
