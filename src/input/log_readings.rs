@@ -172,27 +172,21 @@ pub fn log_rows(
         2 | 3 => opts.frame68_decimals,
         other => setting(f64::from(other), false, 2.0, "frame68_decimals", problems) as u8,
     };
-    let spread = setting(
-        opts.spread_deg,
-        opts.spread_deg > 0.0 && opts.spread_deg.is_finite(),
-        d.spread_deg,
-        "spread_deg",
-        problems,
-    );
-    let min_s = setting(
-        opts.min_duration_s,
-        opts.min_duration_s >= 0.0 && opts.min_duration_s.is_finite(),
-        d.min_duration_s,
-        "min_duration_s",
-        problems,
-    );
-    let interval = setting(
-        opts.interval_s,
-        opts.interval_s > 0.0 && opts.interval_s.is_finite(),
-        d.interval_s,
-        "interval_s",
-        problems,
-    );
+    // Each must be a finite number above 0 (the shortest plateau may be 0).
+    let [spread, min_s, interval] = [
+        (opts.spread_deg, d.spread_deg, "spread_deg", false),
+        (
+            opts.min_duration_s,
+            d.min_duration_s,
+            "min_duration_s",
+            true,
+        ),
+        (opts.interval_s, d.interval_s, "interval_s", false),
+    ]
+    .map(|(v, default, field, zero_ok)| {
+        let ok = v.is_finite() && (v > 0.0 || (zero_ok && v == 0.0));
+        setting(v, ok, default, field, problems)
+    });
 
     let log = parse_log(text, decimals, unit, input, problems);
     let n = log.samples.len();
