@@ -3,7 +3,8 @@ import { startCore, firstApi, wholeApi, loadWhole } from './engine.js';
 import { compute, renderReport, flushPlots, fullReport } from './compute.js';
 import { readState, applyState, readInstruments, fillUnitSelects, currentMode } from './state.js';
 import { wireFiles, wireTextFile } from './files.js';
-import { save, saved, pushUndo, popUndo, canUndo, wireAutosave, seedUndoFromPreviousVisit, recent, openRecent } from './autosave.js';
+import { save, saved, pushUndo, popUndo, canUndo, wireAutosave, seedUndoFromPreviousVisit } from './autosave.js';
+import { renderRecent as showRecent, storageProblem as sayStorage } from './recent.js';
 import { wireGutters, refreshGutters, boxOf, goToLine } from './editor.js';
 import { wireOverflow } from './overflow.js';
 import { el } from './dom.js';
@@ -268,36 +269,15 @@ function restoreAutosave() {
   return true;
 }
 
-/** Opens a recent data set in this tab (what was there is kept for Undo). */
-async function openRecentWork(id) {
-  const state = await openRecent(id);
-  const api = await loadWhole().catch(() => null);
-  const checked = state && api ? api.checkState(state) : null;
-  if (!checked?.ok) {
-    status(t('recent_failed'), false);
-    return;
-  }
-  replaceState(checked.state, t('recent_opened'));
+const renderRecent = () => showRecent(openChecked, (text) => status(text, false));
+const storageProblem = (code) => sayStorage(code, (text) => status(text, false));
+
+/** Opens a recent data set's checked state in this tab (what was there is kept for Undo). */
+function openChecked(state) {
+  replaceState(state, t('recent_opened'));
   exampleLabel(null);
-  renderRecent();
 }
 
-/** The Recent work list: the last data sets of every tab, newest first. */
-function renderRecent() {
-  const list = recent();
-  $('recent-count').textContent = String(list.length);
-  $('recent-list').replaceChildren(...list.map((e) => el('li', {}, [el('button', {
-    type: 'button', class: 'secondary', 'data-recent': e.id, disabled: e.current,
-    text: `${e.name || t('untitled')} — ${e.saved_at.slice(0, 16).replace('T', ' ')} — ${e.lines} ${t('recent_lines')}${e.current ? ` (${t('recent_this_tab')})` : ''}`,
-    onclick: () => openRecentWork(e.id),
-  })])));
-}
-
-function storageProblem(code) {
-  $('recent-status').textContent = t(code);
-  $('recent-status').className = code === 'storage_trimmed' ? 'note' : 'note fail';
-  if (code !== 'storage_trimmed') status(t(code), false);
-}
 
 function wire() {
   const inputs = document.querySelectorAll('#inputs textarea, #inputs select, #inputs input, #job-section input, #in-coefficients, #in-apply, #apply-kind, #apply-unit');

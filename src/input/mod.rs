@@ -8,6 +8,7 @@ pub(crate) mod assemble;
 pub mod columns;
 pub mod frame68;
 pub mod gsi;
+pub mod line_prefix;
 pub mod log_readings;
 pub mod plateaus;
 mod point_table;
