@@ -104,6 +104,27 @@ function drawPlots(app, report) {
   if (plotsNear) plotFrame = requestAnimationFrame(() => plotJob?.());
 }
 
+/** Poses printed at most (the tables show pages of 100 on screen). */
+export const PRINT_ROWS = 2000;
+
+/**
+ * Before printing: both tables with every pose (up to PRINT_ROWS; the print says how
+ * many of how many), from a report of every pose when the page holds only its rows.
+ * `afterPrint` puts the pages back.
+ */
+export function beforePrint(app) {
+  const report = fullReport(app);
+  if (!report || currentMode() === 'apply') return;
+  renderResiduals($('residuals'), report, app.model, 0, () => {}, PRINT_ROWS);
+  renderPoses($('poses'), report, 0, PRINT_ROWS);
+  const n = report.poses.length;
+  $('print-rows').textContent = n > PRINT_ROWS ? t('print_rows').replace('{shown}', PRINT_ROWS).replace('{total}', n) : '';
+}
+
+export function afterPrint(app) {
+  if (app.last && currentMode() !== 'apply') renderReport(app, app.last);
+}
+
 /** Draws plots still waiting (for their frame, or to come near the viewport) now:
  * before printing. */
 export function flushPlots() {

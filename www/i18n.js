@@ -39,6 +39,7 @@ const EN_DYNAMIC = {
   live_nothing: 'No sample arrived while recording', live_recorded: 'Recorded pose', live_failed: 'Could not open the port', live_connected: 'Connected: reading the sensor…',
   live_lost: 'Connection lost', live_disconnected: 'Disconnected', live_pose_needed: 'Give the pose and a time over 0 s', live_recording: 'Recording pose',
   offthread_running: 'Reading the large input in the background…', offthread_failed: 'The background computation failed',
+  print_rows: 'The first {shown} of {total} poses are printed; the CSV export holds them all.',
   seed_word: 'seed', no_coefficients: 'no coefficient set: load a file, paste one, or use the last fit',
   coef_loaded: 'Coefficient set loaded', coef_invalid: 'The coefficient set is not valid JSON',
   line_n: 'line {n}', list_sep: ', ', colon: ': ', angle_roll: 'roll', angle_pitch: 'pitch',

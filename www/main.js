@@ -1,6 +1,6 @@
 // The page: wiring of inputs, modes, links, autosave, files and exports.
 import { startCore, firstApi, wholeApi, loadWhole } from './engine.js';
-import { compute, renderReport, flushPlots, fullReport } from './compute.js';
+import { compute, renderReport, flushPlots, fullReport, beforePrint, afterPrint } from './compute.js';
 import { readState, applyState, readInstruments, fillUnitSelects, currentMode } from './state.js';
 import { wireFiles, wireTextFile } from './files.js';
 import { save, saved, pushUndo, popUndo, canUndo, wireAutosave, seedUndoFromPreviousVisit } from './autosave.js';
@@ -353,8 +353,10 @@ function wire() {
   addEventListener('beforeprint', () => {
     // Local time, as the signer reads a clock (sv-SE writes 2026-12-16 09:30).
     $('print-date').textContent = new Date().toLocaleString('sv-SE').slice(0, 16);
+    beforePrint(app);
     flushPlots();
   });
+  addEventListener('afterprint', () => afterPrint(app));
 }
 
 async function runSimulation() {

@@ -201,7 +201,8 @@ export function renderPager(div, total, page, onPage) {
   return p;
 }
 
-export function renderResiduals(table, report, modelId, page, onToggle) {
+/** The residual table of model `modelId`: page `page` of `perPage` rows. */
+export function renderResiduals(table, report, modelId, page, onToggle, perPage = PAGE_ROWS) {
   const m = report.models.find((x) => x.id === modelId) ?? report.models[0];
   if (!m) { clear(table); return; }
   const flagged = new Map(m.flags.map((f) => [`${f.index}:${f.angle}`, f]));
@@ -209,8 +210,8 @@ export function renderResiduals(table, report, modelId, page, onToggle) {
     [{ text: '#' }, { text: t('roll'), colspan: 5 }, { text: t('pitch'), colspan: 5 }, { text: t('use') }],
     ['', `${t('reading')} α′`, t('corrected'), `${t('reference')} α`, t('difference'), t('loo_diff'), `${t('reading')} β′`, t('corrected'), `${t('reference')} β`, t('difference'), t('loo_diff'), ''],
   ];
-  const start = page * PAGE_ROWS;
-  const rows = report.poses.slice(start, start + PAGE_ROWS).map((p, k) => {
+  const start = page * perPage;
+  const rows = report.poses.slice(start, start + perPage).map((p, k) => {
     const i = start + k;
     const c = pairAt(m.corrected, i);
     const r = pairAt(m.residuals, i);
@@ -246,11 +247,11 @@ export function renderResiduals(table, report, modelId, page, onToggle) {
   table.dataset.model = m.id;
 }
 
-export function renderPoses(table, report, page) {
+export function renderPoses(table, report, page, perPage = PAGE_ROWS) {
   const head = [['#', `${t('reference')} α (°)`, `${t('reference')} β (°)`, `${t('reference')} γ (°)`, 'σ α, β (°)', `${t('reading')} α′ (°)`, `${t('reading')} β′ (°)`,
     'θx, θy (°)', `${t('sample_stats')} n, s (°)`, `${t('four_vs_three')} (°)`, `${t('rigid')} (mm)`, t('status')]];
-  const start = page * PAGE_ROWS;
-  const rows = report.poses.slice(start, start + PAGE_ROWS).map((p) => ({
+  const start = page * perPage;
+  const rows = report.poses.slice(start, start + perPage).map((p) => ({
     class: p.used ? undefined : 'unused',
     cells: [
       p.id,

@@ -80,6 +80,7 @@ export const ZH = {
   live_baud: '波特率', live_parity: '校验', parity_none: '无 (8N1)', parity_even: '偶校验 (8E1)', parity_odd: '奇校验 (8O1)', live_connect: '连接倾斜仪', live_disconnect: '断开',
   live_pose: '姿态', live_seconds: '平均时长 (s)',
   offthread_running: '正在后台读取大量输入…', offthread_failed: '后台计算失败',
+  print_rows: '只打印了 {total} 个姿态中的前 {shown} 个；CSV 导出包含全部姿态。',
   seed_word: '种子', no_coefficients: '没有系数组：请载入文件、粘贴，或使用上次拟合的模型',
   recent: '最近的工作', link_base: '网页的服务地址（用于离线文件生成的链接）', update_ready: '本页面有新版本可用。', update_reload: '重新载入以使用新版',
   scroll_cue: '更多列：请左右滑动 →', print_model: '所用模型',

@@ -48,6 +48,11 @@ for (const s of SCREENS) {
     assert.ok(summary.y >= -0.5 && summary.y + summary.height <= s.height, `summary at ${JSON.stringify(summary)}`);
     assert.match(await page.textContent('#summary-body'), /M2.*k₁ = \d\.\d{6} ± \d\.\d{6}.*b₁ = -?\d\.\d{4}° ± \d\.\d{4}/);
     assert.equal(await page.evaluate(() => document.documentElement.scrollWidth), s.width);
+    // A disabled button looks disabled (Undo, with nothing to undo yet).
+    assert.deepEqual(await page.evaluate(() => {
+      const b = document.getElementById('undo');
+      return { disabled: b.disabled, opacity: getComputedStyle(b).opacity, cursor: getComputedStyle(b).cursor };
+    }), { disabled: true, opacity: '0.45', cursor: 'not-allowed' });
     assert.deepEqual(await overflowing(page), []);
     // The summary's problem count leads to the problem; its line selects line 7 in its box.
     await page.click('#summary-body button:has-text("2 problems")');

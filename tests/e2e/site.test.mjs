@@ -274,6 +274,13 @@ test('with hundreds of poses the tables page through the core\'s rows, and the C
   assert.match(lines[2], /^1,true,/);
   assert.match(lines[451], /^450,true,/);
   assert.deepEqual(errors, []);
+  // Printing puts every pose in both tables, and the pages back afterwards.
+  await page.evaluate(() => window.dispatchEvent(new Event('beforeprint')));
+  assert.equal(await page.locator('#residuals tbody tr').count(), 450);
+  assert.equal(await page.locator('#poses tbody tr').count(), 450);
+  assert.equal(await page.textContent('#print-rows'), '');
+  await page.evaluate(() => window.dispatchEvent(new Event('afterprint')));
+  assert.equal(await page.locator('#residuals tbody tr').count(), 100);
   await context.close();
 });
 
