@@ -63,7 +63,7 @@ export function inlineBoot(html, source) {
 /** What the service worker caches (paths relative to www/): the page, its bundles, both
  * wasm modules, the Chinese texts, the manifest and the worker for very large inputs,
  * so that all of it works offline. */
-export const OFFLINE_FILES = ['./', './index.html', './style.css', './app.js', './icon.svg', './manifest.webmanifest',
+export const OFFLINE_FILES = ['./', './index.html', './style.css', './app.js', './icon.svg', './manifest.webmanifest', './icon-192.png', './icon-512.png',
   './pkg-core/inclinocal_bg.wasm', './app-zh.js', './app-whole.js', './pkg/inclinocal_bg.wasm', './app-extras.js', './worker.js'];
 
 /** Writes www/sw-version.js (imported by sw.js): the files to cache and a version that is

@@ -34,6 +34,8 @@ html = html
   .replace('<link rel="icon" href="icon.svg" type="image/svg+xml">', `<link rel="icon" href="${icon}" type="image/svg+xml">`)
   .replace('<link rel="stylesheet" href="style.css">', () => `<style>${css}</style>`)
   .replace(/<link rel="(?:modulepreload|preload)"[^>]*>\n/g, '')
+  // (A file copy is not installed to a home screen: no manifest, no touch icon.)
+  .replace(/<link rel="(?:manifest|apple-touch-icon)"[^>]*>\n/g, '')
   .replace(/<script id="boot">[\s\S]*?<\/script>\n/, '')
   .replace(/<script type="module" src="app.js"[^>]*><\/script>/, () => `<script type="module">${script}</script>`);
 if (!html.includes(`<script type="module">${script}</script>`)) throw new Error('index.html: no <script type="module" src="app.js"> to inline the bundle into');

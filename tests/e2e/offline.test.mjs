@@ -69,6 +69,12 @@ test('the page has a web app manifest for the home screen', async () => {
   assert.equal(manifest.display, 'standalone');
   assert.equal(manifest.start_url, './');
   assert.ok(manifest.icons.every((i) => fs.existsSync(path.join(WWW, i.src))));
+  // PNG icons of 192 and 512 px for the home screen, as installing browsers ask.
+  assert.deepEqual(manifest.icons.filter((i) => i.type === 'image/png').map((i) => i.sizes), ['192x192', '512x512']);
+  for (const [f, size] of [['icon-192.png', 192], ['icon-512.png', 512]]) {
+    const png = fs.readFileSync(path.join(WWW, f));
+    assert.deepEqual([png.readUInt32BE(16), png.readUInt32BE(20)], [size, size]);
+  }
   const { page, context } = await openPage(env.browser, env.url, { context: { serviceWorkers: 'block' } });
   const res = await page.request.get(`${env.url}manifest.webmanifest`);
   assert.equal(res.headers()['content-type'], 'application/manifest+json');

@@ -62,7 +62,7 @@ test('the first wasm module and the first view stay within their budgets; the wh
   const html = fs.readFileSync(path.join(WWW, 'index.html'), 'utf8');
   // (app.js is named twice: preloaded before the stylesheet, and run.)
   const loaded = new Set([...html.matchAll(/<(?:link|script)\b[^>]*\b(?:href|src)="([^"]+)"/g)].map((m) => m[1]));
-  assert.deepEqual([...loaded].sort(), ['app.js', 'icon.svg', 'manifest.webmanifest', 'style.css']);
+  assert.deepEqual([...loaded].sort(), ['app.js', 'icon-192.png', 'icon.svg', 'manifest.webmanifest', 'style.css']);
   const firstView = ['index.html', ...loaded, 'pkg-core/inclinocal_bg.wasm'].reduce((sum, f) => sum + gz(f), 0);
   // (The whole module is loaded when first needed; sensor logs, their plateaus and the live
   // connection's reader took it from 210 to 229 KB.)
