@@ -21,7 +21,7 @@ const EN_DYNAMIC = {
   col_gof: 'goodness of fit', col_flags: 'flags', reading: 'reading', corrected: 'corrected', reference: 'reference', difference: 'difference', loo_diff: 'LOO diff.', use: 'use',
   roll: 'α roll (滚转角, about target X)', pitch: 'β pitch (俯仰角, about target Y)', status: 'status', used: 'used', excluded: 'excluded', against_tol: 'against tolerance',
   leave_one_out: 'leave-one-out', page_rows: 'rows', prev: 'previous', next: 'next', link_copied: 'Link copied', link_chars: 'characters', link_failed: 'Could not make a link',
-  link_loaded: 'Loaded from the link. Your previous local work is kept: Undo brings it back.', link_refused: 'Link refused', restored: 'Restored your last work (autosave).',
+  link_loaded: 'Loaded from the link. Your previous local work is kept: Undo brings it back.', link_refused: 'Link refused', restored: 'Restored your last work (autosave).', typed_kept: 'Kept what you typed while the page was loading. Your earlier work in this tab: Undo brings it back.',
   model_M0: 'Mean offset (the paper\'s existing method)', model_M1: 'Error matrix δ (eqs. 9–12)', model_M2: 'Per-axis linear (eq. 13, the paper\'s model)',
   model_M3: 'Coupled affine K·[α′, β′] + b', model_M4: 'Mounting rotation Q (Wahba, exact)',
   grouping_by_id: 'grouped by point id', grouping_by_order: 'grouped by order', preview_points: 'points read', preview_poses: 'poses', preview_format: 'format', preview_columns: 'columns',

@@ -43,6 +43,9 @@ const app = {
    * set): only then is it autosaved, so that opening the page does not fill Recent work
    * with copies of the example. */
   dirty: false,
+  /** True once the page shows what it opened with (this tab's work, a link or the
+   * example): edits are saved from then on. */
+  ready: false,
   schedule,
   edited,
   goTo,
@@ -51,6 +54,10 @@ const app = {
 /** A change made by the user: saved from now on, and recomputed. */
 function edited() {
   app.dirty = true;
+  // Saved whether or not the report is ready (the whole module may still be loading, or
+  // recomputing wait for a pause): the edit survives a reload all the same. Not before
+  // the page has decided what it shows (restored work, a link, the example).
+  if (app.ready) save(readState(app));
   schedule();
 }
 
@@ -101,7 +108,7 @@ function refresh() {
   performance.mark('refresh-start');
   showMode();
   compute(app);
-  if (app.dirty) save(readState(app));
+  if (app.dirty && app.ready) save(readState(app));
   refreshGutters();
   $('undo').disabled = !canUndo();
   previousRefreshMs = lastRefreshMs;
@@ -257,6 +264,21 @@ async function chooseLang(value) {
   live?.relabel();
 }
 
+/** Whether the user typed or pasted into a text box before the page was ready (a slow
+ * first visit): that text is shown, not replaced by the example or older work. */
+function typedWhileLoading() {
+  return app.dirty && TEXT_IDS.some((id) => textOf(id).trim() !== '');
+}
+
+/** Keeps what was typed while loading; this tab's saved work, if any, is offered to Undo. */
+function keepTyped() {
+  const local = saved();
+  const checked = local ? wholeApi()?.checkState(local) : null;
+  if (checked?.ok) pushUndo(checked.state);
+  refresh();
+  if (checked?.ok) status(t('typed_kept'));
+}
+
 /** Autosaved work, checked (the page started with the whole module when there was some). */
 function restoreAutosave() {
   const local = saved();
@@ -405,14 +427,21 @@ async function main() {
   await lang;
   const linkTried = location.hash.length > 1;
   const fromLink = linkTried && await openLink(location.hash.slice(1));
+  const edits = app.dirty;
   if (!fromLink) {
-    if (restoreAutosave()) {
+    if (typedWhileLoading()) {
+      keepTyped();
+    } else if (restoreAutosave()) {
       refresh();
       if (!linkTried) status(t('restored'));
     } else {
       await loadExample($('example').value, true);
+      // Job fields typed while the page was loading are the user's: kept with the example.
+      app.dirty = edits;
     }
   }
+  app.ready = true;
+  if (app.dirty) save(readState(app));
   performance.mark('report-ready');
   // The frame showing the report is produced right after this frame callback (its style,
   // layout and paint): a task queued from the callback runs once that is done. Offline

@@ -41,7 +41,7 @@ export const ZH = {
   col_gof: '拟合优度', col_flags: '标记', reading: '读数', corrected: '修正值', reference: '参考值', difference: '差值', loo_diff: '留一差值', use: '使用',
   roll: 'α 滚转角（绕标靶 X 轴）', pitch: 'β 俯仰角（绕标靶 Y 轴）', status: '状态', used: '已使用', excluded: '已排除', against_tol: '对照容差',
   leave_one_out: '留一法', page_rows: '行', prev: '上一页', next: '下一页', link_copied: '链接已复制', link_chars: '个字符', link_failed: '无法生成链接',
-  link_loaded: '已从链接载入。之前的本地工作已保留，可用“撤销”恢复。', link_refused: '链接被拒绝', restored: '已恢复上次的工作（自动保存）。',
+  link_loaded: '已从链接载入。之前的本地工作已保留，可用“撤销”恢复。', link_refused: '链接被拒绝', restored: '已恢复上次的工作（自动保存）。', typed_kept: '已保留页面载入期间输入的内容。本标签页之前的工作可用“撤销”恢复。',
   model_M0: '平均偏差（论文的现有方法）', model_M1: '误差补偿矩阵 δ（式 9–12）', model_M2: '逐轴线性（式 13，论文模型）', model_M3: '耦合仿射 K·[α′, β′] + b', model_M4: '安装旋转 Q（Wahba，精确）',
   grouping_by_id: '按点号分组', grouping_by_order: '按顺序分组', preview_points: '读取点数', preview_poses: '姿态', preview_format: '格式', preview_columns: '列',
   preview_readings: '读数行', preview_reading_poses: '平均后的姿态', preview_separator: '分隔符', preview_header: '表头', unit: '单位',

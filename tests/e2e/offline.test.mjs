@@ -85,11 +85,19 @@ test('the page has a web app manifest for the home screen', async () => {
 const A = { refs: 'A1 1 2\nA2 2 3\nA3 0 1\n', reads: 'A1 1.1 2\nA2 2.1 3\nA3 0.1 1\n', target: 'Target A' };
 const B = { refs: 'B1 4 2\nB2 5 3\nB3 6 1\nB4 7 0\n', reads: 'B1 4.2 2\nB2 5.2 3\nB3 6.2 1\nB4 7.2 0\n', target: 'Target B' };
 
-async function type(page, d) {
+async function fill(page, d) {
   await page.fill('#in-references', d.refs);
   await page.fill('#in-readings', d.reads);
   await page.fill('#inst-target', d.target);
-  await page.waitForTimeout(700);
+}
+
+async function type(page, d) {
+  await fill(page, d);
+  // Until this tab's slot holds it (autosave waits for a short pause in typing).
+  await page.waitForFunction((target) => {
+    const id = sessionStorage.getItem('inclinocal.tab');
+    return id !== null && (localStorage.getItem(`inclinocal.work.${id}`) ?? '').includes(JSON.stringify(target));
+  }, d.target);
 }
 
 async function opened(context, url) {
@@ -125,13 +133,48 @@ test('two tabs keep their own work through reloads; closed, both are in Recent w
   await c.waitForFunction((refs) => document.getElementById('in-references').value === refs, A.refs);
   assert.equal(await c.inputValue('#inst-target'), 'Target A');
   // This tab continues that entry: it is listed once, as this tab's.
-  await c.waitForTimeout(700);
+  await c.waitForFunction(() => [...document.querySelectorAll('#recent-list button')].some((b) => b.textContent.endsWith('(this tab)')));
   const after = await c.locator('#recent-list button').allTextContents();
   assert.equal(after.length, 2, after.join(' | '));
   assert.match(after.find((n) => n.startsWith('Target A')), /\(this tab\)$/);
   await c.reload();
   await c.waitForSelector('body[data-ready="true"]');
   assert.equal(await c.inputValue('#in-references'), A.refs);
+  await context.close();
+});
+
+test('what is typed while the page is still loading is kept, saved, and older work offered to Undo', async () => {
+  const context = await env.browser.newContext({ serviceWorkers: 'block' });
+  const page = await context.newPage();
+  // A slow first visit: the wasm arrives only when released.
+  let hold = true;
+  await page.route(/\.wasm$/, async (route) => {
+    while (hold) await new Promise((r) => setTimeout(r, 50));
+    await route.continue();
+  });
+  const early = async (d) => {
+    await page.waitForSelector('#in-readings');
+    await fill(page, d);
+    assert.notEqual(await page.getAttribute('body', 'data-ready'), 'true');
+    hold = false;
+    await page.waitForSelector('body[data-ready="true"]');
+  };
+  page.goto(env.url).catch(() => {});
+  await early(A);
+  // Not replaced by the example: the report is computed on what was typed.
+  assert.equal(await page.inputValue('#in-readings'), A.reads);
+  assert.equal(await page.inputValue('#in-references'), A.refs);
+  assert.equal(await page.textContent('#example-label'), '');
+  await page.waitForFunction(() => Object.keys(localStorage).some((k) => k.startsWith('inclinocal.work.')));
+  // Saved as this tab's work: a reload (now with saved work, while loading again) brings it.
+  hold = true;
+  page.reload().catch(() => {});
+  await early(B);
+  assert.equal(await page.inputValue('#in-references'), B.refs);
+  assert.match(await page.textContent('#link-status'), /Kept what you typed while the page was loading/);
+  await page.click('#undo');
+  assert.equal(await page.inputValue('#in-references'), A.refs);
+  assert.equal(await page.inputValue('#inst-target'), A.target);
   await context.close();
 });
 
