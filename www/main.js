@@ -11,8 +11,9 @@ import { el } from './dom.js';
 import { lineText } from './render.js';
 import { wireUpdates } from './updates.js';
 import { wireLive } from './live.js';
-import { useLang, rememberedLang, t, msg } from './i18n.js';
-import { simulatorParams, runSimulator, renderTruth } from './simulator.js';
+import { useLang, rememberedLang, t } from './i18n.js';
+import { runSimulation } from './simulator.js';
+import { copyLink, checkedLink } from './links.js';
 import { textOf, TEXT_IDS, wireLargePaste, describeAside } from './texts.js';
 
 const $ = (id) => document.getElementById(id);
@@ -185,54 +186,12 @@ async function loadExample(name, initial = false) {
   exampleLabel(`label_${ex.name}`);
 }
 
-async function copyLink() {
-  try {
-    const x = await extras();
-    if (!x) return;
-    const fragment = await x.encodeState(readState(app));
-    history.replaceState(null, '', `#${fragment}`);
-    let url = location.href;
-    if (location.protocol === 'file:') {
-      // A file:// link opens nowhere but on this computer: links made in the offline file
-      // point at the served page's address when the user has given it.
-      const base = $('link-base').value.trim().replace(/#.*$/, '');
-      if (!base) {
-        status(t('link_file_only'), false);
-        $('link-base').focus();
-        return;
-      }
-      url = `${base}#${fragment}`;
-    }
-    let copied = true;
-    try { await navigator.clipboard.writeText(url); } catch { copied = false; }
-    status(`${copied ? t('link_copied') : url.slice(0, 60) + '…'} (${url.length} ${t('link_chars')})`);
-    $('link-status').dataset.length = String(url.length);
-    $('link-status').dataset.link = url;
-  } catch (e) {
-    status(`${t('link_failed')}: ${e.problem ? msg(e.problem) : e.message}`, false);
-  }
-}
-
 /** Opens a link's state; keeps any local work for Undo. Returns true when applied. */
 async function openLink(fragment) {
-  let state;
-  let api;
-  try {
-    const x = await extras();
-    if (!x) return false;
-    const obj = await x.decodeState(fragment);
-    // The checks are in the whole module (loaded at start when the page opened with a
-    // link; fetched here for a link pasted into an open page).
-    api = await loadWhole();
-    const checked = api.checkState(obj);
-    if (!checked.ok) throw Object.assign(new Error(checked.problems.map((p) => p.message).join('; ')), { problem: checked.problems[0] });
-    state = checked.state;
-  } catch (e) {
-    status(`${t('link_refused')}: ${e.problem ? msg(e.problem) : e.message}`, false);
-    return false;
-  }
+  const state = await checkedLink(fragment, extras, (text) => status(text, false));
+  if (!state) return false;
   const local = saved();
-  const localChecked = local ? api.checkState(local) : null;
+  const localChecked = local ? wholeApi()?.checkState(local) : null;
   if (localChecked?.ok && JSON.stringify(localChecked.state) !== JSON.stringify(state)) pushUndo(localChecked.state);
   applyState(app, state);
   app.dirty = true;
@@ -324,8 +283,13 @@ function wire() {
   });
   $('load-example').addEventListener('click', () => loadExample($('example').value));
   $('log-edits-clear').addEventListener('click', () => { app.logEdits = []; edited(); });
-  $('sim-run').addEventListener('click', runSimulation);
-  $('copy-link').addEventListener('click', copyLink);
+  $('sim-run').addEventListener('click', () => runSimulation({
+    current: () => readState(app),
+    replace: (next) => replaceState(next),
+    label: exampleLabel,
+    report: () => app.last,
+  }));
+  $('copy-link').addEventListener('click', () => copyLink(readState(app), extras, status));
   $('undo').addEventListener('click', () => {
     const prev = popUndo();
     if (!prev) return;
@@ -379,33 +343,6 @@ function wire() {
     flushPlots();
   });
   addEventListener('afterprint', () => afterPrint(app));
-}
-
-async function runSimulation() {
-  const params = simulatorParams();
-  let out;
-  try {
-    $('sim-status').textContent = t('loading_whole');
-    $('sim-status').className = 'note';
-    out = await runSimulator(params);
-  } catch (e) {
-    $('sim-status').textContent = `${t('loading_whole_failed')}: ${e.message}`;
-    $('sim-status').className = 'note fail';
-    return;
-  }
-  if (!out.data) {
-    $('sim-status').textContent = out.problems.map((p) => msg(p)).join('; ');
-    $('sim-status').className = 'note fail';
-    return;
-  }
-  const s = readState(app);
-  replaceState({ ...s, mode: 'fit', points: out.data.points_text, readings: out.data.readings_text, references: '',
-    options: { ...s.options, reading_kind: 'tilts', reading_unit: 'deg', points_format: 'auto', reflectors: params.reflectors, excluded: [], log: { ...s.options.log, edits: [] }, readings_format: 'auto',
-      inclinometer_sigma_deg: params.reading_sigma_deg, survey: { ...s.options.survey, point_sigma_mm: params.point_sigma_mm } } });
-  exampleLabel('simulated_label', ` (${t('seed_word')} ${params.seed}, ${params.poses} ${t('preview_poses')})`);
-  renderTruth($('sim-truth'), params, app.last);
-  $('sim-status').textContent = `${params.poses} ${t('preview_poses')}`;
-  $('sim-status').className = 'note';
 }
 
 async function main() {

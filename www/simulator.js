@@ -2,7 +2,7 @@
 // and noise, push it through the same pipeline, and compare true vs recovered values.
 import { loadWhole } from './engine.js';
 import { fillTable, num } from './dom.js';
-import { t } from './i18n.js';
+import { t, msg } from './i18n.js';
 
 const FIELDS = [
   ['sim-poses', 'poses', 'int'],
@@ -47,4 +47,35 @@ export function renderTruth(table, params, report) {
     [`${t('sim_scale_row')} β`, params.scale, m2 ? 1 / m2.k2 - 1 : null, 'M2 (1/k₂ − 1)'],
   ].map(([name, truth, got, from]) => ({ cells: [name, num(truth, 4), num(got, 4), num(got === null || got === undefined ? null : got - truth, 4), from] }));
   fillTable(table, [[t('sim_parameter'), t('sim_true'), t('sim_recovered'), `${t('sim_recovered')} − ${t('sim_true')}`, t('sim_from')]], rows);
+}
+
+/** Generates a data set from the simulator's settings and shows it: `current()` is the
+ * page's state, `replace(state)` shows the new one (the old kept for Undo), `label(key,
+ * suffix)` names it, `report()` is the report computed on it. */
+export async function runSimulation({ current, replace, label, report }) {
+  const params = simulatorParams();
+  const line = document.getElementById('sim-status');
+  const say = (text, ok = true) => {
+    line.textContent = text;
+    line.className = ok ? 'note' : 'note fail';
+  };
+  let out;
+  try {
+    say(t('loading_whole'));
+    out = await runSimulator(params);
+  } catch (e) {
+    say(`${t('loading_whole_failed')}: ${e.message}`, false);
+    return;
+  }
+  if (!out.data) {
+    say(out.problems.map((p) => msg(p)).join('; '), false);
+    return;
+  }
+  const s = current();
+  replace({ ...s, mode: 'fit', points: out.data.points_text, readings: out.data.readings_text, references: '',
+    options: { ...s.options, reading_kind: 'tilts', reading_unit: 'deg', points_format: 'auto', reflectors: params.reflectors, excluded: [], log: { ...s.options.log, edits: [] }, readings_format: 'auto',
+      inclinometer_sigma_deg: params.reading_sigma_deg, survey: { ...s.options.survey, point_sigma_mm: params.point_sigma_mm } } });
+  label('simulated_label', ` (${t('seed_word')} ${params.seed}, ${params.poses} ${t('preview_poses')})`);
+  renderTruth(document.getElementById('sim-truth'), params, report());
+  say(`${params.poses} ${t('preview_poses')}`);
 }
