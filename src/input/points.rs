@@ -8,6 +8,7 @@
 use super::columns::{Layout, XyAxes};
 use super::gsi::{looks_like_gsi, parse_gsi};
 use super::point_table::parse_table;
+use super::pose_groups::{group_by_id, group_by_order};
 use super::records::{looks_like_sdr33, looks_like_south, parse_sdr33, parse_south, RecordPoint};
 use super::table::{split_text, Separator};
 use super::{ColumnOrder, PointsFormat, INPUT_POINTS};
@@ -16,7 +17,6 @@ use crate::message;
 use crate::message::Message;
 use crate::problem::Problem;
 use std::borrow::Cow;
-use std::collections::HashMap;
 
 /// Reflectors of one pose as parsed (any may be missing).
 #[derive(Debug, Clone, Default, PartialEq)]
@@ -90,30 +90,7 @@ pub struct PointsParse {
     pub notes: Vec<Message>,
 }
 
-/// Splits an id into (pose, reflector index 0–3) when it ends in a letter a–d; the pose
-/// part is borrowed from `id`.
-pub fn split_pose_letter(id: &str) -> Option<(&str, usize)> {
-    let id = id.trim();
-    let last = id.chars().last()?;
-    let slot = match last.to_ascii_lowercase() {
-        'a' => 0,
-        'b' => 1,
-        'c' => 2,
-        'd' => 3,
-        _ => return None,
-    };
-    let head = &id[..id.len() - last.len_utf8()];
-    let head = head
-        .strip_suffix(['-', '_', '.', ' ', '/'])
-        .unwrap_or(head)
-        .trim();
-    if head.is_empty() {
-        return None;
-    }
-    // "PA" style ids are fine; but a head ending in a letter a-d followed by a letter is
-    // still read as pose + letter, so "1ab" is pose "1a", reflector b.
-    Some((head, slot))
-}
+pub use super::pose_groups::split_pose_letter;
 
 pub(super) struct Point<'a> {
     pub(super) line: usize,
@@ -320,99 +297,4 @@ fn no_points(text: &str, opts: &PointsOptions, problems: &mut Vec<Problem>) -> P
             .collect(),
         notes: Vec::new(),
     }
-}
-
-fn group_by_id(points: &[Point], problems: &mut Vec<Problem>) -> Vec<PosePoints> {
-    let mut poses: Vec<PosePoints> = Vec::new();
-    let mut index: HashMap<String, usize> = HashMap::default();
-    for p in points {
-        let Some((pose, slot)) = p.id.as_deref().and_then(split_pose_letter) else {
-            problems.push(
-                Problem::at_line(
-                    INPUT_POINTS,
-                    p.line,
-                    message!(
-                        "point_letter_missing",
-                        "point id has no reflector letter a–d while the others do; line ignored"
-                    ),
-                )
-                .field("id"),
-            );
-            continue;
-        };
-        let idx = match index.get(pose) {
-            Some(&idx) => idx,
-            None => {
-                index.insert(pose.to_string(), poses.len());
-                poses.len()
-            }
-        };
-        if idx == poses.len() {
-            poses.push(PosePoints {
-                pose: pose.to_string(),
-                ..PosePoints::default()
-            });
-        }
-        let Some(entry) = poses.get_mut(idx).and_then(|pp| pp.slots.get_mut(slot)) else {
-            continue;
-        };
-        if let Some((_, first)) = entry {
-            problems.push(
-                Problem::at_line(
-                    INPUT_POINTS,
-                    p.line,
-                    message!(
-                        "reflector_repeated",
-                        "reflector {reflector} of pose {pose} given twice (first on line {first}); this line ignored",
-                        reflector = ['a', 'b', 'c', 'd'][slot],
-                        pose,
-                        first = *first
-                    ),
-                )
-                .pose(pose.to_string()),
-            );
-        } else {
-            *entry = Some((p.enh, p.line));
-        }
-    }
-    poses
-}
-
-fn group_by_order(
-    points: &[Point],
-    per_pose: usize,
-    problems: &mut Vec<Problem>,
-) -> Vec<PosePoints> {
-    let chunks = points.chunks(per_pose);
-    let mut poses = Vec::new();
-    for (k, chunk) in chunks.enumerate() {
-        let pose = (k + 1).to_string();
-        if chunk.len() < per_pose {
-            for p in chunk {
-                problems.push(
-                    Problem::at_line(
-                        INPUT_POINTS,
-                        p.line,
-                        message!(
-                            "points_left_over",
-                            "{count} point(s) left over after groups of {per_pose}: ids carry no reflector letter, so points are grouped by order",
-                            count = chunk.len(),
-                            per_pose
-                        ),
-                    )
-                    .pose(pose.clone()),
-                );
-            }
-            continue;
-        }
-        let mut pp = PosePoints {
-            pose,
-            ..PosePoints::default()
-        };
-        for (slot, p) in chunk.iter().enumerate() {
-            pp.slots[slot] = Some((p.enh, p.line));
-        }
-        poses.push(pp);
-    }
-    poses
 }

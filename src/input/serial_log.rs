@@ -16,7 +16,8 @@
 
 use super::frame68::{decode_frames, FrameError};
 use super::line_prefix::{strip_direction, strip_time, Direction};
-use super::units::{parse_angle, AngleUnit};
+use super::log_line::{axis_value, hex_bytes, numbers, time_header};
+use super::units::AngleUnit;
 use crate::message;
 use crate::problem::Problem;
 
@@ -66,92 +67,6 @@ pub struct ParsedLog {
     /// Lines that held no sample, and the first of them.
     pub not_samples: usize,
     pub first_not_sample: Option<usize>,
-}
-
-/// The bytes of a hex dump (`68 0D 00 84 …` in two-digit tokens, or `680D0084…` in
-/// one), at least five (the shortest 68 frame) and one of them 0x68; else `None`.
-fn hex_bytes(s: &str) -> Option<Vec<u8>> {
-    // (Most lines of a long log are not hex: they are turned away before any allocation.)
-    if !s
-        .bytes()
-        .all(|b| b.is_ascii_hexdigit() || b == b' ' || b == b'\t')
-    {
-        return None;
-    }
-    let tokens: Vec<&str> = s.split_ascii_whitespace().collect();
-    let pairs = tokens.len() > 1 && tokens.iter().all(|t| t.len() == 2);
-    let single = tokens.len() == 1 && tokens[0].len() >= 10 && tokens[0].len().is_multiple_of(2);
-    if !(pairs || single) {
-        return None;
-    }
-    let digits: Vec<u8> = tokens
-        .concat()
-        .bytes()
-        .map(|b| (b as char).to_digit(16).map(|d| d as u8))
-        .collect::<Option<_>>()?;
-    let bytes: Vec<u8> = digits.chunks(2).map(|p| p[0] << 4 | p[1]).collect();
-    (bytes.len() >= 5 && bytes.contains(&0x68)).then_some(bytes)
-}
-
-/// Whether `line` is a header naming a time column first (`t_s,theta_x,theta_y`,
-/// `time;X;Y`, `时间 X Y`).
-fn time_header(line: &str) -> bool {
-    let first = line
-        .split([',', ';', '\t', ' '])
-        .next()
-        .unwrap_or("")
-        .trim()
-        .to_ascii_lowercase();
-    matches!(
-        first.as_str(),
-        "t" | "t_s" | "t(s)" | "time" | "timestamp" | "seconds" | "sec" | "时间" | "秒"
-    )
-}
-
-/// The value after `axis` (`X=+00.430`, `X: -1.2`), if any, degrees.
-fn axis_value(s: &str, axis: char) -> Option<f64> {
-    let lower = axis.to_ascii_lowercase();
-    let mut from = 0;
-    while let Some(k) = s[from..].find([axis, lower]) {
-        let at = from + k;
-        let rest = s[at + 1..].trim_start();
-        if let Some(v) = rest.strip_prefix(['=', ':']) {
-            let v = v.trim_start();
-            let end = v
-                .find(|c: char| !(c.is_ascii_digit() || matches!(c, '+' | '-' | '.')))
-                .unwrap_or(v.len());
-            if let Ok(x) = v[..end].parse::<f64>() {
-                return Some(x);
-            }
-        }
-        from = at + 1;
-    }
-    None
-}
-
-/// The numbers of a line split at commas, semicolons, tabs or blanks, or `None` when a
-/// field is not a number in `unit`.
-fn numbers(s: &str, unit: AngleUnit) -> Option<Vec<f64>> {
-    let fields: Vec<&str> = s
-        .split([',', ';', '\t', ' '])
-        .filter(|f| !f.is_empty())
-        .collect();
-    if !(2..=3).contains(&fields.len()) {
-        return None;
-    }
-    let sep = super::table::Separator::Comma;
-    let n = fields.len();
-    let mut out = Vec::with_capacity(n);
-    for (k, f) in fields.iter().enumerate() {
-        // A time column is plain seconds; the values are angles in `unit`.
-        let v = if n == 3 && k == 0 {
-            f.parse::<f64>().ok()?
-        } else {
-            parse_angle(f, unit, sep).ok()?
-        };
-        out.push(v);
-    }
-    Some(out)
 }
 
 /// Whether `text` looks like a sensor log rather than readings typed per pose: its first
