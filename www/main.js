@@ -56,7 +56,7 @@ const app = {
 function edited() {
   app.dirty = true;
   // Saved whether or not the report is ready (the whole module may still be loading, or
-  // recomputing wait for a pause): the edit survives a reload all the same. Not before
+  // recomputing waits for a pause): the edit survives a reload all the same. Not before
   // the page has decided what it shows (restored work, a link, the example).
   if (app.ready) save(readState(app));
   schedule();
