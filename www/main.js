@@ -190,9 +190,10 @@ async function loadExample(name, initial = false) {
 async function openLink(fragment) {
   const state = await checkedLink(fragment, extras, (text) => status(text, false));
   if (!state) return false;
-  const local = saved();
-  const localChecked = local ? wholeApi()?.checkState(local) : null;
-  if (localChecked?.ok && JSON.stringify(localChecked.state) !== JSON.stringify(state)) pushUndo(localChecked.state);
+  // Undo brings back what the page holds (text typed while it was loading too), else
+  // this tab's saved work.
+  const previous = typedWhileLoading() ? readState(app) : savedChecked();
+  if (previous && JSON.stringify(previous) !== JSON.stringify(state)) pushUndo(previous);
   applyState(app, state);
   app.dirty = true;
   // Later edits are autosaved; a reload must restore them, not the link again.
@@ -229,23 +230,26 @@ function typedWhileLoading() {
   return app.dirty && TEXT_IDS.some((id) => textOf(id).trim() !== '');
 }
 
-/** Keeps what was typed while loading; this tab's saved work, if any, is offered to Undo. */
-function keepTyped() {
+/** This tab's saved work, checked, or null. */
+function savedChecked() {
   const local = saved();
   const checked = local ? wholeApi()?.checkState(local) : null;
-  if (checked?.ok) pushUndo(checked.state);
+  return checked?.ok ? checked.state : null;
+}
+
+/** Keeps what was typed while loading; this tab's saved work, if any, is offered to Undo. */
+function keepTyped() {
+  const previous = savedChecked();
+  if (previous) pushUndo(previous);
   refresh();
-  if (checked?.ok) status(t('typed_kept'));
+  if (previous) status(t('typed_kept'));
 }
 
 /** Autosaved work, checked (the page started with the whole module when there was some). */
 function restoreAutosave() {
-  const local = saved();
-  const api = wholeApi();
-  if (!local || !api) return false;
-  const checked = api.checkState(local);
-  if (!checked.ok) return false;
-  applyState(app, checked.state);
+  const state = savedChecked();
+  if (!state) return false;
+  applyState(app, state);
   app.dirty = true;
   return true;
 }

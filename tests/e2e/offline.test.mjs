@@ -175,6 +175,15 @@ test('what is typed while the page is still loading is kept, saved, and older wo
   await page.click('#undo');
   assert.equal(await page.inputValue('#in-references'), A.refs);
   assert.equal(await page.inputValue('#inst-target'), A.target);
+  // A link opened on a slow load: the link is shown, what was typed meanwhile is Undo's.
+  const link = `${env.url}#${await page.evaluate(() => import('./share.js').then((m) => m.encodeState({ v: 1, mode: 'fit', readings: 'L1 0 0\n', references: 'L1 0 0\n' })))}`;
+  hold = true;
+  await page.goto('about:blank');
+  page.goto(link).catch(() => {});
+  await early(B);
+  await page.waitForFunction(() => document.getElementById('in-references').value === 'L1 0 0\n');
+  await page.click('#undo');
+  assert.equal(await page.inputValue('#in-references'), B.refs);
   await context.close();
 });
 
