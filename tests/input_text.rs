@@ -295,3 +295,39 @@ fn a_value_in_another_unit_says_which_unit_to_choose() {
     });
     assert!(problems.is_empty(), "{problems:?}");
 }
+
+/// `parse_points` is public: a reflector count other than 3 or 4 (0 made `chunks` panic,
+/// 5 or more indexed past the four slots) is read as 4, never a panic.
+#[test]
+fn points_by_order_with_any_reflector_count_do_not_panic() {
+    use inclinocal::input::points::{parse_points, Grouping, PointsOptions};
+    use inclinocal::input::{PointsFormat, XyAxes};
+    let text = "1 0 0 0\n2 1 0 0\n3 0 0 1\n4 1 0 1\n5 0 0 0\n";
+    for (per_pose, poses) in [(0, 1), (3, 1), (4, 1), (5, 1), (usize::MAX, 1)] {
+        let opts = PointsOptions {
+            order: ColumnOrder::ENH,
+            format: PointsFormat::Table,
+            xy: XyAxes::XNorth,
+            per_pose,
+        };
+        let mut problems = Vec::new();
+        let parsed = parse_points(text, &opts, &mut problems);
+        assert_eq!(parsed.grouping, Grouping::ByOrder);
+        assert_eq!(parsed.poses.len(), poses, "per_pose {per_pose}");
+        // Groups of 4 (of 3 when asked): the left-over points are problems.
+        let left = if per_pose == 3 { 2 } else { 1 };
+        assert_eq!(
+            problems
+                .iter()
+                .filter(|p| p.code == "points_left_over")
+                .count(),
+            left,
+            "per_pose {per_pose}"
+        );
+        assert!(parsed.poses[0]
+            .slots
+            .iter()
+            .take(if per_pose == 3 { 3 } else { 4 })
+            .all(Option::is_some));
+    }
+}

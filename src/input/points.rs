@@ -105,7 +105,7 @@ pub struct PointsOptions {
     pub order: ColumnOrder,
     pub format: PointsFormat,
     pub xy: XyAxes,
-    /// Reflectors per pose when grouped by order: 3 or 4.
+    /// Reflectors per pose when grouped by order: 3 or 4 (any other value is read as 4).
     pub per_pose: usize,
 }
 

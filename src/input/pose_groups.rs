@@ -91,12 +91,14 @@ pub(super) fn group_by_id(points: &[Point], problems: &mut Vec<Problem>) -> Vec<
 }
 
 /// Groups points by order, `per_pose` to a pose numbered 1, 2, 3, …; points left over
-/// are problems.
+/// are problems. A `per_pose` other than 3 or 4 (from a caller of the public
+/// [`super::points::parse_points`]) is read as 4, as the text options' check does.
 pub(super) fn group_by_order(
     points: &[Point],
     per_pose: usize,
     problems: &mut Vec<Problem>,
 ) -> Vec<PosePoints> {
+    let per_pose = if per_pose == 3 { 3 } else { 4 };
     let chunks = points.chunks(per_pose);
     let mut poses = Vec::new();
     for (k, chunk) in chunks.enumerate() {
@@ -123,8 +125,8 @@ pub(super) fn group_by_order(
             pose,
             ..PosePoints::default()
         };
-        for (slot, p) in chunk.iter().enumerate() {
-            pp.slots[slot] = Some((p.enh, p.line));
+        for (entry, p) in pp.slots.iter_mut().zip(chunk) {
+            *entry = Some((p.enh, p.line));
         }
         poses.push(pp);
     }
