@@ -185,7 +185,10 @@ fn mirrored_points_are_said_beside_the_model_unless_the_reversal_is_confirmed() 
     let (ds, problems, _) = read(&local, TextOptions::default());
     assert!(problems.is_empty(), "{problems:?}");
     let good = calibrate(&ds);
-    assert!(!good.problems.iter().any(|p| p.code == "mirrored_data"));
+    assert!(!good
+        .problems
+        .iter()
+        .any(|p| p.code.starts_with("implausible")));
     let opts = TextOptions {
         columns: ColumnOrder::NEH,
         ..TextOptions::default()
@@ -205,28 +208,19 @@ fn mirrored_points_are_said_beside_the_model_unless_the_reversal_is_confirmed() 
         "the swap fits roll with k1 ≈ −1: {}",
         p.k1
     );
-    assert!(
-        m2.notes.iter().any(|n| n.code == "mirrored_roll"),
-        "{:?}",
-        m2.notes
-    );
     assert_eq!(
-        r.problems
-            .iter()
-            .filter(|p| p.code == "mirrored_data")
-            .count(),
-        1
+        m2.implausible.as_ref().map(|m| m.code),
+        Some("implausible_mirrored")
     );
-    // Confirmed as a sensor really mounted reversed: nothing said.
+    assert!(!m2.pass && r.recommended.is_some_and(|m| m.as_str() != "M2"));
+    assert!(r.problems.iter().any(|p| p.code == "implausible_mirrored"));
+    // Confirmed as a sensor really mounted reversed: a reflection is accepted.
     let mut opts = opts;
     opts.settings.sensor_reversed_confirmed = Some(true);
     let (ds, _, _) = read(&local, opts);
     let r = calibrate(&ds);
-    assert!(!r.problems.iter().any(|p| p.code == "mirrored_data"));
-    assert!(r
-        .models
-        .iter()
-        .all(|m| !m.notes.iter().any(|n| n.code.starts_with("mirrored"))));
+    assert!(!r.problems.iter().any(|p| p.code == "implausible_mirrored"));
+    assert!(r.models.iter().all(|m| m.implausible.is_none()));
 }
 
 #[test]

@@ -260,7 +260,7 @@ fn m1_parameters_and_standard_errors_match_a_dense_least_squares_solution() {
 
 /// One verdict: precise reflectors judged with the default (TS12 at 12 m) σ settings
 /// pass, and the page is told that the σ settings, not the data, are what is off; noisy
-/// readings judged with tight settings are told the opposite.
+/// readings judged with tight settings are told the opposite; in between, that they agree.
 #[test]
 fn the_verdict_and_the_noise_check_say_what_the_data_support() {
     use inclinocal::synth::{generate, SynthParams};
@@ -295,10 +295,11 @@ fn the_verdict_and_the_noise_check_say_what_the_data_support() {
     let r = run(0.02, 0.001, 0.005, None);
     let m4 = model(&r, "M4");
     assert!(m4.pass, "{:?}", m4.max_abs_deg);
-    assert!(
-        !r.accuracy.measurable,
-        "the default survey σ predicts ~0.2° of roll noise"
-    );
+    // The default survey σ predicts ~0.2° of roll noise, but the residuals show the
+    // tolerance: the report says the data decide, not "not measurable" beside a pass.
+    assert!(r.accuracy.expected_sigma_deg.roll > 0.1);
+    assert!(r.accuracy.measurable);
+    assert_eq!(r.accuracy.message.code, "accuracy_shown_by_data");
     let v = m4.verdict.as_ref().unwrap();
     assert_eq!(v.code, "verdict_within", "{}", v.message);
     let p = m4.predicted_95_deg.unwrap();
@@ -317,7 +318,7 @@ fn the_verdict_and_the_noise_check_say_what_the_data_support() {
     let m4 = model(&r, "M4");
     assert_eq!(
         m4.noise_check.as_ref().map(|m| m.code),
-        None,
+        Some("noise_agrees"),
         "the survey σ still dominates the expected noise"
     );
     // With the survey σ tiny too, the scatter is far above what is set.

@@ -63,20 +63,27 @@ export function modelName(m) {
   return t(`model_${m.id}`);
 }
 
-/** One verdict for the model shown: what its corrected readings achieve (95 %) against
- * the tolerance, in pass/fail colour; whether the scatter agrees with the σ settings; and
- * the reference's measurability, in red only when the data do not contradict it (when
- * the residuals are far smaller than the σ settings predict, the settings are what is
- * off, and the page says so instead of a warning beside a PASS). */
+/** The class of a model's verdict: pass, fail, or a fit the target cannot have. */
+export function verdictClass(m) {
+  if (m?.implausible) return 'fail implausible';
+  return m?.verdict?.code === 'verdict_within' ? 'pass' : 'fail';
+}
+
+/** One accuracy statement for the model shown: what its corrected readings achieve (95 %)
+ * against the tolerance, in pass/fail colour (a fit the target cannot have says so and
+ * why); one sentence reconciling the residuals' noise with the settings'; and the
+ * reference's measurability only when it adds something: in red only when neither the
+ * settings nor the residuals can show the tolerance, with what would. */
 export function renderAccuracy(p, report, shown) {
   clear(p);
   const a = report.accuracy;
   const m = report.models.find((x) => x.id === shown && x.ok);
   const lines = [];
-  if (m?.verdict) lines.push({ text: msg(m.verdict), class: m.verdict.code === 'verdict_within' ? 'pass' : 'fail' });
-  if (m?.noise_check) lines.push({ text: msg(m.noise_check), class: m.noise_check.code === 'noise_optimistic' ? 'fail' : 'advice' });
-  const contradicted = m?.noise_check?.code === 'noise_pessimistic';
-  lines.push({ text: msg(a.message), class: a.measurable ? 'pass' : contradicted ? 'advice' : 'fail' });
+  if (m?.verdict) lines.push({ text: msg(m.verdict), class: verdictClass(m) });
+  if (m?.implausible) lines.push({ text: msg(m.implausible), class: 'fail' });
+  if (m?.noise_check) lines.push({ text: msg(m.noise_check), class: 'advice' });
+  const red = a.message.code === 'accuracy_not_measurable' || a.message.code === 'accuracy_needs_poses';
+  if (red || !m?.noise_check) lines.push({ text: msg(a.message), class: red ? 'fail' : a.measurable ? 'pass' : 'advice' });
   p.className = 'note';
   for (const l of lines) p.append(el('span', { class: `verdict-line ${l.class}`, text: l.text }));
 }
@@ -96,7 +103,7 @@ export function renderComparison(table, report) {
     class: m.id === report.recommended ? 'recommended' : undefined,
     cells: [
       `${m.id} ${modelName(m)}`,
-      m.ok ? verdict(m.pass) : { text: t('not_fitted'), class: 'fail', title: m.notes.map(msg).join('; ') },
+      m.ok ? (m.implausible ? { text: t('not_valid'), class: 'fail', title: msg(m.implausible) } : verdict(m.pass)) : { text: t('not_fitted'), class: 'fail', title: m.notes.map(msg).join('; ') },
       m.ok ? verdict(m.loo_pass) : '–',
       { text: String(m.flags.length), title: m.flags.map(flagReason).join('; ') || undefined },
       ...pair(m.rms_deg), ...pair(m.max_abs_deg), ...pair(m.loo_rms_deg), ...pair(m.loo_max_abs_deg),

@@ -36,7 +36,7 @@ export const ZH = {
   input_points: '反射片坐标', input_readings: '读数', input_references: '参考角', input_options: '选项', input_dataset: '数据集', input_coefficients: '系数', input_link: '链接', input_simulator: '仿真器',
   where_pose: '姿态', where_field: '字段', four_vs_three: '四点与三点之差', rigid: '刚体检查',
   'label_paper-table2': '论文表 2（按原文的参考角与读数）', label_synthetic: '内置生成器生成的合成反射片数据（非实测）', simulated_label: '仿真数据，非实测',
-  no_problems: '未发现问题。', recommended: '推荐', shown_model: '当前显示', suggestion: '建议', show_model: '显示', download_model: '下载', download_model_after: '系数 (JSON)', none_fitted: '没有模型能够拟合。', pass: '通过', fail: '未通过', not_fitted: '未拟合',
+  no_problems: '未发现问题。', recommended: '推荐', shown_model: '当前显示', suggestion: '建议', show_model: '显示', download_model: '下载', download_model_after: '系数 (JSON)', none_fitted: '没有模型能够拟合。', pass: '通过', fail: '未通过', not_valid: '无效', not_fitted: '未拟合',
   col_model: '模型', col_rms: 'RMS', col_max: '最大 |·|', col_loo_rms: '留一 RMS', col_loo_max: '留一最大', col_fit_tol: '拟合 ≤ 容差', col_loo_tol: '留一 ≤ 容差',
   col_gof: '拟合优度', col_flags: '标记', reading: '读数', corrected: '修正值', reference: '参考值', difference: '差值', loo_diff: '留一差值', use: '使用',
   roll: 'α 滚转角（绕标靶 X 轴）', pitch: 'β 俯仰角（绕标靶 Y 轴）', status: '状态', used: '已使用', excluded: '已排除', against_tol: '对照容差',

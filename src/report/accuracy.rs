@@ -1,6 +1,6 @@
 //! Goodness of fit against the expected noise, and whether the tolerance is measurable.
 
-use super::types::{Accuracy, AnglePair, PerAngle, PoseReport};
+use super::types::{Accuracy, AnglePair, ModelReport, PerAngle, PoseReport};
 use crate::quality::rigid::median;
 use crate::text::{fixed, num};
 
@@ -69,10 +69,9 @@ impl ChiSquared {
     }
 }
 
-/// The noise budget: median reference σ, inclinometer σ, and whether 3σ fits inside
-/// the tolerance.
-#[inline(never)]
-pub fn accuracy(poses: &[PoseReport], incl_sigma_deg: f64, tolerance_deg: f64) -> Accuracy {
+/// The median reference σ over the used poses (`None` when no pose has one) and the σ
+/// per angle the settings predict for a pose's residual: √(reference σ² + inclinometer σ²).
+pub fn expected_sigma(poses: &[PoseReport], incl_sigma_deg: f64) -> (Option<PerAngle>, PerAngle) {
     let (mut roll, mut pitch) = (
         Vec::with_capacity(poses.len()),
         Vec::with_capacity(poses.len()),
@@ -94,36 +93,93 @@ pub fn accuracy(poses: &[PoseReport], incl_sigma_deg: f64, tolerance_deg: f64) -
         roll: (rr * rr + incl_sigma_deg * incl_sigma_deg).sqrt(),
         pitch: (rp * rp + incl_sigma_deg * incl_sigma_deg).sqrt(),
     };
+    (reference, expected)
+}
+
+/// With the verdict's own formula `1.96·s·√(1 + p/n)` and the residual scatter `s` of
+/// `best`: the number of poses that would show the tolerance, or `None` when no number
+/// can (1.96·s itself beyond it: the noise per pose must fall).
+fn poses_to_show(best: Option<&ModelReport>, n: usize, tolerance_deg: f64) -> Option<f64> {
+    let m = best?;
+    let p = m.parameter_count as f64 / 2.0;
+    let rms = m.rms_deg?;
+    let s = super::verdict::scatter(rms.roll, p, n)?.max(super::verdict::scatter(rms.pitch, p, n)?);
+    let q = (tolerance_deg / (super::verdict::Z95 * s)).powi(2) - 1.0;
+    (q > 0.0).then(|| (p / q).ceil().max(p + 1.0))
+}
+
+/// The noise budget against the tolerance. The tolerance can be shown when the settings
+/// say so (3σ within it) or when the residuals do (a plausible model's 95 % within it);
+/// "not measurable" is said only when neither can, with what would.
+pub fn accuracy(
+    poses: &[PoseReport],
+    models: &[ModelReport],
+    incl_sigma_deg: f64,
+    tolerance_deg: f64,
+) -> Accuracy {
+    let (reference, expected) = expected_sigma(poses, incl_sigma_deg);
     let worst = expected.roll.max(expected.pitch);
-    let measurable = 3.0 * worst <= tolerance_deg;
-    let message = match (reference, measurable) {
-        (None, _) => crate::message!(
+    let by_settings = 3.0 * worst <= tolerance_deg;
+    let plausible = || models.iter().filter(|m| m.ok && m.implausible.is_none());
+    let best = plausible()
+        .filter_map(|m| Some((m, m.predicted_95_deg?)))
+        .min_by(|a, b| a.1.roll.max(a.1.pitch).total_cmp(&b.1.roll.max(b.1.pitch)));
+    let by_data = best.is_some_and(|(_, p)| p.roll <= tolerance_deg && p.pitch <= tolerance_deg);
+    let used = poses.iter().filter(|p| p.used).count();
+    let message = match (reference, by_settings, by_data) {
+        (None, _, _) => crate::message!(
             "accuracy_reference_unknown",
             "Reference σ unknown (angles given directly); with the inclinometer σ of {inclinometer_sigma_deg}° alone, 3σ = {three_sigma_deg}° against the tolerance {tolerance_deg}°.",
             inclinometer_sigma_deg = num(incl_sigma_deg),
             three_sigma_deg = fixed(3.0 * worst, 4),
             tolerance_deg = num(tolerance_deg)
         ),
-        (Some(_), true) => crate::message!(
+        (Some(_), true, _) => crate::message!(
             "accuracy_measurable",
             "Measurable: the expected noise (reference and inclinometer) is σ ≈ {roll_deg}° roll, {pitch_deg}° pitch; 3σ fits within the tolerance {tolerance_deg}°.",
             roll_deg = fixed(expected.roll, 4),
             pitch_deg = fixed(expected.pitch, 4),
             tolerance_deg = num(tolerance_deg)
         ),
-        (Some(_), false) => crate::message!(
-            "accuracy_not_measurable",
-            "Not measurable with this reference: the expected noise is σ ≈ {roll_deg}° roll, {pitch_deg}° pitch, so 3σ exceeds the tolerance {tolerance_deg}°. A pass or fail at this tolerance says little; measure more precisely, or relax the tolerance.",
+        (Some(_), false, true) => crate::message!(
+            "accuracy_shown_by_data",
+            "The survey settings predict σ ≈ {roll_deg}° roll, {pitch_deg}° pitch per pose, too coarse for the tolerance {tolerance_deg}°, but the residuals show far less noise: the data show the tolerance, and the verdict rests on them.",
             roll_deg = fixed(expected.roll, 4),
             pitch_deg = fixed(expected.pitch, 4),
             tolerance_deg = num(tolerance_deg)
         ),
+        (Some(_), false, false) => {
+            let best_deg = best.map_or("–".to_string(), |(_, p)| {
+                format!("±{}°", fixed(p.roll.max(p.pitch), 4))
+            });
+            let sigma_deg = fixed(tolerance_deg / super::verdict::Z95, 4);
+            match poses_to_show(best.map(|b| b.0), used, tolerance_deg) {
+                Some(poses) => crate::message!(
+                    "accuracy_needs_poses",
+                    "Not measurable yet: neither the settings (σ ≈ {roll_deg}° roll, {pitch_deg}° pitch per pose, 3σ beyond the tolerance {tolerance_deg}°) nor the residuals (the best model's 95 %: {best_deg}) show the tolerance. With this scatter, about {poses} poses in all would.",
+                    roll_deg = fixed(expected.roll, 4),
+                    pitch_deg = fixed(expected.pitch, 4),
+                    tolerance_deg = num(tolerance_deg),
+                    best_deg,
+                    poses = num(poses)
+                ),
+                None => crate::message!(
+                    "accuracy_not_measurable",
+                    "Not measurable: neither the settings (σ ≈ {roll_deg}° roll, {pitch_deg}° pitch per pose, 3σ beyond the tolerance {tolerance_deg}°) nor the residuals (the best model's 95 %: {best_deg}) can show the tolerance, and more poses cannot: the noise of each pose must fall below {sigma_deg}°, by a more precise reference (a closer station, a more precise total station) or a more precise inclinometer.",
+                    roll_deg = fixed(expected.roll, 4),
+                    pitch_deg = fixed(expected.pitch, 4),
+                    tolerance_deg = num(tolerance_deg),
+                    best_deg,
+                    sigma_deg
+                ),
+            }
+        }
     };
     Accuracy {
         reference_sigma_deg: reference,
         inclinometer_sigma_deg: incl_sigma_deg,
         expected_sigma_deg: expected,
-        measurable,
+        measurable: by_settings || by_data,
         message,
     }
 }

@@ -2,8 +2,9 @@
 
 use crate::message;
 mod accuracy;
-mod mirror;
+mod alternatives;
 mod model_report;
+mod plausible;
 mod poses;
 mod recommend;
 pub mod settings;
@@ -112,20 +113,26 @@ fn evaluate(dataset: &Dataset) -> Evaluated {
 
 #[inline(never)]
 fn finish(mut e: Evaluated, mut models: Vec<ModelReport>, recommend_model: bool) -> Report {
-    mirror::warn(
+    plausible::check(
         &mut models,
         &mut e.problems,
         e.cfg.sensor_reversed_confirmed,
     );
     let used = e.used.iter().filter(|u| **u).count();
-    verdict::judge(&mut models, used, e.cfg.tolerance_deg);
+    let (_, expected) = accuracy::expected_sigma(&e.poses, e.cfg.inclinometer_sigma_deg);
+    verdict::judge(&mut models, used, e.cfg.tolerance_deg, expected);
     let (recommended, recommendation) =
         match recommend::recommend(&models).filter(|_| recommend_model) {
             Some((id, why)) => (Some(id), Some(why)),
             None => (None, None),
         };
     Report {
-        accuracy: accuracy::accuracy(&e.poses, e.cfg.inclinometer_sigma_deg, e.cfg.tolerance_deg),
+        accuracy: accuracy::accuracy(
+            &e.poses,
+            &models,
+            e.cfg.inclinometer_sigma_deg,
+            e.cfg.tolerance_deg,
+        ),
         used_count: e.used.iter().filter(|u| **u).count(),
         poses: e.poses,
         models,
@@ -140,8 +147,17 @@ fn finish(mut e: Evaluated, mut models: Vec<ModelReport>, recommend_model: bool)
 
 /// Fits every model to the data set and reports residuals per pose. Never panics; bad
 /// poses are reported in `problems` and left out while the rest computes.
-// Assembly at size; the per-pose work is in `evaluate`, the fits and `model_reports`.
+/// When a model's fit is one the target cannot have, the data are also fitted as read
+/// with the other reading kind, N and E swapped, and the inclinometer's axes swapped, and a
+/// reading that fits far better is a problem with its numbers (`alternatives`).
 pub fn calibrate(dataset: &Dataset) -> Report {
+    let mut report = calibrate_as_read(dataset);
+    alternatives::diagnose(dataset, &mut report, calibrate_as_read);
+    report
+}
+
+/// [`calibrate`] without the refits.
+fn calibrate_as_read(dataset: &Dataset) -> Report {
     let mut e = evaluate(dataset);
     let used_count = e.used.iter().filter(|u| **u).count();
     if used_count < 2 {

@@ -200,6 +200,7 @@ fn empty(id: ModelId, n: usize) -> ModelReport {
         flags: Vec::new(),
         notes: Vec::new(),
         predicted_95_deg: None,
+        implausible: None,
         verdict: None,
         noise_check: None,
     }

@@ -141,6 +141,10 @@ pub struct ModelReport {
     /// parameters per angle and n the poses used (p/n the mean leverage: the parameters'
     /// own uncertainty). `null` without enough poses.
     pub predicted_95_deg: Option<PerAngle>,
+    /// Why the fit is one the target cannot have (a reflection, a quarter or half turn,
+    /// a scale near 0; see `report::plausible`): such a model never passes and is never
+    /// recommended. `null` for a plausible fit.
+    pub implausible: Option<Message>,
     /// What the coefficients achieve against the tolerance, in one sentence.
     pub verdict: Option<Message>,
     /// When the scatter disagrees with the σ settings by more than a factor 3 (goodness

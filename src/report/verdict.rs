@@ -1,17 +1,27 @@
 //! One verdict per model: what its coefficients achieve on a corrected reading (95 %)
-//! against the tolerance, and whether the scatter agrees with the instrument σ settings.
+//! against the tolerance, and one sentence reconciling the noise the residuals show with
+//! the noise the survey and inclinometer settings predict (the verdict trusts the
+//! residuals: they are what the instruments achieved on this calibration).
 
 use super::types::{ModelReport, PerAngle};
 use crate::message;
 use crate::text::fixed;
 
 /// The 95 % quantile of a normal error, in σ.
-const Z95: f64 = 1.96;
+pub const Z95: f64 = 1.96;
 /// Goodness of fit beyond which (or below whose inverse) the σ settings and the scatter
 /// disagree.
 const FACTOR: f64 = 3.0;
 
-/// `1.96·s·√(1 + p/n)` per angle; `None` unless n > p.
+/// The residual scatter `s = RMS·√(n/(n − p))` of one angle; `None` unless n > p.
+pub fn scatter(rms: f64, parameters_per_angle: f64, n: usize) -> Option<f64> {
+    let n = n as f64;
+    (n > parameters_per_angle && rms.is_finite())
+        .then(|| rms * (n / (n - parameters_per_angle)).sqrt())
+}
+
+/// `1.96·s·√(1 + p/n)` per angle, s from [`scatter`] (p/n the mean leverage of the
+/// parameters); `None` unless n > p.
 fn predicted(rms: f64, parameters_per_angle: f64, n: usize) -> Option<f64> {
     let n = n as f64;
     (n > parameters_per_angle && rms.is_finite()).then(|| {
@@ -22,8 +32,9 @@ fn predicted(rms: f64, parameters_per_angle: f64, n: usize) -> Option<f64> {
 }
 
 /// Fills `predicted_95_deg`, `verdict` and `noise_check` of every fitted model; `n` is the
-/// number of poses used.
-pub fn judge(models: &mut [ModelReport], n: usize, tolerance_deg: f64) {
+/// number of poses used, `expected` the σ per angle the settings predict for a pose's
+/// residual (reference and inclinometer).
+pub fn judge(models: &mut [ModelReport], n: usize, tolerance_deg: f64, expected: PerAngle) {
     for m in models.iter_mut().filter(|m| m.ok) {
         let Some(rms) = m.rms_deg else { continue };
         let p = m.parameter_count as f64 / 2.0;
@@ -37,7 +48,15 @@ pub fn judge(models: &mut [ModelReport], n: usize, tolerance_deg: f64) {
             fixed(pitch, 4),
             crate::text::num(tolerance_deg),
         );
-        m.verdict = Some(if roll <= tolerance_deg && pitch <= tolerance_deg {
+        m.verdict = Some(if m.implausible.is_some() {
+            message!(
+                "verdict_implausible",
+                "{model} is a fit the target cannot have (see its problem): no pass, whatever its residuals (±{roll_deg}° roll, ±{pitch_deg}° pitch, 95 %)",
+                model = m.id,
+                roll_deg = r,
+                pitch_deg = pi
+            )
+        } else if roll <= tolerance_deg && pitch <= tolerance_deg {
             message!(
                 "verdict_within",
                 "{model} corrects a reading to ±{roll_deg}° roll and ±{pitch_deg}° pitch (95 %): within the tolerance {tolerance_deg}°",
@@ -59,26 +78,35 @@ pub fn judge(models: &mut [ModelReport], n: usize, tolerance_deg: f64) {
         let Some(gof) = m.gof.filter(|g| g.is_finite() && *g > 0.0) else {
             continue;
         };
-        let sigma = fixed(roll.max(pitch) / Z95, 4);
-        m.noise_check = if gof < 1.0 / FACTOR {
-            Some(message!(
+        let data = fixed(roll.max(pitch) / Z95, 4);
+        let settings = fixed(expected.roll.max(expected.pitch), 4);
+        m.noise_check = Some(if gof < 1.0 / FACTOR {
+            message!(
                 "noise_pessimistic",
-                "the residuals are {factor}× smaller than the σ settings predict (goodness of fit {gof}): the data support about {sigma_deg}° per corrected reading, so the reference or inclinometer σ settings are too pessimistic; lower them to what the instruments achieve",
+                "The residuals show σ ≈ {data_deg}° per corrected reading, {factor}× less than the survey and inclinometer settings predict (σ ≈ {settings_deg}°, goodness of fit {gof}): the verdict trusts the residuals, which are what the instruments achieved; the σ settings are too pessimistic (lower them to the instruments' real precision)",
+                data_deg = data,
                 factor = fixed(1.0 / gof, 1),
-                gof = fixed(gof, 2),
-                sigma_deg = sigma
-            ))
+                settings_deg = settings,
+                gof = fixed(gof, 2)
+            )
         } else if gof > FACTOR {
-            Some(message!(
+            message!(
                 "noise_optimistic",
-                "the residuals are {factor}× larger than the σ settings predict (goodness of fit {gof}): the model misses something systematic, or the instruments are less precise than set (the data show about {sigma_deg}° per corrected reading)",
+                "The residuals show σ ≈ {data_deg}° per corrected reading, {factor}× more than the survey and inclinometer settings predict (σ ≈ {settings_deg}°, goodness of fit {gof}): the verdict trusts the residuals; the model misses something systematic, or the instruments are less precise than set",
+                data_deg = data,
                 factor = fixed(gof, 1),
-                gof = fixed(gof, 2),
-                sigma_deg = sigma
-            ))
+                settings_deg = settings,
+                gof = fixed(gof, 2)
+            )
         } else {
-            None
-        };
+            message!(
+                "noise_agrees",
+                "The residuals show σ ≈ {data_deg}° per corrected reading and the survey and inclinometer settings predict σ ≈ {settings_deg}° (goodness of fit {gof}): the two agree, and the verdict rests on the residuals",
+                data_deg = data,
+                settings_deg = settings,
+                gof = fixed(gof, 2)
+            )
+        });
     }
 }
 
