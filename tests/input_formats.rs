@@ -283,3 +283,98 @@ fn three_of_four_reflectors_give_the_frame_and_two_do_not() {
         "{problems:?}"
     );
 }
+
+#[test]
+fn sdr33_computed_records_are_read_and_the_rest_is_named() {
+    // A real SDR33 export keeps its measured points as 08TP (computed by the topography
+    // program), its station as 02TP, and job, instrument, note and height records.
+    let (want, _, _) = read(&fixture("reference_enh.txt"), TextOptions::default());
+    let (ds, problems, preview) = read(&fixture("sokkia_tp.sdr"), TextOptions::default());
+    assert!(problems.is_empty(), "{problems:?}");
+    assert_eq!(preview.points_format, "sdr33");
+    assert_eq!(preview.points_read, 24);
+    assert_eq!(reflectors(&ds), reflectors(&want));
+    let said = |code: &str| {
+        preview
+            .points_read_as
+            .iter()
+            .find(|m| m.code == code)
+            .map(|m| m.message.clone())
+            .unwrap_or_else(|| panic!("{code}: {:?}", preview.points_read_as))
+    };
+    assert!(said("sdr_records_read").contains("08TP ×24"));
+    assert!(said("sdr_stations_skipped").contains("02TP ×1"));
+    let other = said("sdr_other_records");
+    for r in [
+        "00NM ×1", "10NM ×1", "06NM ×1", "01NM ×1", "13PC ×1", "03NM ×1",
+    ] {
+        assert!(other.contains(r), "{r} in {other}");
+    }
+    assert!(
+        !other.contains("5890"),
+        "a checksum line is not a record: {other}"
+    );
+}
+
+#[test]
+fn a_recognised_file_that_yields_no_point_says_what_it_holds() {
+    // SDR33 with observations (09) only.
+    let (_, problems, preview) = read(&fixture("sokkia_observations.sdr"), TextOptions::default());
+    assert_eq!(preview.points_format, "sdr33");
+    let p = problems
+        .iter()
+        .find(|p| p.code == "sdr_no_points_observations")
+        .expect("said");
+    assert!(
+        p.message.contains("09F1 ×4") && p.message.contains("02TP ×1"),
+        "{}",
+        p.message
+    );
+    // South-family records with observation lines but no coordinates.
+    let south = "JOB calib\nSTN ST1,1.500,\nXYZ 100.000,200.000,10.000\nSS 1a,1.600,\nHV 12.3456,91.2345\nSD 12.3456,91.2345,10.500\n";
+    let (_, problems, _) = read(
+        south,
+        TextOptions {
+            points_format: PointsFormat::South,
+            ..TextOptions::default()
+        },
+    );
+    let p = problems
+        .iter()
+        .find(|p| p.code == "south_no_points")
+        .expect("said");
+    assert!(
+        p.message.contains("JOB ×1") && p.message.contains("HV ×1") && p.message.contains("SD ×1"),
+        "{}",
+        p.message
+    );
+    // GSI-16 with polar words only: one problem for the file, not one per point.
+    let gsi = "*110001+0000000000000001 21.322+0000000012345678 22.322+0000000009123456 31..00+0000000000012345\n*110002+0000000000000002 21.322+0000000012345678 22.322+0000000009123456 31..00+0000000000012345\n";
+    let (_, problems, _) = read(gsi, TextOptions::default());
+    assert_eq!(
+        problems
+            .iter()
+            .filter(|p| p.code.starts_with("gsi_"))
+            .map(|p| p.code)
+            .collect::<Vec<_>>(),
+        vec!["gsi_no_points_polar"],
+        "{problems:?}"
+    );
+}
+
+#[test]
+fn south_observation_lines_do_not_steal_the_point_id() {
+    // Between a point line and its coordinates a raw file may hold its observations
+    // (HV, SD): the coordinates belong to the point line, not to an observation.
+    let text = "SS 1a,1.600,\nHV 12.3456,91.2345\nSD 12.3456,91.2345,10.500\nNEZ 3401234.567,512345.123,45.678\n";
+    let mut problems = Vec::new();
+    let mut notes = Vec::new();
+    let pts = inclinocal::input::records::parse_south(text, &mut problems, &mut notes);
+    assert!(problems.is_empty(), "{problems:?}");
+    assert_eq!(pts.len(), 1);
+    assert_eq!(pts[0].id, "1a");
+    assert_eq!(pts[0].enh, [512345.123, 3401234.567, 45.678]);
+    assert!(notes
+        .iter()
+        .any(|n| n.code == "south_other_records" && n.message.contains("HV ×1")));
+}

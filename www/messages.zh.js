@@ -5,6 +5,15 @@
 // every code the core uses has a template here, with the same parameters.
 
 export const MESSAGES = {
+  gsi_no_points: '此 GSI 文件未读出任何点：其 {count} 个点都没有坐标（字 81、82、83）',
+  gsi_no_points_polar: '此 GSI 文件未读出任何点：其 {count} 个点都没有坐标（字 81、82、83）；其中 {polar} 个只有极坐标观测值（水平角、竖直角、斜距：字 21、22、31），本页面不将其换算为坐标——请从仪器导出坐标',
+  sdr_no_points: '此 SDR33 文件未读出任何点：文件中有 {records}。点从坐标记录（08，任何派生代码：KI、TP 等）读取；02 记录是仪器测站',
+  sdr_no_points_observations: '此 SDR33 文件未读出任何点：文件中有 {records}。点从坐标记录（08，任何派生代码）读取；其观测记录（09：角度与距离）在此不换算为坐标——请从仪器导出坐标（08 记录）',
+  sdr_other_records: '不含点坐标的记录，已跳过：{records}',
+  sdr_records_read: '读取了 {count} 条坐标记录：{records}',
+  sdr_stations_skipped: '跳过测站记录（仪器，不是反射片）：{records}',
+  south_other_records: '未指明点、也不含坐标的记录，已跳过：{records}',
+  south_no_points: '此南方系列记录文件未读出任何点：其中有 {stations} 条测站记录以及 {records}。点从点行（SC、SS、SO、PT、FS、BS）及其后的坐标行（NEZ 或 ENZ）读取',
   accuracy_not_measurable: '无法检验：设置（每个姿态 σ ≈ 滚转 {roll_deg}°、俯仰 {pitch_deg}°，3σ 超出容差 {tolerance_deg}°）与残差（最佳模型的 95%：{best_deg}）都不能证明该容差，增加姿态也不能：每个姿态的噪声须低于 {sigma_deg}°，需要更精确的参考值（更近的测站、更精密的全站仪）或更精密的倾斜仪。',
   accuracy_needs_poses: '尚不能检验：设置（每个姿态 σ ≈ 滚转 {roll_deg}°、俯仰 {pitch_deg}°，3σ 超出容差 {tolerance_deg}°）与残差（最佳模型的 95%：{best_deg}）都未证明该容差。按此离散程度，共约 {poses} 个姿态即可证明。',
   accuracy_shown_by_data: '测量设置预期每个姿态 σ ≈ 滚转 {roll_deg}°、俯仰 {pitch_deg}°，对容差 {tolerance_deg}° 而言过粗，但残差显示的噪声小得多：数据证明了该容差，结论以数据为准。',

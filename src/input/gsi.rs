@@ -23,6 +23,8 @@ pub struct GsiPoint {
     pub id: String,
     /// `[E, N, H]` metres; `None` where the word was missing.
     pub enh: [Option<f64>; 3],
+    /// The point carries polar words (21 Hz, 22 V, 31 slope distance).
+    pub polar: bool,
 }
 
 /// True when the first data token looks like a GSI word (`11....+…` or `*11....+…`).
@@ -149,6 +151,7 @@ pub fn parse_gsi(text: &str, problems: &mut Vec<Problem>) -> Vec<GsiPoint> {
                         line,
                         id: id.to_string(),
                         enh: [None; 3],
+                        polar: false,
                     });
                 }
                 81..=83 => {
@@ -169,6 +172,11 @@ pub fn parse_gsi(text: &str, problems: &mut Vec<Problem>) -> Vec<GsiPoint> {
                         (Err(m), _) => {
                             problems.push(Problem::at_line(INPUT_POINTS, line, m).field(field))
                         }
+                    }
+                }
+                21 | 22 | 31 => {
+                    if let Some(p) = points.last_mut() {
+                        p.polar = true;
                     }
                 }
                 _ => {}

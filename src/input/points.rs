@@ -152,6 +152,31 @@ pub fn parse_points(text: &str, opts: &PointsOptions, problems: &mut Vec<Problem
             } else {
                 "gsi8"
             };
+            let complete = pts
+                .iter()
+                .filter(|p| p.enh.iter().all(Option::is_some))
+                .count();
+            if complete == 0 && !pts.is_empty() {
+                // Nothing usable: one problem for the file, not one per point.
+                let polar = pts.iter().filter(|p| p.polar).count();
+                problems.push(
+                    Problem::new(if polar > 0 {
+                        message!(
+                            "gsi_no_points_polar",
+                            "no point read from this GSI file: its {count} point(s) hold no coordinates (words 81, 82, 83); {polar} hold polar observations only (Hz, V, slope distance: words 21, 22, 31), which are not turned into coordinates here — export coordinates from the instrument",
+                            count = pts.len(),
+                            polar
+                        )
+                    } else {
+                        message!(
+                            "gsi_no_points",
+                            "no point read from this GSI file: its {count} point(s) hold no coordinates (words 81, 82, 83)",
+                            count = pts.len()
+                        )
+                    })
+                    .input(INPUT_POINTS),
+                );
+            }
             let points = pts
                 .into_iter()
                 .filter_map(|p| match p.enh {
@@ -160,6 +185,7 @@ pub fn parse_points(text: &str, opts: &PointsOptions, problems: &mut Vec<Problem
                         id: Some(Cow::Owned(p.id)),
                         enh: [e, n, h],
                     }),
+                    _ if complete == 0 => None,
                     _ => {
                         problems.push(
                             Problem::at_line(

@@ -6,9 +6,14 @@
 //!   a station `STA ST001,…` with `XYZ x,y,z` (X = East) is not a reflector and is
 //!   skipped.
 //! - **Sokkia SDR33**: a header `00NM…` whose character 45 (index 44) says the order of
-//!   the coordinate records (1 = N-E, 2 = E-N), and fixed-width coordinate records `08KI`:
-//!   point id in columns 5–20, two 16-wide coordinates in 21–36 and 37–52, elevation in
-//!   53–68, code in 69–84 (1-based).
+//!   the coordinate records (1 = N-E, 2 = E-N), and fixed-width coordinate records `08`
+//!   followed by a two-letter derivation code (`KI` keyed in, `TP` computed by the
+//!   topography program from an observation, `TV`, `RS`, `SO`, `MC`, … — every one that
+//!   carries N, E, Z): point id in columns 5–20, two 16-wide coordinates in 21–36 and
+//!   37–52, elevation in 53–68, code in 69–84 (1-based). The station record `02` (same
+//!   columns) is the instrument, not a reflector: skipped and said. Every other record
+//!   type (job `10`, settings `06`, instrument `01`, notes `13`, target height `03`,
+//!   observations `09`, …) is counted and named in the preview.
 
 use super::table::{parse_number, Separator};
 use super::INPUT_POINTS;
@@ -29,10 +34,23 @@ pub fn looks_like_south(text: &str) -> bool {
     text.lines().any(|l| coordinate_tag(l).is_some())
 }
 
-/// The text is an SDR33 file (a `00NM` header or `08KI` records).
+/// An SDR33 record's type and derivation code (`08`, `TP`), when the line starts like one:
+/// two digits, a capital letter, then a capital letter or a digit (`KI`, `TP`, `F1`).
+fn sdr_record(line: &str) -> Option<(&str, &str)> {
+    let b = line.as_bytes();
+    (b.len() >= 4
+        && b[..2].iter().all(u8::is_ascii_digit)
+        && b[2].is_ascii_uppercase()
+        && (b[3].is_ascii_uppercase() || b[3].is_ascii_digit()))
+    .then(|| (&line[..2], &line[2..4]))
+}
+
+/// The text is an SDR33 file: a `00NM` header, or fixed-width `08` coordinate records
+/// (at least 52 characters, with any derivation code).
 pub fn looks_like_sdr33(text: &str) -> bool {
-    text.lines()
-        .any(|l| l.starts_with("00NM") || l.starts_with("08KI"))
+    text.lines().any(|l| {
+        l.starts_with("00NM") || (l.len() >= 52 && sdr_record(l).is_some_and(|(r, _)| r == "08"))
+    })
 }
 
 /// `NEZ`, `ENZ` or `XYZ` and the rest of a coordinate line.
@@ -73,7 +91,16 @@ fn three_numbers(text: &str, line: usize, problems: &mut Vec<Problem>) -> Option
     Some(v)
 }
 
-/// Reads South-family records; `notes` says what was skipped.
+/// Point-line tags of South-family raw files: a side shot, a stake-out, a point, a
+/// foresight or backsight point; the coordinates that follow belong to it.
+const SOUTH_POINT_TAGS: [&str; 6] = ["SC", "SS", "SO", "PT", "FS", "BS"];
+/// Station tags: the coordinates that follow are the instrument's.
+const SOUTH_STATION_TAGS: [&str; 3] = ["STA", "STN", "OCC"];
+
+/// Reads South-family records; `notes` says what was skipped. Only point lines
+/// ([`SOUTH_POINT_TAGS`]) name the point of the coordinates that follow; observation
+/// lines (`HV`, `HD`, `SD`, …) and job records between them do not, and are counted and
+/// named. A file that yields no point says in `problems` what it holds.
 pub fn parse_south(
     text: &str,
     problems: &mut Vec<Problem>,
@@ -83,6 +110,7 @@ pub fn parse_south(
     // The last point line: its id, and whether it was a station.
     let mut last: Option<(String, bool)> = None;
     let mut stations = 0;
+    let mut other: Vec<(String, usize)> = Vec::new();
     for (i, l) in text.lines().enumerate() {
         let line = i + 1;
         let t = l.trim();
@@ -114,12 +142,22 @@ pub fn parse_south(
             }
             continue;
         }
-        let (tag, rest) = t.split_once([' ', '\t']).unwrap_or((t, ""));
+        let (tag, rest) = t.split_once([' ', '\t', ',']).unwrap_or((t, ""));
+        let tag = tag.to_ascii_uppercase();
+        let station = SOUTH_STATION_TAGS.contains(&tag.as_str());
+        if !station && !SOUTH_POINT_TAGS.contains(&tag.as_str()) {
+            let key: String = tag.chars().take(12).collect();
+            match other.iter_mut().find(|(k, _)| *k == key) {
+                Some((_, n)) => *n += 1,
+                None => other.push((key, 1)),
+            }
+            continue;
+        }
         let id = rest.split(',').next().unwrap_or("").trim();
         if id.is_empty() {
             continue;
         }
-        last = Some((id.to_string(), tag.eq_ignore_ascii_case("STA")));
+        last = Some((id.to_string(), station));
     }
     if stations > 0 {
         notes.push(message!(
@@ -127,6 +165,29 @@ pub fn parse_south(
             "{count} station record(s) skipped (a station is not a reflector)",
             count = stations
         ));
+    }
+    let other_list = other
+        .iter()
+        .map(|(k, n)| format!("{k} ×{n}"))
+        .collect::<Vec<_>>()
+        .join(", ");
+    if !other.is_empty() {
+        notes.push(message!(
+            "south_other_records",
+            "records that name no point and hold no coordinates, skipped: {records}",
+            records = &other_list
+        ));
+    }
+    if out.is_empty() {
+        problems.push(
+            Problem::new(message!(
+                "south_no_points",
+                "no point read from this file of South-family records: it holds {stations} station record(s) and {records}. Points are read from a point line (SC, SS, SO, PT, FS, BS) followed by its coordinates (NEZ or ENZ)",
+                stations,
+                records = if other_list.is_empty() { "–".to_string() } else { other_list }
+            ))
+            .input(INPUT_POINTS),
+        );
     }
     out
 }
@@ -138,7 +199,32 @@ fn columns(line: &str, from: usize, to: usize) -> &str {
     line.get(start..end).unwrap_or("").trim()
 }
 
-/// Reads SDR33 coordinate records; `notes` says the order used.
+/// Record keys (`08TP`, `02TP`, …) with their counts, in the order first seen.
+#[derive(Default)]
+struct Seen(Vec<(String, usize)>);
+
+impl Seen {
+    fn add(&mut self, key: &str) {
+        match self.0.iter_mut().find(|(k, _)| k == key) {
+            Some((_, n)) => *n += 1,
+            None => self.0.push((key.to_string(), 1)),
+        }
+    }
+
+    fn total(&self) -> usize {
+        self.0.iter().map(|(_, n)| n).sum()
+    }
+
+    /// "08TP ×12, 08KI ×1"
+    fn list(&self) -> String {
+        let v: Vec<String> = self.0.iter().map(|(k, n)| format!("{k} ×{n}")).collect();
+        v.join(", ")
+    }
+}
+
+/// Reads SDR33 coordinate records of every derivation code; `notes` says the order used
+/// and which records were read and skipped. A file that yields no point says in
+/// `problems` which records it holds and why none gave a point.
 pub fn parse_sdr33(
     text: &str,
     problems: &mut Vec<Problem>,
@@ -164,9 +250,22 @@ pub fn parse_sdr33(
         ),
     });
     let mut out = Vec::new();
+    let (mut read, mut stations, mut other) = (Seen::default(), Seen::default(), Seen::default());
     for (i, l) in text.lines().enumerate() {
-        if !l.starts_with("08KI") {
+        let Some((record, derivation)) = sdr_record(l) else {
             continue;
+        };
+        let key = &l[..4];
+        match record {
+            "02" => {
+                stations.add(key);
+                continue;
+            }
+            "08" => {}
+            _ => {
+                other.add(key);
+                continue;
+            }
         }
         let line = i + 1;
         let id = columns(l, 5, 20).to_string();
@@ -178,7 +277,7 @@ pub fn parse_sdr33(
                 Err(m) => {
                     problems.push(
                         Problem::at_line(INPUT_POINTS, line, m)
-                            .field(format!("columns {from}–{to}")),
+                            .field(format!("08{derivation} columns {from}–{to}")),
                     );
                     ok = false;
                     break;
@@ -186,9 +285,57 @@ pub fn parse_sdr33(
             }
         }
         if ok {
+            read.add(key);
             let enh = if north_first { [v[1], v[0], v[2]] } else { v };
             out.push(RecordPoint { line, id, enh });
         }
+    }
+    if read.total() > 0 {
+        notes.push(message!(
+            "sdr_records_read",
+            "{count} coordinate record(s) read: {records}",
+            count = read.total(),
+            records = read.list()
+        ));
+    }
+    if stations.total() > 0 {
+        notes.push(message!(
+            "sdr_stations_skipped",
+            "station record(s) skipped (the instrument, not a reflector): {records}",
+            records = stations.list()
+        ));
+    }
+    if other.total() > 0 {
+        notes.push(message!(
+            "sdr_other_records",
+            "records that hold no point coordinates, skipped: {records}",
+            records = other.list()
+        ));
+    }
+    if out.is_empty() {
+        let mut seen = stations;
+        for (k, n) in other.0 {
+            seen.0.push((k, n));
+        }
+        let observations = seen.0.iter().any(|(k, _)| k.starts_with("09"));
+        let seen = if seen.total() > 0 {
+            seen.list()
+        } else {
+            "no SDR33 records".to_string()
+        };
+        problems.push(Problem::new(if observations {
+            message!(
+                "sdr_no_points_observations",
+                "no point read from this SDR33 file: it holds {records}. Points are read from coordinate records (08, any derivation code); its observations (09 records: angles and distances) are not turned into coordinates here — export coordinates (08 records) from the instrument",
+                records = seen
+            )
+        } else {
+            message!(
+                "sdr_no_points",
+                "no point read from this SDR33 file: it holds {records}. Points are read from coordinate records (08, any derivation code: KI, TP, …); a 02 record is the instrument's station",
+                records = seen
+            )
+        }).input(INPUT_POINTS));
     }
     out
 }
