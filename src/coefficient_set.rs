@@ -51,10 +51,18 @@ pub struct FitSummary {
     pub gof: Option<f64>,
 }
 
-/// Free-text identifiers of the instruments and the job.
+/// Free-text identifiers of the instruments and the job (each at most 1,000 characters in
+/// a link or autosave).
 #[derive(Debug, Clone, Default, PartialEq, serde::Serialize, serde::Deserialize)]
 #[serde(default)]
 pub struct Instruments {
+    /// Site or job name (left out of the file when empty).
+    #[serde(skip_serializing_if = "String::is_empty")]
+    pub site: String,
+    /// Date of the survey as typed (the page's date field writes `YYYY-MM-DD`; left out
+    /// of the file when empty).
+    #[serde(skip_serializing_if = "String::is_empty")]
+    pub survey_date: String,
     pub inclinometer: String,
     pub total_station: String,
     pub target: String,

@@ -85,6 +85,8 @@ pub fn validate_state(s: &ShareState) -> Result<(), Message> {
     }
     let i = &s.instruments;
     if [
+        &i.site,
+        &i.survey_date,
         &i.inclinometer,
         &i.total_station,
         &i.target,

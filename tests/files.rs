@@ -113,7 +113,7 @@ fn datasets_and_states_read_back_what_was_written() {
     state.options.settings.tolerance_deg = Some(0.05);
     let text = serde_json::to_string(&state).unwrap();
     assert!(
-        text.contains(r#""reading_kind":"angles","readings_format":"auto","log":{"frame68_decimals":2,"spread_deg":0.05,"min_duration_s":3.0,"interval_s":0.1,"edits":[]},"tolerance_deg":0.05,"excluded":["3"]"#),
+        text.contains(r#""reading_kind":"angles","readings_format":"auto","log":{"frame68_decimals":null,"spread_deg":0.05,"min_duration_s":3.0,"interval_s":0.1,"edits":[]},"tolerance_deg":0.05,"excluded":["3"]"#),
         "{text}"
     );
     assert_eq!(serde_json::from_str::<ShareState>(&text).unwrap(), state);

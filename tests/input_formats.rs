@@ -64,7 +64,7 @@ fn every_format_lands_in_e_n_h_as_the_file_means_it() {
         (
             "sokkia_ne.sdr",
             "sdr33",
-            vec!["5–20 id", "21–36, 37–52 N, E or E, N", "53–68 H"],
+            vec!["5–20 id", "21–36 N", "37–52 E", "53–68 H"],
         ),
     ] {
         let (ds, problems, preview) = read(&fixture(file), TextOptions::default());

@@ -79,7 +79,7 @@ fn every_log_format_gives_the_report_of_its_samples_typed_per_pose() {
     ] {
         let decimals = if log == "frame68-txrx.log" { 3 } else { 2 };
         let opts = options(LogOptions {
-            frame68_decimals: decimals,
+            frame68_decimals: Some(decimals),
             ..LogOptions::default()
         });
         let (from_log, problems, preview) = read(&fixture(log), opts.clone());
@@ -220,7 +220,7 @@ fn bad_settings_and_edits_are_problems_with_the_defaults_used() {
         spread_deg: -1.0,
         min_duration_s: f64::NAN,
         interval_s: 0.0,
-        frame68_decimals: 7,
+        frame68_decimals: Some(7),
         edits: vec![PlateauEdit::merge(12), PlateauEdit::drop(0)],
     };
     let (ds, problems, p) = read(&fixture("xy-frames.log"), options(opts));
@@ -256,4 +256,52 @@ fn a_log_without_surveyed_poses_or_samples() {
     let lp = p.log.unwrap();
     assert_eq!((lp.samples, lp.plateaus.len()), (0, 0));
     assert!(!codes(&problems).contains(&"log_count_mismatch"));
+}
+
+#[test]
+fn the_68_decimal_point_is_detected_and_a_wrong_setting_is_named() {
+    // The TX/RX log is of an SXX.XXX sensor; read as SXXX.XX its values reach 91.06°.
+    let log = fixture("frame68-txrx.log");
+    let (typed, _, _) = read(
+        &fixture("frame68-txrx.by-pose.txt"),
+        options(LogOptions::default()),
+    );
+    // Detected (the default): the same data set as the samples typed per pose, said.
+    let (ds, problems, preview) = read(&log, options(LogOptions::default()));
+    assert_eq!(codes(&problems), vec!["frame68_garbage"], "{problems:?}");
+    let lp = preview.log.as_ref().unwrap();
+    assert_eq!(lp.frame68_decimals, Some(3));
+    assert_eq!(lp.notes[0].code, "frame68_decimals_detected");
+    assert!(
+        lp.notes[0].message.contains("91.06"),
+        "{}",
+        lp.notes[0].message
+    );
+    assert_eq!(lp.plateaus.len(), 12);
+    assert_eq!(ds, typed);
+    // Set to SXXX.XX: nonsense values are a problem naming the setting and the fix.
+    let two = options(LogOptions {
+        frame68_decimals: Some(2),
+        ..LogOptions::default()
+    });
+    let (_, problems, preview) = read(&log, two);
+    let p = problems
+        .iter()
+        .find(|p| p.code == "frame68_out_of_range")
+        .expect("named");
+    assert!(
+        p.message.contains("68 decimal point") && p.message.contains("SXX.XXX"),
+        "{}",
+        p.message
+    );
+    assert_eq!(preview.log.unwrap().frame68_decimals, Some(2));
+    // A SXXX.XX log with small values: both decimal points are in range; 2 stays.
+    let (_, problems, preview) = read(
+        &fixture("frame68-sscom.log"),
+        options(LogOptions::default()),
+    );
+    assert_eq!(codes(&problems), vec!["frame68_checksum"]);
+    let lp = preview.log.unwrap();
+    assert_eq!(lp.frame68_decimals, Some(2));
+    assert!(lp.notes.is_empty());
 }

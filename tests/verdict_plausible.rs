@@ -161,7 +161,7 @@ fn raw_tilts_read_as_angles_are_a_quarter_turn_and_the_refit_says_so() {
         .iter()
         .find(|p| p.code == "refit_as_tilts")
         .expect("refit said");
-    assert!(refit.message.contains("Readings hold"), "{}", refit.message);
+    assert!(refit.message.contains("Readings are"), "{}", refit.message);
     // The numbers of the refit are the right reading's.
     let right = report(
         &precise_local(),
@@ -277,7 +277,7 @@ fn scale_case(gain: f64) {
     assert!(r
         .problems
         .iter()
-        .any(|p| p.code == "implausible_scale" && p.message.contains("Readings hold")));
+        .any(|p| p.code == "implausible_scale" && p.message.contains("Readings are")));
 }
 
 #[test]

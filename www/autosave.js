@@ -105,7 +105,7 @@ function firstDataLine(text) {
 /** A name for a data set: its job fields, else the first data line of its readings. */
 export function nameOf(state) {
   const i = state.instruments ?? {};
-  const job = [i.target, i.inclinometer, i.operator].map((s) => (s ?? '').trim()).filter(Boolean).join(' · ');
+  const job = [i.site, i.target, i.inclinometer, i.operator].map((s) => (s ?? '').trim()).filter(Boolean).join(' · ');
   if (job) return job;
   return firstDataLine(state.readings || state.references || state.points || '').slice(0, 40);
 }

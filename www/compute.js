@@ -1,9 +1,9 @@
 // One recomputation: parse, fit / verify / apply, render. Pure wiring over the wasm API.
 import { firstApi, wholeApi, loadWhole } from './engine.js';
 import { renderProblems, renderComparison, renderParameters, renderResiduals, renderPoses, renderAccuracy, renderPreview, renderApply, renderPager, renderSuggestion, PAGE_ROWS } from './render.js';
-import { fitPlot, residualPlot, showPlot } from './plots.js';
+import { fitPlot, residualPlot, showPlot, setPlotWidth } from './plots.js';
 import { readOptions, currentMode } from './state.js';
-import { el } from './dom.js';
+import { el, num } from './dom.js';
 import { poseColumns } from './pairs.js';
 import { t, msg, term } from './i18n.js';
 import { renderSummary, coefficientTerms, termText } from './summary.js';
@@ -84,6 +84,7 @@ function plotsNow(app, report) {
   plotJob = null;
   if (!report.models.length) return;
   performance.mark('plots-start');
+  setPlotWidth($('plot-fit-roll').clientWidth);
   showPlot($('plot-fit-roll'), fitPlot(report, app.model, 'roll'), 'fit-roll.svg');
   showPlot($('plot-fit-pitch'), fitPlot(report, app.model, 'pitch'), 'fit-pitch.svg');
   showPlot($('plot-res-roll'), residualPlot(report, 'roll'), 'residuals-roll.svg');
@@ -138,12 +139,13 @@ export function renderReport(app, report) {
   renderComparison($('comparison'), report);
   fillModelChoice(app, report);
   renderParameters($('parameters'), report, app.model);
-  renderSummary($('summary-body'), currentMode(), report, app.model);
-  renderSuggestion($('recommendation'), report, app.model, (id) => {
+  const show = (id) => {
     app.model = id;
     app.modelChosen = true;
     renderReport(app, report);
-  });
+  };
+  renderSummary($('summary-body'), currentMode(), report, app.model, show);
+  renderSuggestion($('recommendation'), report, app.model, show);
   renderAccuracy($('accuracy'), report, app.model);
   $('export-json').textContent = `${t('download_model')} ${app.model} ${t('download_model_after')}`.trim();
   const n = report.poses.length;
@@ -179,7 +181,21 @@ function renderPrintHead(app, report) {
   const why = app.modelChosen ? t('model_why_chosen') : app.model === 'M2' ? t('model_why_paper') : t('model_why_recommended');
   const terms = m ? coefficientTerms(m).map(termText).join(', ') : '';
   const rec = report.recommended && report.recommended !== app.model ? ` ${t('suggestion')}${t('colon')}${report.recommended}: ${msg(report.recommendation)}` : '';
-  $('print-model').textContent = m ? `${m.id} ${t(`model_${m.id}`)} (${why}): ${terms}. ${m.verdict ? msg(m.verdict) : ''}.${rec}` : t('none_fitted');
+  $('print-model').textContent = m ? `${m.id} ${t(`model_${m.id}`)} (${why}): ${terms}. ${m.verdict ? `${msg(m.verdict)}.` : ''}${rec}` : t('none_fitted');
+  // Page 1's verdict line: PASS / FAIL / NOT VALID, the model, its 95 % and the tolerance.
+  const line = $('print-verdict');
+  if (!m || !m.ok) {
+    line.textContent = `${t('fail').toUpperCase()}: ${t('none_fitted')}`;
+    line.className = 'print-verdict fail';
+  } else {
+    const verify = currentMode() === 'verify';
+    const ok = !m.implausible && (verify ? m.pass : m.verdict?.code === 'verdict_within');
+    const status = m.implausible ? t('not_valid') : t(ok ? 'pass' : 'fail');
+    const p95 = m.predicted_95_deg;
+    const acc = p95 && !verify ? ` · 95 % ±${num(p95.roll, 4)}° / ±${num(p95.pitch, 4)}°` : '';
+    line.textContent = `${status.toUpperCase()} · ${t('print_verdict_model')} ${m.id}${acc} · ${t('tolerance_short')} ${report.tolerance_deg}°${m.implausible ? ` · ${msg(m.implausible)}` : ''}`;
+    line.className = `print-verdict ${ok ? 'pass' : 'fail'}`;
+  }
 }
 
 /** Above this many poses the page asks the core for the rows its two tables show only

@@ -6,7 +6,7 @@ import { setText } from './texts.js';
 // (A sensor log of a million samples is about 35 MB.)
 const MAX_FILE_BYTES = 64 * 1024 * 1024;
 
-async function readInto(file, textarea, onError) {
+async function readInto(file, textarea, onError, before) {
   if (file.size > MAX_FILE_BYTES) {
     onError(`${file.name}: file larger than 64 MB`);
     return;
@@ -19,15 +19,18 @@ async function readInto(file, textarea, onError) {
       try { text = new TextDecoder(enc, { fatal: true }).decode(buf); break; } catch { /* next */ }
     }
   }
+  before(textarea.id);
   setText(textarea.id, text, file.name);
   textarea.dispatchEvent(new Event('input', { bubbles: true }));
 }
 
-export function wireFiles(onError) {
+/** Wires the file pickers and drop zones. `before(id)` runs just before a file's text goes
+ * into box `id` (the page then puts the example it showed aside, for Undo). */
+export function wireFiles(onError, before = () => {}) {
   for (const input of document.querySelectorAll('input[type=file][data-target]')) {
     input.addEventListener('change', () => {
       const f = input.files?.[0];
-      if (f) readInto(f, document.getElementById(input.dataset.target), onError);
+      if (f) readInto(f, document.getElementById(input.dataset.target), onError, before);
       input.value = '';
     });
   }
@@ -38,7 +41,7 @@ export function wireFiles(onError) {
       e.preventDefault();
       zone.classList.remove('dragging');
       const f = e.dataTransfer?.files?.[0];
-      if (f) readInto(f, document.getElementById(zone.dataset.target), onError);
+      if (f) readInto(f, document.getElementById(zone.dataset.target), onError, before);
     });
   }
 }

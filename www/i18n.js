@@ -21,7 +21,7 @@ const EN_DYNAMIC = {
   col_gof: 'goodness of fit', col_flags: 'flags', reading: 'reading', corrected: 'corrected', reference: 'reference', difference: 'difference', loo_diff: 'LOO diff.', use: 'use',
   roll: 'α roll (滚转角, about target X)', pitch: 'β pitch (俯仰角, about target Y)', status: 'status', used: 'used', excluded: 'excluded', against_tol: 'against tolerance',
   leave_one_out: 'leave-one-out', page_rows: 'rows', prev: 'previous', next: 'next', link_copied: 'Link copied', link_chars: 'characters', link_failed: 'Could not make a link',
-  link_loaded: 'Loaded from the link. Your previous local work is kept: Undo brings it back.', link_refused: 'Link refused', restored: 'Restored your last work (autosave).', typed_kept: 'Kept what you typed while the page was loading. Your earlier work in this tab: Undo brings it back.',
+  link_loaded_only: 'Loaded from the link.', link_loaded: 'Loaded from the link. Your previous local work is kept: Undo brings it back.', link_refused: 'Link refused', restored: 'Restored your last work (autosave).', typed_kept: 'Kept what you typed while the page was loading. Your earlier work in this tab: Undo brings it back.',
   model_M0: 'Mean offset (the paper\'s existing method)', model_M1: 'Error matrix δ (eqs. 9–12)', model_M2: 'Per-axis linear (eq. 13, the paper\'s model)',
   model_M3: 'Coupled affine K·[α′, β′] + b', model_M4: 'Mounting rotation Q (Wahba, exact)',
   grouping_by_id: 'grouped by point id', grouping_by_order: 'grouped by order', preview_points: 'points read', preview_poses: 'poses', preview_format: 'format', preview_columns: 'columns',
@@ -44,11 +44,11 @@ const EN_DYNAMIC = {
   coef_loaded: 'Coefficient set loaded', coef_invalid: 'The coefficient set is not valid JSON',
   line_n: 'line {n}', list_sep: ', ', colon: ': ', angle_roll: 'roll', angle_pitch: 'pitch',
   test_studentized: 'externally studentized residual', test_loo_ratio: 'leave-one-out residual over the others\' RMS',
-  tolerance_short: 'tolerance', flagged_1: '1 pose flagged', flagged_n: '{n} poses flagged', problems_1: '1 problem', problems_n: '{n} problems',
-  job_inclinometer: 'Inclinometer', job_total_station: 'Total station', job_target: 'Target', job_operator: 'Operator', job_notes: 'Notes',
+  tolerance_short: 'tolerance', print_verdict_model: 'model', flagged_1: '1 pose flagged', flagged_n: '{n} poses flagged', problems_1: '1 problem', problems_n: '{n} problems',
+  job_site: 'Site / job', job_survey_date: 'Survey date', job_inclinometer: 'Inclinometer', job_total_station: 'Total station', job_target: 'Target', job_operator: 'Operator', job_notes: 'Notes',
   print_data: '{poses} poses ({used} used; {reflectors} from reflectors, {angles} from reference angles), {frame}, tolerance {tolerance}°, readings in {reading_unit} ({reading_columns}), reference angles in {reference_unit}',
   frame_name_three_point: 'three-point frame (a, b, c)', frame_name_four_point: 'four-point plane (a, b, c, d)',
-  model_why_chosen: 'chosen by the user', model_why_paper: 'the paper\'s model (eq. 13), shown by default', model_why_recommended: 'recommended: M2 could not be fitted',
+  model_why_chosen: 'chosen by the user', model_why_paper: 'shown by default', model_why_recommended: 'recommended: M2 could not be fitted',
   line_not_in_box: 'that text is kept out of its box (too large to show), so the line cannot be selected',
   link_file_only: 'This offline file cannot make a link others can open (file://): enter the served page\'s address below, then Copy link again',
   recent_failed: 'That data set could not be opened', recent_opened: 'Recent work opened (Undo brings back what was there)', untitled: 'untitled',
@@ -57,7 +57,7 @@ const EN_DYNAMIC = {
   storage_unavailable: 'The browser storage is not available (private mode?): work is not saved.',
   storage_too_large: 'This data set is too large for the browser\'s storage: it is not autosaved; keep the file it came from.',
   storage_trimmed: 'The browser storage was full: the oldest recent data sets were removed to save this one.',
-  sample_stats: 'samples', all_poses: 'all poses', print_summary: 'Data', undo_done: 'Undone', cleared: 'Cleared (Undo brings it back)', example_loaded: 'Example loaded (Undo brings back what was there)',
+  sample_stats: 'samples', all_poses: 'all poses', print_summary: 'Data', undo_done: 'Undone', cleared: 'Cleared (Undo brings it back)', example_replaced: 'Your data replaced the example: its other boxes were cleared (Undo brings the example back).', example_loaded: 'Example loaded (Undo brings back what was there)',
 };
 
 const EN_STATIC = {};

@@ -80,9 +80,10 @@ export function wireLive(loadApi, onRecord) {
   const take = (api, lines, decimals) => {
     if (!lines.length) return;
     const out = api.readLog(lines.join('\n'), decimals);
-    rejected += out.problems.filter((p) => p.code.startsWith('frame68_') && p.code !== 'frame68_garbage').length;
+    rejected += out.problems.filter((p) => ['frame68_checksum', 'frame68_truncated', 'frame68_not_bcd'].includes(p.code)).length;
     const flat = out.samples;
     for (let k = 0; k + 2 < flat.length; k += 3) samples.push({ t: flat[k], v: [flat[k + 1], flat[k + 2]] });
+    const used = out.frame68_decimals;
     const last = samples[samples.length - 1];
     if (last) samples = samples.filter((s) => s.t >= last.t - KEEP_S);
     if (recording && last) {
@@ -91,6 +92,7 @@ export function wireLive(loadApi, onRecord) {
       if (last.t >= recording.until) finish();
     }
     show();
+    return used;
   };
 
   const finish = () => {
@@ -133,7 +135,8 @@ export function wireLive(loadApi, onRecord) {
       return;
     }
     const protocol = $('live-protocol').value;
-    const decimals = Number($('opt-frame68').value) === 3 ? 3 : 2;
+    // 2 or 3 as set; 0 detects from the values, and a detection of 3 is kept for the session.
+    let decimals = { auto: 0, 2: 2, 3: 3 }[$('opt-frame68').value] ?? 0;
     let port;
     try {
       port = await navigator.serial.requestPort();
@@ -164,7 +167,8 @@ export function wireLive(loadApi, onRecord) {
         if (done) break;
         const now = stamp();
         if (protocol === 'frame68') {
-          take(api, frames68(buf, value).map((l) => `${now}${l}`), decimals);
+          const used = take(api, frames68(buf, value).map((l) => `${now}${l}`), decimals);
+          if (decimals === 0 && used === 3) decimals = 3;
         } else {
           text += decoder.decode(value, { stream: true });
           const lines = text.split(/\r?\n|\r/);

@@ -4,10 +4,12 @@
 // a plateau (kept in app.logEdits, sent to the core as
 // options.log.edits, saved and linked with the rest of the state).
 import { el, clear, num, fillTable } from './dom.js';
-import { t, term } from './i18n.js';
+import { t, msg, term } from './i18n.js';
 
 const NS = 'http://www.w3.org/2000/svg';
-const W = 960;
+// The drawing's width in its own units: the plot box's (320–960 px), so that its text
+// (12 units) shows at about 12 px at any screen width.
+let W = 960;
 const PANEL = 120;
 const M = { l: 58, r: 12, t: 10, b: 30 };
 
@@ -81,14 +83,16 @@ export function renderLog(log, edits, edit) {
   if (!log) return;
   const c = t('colon');
   document.getElementById('log-summary').textContent = [
-    `${t('log_format')}${c}${t(`log_format_${log.format ?? 'none'}`)}`,
+    `${t('log_format')}${c}${t(`log_format_${log.format ?? 'none'}`)}${log.frame68_decimals ? ` (${log.frame68_decimals === 3 ? 'SXX.XXX' : 'SXXX.XX'})` : ''}`,
     `${log.samples} ${t('log_samples')}${c}${num(log.duration_s, 1)} s (${t(`log_times_${log.times}`)})`,
     log.sent_skipped ? `${log.sent_skipped} ${t('log_sent')}` : null,
     `${log.plateaus.length} ${t('log_plateaus')} (${t('log_spread_short')} ≤ ${log.spread_deg}°, ≥ ${log.min_duration_s} s)`,
     `${log.surveyed.length} ${t('log_surveyed')}`,
     log.paired ? t('log_paired') : t('log_not_paired'),
+    ...(log.notes ?? []).map(msg),
   ].filter(Boolean).join(' · ');
   const plot = document.getElementById('log-plot');
+  W = Math.round(Math.min(960, Math.max(320, plot.clientWidth || 960)));
   clear(plot).append(logPlot(log, (plateau, at) => edit({ op: 'split', plateau, at_s: at })));
   document.getElementById('log-edits').textContent = edits.length ? `${edits.length} ${t('log_edit_count')}` : '';
   document.getElementById('log-edits-clear').disabled = edits.length === 0;
@@ -100,22 +104,23 @@ export function renderLog(log, edits, edit) {
   };
   const rows = log.plateaus.map((p) => ({
     class: p.pose ? undefined : 'unpaired',
+    // The pose and the edits first: in view whatever the table's width.
     cells: [
       String(p.number),
-      `${num(p.start_s, 1)}–${num(p.end_s, 1)}`,
-      `${p.first_line}–${p.last_line}`,
-      `${p.count}${p.rejected ? ` (−${p.rejected})` : ''}`,
-      `${num(p.mean_deg[0])} ± ${num(p.se_deg[0])}`,
-      `${num(p.mean_deg[1])} ± ${num(p.se_deg[1])}`,
       p.pose ?? '–',
       { node: el('span', { class: 'edit-buttons' }, [
         button(t('log_merge'), `${t('log_merge')} ${p.number}`, { op: 'merge', plateau: p.number }, p.number === last).node,
         button(t('log_split'), `${t('log_split')} ${p.number}`, { op: 'split', plateau: p.number }).node,
         button(t('log_drop'), `${t('log_drop')} ${p.number}`, { op: 'drop', plateau: p.number }).node,
       ]) },
+      `${num(p.start_s, 1)}–${num(p.end_s, 1)}`,
+      `${p.first_line}–${p.last_line}`,
+      `${p.count}${p.rejected ? ` (−${p.rejected})` : ''}`,
+      `${num(p.mean_deg[0])} ± ${num(p.se_deg[0])}`,
+      `${num(p.mean_deg[1])} ± ${num(p.se_deg[1])}`,
     ],
   }));
   fillTable(document.getElementById('log-plateaus'), [[
-    '#', `${t('log_time')} (s)`, t('log_lines'), t('log_count'), `${term(t('log_axis_first'))} (°)`, `${term(t('log_axis_second'))} (°)`, t('log_pose'), t('log_edit'),
+    '#', t('log_pose'), t('log_edit'), `${t('log_time')} (s)`, t('log_lines'), t('log_count'), `${term(t('log_axis_first'))} (°)`, `${term(t('log_axis_second'))} (°)`,
   ]], rows);
 }

@@ -14,7 +14,7 @@ import { wireLive } from './live.js';
 import { useLang, rememberedLang, t } from './i18n.js';
 import { runSimulation } from './simulator.js';
 import { copyLink, checkedLink } from './links.js';
-import { textOf, TEXT_IDS, wireLargePaste, describeAside } from './texts.js';
+import { textOf, setText, TEXT_IDS, wireLargePaste, describeAside } from './texts.js';
 
 const $ = (id) => document.getElementById(id);
 
@@ -38,6 +38,10 @@ const app = {
   lang: 'en',
   last: null,
   lastFit: null,
+  /** The texts of the example last loaded (box id → text), while any box still holds
+   * one: the user's own file, paste or live recording replaces them all (Undo keeps
+   * them), so that an example's references or readings never mix with the user's data. */
+  exampleTexts: null,
   residualPage: 0,
   posePage: 0,
   /** True once this tab holds work of the user's (an edit, a link, a file, a recent data
@@ -65,8 +69,28 @@ function edited() {
 /** The live connection (live.js): relabelled when the language changes. */
 let live = null;
 
-/** Appends the samples recorded live for `pose` to the readings, one line each. */
+/** The user's own data go into box `id` (a file, a paste, a live recording): every box
+ * still holding the example's text is cleared first, the page's state kept for Undo, and
+ * said. Returns true when the example was put aside. */
+function replaceExample(id) {
+  const ex = app.exampleTexts;
+  if (!ex) return false;
+  const still = TEXT_IDS.filter((k) => ex[k] && textOf(k) === ex[k]);
+  app.exampleTexts = null;
+  if (!still.length) return false;
+  pushUndo(readState(app));
+  for (const k of still) if (k !== id) setText(k, '');
+  if (still.includes(id)) setText(id, '');
+  exampleLabel(null);
+  status(t('example_replaced'));
+  $('undo').disabled = !canUndo();
+  return true;
+}
+
+/** Appends the samples recorded live for `pose` to the readings, one line each (the
+ * example's readings are replaced, never appended to). */
 function recordPose(pose, values) {
+  replaceExample('in-readings');
   const box = $('in-readings');
   const lines = values.map((v) => `${pose}\t${v[0].toFixed(6)}\t${v[1].toFixed(6)}`).join('\n');
   box.value = `${box.value}${box.value && !box.value.endsWith('\n') ? '\n' : ''}${lines}\n`;
@@ -184,6 +208,7 @@ async function loadExample(name, initial = false) {
     replaceState(next, t('example_loaded'));
   }
   exampleLabel(`label_${ex.name}`);
+  app.exampleTexts = { 'in-points': ex.points, 'in-readings': ex.readings, 'in-references': ex.references };
 }
 
 /** Opens a link's state; keeps any local work for Undo. Returns true when applied. */
@@ -193,14 +218,16 @@ async function openLink(fragment) {
   // Undo brings back what the page holds (text typed while it was loading too), else
   // this tab's saved work.
   const previous = typedWhileLoading() ? readState(app) : savedChecked();
-  if (previous && JSON.stringify(previous) !== JSON.stringify(state)) pushUndo(previous);
+  const kept = Boolean(previous && JSON.stringify(previous) !== JSON.stringify(state));
+  if (kept) pushUndo(previous);
   applyState(app, state);
   app.dirty = true;
   // Later edits are autosaved; a reload must restore them, not the link again.
   history.replaceState(null, '', location.pathname + location.search);
   if (state.lang) await chooseLang(state.lang);
   refresh();
-  status(t('link_loaded'));
+  // Undo is offered only when there is something to bring back.
+  status(t(kept ? 'link_loaded' : 'link_loaded_only'));
   return true;
 }
 
@@ -331,7 +358,13 @@ function wire() {
   });
   $('print').addEventListener('click', () => window.print());
   addEventListener('hashchange', () => { if (location.hash.length > 1) openLink(location.hash.slice(1)); });
-  wireFiles((m) => status(m, false));
+  wireFiles((m) => status(m, false), replaceExample);
+  // A paste into a box that holds the example replaces the example as a file would.
+  for (const id of TEXT_IDS) {
+    $(id).addEventListener('paste', () => {
+      if (app.exampleTexts && textOf(id) === app.exampleTexts[id]) replaceExample(id);
+    });
+  }
   wireLargePaste();
   wireGutters();
   wireAutosave(storageProblem, renderRecent);

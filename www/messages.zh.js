@@ -5,6 +5,9 @@
 // every code the core uses has a template here, with the same parameters.
 
 export const MESSAGES = {
+  frame68_decimals_detected: '68 协议数值按 {used}（{decimals} 位小数）读取：若按 {other} 读取将达到 {max_deg}°，任何倾角都不可能如此（可在设置“68 协议小数点”中改为固定值）',
+  frame68_out_of_range: '68 协议数值按 {used} 读取达到 {max_deg}°，任何倾角都不可能如此；按 {other} 读取则全部在 ±90° 之内（最大 {other_max_deg}°）：请把“68 协议小数点”设为 {other}',
+  frame68_beyond_tilt: '68 协议数值达到 {max_deg}°，无论小数点在何处（SXXX.XX 或 SXX.XXX）都不可能是倾角：这些帧不是该传感器的倾角，或其输出另有设置',
   gsi_no_points: '此 GSI 文件未读出任何点：其 {count} 个点都没有坐标（字 81、82、83）',
   gsi_no_points_polar: '此 GSI 文件未读出任何点：其 {count} 个点都没有坐标（字 81、82、83）；其中 {polar} 个只有极坐标观测值（水平角、竖直角、斜距：字 21、22、31），本页面不将其换算为坐标——请从仪器导出坐标',
   sdr_no_points: '此 SDR33 文件未读出任何点：文件中有 {records}。点从坐标记录（08，任何派生代码：KI、TP 等）读取；02 记录是仪器测站',
@@ -17,9 +20,9 @@ export const MESSAGES = {
   accuracy_not_measurable: '无法检验：设置（每个姿态 σ ≈ 滚转 {roll_deg}°、俯仰 {pitch_deg}°，3σ 超出容差 {tolerance_deg}°）与残差（最佳模型的 95%：{best_deg}）都不能证明该容差，增加姿态也不能：每个姿态的噪声须低于 {sigma_deg}°，需要更精确的参考值（更近的测站、更精密的全站仪）或更精密的倾斜仪。',
   accuracy_needs_poses: '尚不能检验：设置（每个姿态 σ ≈ 滚转 {roll_deg}°、俯仰 {pitch_deg}°，3σ 超出容差 {tolerance_deg}°）与残差（最佳模型的 95%：{best_deg}）都未证明该容差。按此离散程度，共约 {poses} 个姿态即可证明。',
   accuracy_shown_by_data: '测量设置预期每个姿态 σ ≈ 滚转 {roll_deg}°、俯仰 {pitch_deg}°，对容差 {tolerance_deg}° 而言过粗，但残差显示的噪声小得多：数据证明了该容差，结论以数据为准。',
-  implausible_mirrored: '{model} 使一个轴成镜像（{detail}），安装在标靶上的传感器不可能如此：点坐标中的 N 与 E 可能颠倒（请检查“坐标列”或文件表头），或传感器某轴反装（若确实如此安装，请确认“传感器轴反装”）',
+  implausible_mirrored: '{model} 使一个轴成镜像（{detail}），安装在标靶上的传感器不可能如此：点坐标中的 N 与 E 可能颠倒（请检查“坐标列顺序”或文件表头），或传感器某轴反装（若确实如此安装，请确认“传感器轴确为反装”）',
   implausible_quarter_turn: '{model} 使传感器绕竖直轴转动 ψ = {psi_deg}°，约四分之一圈，这不是安装误差：读数可能是另一种类型（原始轴倾角 θx、θy 或角度 α′、β′：请检查“读数类型”），或倾斜仪两轴互换，或点坐标中的 N 与 E 颠倒',
-  implausible_half_turn: '{model} 使传感器绕竖直轴转动 ψ = {psi_deg}°，约半圈：两轴读数均反向。请检查传感器的安装与符号设置；若确实调转安装，请确认“传感器轴反装”',
+  implausible_half_turn: '{model} 使传感器绕竖直轴转动 ψ = {psi_deg}°，约半圈：两轴读数均反向。请检查传感器的安装与符号设置；若确实调转安装，请确认“传感器轴确为反装”',
   implausible_scale: '{model} 对{axis}的比例为 {k}，远离安装传感器应有的 ±1：该轴上读数与参考值互不跟随。读数可能是另一种类型（请检查“读数类型”），或倾斜仪两轴互换，或点坐标中的 N 与 E 颠倒',
   verdict_implausible: '{model} 是标靶不可能有的拟合（见其问题）：无论残差如何（滚转 ±{roll_deg}°、俯仰 ±{pitch_deg}°，95%）均不通过',
   noise_agrees: '残差显示修正后读数 σ ≈ {data_deg}°，测量与倾斜仪设置预期 σ ≈ {settings_deg}°（拟合优度 {gof}）：两者一致，结论以残差为准',
@@ -27,7 +30,7 @@ export const MESSAGES = {
   noise_optimistic: '残差显示修正后读数 σ ≈ {data_deg}°，比测量与倾斜仪设置预期的（σ ≈ {settings_deg}°，拟合优度 {gof}）大 {factor} 倍：结论以残差为准；模型遗漏了系统性误差，或仪器精度低于设置',
   refit_as_tilts: '若把读数按原始轴倾角 θx、θy 而非角度读取（设置“读数类型”），读数拟合 {model} 的 RMS 为 滚转 {roll_deg}°、俯仰 {pitch_deg}°（按当前读取方式，标靶可能有的最佳拟合 {now_model} 残差为 {now_roll_deg}°、{now_pitch_deg}°）：请更改该设置',
   refit_as_angles: '若把读数按角度 α′、β′ 而非原始轴倾角读取（设置“读数类型”），读数拟合 {model} 的 RMS 为 滚转 {roll_deg}°、俯仰 {pitch_deg}°（按当前读取方式，标靶可能有的最佳拟合 {now_model} 残差为 {now_roll_deg}°、{now_pitch_deg}°）：请更改该设置',
-  refit_north_east: '若交换点坐标中的 N 与 E（设置“坐标列”或文件表头），数据拟合 {model} 的 RMS 为 滚转 {roll_deg}°、俯仰 {pitch_deg}°（按当前读取方式，标靶可能有的最佳拟合 {now_model} 残差为 {now_roll_deg}°、{now_pitch_deg}°）：按当前读取方式点坐标成镜像',
+  refit_north_east: '若交换点坐标中的 N 与 E（设置“坐标列顺序”或文件表头），数据拟合 {model} 的 RMS 为 滚转 {roll_deg}°、俯仰 {pitch_deg}°（按当前读取方式，标靶可能有的最佳拟合 {now_model} 残差为 {now_roll_deg}°、{now_pitch_deg}°）：按当前读取方式点坐标成镜像',
   refit_axes_swapped: '若交换倾斜仪两轴（交换两列读数），数据拟合 {model} 的 RMS 为 滚转 {roll_deg}°、俯仰 {pitch_deg}°（按当前读取方式，标靶可能有的最佳拟合 {now_model} 残差为 {now_roll_deg}°、{now_pitch_deg}°）：传感器可能转了 90° 安装，或其两列顺序相反',
   accuracy_measurable: '可测：预期噪声（参考值与倾斜仪）σ ≈ 滚转 {roll_deg}°、俯仰 {pitch_deg}°；3σ 在容差 {tolerance_deg}° 之内。',
   accuracy_reference_unknown: '参考值 σ 未知（直接给定角度）；仅按倾斜仪 σ {inclinometer_sigma_deg}°，3σ = {three_sigma_deg}°，容差 {tolerance_deg}°。',

@@ -6,8 +6,15 @@ import { t } from './i18n.js';
 import { columnOf, poseColumns } from './pairs.js';
 
 const NS = 'http://www.w3.org/2000/svg';
-const W = 640;
-const H = 360;
+// The drawing's size in its own units: the width of the box a plot is shown in (320–640
+// px), so that its text (12 units) shows at about 12 px on a phone as on a desktop.
+let W = 640;
+let H = 360;
+/** Sizes the next plots for a box `px` wide (clamped to 320–640). */
+export function setPlotWidth(px) {
+  W = Math.round(Math.min(640, Math.max(320, px || 640)));
+  H = Math.round(W * 0.5625);
+}
 const M = { l: 64, r: 16, t: 28, b: 46 };
 export const MODEL_COLORS = { M0: '#8a8f98', M1: '#b86e00', M2: '#1f5fa8', M3: '#7a3db8', M4: '#11703a' };
 
@@ -36,8 +43,8 @@ function frame(title, xLabel, yLabel, xr, yr) {
   const py = (y) => H - M.b - ((y - yr[0]) / (yr[1] - yr[0])) * (H - M.t - M.b);
   const grid = s('g', { stroke: '#e3e7ec', 'stroke-width': 1 });
   const labels = s('g', { 'font-size': 12, fill: '#5b6673', 'font-family': 'system-ui, sans-serif' });
-  const xt = niceTicks(xr[0], xr[1]);
-  const yt = niceTicks(yr[0], yr[1]);
+  const xt = niceTicks(xr[0], xr[1], W < 480 ? 4 : 6);
+  const yt = niceTicks(yr[0], yr[1], W < 480 ? 4 : 6);
   const dec = (step) => Math.max(0, -Math.floor(Math.log10(step)));
   for (const v of xt.ticks) {
     grid.append(s('line', { x1: px(v), x2: px(v), y1: M.t, y2: H - M.b }));

@@ -83,7 +83,10 @@ export function renderAccuracy(p, report, shown) {
   if (m?.implausible) lines.push({ text: msg(m.implausible), class: 'fail' });
   if (m?.noise_check) lines.push({ text: msg(m.noise_check), class: 'advice' });
   const red = a.message.code === 'accuracy_not_measurable' || a.message.code === 'accuracy_needs_poses';
-  if (red || !m?.noise_check) lines.push({ text: msg(a.message), class: red ? 'fail' : a.measurable ? 'pass' : 'advice' });
+  // The settings' prediction is in the noise line; the report's line is added when it says
+  // more: that the reference σ is unknown, or (in red) that nothing can show the tolerance.
+  const says = red || a.message.code === 'accuracy_reference_unknown' || !m?.noise_check;
+  if (says) lines.push({ text: msg(a.message), class: red ? 'fail' : 'advice' });
   p.className = 'note';
   for (const l of lines) p.append(el('span', { class: `verdict-line ${l.class}`, text: l.text }));
 }
@@ -93,7 +96,25 @@ export function flagReason(f) {
   return `${t('where_pose')} ${f.pose} ${t(`angle_${f.angle}`)}${t('colon')}${t(`test_${f.test}`)} ${f.statistic.toFixed(1)} > 3`;
 }
 
+/** The glossary entry of each comparison column (tap a heading to read it). */
+const COLUMN_TERMS = ['models', 'p95', 'loo', 'studentized', null, null, null, null, 'loo', 'loo', 'loo', 'loo', 'gof'];
+
+/** Opens the glossary at the entry of the comparison column tapped (once per table). */
+function wireGlossary(table) {
+  if (table.dataset.glossary) return;
+  table.dataset.glossary = '1';
+  table.addEventListener('click', (e) => {
+    const th = e.target.closest?.('thead th');
+    const term = th && COLUMN_TERMS[th.cellIndex];
+    if (!term) return;
+    const gl = document.getElementById('glossary');
+    gl.open = true;
+    document.getElementById(`gl-${term}`)?.scrollIntoView({ block: 'center' });
+  });
+}
+
 export function renderComparison(table, report) {
+  wireGlossary(table);
   const head = [[
     t('col_model'), `${t('col_fit_tol')} ${report.tolerance_deg}°`, t('col_loo_tol'), t('col_flags'),
     `${t('col_rms')} α (°)`, `${t('col_rms')} β (°)`, `${t('col_max')} α`, `${t('col_max')} β`,
@@ -102,7 +123,8 @@ export function renderComparison(table, report) {
   const rows = report.models.map((m) => ({
     class: m.id === report.recommended ? 'recommended' : undefined,
     cells: [
-      `${m.id} ${modelName(m)}`,
+      // The pass/fail beside the name too, shown on narrow screens where the table scrolls.
+      { node: el('span', {}, [`${m.id} ${modelName(m)}`, el('span', { class: `narrow-verdict ${m.ok && m.pass ? 'pass' : 'fail'}`, text: ` ${m.ok ? (m.implausible ? t('not_valid') : t(m.pass ? 'pass' : 'fail')) : t('not_fitted')}` })]) },
       m.ok ? (m.implausible ? { text: t('not_valid'), class: 'fail', title: msg(m.implausible) } : verdict(m.pass)) : { text: t('not_fitted'), class: 'fail', title: m.notes.map(msg).join('; ') },
       m.ok ? verdict(m.loo_pass) : '–',
       { text: String(m.flags.length), title: m.flags.map(flagReason).join('; ') || undefined },
@@ -187,7 +209,7 @@ export function renderParameters(div, report, shown) {
   clear(div);
   for (const m of report.models) {
     const body = m.ok && m.parameters ? paramBody(m) : [];
-    const notes = m.notes.map((n) => el('p', { class: 'note', text: msg(n) }));
+    const notes = [m.implausible, ...m.notes].filter(Boolean).map((n) => el('p', { class: n === m.implausible ? 'note fail' : 'note', text: msg(n) }));
     div.append(el('article', { class: m.id === shown ? 'card shown' : 'card', 'data-model': m.id }, [el('h3', { text: `${m.id}: ${modelName(m)}` }), ...body, ...notes]));
   }
 }

@@ -29,6 +29,7 @@ const SURVEY = {
   distance_ppm: ['opt-dist-ppm', 1.5], distance_m: ['opt-distance', 12],
 };
 const INSTRUMENTS = {
+  site: 'inst-site', survey_date: 'inst-date',
   inclinometer: 'inst-inclinometer', total_station: 'inst-total-station', target: 'inst-target',
   operator: 'inst-operator', notes: 'inst-notes',
 };
@@ -50,7 +51,7 @@ export function readOptions(excluded, edits = []) {
   for (const [k, id] of Object.entries(SELECTS)) o[k] = $(id).value;
   for (const [k, id] of Object.entries(NUMBERS)) o[k] = numberOf(id);
   if ($('opt-sensor-reversed').checked) o.sensor_reversed_confirmed = true;
-  o.log = { frame68_decimals: Number($('opt-frame68').value), edits: [...edits] };
+  o.log = { frame68_decimals: $('opt-frame68').value === 'auto' ? null : Number($('opt-frame68').value), edits: [...edits] };
   for (const [k, [id, d]] of Object.entries(LOG)) o.log[k] = numberOf(id) ?? d;
   return o;
 }
@@ -112,7 +113,7 @@ export function applyState(app, s) {
   if (s.apply_kind) setSelect('apply-kind', s.apply_kind);
   if (s.apply_unit) setSelect('apply-unit', s.apply_unit);
   app.excluded = new Set(o.excluded ?? []);
-  setSelect('opt-frame68', o.log?.frame68_decimals ?? 2);
+  setSelect('opt-frame68', o.log?.frame68_decimals ?? 'auto');
   for (const [k, [id, d]] of Object.entries(LOG)) $(id).value = o.log?.[k] ?? d;
   app.logEdits = Array.isArray(o.log?.edits) ? [...o.log.edits] : [];
   app.model = s.model || 'M2';

@@ -47,9 +47,11 @@ export function flaggedPoses(m) {
 
 /**
  * Fills the summary for a fit or verify report (`modelId` the model shown) or, in apply
- * mode, for the corrections (`report` then has `corrected`).
+ * mode, for the corrections (`report` then has `corrected`). In fit mode the suggested
+ * model, when it is not the one shown, is a button that shows it (`onShow(id)`): the
+ * verdict, the flagged poses, the problems and the suggestion are in view at every width.
  */
-export function renderSummary(div, mode, report, modelId) {
+export function renderSummary(div, mode, report, modelId, onShow = () => {}) {
   clear(div);
   if (!report) return;
   const problems = report.problems?.length ?? 0;
@@ -85,5 +87,14 @@ export function renderSummary(div, mode, report, modelId) {
   items.push(problems
     ? jump(count('problems', problems), 'fail', () => $('problems-section'))
     : el('span', { class: 'pass', text: t('no_problems') }));
+  if (mode === 'fit' && report.recommended && report.recommended !== modelId) {
+    items.push(el('button', {
+      type: 'button',
+      class: 'secondary suggestion',
+      title: msg(report.recommendation),
+      text: `${t('suggestion')}${t('colon')}${t('show_model')} ${report.recommended}`,
+      onclick: () => onShow(report.recommended),
+    }));
+  }
   div.append(...items);
 }

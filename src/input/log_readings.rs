@@ -4,7 +4,7 @@
 
 use super::angle_rows::{aggregate_values, Aggregated};
 use super::plateaus::{apply_edits, detect, PlateauEdit};
-use super::serial_log::{parse_log, LogFormat, TimeSource};
+use super::serial_log::{parse_log_detecting, LogFormat, TimeSource};
 use super::units::AngleUnit;
 use crate::message;
 use crate::problem::Problem;
@@ -28,8 +28,9 @@ pub enum ReadingsFormat {
 #[serde(default)]
 pub struct LogOptions {
     /// Digits after the decimal point of 68-protocol values: 2 (`SXXX.XX`, RION
-    /// HCM705B) or 3 (`SXX.XXX`, Jewell DMH).
-    pub frame68_decimals: u8,
+    /// HCM705B), 3 (`SXX.XXX`, Jewell DMH), or `null` (the default): detected from the
+    /// frames (3 when 2 would give a value beyond ±90°, which no tilt can).
+    pub frame68_decimals: Option<u8>,
     /// Largest spread (max − min) of either axis within a plateau, degrees, > 0.
     pub spread_deg: f64,
     /// Shortest plateau, seconds, ≥ 0.
@@ -43,7 +44,7 @@ pub struct LogOptions {
 impl Default for LogOptions {
     fn default() -> Self {
         LogOptions {
-            frame68_decimals: 2,
+            frame68_decimals: None,
             spread_deg: 0.05,
             min_duration_s: 3.0,
             interval_s: 0.1,
@@ -105,6 +106,10 @@ pub struct LogPreview {
     /// Whether the plateaus were paired (their count equals the surveyed poses').
     pub paired: bool,
     pub series: Series,
+    /// The decimal point used for 68-protocol values (2 or 3); `null` for other logs.
+    pub frame68_decimals: Option<u8>,
+    /// How the log was read where the page should say it (a detected decimal point).
+    pub notes: Vec<crate::message::Message>,
 }
 
 fn series(t: &[f64], v: &[[f64; 2]]) -> Series {
@@ -169,8 +174,12 @@ pub fn log_rows(
 ) -> (Vec<Aggregated>, usize, LogPreview) {
     let d = LogOptions::default();
     let decimals = match opts.frame68_decimals {
-        2 | 3 => opts.frame68_decimals,
-        other => setting(f64::from(other), false, 2.0, "frame68_decimals", problems) as u8,
+        None | Some(2 | 3) => opts.frame68_decimals,
+        Some(other) => {
+            // Named, then detected.
+            setting(f64::from(other), false, 2.0, "frame68_decimals", problems);
+            None
+        }
     };
     // Each must be a finite number above 0 (the shortest plateau may be 0).
     let [spread, min_s, interval] = [
@@ -188,7 +197,8 @@ pub fn log_rows(
         setting(v, ok, default, field, problems)
     });
 
-    let log = parse_log(text, decimals, unit, input, problems);
+    let (log, decimals_used, decimals_note) =
+        parse_log_detecting(text, decimals, unit, input, problems);
     let n = log.samples.len();
     let t0 = log.samples.first().and_then(|s| s.t_s).unwrap_or(0.0);
     let mut t: Vec<f64> = log
@@ -287,6 +297,8 @@ pub fn log_rows(
         surveyed,
         paired,
         series: series(&t, &values),
+        frame68_decimals: (log.format == Some(LogFormat::Frame68)).then_some(decimals_used),
+        notes: decimals_note.into_iter().collect(),
     };
     (readings, used, preview)
 }

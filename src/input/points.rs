@@ -223,13 +223,13 @@ pub fn parse_points(text: &str, opts: &PointsOptions, problems: &mut Vec<Problem
         }
         PointsFormat::Sdr33 => {
             let pts = records(parse_sdr33(text, problems, &mut notes));
-            (
-                pts,
-                "sdr33",
-                None,
-                None,
-                vec!["5–20 id", "21–36, 37–52 N, E or E, N", "53–68 H"],
-            )
+            // The order the header gave (N-E unless it says E-N), as read.
+            let columns = if notes.iter().any(|n| n.code == "sdr_east_north") {
+                vec!["5–20 id", "21–36 E", "37–52 N", "53–68 H"]
+            } else {
+                vec!["5–20 id", "21–36 N", "37–52 E", "53–68 H"]
+            };
+            (pts, "sdr33", None, None, columns)
         }
         _ => {
             let t = parse_table(text, &PointsOptions { format, ..*opts }, problems);

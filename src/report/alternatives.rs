@@ -120,7 +120,7 @@ fn said(
     match variant {
         Variant::OtherReadingKind if tilts => message!(
             "refit_as_angles",
-            "read as angles α′, β′ instead of raw tilts (setting \"Readings hold\"), the readings fit {model} with RMS {roll_deg}° roll, {pitch_deg}° pitch (as read, the best fit the target can have, {now_model}, leaves {now_roll_deg}°, {now_pitch_deg}°): change that setting",
+            "read as angles α′, β′ instead of raw tilts (setting \"Readings are\"), the readings fit {model} with RMS {roll_deg}° roll, {pitch_deg}° pitch (as read, the best fit the target can have, {now_model}, leaves {now_roll_deg}°, {now_pitch_deg}°): change that setting",
             model = model.id,
             roll_deg,
             pitch_deg,
@@ -130,7 +130,7 @@ fn said(
         ),
         Variant::OtherReadingKind => message!(
             "refit_as_tilts",
-            "read as raw tilts θx, θy instead of angles (setting \"Readings hold\"), the readings fit {model} with RMS {roll_deg}° roll, {pitch_deg}° pitch (as read, the best fit the target can have, {now_model}, leaves {now_roll_deg}°, {now_pitch_deg}°): change that setting",
+            "read as raw tilts θx, θy instead of angles (setting \"Readings are\"), the readings fit {model} with RMS {roll_deg}° roll, {pitch_deg}° pitch (as read, the best fit the target can have, {now_model}, leaves {now_roll_deg}°, {now_pitch_deg}°): change that setting",
             model = model.id,
             roll_deg,
             pitch_deg,

@@ -59,7 +59,7 @@ fn implausible(m: &ModelReport, confirmed: bool) -> Option<Message> {
         if psi.abs() < 135.0 {
             return Some(message!(
                 "implausible_quarter_turn",
-                "{model} turns the sensor by ψ = {psi_deg}° about the vertical, about a quarter turn, which no mounting error is: the readings are probably of the other kind (raw tilts θx, θy or angles α′, β′: check \"Readings hold\"), the inclinometer's two axes are swapped, or N and E are swapped in the points",
+                "{model} turns the sensor by ψ = {psi_deg}° about the vertical, about a quarter turn, which no mounting error is: the readings are probably of the other kind (raw tilts θx, θy or angles α′, β′: check \"Readings are\"), the inclinometer's two axes are swapped, or N and E are swapped in the points",
                 model,
                 psi_deg = fixed(psi, 2)
             ));
@@ -80,7 +80,7 @@ fn implausible(m: &ModelReport, confirmed: bool) -> Option<Message> {
     {
         return Some(message!(
             "implausible_scale",
-            "{model} scales {axis} by {k}, far from the ±1 of a mounted sensor: the reading and the reference do not follow each other on that axis. The readings are probably of the other kind (check \"Readings hold\"), the inclinometer's axes swapped, or N and E swapped in the points",
+            "{model} scales {axis} by {k}, far from the ±1 of a mounted sensor: the reading and the reference do not follow each other on that axis. The readings are probably of the other kind (check \"Readings are\"), the inclinometer's axes swapped, or N and E swapped in the points",
             model,
             axis,
             k = fixed(k, 4)

@@ -346,15 +346,23 @@ pub fn simulate(params: JsValue) -> Result<JsValue, JsError> {
     to_js(&out)
 }
 
-/// `readLog(text, frame68Decimals) -> { samples: Float64Array, problems }`: the samples of
-/// a sensor log (the live connection feeds what it receives through this), flat as
-/// `[t_s, first, second, …]` with `t_s` NaN for a sample without a time; degrees.
+/// `readLog(text, frame68Decimals) -> { samples: Float64Array, problems, frame68_decimals }`:
+/// the samples of a sensor log (the live connection feeds what it receives through this),
+/// flat as `[t_s, first, second, …]` with `t_s` NaN for a sample without a time; degrees.
+/// `frame68Decimals` 2 or 3 sets the decimal point of 68 values; anything else detects it
+/// (`frame68_decimals` says which was used).
 #[wasm_bindgen(js_name = readLog)]
 pub fn read_log(text: &str, frame68_decimals: u8) -> Result<JsValue, JsError> {
     let mut problems = Vec::new();
-    let decimals = if frame68_decimals == 3 { 3 } else { 2 };
-    let log =
-        crate::input::serial_log::parse_log(text, decimals, AngleUnit::Deg, "live", &mut problems);
+    let decimals = matches!(frame68_decimals, 2 | 3).then_some(frame68_decimals);
+    let (log, used, note) = crate::input::serial_log::parse_log_detecting(
+        text,
+        decimals,
+        AngleUnit::Deg,
+        "live",
+        &mut problems,
+    );
+    problems.extend(note.map(|m| crate::problem::Problem::new(m).input("live")));
     let flat: Vec<f64> = log
         .samples
         .iter()
@@ -368,6 +376,8 @@ pub fn read_log(text: &str, frame68_decimals: u8) -> Result<JsValue, JsError> {
     )
     .map_err(|_| JsError::new("readLog: could not build the result"))?;
     js_sys::Reflect::set(&out, &"problems".into(), &to_js(&problems)?)
+        .map_err(|_| JsError::new("readLog: could not build the result"))?;
+    js_sys::Reflect::set(&out, &"frame68_decimals".into(), &JsValue::from(used))
         .map_err(|_| JsError::new("readLog: could not build the result"))?;
     Ok(out.into())
 }

@@ -36,7 +36,7 @@ test('each log format gives the coefficients of its samples typed per pose, and 
     await page.waitForFunction(() => !document.getElementById('log-section').hidden);
     assert.match(await page.textContent('#log-summary'), /12 stationary plateaus .* 12 poses surveyed · paired in order/);
     assert.equal(await page.locator('#log-plateaus tbody tr').count(), 12);
-    assert.equal(await page.locator('#log-plateaus tbody tr').nth(4).locator('td').nth(6).textContent(), '5');
+    assert.equal(await page.locator('#log-plateaus tbody tr').nth(4).locator('td').nth(1).textContent(), '5');
     assert.equal(await page.locator('#log-plot svg rect[data-plateau]').count(), 12);
     const fromLog = await coefficients(page);
     await page.fill('#in-readings', fx(log.replace(/\.\w+$/, '.by-pose.txt')));
@@ -59,7 +59,7 @@ test('a knocked pose makes 13 plateaus for 12 poses: said once, nothing fitted, 
   await page.click('button[aria-label="merge with next 7"]');
   await page.waitForFunction(() => document.getElementById('log-summary').textContent.includes('12 stationary plateaus'));
   assert.match(await page.textContent('#log-edits'), /1 plateau edit/);
-  assert.equal(await page.locator('#log-plateaus tbody tr').nth(6).locator('td').nth(3).textContent(), '77 (−3)');
+  assert.equal(await page.locator('#log-plateaus tbody tr').nth(6).locator('td').nth(5).textContent(), '77 (−3)');
   assert.match(await page.textContent('#summary-body'), /k₁ = /);
   await page.locator('#log-section').scrollIntoViewIfNeeded();
   await page.screenshot({ path: path.join(ARTIFACTS, 'log-merged.png') });
@@ -68,7 +68,7 @@ test('a knocked pose makes 13 plateaus for 12 poses: said once, nothing fitted, 
   const box = await shade.boundingBox();
   await page.mouse.click(box.x + box.width / 2, box.y + 20);
   await page.waitForFunction(() => document.getElementById('log-summary').textContent.includes('13 stationary plateaus'));
-  const halves = await page.locator('#log-plateaus tbody tr').nth(2).locator('td').nth(3).textContent();
+  const halves = await page.locator('#log-plateaus tbody tr').nth(2).locator('td').nth(5).textContent();
   assert.ok(Number(halves) >= 35 && Number(halves) <= 45, halves);
   await page.click('button[aria-label="merge with next 3"]');
   await page.waitForFunction(() => document.getElementById('log-summary').textContent.includes('12 stationary plateaus'));

@@ -159,8 +159,11 @@ test('one verdict: a passing fit with precise data is not shown beside a red war
   await page.waitForFunction(() => document.querySelector('#print-summary').textContent.startsWith('20 poses (20 used'), null, { timeout: 20_000 });
   const text = await page.textContent('#accuracy');
   assert.match(text, /^M2 corrects a reading to ±[\d.]+° roll and ±[\d.]+° pitch \(95 %\): within the tolerance 0\.02°/);
-  assert.match(text, /the σ settings are too pessimistic|σ settings are too pessimistic/);
-  assert.match(text, /Not measurable with this reference/);
+  // One statement: the residuals' noise against the settings' prediction, reconciled;
+  // no "not measurable" beside the pass.
+  assert.match(text, /The residuals show σ ≈ [\d.]+° per corrected reading, [\d.]+× less than the survey and inclinometer settings predict \(σ ≈ 0\.2\d+°/);
+  assert.match(text, /the verdict trusts the residuals.*the σ settings are too pessimistic/);
+  assert.doesNotMatch(text, /Not measurable/);
   // Nothing in red beside the pass.
   assert.equal(await page.locator('#accuracy .fail').count(), 0);
   assert.equal(await page.locator('#accuracy .pass').count(), 1);

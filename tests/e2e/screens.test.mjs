@@ -151,7 +151,7 @@ test('the printed A4 report holds the job fields, the model and why, every resid
   assert.deepEqual(printed.wide, []);
   for (const v of Object.values(fields)) assert.ok(printed.job.includes(v), `${v} in ${printed.job}`);
   assert.match(printed.job, /Operator\s+Wang Lei/);
-  assert.match(printed.model, /^M2 Per-axis linear .*\(the paper's model \(eq\. 13\), shown by default\): k₁ = /);
+  assert.match(printed.model, /^M2 Per-axis linear \(eq\. 13, the paper's model\) \(shown by default\): k₁ = /);
   assert.match(printed.model, /corrects a reading to ±/);
   assert.match(printed.data, /^\d+ poses \(\d+ used; \d+ from reflectors/);
   // Reading, corrected, reference, difference, leave-one-out difference; roll and pitch.

@@ -314,12 +314,15 @@ test('every point format the site exports imports from a file into the same repo
     .map((l) => { const f = l.split('\t'); return f.length === 4 ? [f[0], f[2], f[1], f[3]].join('\t') : l; }).join('\n');
   await page.fill('#in-points', swapped);
   await page.waitForFunction(() => document.querySelector('#problems').textContent.includes('are N and E swapped?'));
-  assert.match(await page.textContent('#problems'), /mirrored: a model fits a scale near −1/);
-  assert.match(await page.textContent('#parameters'), /mirrored: the fitted scale of roll is near −1/);
+  // The reflected fits are not valid, and the refit with N and E swapped says so.
+  assert.match(await page.textContent('#problems'), /M2 reflects an axis \(k₁ = -0\.99\d+, k₂ = 1\.0\d+\)/);
+  assert.match(await page.textContent('#problems'), /with N and E swapped in the points \(setting "Coordinate columns", or the file's header\), the data fit M\d with RMS/);
+  assert.match(await page.textContent('#parameters'), /M3 reflects an axis/);
+  assert.doesNotMatch(await page.textContent('#summary-body'), /PASS/);
   // Confirmed as a sensor really mounted reversed: the mirror warning goes (the grid one stays).
   await page.click('.options-more summary');
   await page.check('#opt-sensor-reversed');
-  await page.waitForFunction(() => !document.querySelector('#problems').textContent.includes('mirrored'));
+  await page.waitForFunction(() => !document.querySelector('#problems').textContent.includes('reflects an axis'));
   assert.match(await page.textContent('#problems'), /are N and E swapped\?/);
   assert.deepEqual(errors, []);
   await context.close();
@@ -376,7 +379,7 @@ test('in Chinese, a walk through every mode, a problem, the plots and the print 
     await look();
   }
   // Names that are the same in Chinese: formats, makers, units, symbols, file types.
-  const KEPT = /\b(RMS|SVG|JSON|CSV|CASS|dat|GSI|SDR33|GeoMax|NWI|NEZ|ENZ|Leica|Sokkia|Wahba|ppm|mrad|gon|DDD|MMSS|docs\/method\.md|English|Ry|Rx|Rz|Web Serial|USB|ASCII|RION|HCM705B|Jewell|DMH|SXXX|SXX|XXX|XX|Chrome|Edge|Android|Firefox|Safari|8N1|8E1|8O1)\b/g;
+  const KEPT = /\b(RMS|LOO|SVD|asin|sin|cos|SVG|JSON|CSV|CASS|dat|GSI|SDR33|GeoMax|NWI|NEZ|ENZ|Leica|Sokkia|Wahba|ppm|mrad|gon|DDD|MMSS|docs\/method\.md|English|Ry|Rx|Rz|Web Serial|USB|ASCII|RION|HCM705B|Jewell|DMH|SXXX|SXX|XXX|XX|Chrome|Edge|Android|Firefox|Safari|8N1|8E1|8O1)\b/g;
   const URL_EXAMPLE = 'https://example.org/inclinocal/';
   const english = [...seen].filter((s) => /[A-Za-z]{3,}/.test(s.replace(URL_EXAMPLE, '').replace(KEPT, '')));
   assert.deepEqual(english, []);
