@@ -84,7 +84,8 @@ function plotsNow(app, report) {
   plotJob = null;
   if (!report.models.length) return;
   performance.mark('plots-start');
-  setPlotWidth($('plot-fit-roll').clientWidth);
+  // The figure's border and padding (10 px) are not the drawing's.
+  setPlotWidth($('plot-fit-roll').clientWidth - 10);
   showPlot($('plot-fit-roll'), fitPlot(report, app.model, 'roll'), 'fit-roll.svg');
   showPlot($('plot-fit-pitch'), fitPlot(report, app.model, 'pitch'), 'fit-pitch.svg');
   showPlot($('plot-res-roll'), residualPlot(report, 'roll'), 'residuals-roll.svg');

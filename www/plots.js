@@ -251,7 +251,7 @@ function drawBars(report, models, numbers, n, yr) {
     });
   }
   if (n <= 40) {
-    const g = s('g', { 'font-size': 11, fill: '#5b6673', 'text-anchor': 'middle', 'font-family': 'system-ui, sans-serif' });
+    const g = s('g', { 'font-size': 12, fill: '#5b6673', 'text-anchor': 'middle', 'font-family': 'system-ui, sans-serif' });
     report.poses.forEach((p, i) => g.append(s('text', { x: px(i + 0.5), y: H - M.b + 30 }, p.id)));
     svg.append(g);
   }

@@ -66,7 +66,7 @@ test('a knocked pose makes 13 plateaus for 12 poses: said once, nothing fitted, 
   // A click in plateau 3's shade splits it at that time: 13 again, 3 and 4 its halves.
   const shade = page.locator('#log-plot rect[data-plateau="3"]');
   const box = await shade.boundingBox();
-  await page.mouse.click(box.x + box.width / 2, box.y + 20);
+  await shade.click({ position: { x: box.width / 2, y: box.height / 2 } });
   await page.waitForFunction(() => document.getElementById('log-summary').textContent.includes('13 stationary plateaus'));
   const halves = await page.locator('#log-plateaus tbody tr').nth(2).locator('td').nth(5).textContent();
   assert.ok(Number(halves) >= 35 && Number(halves) <= 45, halves);
@@ -132,7 +132,8 @@ test('live: ASCII frames from a fake port are shown with their spread and record
     context: { viewport: { width: 1366, height: 900 } },
     beforeGoto: (p) => p.addInitScript(fakeSerial, { chunks, repeat: 25 }),
   });
-  await page.fill('#in-readings', '');
+  // The page shows the paper's example: recording replaces it, never appends to it.
+  assert.match(await page.inputValue('#in-readings'), /^# The paper's Table 2/);
   await page.click('#live summary');
   assert.match(await page.textContent('#live-support'), /Choose the port/);
   await page.selectOption('#live-parity', 'even');
@@ -148,6 +149,7 @@ test('live: ASCII frames from a fake port are shown with their spread and record
   const lines = (await page.inputValue('#in-readings')).trim().split('\n');
   assert.ok(lines.length >= 4, lines.join('|'));
   for (const l of lines) assert.match(l, /^4\t1\.23[46]000\t-2\.34[35]000$/);
+  assert.equal(await page.inputValue('#in-references'), '', 'the example\'s reference angles went with it');
   assert.equal(await page.inputValue('#live-pose'), '5');
   // The stream ends in an error: the connection is said to be lost, and can be made again.
   await page.waitForFunction(() => document.getElementById('live-status').textContent.startsWith('Connection lost'), null, { timeout: 15000 });
