@@ -316,10 +316,13 @@ fn the_verdict_and_the_noise_check_say_what_the_data_support() {
     // Noisy readings (0.05°) against a 0.0001° inclinometer σ and precise reflectors.
     let r = run(0.02, 0.05, 0.0001, None);
     let m4 = model(&r, "M4");
+    // Per angle: the default survey σ predicts ~0.2° of roll noise, four times the 0.05°
+    // the residuals show, while pitch agrees: the roll settings are what is off.
     assert_eq!(
         m4.noise_check.as_ref().map(|m| m.code),
-        Some("noise_agrees"),
-        "the survey σ still dominates the expected noise"
+        Some("noise_pessimistic"),
+        "{:?}",
+        m4.gof_per_angle
     );
     // With the survey σ tiny too, the scatter is far above what is set.
     let r = run(0.02, 0.05, 0.0001, Some(0.001));

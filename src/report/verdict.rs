@@ -78,33 +78,51 @@ pub fn judge(models: &mut [ModelReport], n: usize, tolerance_deg: f64, expected:
         let Some(gof) = m.gof.filter(|g| g.is_finite() && *g > 0.0) else {
             continue;
         };
-        let data = fixed(roll.max(pitch) / Z95, 4);
-        let settings = fixed(expected.roll.max(expected.pitch), 4);
-        m.noise_check = Some(if gof < 1.0 / FACTOR {
-            message!(
-                "noise_pessimistic",
-                "The residuals show σ ≈ {data_deg}° per corrected reading, {factor}× less than the survey and inclinometer settings predict (σ ≈ {settings_deg}°, goodness of fit {gof}): the verdict trusts the residuals, which are what the instruments achieved; the σ settings are too pessimistic (lower them to the instruments' real precision)",
-                data_deg = data,
-                factor = fixed(1.0 / gof, 1),
-                settings_deg = settings,
-                gof = fixed(gof, 2)
-            )
-        } else if gof > FACTOR {
+        let (Some(per), Some(s_roll), Some(s_pitch)) = (
+            m.gof_per_angle,
+            scatter(rms.roll, p, n),
+            scatter(rms.pitch, p, n),
+        ) else {
+            continue;
+        };
+        // Per angle: the residual scatter against the settings' σ for that angle (their
+        // ratio is the angle's goodness of fit); the angle furthest from 1 decides.
+        let (high, low) = (per.roll.max(per.pitch), per.roll.min(per.pitch));
+        let (data_roll_deg, data_pitch_deg) = (fixed(s_roll, 4), fixed(s_pitch, 4));
+        let (settings_roll_deg, settings_pitch_deg) =
+            (fixed(expected.roll, 4), fixed(expected.pitch, 4));
+        let gof = fixed(gof, 2);
+        m.noise_check = Some(if high > FACTOR {
             message!(
                 "noise_optimistic",
-                "The residuals show σ ≈ {data_deg}° per corrected reading, {factor}× more than the survey and inclinometer settings predict (σ ≈ {settings_deg}°, goodness of fit {gof}): the verdict trusts the residuals; the model misses something systematic, or the instruments are less precise than set",
-                data_deg = data,
-                factor = fixed(gof, 1),
-                settings_deg = settings,
-                gof = fixed(gof, 2)
+                "The residuals scatter σ ≈ {data_roll_deg}° roll, {data_pitch_deg}° pitch; the survey and inclinometer settings predict σ ≈ {settings_roll_deg}°, {settings_pitch_deg}° per pose (goodness of fit {gof}, up to {factor}× on one angle): the verdict trusts the residuals; the model misses something systematic, or the instruments are less precise than set",
+                data_roll_deg,
+                data_pitch_deg,
+                settings_roll_deg,
+                settings_pitch_deg,
+                gof,
+                factor = fixed(high, 1)
+            )
+        } else if low < 1.0 / FACTOR {
+            message!(
+                "noise_pessimistic",
+                "The residuals scatter σ ≈ {data_roll_deg}° roll, {data_pitch_deg}° pitch; the survey and inclinometer settings predict σ ≈ {settings_roll_deg}°, {settings_pitch_deg}° per pose (goodness of fit {gof}, down to 1/{factor} on one angle): the verdict trusts the residuals, which are what the instruments achieved; the σ settings are too pessimistic (lower them to the instruments' real precision)",
+                data_roll_deg,
+                data_pitch_deg,
+                settings_roll_deg,
+                settings_pitch_deg,
+                gof,
+                factor = fixed(1.0 / low, 1)
             )
         } else {
             message!(
                 "noise_agrees",
-                "The residuals show σ ≈ {data_deg}° per corrected reading and the survey and inclinometer settings predict σ ≈ {settings_deg}° (goodness of fit {gof}): the two agree, and the verdict rests on the residuals",
-                data_deg = data,
-                settings_deg = settings,
-                gof = fixed(gof, 2)
+                "The residuals scatter σ ≈ {data_roll_deg}° roll, {data_pitch_deg}° pitch; the survey and inclinometer settings predict σ ≈ {settings_roll_deg}°, {settings_pitch_deg}° per pose (goodness of fit {gof}): the two agree, and the verdict rests on the residuals",
+                data_roll_deg,
+                data_pitch_deg,
+                settings_roll_deg,
+                settings_pitch_deg,
+                gof
             )
         });
     }

@@ -25,7 +25,8 @@ fuzz_target!(|data: &[u8]| {
     let options = TextOptions {
         readings_format: if flags & 0x80 == 0 { ReadingsFormat::Log } else { ReadingsFormat::Auto },
         log: LogOptions {
-            frame68_decimals: 2 + (flags >> 6 & 1),
+            // Detected, or set to 2 or 3.
+            frame68_decimals: [None, Some(2), Some(3), None][usize::from(flags >> 6 & 1) + usize::from(flags & 1) * 2],
             spread_deg: [0.05, 1e-9, 5.0, -1.0][usize::from(flags >> 2 & 3)],
             min_duration_s: [3.0, 0.0, 0.05, f64::NAN][usize::from(flags >> 4 & 3)],
             interval_s: 0.1,
