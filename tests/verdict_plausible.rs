@@ -94,9 +94,12 @@ fn north_and_east_swapped_never_pass_and_the_refit_names_the_setting() {
         m2.implausible.as_ref().unwrap().code,
         "implausible_mirrored"
     );
-    for m in ["M2", "M3", "M4"] {
-        assert_ne!(r.recommended.map(|x| x.as_str()), Some(m));
-    }
+    // No model is suggested for misread data (not even a valid M0 with 10° residuals).
+    assert_eq!(r.recommended, None);
+    assert_eq!(
+        r.recommendation.as_ref().map(|m| m.code),
+        Some("recommend_none_misread")
+    );
     let refit = r
         .problems
         .iter()

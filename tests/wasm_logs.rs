@@ -99,3 +99,41 @@ fn read_log_gives_the_samples_flat_and_the_problems() {
     let out = read_log("\u{0}\u{ff}garbage\nX=\n", 3).unwrap();
     assert_eq!(Float64Array::from(get(&out, "samples")).length(), 0);
 }
+
+#[wasm_bindgen_test]
+fn the_68_decimal_point_is_detected_through_the_js_api() {
+    // The SXX.XXX log with the option left out (null): detected, the same report as set.
+    let (_, log, _, _) = LOGS[2];
+    let v = js(r#"{"options": {"reading_kind": "tilts"}}"#);
+    Reflect::set(&v, &"points".into(), &POINTS.into()).unwrap();
+    Reflect::set(&v, &"readings".into(), &log.into()).unwrap();
+    let detected = calibrate_text(v).unwrap();
+    assert_eq!(num(&detected, "preview.log.frame68_decimals"), 3.0);
+    assert_eq!(
+        get(&detected, "preview.log.notes.0.code")
+            .as_string()
+            .as_deref(),
+        Some("frame68_decimals_detected")
+    );
+    assert_eq!(
+        json(&get(&detected, "report")),
+        json(&get(&run(log, 3), "report"))
+    );
+    // readLog: 0 detects, 2 is obeyed and named.
+    let out = read_log(log, 0).unwrap();
+    assert_eq!(num(&out, "frame68_decimals"), 3.0);
+    let samples = Float64Array::from(get(&out, "samples")).to_vec();
+    assert!(samples
+        .chunks(3)
+        .all(|s| s[1].abs() < 10.0 && s[2].abs() < 10.0));
+    let out = read_log(log, 2).unwrap();
+    assert_eq!(num(&out, "frame68_decimals"), 2.0);
+    let codes: Vec<String> = Array::from(&get(&out, "problems"))
+        .iter()
+        .filter_map(|p| Reflect::get(&p, &"code".into()).ok()?.as_string())
+        .collect();
+    assert!(
+        codes.iter().any(|c| c == "frame68_out_of_range"),
+        "{codes:?}"
+    );
+}

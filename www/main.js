@@ -117,7 +117,14 @@ function showMode() {
   modeNodes ??= [...document.querySelectorAll('[class*="mode-"]')];
   for (const node of modeNodes) {
     const modes = [...node.classList].filter((c) => c.startsWith('mode-')).map((c) => c.slice(5));
-    if (modes.length) node.hidden = !modes.includes(mode);
+    if (!modes.length) continue;
+    // A section shown only when it has something (the sensor log's) is hidden outside its
+    // modes, and left to its renderer within them.
+    if (node.dataset.shownWhenFilled !== undefined) {
+      if (!modes.includes(mode)) node.hidden = true;
+    } else {
+      node.hidden = !modes.includes(mode);
+    }
   }
 }
 

@@ -5,6 +5,7 @@
 // every code the core uses has a template here, with the same parameters.
 
 export const MESSAGES = {
+  recommend_none_misread: '不建议任何模型：按另一种设置读取时数据拟合得好得多（见问题）',
   frame68_decimals_detected: '68 协议数值按 {used}（{decimals} 位小数）读取：若按 {other} 读取将达到 {max_deg}°，任何倾角都不可能如此（可在设置“68 协议小数点”中改为固定值）',
   frame68_out_of_range: '68 协议数值按 {used} 读取达到 {max_deg}°，任何倾角都不可能如此；按 {other} 读取则全部在 ±90° 之内（最大 {other_max_deg}°）：请把“68 协议小数点”设为 {other}',
   frame68_beyond_tilt: '68 协议数值达到 {max_deg}°，无论小数点在何处（SXXX.XX 或 SXX.XXX）都不可能是倾角：这些帧不是该传感器的倾角，或其输出另有设置',

@@ -140,7 +140,7 @@ export function renderComparison(table, report) {
 export function renderSuggestion(p, report, shown, onShow) {
   clear(p);
   if (!report.recommended) {
-    p.textContent = report.models.length ? t('none_fitted') : '';
+    p.textContent = report.recommendation ? msg(report.recommendation) : report.models.length ? t('none_fitted') : '';
     return;
   }
   if (report.recommended === shown) {

@@ -162,7 +162,8 @@ fn said(
 }
 
 /// Adds a problem for each misreading that fits far better than the data as read, when a
-/// model of `report` is implausible. `fit` computes a report without this diagnosis.
+/// model of `report` is implausible; then no model is recommended (the report's
+/// `recommendation` says why). `fit` computes a report without this diagnosis.
 pub fn diagnose(dataset: &Dataset, report: &mut Report, fit: impl Fn(&Dataset) -> Report) {
     if dataset.poses.len() > MAX_POSES || report.models.iter().all(|m| m.implausible.is_none()) {
         return;
@@ -182,6 +183,7 @@ pub fn diagnose(dataset: &Dataset, report: &mut Report, fit: impl Fn(&Dataset) -
     };
     let limit = current.map_or(f64::INFINITY, |(_, r)| combined(r) / BETTER_BY);
     let has_reflectors = dataset.poses.iter().any(|p| p.reflectors.is_some());
+    let mut misread = false;
     for variant in [
         Variant::OtherReadingKind,
         Variant::NorthEastSwapped,
@@ -194,6 +196,15 @@ pub fn diagnose(dataset: &Dataset, report: &mut Report, fit: impl Fn(&Dataset) -
         if let Some((m, r)) = best(&other.models).filter(|(_, r)| combined(*r) < limit) {
             let msg = said(variant, dataset, m, r, &now);
             report.problems.push(Problem::new(msg));
+            misread = true;
         }
+    }
+    if misread {
+        // Any model "predicts best" only among misread data: none is suggested.
+        report.recommended = None;
+        report.recommendation = Some(message!(
+            "recommend_none_misread",
+            "no model is suggested: the data fit far better read with another setting (see the problems)"
+        ));
     }
 }

@@ -72,7 +72,8 @@ test('N and E swapped on a local grid: no model passes, not even the one that fi
   // Neither the comparison nor the suggestion says pass for it.
   const m3 = await page.locator('#comparison tbody tr').nth(3).textContent();
   assert.match(m3, /not valid/);
-  assert.doesNotMatch(await page.textContent('#recommendation'), /(Suggestion|Recommended): M[23]/);
+  assert.equal(await page.textContent('#recommendation'), 'no model is suggested: the data fit far better read with another setting (see the problems)');
+  assert.doesNotMatch(await summary(page), /Suggestion/);
   assert.deepEqual(errors, []);
   await context.close();
 });
