@@ -212,7 +212,7 @@ fn mirrored_points_are_said_beside_the_model_unless_the_reversal_is_confirmed() 
         m2.implausible.as_ref().map(|m| m.code),
         Some("implausible_mirrored")
     );
-    assert!(!m2.pass && r.recommended.is_some_and(|m| m.as_str() != "M2"));
+    assert!(!m2.pass && r.recommended.is_none_or(|m| m.as_str() != "M2"));
     assert!(r.problems.iter().any(|p| p.code == "implausible_mirrored"));
     // Confirmed as a sensor really mounted reversed: a reflection is accepted.
     let mut opts = opts;

@@ -303,9 +303,11 @@ fn the_verdict_and_the_noise_check_say_what_the_data_support() {
     let v = m4.verdict.as_ref().unwrap();
     assert_eq!(v.code, "verdict_within", "{}", v.message);
     let p = m4.predicted_95_deg.unwrap();
-    // Independent: 1.96 · RMS · √(n/(n − p)) · √(1 + p/n) with n = 20, p = 1.5.
+    // Independent: 1.96 · RMS · √(n/(n − p)) · √(1 + p/n) with n = 20, p = 1.5, never
+    // below 1.96 × the inclinometer σ set (0.005°): a corrected reading carries its noise.
     let rms = m4.rms_deg.unwrap();
-    let want = 1.96 * rms.roll * (20.0f64 / 18.5).sqrt() * (1.0 + 1.5 / 20.0f64).sqrt();
+    let want = (1.96 * rms.roll * (20.0f64 / 18.5).sqrt() * (1.0 + 1.5 / 20.0f64).sqrt())
+        .max(1.96 * 0.005);
     assert!((p.roll - want).abs() < 1e-12 * want, "{} vs {want}", p.roll);
     assert_eq!(
         m4.noise_check.as_ref().map(|m| m.code),

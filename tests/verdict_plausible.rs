@@ -285,10 +285,13 @@ fn scale_case(gain: f64) {
 
 #[test]
 fn more_poses_are_named_when_the_scatter_allows_it() {
-    // A tolerance just under the best model's 95 % with 4 poses, above 1.96·s: more poses
-    // would show it, and the number is the verdict's formula solved for n.
+    // A tolerance just under the best valid model's 95 % with 6 poses, above 1.96·s and
+    // above the inclinometer's floor: more poses would show it, and the number is the
+    // verdict's formula solved for n.
     let p = SynthParams {
-        poses: 4,
+        poses: 6,
+        point_sigma_mm: 0.02,
+        reading_sigma_deg: 0.002,
         ..precise_local()
     };
     let d = generate(&p).unwrap();
@@ -298,10 +301,12 @@ fn more_poses_are_named_when_the_scatter_allows_it() {
         ..TextInput::default()
     };
     input.options.reading_kind = ReadingKind::Tilts;
+    input.options.settings.inclinometer_sigma_deg = Some(0.0005);
     let r = calibrate(&dataset_and_preview(&input).0);
     let (best, worst95) = r
         .models
         .iter()
+        .filter(|m| m.implausible.is_none() && m.insufficient.is_none())
         .filter_map(|m| Some((m, m.predicted_95_deg?)))
         .map(|(m, p)| (m, p.roll.max(p.pitch)))
         .min_by(|a, b| a.1.total_cmp(&b.1))
@@ -325,10 +330,10 @@ fn more_poses_are_named_when_the_scatter_allows_it() {
         .parse()
         .unwrap();
     // Independently: s per angle = RMS·√(n/(n − p)); n ≥ p / ((tol / 1.96 s)² − 1).
-    let (n, pp) = (4.0, best.parameter_count as f64 / 2.0);
+    let (n, pp) = (6.0, best.parameter_count as f64 / 2.0);
     let rms = best.rms_deg.unwrap();
     let s = rms.roll.max(rms.pitch) * (n / (n - pp)).sqrt();
     let want = (pp / ((tol / (1.96 * s)).powi(2) - 1.0)).ceil();
     assert_eq!(said, want);
-    assert!(said > 4.0);
+    assert!(said > 6.0);
 }

@@ -5,6 +5,11 @@
 // every code the core uses has a template here, with the same parameters.
 
 export const MESSAGES = {
+  accuracy_no_verdict: '用这些数据无法检验：没有模型能证明容差 {tolerance_deg}°（见问题：姿态太少、姿态未使标靶倾斜，或标靶不可能有的拟合）；设置预期每个姿态 σ ≈ 滚转 {roll_deg}°、俯仰 {pitch_deg}°。',
+  insufficient_dof: '{model} 在 {poses} 个姿态下每个角度只剩 {dof} 个自由度（每个角度 {parameters} 个参数）：太少，无法估计离散度，因此不给结论；至少需要 {needed} 个姿态',
+  insufficient_span: '各姿态的参考角只覆盖滚转 {roll_deg}°、俯仰 {pitch_deg}°：不使标靶倾斜的姿态只能检验某一姿态下的偏差，因此不给结论；请使标靶在每个轴上至少倾斜 {min_deg}°',
+  insufficient_standard_errors: '用这些姿态无法计算 {model} 参数的标准误差（姿态不能确定它），因此不给结论',
+  verdict_insufficient: '{model}：不给结论，这些数据无法检验（见其问题）',
   recommend_none_misread: '不建议任何模型：按另一种设置读取时数据拟合得好得多（见问题）',
   frame68_decimals_detected: '68 协议数值按 {used}（{decimals} 位小数）读取：若按 {other} 读取将达到 {max_deg}°，任何倾角都不可能如此（可在设置“68 协议小数点”中改为固定值）',
   frame68_out_of_range: '68 协议数值按 {used} 读取达到 {max_deg}°，任何倾角都不可能如此；按 {other} 读取则全部在 ±90° 之内（最大 {other_max_deg}°）：请把“68 协议小数点”设为 {other}',

@@ -65,7 +65,7 @@ export function modelName(m) {
 
 /** The class of a model's verdict: pass, fail, or a fit the target cannot have. */
 export function verdictClass(m) {
-  if (m?.implausible) return 'fail implausible';
+  if (m?.implausible || m?.insufficient) return 'fail implausible';
   return m?.verdict?.code === 'verdict_within' ? 'pass' : 'fail';
 }
 
@@ -81,6 +81,7 @@ export function renderAccuracy(p, report, shown) {
   const lines = [];
   if (m?.verdict) lines.push({ text: msg(m.verdict), class: verdictClass(m) });
   if (m?.implausible) lines.push({ text: msg(m.implausible), class: 'fail' });
+  if (m?.insufficient) lines.push({ text: msg(m.insufficient), class: 'fail' });
   if (m?.noise_check) lines.push({ text: msg(m.noise_check), class: 'advice' });
   const red = a.message.code === 'accuracy_not_measurable' || a.message.code === 'accuracy_needs_poses';
   // The settings' prediction is in the noise line; the report's line is added when it says
@@ -124,8 +125,8 @@ export function renderComparison(table, report) {
     class: m.id === report.recommended ? 'recommended' : undefined,
     cells: [
       // The pass/fail beside the name too, shown on narrow screens where the table scrolls.
-      { node: el('span', {}, [`${m.id} ${modelName(m)}`, el('span', { class: `narrow-verdict ${m.ok && m.pass ? 'pass' : 'fail'}`, text: ` ${m.ok ? (m.implausible ? t('not_valid') : t(m.pass ? 'pass' : 'fail')) : t('not_fitted')}` })]) },
-      m.ok ? (m.implausible ? { text: t('not_valid'), class: 'fail', title: msg(m.implausible) } : verdict(m.pass)) : { text: t('not_fitted'), class: 'fail', title: m.notes.map(msg).join('; ') },
+      { node: el('span', {}, [`${m.id} ${modelName(m)}`, el('span', { class: `narrow-verdict ${m.ok && m.pass ? 'pass' : 'fail'}`, text: ` ${m.ok ? (m.implausible ? t('not_valid') : m.insufficient ? t('no_verdict') : t(m.pass ? 'pass' : 'fail')) : t('not_fitted')}` })]) },
+      m.ok ? (m.implausible ? { text: t('not_valid'), class: 'fail', title: msg(m.implausible) } : m.insufficient ? { text: t('no_verdict'), class: 'fail', title: msg(m.insufficient) } : verdict(m.pass)) : { text: t('not_fitted'), class: 'fail', title: m.notes.map(msg).join('; ') },
       m.ok ? verdict(m.loo_pass) : '–',
       { text: String(m.flags.length), title: m.flags.map(flagReason).join('; ') || undefined },
       ...pair(m.rms_deg), ...pair(m.max_abs_deg), ...pair(m.loo_rms_deg), ...pair(m.loo_max_abs_deg),
@@ -209,7 +210,7 @@ export function renderParameters(div, report, shown) {
   clear(div);
   for (const m of report.models) {
     const body = m.ok && m.parameters ? paramBody(m) : [];
-    const notes = [m.implausible, ...m.notes].filter(Boolean).map((n) => el('p', { class: n === m.implausible ? 'note fail' : 'note', text: msg(n) }));
+    const notes = [m.implausible, m.insufficient, ...m.notes].filter(Boolean).map((n) => el('p', { class: n === m.implausible || n === m.insufficient ? 'note fail' : 'note', text: msg(n) }));
     div.append(el('article', { class: m.id === shown ? 'card shown' : 'card', 'data-model': m.id }, [el('h3', { text: `${m.id}: ${modelName(m)}` }), ...body, ...notes]));
   }
 }

@@ -68,6 +68,8 @@ export function renderSummary(div, mode, report, modelId, onShow = () => {}) {
       for (const term of coefficientTerms(m)) items.push(el('span', { class: 'coef', text: termText(term) }));
       if (mode === 'verify') {
         items.push(el('span', { class: `verdict ${m.pass ? 'pass' : 'fail'}`, text: `${t(m.pass ? 'pass' : 'fail').toUpperCase()} (${report.tolerance_deg}°)` }));
+      } else if (m.ok && m.insufficient) {
+        items.push(jump(`${t('no_verdict').toUpperCase()}: ${msg(m.insufficient)}`, 'verdict fail implausible', () => $('problems-section')));
       } else if (m.ok && m.implausible) {
         items.push(jump(`${t('not_valid').toUpperCase()}: ${msg(m.implausible)}`, 'verdict fail implausible', () => $('problems-section')));
       } else if (m.ok && m.predicted_95_deg) {

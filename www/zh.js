@@ -33,6 +33,7 @@ export const ZH = {
   gl_studentized_t: '外部学生化残差', gl_studentized: '某姿态的残差除以其标准误差，离散度在去掉该姿态后估计。大于 3 即被标记：可能是反射片照准错误或读数误读。',
   gl_p95_t: '95% 精度', gl_p95: '修正后读数误差在 20 次中有 19 次不超过的值：1.96 × 残差离散度 × √(1 + 参数个数 / 姿态数)。结论把它与容差比较。',
   gl_implausible_t: '无效', gl_implausible: '安装的传感器不可能有的拟合（轴镜像、四分之一或半圈转动、比例远离 ±1）：数据是按错误设置读取的。它绝不通过；其问题说明应检查哪个设置。',
+  gl_insufficient_t: '无结论', gl_insufficient: '数据无法说明该模型是否满足容差：每个角度的姿态数比其参数个数多不到 3 个（无法估计离散度）、姿态使标靶在某一轴上的倾斜不足 1°，或参数没有标准误差。请测量更多姿态，并扩大倾斜范围。',
   gl_models_t: '模型', gl_models: 'M0 对每个角加一个常数（论文的“现有方法”）。M1 修正传感器的小倾斜（论文的误差矩阵）。M2 对每个角做比例与偏移（论文式 13）。M3 使每个修正角同时取决于两个读数（可吸收方位安装误差）。M4 即传感器的安装旋转本身，在任何倾角下都精确（按 Wahba 问题求解）。',
   print_method: '方法。坐标系：E、N、H 即 X、Y、Z（右手系，Z 向上）；标靶坐标系由反射片 a、b、c 建立（x̂ = 单位向量(b − a)，ŷ = 单位向量((c − a) × (b − a))，ẑ = x̂ × ŷ），或取 a、b、c、d 的最小二乘平面。角度：R = Ry(β)·Rx(α)·Rz(γ)；α 滚转角绕标靶 X 轴（a→b），β 俯仰角绕标靶 Y 轴（屏幕法线），γ 方位角绕竖直轴。原始轴倾角 θx、θy 换算为 α′ = θy，β′ = −asin(sin θx / cos θy)。模型：M0 平均偏差；M1 误差矩阵 δ（论文式 9–12）；M2 逐轴线性 α = k₁α′ + b₁，β = k₂β′ + b₂（式 13）；M3 耦合仿射 [α, β] = K·[α′, β′] + b；M4 安装旋转 u_q = Q·u_s，Q = Ry(δβ)·Rx(δα)·Rz(ψ)，由 SVD 求解。残差 = 参考值 − 修正值。结论：修正后读数误差的 95% 半宽 1.96·s·√(1 + p/n)（每个角度；s 为残差离散度，p 为每个角度的参数个数，n 为所用姿态数）与容差比较；安装的传感器不可能有的拟合（镜像、四分之一或半圈转动、比例远离 ±1）绝不通过。来源：面向双相机标靶的倾斜仪安装误差补偿方法。', print_verdict_model: '模型', footer: '方法：面向双相机标靶的倾斜仪安装误差补偿方法（式 9–13），采用本项目的约定；约定见仓库的 docs/method.md 与上方“姿态”一节。',
   // Dynamic texts.
@@ -42,7 +43,7 @@ export const ZH = {
   input_points: '反射片坐标', input_readings: '读数', input_references: '参考角', input_options: '选项', input_dataset: '数据集', input_coefficients: '系数', input_link: '链接', input_simulator: '仿真器',
   where_pose: '姿态', where_field: '字段', four_vs_three: '四点与三点之差', rigid: '刚体检查',
   'label_paper-table2': '论文表 2（按原文的参考角与读数）', label_synthetic: '内置生成器生成的合成反射片数据（非实测）', simulated_label: '仿真数据，非实测',
-  no_problems: '未发现问题。', recommended: '推荐', shown_model: '当前显示', suggestion: '建议', show_model: '显示', download_model: '下载', download_model_after: '系数 (JSON)', none_fitted: '没有模型能够拟合。', pass: '通过', fail: '未通过', not_valid: '无效', not_fitted: '未拟合',
+  no_problems: '未发现问题。', recommended: '推荐', shown_model: '当前显示', suggestion: '建议', show_model: '显示', download_model: '下载', download_model_after: '系数 (JSON)', none_fitted: '没有模型能够拟合。', pass: '通过', fail: '未通过', no_verdict: '无结论', not_valid: '无效', not_fitted: '未拟合',
   col_model: '模型', col_rms: 'RMS', col_max: '最大 |·|', col_loo_rms: '留一 RMS', col_loo_max: '留一最大', col_fit_tol: '拟合 ≤ 容差', col_loo_tol: '留一 ≤ 容差',
   col_gof: '拟合优度', col_flags: '标记', reading: '读数', corrected: '修正值', reference: '参考值', difference: '差值', loo_diff: '留一差值', use: '使用',
   roll: 'α 滚转角（绕标靶 X 轴）', pitch: 'β 俯仰角（绕标靶 Y 轴）', status: '状态', used: '已使用', excluded: '已排除', against_tol: '对照容差',

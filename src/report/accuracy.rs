@@ -99,8 +99,18 @@ pub fn expected_sigma(poses: &[PoseReport], incl_sigma_deg: f64) -> (Option<PerA
 /// With the verdict's own formula `1.96·s·√(1 + p/n)` and the residual scatter `s` of
 /// `best`: the number of poses that would show the tolerance, or `None` when no number
 /// can (1.96·s itself beyond it: the noise per pose must fall).
-fn poses_to_show(best: Option<&ModelReport>, n: usize, tolerance_deg: f64) -> Option<f64> {
+/// No number can when the tolerance is within 1.96 × the inclinometer σ `incl_sigma_deg`
+/// (the verdict's floor).
+fn poses_to_show(
+    best: Option<&ModelReport>,
+    n: usize,
+    tolerance_deg: f64,
+    incl_sigma_deg: f64,
+) -> Option<f64> {
     let m = best?;
+    if tolerance_deg <= super::verdict::Z95 * incl_sigma_deg {
+        return None;
+    }
     let p = m.parameter_count as f64 / 2.0;
     let rms = m.rms_deg?;
     let s = super::verdict::scatter(rms.roll, p, n)?.max(super::verdict::scatter(rms.pitch, p, n)?);
@@ -120,13 +130,26 @@ pub fn accuracy(
     let (reference, expected) = expected_sigma(poses, incl_sigma_deg);
     let worst = expected.roll.max(expected.pitch);
     let by_settings = 3.0 * worst <= tolerance_deg;
-    let plausible = || models.iter().filter(|m| m.ok && m.implausible.is_none());
+    let plausible = || {
+        models
+            .iter()
+            .filter(|m| m.ok && m.implausible.is_none() && m.insufficient.is_none())
+    };
     let best = plausible()
         .filter_map(|m| Some((m, m.predicted_95_deg?)))
         .min_by(|a, b| a.1.roll.max(a.1.pitch).total_cmp(&b.1.roll.max(b.1.pitch)));
     let by_data = best.is_some_and(|(_, p)| p.roll <= tolerance_deg && p.pitch <= tolerance_deg);
     let used = poses.iter().filter(|p| p.used).count();
+    // Fitted models, none of which can give a verdict: nothing can show the tolerance.
+    let judged = best.is_some() || !models.iter().any(|m| m.ok);
     let message = match (reference, by_settings, by_data) {
+        _ if !judged => crate::message!(
+            "accuracy_no_verdict",
+            "Not measurable with these data: no model can show the tolerance {tolerance_deg}° (see the problems: too few poses, poses that do not tilt the target, or fits the target cannot have); the settings predict σ ≈ {roll_deg}° roll, {pitch_deg}° pitch per pose.",
+            tolerance_deg = num(tolerance_deg),
+            roll_deg = fixed(expected.roll, 4),
+            pitch_deg = fixed(expected.pitch, 4)
+        ),
         (None, _, _) => crate::message!(
             "accuracy_reference_unknown",
             "Reference σ unknown (angles given directly); with the inclinometer σ of {inclinometer_sigma_deg}° alone, 3σ = {three_sigma_deg}° against the tolerance {tolerance_deg}°.",
@@ -153,7 +176,7 @@ pub fn accuracy(
                 format!("±{}°", fixed(p.roll.max(p.pitch), 4))
             });
             let sigma_deg = fixed(tolerance_deg / super::verdict::Z95, 4);
-            match poses_to_show(best.map(|b| b.0), used, tolerance_deg) {
+            match poses_to_show(best.map(|b| b.0), used, tolerance_deg, incl_sigma_deg) {
                 Some(poses) => crate::message!(
                     "accuracy_needs_poses",
                     "Not measurable yet: neither the settings (σ ≈ {roll_deg}° roll, {pitch_deg}° pitch per pose, 3σ beyond the tolerance {tolerance_deg}°) nor the residuals (the best model's 95 %: {best_deg}) show the tolerance. With this scatter, about {poses} poses in all would.",
@@ -179,7 +202,7 @@ pub fn accuracy(
         reference_sigma_deg: reference,
         inclinometer_sigma_deg: incl_sigma_deg,
         expected_sigma_deg: expected,
-        measurable: by_settings || by_data,
+        measurable: judged && (by_settings || by_data),
         message,
     }
 }

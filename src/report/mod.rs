@@ -3,6 +3,7 @@
 use crate::message;
 mod accuracy;
 mod alternatives;
+mod insufficient;
 mod model_report;
 mod plausible;
 mod poses;
@@ -112,6 +113,7 @@ fn evaluate(dataset: &Dataset) -> Evaluated {
 }
 
 #[inline(never)]
+/// `recommend_model`: the models were fitted to these poses (calibrate), not given (verify).
 fn finish(mut e: Evaluated, mut models: Vec<ModelReport>, recommend_model: bool) -> Report {
     plausible::check(
         &mut models,
@@ -120,7 +122,28 @@ fn finish(mut e: Evaluated, mut models: Vec<ModelReport>, recommend_model: bool)
     );
     let used = e.used.iter().filter(|u| **u).count();
     let (_, expected) = accuracy::expected_sigma(&e.poses, e.cfg.inclinometer_sigma_deg);
-    verdict::judge(&mut models, used, e.cfg.tolerance_deg, expected);
+    let span = insufficient::reference_span(&e.poses);
+    for m in models.iter_mut().filter(|m| m.ok) {
+        if let Some(why) = insufficient::why(m, used, span, recommend_model) {
+            m.pass = false;
+            m.loo_pass = false;
+            if let Some(fit) = m.coefficient_set.as_mut().and_then(|s| s.fit.as_mut()) {
+                fit.pass = Some(false);
+            }
+            // Said once when it is the data's, not the model's (the span).
+            if !e.problems.iter().any(|p| p.message == why.message) {
+                e.problems.push(Problem::new(why.clone()));
+            }
+            m.insufficient = Some(why);
+        }
+    }
+    verdict::judge(
+        &mut models,
+        used,
+        e.cfg.tolerance_deg,
+        expected,
+        e.cfg.inclinometer_sigma_deg,
+    );
     let (recommended, recommendation) =
         match recommend::recommend(&models).filter(|_| recommend_model) {
             Some((id, why)) => (Some(id), Some(why)),

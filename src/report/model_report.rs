@@ -201,6 +201,7 @@ fn empty(id: ModelId, n: usize) -> ModelReport {
         notes: Vec::new(),
         predicted_95_deg: None,
         implausible: None,
+        insufficient: None,
         verdict: None,
         noise_check: None,
     }

@@ -15,8 +15,8 @@ fn score(m: &ModelReport) -> Option<f64> {
 
 /// The model with the smallest combined leave-one-out RMS `√(roll² + pitch²)`; among
 /// models within 5 % of the best, the first (simplest) in the list M0, M1, M4, M2, M3
-/// (ordered by number of parameters). A fit the target cannot have is never
-/// recommended.
+/// (ordered by number of parameters). A fit the target cannot have, or one the data
+/// cannot judge, is never recommended.
 #[inline(never)]
 pub fn recommend(models: &[ModelReport]) -> Option<(ModelId, crate::message::Message)> {
     use ModelId::*;
@@ -24,7 +24,7 @@ pub fn recommend(models: &[ModelReport]) -> Option<(ModelId, crate::message::Mes
     let scored: Vec<(&ModelReport, f64)> = order
         .iter()
         .filter_map(|id| models.iter().find(|m| m.id == *id))
-        .filter(|m| m.implausible.is_none())
+        .filter(|m| m.implausible.is_none() && m.insufficient.is_none())
         .filter_map(|m| Some((m, score(m)?)))
         .collect();
     let best = scored.iter().map(|(_, s)| *s).fold(f64::INFINITY, f64::min);

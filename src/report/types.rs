@@ -145,6 +145,11 @@ pub struct ModelReport {
     /// a scale near 0; see `report::plausible`): such a model never passes and is never
     /// recommended. `null` for a plausible fit.
     pub implausible: Option<Message>,
+    /// Why these data cannot show a verdict for the model (too few degrees of freedom,
+    /// poses that do not tilt the target, parameters without standard errors; see
+    /// `report::insufficient`): it then never passes and is never recommended. `null`
+    /// when they can.
+    pub insufficient: Option<Message>,
     /// What the coefficients achieve against the tolerance, in one sentence.
     pub verdict: Option<Message>,
     /// When the scatter disagrees with the σ settings by more than a factor 3 (goodness

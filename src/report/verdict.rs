@@ -33,22 +33,37 @@ fn predicted(rms: f64, parameters_per_angle: f64, n: usize) -> Option<f64> {
 
 /// Fills `predicted_95_deg`, `verdict` and `noise_check` of every fitted model; `n` is the
 /// number of poses used, `expected` the σ per angle the settings predict for a pose's
-/// residual (reference and inclinometer).
-pub fn judge(models: &mut [ModelReport], n: usize, tolerance_deg: f64, expected: PerAngle) {
+/// residual (reference and inclinometer), `incl_sigma_deg` the σ of one reading: a
+/// corrected reading is never better than that, so the 95 % is never below
+/// 1.96 × it.
+pub fn judge(
+    models: &mut [ModelReport],
+    n: usize,
+    tolerance_deg: f64,
+    expected: PerAngle,
+    incl_sigma_deg: f64,
+) {
+    let floor = Z95 * incl_sigma_deg;
     for m in models.iter_mut().filter(|m| m.ok) {
         let Some(rms) = m.rms_deg else { continue };
         let p = m.parameter_count as f64 / 2.0;
         let (Some(roll), Some(pitch)) = (predicted(rms.roll, p, n), predicted(rms.pitch, p, n))
         else {
+            if let Some(why) = &m.insufficient {
+                m.verdict = Some(insufficient_verdict(m.id.as_str(), why));
+            }
             continue;
         };
+        let (roll, pitch) = (roll.max(floor), pitch.max(floor));
         m.predicted_95_deg = Some(PerAngle { roll, pitch });
         let (r, pi, tol) = (
             fixed(roll, 4),
             fixed(pitch, 4),
             crate::text::num(tolerance_deg),
         );
-        m.verdict = Some(if m.implausible.is_some() {
+        m.verdict = Some(if let Some(why) = &m.insufficient {
+            insufficient_verdict(m.id.as_str(), why)
+        } else if m.implausible.is_some() {
             message!(
                 "verdict_implausible",
                 "{model} is a fit the target cannot have (see its problem): no pass, whatever its residuals (±{roll_deg}° roll, ±{pitch_deg}° pitch, 95 %)",
@@ -126,6 +141,15 @@ pub fn judge(models: &mut [ModelReport], n: usize, tolerance_deg: f64, expected:
             )
         });
     }
+}
+
+/// The verdict of a model whose data cannot show one.
+fn insufficient_verdict(model: &str, _why: &crate::message::Message) -> crate::message::Message {
+    message!(
+        "verdict_insufficient",
+        "{model}: no verdict, these data cannot show one (see its problem)",
+        model
+    )
 }
 
 #[cfg(test)]

@@ -183,7 +183,7 @@ test('phone (390 px): the verdict, the suggestion and the flagged poses are in t
     return r.width > 0 && r.right <= innerWidth ? e.textContent.trim() : null;
   }));
   assert.equal(cells.length, 5);
-  for (const c of cells) assert.match(c ?? '', /^(pass|fail|not valid|not fitted)$/);
+  for (const c of cells) assert.match(c ?? '', /^(pass|fail|not valid|no verdict|not fitted)$/);
   // Plot text at least 11 px on screen.
   await page.locator('#plots-section').scrollIntoViewIfNeeded();
   await page.waitForFunction(() => document.body.dataset.plots === 'drawn');
