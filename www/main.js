@@ -178,6 +178,32 @@ function schedule() {
   });
 }
 
+/** Fills the glossary and the printed method from extras.js (once), in the current
+ * language; the glossary then scrolls to the entry asked for (`data-want`). */
+let docsFilled = null;
+function fillDocs() {
+  docsFilled ??= (async () => {
+    const x = await extras();
+    if (!x) { docsFilled = null; return; }
+    $('glossary-list').replaceChildren(...x.GLOSSARY.flatMap(([id, kt, term, kd, text]) => [
+      el('dt', { id: `gl-${id}`, 'data-i18n': kt, text: term }),
+      el('dd', { 'data-i18n': kd, text }),
+    ]));
+    const method = $('print-method-text');
+    method.dataset.i18n = 'print_method';
+    method.textContent = x.PRINT_METHOD;
+    await useLang(app.lang);
+  })();
+  return docsFilled;
+}
+
+async function showGlossaryEntry() {
+  const gl = $('glossary');
+  if (!gl.open) return;
+  await fillDocs();
+  if (gl.dataset.want) $(`gl-${gl.dataset.want}`)?.scrollIntoView({ block: 'center' });
+}
+
 /** Replaces the inputs after keeping the current state for Undo. */
 function replaceState(next, note) {
   pushUndo(readState(app));
@@ -363,7 +389,11 @@ function wire() {
     const x = await extras();
     if (x && app.last) x.download(`residuals-${app.model}.csv`, 'text/csv', x.residualCsv(fullReport(app), app.model));
   });
-  $('print').addEventListener('click', () => window.print());
+  $('print').addEventListener('click', async () => {
+    await fillDocs();
+    window.print();
+  });
+  $('glossary').addEventListener('toggle', showGlossaryEntry);
   addEventListener('hashchange', () => { if (location.hash.length > 1) openLink(location.hash.slice(1)); });
   wireFiles((m) => status(m, false), replaceExample);
   // A paste into a box that holds the example replaces the example as a file would.
@@ -430,6 +460,9 @@ async function main() {
   requestAnimationFrame(() => setTimeout(() => {
     performance.mark('report-painted');
     wireUpdates($('update-notice'), $('update-reload'));
+    // The glossary and the printed method, fetched once the report is on screen (the
+    // browser's own Print menu gives no time to fetch them then).
+    setTimeout(fillDocs, 1000);
   }, 0));
   // The first recomputation ran cold (code not yet compiled): it says nothing about edits.
   previousRefreshMs = 0;

@@ -109,8 +109,10 @@ function wireGlossary(table) {
     const term = th && COLUMN_TERMS[th.cellIndex];
     if (!term) return;
     const gl = document.getElementById('glossary');
+    gl.dataset.want = term;
+    // Opening fills it (main.js) and scrolls to the entry; if open already, scroll now.
+    if (gl.open) document.getElementById(`gl-${term}`)?.scrollIntoView({ block: 'center' });
     gl.open = true;
-    document.getElementById(`gl-${term}`)?.scrollIntoView({ block: 'center' });
   });
 }
 

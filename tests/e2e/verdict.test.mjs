@@ -260,6 +260,8 @@ test('the printed record: the verdict on page 1, site and survey date typed, sav
   assert.equal(await other.page.textContent('#link-status'), 'Loaded from the link.');
   assert.equal(await other.page.isDisabled('#undo'), true);
   await other.context.close();
+  // The method for the print is fetched once the report is shown.
+  await page.waitForFunction(() => document.getElementById('print-method-text').textContent.startsWith('Method.'));
   for (const lang of ['en', 'zh-CN']) {
     await page.selectOption('#lang', lang);
     await page.waitForFunction((l) => document.documentElement.lang === l, lang);
@@ -307,6 +309,7 @@ test('tap a term: the comparison\'s headings open the glossary at their entry', 
   const { page, context, errors } = await openPage(env.browser, env.url);
   await page.locator('#comparison thead th').nth(12).click();
   await page.waitForFunction(() => document.getElementById('glossary').open);
+  await page.waitForSelector('#gl-gof');
   assert.ok(await page.locator('#gl-gof').isVisible());
   assert.match(await page.textContent('#glossary'), /Leave-one-out \(LOO\)/);
   assert.deepEqual(errors, []);
