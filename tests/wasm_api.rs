@@ -124,7 +124,17 @@ fn malformed_dataset_gives_problems_and_the_next_call_works() {
     // The very next good call still works.
     let good = calibrate(js(GOOD)).unwrap();
     assert_eq!(len(&good, "poses"), 3);
-    assert_eq!(len(&good, "problems"), 0);
+    // Its only problems: three poses are too few for a verdict of any model.
+    let n = len(&good, "problems");
+    assert!(n > 0);
+    for k in 0..n {
+        assert_eq!(
+            get(&good, &format!("problems.{k}.code"))
+                .as_string()
+                .as_deref(),
+            Some("insufficient_dof")
+        );
+    }
 }
 
 #[wasm_bindgen_test]
@@ -173,12 +183,12 @@ fn bad_text_names_the_line_and_field() {
 
 #[wasm_bindgen_test]
 fn examples_and_simulator_answer() {
-    let ex = example("paper-table2").unwrap();
+    let ex = example("paper-table2".into()).unwrap();
     assert!(get(&ex, "readings")
         .as_string()
         .unwrap()
         .contains("-1.4329"));
-    assert!(example("nope").unwrap().is_null());
+    assert!(example("nope".into()).unwrap().is_null());
     let sim = simulate(js(r#"{ "poses": 5, "seed": 3 }"#)).unwrap();
     assert_eq!(len(&sim, "data.poses"), 5);
     let bad = simulate(js(r#"{ "poses": 0 }"#)).unwrap();

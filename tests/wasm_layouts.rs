@@ -22,7 +22,7 @@ fn column_layout_holds_the_same_numbers() {
 }
 
 fn column_layout_case(name: &str) {
-    let ex = example(name).unwrap();
+    let ex = example(name.into()).unwrap();
     let objects = calibrate_text(ex.clone()).unwrap();
     Reflect::set(
         &ex,

@@ -87,7 +87,7 @@ fn each_log_gives_the_report_of_its_samples_typed_per_pose() {
 
 #[wasm_bindgen_test]
 fn read_log_gives_the_samples_flat_and_the_problems() {
-    let out = read_log("[10:00:00.000]68 0D 00 84 10 00 07 10 00 25 00 31 10 1E\n[10:00:00.100]68 0D 00 84 10 00 07 10 00 25 00 31 10 1F\n", 2).unwrap();
+    let out = read_log("[10:00:00.000]68 0D 00 84 10 00 07 10 00 25 00 31 10 1E\n[10:00:00.100]68 0D 00 84 10 00 07 10 00 25 00 31 10 1F\n".into(), 2.into()).unwrap();
     let samples = Float64Array::from(get(&out, "samples")).to_vec();
     assert_eq!(samples, vec![36_000.0, -0.07, -0.25]);
     assert_eq!(
@@ -96,7 +96,7 @@ fn read_log_gives_the_samples_flat_and_the_problems() {
     );
     assert_eq!(num(&out, "problems.0.line"), 2.0);
     // Garbage in, no samples and no trap.
-    let out = read_log("\u{0}\u{ff}garbage\nX=\n", 3).unwrap();
+    let out = read_log("\u{0}\u{ff}garbage\nX=\n".into(), 3.into()).unwrap();
     assert_eq!(Float64Array::from(get(&out, "samples")).length(), 0);
 }
 
@@ -120,13 +120,13 @@ fn the_68_decimal_point_is_detected_through_the_js_api() {
         json(&get(&run(log, 3), "report"))
     );
     // readLog: 0 detects, 2 is obeyed and named.
-    let out = read_log(log, 0).unwrap();
+    let out = read_log(log.into(), 0.into()).unwrap();
     assert_eq!(num(&out, "frame68_decimals"), 3.0);
     let samples = Float64Array::from(get(&out, "samples")).to_vec();
     assert!(samples
         .chunks(3)
         .all(|s| s[1].abs() < 10.0 && s[2].abs() < 10.0));
-    let out = read_log(log, 2).unwrap();
+    let out = read_log(log.into(), 2.into()).unwrap();
     assert_eq!(num(&out, "frame68_decimals"), 2.0);
     let codes: Vec<String> = Array::from(&get(&out, "problems"))
         .iter()

@@ -5,6 +5,7 @@
 // every code the core uses has a template here, with the same parameters.
 
 export const MESSAGES = {
+  argument_getter_threw: '{what} 无法读取：其取值函数抛出了异常（{why}）',
   accuracy_no_verdict: '用这些数据无法检验：没有模型能证明容差 {tolerance_deg}°（见问题：姿态太少、姿态未使标靶倾斜，或标靶不可能有的拟合）；设置预期每个姿态 σ ≈ 滚转 {roll_deg}°、俯仰 {pitch_deg}°。',
   insufficient_dof: '{model} 在 {poses} 个姿态下每个角度只剩 {dof} 个自由度（每个角度 {parameters} 个参数）：太少，无法估计离散度，因此不给结论；至少需要 {needed} 个姿态',
   insufficient_span: '各姿态的参考角只覆盖滚转 {roll_deg}°、俯仰 {pitch_deg}°：不使标靶倾斜的姿态只能检验某一姿态下的偏差，因此不给结论；请使标靶在每个轴上至少倾斜 {min_deg}°',

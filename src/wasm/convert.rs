@@ -96,6 +96,39 @@ pub(super) fn member(obj: &JsValue, key: &str) -> JsValue {
     Reflect::get(obj, &JsValue::from_str(key)).unwrap_or(JsValue::UNDEFINED)
 }
 
+/// The problem of an argument `what` that should be a string.
+pub(super) fn not_a_string(what: &str) -> Problem {
+    Problem::new(message!(
+        "text_not_string",
+        "{key} must be a string",
+        key = what
+    ))
+    .input(what)
+}
+
+/// Member `key` of `obj`, or `undefined`; a getter that throws is a problem of input
+/// `key` (`points could not be read: its getter threw (Error: …)`), not a silent default.
+pub(super) fn member_checked(obj: &JsValue, key: &str, problems: &mut Vec<Problem>) -> JsValue {
+    if !obj.is_object() {
+        return JsValue::UNDEFINED;
+    }
+    match Reflect::get(obj, &JsValue::from_str(key)) {
+        Ok(v) => v,
+        Err(e) => {
+            problems.push(
+                Problem::new(message!(
+                    "argument_getter_threw",
+                    "{what} could not be read: its getter threw ({why})",
+                    what = key,
+                    why = js_error_text(&e)
+                ))
+                .input(key),
+            );
+            JsValue::UNDEFINED
+        }
+    }
+}
+
 /// `input.layout === "columns"`.
 pub(super) fn wants_columns(input: &JsValue) -> bool {
     member(input, "layout")
@@ -122,7 +155,7 @@ pub(super) fn text_input_from_js(input: &JsValue, problems: &mut Vec<Problem>) -
     .into_iter()
     .enumerate()
     {
-        let v = member(input, key);
+        let v = member_checked(input, key, problems);
         if let Some(s) = last_text(k, &v) {
             *slot = s;
             continue;
@@ -138,7 +171,7 @@ pub(super) fn text_input_from_js(input: &JsValue, problems: &mut Vec<Problem>) -
             ),
         }
     }
-    let opts = member(input, "options");
+    let opts = member_checked(input, "options", problems);
     if !is_absent(&opts) {
         match argument(&opts, "options") {
             Ok(o) => text.options = o,

@@ -93,6 +93,12 @@ fn text_report(
     Ok(js)
 }
 
+/// What `example` gives for a name that is not a string.
+#[derive(Serialize)]
+struct NotAnExample {
+    problems: Vec<Problem>,
+}
+
 #[derive(Serialize)]
 struct Example {
     name: &'static str,
@@ -104,10 +110,16 @@ struct Example {
 }
 
 /// `example(name)`: the embedded examples as pasteable texts; names `"paper-table2"`
-/// and (in the whole module) `"synthetic"`. Unknown names give `null`.
+/// and (in the whole module) `"synthetic"`. Unknown names give `null`; a name that is
+/// not a string gives `{ problems }` saying so.
 #[wasm_bindgen]
-pub fn example(name: &str) -> Result<JsValue, JsError> {
-    let ex = match name {
+pub fn example(name: JsValue) -> Result<JsValue, JsError> {
+    let Some(name) = name.as_string() else {
+        return to_js(&NotAnExample {
+            problems: vec![convert::not_a_string("name")],
+        });
+    };
+    let ex = match name.as_str() {
         "paper-table2" => Example {
             name: "paper-table2",
             label: "The paper's Table 2 (reference angles and readings as printed)",

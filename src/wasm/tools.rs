@@ -349,12 +349,22 @@ pub fn simulate(params: JsValue) -> Result<JsValue, JsError> {
 /// `readLog(text, frame68Decimals) -> { samples: Float64Array, problems, frame68_decimals }`:
 /// the samples of a sensor log (the live connection feeds what it receives through this),
 /// flat as `[t_s, first, second, …]` with `t_s` NaN for a sample without a time; degrees.
-/// `frame68Decimals` 2 or 3 sets the decimal point of 68 values; anything else detects it
-/// (`frame68_decimals` says which was used).
+/// `frame68Decimals` 2 or 3 sets the decimal point of 68 values; anything else (0,
+/// `undefined`, …) detects it (`frame68_decimals` says which was used). A `text` that is
+/// not a string is a problem and gives no samples.
 #[wasm_bindgen(js_name = readLog)]
-pub fn read_log(text: &str, frame68_decimals: u8) -> Result<JsValue, JsError> {
+pub fn read_log(text: JsValue, frame68_decimals: JsValue) -> Result<JsValue, JsError> {
     let mut problems = Vec::new();
-    let decimals = matches!(frame68_decimals, 2 | 3).then_some(frame68_decimals);
+    let text = text.as_string().unwrap_or_else(|| {
+        problems.push(super::convert::not_a_string("text"));
+        String::new()
+    });
+    let text = text.as_str();
+    let decimals = match frame68_decimals.as_f64() {
+        Some(2.0) => Some(2),
+        Some(3.0) => Some(3),
+        _ => None,
+    };
     let (log, used, note) = crate::input::serial_log::parse_log_detecting(
         text,
         decimals,
