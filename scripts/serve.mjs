@@ -20,6 +20,14 @@ const TYPES = {
   '.webmanifest': 'application/manifest+json',
 };
 
+/** The Content-Security-Policy of an HTML page as its own meta tag states it, plus
+ * `frame-ancestors 'none'` (which a meta tag cannot set): no other origin may frame the
+ * page. Sent as a header with every HTML file. */
+export function cspHeader(html) {
+  const m = /<meta http-equiv="Content-Security-Policy" content="([^"]*)"/.exec(html);
+  return m ? `${m[1]}; frame-ancestors 'none'` : "frame-ancestors 'none'";
+}
+
 /** Gzipped bodies by file, kept while the file is unchanged (compressed once, not per
  * request: the benchmark's cold loads measure the page, not this server). */
 const gzipped = new Map();
@@ -58,7 +66,9 @@ export function startServer(root, port = 0, host = '127.0.0.1') {
         'content-type': TYPES[path.extname(file)] ?? 'application/octet-stream',
         'cache-control': 'no-cache',
         vary: 'accept-encoding',
+        'x-content-type-options': 'nosniff',
       };
+      if (path.extname(file) === '.html') headers['content-security-policy'] = cspHeader(data.toString('utf8'));
       let body = data;
       if (/\bgzip\b/.test(req.headers['accept-encoding'] ?? '') && data.length > 1024) {
         body = gzipOf(file, data);

@@ -38,10 +38,16 @@ impl Message {
         params: &[(&'static str, &dyn std::fmt::Display)],
         text: std::fmt::Arguments,
     ) -> Self {
+        // What the text names comes from the user (pose ids, cells): an invisible
+        // character in it is shown, not obeyed (see `text::shown`).
+        let message = std::fmt::format(text);
         Message {
             code,
-            params: params.iter().map(|(k, v)| (*k, v.to_string())).collect(),
-            message: std::fmt::format(text),
+            params: params
+                .iter()
+                .map(|(k, v)| (*k, crate::text::shown(&v.to_string()).into_owned()))
+                .collect(),
+            message: crate::text::shown(&message).into_owned(),
         }
     }
 

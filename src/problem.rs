@@ -57,7 +57,7 @@ impl Problem {
     /// A problem about a pose.
     pub fn at_pose(pose: &str, message: Message) -> Self {
         Problem {
-            pose: Some(pose.to_string()),
+            pose: Some(crate::text::shown(pose).into_owned()),
             ..Problem::new(message)
         }
     }
@@ -70,7 +70,7 @@ impl Problem {
 
     /// Names the pose.
     pub fn pose(mut self, pose: impl Into<String>) -> Self {
-        self.pose = Some(pose.into());
+        self.pose = Some(crate::text::shown(&pose.into()).into_owned());
         self
     }
 

@@ -1,4 +1,4 @@
-//! Numbers in messages and texts, with std's formatting.
+//! Numbers in messages and texts, with std's formatting; invisible characters shown.
 
 /// The shortest text that reads back as `x` (std's `Display`: `3`, `2.5`, `0.0001`);
 /// `NaN`, `inf`, `-inf` for the non-finite.
@@ -19,9 +19,43 @@ pub fn fixed(x: f64, decimals: usize) -> String {
     }
 }
 
+/// Whether `c` changes how the text around it is shown without being seen: a control
+/// character, or a bidirectional mark, embedding, override or isolate (U+200E, U+200F,
+/// U+061C, U+202A–U+202E, U+2066–U+2069). A right-to-left override in a pose id would
+/// otherwise reverse the rest of the problem that names it.
+fn invisible(c: char) -> bool {
+    c.is_control()
+        || matches!(c, '\u{200E}' | '\u{200F}' | '\u{061C}' | '\u{202A}'..='\u{202E}' | '\u{2066}'..='\u{2069}')
+}
+
+/// `text` with each invisible character (see [`invisible`]) written as `⟨U+202E⟩`; the
+/// text itself when it has none (no copy).
+pub fn shown(text: &str) -> std::borrow::Cow<'_, str> {
+    if !text.chars().any(invisible) {
+        return std::borrow::Cow::Borrowed(text);
+    }
+    let mut out = String::with_capacity(text.len() + 8);
+    for c in text.chars() {
+        if invisible(c) {
+            out.push_str(&format!("⟨U+{:04X}⟩", u32::from(c)));
+        } else {
+            out.push(c);
+        }
+    }
+    std::borrow::Cow::Owned(out)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn invisible_characters_are_shown() {
+        assert_eq!(shown("P1"), "P1");
+        assert_eq!(shown("P\u{202E}1a"), "P⟨U+202E⟩1a");
+        assert_eq!(shown("a\u{0}b\u{2066}"), "a⟨U+0000⟩b⟨U+2066⟩");
+        assert_eq!(shown("点号 ✓"), "点号 ✓");
+    }
 
     #[test]
     fn num_reads_back() {

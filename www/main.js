@@ -97,6 +97,17 @@ function recordPose(pose, values) {
   box.dispatchEvent(new Event('input', { bubbles: true }));
 }
 
+/** Says the encoding a file that was not UTF-8 was read in, with a button to read it in
+ * the other one (`other`: { name, apply }). */
+function encodingNote(file, encoding, other) {
+  const box = $('link-status');
+  box.className = 'note';
+  box.textContent = t('encoding_guessed').replace('{file}', file).replace('{encoding}', encoding);
+  if (other) {
+    box.append(' ', el('button', { type: 'button', class: 'secondary', id: 'encoding-other', text: t('encoding_other').replace('{encoding}', other.name), onclick: other.apply }));
+  }
+}
+
 /** Selects line `line` of input `input`'s text box (from a problem). */
 function goTo(input, line) {
   const box = boxOf(input);
@@ -395,7 +406,7 @@ function wire() {
   });
   $('glossary').addEventListener('toggle', showGlossaryEntry);
   addEventListener('hashchange', () => { if (location.hash.length > 1) openLink(location.hash.slice(1)); });
-  wireFiles((m) => status(m, false), replaceExample);
+  wireFiles((m) => status(m, false), replaceExample, encodingNote);
   // A paste into a box that holds the example replaces the example as a file would.
   for (const id of TEXT_IDS) {
     $(id).addEventListener('paste', () => {

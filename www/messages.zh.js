@@ -5,6 +5,10 @@
 // every code the core uses has a template here, with the same parameters.
 
 export const MESSAGES = {
+  decimal_commas_ambiguous: '“{text}”有 {count} 个以逗号分隔的字段：这些是小数逗号吗（{first}，{second}）？未读取；请用分号、制表符或空格分隔数值，或使用小数点',
+  row_extra_fields: '“{first_name} {second_name}”之后的 {count} 个字段被忽略：“{extra}”',
+  reading_pitch_range: '倾斜仪俯仰角 β′ 必须严格介于 −90° 与 90° 之间',
+  reference_pitch_range: '参考俯仰角 β 必须严格介于 −90° 与 90° 之间',
   argument_getter_threw: '{what} 无法读取：其取值函数抛出了异常（{why}）',
   accuracy_no_verdict: '用这些数据无法检验：没有模型能证明容差 {tolerance_deg}°（见问题：姿态太少、姿态未使标靶倾斜，或标靶不可能有的拟合）；设置预期每个姿态 σ ≈ 滚转 {roll_deg}°、俯仰 {pitch_deg}°。',
   insufficient_dof: '{model} 在 {poses} 个姿态下每个角度只剩 {dof} 个自由度（每个角度 {parameters} 个参数）：太少，无法估计离散度，因此不给结论；至少需要 {needed} 个姿态',
@@ -193,7 +197,7 @@ export function translateTerm(text) {
 }
 
 /** Parameters that name a part of the data in the core's words. */
-const TERM_PARAMS = new Set(['what', 'field', 'angle', 'axis']);
+const TERM_PARAMS = new Set(['what', 'field', 'angle', 'axis', 'first_name', 'second_name']);
 
 /** A message (`{ code, params, message }`) in Chinese; its English text when its code
  * is unknown, and a plain string as it is. */

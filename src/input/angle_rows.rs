@@ -89,6 +89,47 @@ pub fn parse_angle_rows(
                 }
             }
         }
+        let extra = &row.fields[(first + 2).min(row.fields.len())..];
+        if ok && !extra.is_empty() {
+            let numeric = extra
+                .iter()
+                .all(|f| parse_number(f, table.separator).is_ok());
+            if table.separator == Separator::Comma && numeric && extra.len() == 2 {
+                // `1,-1,4329,-0,8734`: two numbers written with decimal commas between
+                // commas. Neither reading is safe: the row is refused, and said.
+                problems.push(
+                    Problem::at_line(
+                        input,
+                        row.line,
+                        message!(
+                            "decimal_commas_ambiguous",
+                            "'{text}' has {count} fields separated by commas: are these decimal commas ({first}, {second})? Not read; separate the values by semicolons, tabs or blanks, or write decimal points",
+                            text = row.fields.join(","),
+                            count = row.fields.len(),
+                            first = format!("{},{}", row.fields[first], row.fields[first + 1]),
+                            second = format!("{},{}", extra[0], extra[1])
+                        ),
+                    )
+                    .pose(pose.clone()),
+                );
+                continue;
+            }
+            problems.push(
+                Problem::at_line(
+                    input,
+                    row.line,
+                    message!(
+                        "row_extra_fields",
+                        "{count} field(s) after '{first_name} {second_name}' ignored: '{extra}'",
+                        count = extra.len(),
+                        first_name = names[0],
+                        second_name = names[1],
+                        extra = extra.join(" ")
+                    ),
+                )
+                .pose(pose.clone()),
+            );
+        }
         if ok {
             out.push(AngleRow {
                 line: row.line,

@@ -127,6 +127,14 @@ fn reference_of(pose: &PoseInput, cfg: &Resolved, problems: &mut Vec<Message>) -
         ));
         return None;
     }
+    // A target tilted 90° or more in pitch is on its back: a misread value, not a pose.
+    if r.pitch_deg.abs() >= 90.0 {
+        problems.push(message!(
+            "reference_pitch_range",
+            "reference pitch β must lie strictly between −90° and 90°"
+        ));
+        return None;
+    }
     Some(RefRad {
         roll,
         pitch: r.pitch_deg.to_radians(),
@@ -162,6 +170,13 @@ fn reading_of(reading: &Reading, problems: &mut Vec<Message>) -> Option<ReadingR
                 problems.push(message!(
                     "reading_roll_range",
                     "inclinometer roll α′ must lie strictly between −90° and 90°"
+                ));
+                return None;
+            }
+            if pitch_deg.abs() >= 90.0 {
+                problems.push(message!(
+                    "reading_pitch_range",
+                    "inclinometer pitch β′ must lie strictly between −90° and 90°"
                 ));
                 return None;
             }
