@@ -35,6 +35,10 @@ pub struct ShareState {
     pub model_chosen: bool,
     /// Coefficient set for verify/apply.
     pub coefficients: Option<CoefficientSet>,
+    /// The coefficient box as typed when it does not hold a coefficient set (`{}`, a
+    /// half-pasted file): kept, so that a restore gives it back.
+    #[serde(skip_serializing_if = "String::is_empty")]
+    pub coefficients_text: String,
     /// Readings to correct (apply mode).
     pub apply_text: String,
     /// `"en"` or `"zh-CN"`.
@@ -44,6 +48,105 @@ pub struct ShareState {
     /// What the readings to correct hold, and their unit (apply mode).
     pub apply_kind: crate::input::ReadingKind,
     pub apply_unit: crate::input::units::AngleUnit,
+}
+
+/// Longest job or instrument field, characters.
+pub const MAX_FIELD_CHARS: usize = 1000;
+
+/// Makes a decoded state usable field by field: what a field cannot hold is set right
+/// and said (`the notes were longer than 1,000 characters and were cut`), the rest is
+/// kept as it was. `Err` only for a state no field of which can be trusted (a version
+/// this page does not read). A state that needs no repair gives no message: that is
+/// the rule for links, which are made only from such a state.
+pub fn repair_state(s: &mut ShareState) -> Result<Vec<Message>, Message> {
+    if s.v != STATE_VERSION {
+        return Err(message!(
+            "state_version",
+            "link version {version} is not supported (this page reads version {supported})",
+            version = s.v,
+            supported = STATE_VERSION
+        ));
+    }
+    let mut said = Vec::new();
+    if !matches!(s.mode.as_str(), "" | "fit" | "verify" | "apply") {
+        said.push(message!(
+            "state_mode_repaired",
+            "the mode '{mode}' is unknown: Fit is shown",
+            mode = s.mode.chars().take(20).collect::<String>()
+        ));
+        s.mode = "fit".into();
+    }
+    if !matches!(s.lang.as_str(), "" | "en" | "zh-CN") {
+        said.push(message!(
+            "state_language_repaired",
+            "the language is unknown: this page's is used"
+        ));
+        s.lang.clear();
+    }
+    if !s.model.is_empty() && crate::models::ModelId::parse(&s.model).is_none() {
+        said.push(message!(
+            "state_model_repaired",
+            "the model shown is unknown: M2 is shown"
+        ));
+        s.model.clear();
+    }
+    for (name, t) in [
+        ("points", &mut s.points),
+        ("readings", &mut s.readings),
+        ("references", &mut s.references),
+        ("apply_text", &mut s.apply_text),
+    ] {
+        let chars = t.chars().count();
+        if chars > MAX_TEXT_CHARS {
+            said.push(message!(
+                "state_text_dropped",
+                "the {name} ({chars} characters) were longer than the {max} a saved state or link holds, and were not kept",
+                name,
+                chars,
+                max = MAX_TEXT_CHARS
+            ));
+            t.clear();
+        }
+    }
+    let i = &mut s.instruments;
+    for (name, t) in [
+        ("site", &mut i.site),
+        ("survey date", &mut i.survey_date),
+        ("inclinometer", &mut i.inclinometer),
+        ("total station", &mut i.total_station),
+        ("target", &mut i.target),
+        ("operator", &mut i.operator),
+        ("notes", &mut i.notes),
+    ] {
+        if t.chars().count() > MAX_FIELD_CHARS {
+            said.push(message!(
+                "state_field_cut",
+                "the {name} field was longer than {max} characters and was cut",
+                name,
+                max = MAX_FIELD_CHARS
+            ));
+            *t = t.chars().take(MAX_FIELD_CHARS).collect();
+        }
+    }
+    if s.options.excluded.len() > MAX_EXCLUDED {
+        said.push(message!(
+            "state_excluded_cut",
+            "more than {max} poses were excluded: the first {max} are kept",
+            max = MAX_EXCLUDED
+        ));
+        s.options.excluded.truncate(MAX_EXCLUDED);
+    }
+    if let Some(c) = &s.coefficients {
+        if let Err(e) = c.coefficients() {
+            said.push(message!(
+                "state_coefficients_kept_as_text",
+                "the coefficient box did not hold a usable coefficient set ({why}): kept as text",
+                why = e.message
+            ));
+            s.coefficients = None;
+        }
+    }
+    Ok(said)
 }
 
 /// Checks a decoded state; `Err` says why it is refused.

@@ -57,7 +57,7 @@ const EN_DYNAMIC = {
   storage_unavailable: 'The browser storage is not available (private mode?): work is not saved.',
   storage_too_large: 'This data set is too large for the browser\'s storage: it is not autosaved; keep the file it came from.',
   storage_trimmed: 'The browser storage was full: the oldest recent data sets were removed to save this one.',
-  sample_stats: 'samples', all_poses: 'all poses', print_summary: 'Data', undo_done: 'Undone', cleared: 'Cleared (Undo brings it back)', encoding_guessed: '{file} is not UTF-8: read as {encoding}.', encoding_other: 'Read as {encoding} instead', example_replaced: 'Your data replaced the example: its other boxes were cleared (Undo brings the example back).', example_loaded: 'Example loaded (Undo brings back what was there)',
+  sample_stats: 'samples', all_poses: 'all poses', print_summary: 'Data', undo_done: 'Undone', cleared: 'Cleared (Undo brings it back)', encoding_guessed: '{file} is not UTF-8: read as {encoding}.', encoding_other: 'Read as {encoding} instead', restored_repaired: 'Set right while restoring:', link_not_made: 'No link made, it would not open as it is', example_replaced: 'Your data replaced the example: its other boxes were cleared (Undo brings the example back).', example_loaded: 'Example loaded (Undo brings back what was there)',
 };
 
 const EN_STATIC = {};

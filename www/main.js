@@ -11,7 +11,7 @@ import { el } from './dom.js';
 import { lineText } from './render.js';
 import { wireUpdates } from './updates.js';
 import { wireLive } from './live.js';
-import { useLang, rememberedLang, t } from './i18n.js';
+import { useLang, rememberedLang, t, msg } from './i18n.js';
 import { runSimulation } from './simulator.js';
 import { copyLink, checkedLink } from './links.js';
 import { textOf, setText, TEXT_IDS, wireLargePaste, describeAside } from './texts.js';
@@ -257,8 +257,9 @@ async function loadExample(name, initial = false) {
 
 /** Opens a link's state; keeps any local work for Undo. Returns true when applied. */
 async function openLink(fragment) {
-  const state = await checkedLink(fragment, extras, (text) => status(text, false));
-  if (!state) return false;
+  const checked = await checkedLink(fragment, extras, (text) => status(text, false));
+  if (!checked) return false;
+  const { state, problems: linkRepairs } = checked;
   // Undo brings back what the page holds (text typed while it was loading too), else
   // this tab's saved work.
   const previous = typedWhileLoading() ? readState(app) : savedChecked();
@@ -271,7 +272,8 @@ async function openLink(fragment) {
   if (state.lang) await chooseLang(state.lang);
   refresh();
   // Undo is offered only when there is something to bring back.
-  status(t(kept ? 'link_loaded' : 'link_loaded_only'));
+  repaired = linkRepairs;
+  sayRestored(kept ? 'link_loaded' : 'link_loaded_only');
   return true;
 }
 
@@ -301,11 +303,22 @@ function typedWhileLoading() {
   return app.dirty && TEXT_IDS.some((id) => textOf(id).trim() !== '');
 }
 
-/** This tab's saved work, checked, or null. */
+/** What the last check of saved work set right (field by field), said after a restore. */
+let repaired = [];
+
+/** This tab's saved work, checked and repaired field by field (what was set right is in
+ * `repaired`), or null. */
 function savedChecked() {
   const local = saved();
   const checked = local ? wholeApi()?.checkState(local) : null;
+  repaired = checked?.ok ? checked.problems : [];
   return checked?.ok ? checked.state : null;
+}
+
+/** "Restored …" with what had to be set right, in the status line. */
+function sayRestored(key) {
+  if (!repaired.length) { status(t(key)); return; }
+  status(`${t(key)} ${t('restored_repaired')} ${repaired.map(msg).join(' · ')}`, false);
 }
 
 /** Keeps what was typed while loading; this tab's saved work, if any, is offered to Undo. */
@@ -328,10 +341,13 @@ function restoreAutosave() {
 const renderRecent = () => showRecent(openChecked, (text) => status(text, false));
 const storageProblem = (code) => sayStorage(code, (text) => status(text, false));
 
-/** Opens a recent data set's checked state in this tab (what was there is kept for Undo). */
-function openChecked(state) {
+/** Opens a recent data set's checked state in this tab (what was there is kept for Undo);
+ * `problems`: what its check set right, said. */
+function openChecked(state, problems = []) {
   replaceState(state, t('recent_opened'));
   exampleLabel(null);
+  repaired = problems;
+  if (problems.length) sayRestored('recent_opened');
 }
 
 
@@ -364,7 +380,7 @@ function wire() {
     label: exampleLabel,
     report: () => app.last,
   }));
-  $('copy-link').addEventListener('click', () => copyLink(readState(app), extras, status));
+  $('copy-link').addEventListener('click', () => copyLink(readState(app), extras, status, loadWhole));
   $('undo').addEventListener('click', () => {
     const prev = popUndo();
     if (!prev) return;
@@ -455,7 +471,7 @@ async function main() {
       keepTyped();
     } else if (restoreAutosave()) {
       refresh();
-      if (!linkTried) status(t('restored'));
+      if (!linkTried || repaired.length) sayRestored('restored');
     } else {
       await loadExample($('example').value, true);
       // Job fields typed while the page was loading are the user's: kept with the example.

@@ -5,6 +5,14 @@
 // every code the core uses has a template here, with the same parameters.
 
 export const MESSAGES = {
+  state_coefficients_kept_as_text: '系数框中不是可用的系数组（{why}）：按文本保留',
+  state_excluded_cut: '被排除的姿态超过 {max} 个：保留前 {max} 个',
+  state_field_cut: '{name} 字段超过 {max} 个字符，已截断',
+  state_field_unreadable: '保存的 {field} 无法读取（{detail}）：使用默认值',
+  state_language_repaired: '语言未知：使用本页面的语言',
+  state_mode_repaired: '模式“{mode}”未知：显示“拟合”',
+  state_model_repaired: '显示的模型未知：显示 M2',
+  state_text_dropped: '{name}（{chars} 个字符）超过保存状态或链接可容纳的 {max} 个字符，未保留',
   decimal_commas_ambiguous: '“{text}”有 {count} 个以逗号分隔的字段：这些是小数逗号吗（{first}，{second}）？未读取；请用分号、制表符或空格分隔数值，或使用小数点',
   row_extra_fields: '“{first_name} {second_name}”之后的 {count} 个字段被忽略：“{extra}”',
   reading_pitch_range: '倾斜仪俯仰角 β′ 必须严格介于 −90° 与 90° 之间',

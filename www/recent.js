@@ -16,7 +16,7 @@ async function openRecentWork(id, open, fail) {
     fail(t('recent_failed'));
     return;
   }
-  open(checked.state);
+  open(checked.state, checked.problems);
   renderRecent(open, fail);
 }
 

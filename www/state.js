@@ -68,8 +68,10 @@ export function currentMode() {
 
 /** The whole state. */
 export function readState(app) {
+  // The box as a set when it parses as JSON; as typed when it does not (kept either way).
   let coefficients = null;
-  try { coefficients = $('in-coefficients').value.trim() ? JSON.parse($('in-coefficients').value) : null; } catch { coefficients = null; }
+  const boxText = $('in-coefficients').value;
+  try { coefficients = boxText.trim() ? JSON.parse(boxText) : null; } catch { coefficients = null; }
   return {
     v: 1,
     mode: currentMode(),
@@ -80,6 +82,7 @@ export function readState(app) {
     model: app.model,
     model_chosen: app.modelChosen,
     coefficients,
+    ...(coefficients === null && boxText.trim() ? { coefficients_text: boxText } : {}),
     apply_text: $('in-apply').value,
     lang: app.lang,
     instruments: readInstruments(),
@@ -108,7 +111,7 @@ export function applyState(app, s) {
   ['opt-station-e', 'opt-station-n', 'opt-station-h'].forEach((id, k) => { $(id).value = o.survey?.station_enh?.[k] ?? ''; });
   if (!$('opt-tolerance').value) $('opt-tolerance').value = '0.02';
   for (const [k, id] of Object.entries(INSTRUMENTS)) $(id).value = s.instruments?.[k] ?? '';
-  $('in-coefficients').value = s.coefficients ? JSON.stringify(s.coefficients, null, 2) : '';
+  $('in-coefficients').value = s.coefficients ? JSON.stringify(s.coefficients, null, 2) : (s.coefficients_text ?? '');
   $('in-apply').value = s.apply_text ?? '';
   if (s.apply_kind) setSelect('apply-kind', s.apply_kind);
   if (s.apply_unit) setSelect('apply-unit', s.apply_unit);

@@ -91,5 +91,5 @@ export const ZH = {
   seed_word: '种子', no_coefficients: '没有系数组：请载入文件、粘贴，或使用上次拟合的模型',
   recent: '最近的工作', link_base: '网页的服务地址（用于离线文件生成的链接）', update_ready: '本页面有新版本可用。', update_reload: '重新载入以使用新版',
   scroll_cue: '更多列：请左右滑动 →', print_model: '所用模型',
-  coef_loaded: '已载入系数组', coef_invalid: '系数组不是有效的 JSON', sample_stats: '样本', undo_done: '已撤销', cleared: '已清空（可撤销）', encoding_guessed: '{file} 不是 UTF-8 编码：已按 {encoding} 读取。', encoding_other: '改按 {encoding} 读取', example_replaced: '您的数据已替换示例：示例的其他输入框已清空（撤销可恢复示例）。', example_loaded: '已载入示例（可撤销）',
+  coef_loaded: '已载入系数组', coef_invalid: '系数组不是有效的 JSON', sample_stats: '样本', undo_done: '已撤销', cleared: '已清空（可撤销）', encoding_guessed: '{file} 不是 UTF-8 编码：已按 {encoding} 读取。', encoding_other: '改按 {encoding} 读取', restored_repaired: '恢复时已更正：', link_not_made: '未生成链接，它无法按原样打开', example_replaced: '您的数据已替换示例：示例的其他输入框已清空（撤销可恢复示例）。', example_loaded: '已载入示例（可撤销）',
 };

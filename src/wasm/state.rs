@@ -1,45 +1,127 @@
-//! `checkState`: the page's share-link and autosave state, validated before use (in the
-//! whole module only: the page loads that one when it opens a link or restores
-//! autosaved work).
+//! `checkState`: the page's share-link and autosave state, checked and repaired field by
+//! field before use (in the whole module only: the page loads that one when it opens a
+//! link or restores autosaved work).
 
-use super::convert::{from_js, json_value, to_js};
+use super::convert::{from_js, json_value, member, to_js};
+use crate::message;
 use crate::problem::Problem;
-use crate::share::{validate_state, ShareState};
+use crate::share::{repair_state, ShareState};
+use js_sys::{Array, JSON};
 use wasm_bindgen::prelude::*;
 
 #[derive(serde::Serialize)]
 struct StateCheck {
+    /// A state could be made (every field that passed, the others set right).
     ok: bool,
     state: Option<ShareState>,
+    /// What was set right, field by field; none for a state that needed nothing (the
+    /// only kind a link is made from), or why nothing could be used.
     problems: Vec<Problem>,
 }
 
-/// `checkState(object) -> { ok, state, problems }`: validates a decoded share-link or
-/// autosaved state before the page uses it.
+fn refused(m: crate::message::Message) -> Result<JsValue, JsError> {
+    to_js(&StateCheck {
+        ok: false,
+        state: None,
+        problems: vec![Problem::new(m).input("state")],
+    })
+}
+
+/// The state read member by member (when it does not read whole): each member that fits
+/// its field is kept, each that does not is named and its field left at its default.
+fn field_by_field(v: &JsValue, problems: &mut Vec<Problem>) -> ShareState {
+    let mut s = ShareState::default();
+    macro_rules! fields {
+        ($($name:ident),*) => {$(
+            let m = member(v, stringify!($name));
+            if !m.is_undefined() && !m.is_null() {
+                match from_js(&m) {
+                    Ok(x) => s.$name = x,
+                    Err(detail) if stringify!($name) == "coefficients" => {
+                        s.coefficients_text = JSON::stringify_with_replacer_and_space(&m, &JsValue::NULL, &2.into())
+                            .ok()
+                            .and_then(|t| t.as_string())
+                            .unwrap_or_default();
+                        problems.push(Problem::new(message!(
+                            "state_coefficients_kept_as_text",
+                            "the coefficient box did not hold a usable coefficient set ({why}): kept as text",
+                            why = detail
+                        )).input("state"));
+                    }
+                    Err(detail) => problems.push(Problem::new(message!(
+                        "state_field_unreadable",
+                        "the saved {field} could not be read ({detail}): left at its default",
+                        field = stringify!($name),
+                        detail
+                    )).input("state")),
+                }
+            }
+        )*};
+    }
+    fields!(
+        v,
+        mode,
+        points,
+        readings,
+        references,
+        options,
+        model,
+        model_chosen,
+        coefficients,
+        coefficients_text,
+        apply_text,
+        lang,
+        instruments,
+        apply_kind,
+        apply_unit
+    );
+    s
+}
+
+/// `checkState(object) -> { ok, state, problems }`: checks a decoded share-link or
+/// autosaved state and repairs it field by field: every field that passes is kept, each
+/// one that does not is set right and named in `problems` (the coefficient box kept as
+/// text, an over-long note cut, an unknown mode replaced). `ok: false` only for what holds
+/// no state at all (not an object, another version).
 #[wasm_bindgen(js_name = checkState)]
 pub fn check_state(value: JsValue) -> Result<JsValue, JsError> {
-    let parsed = json_value(&value, "link")
-        .map_err(|p| p.text())
-        .and_then(|v| {
-            from_js::<ShareState>(&v).map_err(|detail| {
-                crate::message!(
-                    "state_malformed",
-                    "the link does not hold a valid state: {detail}",
-                    detail
+    let v = match json_value(&value, "state") {
+        Ok(v) => v,
+        Err(p) => return refused(p.text()),
+    };
+    if !v.is_object() || Array::is_array(&v) {
+        return refused(message!(
+            "state_malformed",
+            "the link does not hold a valid state: {detail}",
+            detail = "not an object"
+        ));
+    }
+    let mut problems = Vec::new();
+    let mut state = match from_js::<ShareState>(&v) {
+        Ok(s) => s,
+        Err(_) => field_by_field(&v, &mut problems),
+    };
+    let coefficients = member(&v, "coefficients");
+    let had_set = state.coefficients.is_some();
+    match repair_state(&mut state) {
+        Err(m) => refused(m),
+        Ok(said) => {
+            if had_set && state.coefficients.is_none() && state.coefficients_text.is_empty() {
+                state.coefficients_text = JSON::stringify_with_replacer_and_space(
+                    &coefficients,
+                    &JsValue::NULL,
+                    &2.into(),
                 )
+                .ok()
+                .and_then(|t| t.as_string())
+                .unwrap_or_default();
+            }
+            problems.extend(said.into_iter().map(|m| Problem::new(m).input("state")));
+            to_js(&StateCheck {
+                ok: true,
+                state: Some(state),
+                problems,
             })
-        })
-        .and_then(|s| validate_state(&s).map(|_| s));
-    to_js(&match parsed {
-        Ok(s) => StateCheck {
-            ok: true,
-            state: Some(s),
-            problems: Vec::new(),
-        },
-        Err(m) => StateCheck {
-            ok: false,
-            state: None,
-            problems: vec![Problem::new(m).input("link")],
-        },
-    })
+        }
+    }
 }

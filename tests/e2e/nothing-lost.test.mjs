@@ -65,3 +65,66 @@ test('decimal commas between commas are refused with a reason, not read as other
   assert.deepEqual(errors, []);
   await context.close();
 });
+
+/** This tab's autosave slot: its key and its saved state. */
+async function slot(page) {
+  return page.evaluate(() => {
+    const key = `inclinocal.work.${sessionStorage.getItem('inclinocal.tab')}`;
+    return { key, state: JSON.parse(localStorage.getItem(key)) };
+  });
+}
+
+test('a restore keeps every field that passes and names each one it had to set right', async () => {
+  const { page, context, errors } = await openPage(env.browser, env.url);
+  await page.fill('#in-references', 'A 1 2\nB 2 3\nC 0 1\n');
+  await page.fill('#inst-operator', 'Wang Lei');
+  await page.waitForFunction(() => Object.keys(localStorage).some((k) => k.startsWith('inclinocal.work.') && localStorage.getItem(k).includes('Wang Lei')));
+  const { key, state } = await slot(page);
+  // Each bad state is written before the page's scripts run (the page saves its own
+  // state as it unloads).
+  await page.addInitScript(() => {
+    const inject = sessionStorage.getItem('test.inject');
+    if (inject) {
+      const [k, v] = JSON.parse(inject);
+      localStorage.setItem(k, v);
+      sessionStorage.removeItem('test.inject');
+    }
+  });
+  for (const [bad, said, check] of [
+    [{ mode: 'verify', coefficients: {} }, /the coefficient box did not hold a usable coefficient set .*: kept as text/, async () => assert.equal(await page.inputValue('#in-coefficients'), '{}')],
+    [{ instruments: { ...state.instruments, notes: 'n'.repeat(1001) } }, /the notes field was longer than 1000 characters and was cut/, async () => assert.equal((await page.inputValue('#inst-notes')).length, 1000)],
+    [{ points: 'p'.repeat(2_100_000) }, /the points \(2100000 characters\) were longer than the 2000000 a saved state or link holds, and were not kept/, async () => {}],
+    [{ mode: 'bogus' }, /the mode 'bogus' is unknown: Fit is shown/, async () => {}],
+    [{ options: 'fast' }, /the saved options could not be read/, async () => {}],
+  ]) {
+    await page.evaluate(([k, s]) => sessionStorage.setItem('test.inject', JSON.stringify([k, JSON.stringify(s)])), [key, { ...state, ...bad }]);
+    await page.reload();
+    await page.waitForSelector('body[data-ready="true"]');
+    await page.waitForFunction(() => document.getElementById('link-status').textContent.includes('Set right while restoring'));
+    assert.match(await page.textContent('#link-status'), said);
+    // Everything else came back.
+    assert.equal(await page.inputValue('#in-references'), 'A 1 2\nB 2 3\nC 0 1\n', JSON.stringify(Object.keys(bad)));
+    assert.equal(await page.inputValue('#inst-operator'), 'Wang Lei');
+    await check();
+    assert.equal(await page.textContent('#example-label'), '');
+  }
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('Copy link makes no link that would not open, and says what stops it', async () => {
+  const { page, context, errors } = await openPage(env.browser, env.url);
+  await page.check('input[name=mode][value=verify]');
+  await page.fill('#in-coefficients', '{}');
+  await page.click('#copy-link');
+  await page.waitForFunction(() => document.getElementById('link-status').textContent.startsWith('No link made'));
+  assert.match(await page.textContent('#link-status'), /No link made, it would not open as it is: the coefficient box did not hold a usable coefficient set/);
+  assert.equal(await page.evaluate(() => location.hash), '');
+  // With a real set the link is made.
+  await page.click('#coef-from-fit');
+  await page.click('#copy-link');
+  await page.waitForFunction(() => /characters\)$/.test(document.getElementById('link-status').textContent));
+  assert.ok((await page.evaluate(() => location.hash)).startsWith('#v1.'));
+  assert.deepEqual(errors, []);
+  await context.close();
+});
