@@ -2,6 +2,50 @@
 
 use crate::message::Message;
 
+/// Problems listed in full in one list; past this many, each further problem is counted
+/// in one summary per code ("… and 199,900 more like this"), so that a text of a million
+/// bad lines costs a bounded list, not a million problems.
+pub const LISTED: usize = 100;
+
+/// Code of the summary of the problems past [`LISTED`] of one code.
+pub const MORE_LIKE_THIS: &str = "more_like_this";
+
+/// Adds `p` to `problems`, or counts it in its code's summary when the list is full (the
+/// summaries are at the list's end, one per code).
+pub fn push_bounded(problems: &mut Vec<Problem>, p: Problem) {
+    if problems.len() < LISTED {
+        problems.push(p);
+        return;
+    }
+    for s in problems.iter_mut().rev() {
+        if s.code != MORE_LIKE_THIS {
+            break;
+        }
+        if s.params.first().is_some_and(|(_, c)| c == p.code) {
+            let count = s
+                .params
+                .get(1)
+                .and_then(|(_, n)| n.parse::<usize>().ok())
+                .unwrap_or(0)
+                + 1;
+            let example = s.params.get(2).map(|(_, e)| e.clone()).unwrap_or_default();
+            *s = summary(p.code, count, &example);
+            return;
+        }
+    }
+    problems.push(summary(p.code, 1, &p.message));
+}
+
+fn summary(code: &str, count: usize, example: &str) -> Problem {
+    Problem::new(crate::message!(
+        "more_like_this",
+        "… and {count} more problem(s) like this, not listed ({code}: {example})",
+        code,
+        count,
+        example
+    ))
+}
+
 /// One problem, naming where it was found as precisely as possible.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct Problem {

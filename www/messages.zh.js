@@ -5,6 +5,7 @@
 // every code the core uses has a template here, with the same parameters.
 
 export const MESSAGES = {
+  more_like_this: '……另有 {count} 个同类问题未列出（{code}：{example}）',
   state_coefficients_kept_as_text: '系数框中不是可用的系数组（{why}）：按文本保留',
   state_excluded_cut: '被排除的姿态超过 {max} 个：保留前 {max} 个',
   state_field_cut: '{name} 字段超过 {max} 个字符，已截断',

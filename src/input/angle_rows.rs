@@ -55,17 +55,20 @@ pub fn parse_angle_rows(
     for row in rows {
         let values_only = ids == Ids::Optional && row.fields.len() == 2;
         if row.fields.len() < 3 && !values_only {
-            problems.push(Problem::at_line(
-                input,
-                row.line,
-                message!(
-                    "row_too_few_fields",
-                    "expected 'pose-id {first} {second}', found {count} field(s)",
-                    first = names[0],
-                    second = names[1],
-                    count = row.fields.len()
+            crate::problem::push_bounded(
+                problems,
+                Problem::at_line(
+                    input,
+                    row.line,
+                    message!(
+                        "row_too_few_fields",
+                        "expected 'pose-id {first} {second}', found {count} field(s)",
+                        first = names[0],
+                        second = names[1],
+                        count = row.fields.len()
+                    ),
                 ),
-            ));
+            );
             continue;
         }
         let (pose, first) = if values_only {
@@ -80,7 +83,8 @@ pub fn parse_angle_rows(
             match parse_angle(row.fields[k + first], unit, table.separator) {
                 Ok(v) => values[k] = v,
                 Err(m) => {
-                    problems.push(
+                    crate::problem::push_bounded(
+                        problems,
                         Problem::at_line(input, row.line, m)
                             .field(names[k])
                             .pose(pose.clone()),
@@ -97,7 +101,7 @@ pub fn parse_angle_rows(
             if table.separator == Separator::Comma && numeric && extra.len() == 2 {
                 // `1,-1,4329,-0,8734`: two numbers written with decimal commas between
                 // commas. Neither reading is safe: the row is refused, and said.
-                problems.push(
+                crate::problem::push_bounded(problems,
                     Problem::at_line(
                         input,
                         row.line,
@@ -114,7 +118,8 @@ pub fn parse_angle_rows(
                 );
                 continue;
             }
-            problems.push(
+            crate::problem::push_bounded(
+                problems,
                 Problem::at_line(
                     input,
                     row.line,
@@ -151,7 +156,8 @@ pub fn first_per_pose(
     let mut out = Vec::with_capacity(rows.len());
     for row in rows {
         if let Some(first) = first_line.get(&row.pose) {
-            problems.push(
+            crate::problem::push_bounded(
+                problems,
                 Problem::at_line(
                     input,
                     row.line,

@@ -123,7 +123,8 @@ pub fn dataset_and_preview(input: &TextInput) -> (Dataset, Vec<Problem>, Preview
     let per_pose = match opts.reflectors {
         3 | 4 => opts.reflectors as usize,
         other => {
-            problems.push(
+            crate::problem::push_bounded(
+                &mut problems,
                 Problem::new(message!(
                     "reflector_count_invalid",
                     "reflectors per pose must be 3 or 4, not {count}; using 4",
@@ -167,7 +168,8 @@ pub fn dataset_and_preview(input: &TextInput) -> (Dataset, Vec<Problem>, Preview
         ReadingsFormat::Auto => looks_like_log(&input.readings),
     };
     let (readings, reading_lines, log) = if as_log && !cfg!(feature = "logs") {
-        problems.push(
+        crate::problem::push_bounded(
+            &mut problems,
             Problem::new(message!(
                 "log_needs_whole_module",
                 "sensor logs are read by the whole module (this one reads readings per pose only)"
@@ -233,7 +235,8 @@ pub fn dataset_and_preview(input: &TextInput) -> (Dataset, Vec<Problem>, Preview
                 .filter(|(_, s)| s.is_none())
                 .map(|(c, _)| c.to_string())
                 .collect();
-            problems.push(
+            crate::problem::push_bounded(
+                &mut problems,
                 Problem::at_pose(
                     &pp.pose,
                     message!(
@@ -245,7 +248,8 @@ pub fn dataset_and_preview(input: &TextInput) -> (Dataset, Vec<Problem>, Preview
                 .input("points"),
             );
         } else if per_pose == 4 && pp.slots[3].is_none() {
-            problems.push(
+            crate::problem::push_bounded(
+                &mut problems,
                 Problem::at_pose(
                     &pp.pose,
                     message!(
@@ -260,7 +264,7 @@ pub fn dataset_and_preview(input: &TextInput) -> (Dataset, Vec<Problem>, Preview
     for AngleRow { line, pose, values } in &references {
         let g = poses.entry(pose);
         if g.has_points {
-            problems.push(
+            crate::problem::push_bounded(&mut problems,
                 Problem::at_line(
                     INPUT_REFERENCES,
                     *line,
@@ -307,14 +311,14 @@ pub fn dataset_and_preview(input: &TextInput) -> (Dataset, Vec<Problem>, Preview
                 derived_reflector: g.derived,
             }),
             (None, true) if log_unpaired => {}
-            (None, true) => problems.push(
+            (None, true) => crate::problem::push_bounded(&mut problems,
                 Problem::at_pose(
                     &g.id,
                     message!("reading_missing", "no inclinometer reading for this pose"),
                 )
                     .input(INPUT_READINGS),
             ),
-            (Some(_), false) if !g.has_points => problems.push(
+            (Some(_), false) if !g.has_points => crate::problem::push_bounded(&mut problems,
                 Problem::at_pose(
                     &g.id,
                     message!(

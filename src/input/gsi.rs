@@ -139,7 +139,10 @@ pub fn parse_gsi(text: &str, problems: &mut Vec<Problem>) -> Vec<GsiPoint> {
             let w = match split_word(token) {
                 Ok(w) => w,
                 Err(m) => {
-                    problems.push(Problem::at_line(INPUT_POINTS, line, m).field(field));
+                    crate::problem::push_bounded(
+                        problems,
+                        Problem::at_line(INPUT_POINTS, line, m).field(field),
+                    );
                     continue;
                 }
             };
@@ -158,7 +161,8 @@ pub fn parse_gsi(text: &str, problems: &mut Vec<Problem>) -> Vec<GsiPoint> {
                     let slot = (w.index - 81) as usize;
                     match (length_m(&w), points.last_mut()) {
                         (Ok(v), Some(p)) => p.enh[slot] = Some(v),
-                        (Ok(_), None) => problems.push(
+                        (Ok(_), None) => crate::problem::push_bounded(
+                            problems,
                             Problem::at_line(
                                 INPUT_POINTS,
                                 line,
@@ -169,9 +173,10 @@ pub fn parse_gsi(text: &str, problems: &mut Vec<Problem>) -> Vec<GsiPoint> {
                             )
                             .field(field),
                         ),
-                        (Err(m), _) => {
-                            problems.push(Problem::at_line(INPUT_POINTS, line, m).field(field))
-                        }
+                        (Err(m), _) => crate::problem::push_bounded(
+                            problems,
+                            Problem::at_line(INPUT_POINTS, line, m).field(field),
+                        ),
                     }
                 }
                 21 | 22 | 31 => {

@@ -147,7 +147,8 @@ fn setting(v: f64, ok: bool, default: f64, field: &str, problems: &mut Vec<Probl
     if ok {
         return v;
     }
-    problems.push(
+    crate::problem::push_bounded(
+        problems,
         Problem::new(message!(
             "log_setting_invalid",
             "{field} = {value} is out of range; using {default}",
@@ -215,7 +216,7 @@ pub fn log_rows(
         }
     }
     if log.not_samples > 0 {
-        problems.push(
+        crate::problem::push_bounded(problems,
             Problem::new(message!(
                 "log_lines_skipped",
                 "{count} line(s) of the log hold no reading and were skipped (the first is line {first})",
@@ -228,7 +229,7 @@ pub fn log_rows(
     let found = detect(&log.samples, &t, spread, min_s);
     let (plateaus, edit_errors) = apply_edits(found, &t, &opts.edits);
     for e in edit_errors {
-        problems.push(
+        crate::problem::push_bounded(problems,
             Problem::new(message!(
                 "plateau_edit_invalid",
                 "plateau edit {edit} names plateau {plateau}, which cannot be changed so (there are {count}); edit skipped",
@@ -242,7 +243,7 @@ pub fn log_rows(
     }
     let paired = !plateaus.is_empty() && plateaus.len() == surveyed.len();
     if n > 0 && !paired {
-        problems.push(
+        crate::problem::push_bounded(problems,
             Problem::new(message!(
                 "log_count_mismatch",
                 "the log has {plateaus} stationary plateau(s) and {poses} pose(s) were surveyed: merge, split or drop plateaus (or change the plateau settings) until they match; no reading is paired until then",

@@ -159,7 +159,7 @@ pub(super) fn parse_table<'a>(
             match parse_row(r, sep, l) {
                 Ok(p) => Some(p),
                 Err(e) => {
-                    problems.push(*e);
+                    crate::problem::push_bounded(problems, *e);
                     None
                 }
             }

@@ -159,7 +159,7 @@ pub fn parse_points(text: &str, opts: &PointsOptions, problems: &mut Vec<Problem
             if complete == 0 && !pts.is_empty() {
                 // Nothing usable: one problem for the file, not one per point.
                 let polar = pts.iter().filter(|p| p.polar).count();
-                problems.push(
+                crate::problem::push_bounded(problems,
                     Problem::new(if polar > 0 {
                         message!(
                             "gsi_no_points_polar",
@@ -187,7 +187,7 @@ pub fn parse_points(text: &str, opts: &PointsOptions, problems: &mut Vec<Problem
                     }),
                     _ if complete == 0 => None,
                     _ => {
-                        problems.push(
+                        crate::problem::push_bounded(problems,
                             Problem::at_line(
                                 INPUT_POINTS,
                                 p.line,
@@ -244,7 +244,7 @@ pub fn parse_points(text: &str, opts: &PointsOptions, problems: &mut Vec<Problem
         ));
     }
     if let Some(m) = swapped_grid(&points) {
-        problems.push(Problem::new(m).input(INPUT_POINTS));
+        crate::problem::push_bounded(problems, Problem::new(m).input(INPUT_POINTS));
     }
     let lettered = points
         .iter()
@@ -300,7 +300,7 @@ fn swapped_grid(points: &[Point]) -> Option<Message> {
 /// What [`parse_points`] gives for an empty text; a text that is not blank is refused.
 fn no_points(text: &str, opts: &PointsOptions, problems: &mut Vec<Problem>) -> PointsParse {
     if !text.trim().is_empty() {
-        problems.push(
+        crate::problem::push_bounded(problems,
             Problem::new(message!(
                 "points_need_whole_module",
                 "reflector points are read by the whole module (this one reads angle tables only); the points are ignored"

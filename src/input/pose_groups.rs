@@ -39,7 +39,8 @@ pub(super) fn group_by_id(points: &[Point], problems: &mut Vec<Problem>) -> Vec<
     let mut index: HashMap<String, usize> = HashMap::default();
     for p in points {
         let Some((pose, slot)) = p.id.as_deref().and_then(split_pose_letter) else {
-            problems.push(
+            crate::problem::push_bounded(
+                problems,
                 Problem::at_line(
                     INPUT_POINTS,
                     p.line,
@@ -69,7 +70,7 @@ pub(super) fn group_by_id(points: &[Point], problems: &mut Vec<Problem>) -> Vec<
             continue;
         };
         if let Some((_, first)) = entry {
-            problems.push(
+            crate::problem::push_bounded(problems,
                 Problem::at_line(
                     INPUT_POINTS,
                     p.line,
@@ -105,7 +106,7 @@ pub(super) fn group_by_order(
         let pose = (k + 1).to_string();
         if chunk.len() < per_pose {
             for p in chunk {
-                problems.push(
+                crate::problem::push_bounded(problems,
                     Problem::at_line(
                         INPUT_POINTS,
                         p.line,

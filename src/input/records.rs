@@ -67,15 +67,18 @@ fn coordinate_tag(line: &str) -> Option<(&str, &str)> {
 fn three_numbers(text: &str, line: usize, problems: &mut Vec<Problem>) -> Option<[f64; 3]> {
     let fields: Vec<&str> = text.split(',').map(str::trim).collect();
     if fields.len() < 3 {
-        problems.push(Problem::at_line(
-            INPUT_POINTS,
-            line,
-            message!(
-                "record_coordinates",
-                "expected three coordinates separated by commas, found {count} field(s)",
-                count = fields.len()
+        crate::problem::push_bounded(
+            problems,
+            Problem::at_line(
+                INPUT_POINTS,
+                line,
+                message!(
+                    "record_coordinates",
+                    "expected three coordinates separated by commas, found {count} field(s)",
+                    count = fields.len()
+                ),
             ),
-        ));
+        );
         return None;
     }
     let mut v = [0.0; 3];
@@ -83,7 +86,10 @@ fn three_numbers(text: &str, line: usize, problems: &mut Vec<Problem>) -> Option
         match parse_number(f, Separator::Comma) {
             Ok(x) => v[k] = x,
             Err(m) => {
-                problems.push(Problem::at_line(INPUT_POINTS, line, m).field(["1", "2", "3"][k]));
+                crate::problem::push_bounded(
+                    problems,
+                    Problem::at_line(INPUT_POINTS, line, m).field(["1", "2", "3"][k]),
+                );
                 return None;
             }
         }
@@ -131,14 +137,17 @@ pub fn parse_south(
                     };
                     out.push(RecordPoint { line, id, enh });
                 }
-                None => problems.push(Problem::at_line(
-                    INPUT_POINTS,
-                    line,
-                    message!(
-                        "record_without_point",
-                        "coordinates without a point line before them; line ignored"
+                None => crate::problem::push_bounded(
+                    problems,
+                    Problem::at_line(
+                        INPUT_POINTS,
+                        line,
+                        message!(
+                            "record_without_point",
+                            "coordinates without a point line before them; line ignored"
+                        ),
                     ),
-                )),
+                ),
             }
             continue;
         }
@@ -179,7 +188,7 @@ pub fn parse_south(
         ));
     }
     if out.is_empty() {
-        problems.push(
+        crate::problem::push_bounded(problems,
             Problem::new(message!(
                 "south_no_points",
                 "no point read from this file of South-family records: it holds {stations} station record(s) and {records}. Points are read from a point line (SC, SS, SO, PT, FS, BS) followed by its coordinates (NEZ or ENZ)",
@@ -275,7 +284,8 @@ pub fn parse_sdr33(
             match parse_number(columns(l, from, to), Separator::Tab) {
                 Ok(x) => v[k] = x,
                 Err(m) => {
-                    problems.push(
+                    crate::problem::push_bounded(
+                        problems,
                         Problem::at_line(INPUT_POINTS, line, m)
                             .field(format!("08{derivation} columns {from}–{to}")),
                     );
@@ -323,7 +333,7 @@ pub fn parse_sdr33(
         } else {
             "no SDR33 records".to_string()
         };
-        problems.push(Problem::new(if observations {
+        crate::problem::push_bounded(problems, Problem::new(if observations {
             message!(
                 "sdr_no_points_observations",
                 "no point read from this SDR33 file: it holds {records}. Points are read from coordinate records (08, any derivation code); its observations (09 records: angles and distances) are not turned into coordinates here — export coordinates (08 records) from the instrument",

@@ -154,7 +154,7 @@ pub fn parse_log_detecting(
         return (other_log, other, Some(note));
     }
     problems.append(&mut own);
-    problems.push(Problem::new(if fits {
+    crate::problem::push_bounded(problems, Problem::new(if fits {
         message!(
             "frame68_out_of_range",
             "68 values read as {used} reach {max_deg}°, which no tilt can; read as {other} every value is within ±90° (largest {other_max_deg}°): set \"68 decimal point\" to {other}",
@@ -232,7 +232,10 @@ pub fn parse_log(
                     garbage.0 += bytes;
                     garbage.1.get_or_insert(line);
                 } else {
-                    problems.push(Problem::at_line(input, line, frame_message(e, line)));
+                    crate::problem::push_bounded(
+                        problems,
+                        Problem::at_line(input, line, frame_message(e, line)),
+                    );
                 }
             }
             for f in frames {
@@ -268,14 +271,17 @@ pub fn parse_log(
                         values: [x, y],
                     });
                 } else {
-                    problems.push(Problem::at_line(
-                        input,
-                        line,
-                        message!(
-                            "log_y_without_x",
-                            "a Y value without an X before it; line ignored"
+                    crate::problem::push_bounded(
+                        problems,
+                        Problem::at_line(
+                            input,
+                            line,
+                            message!(
+                                "log_y_without_x",
+                                "a Y value without an X before it; line ignored"
+                            ),
                         ),
-                    ));
+                    );
                 }
                 continue;
             }

@@ -77,7 +77,7 @@ fn evaluate(dataset: &Dataset) -> Evaluated {
             report.used = false;
         }
         for msg in &report.problems {
-            problems.push(Problem::at_pose(&pose.id, msg.clone()));
+            crate::problem::push_bounded(&mut problems, Problem::at_pose(&pose.id, msg.clone()));
         }
         dists.push(
             match (pose.reflectors_in_use(), report.reference.is_some()) {
