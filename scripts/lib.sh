@@ -21,8 +21,8 @@ setup_rust() {
 
 setup_node() {
   command -v node >/dev/null || { as_root apt-get update && as_root apt-get install -y nodejs npm; }
-  if [ ! -d tests/e2e/node_modules/playwright-core ] || [ ! -d tests/e2e/node_modules/esbuild ]; then
-    echo "== installing npm packages (bundler, browser tests)"
+  if [ ! -d tests/e2e/node_modules/playwright-core ] || [ ! -d tests/e2e/node_modules/esbuild ] || [ ! -x tests/e2e/node_modules/.bin/wasm-opt ]; then
+    echo "== installing npm packages (bundler, wasm-opt, browser tests)"
     (cd tests/e2e && (npm ci --no-audit --no-fund || npm install --no-audit --no-fund))
   fi
 }
@@ -37,11 +37,17 @@ setup_chromium() {
   fi
 }
 
-# wasm-bindgen's glue for a built core ($1) into a directory of www ($2).
+# wasm-bindgen's glue for a built core ($1) into a directory of www ($2), the wasm then
+# optimised by npm's binaryen (wasm-opt -O3; Debian's wasm-opt 108 breaks this output in
+# the browser): 2.7 % smaller gzipped, which keeps the first view within its budget
+# (docs/performance.md). The features are the ones Rust's wasm32 target emits.
 bindgen_into() {
   local wasm="$1" out="www/$2"
   rm -rf "$out"
   wasm-bindgen --target web --no-typescript --remove-name-section --remove-producers-section --out-dir "$out" "$wasm"
+  tests/e2e/node_modules/.bin/wasm-opt -O3 --enable-bulk-memory --enable-nontrapping-float-to-int \
+    --enable-sign-ext --enable-mutable-globals --enable-reference-types --enable-multivalue \
+    "$out/inclinocal_bg.wasm" -o "$out/inclinocal_bg.wasm"
 }
 
 # The release build of the core for wasm (stable, the profile in Cargo.toml), into

@@ -246,11 +246,29 @@ function showParsed(app, parsed, mode) {
   return report;
 }
 
-/** Above this many characters of input (a sensor log of some hundred thousand samples)
- * a fit is computed in a worker (worker.js): a million samples take about a second to
- * read and segment, which the page would otherwise spend frozen. */
+/** Above this many lines of input a fit is computed in a worker (worker.js): the core's
+ * work grows with the lines (a few microseconds each, good or bad), so 20,000 lines are
+ * about the 50 ms a task of the page may take, whatever the characters (a link of
+ * 950,000 lines of "x" is 1.9 MB). Counting the lines costs about a millisecond per
+ * million characters. */
+export const OFF_THREAD_LINES = 20_000;
+/** Or above this many characters (a sensor log's long lines). */
 export const OFF_THREAD_CHARS = 2_000_000;
-const textChars = () => ['in-points', 'in-readings', 'in-references'].reduce((n, id) => n + textOf(id).length, 0);
+const TEXT_BOXES = ['in-points', 'in-readings', 'in-references'];
+const textChars = () => TEXT_BOXES.reduce((n, id) => n + textOf(id).length, 0);
+
+/** Lines of the three texts, counted up to `limit` (then it stops: enough to decide). */
+function textLines(limit) {
+  let n = 0;
+  for (const id of TEXT_BOXES) {
+    const text = textOf(id);
+    for (let i = text.indexOf('\n'); i >= 0 && n <= limit; i = text.indexOf('\n', i + 1)) n += 1;
+  }
+  return n;
+}
+
+/** Whether the fit costs more than a task of the page may take. */
+export const costly = () => textChars() > OFF_THREAD_CHARS || textLines(OFF_THREAD_LINES) > OFF_THREAD_LINES;
 let worker = null;
 let workerFailed = false;
 let asked = 0;
@@ -276,6 +294,9 @@ function offThread(app) {
     performance.mark('offthread-end');
     if (e.data.error) {
       renderProblems($('problems'), [{ message: `${t('offthread_failed')}: ${e.data.error}` }]);
+      // The summary says it too, not "Reading …" for ever.
+      document.getElementById('summary-body').textContent = `${t('offthread_failed')}: ${e.data.error}`;
+      document.body.dataset.ready = 'true';
       return;
     }
     const parsed = e.data.out;
@@ -321,7 +342,7 @@ export function compute(app) {
     renderApply($('apply-result'), result);
     renderSummary($('summary-body'), 'apply', result);
     out = result;
-  } else if (mode === 'fit' && textChars() > OFF_THREAD_CHARS && offThread(app)) {
+  } else if (mode === 'fit' && costly() && offThread(app)) {
     out = null;
   } else {
     const before = app.last?.poses.length ?? 0;

@@ -6,6 +6,19 @@
 import { t } from './i18n.js';
 
 export const LARGE_TEXT_CHARS = 1_000_000;
+/** Or more lines than this (Chromium's layout of a text box grows with its lines: 100,000
+ * short lines took 2.6 s). */
+export const LARGE_TEXT_LINES = 50_000;
+
+/** Whether `text` is kept out of its box: over LARGE_TEXT_CHARS characters or
+ * LARGE_TEXT_LINES lines (counted up to that). */
+export function isLarge(text) {
+  if (text.length > LARGE_TEXT_CHARS) return true;
+  if (text.length < LARGE_TEXT_LINES) return false;
+  let n = 0;
+  for (let i = text.indexOf('\n'); i >= 0; i = text.indexOf('\n', i + 1)) if (++n > LARGE_TEXT_LINES) return true;
+  return false;
+}
 export const TEXT_IDS = ['in-points', 'in-readings', 'in-references'];
 
 const $ = (id) => document.getElementById(id);
@@ -31,7 +44,7 @@ function describe(id) {
 /** Puts `text` into input `id` (its box, or aside when too large); `label` names it. */
 export function setText(id, text, label = t('large_text_pasted')) {
   const box = $(id);
-  if (text.length > LARGE_TEXT_CHARS) {
+  if (isLarge(text)) {
     aside.set(id, { text, label });
     box.value = '';
     box.readOnly = true;
@@ -57,7 +70,7 @@ export function wireLargePaste() {
   for (const id of TEXT_IDS) {
     $(id).addEventListener('paste', (e) => {
       const text = e.clipboardData?.getData('text/plain') ?? '';
-      if (text.length <= LARGE_TEXT_CHARS) return;
+      if (!isLarge(text)) return;
       e.preventDefault();
       setText(id, text);
       $(id).dispatchEvent(new Event('input', { bubbles: true }));

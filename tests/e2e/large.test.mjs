@@ -37,7 +37,8 @@ test('a file of 20,000 poses is kept out of its text box and computed as it is',
   assert.equal(await page.locator('#residuals tbody tr').count(), 100);
   // Too large for a link: said so, nothing made.
   await page.click('#copy-link');
-  await page.waitForFunction(() => document.querySelector('#link-status').textContent.includes('too large for a link'));
+  await page.waitForFunction(() => document.querySelector('#link-status').textContent.startsWith('No link made'));
+  assert.match(await page.textContent('#link-status'), /the points \(3\d+ characters\) were longer than the 2000000 a saved state or link holds/);
   // Clear inputs gives the box back.
   await page.click('#clear-all');
   assert.equal(await page.$eval('#in-points', (e) => e.readOnly), false);
