@@ -232,24 +232,63 @@ fn link_states_are_checked() {
     ))
     .unwrap();
     assert_eq!(get(&ok, "ok").as_bool(), Some(true));
-    for bad in [
-        r#"{ "v": 2 }"#,
-        r#"{ "v": 1, "mode": "delete" }"#,
-        r#"{ "v": 1, "lang": "xx" }"#,
-        r#"{ "v": 1, "model": "M9" }"#,
-        r#"{ "v": 1, "coefficients": { "format": "inclinocal-coefficients", "version": 1, "model": "M2", "parameters": {} } }"#,
-        r#"[1, 2, 3]"#,
-        r#""text""#,
-    ] {
+    // Nothing usable: refused, with the reason.
+    for bad in [r#"{ "v": 2 }"#, r#"[1, 2, 3]"#, r#""text""#] {
         let r = check_state(js(bad)).unwrap();
         assert_eq!(get(&r, "ok").as_bool(), Some(false), "{bad}");
         assert!(len(&r, "problems") == 1);
     }
-    let huge = format!(r#"{{ "v": 1, "points": "{}" }}"#, "x".repeat(2_000_001));
+    // A field that does not pass: repaired and named, the rest kept.
+    for (bad, code) in [
+        (
+            r#"{ "v": 1, "mode": "delete", "readings": "1 0 0\n" }"#,
+            "state_mode_repaired",
+        ),
+        (
+            r#"{ "v": 1, "lang": "xx", "readings": "1 0 0\n" }"#,
+            "state_language_repaired",
+        ),
+        (
+            r#"{ "v": 1, "model": "M9", "readings": "1 0 0\n" }"#,
+            "state_model_repaired",
+        ),
+        (
+            r#"{ "v": 1, "readings": "1 0 0\n", "coefficients": { "format": "inclinocal-coefficients", "version": 1, "model": "M2", "parameters": {} } }"#,
+            "state_coefficients_kept_as_text",
+        ),
+        (
+            r#"{ "v": 1, "readings": "1 0 0\n", "coefficients": {} }"#,
+            "state_coefficients_kept_as_text",
+        ),
+    ] {
+        let r = check_state(js(bad)).unwrap();
+        assert_eq!(get(&r, "ok").as_bool(), Some(true), "{bad}");
+        assert_eq!(
+            get(&r, "problems.0.code").as_string().as_deref(),
+            Some(code),
+            "{bad}"
+        );
+        assert_eq!(
+            get(&r, "state.readings").as_string().as_deref(),
+            Some("1 0 0\n")
+        );
+    }
+    let kept = check_state(js(r#"{ "v": 1, "coefficients": {} }"#)).unwrap();
     assert_eq!(
-        get(&check_state(js(&huge)).unwrap(), "ok").as_bool(),
-        Some(false)
+        get(&kept, "state.coefficients_text").as_string().as_deref(),
+        Some("{}")
     );
+    let huge = format!(
+        r#"{{ "v": 1, "points": "{}", "readings": "1 0 0\n" }}"#,
+        "x".repeat(2_000_001)
+    );
+    let r = check_state(js(&huge)).unwrap();
+    assert_eq!(get(&r, "ok").as_bool(), Some(true));
+    assert_eq!(
+        get(&r, "problems.0.code").as_string().as_deref(),
+        Some("state_text_dropped")
+    );
+    assert_eq!(get(&r, "state.points").as_string().as_deref(), Some(""));
 }
 
 /// The JS results are the core's values as serde writes them: the same value

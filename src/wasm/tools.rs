@@ -134,7 +134,8 @@ pub fn correct(
             for (i, item) in Array::from(&items).iter().enumerate() {
                 match from_js::<ReadingIn>(&item) {
                     Ok(r) => list.push(r),
-                    Err(e) => problems.push(
+                    Err(e) => crate::problem::push_bounded(
+                        &mut problems,
                         Problem::new(message!(
                             "reading_malformed",
                             "reading {index} is malformed: {detail}",
@@ -185,7 +186,14 @@ fn dataset_from_js(value: &JsValue, problems: &mut Vec<Problem>) -> Dataset {
     let poses = member(value, "poses");
     if Array::is_array(&poses) {
         for (i, item) in Array::from(&poses).iter().enumerate() {
-            match from_js::<PoseInput>(&item) {
+            // A pose that is not an object is said without serde's path (cheap for a
+            // million of them), and the list of problems stays bounded.
+            let parsed = if item.is_object() && !Array::is_array(&item) {
+                from_js::<PoseInput>(&item)
+            } else {
+                Err("expected an object".to_string())
+            };
+            match parsed {
                 Ok(p) => dataset.poses.push(p),
                 Err(e) => {
                     let id = member(&item, "id");
@@ -193,7 +201,8 @@ fn dataset_from_js(value: &JsValue, problems: &mut Vec<Problem>) -> Dataset {
                         .as_string()
                         .or_else(|| id.as_f64().map(crate::text::num))
                         .unwrap_or_else(|| format!("#{}", i + 1));
-                    problems.push(
+                    crate::problem::push_bounded(
+                        problems,
                         Problem::at_pose(
                             &name,
                             message!(
