@@ -43,6 +43,25 @@ export async function copyLink(state, extras, say, whole) {
   }
 }
 
+/** Links longer than this (characters of the fragment: about 1 MB of state once
+ * inflated) are decoded and checked in a worker: a 3.8 KB link of 950,000 lines took
+ * 32 ms to decode and 72 ms to check on the page's thread. */
+const OFF_THREAD_LINK = 1500;
+
+/** `checkState` of a link fragment, run in worker.js; null when there is no worker (the
+ * single-file copy, an old browser) or it fails, and the page checks it itself. */
+function inWorker(fragment) {
+  if (globalThis.INCLINOCAL_SINGLE || typeof Worker === 'undefined') return Promise.resolve(null);
+  return new Promise((resolve) => {
+    let w;
+    try { w = new Worker('worker.js', { type: 'module' }); } catch { resolve(null); return; }
+    const done = (v) => { w.terminate(); resolve(v); };
+    w.onmessage = (e) => done(e.data.checked ?? null);
+    w.onerror = () => done(null);
+    w.postMessage({ id: 0, link: fragment });
+  });
+}
+
 /** The checked state of link fragment `fragment` and what its check set right
  * (`{ state, problems }`), or null after saying (`refuse(text)`) why it was refused. The checks are in the whole module (loaded at start when the page
  * opened with a link; fetched here for a link pasted into an open page). */
@@ -50,8 +69,8 @@ export async function checkedLink(fragment, extras, refuse) {
   try {
     const x = await extras();
     if (!x) return null;
-    const obj = await x.decodeState(fragment);
-    const checked = (await loadWhole()).checkState(obj);
+    const offThread = fragment.length > OFF_THREAD_LINK ? await inWorker(fragment) : null;
+    const checked = offThread ?? (await loadWhole()).checkState(await x.decodeState(fragment));
     if (!checked.ok) throw Object.assign(new Error(checked.problems.map((p) => p.message).join('; ')), { problem: checked.problems[0] });
     return { state: checked.state, problems: checked.problems };
   } catch (e) {
