@@ -149,69 +149,12 @@ pub fn repair_state(s: &mut ShareState) -> Result<Vec<Message>, Message> {
     Ok(said)
 }
 
-/// Checks a decoded state; `Err` says why it is refused.
+/// Checks a decoded state as a link must be: `Err` with the first thing
+/// [`repair_state`] would have to set right (a link is made only from a state that needs
+/// nothing).
 pub fn validate_state(s: &ShareState) -> Result<(), Message> {
-    if s.v != STATE_VERSION {
-        return Err(message!(
-            "state_version",
-            "link version {version} is not supported (this page reads version {supported})",
-            version = s.v,
-            supported = STATE_VERSION
-        ));
+    match repair_state(&mut s.clone())?.into_iter().next() {
+        Some(m) => Err(m),
+        None => Ok(()),
     }
-    if !matches!(s.mode.as_str(), "" | "fit" | "verify" | "apply") {
-        return Err(message!(
-            "state_mode",
-            "unknown mode '{mode}'",
-            mode = s.mode.chars().take(20).collect::<String>()
-        ));
-    }
-    if !matches!(s.lang.as_str(), "" | "en" | "zh-CN") {
-        return Err(message!("state_language", "unknown language"));
-    }
-    if !s.model.is_empty() && crate::models::ModelId::parse(&s.model).is_none() {
-        return Err(message!("state_model", "unknown model"));
-    }
-    for (name, t) in [
-        ("points", &s.points),
-        ("readings", &s.readings),
-        ("references", &s.references),
-        ("apply_text", &s.apply_text),
-    ] {
-        if t.chars().count() > MAX_TEXT_CHARS {
-            return Err(message!(
-                "state_text_too_long",
-                "{name} is too long for a link",
-                name
-            ));
-        }
-    }
-    let i = &s.instruments;
-    if [
-        &i.site,
-        &i.survey_date,
-        &i.inclinometer,
-        &i.total_station,
-        &i.target,
-        &i.operator,
-        &i.notes,
-    ]
-    .iter()
-    .any(|t| t.chars().count() > 1000)
-    {
-        return Err(message!(
-            "state_instrument_too_long",
-            "an instrument identifier is too long"
-        ));
-    }
-    if s.options.excluded.len() > MAX_EXCLUDED {
-        return Err(message!(
-            "state_too_many_excluded",
-            "too many excluded poses"
-        ));
-    }
-    if let Some(c) = &s.coefficients {
-        c.coefficients().map_err(|e| e.within("coefficients"))?;
-    }
-    Ok(())
 }

@@ -2,6 +2,8 @@
 // locally; nothing is uploaded. A large file is kept out of its text box (texts.js).
 
 import { setText } from './texts.js';
+import { el } from './dom.js';
+import { t } from './i18n.js';
 
 // (A sensor log of a million samples is about 35 MB.)
 const MAX_FILE_BYTES = 64 * 1024 * 1024;
@@ -97,4 +99,15 @@ export function wireTextFile(input, onText) {
     input.value = '';
     if (f && f.size <= MAX_FILE_BYTES) onText(await f.text(), f.name);
   });
+}
+
+/** Says, in the status line, the encoding a file that was not UTF-8 was read in, with a
+ * button that reads it in the other one (`other`: { name, apply }, or null). */
+export function sayEncoding(file, encoding, other) {
+  const box = document.getElementById('link-status');
+  box.className = 'note';
+  box.textContent = t('encoding_guessed').replace('{file}', file).replace('{encoding}', encoding);
+  if (other) {
+    box.append(' ', el('button', { type: 'button', class: 'secondary', id: 'encoding-other', text: t('encoding_other').replace('{encoding}', other.name), onclick: other.apply }));
+  }
 }

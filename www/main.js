@@ -2,12 +2,12 @@
 import { startCore, firstApi, wholeApi, loadWhole } from './engine.js';
 import { compute, renderReport, flushPlots, fullReport, beforePrint, afterPrint } from './compute.js';
 import { readState, applyState, readInstruments, fillUnitSelects, currentMode } from './state.js';
-import { wireFiles, wireTextFile } from './files.js';
+import { wireFiles, wireTextFile, sayEncoding } from './files.js';
+import { wireDocs, fillDocs } from './docs.js';
 import { save, saved, pushUndo, popUndo, canUndo, wireAutosave, seedUndoFromPreviousVisit } from './autosave.js';
 import { renderRecent as showRecent, storageProblem as sayStorage } from './recent.js';
 import { wireGutters, refreshGutters, boxOf, goToLine } from './editor.js';
 import { wireOverflow } from './overflow.js';
-import { el } from './dom.js';
 import { lineText } from './render.js';
 import { wireUpdates } from './updates.js';
 import { wireLive } from './live.js';
@@ -97,17 +97,6 @@ function recordPose(pose, values) {
   box.dispatchEvent(new Event('input', { bubbles: true }));
 }
 
-/** Says the encoding a file that was not UTF-8 was read in, with a button to read it in
- * the other one (`other`: { name, apply }). */
-function encodingNote(file, encoding, other) {
-  const box = $('link-status');
-  box.className = 'note';
-  box.textContent = t('encoding_guessed').replace('{file}', file).replace('{encoding}', encoding);
-  if (other) {
-    box.append(' ', el('button', { type: 'button', class: 'secondary', id: 'encoding-other', text: t('encoding_other').replace('{encoding}', other.name), onclick: other.apply }));
-  }
-}
-
 /** Selects line `line` of input `input`'s text box (from a problem). */
 function goTo(input, line) {
   const box = boxOf(input);
@@ -187,32 +176,6 @@ function schedule() {
     pending = false;
     refresh();
   });
-}
-
-/** Fills the glossary and the printed method from extras.js (once), in the current
- * language; the glossary then scrolls to the entry asked for (`data-want`). */
-let docsFilled = null;
-function fillDocs() {
-  docsFilled ??= (async () => {
-    const x = await extras();
-    if (!x) { docsFilled = null; return; }
-    $('glossary-list').replaceChildren(...x.GLOSSARY.flatMap(([id, kt, term, kd, text]) => [
-      el('dt', { id: `gl-${id}`, 'data-i18n': kt, text: term }),
-      el('dd', { 'data-i18n': kd, text }),
-    ]));
-    const method = $('print-method-text');
-    method.dataset.i18n = 'print_method';
-    method.textContent = x.PRINT_METHOD;
-    await useLang(app.lang);
-  })();
-  return docsFilled;
-}
-
-async function showGlossaryEntry() {
-  const gl = $('glossary');
-  if (!gl.open) return;
-  await fillDocs();
-  if (gl.dataset.want) $(`gl-${gl.dataset.want}`)?.scrollIntoView({ block: 'center' });
 }
 
 /** Replaces the inputs after keeping the current state for Undo. */
@@ -420,9 +383,9 @@ function wire() {
     await fillDocs();
     window.print();
   });
-  $('glossary').addEventListener('toggle', showGlossaryEntry);
+  wireDocs(extras, () => app.lang);
   addEventListener('hashchange', () => { if (location.hash.length > 1) openLink(location.hash.slice(1)); });
-  wireFiles((m) => status(m, false), replaceExample, encodingNote);
+  wireFiles((m) => status(m, false), replaceExample, sayEncoding);
   // A paste into a box that holds the example replaces the example as a file would.
   for (const id of TEXT_IDS) {
     $(id).addEventListener('paste', () => {

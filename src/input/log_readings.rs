@@ -3,8 +3,9 @@
 //! poses, each plateau's samples then averaged as repeated readings are.
 
 use super::angle_rows::{aggregate_values, Aggregated};
+use super::log_decimals::parse_log_detecting;
 use super::plateaus::{apply_edits, detect, PlateauEdit};
-use super::serial_log::{parse_log_detecting, LogFormat, TimeSource};
+use super::serial_log::{LogFormat, TimeSource};
 use super::units::AngleUnit;
 use crate::message;
 use crate::problem::Problem;

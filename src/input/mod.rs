@@ -9,6 +9,7 @@ pub mod columns;
 pub mod frame68;
 pub mod gsi;
 pub mod line_prefix;
+pub mod log_decimals;
 mod log_line;
 pub mod log_readings;
 pub mod plateaus;

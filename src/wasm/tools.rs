@@ -374,7 +374,7 @@ pub fn read_log(text: JsValue, frame68_decimals: JsValue) -> Result<JsValue, JsE
         Some(3.0) => Some(3),
         _ => None,
     };
-    let (log, used, note) = crate::input::serial_log::parse_log_detecting(
+    let (log, used, note) = crate::input::log_decimals::parse_log_detecting(
         text,
         decimals,
         AngleUnit::Deg,
