@@ -14,6 +14,9 @@ use wasm_bindgen::prelude::*;
 mod bench;
 mod cache;
 mod convert;
+/// `readLog`: not in the page's first module.
+#[cfg(feature = "tools")]
+mod logs;
 /// `checkState`: not in the page's first module.
 #[cfg(feature = "tools")]
 mod state;
@@ -28,11 +31,11 @@ use convert::{
     pose_windows, put_columns, put_poses, take_columns, text_input_from_js, to_js, wants_columns,
 };
 #[cfg(feature = "tools")]
+pub use logs::read_log;
+#[cfg(feature = "tools")]
 pub use state::check_state;
 #[cfg(feature = "tools")]
-pub use tools::{
-    calibrate, correct, dataset_from_text_js, read_log, simulate, verify, verify_text,
-};
+pub use tools::{calibrate, correct, dataset_from_text_js, simulate, verify, verify_text};
 
 #[derive(Serialize)]
 struct TextReport<'a> {
