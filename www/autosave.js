@@ -119,11 +119,28 @@ function lineCount(text) {
 
 const textChars = (state) => ['points', 'readings', 'references', 'apply_text'].reduce((n, k) => n + (state[k]?.length ?? 0), 0);
 
+/** Flushes done so far, in the body's `data-saved` once each is done (written, found
+ * unchanged or refused): the signal tests wait for instead of the autosave's delay. */
+let flushes = 0;
+
+function flushed() {
+  flushes += 1;
+  if (globalThis.document?.body) document.body.dataset.saved = String(flushes);
+}
+
 export function flush() {
   if (!pending) return;
   const state = pending;
   pending = null;
   clearTimeout(timer);
+  try {
+    store(state);
+  } finally {
+    flushed();
+  }
+}
+
+function store(state) {
   if (textChars(state) > MAX_SAVED_CHARS) {
     onProblem('storage_too_large');
     return;

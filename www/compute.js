@@ -272,6 +272,10 @@ export const costly = () => textChars() > OFF_THREAD_CHARS || textLines(OFF_THRE
 let worker = null;
 let workerFailed = false;
 let asked = 0;
+/** Requests sent to the worker and answers back: the body's `data-worker` is "busy" while
+ * one is outstanding, else "idle" (a signal tests wait for). */
+let posted = 0;
+let answered = 0;
 
 /**
  * Sends the fit to the worker; the answer to the latest request is shown when it comes
@@ -286,10 +290,12 @@ function offThread(app) {
     workerFailed = true;
     return false;
   }
-  const id = ++asked;
+  const id = asked;
   const before = app.last?.poses.length ?? 0;
   const input = { ...textInput(app), layout: 'columns', rows: before > WINDOW_ABOVE ? windowsFor(app, before) : undefined };
   worker.onmessage = (e) => {
+    answered += 1;
+    document.body.dataset.worker = answered === posted ? 'idle' : 'busy';
     if (e.data.id !== asked) return;
     performance.mark('offthread-end');
     if (e.data.error) {
@@ -309,9 +315,13 @@ function offThread(app) {
   };
   worker.onerror = () => {
     workerFailed = true;
+    answered = posted;
+    document.body.dataset.worker = 'idle';
     app.schedule();
   };
   worker.postMessage({ id, input });
+  posted += 1;
+  document.body.dataset.worker = 'busy';
   document.getElementById('summary-body').textContent = t('offthread_running');
   return true;
 }
@@ -321,6 +331,9 @@ export function compute(app) {
   const mode = currentMode();
   performance.mark('compute-start');
   let out;
+  // A later computation, whichever way it is made, supersedes an answer the worker has
+  // not given yet (a large paste replaced by an example must not come back over it).
+  asked += 1;
   // Reflector points, verify, apply and sensor logs (once the first module has seen one)
   // are in the whole module.
   const needsWhole = mode !== 'fit' || textOf('in-points').trim() !== '' || app.logSeen;

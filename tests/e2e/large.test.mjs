@@ -66,6 +66,9 @@ test('a large paste is kept out of the box too, and a small one goes in as usual
   await page.click('#load-example');
   await page.waitForFunction(() => document.querySelector('#in-readings').value.includes("The paper's Table 2"));
   assert.equal(await page.$eval('#in-points', (e) => e.readOnly), false);
+  // The large fit's answer, if the worker gives it only now, does not come back over
+  // the example's.
+  await page.waitForFunction(() => document.body.dataset.worker === 'idle', null, { timeout: 60_000 });
   assert.match(await page.textContent('[data-param="M2-k1"]'), /^1\.005962/);
   assert.deepEqual(errors, []);
   await context.close();
