@@ -120,12 +120,20 @@ function lineCount(text) {
 const textChars = (state) => ['points', 'readings', 'references', 'apply_text'].reduce((n, k) => n + (state[k]?.length ?? 0), 0);
 
 /** Flushes done so far, in the body's `data-saved` once each is done (written, found
- * unchanged or refused): the signal tests wait for instead of the autosave's delay. */
+ * unchanged or refused); the body's `data-saving` is "pending" from an edit until its
+ * flush and "done" after it: the signals tests wait for instead of the autosave's delay. */
 let flushes = 0;
+
+function signal(saving) {
+  const body = globalThis.document?.body;
+  if (!body) return;
+  body.dataset.saving = saving;
+  body.dataset.saved = String(flushes);
+}
 
 function flushed() {
   flushes += 1;
-  if (globalThis.document?.body) document.body.dataset.saved = String(flushes);
+  signal(pending ? 'pending' : 'done');
 }
 
 export function flush() {
@@ -164,6 +172,7 @@ export function save(state) {
   pending = state;
   clearTimeout(timer);
   timer = setTimeout(flush, DELAY_MS);
+  signal('pending');
 }
 
 /** This tab's saved work (after a reload or a restored crash), or null in a new tab. */

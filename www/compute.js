@@ -303,15 +303,18 @@ function offThread(app) {
       // The summary says it too, not "Reading …" for ever.
       document.getElementById('summary-body').textContent = `${t('offthread_failed')}: ${e.data.error}`;
       document.body.dataset.ready = 'true';
+      reportIs('current');
       return;
     }
     const parsed = e.data.out;
     const n = parsed.report.poses.length;
     parsed.report.windowed = n > WINDOW_ABOVE && before > WINDOW_ABOVE;
     // (Another size than asked for: asked again with the rows the tables will show.)
-    if ((n > WINDOW_ABOVE) !== (before > WINDOW_ABOVE)) app.schedule();
+    const again = (n > WINDOW_ABOVE) !== (before > WINDOW_ABOVE);
+    if (again) app.schedule();
     showParsed(app, parsed, 'fit');
     document.body.dataset.ready = 'true';
+    reportIs(again ? 'pending' : 'current');
   };
   worker.onerror = () => {
     workerFailed = true;
@@ -324,6 +327,12 @@ function offThread(app) {
   document.body.dataset.worker = 'busy';
   document.getElementById('summary-body').textContent = t('offthread_running');
   return true;
+}
+
+/** The body's `data-report`: "pending" from an edit until the report shown is for the
+ * inputs as they are, then "current" (the signal tests wait for). */
+export function reportIs(state) {
+  document.body.dataset.report = state;
 }
 
 /** Recomputes for the current mode; returns the report (fit/verify) or the corrections (apply). */
@@ -372,11 +381,14 @@ export function compute(app) {
     // A sensor log is read by the whole module: fetched once, then this runs again.
     if (!whole && parsed.problems.some((p) => p.code === 'log_needs_whole_module')) {
       app.logSeen = true;
+      out = null;
       loadWhole().then(() => app.schedule(), (e) => renderProblems($('problems'), [{ message: `${t('loading_whole_failed')}: ${e.message}` }]));
     }
   }
   performance.mark('compute-end');
   performance.measure('compute', 'compute-start', 'compute-end');
   document.body.dataset.ready = 'true';
+  // Null: the worker or the whole module answers later.
+  reportIs(out === null ? 'pending' : 'current');
   return out;
 }

@@ -1,6 +1,6 @@
 // The page: wiring of inputs, modes, links, autosave, files and exports.
 import { startCore, firstApi, wholeApi, loadWhole } from './engine.js';
-import { compute, renderReport, flushPlots, fullReport, beforePrint, afterPrint } from './compute.js';
+import { compute, reportIs, renderReport, flushPlots, fullReport, beforePrint, afterPrint } from './compute.js';
 import { readState, applyState, readInstruments, fillUnitSelects, currentMode } from './state.js';
 import { wireFiles, wireTextFile, sayEncoding } from './files.js';
 import { wireDocs, fillDocs } from './docs.js';
@@ -162,6 +162,7 @@ const HUGE_INPUT_CHARS = 2_000_000;
 let pending = false;
 let pauseTimer = null;
 function schedule() {
+  reportIs('pending');
   const size = textChars();
   const predictedMs = lastRefreshMs * Math.max(1, size / Math.max(lastRefreshChars, 1));
   const slow = (lastRefreshMs > SLOW_REFRESH_MS && previousRefreshMs > SLOW_REFRESH_MS) || predictedMs > HUGE_REFRESH_MS;

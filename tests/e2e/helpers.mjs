@@ -60,3 +60,13 @@ export async function paste(page, selector, text) {
 export async function residualCell(page, row, col) {
   return page.locator('#residuals tbody tr').nth(row).locator('td').nth(col).textContent();
 }
+
+/** Waits until the autosave has written the last edit (the page's `data-saving`). */
+export async function saved(page) {
+  await page.waitForFunction(() => document.body.dataset.saving === 'done');
+}
+
+/** Waits until the report shown is for the inputs as they are (the page's `data-report`). */
+export async function computed(page) {
+  await page.waitForFunction(() => document.body.dataset.report === 'current', null, { timeout: 60_000 });
+}

@@ -6,7 +6,7 @@ import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import path from 'node:path';
-import { setup, teardown, openPage, ARTIFACTS } from './helpers.mjs';
+import { setup, teardown, openPage, ARTIFACTS, computed, saved } from './helpers.mjs';
 
 let env;
 before(async () => { env = await setup(); });
@@ -26,7 +26,7 @@ async function enter(page, points, readings, decimals = '2') {
   await page.fill('#in-points', points);
   await page.fill('#in-readings', readings);
   await page.waitForFunction(() => !document.getElementById('problems').textContent.includes('Loading'));
-  await page.waitForTimeout(300);
+  await computed(page);
 }
 
 test('each log format gives the coefficients of its samples typed per pose, and its plateaus are shown pose by pose', async () => {
@@ -73,7 +73,7 @@ test('a knocked pose makes 13 plateaus for 12 poses: said once, nothing fitted, 
   await page.click('button[aria-label="merge with next 3"]');
   await page.waitForFunction(() => document.getElementById('log-summary').textContent.includes('12 stationary plateaus'));
   assert.match(await page.textContent('#log-edits'), /3 plateau edit/);
-  await page.waitForTimeout(600);
+  await saved(page);
   await page.reload();
   await page.waitForSelector('body[data-ready="true"]');
   await page.waitForFunction(() => document.getElementById('log-summary').textContent.includes('12 stationary plateaus'));

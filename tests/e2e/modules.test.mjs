@@ -3,7 +3,7 @@
 // work), that both give the same report where both can, and the early start of the wasm.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { setup, teardown, openPage } from './helpers.mjs';
+import { setup, teardown, openPage, saved } from './helpers.mjs';
 
 let env;
 before(async () => { env = await setup(); });
@@ -197,7 +197,7 @@ test('a returning visit (autosaved work) and a link start with the whole module 
   await page.fill('#in-references', 'A 1 2\nB 2 3\nC 0 1\n');
   await page.fill('#in-readings', 'A 1.1 2\nB 2.1 3\nC 0.1 1\n');
   await page.waitForFunction(() => document.querySelectorAll('#residuals tbody tr').length === 3);
-  await page.waitForTimeout(700);
+  await saved(page);
   await page.reload();
   await page.waitForSelector('body[data-ready="true"]');
   assert.equal(await page.inputValue('#in-references'), 'A 1 2\nB 2 3\nC 0 1\n');

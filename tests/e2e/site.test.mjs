@@ -5,7 +5,7 @@ import assert from 'node:assert/strict';
 import path from 'node:path';
 import fs from 'node:fs';
 import { pathToFileURL } from 'node:url';
-import { setup, teardown, openPage, WWW, ARTIFACTS } from './helpers.mjs';
+import { setup, teardown, openPage, WWW, ARTIFACTS, saved } from './helpers.mjs';
 
 let env;
 before(async () => { env = await setup(); });
@@ -214,7 +214,7 @@ test('autosave restores typed data after a reload; undo brings back cleared work
   await page.fill('#in-readings', 'A 1.1 2\nB 2.1 3\nC 0.1 1\n');
   await page.waitForFunction(() => document.querySelectorAll('#residuals tbody tr').length === 3);
   const report = await page.textContent('#residuals');
-  await page.waitForTimeout(700);
+  await saved(page);
   await page.reload();
   await page.waitForSelector('body[data-ready="true"]');
   assert.equal(await page.inputValue('#in-references'), 'A 1 2\nB 2 3\nC 0 1\n');
@@ -229,7 +229,7 @@ test('autosave restores typed data after a reload; undo brings back cleared work
 test('opening a link keeps earlier local work recoverable, even after a reload', async () => {
   const { page, context } = await openPage(env.browser, env.url);
   await page.fill('#in-references', 'L1 1 1\nL2 2 2\n');
-  await page.waitForTimeout(700);
+  await saved(page);
   const url = `${env.url}#${await page.evaluate(() => import('./share.js').then((m) => m.encodeState({ v: 1, mode: 'fit', readings: '1 0 0\n', references: '1 0 0\n' })))}`;
   // Same document, new fragment: opened on `hashchange` (after the whole module, which
   // checks links, has been fetched).
