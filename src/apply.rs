@@ -1,11 +1,12 @@
 //! Apply: a coefficient set turns inclinometer readings into corrected angles.
 
-use crate::coefficient_set::CoefficientSet;
 use crate::dataset::Reading;
+use crate::files::coefficient_set::CoefficientSet;
 use crate::inclinometer::angles_from_tilts;
-use crate::input::units::AngleUnit;
-use crate::input::{ReadingKind, INPUT_READINGS};
 use crate::problem::Problem;
+use crate::problem::INPUT_READINGS;
+use crate::readings::ReadingKind;
+use crate::text::units::AngleUnit;
 
 /// One reading to correct.
 /// In JSON `{ id?, roll_deg, pitch_deg }` or `{ id?, tilt_x_deg, tilt_y_deg }`.
@@ -115,12 +116,12 @@ pub fn correct_text(
         ReadingKind::Angles => ["roll α′", "pitch β′"],
         ReadingKind::Tilts => ["θx", "θy"],
     };
-    let rows = crate::input::angle_rows::parse_angle_rows(
+    let rows = crate::readings::rows::parse_angle_rows(
         text,
         INPUT_READINGS,
         names,
         unit,
-        crate::input::angle_rows::Ids::Optional,
+        crate::readings::rows::Ids::Optional,
         &mut problems,
     );
     let readings: Vec<ReadingIn> = rows

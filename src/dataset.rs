@@ -285,7 +285,7 @@ pub fn optional_pose_id<'de, D: serde::Deserializer<'de>>(
             Ok(Some(v.into()))
         }
         fn visit_f64<E>(self, v: f64) -> Result<Self::Value, E> {
-            Ok(Some(crate::text::num(v).into()))
+            Ok(Some(crate::format::num(v).into()))
         }
         fn visit_i64<E>(self, v: i64) -> Result<Self::Value, E> {
             Ok(Some(v.to_string().into()))

@@ -32,18 +32,22 @@
 //! ```
 
 pub mod apply;
-pub mod coefficient_set;
 pub mod dataset;
 pub mod examples;
+pub mod files;
+pub mod format;
 pub mod geometry;
 pub mod inclinometer;
 pub mod input;
 pub mod message;
 pub mod models;
+pub mod points;
 pub mod problem;
 pub mod quality;
+pub mod readings;
 pub mod report;
-pub mod share;
+pub mod sensor_log;
+pub mod stats;
 pub mod synth;
 pub mod text;
 

@@ -45,9 +45,9 @@ impl Message {
             code,
             params: params
                 .iter()
-                .map(|(k, v)| (*k, crate::text::shown(&v.to_string()).into_owned()))
+                .map(|(k, v)| (*k, crate::format::shown(&v.to_string()).into_owned()))
                 .collect(),
-            message: crate::text::shown(&message).into_owned(),
+            message: crate::format::shown(&message).into_owned(),
         }
     }
 

@@ -46,6 +46,11 @@ fn summary(code: &str, count: usize, example: &str) -> Problem {
     ))
 }
 
+/// The names of the texts a problem can be in (its `input`).
+pub const INPUT_POINTS: &str = "points";
+pub const INPUT_READINGS: &str = "readings";
+pub const INPUT_REFERENCES: &str = "references";
+
 /// One problem, naming where it was found as precisely as possible.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct Problem {
@@ -101,7 +106,7 @@ impl Problem {
     /// A problem about a pose.
     pub fn at_pose(pose: &str, message: Message) -> Self {
         Problem {
-            pose: Some(crate::text::shown(pose).into_owned()),
+            pose: Some(crate::format::shown(pose).into_owned()),
             ..Problem::new(message)
         }
     }
@@ -114,7 +119,7 @@ impl Problem {
 
     /// Names the pose.
     pub fn pose(mut self, pose: impl Into<String>) -> Self {
-        self.pose = Some(crate::text::shown(&pose.into()).into_owned());
+        self.pose = Some(crate::format::shown(&pose.into()).into_owned());
         self
     }
 

@@ -11,11 +11,11 @@
 //! noise `reading_sigma_deg`. Same seed, same data, on every platform (SplitMix64 and
 //! Box–Muller, no platform maths beyond IEEE sin/cos/asin/ln/sqrt).
 
+use crate::format::fixed;
 use crate::geometry::{matrix_from_attitude, rot_x, rot_y, rot_z, up_from_roll_pitch, Attitude};
 use crate::inclinometer::angles_from_tilts;
 use crate::message;
 use crate::message::Message;
-use crate::text::fixed;
 use nalgebra::Vector3;
 
 /// Generator settings.
@@ -258,7 +258,7 @@ impl SynthData {
     /// and 1e-6°): reflectors and readings as generated (raw tilts or angles).
     pub fn dataset(&self) -> crate::dataset::Dataset {
         use crate::dataset::{Dataset, PoseInput, Reflectors};
-        use crate::input::ReadingKind;
+        use crate::readings::ReadingKind;
         Dataset {
             poses: self
                 .poses

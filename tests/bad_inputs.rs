@@ -2,8 +2,9 @@
 //! its line, pose or field, the rest still computes, and the next good call works.
 #![cfg(not(target_arch = "wasm32"))]
 
-use inclinocal::input::{dataset_from_text, ReadingKind, TextInput, TextOptions};
+use inclinocal::input::{dataset_from_text, TextInput, TextOptions};
 use inclinocal::problem::Problem;
+use inclinocal::readings::ReadingKind;
 use inclinocal::report::{calibrate, Report};
 
 /// Three good reference-angle poses that any case can be appended to.

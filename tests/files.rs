@@ -3,9 +3,9 @@
 //! with the member's name.
 #![cfg(not(target_arch = "wasm32"))]
 
-use inclinocal::coefficient_set::CoefficientSet;
 use inclinocal::dataset::{Dataset, PoseInput, Reading, ReferenceAngles};
-use inclinocal::share::ShareState;
+use inclinocal::files::coefficient_set::CoefficientSet;
+use inclinocal::files::share::ShareState;
 
 fn err<T: serde::de::DeserializeOwned + std::fmt::Debug>(text: &str) -> String {
     serde_json::from_str::<T>(text).unwrap_err().to_string()

@@ -62,7 +62,7 @@ fn fuzz_regression_overflowing_reflector_coordinates() {
 /// trip. JSON has no infinity: numbers beyond f64's range are refused (serde_json does).
 #[test]
 fn fuzz_regression_number_beyond_f64_range() {
-    use inclinocal::coefficient_set::CoefficientSet;
+    use inclinocal::files::coefficient_set::CoefficientSet;
     let text = r#"{"format":"in","version":1,"model":"M3","angle_unit":"gon","parameters":{"K":[[0,0.0222e1222],[-0.02,4.99]],"b":[0.1,-0.2]}}"#;
     let err = serde_json::from_str::<CoefficientSet>(text)
         .unwrap_err()

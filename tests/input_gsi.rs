@@ -1,8 +1,8 @@
 //! Leica GSI-8 and GSI-16 fixtures written for these tests from the format description.
 #![cfg(not(target_arch = "wasm32"))]
 
-use inclinocal::input::gsi::{looks_like_gsi, parse_gsi};
 use inclinocal::input::{dataset_and_preview, TextInput, TextOptions};
+use inclinocal::points::gsi::{looks_like_gsi, parse_gsi};
 
 #[test]
 fn gsi8_metres_negative_heights_and_units_codes() {

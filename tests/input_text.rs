@@ -2,10 +2,12 @@
 #![cfg(not(target_arch = "wasm32"))]
 
 use inclinocal::dataset::Reading;
-use inclinocal::input::points::split_pose_letter;
-use inclinocal::input::table::{parse_number, split_text, Separator};
-use inclinocal::input::{dataset_from_text, ColumnOrder, ReadingKind, TextInput, TextOptions};
+use inclinocal::input::{dataset_from_text, TextInput, TextOptions};
+use inclinocal::points::groups::split_pose_letter;
+use inclinocal::points::ColumnOrder;
 use inclinocal::problem::Problem;
+use inclinocal::readings::ReadingKind;
+use inclinocal::text::table::{parse_number, split_text, Separator};
 
 fn parse(
     points: &str,
@@ -183,7 +185,7 @@ fn empty_input_gives_no_poses_and_a_report_still_computes() {
 
 #[test]
 fn angle_units_are_converted_to_degrees() {
-    use inclinocal::input::units::{parse_angle, AngleUnit};
+    use inclinocal::text::units::{parse_angle, AngleUnit};
     let t = Separator::Tab;
     assert_eq!(parse_angle("100", AngleUnit::Gon, t), Ok(90.0));
     assert!(
@@ -288,7 +290,7 @@ fn a_value_in_another_unit_says_which_unit_to_choose() {
         readings: "1\t-2°37'22.8\"\t0.5\n".into(),
         references: "1\t0\t0\n".into(),
         options: TextOptions {
-            reading_unit: inclinocal::input::units::AngleUnit::Dms,
+            reading_unit: inclinocal::text::units::AngleUnit::Dms,
             ..TextOptions::default()
         },
         ..TextInput::default()
@@ -300,8 +302,9 @@ fn a_value_in_another_unit_says_which_unit_to_choose() {
 /// 5 or more indexed past the four slots) is read as 4, never a panic.
 #[test]
 fn points_by_order_with_any_reflector_count_do_not_panic() {
-    use inclinocal::input::points::{parse_points, Grouping, PointsOptions};
-    use inclinocal::input::{PointsFormat, XyAxes};
+    use inclinocal::points::read::parse_points;
+    use inclinocal::points::{Grouping, PointsOptions};
+    use inclinocal::points::{PointsFormat, XyAxes};
     let text = "1 0 0 0\n2 1 0 0\n3 0 0 1\n4 1 0 1\n5 0 0 0\n";
     for (per_pose, poses) in [(0, 1), (3, 1), (4, 1), (5, 1), (usize::MAX, 1)] {
         let opts = PointsOptions {

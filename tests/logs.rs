@@ -3,12 +3,12 @@
 //! samples typed per pose; the plateaus, their pairing and the problems a log can have.
 #![cfg(not(target_arch = "wasm32"))]
 
-use inclinocal::input::plateaus::PlateauEdit;
-use inclinocal::input::{
-    dataset_and_preview, LogOptions, Preview, ReadingKind, ReadingsFormat, TextInput, TextOptions,
-};
+use inclinocal::input::{dataset_and_preview, Preview, TextInput, TextOptions};
 use inclinocal::problem::Problem;
+use inclinocal::readings::ReadingKind;
 use inclinocal::report::calibrate;
+use inclinocal::sensor_log::plateaus::PlateauEdit;
+use inclinocal::sensor_log::poses::{LogOptions, ReadingsFormat};
 use std::path::Path;
 
 fn fixture(name: &str) -> String {

@@ -280,7 +280,7 @@ fn the_verdict_and_the_noise_check_say_what_the_data_support() {
                 points: d.points_text,
                 readings: d.readings_text,
                 options: inclinocal::input::TextOptions {
-                    reading_kind: inclinocal::input::ReadingKind::Tilts,
+                    reading_kind: inclinocal::readings::ReadingKind::Tilts,
                     ..Default::default()
                 },
                 ..Default::default()

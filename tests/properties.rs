@@ -6,8 +6,8 @@ use inclinocal::geometry::{
     attitude_from_matrix, matrix_from_attitude, rot_z, smallest_eigenvector_for_tests,
     symmetric_eigenvalues, three_point_frame, Attitude,
 };
-use inclinocal::quality::rigid::median;
 use inclinocal::report::calibrate;
+use inclinocal::stats::median;
 use inclinocal::synth::{generate, SynthParams};
 use nalgebra::{Matrix3, Vector3};
 use proptest::prelude::*;

@@ -1,7 +1,7 @@
 //! A saved state or link is repaired field by field: what passes is kept, what does not
 //! is set right and named; only another version refuses the whole state.
 
-use inclinocal::share::{repair_state, ShareState, MAX_FIELD_CHARS, MAX_TEXT_CHARS};
+use inclinocal::files::share::{repair_state, ShareState, MAX_FIELD_CHARS, MAX_TEXT_CHARS};
 
 fn base() -> ShareState {
     ShareState {

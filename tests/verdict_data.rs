@@ -3,7 +3,8 @@
 //! better than the inclinometer's own noise.
 
 use inclinocal::examples::{PAPER_TABLE2_READINGS, PAPER_TABLE2_REFERENCES};
-use inclinocal::input::{dataset_and_preview, ReadingKind, TextInput};
+use inclinocal::input::{dataset_and_preview, TextInput};
+use inclinocal::readings::ReadingKind;
 use inclinocal::report::{calibrate, Report};
 use inclinocal::synth::{generate, SynthParams};
 

@@ -2,8 +2,10 @@
 //! the wrong kind (a quarter turn, a scale near 0), a sensor turned round; the refits that
 //! name the setting; and one accuracy statement that the verdict and the settings share.
 
-use inclinocal::input::{dataset_and_preview, ColumnOrder, ReadingKind, TextInput};
+use inclinocal::input::{dataset_and_preview, TextInput};
 use inclinocal::models::Parameters;
+use inclinocal::points::ColumnOrder;
+use inclinocal::readings::ReadingKind;
 use inclinocal::report::{calibrate, ModelReport, Report};
 use inclinocal::synth::{generate, SynthParams};
 

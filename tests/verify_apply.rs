@@ -3,14 +3,17 @@
 #![cfg(not(target_arch = "wasm32"))]
 
 use inclinocal::apply::{correct, correct_text, ReadingIn};
-use inclinocal::coefficient_set::{CoefficientSet, FORMAT};
 use inclinocal::dataset::{Dataset, PoseInput, Reading, ReferenceAngles};
+use inclinocal::files::coefficient_set::{CoefficientSet, FORMAT};
 use inclinocal::geometry::{roll_pitch_from_up, rot_x, rot_y, rot_z, up_from_roll_pitch};
-use inclinocal::input::units::AngleUnit;
-use inclinocal::input::ReadingKind;
+use inclinocal::readings::ReadingKind;
 use inclinocal::report::{calibrate, verify};
+use inclinocal::text::units::AngleUnit;
 
-fn set(json_model: &str, params: inclinocal::coefficient_set::SetParameters) -> CoefficientSet {
+fn set(
+    json_model: &str,
+    params: inclinocal::files::coefficient_set::SetParameters,
+) -> CoefficientSet {
     CoefficientSet {
         format: FORMAT.into(),
         version: 1,
@@ -55,7 +58,7 @@ fn verify_m2_reproduces_hand_computed_residuals() {
     let (k1, b1, k2, b2) = (1.01, 0.2, 0.98, -0.3);
     let s = set(
         "M2",
-        inclinocal::coefficient_set::SetParameters {
+        inclinocal::files::coefficient_set::SetParameters {
             k1: Some(k1),
             b1: Some(b1),
             k2: Some(k2),
@@ -119,7 +122,7 @@ fn apply_m4_matches_the_exact_rotation_and_units_convert() {
         angle_unit: AngleUnit::Gon,
         ..set(
             "M4",
-            inclinocal::coefficient_set::SetParameters {
+            inclinocal::files::coefficient_set::SetParameters {
                 delta_alpha: Some(da / 0.9),
                 delta_beta: Some(db / 0.9),
                 psi: Some(psi / 0.9),
@@ -170,7 +173,7 @@ fn malformed_sets_are_refused_with_a_reason() {
         .contains("not a coefficient set"));
     let mut s = set(
         "M0",
-        inclinocal::coefficient_set::SetParameters {
+        inclinocal::files::coefficient_set::SetParameters {
             b1: Some(f64::NAN),
             b2: Some(0.0),
             ..Default::default()
@@ -264,7 +267,7 @@ fn goodness_of_fit_counts_fitted_parameters_and_none_for_a_given_set() {
 fn apply_reads_lines_without_an_id_numbered_in_order() {
     let s = set(
         "M0",
-        inclinocal::coefficient_set::SetParameters {
+        inclinocal::files::coefficient_set::SetParameters {
             b1: Some(0.5),
             b2: Some(-0.25),
             ..Default::default()

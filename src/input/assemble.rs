@@ -1,14 +1,17 @@
 //! Joining points, readings and references into poses.
 
-use super::angle_rows::{aggregate, first_per_pose, parse_angle_rows, AngleRow, Ids};
-use super::log_readings::{log_rows, ReadingsFormat};
-use super::points::{parse_points, Grouping, PointsOptions};
-use super::serial_log::looks_like_log;
-use super::table::Separator;
-use super::{ReadingKind, TextInput, INPUT_READINGS, INPUT_REFERENCES};
 use crate::dataset::{Dataset, PoseInput, Reading, ReadingStats, ReferenceAngles, Reflectors};
+use crate::input::options::TextInput;
 use crate::message;
+use crate::points::read::parse_points;
+use crate::points::{Grouping, PointsOptions};
 use crate::problem::Problem;
+use crate::problem::{INPUT_READINGS, INPUT_REFERENCES};
+use crate::readings::rows::{aggregate, first_per_pose, parse_angle_rows, AngleRow, Ids};
+use crate::readings::ReadingKind;
+use crate::sensor_log::parse::looks_like_log;
+use crate::sensor_log::poses::{log_rows, ReadingsFormat};
+use crate::text::table::Separator;
 use std::collections::HashMap;
 
 /// How the texts were read, for the preview shown before trusting the numbers.
@@ -38,7 +41,7 @@ pub struct Preview {
     pub reference_unit: &'static str,
     /// How a sensor log in the readings was read and cut into poses (`null` for
     /// readings typed per pose).
-    pub log: Option<super::log_readings::LogPreview>,
+    pub log: Option<crate::sensor_log::poses::LogPreview>,
 }
 
 /// One pose of the preview.

@@ -71,7 +71,7 @@ pub(super) fn fit(obs: &[Obs]) -> Result<ModelFit, crate::message::Message> {
         notes.push(crate::message!(
             "m3_readings_correlated",
             "M3: the readings α′ and β′ move together across the poses (correlation {correlation}): K's columns cannot be told apart; tilt the frame about both axes independently",
-            correlation = crate::text::fixed(r, 3)
+            correlation = crate::format::fixed(r, 3)
         ));
     } else if se_k
         .iter()

@@ -241,7 +241,7 @@ pub(super) fn fit(obs: &[Obs]) -> Result<ModelFit, crate::message::Message> {
         notes.push(crate::message!(
             "m4_psi_poorly_determined",
             "M4: ψ is poorly determined by these poses (σ ≈ {sigma_deg}°): tilt the frame about both axes over a wider range",
-            sigma_deg = crate::text::fixed(se_psi, 3)
+            sigma_deg = crate::format::fixed(se_psi, 3)
         ));
     }
     Ok(ModelFit {

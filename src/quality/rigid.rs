@@ -29,29 +29,6 @@ fn distance(p: &[f64; 3], q: &[f64; 3]) -> f64 {
     ((p[0] - q[0]).powi(2) + (p[1] - q[1]).powi(2) + (p[2] - q[2]).powi(2)).sqrt()
 }
 
-/// Median (reorders `values` in place, std's `select_nth_unstable_by`), O(n); `None`
-/// when empty. Values are ordered by `f64::total_cmp` (NaN above +∞); for an even count
-/// the mean of the two middle values.
-pub fn median(values: &mut [f64]) -> Option<f64> {
-    let n = values.len();
-    if n == 0 {
-        return None;
-    }
-    let (below, upper, _) = values.select_nth_unstable_by(n / 2, f64::total_cmp);
-    let upper = *upper;
-    Some(if n % 2 == 1 {
-        upper
-    } else {
-        // The part below n/2 holds the n/2 smallest (n/2 ≥ 1 here).
-        let lower = below
-            .iter()
-            .copied()
-            .max_by(f64::total_cmp)
-            .unwrap_or(upper);
-        0.5 * (lower + upper)
-    })
-}
-
 /// The six pairwise distances of a pose's reflectors a, b, c, d in [`PAIRS`] order,
 /// metres; NaN where a reflector is missing or a distance is not finite.
 pub fn pair_distances(pose: &[Option<[f64; 3]>; 4]) -> [f64; 6] {
@@ -80,7 +57,7 @@ pub fn rigid_check_distances(dists: &[[f64; 6]], tolerance_mm: f64) -> Vec<Optio
     let medians: [Option<f64>; 6] = std::array::from_fn(|k| {
         column.clear();
         column.extend(dists.iter().map(|d| d[k]).filter(|d| d.is_finite()));
-        median(&mut column)
+        crate::stats::median(&mut column)
     });
     dists
         .iter()

@@ -1,8 +1,8 @@
 //! Goodness of fit against the expected noise, and whether the tolerance is measurable.
 
 use super::types::{Accuracy, AnglePair, ModelReport, PerAngle, PoseReport};
-use crate::quality::rigid::median;
-use crate::text::{fixed, num};
+use crate::format::{fixed, num};
+use crate::stats::median;
 
 /// Per-pose expected variance (deg²) of roll and pitch residuals: reference σ² +
 /// inclinometer σ², where a pose averaged from repeated readings uses the standard

@@ -5,10 +5,10 @@
 
 use super::types::{ModelReport, PerAngle, Report};
 use crate::dataset::{Dataset, Reading};
+use crate::format::fixed;
 use crate::message;
 use crate::message::Message;
 use crate::problem::Problem;
-use crate::text::fixed;
 
 /// Data sets up to this many poses are refitted; larger ones only get the problems of
 /// `plausible` (three more fits of a very large set are not worth their time).

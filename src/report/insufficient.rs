@@ -7,10 +7,10 @@
 //! recommended; one sentence says why and what would do.
 
 use super::types::{ModelReport, PerAngle, PoseReport};
+use crate::format::fixed;
 use crate::message;
 use crate::message::Message;
 use crate::models::Parameters;
-use crate::text::fixed;
 
 /// Smallest span (max − min) of the used poses' reference roll and pitch, degrees.
 pub const MIN_SPAN_DEG: f64 = 1.0;
@@ -64,10 +64,10 @@ pub fn why(m: &ModelReport, n: usize, span: PerAngle, fitted: bool) -> Option<Me
             "insufficient_dof",
             "{model} leaves {dof} degree(s) of freedom per angle with {poses} poses ({parameters} parameters per angle): too few to estimate the scatter, so no verdict; at least {needed} poses are needed",
             model,
-            dof = crate::text::num(dof.max(0.0)),
+            dof = crate::format::num(dof.max(0.0)),
             poses = n,
-            parameters = crate::text::num(p),
-            needed = crate::text::num(needed)
+            parameters = crate::format::num(p),
+            needed = crate::format::num(needed)
         ));
     }
     if span.roll < MIN_SPAN_DEG || span.pitch < MIN_SPAN_DEG {
@@ -76,7 +76,7 @@ pub fn why(m: &ModelReport, n: usize, span: PerAngle, fitted: bool) -> Option<Me
             "the poses' reference angles span only {roll_deg}° of roll and {pitch_deg}° of pitch: poses that do not tilt the target test nothing but an offset at one attitude, so no verdict; tilt the target over at least {min_deg}° on each axis",
             roll_deg = fixed(span.roll, 3),
             pitch_deg = fixed(span.pitch, 3),
-            min_deg = crate::text::num(MIN_SPAN_DEG)
+            min_deg = crate::format::num(MIN_SPAN_DEG)
         ));
     }
     if fitted && !m.parameters.as_ref().is_some_and(standard_errors_known) {

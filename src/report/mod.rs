@@ -18,8 +18,8 @@ pub use settings::{
 };
 pub use types::*;
 
-use crate::coefficient_set::CoefficientSet;
 use crate::dataset::Dataset;
+use crate::files::coefficient_set::CoefficientSet;
 use crate::models::ModelId;
 use crate::problem::Problem;
 use crate::quality::rigid::{pair_distances, rigid_check_distances};
@@ -212,7 +212,7 @@ fn calibrate_as_read(dataset: &Dataset) -> Report {
                     "exclusion_changes_parameters",
                     "excluding pose(s) {poses} changes the parameters; with all poses: {parameters}",
                     poses = excluded.join(", "),
-                    parameters = crate::coefficient_set::describe(&fit.coefficients)
+                    parameters = crate::files::coefficient_set::describe(&fit.coefficients)
                 ));
                 m.parameters_all_poses = Some(fit.parameters);
             }
@@ -258,8 +258,8 @@ fn rigid(dists: &[[f64; 6]], poses: &mut [PoseReport], tol_mm: f64, problems: &m
                         "rigid_check_failed",
                         "rigid-target check: distance {pair} deviates {deviation_mm} mm from its median over all poses (tolerance {tolerance_mm} mm); reflector {suspect} is probably mis-sighted",
                         pair = c.worst_pair,
-                        deviation_mm = crate::text::fixed(c.max_deviation_mm, 1),
-                        tolerance_mm = crate::text::num(tol_mm),
+                        deviation_mm = crate::format::fixed(c.max_deviation_mm, 1),
+                        tolerance_mm = crate::format::num(tol_mm),
                         suspect = c.suspect.unwrap_or('?')
                     ),
                 ).field("reflectors"));

@@ -3,7 +3,7 @@
 
 use super::accuracy::ChiSquared;
 use super::types::{Angle, AnglePair, Flag, ModelReport, OutlierTest, PerAngle, PoseReport};
-use crate::coefficient_set::{CoefficientSet, FitSummary};
+use crate::files::coefficient_set::{CoefficientSet, FitSummary};
 use crate::models::{fit_model, parameters_of, Coefficients, Corrector, ModelFit, ModelId, Obs};
 
 /// |statistic| above which a pose is flagged.

@@ -10,11 +10,11 @@
 //! quarter turn and a scale near 0 never are.
 
 use super::types::ModelReport;
+use crate::format::fixed;
 use crate::message;
 use crate::message::Message;
 use crate::models::Parameters;
 use crate::problem::Problem;
-use crate::text::fixed;
 
 /// The range of |k| a mounted sensor can give: outside it the reading and the reference
 /// do not follow each other on that axis (k near 0: the reference barely moves with the

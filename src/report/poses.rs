@@ -74,8 +74,8 @@ fn reference_of(pose: &PoseInput, cfg: &Resolved, problems: &mut Vec<Message>) -
                 problems.push(message!(
                     "reflector_d_off_plane",
                     "reflector d lies {off_mm} mm off the plane of a, b, c (tolerance {tolerance_mm} mm): check the reflectors",
-                    off_mm = crate::text::fixed(off_mm, 1),
-                    tolerance_mm = crate::text::num(cfg.rigid_tolerance_mm)
+                    off_mm = crate::format::fixed(off_mm, 1),
+                    tolerance_mm = crate::format::num(cfg.rigid_tolerance_mm)
                 ));
             }
         }

@@ -1,8 +1,8 @@
 //! Picking a model by honest (leave-one-out) accuracy.
 
 use super::types::ModelReport;
+use crate::format::fixed;
 use crate::models::ModelId;
-use crate::text::fixed;
 
 /// Relative margin within which a simpler model is preferred.
 const SIMPLER_MARGIN: f64 = 0.05;

@@ -44,7 +44,7 @@ fn pick(
         None => default,
         Some(v) if v.is_finite() && (v > 0.0 || (allow_zero && v == 0.0)) => v,
         Some(_) => {
-            let default_text = crate::text::num(default);
+            let default_text = crate::format::num(default);
             let m = match range {
                 Range::PositiveDeg => message!(
                     "setting_positive_deg",

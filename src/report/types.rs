@@ -1,7 +1,7 @@
 //! The report: what `calibrate` returns (the JS API's `report` object).
 
-use crate::coefficient_set::CoefficientSet;
 use crate::dataset::{FrameKind, ReadingStats};
+use crate::files::coefficient_set::CoefficientSet;
 use crate::message::Message;
 use crate::models::Parameters;
 use crate::problem::Problem;

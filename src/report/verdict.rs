@@ -4,8 +4,8 @@
 //! residuals: they are what the instruments achieved on this calibration).
 
 use super::types::{ModelReport, PerAngle};
+use crate::format::fixed;
 use crate::message;
-use crate::text::fixed;
 
 /// The 95 % quantile of a normal error, in σ.
 pub const Z95: f64 = 1.96;
@@ -59,7 +59,7 @@ pub fn judge(
         let (r, pi, tol) = (
             fixed(roll, 4),
             fixed(pitch, 4),
-            crate::text::num(tolerance_deg),
+            crate::format::num(tolerance_deg),
         );
         m.verdict = Some(if let Some(why) = &m.insufficient {
             insufficient_verdict(m.id.as_str(), why)

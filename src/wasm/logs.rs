@@ -1,8 +1,8 @@
 //! `readLog`: a sensor log's samples for the live connection (the whole module only).
 
 use super::convert::to_js;
-use crate::input::units::AngleUnit;
 use crate::problem::Problem;
+use crate::text::units::AngleUnit;
 use wasm_bindgen::prelude::*;
 
 /// `readLog(text, frame68Decimals) -> { samples: Float64Array, problems, frame68_decimals }`:
@@ -24,7 +24,7 @@ pub fn read_log(text: JsValue, frame68_decimals: JsValue) -> Result<JsValue, JsE
         Some(3.0) => Some(3),
         _ => None,
     };
-    let (log, used, note) = crate::input::log_decimals::parse_log_detecting(
+    let (log, used, note) = crate::sensor_log::decimals::parse_log_detecting(
         text,
         decimals,
         AngleUnit::Deg,

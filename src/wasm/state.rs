@@ -3,9 +3,9 @@
 //! link or restores autosaved work).
 
 use super::convert::{from_js, json_value, member, to_js};
+use crate::files::share::{repair_state, ShareState};
 use crate::message;
 use crate::problem::Problem;
-use crate::share::{repair_state, ShareState};
 use js_sys::{Array, JSON};
 use wasm_bindgen::prelude::*;
 

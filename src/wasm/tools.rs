@@ -7,15 +7,16 @@
 use super::convert::{argument, from_js, is_absent, json_value, member, text_input_from_js, to_js};
 use super::{text_report, Example};
 use crate::apply::{correct as core_correct, correct_text, ReadingIn};
-use crate::coefficient_set::CoefficientSet;
 use crate::dataset::{Dataset, PoseInput, Settings, SurveyAccuracy};
-use crate::input::units::AngleUnit;
-use crate::input::{dataset_and_preview, Preview, ReadingKind, TextOptions};
+use crate::files::coefficient_set::CoefficientSet;
+use crate::input::{dataset_and_preview, Preview, TextOptions};
 use crate::message;
 use crate::problem::Problem;
+use crate::readings::ReadingKind;
 use crate::report::calibrate as core_calibrate;
 use crate::report::verify as core_verify;
 use crate::synth::{generate, SynthParams};
+use crate::text::units::AngleUnit;
 use js_sys::Array;
 use serde::{Deserialize, Serialize};
 use wasm_bindgen::prelude::*;
@@ -199,7 +200,7 @@ fn dataset_from_js(value: &JsValue, problems: &mut Vec<Problem>) -> Dataset {
                     let id = member(&item, "id");
                     let name = id
                         .as_string()
-                        .or_else(|| id.as_f64().map(crate::text::num))
+                        .or_else(|| id.as_f64().map(crate::format::num))
                         .unwrap_or_else(|| format!("#{}", i + 1));
                     crate::problem::push_bounded(
                         problems,

@@ -262,7 +262,7 @@ pub fn output(case: &Case, inputs: &Value) -> Value {
         serde_json::from_value(inputs["options"].clone()).expect("options of the corpus");
     let v = |x: &dyn erased::Ser| -> Value { x.value() };
     let set = case.coefficients.as_ref().map(|c| {
-        serde_json::from_value::<inclinocal::coefficient_set::CoefficientSet>(c.clone())
+        serde_json::from_value::<inclinocal::files::coefficient_set::CoefficientSet>(c.clone())
             .map_err(|e| {
                 inclinocal::message!(
                     "coefficients_malformed",
@@ -288,8 +288,8 @@ pub fn output(case: &Case, inputs: &Value) -> Value {
         Mode::Apply => {
             let a = case.apply.as_ref().unwrap();
             let kind = match a["options"]["reading_kind"].as_str() {
-                Some("tilts") => inclinocal::input::ReadingKind::Tilts,
-                _ => inclinocal::input::ReadingKind::Angles,
+                Some("tilts") => inclinocal::readings::ReadingKind::Tilts,
+                _ => inclinocal::readings::ReadingKind::Angles,
             };
             let text = a["text"].as_str().unwrap();
             match set.unwrap() {
@@ -297,7 +297,7 @@ pub fn output(case: &Case, inputs: &Value) -> Value {
                     &s,
                     text,
                     kind,
-                    inclinocal::input::units::AngleUnit::Deg,
+                    inclinocal::text::units::AngleUnit::Deg,
                 )),
                 Err(e) => v(&inclinocal::apply::Corrected {
                     model: None,

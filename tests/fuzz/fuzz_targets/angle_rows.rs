@@ -1,7 +1,8 @@
 //! Readings and reference angles in every unit, including repeated samples.
 #![no_main]
-use inclinocal::input::units::AngleUnit;
-use inclinocal::input::{dataset_from_text, ReadingKind, TextInput, TextOptions};
+use inclinocal::text::units::AngleUnit;
+use inclinocal::input::{dataset_from_text, TextInput, TextOptions};
+use inclinocal::readings::ReadingKind;
 use libfuzzer_sys::fuzz_target;
 
 const UNITS: [AngleUnit; 6] = [

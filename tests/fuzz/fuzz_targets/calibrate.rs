@@ -1,7 +1,7 @@
 //! calibrate and verify on arbitrary data sets: every number comes from the input bytes
 //! (NaN, infinities, huge and tiny values, coincident points all reachable).
 #![no_main]
-use inclinocal::coefficient_set::CoefficientSet;
+use inclinocal::files::coefficient_set::CoefficientSet;
 use inclinocal::dataset::{
     Dataset, FrameKind, PoseInput, Reading, ReferenceAngles, Reflectors, Settings, SurveyAccuracy,
 };

@@ -2,10 +2,10 @@
 //! then applied to readings and verified against a small data set.
 #![no_main]
 use inclinocal::apply::{correct, correct_text, ReadingIn};
-use inclinocal::coefficient_set::CoefficientSet;
+use inclinocal::files::coefficient_set::CoefficientSet;
 use inclinocal::dataset::{Dataset, PoseInput, Reading, ReferenceAngles};
-use inclinocal::input::units::AngleUnit;
-use inclinocal::input::ReadingKind;
+use inclinocal::text::units::AngleUnit;
+use inclinocal::readings::ReadingKind;
 use libfuzzer_sys::fuzz_target;
 
 fuzz_target!(|data: &[u8]| {

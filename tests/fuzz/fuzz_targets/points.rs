@@ -1,6 +1,7 @@
 //! Points text (table and GSI) through the whole text pipeline and the report.
 #![no_main]
-use inclinocal::input::{dataset_from_text, ColumnOrder, PointsFormat, TextInput, TextOptions};
+use inclinocal::input::{dataset_from_text, TextInput, TextOptions};
+use inclinocal::points::{ColumnOrder, PointsFormat};
 use libfuzzer_sys::fuzz_target;
 
 fuzz_target!(|data: &[u8]| {

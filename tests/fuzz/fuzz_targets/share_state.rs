@@ -1,7 +1,7 @@
 //! Share-link / autosave state JSON (after decompression): parsed with serde_json, validated, then run through the text pipeline when accepted.
 #![no_main]
 use inclinocal::input::{dataset_from_text, TextInput};
-use inclinocal::share::{validate_state, ShareState};
+use inclinocal::files::share::{validate_state, ShareState};
 use libfuzzer_sys::fuzz_target;
 
 fuzz_target!(|data: &[u8]| {

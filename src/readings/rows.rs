@@ -1,10 +1,10 @@
 //! Per-pose angle pairs, one pose per line: `pose-id  v1  v2` in a chosen angle unit.
 //! Used for inclinometer readings (α′ β′, or θx θy) and for reference angles (α β).
 
-use super::table::{parse_number, split_text, Row, Separator};
-use super::units::{parse_angle, AngleUnit};
 use crate::message;
 use crate::problem::Problem;
+use crate::text::table::{parse_number, split_text, Row, Separator};
+use crate::text::units::{parse_angle, AngleUnit};
 use std::collections::HashMap;
 
 /// One parsed line, values in degrees.
@@ -201,7 +201,7 @@ pub const OUTLIER_Z: f64 = 3.5;
 pub const OUTLIER_MIN_SAMPLES: usize = 5;
 
 fn median(v: &mut [f64]) -> f64 {
-    crate::quality::rigid::median(v).unwrap_or(0.0)
+    crate::stats::median(v).unwrap_or(0.0)
 }
 
 /// Groups repeated readings per pose (an inclinometer log): rejects samples whose

@@ -4,7 +4,7 @@
 //! base64url-encoded into the URL fragment as `#v1.<payload>`. On opening, the payload
 //! is size-capped before and after decompression, parsed, and checked here.
 
-use crate::coefficient_set::CoefficientSet;
+use crate::files::coefficient_set::CoefficientSet;
 use crate::input::TextOptions;
 use crate::message;
 use crate::message::Message;
@@ -44,10 +44,10 @@ pub struct ShareState {
     /// `"en"` or `"zh-CN"`.
     pub lang: String,
     /// Job and instrument identifiers.
-    pub instruments: crate::coefficient_set::Instruments,
+    pub instruments: crate::files::coefficient_set::Instruments,
     /// What the readings to correct hold, and their unit (apply mode).
-    pub apply_kind: crate::input::ReadingKind,
-    pub apply_unit: crate::input::units::AngleUnit,
+    pub apply_kind: crate::readings::ReadingKind,
+    pub apply_unit: crate::text::units::AngleUnit,
 }
 
 /// Longest job or instrument field, characters.

@@ -1,8 +1,8 @@
 //! What one line of a sensor log holds, once its time prefix and direction marker are
-//! off (see [`super::serial_log`]): 68-protocol hex bytes, an `X=`/`Y=` value, numbers, or
+//! off (see [`crate::sensor_log::parse`]): 68-protocol hex bytes, an `X=`/`Y=` value, numbers, or
 //! a header naming a time column.
 
-use super::units::{parse_angle, AngleUnit};
+use crate::text::units::{parse_angle, AngleUnit};
 
 /// The bytes of a hex dump (`68 0D 00 84 …` in two-digit tokens, or `680D0084…` in
 /// one), at least five (the shortest 68 frame) and one of them 0x68; else `None`.
@@ -75,7 +75,7 @@ pub(super) fn numbers(s: &str, unit: AngleUnit) -> Option<Vec<f64>> {
     if !(2..=3).contains(&fields.len()) {
         return None;
     }
-    let sep = super::table::Separator::Comma;
+    let sep = crate::text::table::Separator::Comma;
     let n = fields.len();
     let mut out = Vec::with_capacity(n);
     for (k, f) in fields.iter().enumerate() {

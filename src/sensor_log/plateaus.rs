@@ -8,7 +8,7 @@
 //! long enough (the next one starts at that sample), else its start moves on until the
 //! window fits again. Samples while the target moves belong to no plateau.
 
-use super::serial_log::Sample;
+use crate::sensor_log::parse::Sample;
 use std::collections::VecDeque;
 
 /// What an edit does to a plateau.

@@ -1,4 +1,5 @@
-//! Numbers in messages and texts, with std's formatting; invisible characters shown.
+//! Numbers and user text as messages show them: std's formatting, invisible and
+//! bidirectional characters shown escaped.
 
 /// The shortest text that reads back as `x` (std's `Display`: `3`, `2.5`, `0.0001`);
 /// `NaN`, `inf`, `-inf` for the non-finite.

@@ -5,109 +5,21 @@
 //! part (`1a`, `P1-a`, `P1_A`, `3.b`); otherwise by order, in groups of 3 or 4
 //! (a, b, c[, d]) numbered 1, 2, 3, …
 
-use super::columns::{Layout, XyAxes};
-use super::gsi::{looks_like_gsi, parse_gsi};
-use super::point_table::parse_table;
-use super::pose_groups::{group_by_id, group_by_order};
-use super::records::{looks_like_sdr33, looks_like_south, parse_sdr33, parse_south, RecordPoint};
-use super::table::{split_text, Separator};
-use super::{ColumnOrder, PointsFormat, INPUT_POINTS};
-use crate::dataset::Reflectors;
 use crate::message;
 use crate::message::Message;
+use crate::points::columns::Layout;
+use crate::points::groups::split_pose_letter;
+use crate::points::groups::{group_by_id, group_by_order};
+use crate::points::gsi::{looks_like_gsi, parse_gsi};
+use crate::points::records::{
+    looks_like_sdr33, looks_like_south, parse_sdr33, parse_south, RecordPoint,
+};
+use crate::points::table::parse_table;
+use crate::points::{Grouping, Point, PointsFormat, PointsOptions, PointsParse};
 use crate::problem::Problem;
+use crate::problem::INPUT_POINTS;
+use crate::text::table::split_text;
 use std::borrow::Cow;
-
-/// Reflectors of one pose as parsed (any may be missing).
-#[derive(Debug, Clone, Default, PartialEq)]
-pub struct PosePoints {
-    pub pose: String,
-    /// a, b, c, d as `[E, N, H]` with the line each came from.
-    pub slots: [Option<([f64; 3], usize)>; 4],
-}
-
-impl PosePoints {
-    /// With four reflectors configured and one of a, b, c missing: all four, the missing
-    /// one computed from the others and the target's rectangle (`b − a = d − c`, so
-    /// `a = b + c − d`, `b = a + d − c`, `c = a + d − b`), and its letter.
-    pub fn completed(&self) -> Option<(Reflectors, char)> {
-        let s = self.slots.map(|s| s.map(|(p, _)| p));
-        let missing: Vec<usize> = (0..4).filter(|&i| s[i].is_none()).collect();
-        let [k] = missing[..] else { return None };
-        let (a, b, c, d) = (s[0], s[1], s[2], s[3]);
-        let comb = |p: [f64; 3], q: [f64; 3], r: [f64; 3]| [0, 1, 2].map(|i| p[i] + q[i] - r[i]);
-        let (a, b, c, d) = match k {
-            0 => (comb(b?, c?, d?), b?, c?, d?),
-            1 => (a?, comb(a?, d?, c?), c?, d?),
-            2 => (a?, b?, comb(a?, d?, b?), d?),
-            _ => return None,
-        };
-        Some((
-            Reflectors {
-                a,
-                b,
-                c,
-                d: Some(d),
-            },
-            ['a', 'b', 'c'][k],
-        ))
-    }
-
-    /// Complete reflectors (a, b, c present), else `None`.
-    pub fn reflectors(&self) -> Option<Reflectors> {
-        Some(Reflectors {
-            a: self.slots[0]?.0,
-            b: self.slots[1]?.0,
-            c: self.slots[2]?.0,
-            d: self.slots[3].map(|s| s.0),
-        })
-    }
-}
-
-/// How the points were grouped.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
-#[serde(rename_all = "snake_case")]
-pub enum Grouping {
-    ById,
-    ByOrder,
-}
-
-/// What the points parser did, for the preview.
-#[derive(Debug, Clone, PartialEq)]
-pub struct PointsParse {
-    pub poses: Vec<PosePoints>,
-    pub grouping: Grouping,
-    /// `"table"`, `"gsi8"` or `"gsi16"`.
-    pub format: &'static str,
-    pub separator: Option<Separator>,
-    /// The header line's fields, when one was skipped.
-    pub header: Option<Vec<String>>,
-    /// Points read.
-    pub count: usize,
-    /// What each column was read as.
-    pub columns: Vec<&'static str>,
-    /// How the text was read, for the preview.
-    pub notes: Vec<Message>,
-}
-
-pub use super::pose_groups::split_pose_letter;
-
-pub(super) struct Point<'a> {
-    pub(super) line: usize,
-    /// Borrowed from a table's text; owned when read from GSI words.
-    pub(super) id: Option<Cow<'a, str>>,
-    pub(super) enh: [f64; 3],
-}
-
-/// How the points text is to be read.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct PointsOptions {
-    pub order: ColumnOrder,
-    pub format: PointsFormat,
-    pub xy: XyAxes,
-    /// Reflectors per pose when grouped by order: 3 or 4 (any other value is read as 4).
-    pub per_pose: usize,
-}
 
 /// The format the text says it is in, for [`PointsFormat::Auto`].
 fn detect(text: &str) -> PointsFormat {

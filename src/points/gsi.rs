@@ -9,10 +9,10 @@
 //! reported with line and word number. GSI-8 cannot hold coordinates over 99999.999
 //! (they are cut by the instrument): use GSI-16 for grid coordinates.
 
-use super::INPUT_POINTS;
 use crate::message;
 use crate::message::Message;
 use crate::problem::Problem;
+use crate::problem::INPUT_POINTS;
 
 const FOOT_M: f64 = 0.3048;
 

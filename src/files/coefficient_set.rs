@@ -1,11 +1,11 @@
 //! The coefficient-set file (JSON): a fitted model's coefficients with their context,
 //! exported from a fit and loaded by verify and apply. Documented in the README.
 
-use crate::input::units::AngleUnit;
+use crate::format::fixed;
 use crate::message;
 use crate::message::Message;
 use crate::models::{psi_from_k, Coefficients, ModelId};
-use crate::text::fixed;
+use crate::text::units::AngleUnit;
 use nalgebra::{Matrix2, Vector2};
 
 /// The value of the `format` field.

@@ -1,14 +1,14 @@
-//! A sensor log as the readings of a calibration: its samples ([`super::serial_log`]),
-//! its stationary plateaus ([`super::plateaus`]) paired in order with the surveyed
+//! A sensor log as the readings of a calibration: its samples ([`crate::sensor_log::parse`]),
+//! its stationary plateaus ([`crate::sensor_log::plateaus`]) paired in order with the surveyed
 //! poses, each plateau's samples then averaged as repeated readings are.
 
-use super::angle_rows::{aggregate_values, Aggregated};
-use super::log_decimals::parse_log_detecting;
-use super::plateaus::{apply_edits, detect, PlateauEdit};
-use super::serial_log::{LogFormat, TimeSource};
-use super::units::AngleUnit;
 use crate::message;
 use crate::problem::Problem;
+use crate::readings::rows::{aggregate_values, Aggregated};
+use crate::sensor_log::decimals::parse_log_detecting;
+use crate::sensor_log::parse::{LogFormat, TimeSource};
+use crate::sensor_log::plateaus::{apply_edits, detect, PlateauEdit};
+use crate::text::units::AngleUnit;
 
 /// How the readings text is read.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]

@@ -10,9 +10,9 @@
 //! | `mrad` | milliradians | `-25.009` |
 //! | `arcsec` | arc seconds | `-5158.4` |
 
-use super::table::{parse_number, Separator};
 use crate::message;
 use crate::message::Message;
+use crate::text::table::{parse_number, Separator};
 
 /// An angle unit.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]

@@ -2,11 +2,11 @@
 //! values are `SXXX.XX` (2 decimals, RION HCM705B) or `SXX.XXX` (3, Jewell DMH), and only
 //! one of the two readings keeps every value within ±90°, which a tilt must.
 
-use super::serial_log::{parse_log, LogFormat, ParsedLog};
-use super::units::AngleUnit;
+use crate::format::fixed;
 use crate::message;
 use crate::problem::Problem;
-use crate::text::fixed;
+use crate::sensor_log::parse::{parse_log, LogFormat, ParsedLog};
+use crate::text::units::AngleUnit;
 
 /// Largest |value| a tilt can have, degrees: a 68 value at or beyond it is misdecoded.
 pub const TILT_LIMIT_DEG: f64 = 90.0;

@@ -15,11 +15,11 @@
 //!   type (job `10`, settings `06`, instrument `01`, notes `13`, target height `03`,
 //!   observations `09`, …) is counted and named in the preview.
 
-use super::table::{parse_number, Separator};
-use super::INPUT_POINTS;
 use crate::message;
 use crate::message::Message;
 use crate::problem::Problem;
+use crate::problem::INPUT_POINTS;
+use crate::text::table::{parse_number, Separator};
 
 /// A point read from records.
 #[derive(Debug, Clone, PartialEq)]

@@ -2,7 +2,7 @@
 //! (`Point,North,East,Height`, `点号,编码,Y(东),X(北),H`, Trimble's `Name,Easting,Northing,
 //! Elevation,Code`), in any order, else from the chosen column order.
 
-use super::ColumnOrder;
+use crate::points::{ColumnOrder, XyAxes};
 
 /// What a column holds.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -28,18 +28,6 @@ impl Role {
             Role::Ignored => "ignored",
         }
     }
-}
-
-/// How a header's bare `X` and `Y` are read: survey X is North in China (and much of
-/// Europe's surveying), East elsewhere. Never guessed: the preview says which was used.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
-#[serde(rename_all = "snake_case")]
-pub enum XyAxes {
-    /// X = North, Y = East (Chinese survey convention).
-    #[default]
-    XNorth,
-    /// X = East, Y = North.
-    XEast,
 }
 
 /// The columns of a table: the role of each, and where the id and E, N, H are.

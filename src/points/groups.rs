@@ -1,10 +1,10 @@
 //! Reflector points into poses: by id when every id ends in a reflector letter a–d
 //! (`1a`, `P1-a`, `3.b`), else by order in groups of 3 or 4 (a, b, c[, d]).
 
-use super::points::{Point, PosePoints};
-use super::INPUT_POINTS;
 use crate::message;
+use crate::points::{Point, PosePoints};
 use crate::problem::Problem;
+use crate::problem::INPUT_POINTS;
 use std::collections::HashMap;
 
 /// Splits an id into (pose, reflector index 0–3) when it ends in a letter a–d; the pose
@@ -93,7 +93,7 @@ pub(super) fn group_by_id(points: &[Point], problems: &mut Vec<Problem>) -> Vec<
 
 /// Groups points by order, `per_pose` to a pose numbered 1, 2, 3, …; points left over
 /// are problems. A `per_pose` other than 3 or 4 (from a caller of the public
-/// [`super::points::parse_points`]) is read as 4, as the text options' check does.
+/// [`crate::points::read::parse_points`]) is read as 4, as the text options' check does.
 pub(super) fn group_by_order(
     points: &[Point],
     per_pose: usize,

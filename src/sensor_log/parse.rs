@@ -6,7 +6,7 @@
 //!    a time that goes back by more than 12 h has passed midnight);
 //! 2. a direction marker is taken off: `发→◇`, `TX:`, `>>` mark a frame sent to the
 //!    sensor (the line is skipped), `收←◆`, `RX:`, `<<` a reply;
-//! 3. what is left is a sample: hex bytes of the "68" protocol ([`super::frame68`]),
+//! 3. what is left is a sample: hex bytes of the "68" protocol ([`crate::sensor_log::frame68`]),
 //!    ASCII frames `X=+00.430` / `Y=-00.084` (on one line or two, also `X:…,Y:…`), or
 //!    numbers: `v1 v2` (or `t v1 v2` with the time in seconds first, when there is no
 //!    time prefix), separated by commas, semicolons, tabs or blanks.
@@ -14,12 +14,12 @@
 //! Lines that are none of these (a terminal's banner, garbage bytes) are counted and the
 //! first is named; a 68 frame whose checksum fails is a problem on its line.
 
-use super::frame68::{decode_frames, FrameError};
-use super::line_prefix::{strip_direction, strip_time, Direction};
-use super::log_line::{axis_value, hex_bytes, numbers, time_header};
-use super::units::AngleUnit;
 use crate::message;
 use crate::problem::Problem;
+use crate::sensor_log::frame68::{decode_frames, FrameError};
+use crate::sensor_log::line::{axis_value, hex_bytes, numbers, time_header};
+use crate::sensor_log::line_prefix::{strip_direction, strip_time, Direction};
+use crate::text::units::AngleUnit;
 
 /// One reading of the sensor.
 #[derive(Debug, Clone, Copy, PartialEq)]

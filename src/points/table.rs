@@ -1,13 +1,16 @@
 //! Point tables: rows of `point-id E N H` (or the columns a header names, or South CASS
 //! `point,code,E,N,H` rows) into points, with how each column was read.
 
-use super::columns::{Layout, XyAxes};
-use super::points::{split_pose_letter, Point, PointsOptions};
-use super::table::{parse_number, split_text, Row, Separator};
-use super::{PointsFormat, INPUT_POINTS};
 use crate::message;
 use crate::message::Message;
+use crate::points::columns::Layout;
+use crate::points::groups::split_pose_letter;
+use crate::points::PointsFormat;
+use crate::points::XyAxes;
+use crate::points::{Point, PointsOptions};
 use crate::problem::Problem;
+use crate::problem::INPUT_POINTS;
+use crate::text::table::{parse_number, split_text, Row, Separator};
 use std::borrow::Cow;
 
 fn parse_row<'a>(
