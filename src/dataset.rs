@@ -172,10 +172,15 @@ impl PoseInput {
     /// page's first wasm module, whose texts never give reflectors) this is always
     /// `None`, so the frames, the rigid-target check and the survey uncertainty are left
     /// out of that build (a pose with reflectors is then reported as not usable).
+    #[cfg(feature = "points")]
     pub fn reflectors_in_use(&self) -> Option<&Reflectors> {
-        self.reflectors
-            .as_ref()
-            .filter(|_| cfg!(feature = "points"))
+        self.reflectors.as_ref()
+    }
+
+    /// See above: never any, without the `points` feature.
+    #[cfg(not(feature = "points"))]
+    pub fn reflectors_in_use(&self) -> Option<&Reflectors> {
+        None
     }
 }
 

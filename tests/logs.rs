@@ -7,8 +7,8 @@ use inclinocal::input::{dataset_and_preview, Preview, TextInput, TextOptions};
 use inclinocal::problem::Problem;
 use inclinocal::readings::ReadingKind;
 use inclinocal::report::calibrate;
-use inclinocal::sensor_log::plateaus::PlateauEdit;
-use inclinocal::sensor_log::poses::{LogOptions, ReadingsFormat};
+use inclinocal::sensor_log::settings::PlateauEdit;
+use inclinocal::sensor_log::settings::{LogOptions, ReadingsFormat};
 use std::path::Path;
 
 fn fixture(name: &str) -> String {

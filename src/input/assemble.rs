@@ -4,13 +4,14 @@ use crate::dataset::{Dataset, PoseInput, Reading, ReadingStats, ReferenceAngles,
 use crate::input::options::TextInput;
 use crate::message;
 use crate::points::read::parse_points;
-use crate::points::{Grouping, PointsOptions};
+use crate::points::{Grouping, PointsOptions, PosePoints};
 use crate::problem::Problem;
 use crate::problem::{INPUT_READINGS, INPUT_REFERENCES};
 use crate::readings::rows::{aggregate, first_per_pose, parse_angle_rows, AngleRow, Ids};
 use crate::readings::ReadingKind;
-use crate::sensor_log::parse::looks_like_log;
-use crate::sensor_log::poses::{log_rows, ReadingsFormat};
+use crate::sensor_log::detect::looks_like_log;
+use crate::sensor_log::poses::log_rows;
+use crate::sensor_log::settings::ReadingsFormat;
 use crate::text::table::Separator;
 use std::collections::HashMap;
 
@@ -41,7 +42,7 @@ pub struct Preview {
     pub reference_unit: &'static str,
     /// How a sensor log in the readings was read and cut into poses (`null` for
     /// readings typed per pose).
-    pub log: Option<crate::sensor_log::poses::LogPreview>,
+    pub log: Option<crate::sensor_log::preview::LogPreview>,
 }
 
 /// One pose of the preview.
@@ -170,17 +171,7 @@ pub fn dataset_and_preview(input: &TextInput) -> (Dataset, Vec<Problem>, Preview
         ReadingsFormat::Poses => false,
         ReadingsFormat::Auto => looks_like_log(&input.readings),
     };
-    let (readings, reading_lines, log) = if as_log && !cfg!(feature = "logs") {
-        crate::problem::push_bounded(
-            &mut problems,
-            Problem::new(message!(
-                "log_needs_whole_module",
-                "sensor logs are read by the whole module (this one reads readings per pose only)"
-            ))
-            .input(INPUT_READINGS),
-        );
-        (Vec::new(), 0, None)
-    } else if as_log {
+    let (readings, reading_lines, log) = if as_log {
         // The surveyed poses, in order (points first, then reference angles), which the
         // log's plateaus pair with.
         let mut seen = std::collections::HashSet::new();
@@ -188,20 +179,18 @@ pub fn dataset_and_preview(input: &TextInput) -> (Dataset, Vec<Problem>, Preview
             .poses
             .iter()
             .map(|p| p.pose.as_str())
-            .filter(|_| cfg!(feature = "points"))
             .chain(references.iter().map(|r| r.pose.as_str()))
             .filter(|id| seen.insert(key(id)))
             .map(str::to_string)
             .collect();
-        let (readings, used, preview) = log_rows(
+        log_rows(
             &input.readings,
             &opts.log,
             opts.reading_unit,
             INPUT_READINGS,
             surveyed,
             &mut problems,
-        );
-        (readings, used, Some(preview))
+        )
     } else {
         let reading_rows = parse_angle_rows(
             &input.readings,
@@ -220,50 +209,7 @@ pub fn dataset_and_preview(input: &TextInput) -> (Dataset, Vec<Problem>, Preview
     let log_unpaired = log.as_ref().is_some_and(|l| !l.paired && l.samples > 0);
 
     let mut poses = Poses::default();
-    // (Without the `points` feature there are none: the filter lets the compiler see it.)
-    for pp in pts.poses.iter().filter(|_| cfg!(feature = "points")) {
-        let g = poses.entry(&pp.pose);
-        g.has_points = true;
-        g.reflectors = pp.reflectors();
-        if g.reflectors.is_none() && per_pose == 4 {
-            if let Some((r, letter)) = pp.completed() {
-                g.reflectors = Some(r);
-                g.derived = Some(letter);
-            }
-        }
-        if g.reflectors.is_none() {
-            let missing: Vec<String> = ['a', 'b', 'c']
-                .into_iter()
-                .zip(&pp.slots)
-                .filter(|(_, s)| s.is_none())
-                .map(|(c, _)| c.to_string())
-                .collect();
-            crate::problem::push_bounded(
-                &mut problems,
-                Problem::at_pose(
-                    &pp.pose,
-                    message!(
-                        "reflectors_missing",
-                        "reflector(s) {missing} missing: no reference for this pose",
-                        missing = missing.join(", ")
-                    ),
-                )
-                .input("points"),
-            );
-        } else if per_pose == 4 && pp.slots[3].is_none() {
-            crate::problem::push_bounded(
-                &mut problems,
-                Problem::at_pose(
-                    &pp.pose,
-                    message!(
-                        "reflector_d_missing",
-                        "reflector d missing (4 reflectors per pose chosen); a, b, c used"
-                    ),
-                )
-                .input("points"),
-            );
-        }
-    }
+    add_points(&mut poses, &pts.poses, per_pose, &mut problems);
     for AngleRow { line, pose, values } in &references {
         let g = poses.entry(pose);
         if g.has_points {
@@ -359,3 +305,60 @@ pub fn dataset_and_preview(input: &TextInput) -> (Dataset, Vec<Problem>, Preview
     };
     (dataset, problems, preview)
 }
+
+/// The poses' reflectors from the points read, with a problem for each pose that lacks
+/// some. (Without the `points` feature no points are read: the function below.)
+#[cfg(feature = "points")]
+fn add_points(
+    poses: &mut Poses,
+    points: &[PosePoints],
+    per_pose: usize,
+    problems: &mut Vec<Problem>,
+) {
+    for pp in points {
+        let g = poses.entry(&pp.pose);
+        g.has_points = true;
+        g.reflectors = pp.reflectors();
+        if g.reflectors.is_none() && per_pose == 4 {
+            if let Some((r, letter)) = pp.completed() {
+                g.reflectors = Some(r);
+                g.derived = Some(letter);
+            }
+        }
+        if g.reflectors.is_none() {
+            let missing: Vec<String> = ['a', 'b', 'c']
+                .into_iter()
+                .zip(&pp.slots)
+                .filter(|(_, s)| s.is_none())
+                .map(|(c, _)| c.to_string())
+                .collect();
+            crate::problem::push_bounded(
+                problems,
+                Problem::at_pose(
+                    &pp.pose,
+                    message!(
+                        "reflectors_missing",
+                        "reflector(s) {missing} missing: no reference for this pose",
+                        missing = missing.join(", ")
+                    ),
+                )
+                .input("points"),
+            );
+        } else if per_pose == 4 && pp.slots[3].is_none() {
+            crate::problem::push_bounded(
+                problems,
+                Problem::at_pose(
+                    &pp.pose,
+                    message!(
+                        "reflector_d_missing",
+                        "reflector d missing (4 reflectors per pose chosen); a, b, c used"
+                    ),
+                )
+                .input("points"),
+            );
+        }
+    }
+}
+
+#[cfg(not(feature = "points"))]
+fn add_points(_: &mut Poses, _: &[PosePoints], _: usize, _: &mut Vec<Problem>) {}

@@ -3,7 +3,7 @@
 use crate::dataset::Settings;
 use crate::points::{ColumnOrder, PointsFormat, XyAxes};
 use crate::readings::ReadingKind;
-use crate::sensor_log::poses::{LogOptions, ReadingsFormat};
+use crate::sensor_log::settings::{LogOptions, ReadingsFormat};
 use crate::text::units::AngleUnit;
 
 /// Options of [`dataset_from_text`].

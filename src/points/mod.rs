@@ -2,6 +2,8 @@
 //! South CASS and raw records, Sokkia SDR33, Leica GSI) and their grouping into poses.
 //!
 //! The shared types are here; [`read::parse_points`] detects the format and reads it.
+//! The readers are built with the `points` feature only (the page's first module has
+//! `read` from `absent.rs`, which says that points need the whole module).
 
 pub mod columns;
 pub mod groups;

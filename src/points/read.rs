@@ -7,7 +7,6 @@
 
 use crate::message;
 use crate::message::Message;
-use crate::points::columns::Layout;
 use crate::points::groups::split_pose_letter;
 use crate::points::groups::{group_by_id, group_by_order};
 use crate::points::gsi::{looks_like_gsi, parse_gsi};
@@ -18,7 +17,6 @@ use crate::points::table::parse_table;
 use crate::points::{Grouping, Point, PointsFormat, PointsOptions, PointsParse};
 use crate::problem::Problem;
 use crate::problem::INPUT_POINTS;
-use crate::text::table::split_text;
 use std::borrow::Cow;
 
 /// The format the text says it is in, for [`PointsFormat::Auto`].
@@ -35,13 +33,10 @@ fn detect(text: &str) -> PointsFormat {
     }
 }
 
-/// Parses the points text into poses. Without the `points` feature (the page's first
-/// wasm module) no points are read: a text that is not blank is reported as a problem
-/// and the rest is as for an empty text.
+/// Parses the points text into poses. (Without the `points` feature, the page's first
+/// wasm module, `absent.rs` stands in: no points are read, and a text that is not blank
+/// is reported as a problem.)
 pub fn parse_points(text: &str, opts: &PointsOptions, problems: &mut Vec<Problem>) -> PointsParse {
-    if !cfg!(feature = "points") {
-        return no_points(text, opts, problems);
-    }
     let format = match opts.format {
         PointsFormat::Auto => detect(text),
         f => f,
@@ -207,32 +202,4 @@ fn swapped_grid(points: &[Point]) -> Option<Message> {
             "the values read as E look like northings (7 digits) and those read as N like eastings (6 digits): are N and E swapped? Swapping them mirrors the target and flips the sign of roll; check the column order or the header"
         )
     })
-}
-
-/// What [`parse_points`] gives for an empty text; a text that is not blank is refused.
-fn no_points(text: &str, opts: &PointsOptions, problems: &mut Vec<Problem>) -> PointsParse {
-    if !text.trim().is_empty() {
-        crate::problem::push_bounded(problems,
-            Problem::new(message!(
-                "points_need_whole_module",
-                "reflector points are read by the whole module (this one reads angle tables only); the points are ignored"
-            ))
-            .input(INPUT_POINTS),
-        );
-    }
-    PointsParse {
-        poses: Vec::new(),
-        grouping: Grouping::ByOrder,
-        format: "table",
-        separator: Some(split_text("").separator),
-        header: None,
-        count: 0,
-        // As an empty table's.
-        columns: Layout::by_order(4, opts.order)
-            .roles
-            .iter()
-            .map(|r| r.name())
-            .collect(),
-        notes: Vec::new(),
-    }
 }

@@ -22,7 +22,7 @@ use crate::dataset::Dataset;
 use crate::files::coefficient_set::CoefficientSet;
 use crate::models::ModelId;
 use crate::problem::Problem;
-use crate::quality::rigid::{pair_distances, rigid_check_distances};
+use crate::quality::rigid::pair_distances;
 
 /// Poses evaluated once, shared by [`calibrate`] and [`verify`].
 struct Evaluated {
@@ -92,15 +92,12 @@ fn evaluate(dataset: &Dataset) -> Evaluated {
         pose_reports.push(report);
         obs.push(o);
     }
-    if cfg!(feature = "points") {
-        // (Without reflectors every pose's check is `None`, its default.)
-        rigid(
-            &dists,
-            &mut pose_reports,
-            cfg.rigid_tolerance_mm,
-            &mut problems,
-        );
-    }
+    rigid(
+        &dists,
+        &mut pose_reports,
+        cfg.rigid_tolerance_mm,
+        &mut problems,
+    );
     Evaluated {
         cfg,
         poses: pose_reports,
@@ -247,8 +244,15 @@ pub fn verify(dataset: &Dataset, set: &CoefficientSet) -> Report {
     finish(e, models, false)
 }
 
+/// Without the `points` feature there are no reflectors: every pose's check is `None`,
+/// its default.
+#[cfg(not(feature = "points"))]
+fn rigid(_: &[[f64; 6]], _: &mut [PoseReport], _: f64, _: &mut Vec<Problem>) {}
+
 /// Runs the rigid-target check over the poses' reflector distances (NaN where none).
+#[cfg(feature = "points")]
 fn rigid(dists: &[[f64; 6]], poses: &mut [PoseReport], tol_mm: f64, problems: &mut Vec<Problem>) {
+    use crate::quality::rigid::rigid_check_distances;
     for (report, check) in poses.iter_mut().zip(rigid_check_distances(dists, tol_mm)) {
         if let Some(c) = &check {
             if !c.ok {

@@ -5,7 +5,8 @@
 use crate::format::fixed;
 use crate::message;
 use crate::problem::Problem;
-use crate::sensor_log::parse::{parse_log, LogFormat, ParsedLog};
+use crate::sensor_log::parse::{parse_log, ParsedLog};
+use crate::sensor_log::preview::LogFormat;
 use crate::text::units::AngleUnit;
 
 /// Largest |value| a tilt can have, degrees: a 68 value at or beyond it is misdecoded.

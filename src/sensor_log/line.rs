@@ -1,8 +1,6 @@
 //! What one line of a sensor log holds, once its time prefix and direction marker are
-//! off (see [`crate::sensor_log::parse`]): 68-protocol hex bytes, an `X=`/`Y=` value, numbers, or
+//! off (see [`crate::sensor_log::parse`]): 68-protocol hex bytes, an `X=`/`Y=` value, or
 //! a header naming a time column.
-
-use crate::text::units::{parse_angle, AngleUnit};
 
 /// The bytes of a hex dump (`68 0D 00 84 …` in two-digit tokens, or `680D0084…` in
 /// one), at least five (the shortest 68 frame) and one of them 0x68; else `None`.
@@ -63,29 +61,4 @@ pub(super) fn axis_value(s: &str, axis: char) -> Option<f64> {
         from = at + 1;
     }
     None
-}
-
-/// The numbers of a line split at commas, semicolons, tabs or blanks, or `None` when a
-/// field is not a number in `unit`.
-pub(super) fn numbers(s: &str, unit: AngleUnit) -> Option<Vec<f64>> {
-    let fields: Vec<&str> = s
-        .split([',', ';', '\t', ' '])
-        .filter(|f| !f.is_empty())
-        .collect();
-    if !(2..=3).contains(&fields.len()) {
-        return None;
-    }
-    let sep = crate::text::table::Separator::Comma;
-    let n = fields.len();
-    let mut out = Vec::with_capacity(n);
-    for (k, f) in fields.iter().enumerate() {
-        // A time column is plain seconds; the values are angles in `unit`.
-        let v = if n == 3 && k == 0 {
-            f.parse::<f64>().ok()?
-        } else {
-            parse_angle(f, unit, sep).ok()?
-        };
-        out.push(v);
-    }
-    Some(out)
 }

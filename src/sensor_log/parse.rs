@@ -17,9 +17,10 @@
 use crate::message;
 use crate::problem::Problem;
 use crate::sensor_log::frame68::{decode_frames, FrameError};
-use crate::sensor_log::line::{axis_value, hex_bytes, numbers, time_header};
+use crate::sensor_log::line::{axis_value, hex_bytes};
 use crate::sensor_log::line_prefix::{strip_direction, strip_time, Direction};
-use crate::text::units::AngleUnit;
+use crate::sensor_log::preview::{LogFormat, TimeSource};
+use crate::text::units::{parse_angle, AngleUnit};
 
 /// One reading of the sensor.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -30,30 +31,6 @@ pub struct Sample {
     pub t_s: Option<f64>,
     /// The two axes, degrees.
     pub values: [f64; 2],
-}
-
-/// What the log's samples were written as.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
-#[serde(rename_all = "snake_case")]
-pub enum LogFormat {
-    /// `X=… Y=…` ASCII frames.
-    XyFrames,
-    /// Binary "68" protocol frames as hex bytes.
-    Frame68,
-    /// Two numbers per line (three with a time column).
-    Numbers,
-}
-
-/// Where the samples' times came from.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
-#[serde(rename_all = "snake_case")]
-pub enum TimeSource {
-    /// A clock time before each line.
-    Clock,
-    /// A first column of seconds.
-    Column,
-    /// None in the log: sample k is at k × the sample interval setting.
-    Interval,
 }
 
 /// A parsed log.
@@ -67,36 +44,6 @@ pub struct ParsedLog {
     /// Lines that held no sample, and the first of them.
     pub not_samples: usize,
     pub first_not_sample: Option<usize>,
-}
-
-/// Whether `text` looks like a sensor log rather than readings typed per pose: its first
-/// lines carry a time prefix, a direction marker, `X=`/`Y=` frames or 68-protocol hex.
-pub fn looks_like_log(text: &str) -> bool {
-    let lines = text
-        .lines()
-        .map(str::trim)
-        .filter(|l| !l.is_empty() && !l.starts_with('#') && !l.starts_with("//"))
-        .take(20);
-    let mut seen = 0;
-    let mut marked = 0;
-    for l in lines {
-        seen += 1;
-        let (t, rest) = strip_time(l);
-        let (d, rest) = strip_direction(rest);
-        let frame = hex_bytes(rest).is_some();
-        if seen == 1 && time_header(rest) {
-            return true;
-        }
-        if t.is_some()
-            || d != Direction::Unmarked
-            || frame
-            || axis_value(rest, 'X').is_some()
-            || axis_value(rest, 'Y').is_some()
-        {
-            marked += 1;
-        }
-    }
-    seen > 0 && marked * 2 > seen
 }
 
 /// Reads a log's samples. `decimals` places the decimal point of 68-protocol values (2:
@@ -276,9 +223,35 @@ fn frame_message(e: FrameError, line: usize) -> crate::message::Message {
     }
 }
 
+/// The numbers of a line split at commas, semicolons, tabs or blanks, or `None` when a
+/// field is not a number in `unit`.
+fn numbers(s: &str, unit: AngleUnit) -> Option<Vec<f64>> {
+    let fields: Vec<&str> = s
+        .split([',', ';', '\t', ' '])
+        .filter(|f| !f.is_empty())
+        .collect();
+    if !(2..=3).contains(&fields.len()) {
+        return None;
+    }
+    let sep = crate::text::table::Separator::Comma;
+    let n = fields.len();
+    let mut out = Vec::with_capacity(n);
+    for (k, f) in fields.iter().enumerate() {
+        // A time column is plain seconds; the values are angles in `unit`.
+        let v = if n == 3 && k == 0 {
+            f.parse::<f64>().ok()?
+        } else {
+            parse_angle(f, unit, sep).ok()?
+        };
+        out.push(v);
+    }
+    Some(out)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::sensor_log::detect::looks_like_log;
 
     fn parse(text: &str) -> (ParsedLog, Vec<Problem>) {
         let mut p = Vec::new();

@@ -9,59 +9,8 @@
 //! window fits again. Samples while the target moves belong to no plateau.
 
 use crate::sensor_log::parse::Sample;
+use crate::sensor_log::settings::{EditOp, PlateauEdit};
 use std::collections::VecDeque;
-
-/// What an edit does to a plateau.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
-#[serde(rename_all = "snake_case")]
-pub enum EditOp {
-    /// The plateau and the next become one (the samples between them included).
-    Merge,
-    /// The plateau is cut in two at `at_s` (seconds on the log's time axis), or at its
-    /// middle.
-    Split,
-    /// The plateau is left out (no pose is paired with it).
-    Drop,
-}
-
-/// A change to the detected plateaus, applied in order (plateaus numbered from 1 as
-/// they stand after the edits before it). In JSON `{ "op": "merge", "plateau": 7 }`.
-// (A struct, not an enum tagged by `op`: serde's tagged enums cost 15 KB of wasm.)
-#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
-pub struct PlateauEdit {
-    pub op: EditOp,
-    /// 1-based.
-    pub plateau: usize,
-    /// Where a split cuts, seconds; `null` for the middle.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub at_s: Option<f64>,
-}
-
-impl PlateauEdit {
-    pub fn merge(plateau: usize) -> Self {
-        PlateauEdit {
-            op: EditOp::Merge,
-            plateau,
-            at_s: None,
-        }
-    }
-
-    pub fn split(plateau: usize, at_s: Option<f64>) -> Self {
-        PlateauEdit {
-            op: EditOp::Split,
-            plateau,
-            at_s,
-        }
-    }
-
-    pub fn drop(plateau: usize) -> Self {
-        PlateauEdit {
-            op: EditOp::Drop,
-            plateau,
-            at_s: None,
-        }
-    }
-}
 
 /// Running minimum (or maximum, with `sign` −1) of a sliding window.
 struct Extreme {

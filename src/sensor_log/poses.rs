@@ -6,112 +6,10 @@ use crate::message;
 use crate::problem::Problem;
 use crate::readings::rows::{aggregate_values, Aggregated};
 use crate::sensor_log::decimals::parse_log_detecting;
-use crate::sensor_log::parse::{LogFormat, TimeSource};
-use crate::sensor_log::plateaus::{apply_edits, detect, PlateauEdit};
+use crate::sensor_log::plateaus::{apply_edits, detect};
+use crate::sensor_log::preview::{LogFormat, LogPreview, PlateauOut, Series, SERIES_POINTS};
+use crate::sensor_log::settings::LogOptions;
 use crate::text::units::AngleUnit;
-
-/// How the readings text is read.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
-#[serde(rename_all = "snake_case")]
-pub enum ReadingsFormat {
-    /// A log when its lines look like one (times, directions, `X=` frames, 68 hex),
-    /// else readings per pose.
-    #[default]
-    Auto,
-    /// `pose-id v1 v2` per line.
-    Poses,
-    /// A sensor log.
-    Log,
-}
-
-/// Settings of a log's reading.
-#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
-#[serde(default)]
-pub struct LogOptions {
-    /// Digits after the decimal point of 68-protocol values: 2 (`SXXX.XX`, RION
-    /// HCM705B), 3 (`SXX.XXX`, Jewell DMH), or `null` (the default): detected from the
-    /// frames (3 when 2 would give a value beyond ±90°, which no tilt can).
-    pub frame68_decimals: Option<u8>,
-    /// Largest spread (max − min) of either axis within a plateau, degrees, > 0.
-    pub spread_deg: f64,
-    /// Shortest plateau, seconds, ≥ 0.
-    pub min_duration_s: f64,
-    /// Seconds between samples of a log without times, > 0.
-    pub interval_s: f64,
-    /// Merges, splits and drops of the detected plateaus, in order.
-    pub edits: Vec<PlateauEdit>,
-}
-
-impl Default for LogOptions {
-    fn default() -> Self {
-        LogOptions {
-            frame68_decimals: None,
-            spread_deg: 0.05,
-            min_duration_s: 3.0,
-            interval_s: 0.1,
-            edits: Vec::new(),
-        }
-    }
-}
-
-/// One plateau as shown before anything is fitted.
-#[derive(Debug, Clone, PartialEq, serde::Serialize)]
-pub struct PlateauOut {
-    /// 1-based, as the edits name it.
-    pub number: usize,
-    /// On the log's time axis (seconds from its first sample).
-    pub start_s: f64,
-    pub end_s: f64,
-    pub first_line: usize,
-    pub last_line: usize,
-    /// Samples kept and rejected by the outlier rule of repeated readings.
-    pub count: usize,
-    pub rejected: usize,
-    pub mean_deg: [f64; 2],
-    pub std_deg: [f64; 2],
-    pub se_deg: [f64; 2],
-    /// The surveyed pose paired with it (`null` while the counts differ).
-    pub pose: Option<String>,
-}
-
-/// The log, thinned for a time plot: at most about [`SERIES_POINTS`] points, each
-/// stretch of samples by its smallest and largest value per axis.
-#[derive(Debug, Clone, Default, PartialEq, serde::Serialize)]
-pub struct Series {
-    pub t_s: Vec<f64>,
-    pub first: Vec<f64>,
-    pub second: Vec<f64>,
-}
-
-/// Points of [`Series`] at most (two per stretch).
-pub const SERIES_POINTS: usize = 2000;
-
-/// How a log was read: the preview's `log`.
-#[derive(Debug, Clone, PartialEq, serde::Serialize)]
-pub struct LogPreview {
-    pub format: Option<LogFormat>,
-    pub samples: usize,
-    /// Frames sent to the sensor (requests), skipped.
-    pub sent_skipped: usize,
-    /// Lines that held no sample; the first of them.
-    pub not_samples: usize,
-    pub first_not_sample: Option<usize>,
-    pub times: TimeSource,
-    pub duration_s: f64,
-    /// The settings used (after the defaults for invalid ones).
-    pub spread_deg: f64,
-    pub min_duration_s: f64,
-    pub plateaus: Vec<PlateauOut>,
-    /// Poses surveyed (points or reference angles), in order, that plateaus pair with.
-    pub surveyed: Vec<String>,
-    /// Whether the plateaus were paired (their count equals the surveyed poses').
-    pub paired: bool,
-    pub series: Series,
-    /// The decimal point used for 68-protocol values (2 or 3); `null` for other logs.
-    pub frame68_decimals: Option<u8>,
-    /// How the log was read where the page should say it (a detected decimal point).
-    pub notes: Vec<crate::message::Message>,
-}
 
 fn series(t: &[f64], v: &[[f64; 2]]) -> Series {
     let n = t.len().min(v.len());
@@ -165,7 +63,8 @@ fn setting(v: f64, ok: bool, default: f64, field: &str, problems: &mut Vec<Probl
 
 /// The readings of log `text`: each plateau's samples averaged under its pose's id, when
 /// the plateaus pair with `surveyed` (none otherwise); the number of samples they hold;
-/// and the preview of how the log was read.
+/// and the preview of how the log was read (`absent.rs`, without the `logs` feature, has
+/// the same function: no readings, no preview and a problem saying why).
 pub fn log_rows(
     text: &str,
     opts: &LogOptions,
@@ -173,7 +72,7 @@ pub fn log_rows(
     input: &str,
     surveyed: Vec<String>,
     problems: &mut Vec<Problem>,
-) -> (Vec<Aggregated>, usize, LogPreview) {
+) -> (Vec<Aggregated>, usize, Option<LogPreview>) {
     let d = LogOptions::default();
     let decimals = match opts.frame68_decimals {
         None | Some(2 | 3) => opts.frame68_decimals,
@@ -302,5 +201,5 @@ pub fn log_rows(
         frame68_decimals: (log.format == Some(LogFormat::Frame68)).then_some(decimals_used),
         notes: decimals_note.into_iter().collect(),
     };
-    (readings, used, preview)
+    (readings, used, Some(preview))
 }

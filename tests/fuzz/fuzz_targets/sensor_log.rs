@@ -1,9 +1,9 @@
 //! Sensor logs as readings: any text read as a log (times, directions, X/Y frames, 68
 //! hex, numbers), with points to pair with, any settings and plateau edits.
 #![no_main]
-use inclinocal::sensor_log::plateaus::PlateauEdit;
+use inclinocal::sensor_log::settings::PlateauEdit;
 use inclinocal::input::{dataset_and_preview, TextInput, TextOptions};
-use inclinocal::sensor_log::poses::{LogOptions, ReadingsFormat};
+use inclinocal::sensor_log::settings::{LogOptions, ReadingsFormat};
 use libfuzzer_sys::fuzz_target;
 
 fuzz_target!(|data: &[u8]| {
