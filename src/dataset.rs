@@ -172,10 +172,15 @@ impl PoseInput {
     /// page's first wasm module, whose texts never give reflectors) this is always
     /// `None`, so the frames, the rigid-target check and the survey uncertainty are left
     /// out of that build (a pose with reflectors is then reported as not usable).
+    #[cfg(feature = "points")]
     pub fn reflectors_in_use(&self) -> Option<&Reflectors> {
-        self.reflectors
-            .as_ref()
-            .filter(|_| cfg!(feature = "points"))
+        self.reflectors.as_ref()
+    }
+
+    /// See above: never any, without the `points` feature.
+    #[cfg(not(feature = "points"))]
+    pub fn reflectors_in_use(&self) -> Option<&Reflectors> {
+        None
     }
 }
 
@@ -285,7 +290,7 @@ pub fn optional_pose_id<'de, D: serde::Deserializer<'de>>(
             Ok(Some(v.into()))
         }
         fn visit_f64<E>(self, v: f64) -> Result<Self::Value, E> {
-            Ok(Some(crate::text::num(v).into()))
+            Ok(Some(crate::format::num(v).into()))
         }
         fn visit_i64<E>(self, v: i64) -> Result<Self::Value, E> {
             Ok(Some(v.to_string().into()))

@@ -18,11 +18,11 @@ pub use settings::{
 };
 pub use types::*;
 
-use crate::coefficient_set::CoefficientSet;
 use crate::dataset::Dataset;
+use crate::files::coefficient_set::CoefficientSet;
 use crate::models::ModelId;
 use crate::problem::Problem;
-use crate::quality::rigid::{pair_distances, rigid_check_distances};
+use crate::quality::rigid::pair_distances;
 
 /// Poses evaluated once, shared by [`calibrate`] and [`verify`].
 struct Evaluated {
@@ -92,15 +92,12 @@ fn evaluate(dataset: &Dataset) -> Evaluated {
         pose_reports.push(report);
         obs.push(o);
     }
-    if cfg!(feature = "points") {
-        // (Without reflectors every pose's check is `None`, its default.)
-        rigid(
-            &dists,
-            &mut pose_reports,
-            cfg.rigid_tolerance_mm,
-            &mut problems,
-        );
-    }
+    rigid(
+        &dists,
+        &mut pose_reports,
+        cfg.rigid_tolerance_mm,
+        &mut problems,
+    );
     Evaluated {
         cfg,
         poses: pose_reports,
@@ -212,7 +209,7 @@ fn calibrate_as_read(dataset: &Dataset) -> Report {
                     "exclusion_changes_parameters",
                     "excluding pose(s) {poses} changes the parameters; with all poses: {parameters}",
                     poses = excluded.join(", "),
-                    parameters = crate::coefficient_set::describe(&fit.coefficients)
+                    parameters = crate::files::coefficient_set::describe(&fit.coefficients)
                 ));
                 m.parameters_all_poses = Some(fit.parameters);
             }
@@ -247,8 +244,15 @@ pub fn verify(dataset: &Dataset, set: &CoefficientSet) -> Report {
     finish(e, models, false)
 }
 
+/// Without the `points` feature there are no reflectors: every pose's check is `None`,
+/// its default.
+#[cfg(not(feature = "points"))]
+fn rigid(_: &[[f64; 6]], _: &mut [PoseReport], _: f64, _: &mut Vec<Problem>) {}
+
 /// Runs the rigid-target check over the poses' reflector distances (NaN where none).
+#[cfg(feature = "points")]
 fn rigid(dists: &[[f64; 6]], poses: &mut [PoseReport], tol_mm: f64, problems: &mut Vec<Problem>) {
+    use crate::quality::rigid::rigid_check_distances;
     for (report, check) in poses.iter_mut().zip(rigid_check_distances(dists, tol_mm)) {
         if let Some(c) = &check {
             if !c.ok {
@@ -258,8 +262,8 @@ fn rigid(dists: &[[f64; 6]], poses: &mut [PoseReport], tol_mm: f64, problems: &m
                         "rigid_check_failed",
                         "rigid-target check: distance {pair} deviates {deviation_mm} mm from its median over all poses (tolerance {tolerance_mm} mm); reflector {suspect} is probably mis-sighted",
                         pair = c.worst_pair,
-                        deviation_mm = crate::text::fixed(c.max_deviation_mm, 1),
-                        tolerance_mm = crate::text::num(tol_mm),
+                        deviation_mm = crate::format::fixed(c.max_deviation_mm, 1),
+                        tolerance_mm = crate::format::num(tol_mm),
                         suspect = c.suspect.unwrap_or('?')
                     ),
                 ).field("reflectors"));
