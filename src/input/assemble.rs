@@ -172,23 +172,23 @@ pub fn dataset_and_preview(input: &TextInput) -> (Dataset, Vec<Problem>, Preview
         ReadingsFormat::Auto => looks_like_log(&input.readings),
     };
     let (readings, reading_lines, log) = if as_log {
-        // The surveyed poses, in order (points first, then reference angles), which the
-        // log's plateaus pair with.
-        let mut seen = std::collections::HashSet::new();
-        let surveyed: Vec<String> = pts
-            .poses
-            .iter()
-            .map(|p| p.pose.as_str())
-            .chain(references.iter().map(|r| r.pose.as_str()))
-            .filter(|id| seen.insert(key(id)))
-            .map(str::to_string)
-            .collect();
         log_rows(
             &input.readings,
             &opts.log,
             opts.reading_unit,
             INPUT_READINGS,
-            surveyed,
+            // The surveyed poses, in order (points first, then reference angles), which
+            // the log's plateaus pair with (asked for only when a log is read).
+            || {
+                let mut seen = std::collections::HashSet::new();
+                pts.poses
+                    .iter()
+                    .map(|p| p.pose.as_str())
+                    .chain(references.iter().map(|r| r.pose.as_str()))
+                    .filter(|id| seen.insert(key(id)))
+                    .map(str::to_string)
+                    .collect()
+            },
             &mut problems,
         )
     } else {

@@ -6,16 +6,23 @@
 //! `read` from `absent.rs`, which says that points need the whole module).
 
 pub mod columns;
+#[cfg(feature = "points")]
 pub mod groups;
+#[cfg(feature = "points")]
 pub mod gsi;
+#[cfg(feature = "points")]
 pub mod read;
+#[cfg(not(feature = "points"))]
+#[path = "absent.rs"]
+pub mod read;
+#[cfg(feature = "points")]
 pub mod records;
+#[cfg(feature = "points")]
 pub mod table;
 
 use crate::dataset::Reflectors;
 use crate::message::Message;
 use crate::text::table::Separator;
-use std::borrow::Cow;
 
 /// Column order of the coordinates after the point id.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
@@ -151,10 +158,11 @@ pub struct PointsParse {
     pub notes: Vec<Message>,
 }
 
+#[cfg(feature = "points")]
 pub(crate) struct Point<'a> {
     pub(crate) line: usize,
     /// Borrowed from a table's text; owned when read from GSI words.
-    pub(crate) id: Option<Cow<'a, str>>,
+    pub(crate) id: Option<std::borrow::Cow<'a, str>>,
     pub(crate) enh: [f64; 3],
 }
 

@@ -14,7 +14,7 @@ pub fn log_rows(
     _opts: &LogOptions,
     _unit: AngleUnit,
     input: &str,
-    _surveyed: Vec<String>,
+    _surveyed: impl FnOnce() -> Vec<String>,
     problems: &mut Vec<Problem>,
 ) -> (Vec<Aggregated>, usize, Option<LogPreview>) {
     crate::problem::push_bounded(

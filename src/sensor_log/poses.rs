@@ -62,7 +62,7 @@ fn setting(v: f64, ok: bool, default: f64, field: &str, problems: &mut Vec<Probl
 }
 
 /// The readings of log `text`: each plateau's samples averaged under its pose's id, when
-/// the plateaus pair with `surveyed` (none otherwise); the number of samples they hold;
+/// the plateaus pair with the poses `surveyed` gives (none otherwise); the number of samples they hold;
 /// and the preview of how the log was read (`absent.rs`, without the `logs` feature, has
 /// the same function: no readings, no preview and a problem saying why).
 pub fn log_rows(
@@ -70,9 +70,10 @@ pub fn log_rows(
     opts: &LogOptions,
     unit: AngleUnit,
     input: &str,
-    surveyed: Vec<String>,
+    surveyed: impl FnOnce() -> Vec<String>,
     problems: &mut Vec<Problem>,
 ) -> (Vec<Aggregated>, usize, Option<LogPreview>) {
+    let surveyed = surveyed();
     let d = LogOptions::default();
     let decimals = match opts.frame68_decimals {
         None | Some(2 | 3) => opts.frame68_decimals,
