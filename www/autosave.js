@@ -40,11 +40,55 @@ function session(key, value) {
   return null;
 }
 
+/** A saved state longer than this (JSON characters) is written in parts of this size,
+ * one part per task, then a head naming them: one `setItem` of 2 MB held the page for
+ * 90 ms. The head is written last, so a page closed midway keeps the previous whole state. */
+export const PART_CHARS = 200_000;
+
+/** The text under `key`, joined from its parts when its head names some; null when
+ * there is none (or a part is missing). */
+function readText(key) {
+  const raw = localStorage.getItem(key);
+  if (!raw || !raw.startsWith('{"parts":')) return raw;
+  const head = JSON.parse(raw);
+  const parts = [];
+  for (let i = 0; i < head.parts; i += 1) {
+    const p = localStorage.getItem(`${key}.${head.gen}.${i}`);
+    if (p === null) return null;
+    parts.push(p);
+  }
+  return parts.join('');
+}
+
+/** The JSON texts this page wrote or read under each key (the "unchanged" check without
+ * reading megabytes back). */
+const known = new Map();
+
 function read(key) {
   try {
-    const raw = localStorage.getItem(key);
+    const raw = readText(key);
+    if (raw !== null) known.set(key, raw);
     return raw ? JSON.parse(raw) : null;
   } catch { return null; }
+}
+
+/** Removes the parts of `key` of every generation but `keep` (all when `keep` is null). */
+function dropParts(key, keep = null) {
+  try {
+    const gens = new Set();
+    for (let i = 0; i < localStorage.length; i += 1) {
+      const k = localStorage.key(i);
+      if (k?.startsWith(`${key}.`)) gens.add(k.slice(key.length + 1).split('.')[0]);
+    }
+    gens.delete(keep);
+    for (const g of gens) removeGen(key, g);
+  } catch { /* storage blocked */ }
+}
+
+function removeGen(key, gen) {
+  try {
+    for (let i = 0; localStorage.getItem(`${key}.${gen}.${i}`) !== null; i += 1) localStorage.removeItem(`${key}.${gen}.${i}`);
+  } catch { /* storage blocked */ }
 }
 
 /** This tab's id (made on first use). */
@@ -64,9 +108,10 @@ function index() {
 
 /**
  * Writes the text `text` under `key`; when the storage is full, drops the oldest recent
- * entries (never this tab's) until it fits. Returns false, and says so, when it cannot.
+ * entries (never this tab's) until it fits. Returns false, and says so (unless `quiet`),
+ * when it cannot.
  */
-function write(key, text) {
+function write(key, text, quiet = false) {
   for (;;) {
     try {
       localStorage.setItem(key, text);
@@ -76,7 +121,7 @@ function write(key, text) {
       const oldest = list.filter((x) => x.id !== session(TAB)).pop();
       const full = e?.name === 'QuotaExceededError' || e?.code === 22;
       if (!full || !oldest) {
-        onProblem(full ? 'storage_full' : 'storage_unavailable');
+        if (!quiet) onProblem(full ? 'storage_full' : 'storage_unavailable');
         return false;
       }
       forget(oldest.id);
@@ -86,6 +131,8 @@ function write(key, text) {
 }
 
 function forget(id) {
+  dropParts(WORK + id);
+  known.delete(WORK + id);
   try { localStorage.removeItem(WORK + id); } catch { /* nothing to do */ }
   try { localStorage.setItem(INDEX, JSON.stringify(index().filter((e) => e.id !== id))); } catch { /* idem */ }
 }
@@ -133,35 +180,110 @@ function signal(saving) {
 
 function flushed() {
   flushes += 1;
-  signal(pending ? 'pending' : 'done');
+  signal(pending || inFlight ? 'pending' : 'done');
 }
 
-export function flush() {
-  if (!pending) return;
+/** A state being written in parts: `{ key, text, entry, gen, next }`. */
+let inFlight = null;
+let partTimer = null;
+
+/**
+ * Writes the last edit. `now` (the page hidden or closed, a recent entry opened): all of
+ * it in this task; else a large state is written part by part. A later edit supersedes a
+ * state still being written.
+ */
+export function flush(now = true) {
+  if (!pending) {
+    if (now) finishParts(true);
+    return;
+  }
   const state = pending;
   pending = null;
   clearTimeout(timer);
+  if (inFlight) removeGen(inFlight.key, inFlight.gen);
+  inFlight = null;
   try {
-    store(state);
+    store(state, now);
   } finally {
-    flushed();
+    if (!inFlight) flushed();
   }
 }
 
-function store(state) {
+function store(state, now) {
   if (textChars(state) > MAX_SAVED_CHARS) {
     onProblem('storage_too_large');
     return;
   }
   const id = tabId();
+  const key = WORK + id;
   const text = JSON.stringify(state);
   // Unchanged work (a reload restoring it) keeps its date in Recent work.
   let same = false;
-  try { same = localStorage.getItem(WORK + id) === text; } catch { /* storage blocked */ }
+  try { same = (known.has(key) ? known.get(key) : readText(key)) === text; } catch { /* storage blocked */ }
   if (same) return;
   const entry = { id, name: nameOf(state), saved_at: new Date().toISOString(), lines: lineCount(state.readings) + lineCount(state.references), mode: state.mode };
-  if (!write(WORK + id, text)) return;
-  const list = [entry, ...index().filter((e) => e.id !== id)];
+  if (text.length <= PART_CHARS) {
+    if (!write(key, text)) return;
+    dropParts(key);
+    known.set(key, text);
+    listed(entry);
+    return;
+  }
+  inFlight = { key, text, entry, gen: Date.now().toString(36), next: 0 };
+  finishParts(now);
+}
+
+/** Writes the next part of the state in flight (all of them when `now`), then its head. */
+function finishParts(now) {
+  clearTimeout(partTimer);
+  while (inFlight) {
+    const f = inFlight;
+    const at = f.next * PART_CHARS;
+    if (at < f.text.length) {
+      const part = (quiet) => write(`${f.key}.${f.gen}.${f.next}`, f.text.slice(at, at + PART_CHARS), quiet);
+      let ok = part(f.next === 0);
+      // A full storage may not hold this tab's previous state and the new one's parts
+      // together: the previous one (an older version of the same work) goes, then a retry.
+      if (!ok && f.next === 0) {
+        dropOld(f);
+        ok = part(false);
+      }
+      if (!ok) {
+        // Not written (the storage is full or blocked, said).
+        inFlight = null;
+        removeGen(f.key, f.gen);
+        flushed();
+        return;
+      }
+      f.next += 1;
+      if (!now) {
+        partTimer = setTimeout(() => finishParts(false), 0);
+        return;
+      }
+      continue;
+    }
+    inFlight = null;
+    if (write(f.key, JSON.stringify({ parts: f.next, gen: f.gen }))) {
+      dropParts(f.key, f.gen);
+      known.set(f.key, f.text);
+      listed(f.entry);
+    } else {
+      removeGen(f.key, f.gen);
+    }
+    flushed();
+  }
+}
+
+/** Removes the previous state of `f.key` (its parts and its head). */
+function dropOld(f) {
+  dropParts(f.key, f.gen);
+  try { localStorage.removeItem(f.key); } catch { /* storage blocked */ }
+  known.delete(f.key);
+}
+
+/** Puts `entry` first in Recent work. */
+function listed(entry) {
+  const list = [entry, ...index().filter((e) => e.id !== entry.id)];
   for (const old of list.splice(RECENT_MAX)) forget(old.id);
   write(INDEX, JSON.stringify(list));
   onChange();
@@ -171,7 +293,7 @@ function store(state) {
 export function save(state) {
   pending = state;
   clearTimeout(timer);
-  timer = setTimeout(flush, DELAY_MS);
+  timer = setTimeout(() => flush(false), DELAY_MS);
   signal('pending');
 }
 

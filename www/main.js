@@ -234,6 +234,8 @@ async function openLink(fragment) {
   // Later edits are autosaved; a reload must restore them, not the link again.
   history.replaceState(null, '', location.pathname + location.search);
   if (state.lang) await chooseLang(state.lang);
+  // The page answers between setting the texts and computing (two tasks, not one).
+  await new Promise((r) => { setTimeout(r, 0); });
   refresh();
   // Undo is offered only when there is something to bring back.
   repaired = linkRepairs;

@@ -37,15 +37,16 @@ function lineCount(text) {
 }
 
 function describe(id) {
-  const { text, label } = aside.get(id);
-  return `${label}: ${(text.length / 1e6).toFixed(1)} ${t('large_text_mchars')}, ${lineCount(text)} ${t('large_text_lines')} — ${t('large_text_kept')}`;
+  const { text, label, lines } = aside.get(id);
+  return `${label}: ${(text.length / 1e6).toFixed(1)} ${t('large_text_mchars')}, ${lines} ${t('large_text_lines')} — ${t('large_text_kept')}`;
 }
 
 /** Puts `text` into input `id` (its box, or aside when too large); `label` names it. */
 export function setText(id, text, label = t('large_text_pasted')) {
   const box = $(id);
   if (isLarge(text)) {
-    aside.set(id, { text, label });
+    // (Counted once: a million lines take some 30 ms.)
+    aside.set(id, { text, label, lines: lineCount(text) });
     box.value = '';
     box.readOnly = true;
     box.placeholder = describe(id);

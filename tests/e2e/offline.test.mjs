@@ -214,3 +214,49 @@ test('a full storage is said, and the oldest recent data sets make room', async 
   assert.equal((await page.inputValue('#in-readings')).length, A.reads.length + 9 * 20_000);
   await context.close();
 });
+
+test('a large state is saved in parts and restored; a save cut short keeps the previous state', async () => {
+  const context = await env.browser.newContext({ serviceWorkers: 'block' });
+  const page = await opened(context, env.url);
+  const setReadings = (text) => page.evaluate((t) => {
+    const box = document.getElementById('in-readings');
+    box.value = t;
+    box.dispatchEvent(new Event('input', { bubbles: true }));
+  }, text);
+  // 630 KB in 27,400 lines, in the box (under the size kept out of it): more than three
+  // parts of 200,000.
+  const big = `${A.reads}${'A3 0.1000000 1.0000000\n'.repeat(27_400)}`;
+  await setReadings(big);
+  await page.waitForFunction(() => document.body.dataset.saving === 'done');
+  const stored = await page.evaluate(() => {
+    const key = `inclinocal.work.${sessionStorage.getItem('inclinocal.tab')}`;
+    const head = JSON.parse(localStorage.getItem(key));
+    const parts = Object.keys(localStorage).filter((k) => k.startsWith(`${key}.`));
+    return { head, parts: parts.length, longest: Math.max(...parts.map((k) => localStorage.getItem(k).length)) };
+  });
+  assert.ok(stored.head.parts >= 4, JSON.stringify(stored.head));
+  assert.equal(stored.parts, stored.head.parts);
+  assert.ok(stored.longest <= 200_000, `${stored.longest}`);
+  await page.reload();
+  await page.waitForSelector('body[data-ready="true"]');
+  assert.equal(await page.inputValue('#in-readings'), big);
+  // A page closed while a newer state was being written leaves parts of another
+  // generation and the head unchanged: the previous state is restored, and the next
+  // save removes the stray parts.
+  await page.evaluate(() => {
+    const key = `inclinocal.work.${sessionStorage.getItem('inclinocal.tab')}`;
+    localStorage.setItem(`${key}.cut.0`, '{"v":1,"readings":"never finished');
+  });
+  await page.reload();
+  await page.waitForSelector('body[data-ready="true"]');
+  assert.equal(await page.inputValue('#in-readings'), big);
+  await setReadings(A.reads);
+  await page.waitForFunction(() => document.body.dataset.saving === 'done');
+  const after = await page.evaluate(() => {
+    const key = `inclinocal.work.${sessionStorage.getItem('inclinocal.tab')}`;
+    return { parts: Object.keys(localStorage).filter((k) => k.startsWith(`${key}.`)).length, state: JSON.parse(localStorage.getItem(key)) };
+  });
+  assert.equal(after.parts, 0);
+  assert.equal(after.state.readings, A.reads);
+  await context.close();
+});
