@@ -27,7 +27,7 @@ export function bundle(root, entry, more) {
   return esbuild.build({
     entryPoints: [path.join(root, entry)],
     bundle: true,
-    minify: true,
+    minify: !process.env.NO_MINIFY,
     format: 'esm',
     target: 'es2022',
     legalComments: 'none',
