@@ -55,17 +55,6 @@ fn compare(path: &str, want: &Value, got: &Value, d: &mut Diff) {
                 }
             }
         }
-        // Messages became `{ code, params, message }` on purpose (the golden files hold
-        // the English text alone): the text must be the same, and a code must be there.
-        (Value::String(a), Value::Object(b)) if b.contains_key("code") => {
-            if b.get("message") != Some(&Value::String(a.clone())) {
-                d.errors
-                    .push(format!("{path}: {a:?} → {:?}", b.get("message")));
-            }
-            if b["code"].as_str().is_none_or(|c| c.is_empty()) {
-                d.errors.push(format!("{path}: no code"));
-            }
-        }
         (Value::Object(a), Value::Object(b)) => {
             for (k, va) in a {
                 match b.get(k) {
@@ -73,15 +62,7 @@ fn compare(path: &str, want: &Value, got: &Value, d: &mut Diff) {
                     None => d.errors.push(format!("{path}.{k}: missing")),
                 }
             }
-            // A problem's code and parameters are new beside its message, the preview
-            // says in words how the points were read, and each model has a verdict.
-            let added = |k: &str| {
-                (a.contains_key("message") && (k == "code" || k == "params"))
-                    || (a.contains_key("points_columns") && k == "points_read_as")
-                    || (a.contains_key("parameter_count")
-                        && ["predicted_95_deg", "verdict", "noise_check"].contains(&k))
-            };
-            for k in b.keys().filter(|k| !a.contains_key(*k) && !added(k)) {
+            for k in b.keys().filter(|k| !a.contains_key(*k)) {
                 d.errors.push(format!("{path}.{k}: not in the golden file"));
             }
         }

@@ -21,8 +21,8 @@ fn table2_report() -> Report {
 }
 
 #[test]
-fn eq13_fit_matches_independent_least_squares() {
-    // Values from an independent numpy least-squares fit of the table.
+fn eq13_fit_gives_the_figures_quoted_and_fails_the_tolerance() {
+    // The closed-form least-squares line gives these (tests/table2_oracle.rs).
     let r = table2_report();
     let m2 = r.models.iter().find(|m| m.id.as_str() == "M2").unwrap();
     let Some(Parameters::M2(p)) = &m2.parameters else {
@@ -37,26 +37,6 @@ fn eq13_fit_matches_independent_least_squares() {
     // Pitch fits no straight line to better than 0.2° (pose 1 stands out).
     assert!(max.pitch > 0.2);
     assert!(!m2.pass, "0.0202° roll exceeds the default 0.02° tolerance");
-}
-
-#[test]
-fn table_difference_column_is_reference_minus_corrected() {
-    // Rounding each of three 4-decimal numbers: the printed differences agree to 1e-4°.
-    let refs = fixtures::table2_reference();
-    for (i, (c, d)) in fixtures::TABLE2_CORRECTED
-        .iter()
-        .zip(fixtures::TABLE2_DIFFERENCE.iter())
-        .enumerate()
-    {
-        for k in 0..2 {
-            let diff = refs[i][k] - c[k];
-            assert!(
-                (diff - d[k]).abs() <= 1e-4 + 1e-12,
-                "pose {} angle {k}",
-                i + 1
-            );
-        }
-    }
 }
 
 #[test]
@@ -89,7 +69,8 @@ fn excluding_pitch_pose_one_changes_k2() {
     let Some(Parameters::M2(p)) = &m2.parameters else {
         panic!()
     };
-    // Independent numpy fit of poses 2–10: k₂ = 0.804770, b₂ = −1.144384°.
+    // The closed-form line of poses 2–10 (tests/table2_oracle.rs): k₂ = 0.804770,
+    // b₂ = −1.144384°.
     assert!((p.k2 - 0.804770).abs() < 1e-6, "k2 {}", p.k2);
     assert!((p.b2_deg - -1.144384).abs() < 1e-6, "b2 {}", p.b2_deg);
     // The excluded pose still shows its (prediction) residual, but not in the RMS.

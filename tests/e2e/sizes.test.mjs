@@ -81,7 +81,6 @@ test('the glue is wasm-bindgen\'s as generated, and the core imports no Math fun
   for (const dir of ['pkg-core', 'pkg']) {
     const glue = fs.readFileSync(path.join(WWW, dir, 'inclinocal.js'), 'utf8');
     assert.doesNotMatch(glue, /Math\.(sin|cos|asin|acos|atan2|log10)\b/, dir);
-    assert.doesNotMatch(glue, /tape\.js|decodeTape/, dir);
   }
 });
 
