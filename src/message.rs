@@ -30,9 +30,7 @@ impl Message {
         }
     }
 
-    /// What [`message!`](crate::message!) expands to: one call, not one copy of the
-    /// formatting per message.
-    #[inline(never)]
+    /// What [`message!`](crate::message!) expands to.
     pub fn from_args(
         code: &'static str,
         params: &[(&'static str, &dyn std::fmt::Display)],

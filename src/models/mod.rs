@@ -74,7 +74,6 @@ pub fn fit_model(id: ModelId, obs: &[Obs]) -> Result<ModelFit, crate::message::M
 }
 
 /// Message for a failed linear fit.
-#[inline(never)]
 pub(crate) fn fit_error_message(e: linear::FitError, what: &str) -> crate::message::Message {
     match e {
         linear::FitError::TooFewPoses { needed, got } => crate::message!(

@@ -59,13 +59,9 @@ fn point_noise(p: &Vector3<f64>, normal: &Vector3<f64>, acc: &SurveyAccuracy) ->
     }
 }
 
-/// `v`, or 0 when negative or NaN (a comparison: `f64::max` is a call in wasm).
+/// `v`, or 0 when negative or NaN.
 fn non_negative(v: f64) -> f64 {
-    if v > 0.0 {
-        v
-    } else {
-        0.0
-    }
+    v.max(0.0)
 }
 
 /// Covariance (m²) of one measured point.

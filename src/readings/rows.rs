@@ -228,8 +228,6 @@ pub fn aggregate(rows: Vec<AngleRow>) -> Vec<Aggregated> {
 }
 
 /// One pose's samples (in line order, at least one) averaged as [`aggregate`] says.
-// (Not inlined into the iterator, whose code would not carry the size mark.)
-#[inline(never)]
 fn aggregate_pose(samples: Vec<AngleRow>) -> Option<Aggregated> {
     let first = samples.first()?;
     let values: Vec<[f64; 2]> = samples.iter().map(|s| s.values).collect();

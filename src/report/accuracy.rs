@@ -7,7 +7,6 @@ use crate::stats::median;
 /// Per-pose expected variance (deg²) of roll and pitch residuals: reference σ² +
 /// inclinometer σ², where a pose averaged from repeated readings uses the standard
 /// error of its mean (raw-tilt σ taken as the angle σ) instead of the inclinometer σ.
-#[inline(never)]
 pub fn variances(poses: &[PoseReport], incl_sigma_deg: f64) -> Vec<[f64; 2]> {
     poses
         .iter()

@@ -109,7 +109,6 @@ fn evaluate(dataset: &Dataset) -> Evaluated {
     }
 }
 
-#[inline(never)]
 /// `recommend_model`: the models were fitted to these poses (calibrate), not given (verify).
 fn finish(mut e: Evaluated, mut models: Vec<ModelReport>, recommend_model: bool) -> Report {
     plausible::check(

@@ -22,10 +22,7 @@ impl Summary {
         self.n += 1;
         for (j, v) in [p.roll_deg, p.pitch_deg].into_iter().enumerate() {
             self.ss[j] += v * v;
-            // A comparison, not f64::max (a call in wasm); values are finite.
-            if v.abs() > self.max[j] {
-                self.max[j] = v.abs();
-            }
+            self.max[j] = self.max[j].max(v.abs());
         }
     }
 
@@ -53,8 +50,6 @@ fn within(max: &Option<PerAngle>, tol: f64) -> bool {
 
 /// Flags from studentized residuals when the model has them, else from the ratio of a
 /// pose's leave-one-out residual to the RMS of the other poses' leave-one-out residuals.
-// Once per model, but over every pose in use: at speed.
-#[inline(never)]
 fn flags(
     fit: &ModelFit,
     loo: &[Option<AnglePair>],
@@ -129,7 +124,6 @@ pub struct PoseColumns<'a> {
 
 /// Fits each model to the used observations and reports them all over all poses, in
 /// one pass over the poses (each pose's observation is read once for all the models).
-#[inline(never)]
 pub fn model_reports(ids: &[ModelId], poses: &PoseColumns) -> Vec<ModelReport> {
     let fits: Vec<Result<ModelFit, crate::message::Message>> = ids
         .iter()
@@ -162,7 +156,6 @@ pub fn model_reports(ids: &[ModelId], poses: &PoseColumns) -> Vec<ModelReport> {
 }
 
 /// Reports given coefficients (no fit): leave-one-out residuals equal the residuals.
-#[inline(never)]
 pub fn given_report(c: &Coefficients, poses: &PoseColumns) -> ModelReport {
     let subject = Subject {
         id: c.model(),
@@ -176,7 +169,6 @@ pub fn given_report(c: &Coefficients, poses: &PoseColumns) -> ModelReport {
     m
 }
 
-#[inline(never)]
 fn empty(id: ModelId, n: usize) -> ModelReport {
     ModelReport {
         id,
@@ -245,7 +237,6 @@ struct Columns<'a> {
 }
 
 impl<'a> Columns<'a> {
-    #[inline(never)]
     fn new(s: &Subject<'a>, n: usize) -> Self {
         Columns {
             fit: s.fit,
@@ -262,7 +253,6 @@ impl<'a> Columns<'a> {
 
     /// The next pose: corrected angles, residual and, for a used pose of a fit, its
     /// leave-one-out residual (without a fit, the residual).
-    #[inline(always)]
     fn add(&mut self, o: &Option<Obs>, used: bool, var: &[f64; 2]) {
         let c_rad = o.as_ref().and_then(|o| self.corrector.correct_obs(o));
         self.corrected.push(c_rad.map(degrees));
@@ -287,8 +277,6 @@ impl<'a> Columns<'a> {
         self.loo_residuals.push(loo);
     }
 
-    // Once per model.
-    #[inline(never)]
     fn finish(self, s: &Subject, used_idx: &[usize], poses: &PoseColumns) -> ModelReport {
         let tolerance_deg = poses.tolerance_deg;
         let (stats, loo_stats) = (self.stats.finish(), self.loo_stats.finish());

@@ -7,7 +7,6 @@ use crate::models::ModelId;
 /// Relative margin within which a simpler model is preferred.
 const SIMPLER_MARGIN: f64 = 0.05;
 
-#[inline(never)]
 fn score(m: &ModelReport) -> Option<f64> {
     let r = m.loo_rms_deg?;
     Some((r.roll * r.roll + r.pitch * r.pitch).sqrt())
@@ -17,7 +16,6 @@ fn score(m: &ModelReport) -> Option<f64> {
 /// models within 5 % of the best, the first (simplest) in the list M0, M1, M4, M2, M3
 /// (ordered by number of parameters). A fit the target cannot have, or one the data
 /// cannot judge, is never recommended.
-#[inline(never)]
 pub fn recommend(models: &[ModelReport]) -> Option<(ModelId, crate::message::Message)> {
     use ModelId::*;
     let order = [M0, M1, M4, M2, M3];
