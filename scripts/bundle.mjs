@@ -1,16 +1,17 @@
 // Bundles the page's ES modules into minified files: one request instead of seventeen on
-// a slow connection, and a third fewer bytes. node scripts/bundle.mjs [www]
-//   www/app.js        main.js and everything it imports statically (the first view,
-//                     with the glue of the first wasm module, pkg-core)
-//   www/app-zh.js     zh.js: the Chinese texts, fetched when that language is chosen
-//   www/app-whole.js  pkg/inclinocal.js: the glue of the whole module, fetched when the
-//                     page first needs that module (see www/engine.js)
-//   www/app-extras.js extras.js: links and exports, fetched when first used
+// a slow connection, and a third fewer bytes. node scripts/bundle.mjs DIR, where DIR is
+// the site being built (dist/, a copy of www/ with the wasm glue; scripts/lib.sh):
+//   app.js        main.js and everything it imports statically (the first view,
+//                 with the glue of the first wasm module, pkg-core)
+//   app-zh.js     zh.js: the Chinese texts, fetched when that language is chosen
+//   app-whole.js  pkg/inclinocal.js: the glue of the whole module, fetched when the
+//                 page first needs that module (see www/engine.js)
+//   app-extras.js extras.js: links and exports, fetched when first used
 // The dynamic imports of zh.js and pkg/inclinocal.js in the sources are pointed at the
-// bundled files. boot.js is also inlined into index.html (its own script element, allowed
-// by its hash in the page's CSP), so that the wasm fetch starts while the page is parsed:
-// `inlineBoot` brings index.html's copy and hash up to date when boot.js has changed. The modules stay as they are in www/ (they are the source); app*.js are
-// generated. `bundle(root, entry, options)` is also used by scripts/single.mjs.
+// bundled files. boot.js is also inlined into DIR/index.html (its own script element,
+// allowed by its hash in the page's CSP), so that the wasm fetch starts while the page is
+// parsed. www/ is the source and is never written. `bundle(root, entry, options)` is also
+// used by scripts/single.mjs.
 import path from 'node:path';
 import fs from 'node:fs';
 import crypto from 'node:crypto';
@@ -66,7 +67,7 @@ export function inlineBoot(html, source) {
 export const OFFLINE_FILES = ['./', './index.html', './style.css', './app.js', './icon.svg', './manifest.webmanifest', './icon-192.png', './icon-512.png',
   './pkg-core/inclinocal_bg.wasm', './app-zh.js', './app-whole.js', './pkg/inclinocal_bg.wasm', './app-extras.js', './worker.js'];
 
-/** Writes www/sw-version.js (imported by sw.js): the files to cache and a version that is
+/** Writes DIR/sw-version.js (imported by sw.js): the files to cache and a version that is
  * a hash of their contents, so that any change to them makes the browser install a new
  * worker (and the page offer the newer version). */
 function writeWorkerVersion(root) {
@@ -78,7 +79,8 @@ function writeWorkerVersion(root) {
 }
 
 if (process.argv[1] === fileURLToPath(import.meta.url)) {
-  const root = path.resolve(process.argv[2] ?? path.join(here, '../www'));
+  const root = path.resolve(process.argv[2] ?? path.join(here, '../dist'));
+  if (root === path.resolve(here, '../www')) throw new Error('www/ is the source: bundle a copy of it (scripts/build writes dist/)');
   const jobs = [['main.js', 'app.js', [lazyApart]], ['zh.js', 'app-zh.js', []], ['pkg/inclinocal.js', 'app-whole.js', []], ['extras.js', 'app-extras.js', []]];
   const lines = [];
   for (const [entry, out, plugins] of jobs) {
@@ -91,11 +93,8 @@ if (process.argv[1] === fileURLToPath(import.meta.url)) {
   }
   const indexPath = path.join(root, 'index.html');
   const html = fs.readFileSync(indexPath, 'utf8');
-  const synced = inlineBoot(html, fs.readFileSync(path.join(root, 'boot.js'), 'utf8'));
-  if (synced !== html) {
-    fs.writeFileSync(indexPath, synced);
-    lines.push('index.html: inline boot.js and its CSP hash updated');
-  }
+  fs.writeFileSync(indexPath, inlineBoot(html, fs.readFileSync(path.join(root, 'boot.js'), 'utf8')));
+  lines.push('index.html with boot.js inline and its CSP hash');
   lines.push(writeWorkerVersion(root));
   console.log(`wrote ${lines.join('; ')}`);
 }

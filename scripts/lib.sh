@@ -1,4 +1,4 @@
-# Shared set-up steps for scripts/serve and scripts/test. Each step is skipped when
+# Shared set-up steps for scripts/build, scripts/serve and scripts/test. Each step is skipped when
 # already done, so the commands work on a fresh machine and are quick on a warm one.
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -37,12 +37,12 @@ setup_chromium() {
   fi
 }
 
-# wasm-bindgen's glue for a built core ($1) into a directory of www ($2), the wasm then
+# wasm-bindgen's glue for a built core ($1) into a directory of dist ($2), the wasm then
 # optimised by npm's binaryen (wasm-opt -O3; Debian's wasm-opt 108 breaks this output in
 # the browser): 2.7 % smaller gzipped, which keeps the first view within its budget
 # (docs/performance.md). The features are the ones Rust's wasm32 target emits.
 bindgen_into() {
-  local wasm="$1" out="www/$2"
+  local wasm="$1" out="dist/$2"
   rm -rf "$out"
   wasm-bindgen --target web --no-typescript --remove-name-section --remove-producers-section --out-dir "$out" "$wasm"
   tests/e2e/node_modules/.bin/wasm-opt -O3 --enable-bulk-memory --enable-nontrapping-float-to-int \
@@ -59,23 +59,28 @@ wasm_build() {
   cargo build --release --target wasm32-unknown-unknown --lib --target-dir "$dir" "$@"
 }
 
-# The wasm core in its two builds with their glue: www/pkg-core (what the page's first
-# view needs: fit mode, examples, simulator, link checks; `--no-default-features`) and
-# www/pkg (the whole JS API, which the page loads for verify and apply); the bundled page
-# (www/app.js, www/app-zh.js) and the single-file offline copy. Needs setup_rust and
-# setup_node.
+# The site, built into dist/ (nothing under www/ is written): the page's sources copied
+# from www/, the wasm core in its two builds with their glue, dist/pkg-core (what the
+# page's first view needs: fit mode, examples, simulator, link checks;
+# `--no-default-features`) and dist/pkg (the whole JS API, which the page loads for
+# verify and apply); the bundled page (app.js, app-zh.js, app-whole.js, app-extras.js,
+# index.html with boot.js inline) and the single-file offline copy. dist/ is what a
+# static host serves. Needs setup_rust and setup_node.
 build_wasm() {
-  echo "== building the wasm core and the page"
+  echo "== building the wasm core and the page into dist/"
+  rm -rf dist
+  mkdir -p dist
+  cp -R www/. dist/
   wasm_build target/wasm-core --no-default-features
   bindgen_into target/wasm-core/wasm32-unknown-unknown/release/inclinocal.wasm pkg-core
   wasm_build target/wasm
   bindgen_into target/wasm/wasm32-unknown-unknown/release/inclinocal.wasm pkg
-  node scripts/bundle.mjs www
-  node scripts/single.mjs www www/inclinocal-offline.html
+  node scripts/bundle.mjs dist
+  node scripts/single.mjs dist dist/inclinocal-offline.html
 }
 
 # The benchmark's build of the core: the shipped code plus `benchCalibrate` (the report
-# timed inside wasm), in www/bench-pkg (not shipped; its own target dir so the two
+# timed inside wasm), in dist/bench-pkg (not shipped; its own target dir so the two
 # builds do not rebuild each other).
 build_bench_wasm() {
   wasm_build target/bench --features bench

@@ -1,4 +1,4 @@
-// Minimal static file server for www/ (sends application/wasm; gzip when the browser
+// Minimal static file server for the built site (dist/) (sends application/wasm; gzip when the browser
 // accepts it, as any real server would). No dependencies.
 // Usage: node scripts/serve.mjs [root] [port]   (port 0 picks a free one)
 import http from 'node:http';

@@ -1,13 +1,13 @@
 // Writes one self-contained HTML file (CSS, every ES module and the wasm inlined) that
-// works from file:// with no network: node scripts/single.mjs [www] [out.html]
-// The bundled modules (www/app.js) follow the wasm bytes in one inline module script;
+// works from file:// with no network: node scripts/single.mjs [dist] [out.html]
+// The bundled modules (app.js) follow the wasm bytes in one inline module script;
 // the CSP of the file allows exactly this script (by its SHA-256) and wasm compilation.
 import fs from 'node:fs';
 import path from 'node:path';
 import crypto from 'node:crypto';
 import { bundle } from './bundle.mjs';
 
-const root = path.resolve(process.argv[2] ?? 'www');
+const root = path.resolve(process.argv[2] ?? 'dist');
 const out = path.resolve(process.argv[3] ?? path.join(root, 'inclinocal-offline.html'));
 
 // The page's modules bundled as for app.js, but in one piece: the Chinese texts and the

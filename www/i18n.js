@@ -35,6 +35,7 @@ const EN_DYNAMIC = {
   log_not_paired: 'not paired: the counts differ', log_edit_count: 'plateau edit(s)', log_merge: 'merge with next', log_split: 'split', log_drop: 'drop',
   log_spread_short: 'spread', log_split_here: 'click to split this plateau here', log_time: 'time', log_lines: 'lines', log_count: 'samples', log_pose: 'pose', log_edit: 'edit',
   live_record: 'Record pose', live_unsupported: 'This browser has no Web Serial (Chrome and Edge on a computer, and recent Chrome on Android, have it; Firefox and Safari do not): open or paste the sensor\'s log instead.',
+  live_insecure: 'The live connection needs the page over https (or opened on this computer): this page came over plain http, so the browser gives it no Web Serial and no offline use. Open it from an https:// address or use the offline file; or open or paste the sensor\'s log.',
   live_supported: 'Choose the port the sensor\'s USB adapter is on; nothing leaves this computer.', live_spread: 'spread over', live_rejected: 'frames rejected (checksum)',
   live_nothing: 'No sample arrived while recording', live_recorded: 'Recorded pose', live_failed: 'Could not open the port', live_connected: 'Connected: reading the sensor…',
   live_lost: 'Connection lost', live_disconnected: 'Disconnected', live_pose_needed: 'Give the pose and a time over 0 s', live_recording: 'Recording pose',

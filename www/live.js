@@ -55,7 +55,10 @@ export function wireLive(loadApi, onRecord) {
   };
   const poseLabel = () => {
     record.textContent = `${t('live_record')} ${$('live-pose').value.trim() || '?'}`;
-    support.textContent = t(supported ? 'live_supported' : 'live_unsupported');
+    // Browsers give Web Serial (and offline use) to secure pages only: https, this
+    // computer (localhost) or a file; a page over plain http from another address has
+    // neither, whatever the browser.
+    support.textContent = t(supported ? 'live_supported' : globalThis.isSecureContext === false ? 'live_insecure' : 'live_unsupported');
   };
   poseLabel();
   $('live-pose').addEventListener('input', poseLabel);

@@ -80,6 +80,7 @@ export const ZH = {
   log_settings: '传感器日志：如何在连续日志中找到姿态', frame68: '68 协议小数点', frame68_auto: '按数值自动识别', plateau_spread: '静止：波动不超过 (°)', plateau_min: '静止至少持续 (s)',
   log_interval: '无时间日志的采样间隔 (s)', log_title: '传感器日志：静止平台及其姿态', log_edits_clear: '撤销平台编辑',
   live_record: '记录姿态', live_unsupported: '此浏览器不支持 Web Serial（电脑上的 Chrome 和 Edge、较新的安卓 Chrome 支持；Firefox 和 Safari 不支持）：请改为打开或粘贴传感器日志。',
+  live_insecure: '实时连接需要通过 https 打开页面（或在本机打开）：本页面经由普通 http 打开，浏览器不为其提供 Web Serial 和离线使用。请从 https:// 地址打开或使用离线文件；或打开、粘贴传感器的日志。',
   live_supported: '请选择传感器 USB 转换器所在的端口；数据不会离开本机。', live_spread: '波动，时长', live_rejected: '个帧被拒收（校验和）',
   live_nothing: '记录期间没有收到样本', live_recorded: '已记录姿态', live_failed: '无法打开端口', live_connected: '已连接：正在读取传感器…',
   live_lost: '连接中断', live_disconnected: '已断开', live_pose_needed: '请填写姿态和大于 0 秒的时长', live_recording: '正在记录姿态',

@@ -5,7 +5,7 @@ import fs from 'node:fs';
 import path from 'node:path';
 import os from 'node:os';
 import { performance } from 'node:perf_hooks';
-import { setup, teardown, WWW } from './helpers.mjs';
+import { setup, teardown, SITE } from './helpers.mjs';
 import { serveApart, coldLoad } from './cold-load.mjs';
 
 const SIZES = [10, 1000, 100000];
@@ -13,12 +13,12 @@ const RUNS = { 10: 400, 1000: 30, 100000: 9 };
 const out = (o) => console.log(JSON.stringify(o));
 
 // --- node ---
-// The shipped module (www/pkg) for the JS API; the benchmark's build (www/bench-pkg:
+// The shipped module (dist/pkg) for the JS API; the benchmark's build (dist/bench-pkg:
 // the same code plus benchCalibrate, see scripts/lib.sh) for the timings inside wasm.
-const pkg = await import(path.join(WWW, 'pkg/inclinocal.js'));
-pkg.initSync({ module: fs.readFileSync(path.join(WWW, 'pkg/inclinocal_bg.wasm')) });
-const benchPkg = await import(path.join(WWW, 'bench-pkg/inclinocal.js'));
-benchPkg.initSync({ module: fs.readFileSync(path.join(WWW, 'bench-pkg/inclinocal_bg.wasm')) });
+const pkg = await import(path.join(SITE, 'pkg/inclinocal.js'));
+pkg.initSync({ module: fs.readFileSync(path.join(SITE, 'pkg/inclinocal_bg.wasm')) });
+const benchPkg = await import(path.join(SITE, 'bench-pkg/inclinocal.js'));
+benchPkg.initSync({ module: fs.readFileSync(path.join(SITE, 'bench-pkg/inclinocal_bg.wasm')) });
 // Warm-up: V8 first runs wasm in its baseline tier and optimises hot functions later;
 // the budgets compare steady-state speed, so each size is measured once two rounds in a
 // row agree within 5 % (at most 12 rounds; the 10-pose path keeps tiering up long after
@@ -53,7 +53,7 @@ for (const n of [10, 1000, 100000]) {
 const env = await setup();
 // Cold loads are served by a server in a process of its own, as a real one would be (the
 // one in this process shares its event loop with Playwright's protocol traffic).
-const coldServer = await serveApart(WWW);
+const coldServer = await serveApart(SITE);
 const blank = fs.mkdtempSync(path.join(os.tmpdir(), 'inclinocal-blank-'));
 fs.writeFileSync(path.join(blank, 'index.html'), '<!doctype html><html lang="en"><head><meta charset="utf-8"><title>blank</title></head><body><p>One paragraph.</p></body></html>');
 const blankServer = await serveApart(blank);
@@ -63,7 +63,7 @@ try {
     const page = await context.newPage();
     await page.goto(env.url);
     await page.waitForSelector('body[data-ready="true"]');
-    // The benchmark's build of the module (www/bench-pkg), initialised here.
+    // The benchmark's build of the module (dist/bench-pkg), initialised here.
     // (An expression text: evaluated by the DevTools protocol, so the page's CSP, which
     // has no 'unsafe-eval', does not apply to it.)
     await page.evaluate(`(async () => {

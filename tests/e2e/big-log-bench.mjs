@@ -6,11 +6,11 @@ import fs from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
 import { bigLog, LOG_POINTS } from './big-log.mjs';
-import { setup, teardown, openPage, WWW } from './helpers.mjs';
+import { setup, teardown, openPage, SITE } from './helpers.mjs';
 
 const out = (o) => console.log(JSON.stringify(o));
-const pkg = await import(path.join(WWW, 'pkg/inclinocal.js'));
-pkg.initSync({ module: fs.readFileSync(path.join(WWW, 'pkg/inclinocal_bg.wasm')) });
+const pkg = await import(path.join(SITE, 'pkg/inclinocal.js'));
+pkg.initSync({ module: fs.readFileSync(path.join(SITE, 'pkg/inclinocal_bg.wasm')) });
 const logs = {};
 // (The core keeps its last parse: each run reads a text of its own, its first line a
 // comment that differs.)

@@ -1,7 +1,7 @@
 // Interleaved cold loads of two or more builds of the page, for comparing them on this
 // machine, whose speed drifts between runs (not a test): node cold-ab.mjs DIR DIR…
-// Each DIR is a built www/ (e.g. an older commit's www with its bundle made by
-// scripts/bundle.mjs); nine loads each, in turn, as the benchmark's cold loads.
+// Each DIR is a built site (a copy of dist/, e.g. an older commit's, made by
+// ./scripts/build); nine loads each, in turn, as the benchmark's cold loads.
 import { chromium } from 'playwright-core';
 import { CHROMIUM_ARGS } from './helpers.mjs';
 import { serveApart, coldLoad } from './cold-load.mjs';

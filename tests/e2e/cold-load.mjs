@@ -4,13 +4,13 @@
 import fs from 'node:fs';
 import path from 'node:path';
 import { spawn } from 'node:child_process';
-import { WWW } from './helpers.mjs';
+import { SITE } from './helpers.mjs';
 
 const sleep = (ms) => new Promise((r) => { setTimeout(r, ms); });
 
 /** A static server for `root` in a process of its own; resolves to { url, stop }. */
 export function serveApart(root) {
-  const child = spawn(process.execPath, [path.resolve(WWW, '../scripts/serve.mjs'), root, '0'], { stdio: ['ignore', 'pipe', 'inherit'] });
+  const child = spawn(process.execPath, [path.resolve(SITE, '../scripts/serve.mjs'), root, '0'], { stdio: ['ignore', 'pipe', 'inherit'] });
   return new Promise((resolve, reject) => {
     child.on('error', reject);
     child.stdout.on('data', (chunk) => {

@@ -1,4 +1,5 @@
-// Shared set-up of the browser tests: a server for www/ and Debian's Chromium.
+// Shared set-up of the browser tests: a server for the built site (dist/) and Debian's
+// Chromium.
 import { chromium } from 'playwright-core';
 import path from 'node:path';
 import fs from 'node:fs';
@@ -6,7 +7,10 @@ import { fileURLToPath } from 'node:url';
 import { startServer } from '../../scripts/serve.mjs';
 
 const here = path.dirname(fileURLToPath(import.meta.url));
-export const WWW = path.resolve(here, '../../www');
+/** The built site (scripts/build writes it from www/, the sources). */
+export const SITE = path.resolve(here, '../../dist');
+/** The page's sources. */
+export const SOURCE = path.resolve(here, '../../www');
 export const ARTIFACTS = path.resolve(here, 'artifacts');
 
 export const CHROMIUM_ARGS = [
@@ -15,7 +19,7 @@ export const CHROMIUM_ARGS = [
 ];
 
 export async function setup() {
-  const { server, url } = await startServer(WWW, 0);
+  const { server, url } = await startServer(SITE, 0);
   const browser = await chromium.launch({ executablePath: '/usr/bin/chromium', args: CHROMIUM_ARGS });
   fs.mkdirSync(ARTIFACTS, { recursive: true });
   return { server, url, browser };

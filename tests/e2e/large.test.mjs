@@ -6,14 +6,14 @@ import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import path from 'node:path';
-import { setup, teardown, openPage, WWW, ARTIFACTS } from './helpers.mjs';
+import { setup, teardown, openPage, SITE, ARTIFACTS } from './helpers.mjs';
 
 let env;
 let data;
 before(async () => {
   env = await setup();
-  const pkg = await import(path.join(WWW, 'pkg/inclinocal.js'));
-  pkg.initSync({ module: fs.readFileSync(path.join(WWW, 'pkg/inclinocal_bg.wasm')) });
+  const pkg = await import(path.join(SITE, 'pkg/inclinocal.js'));
+  pkg.initSync({ module: fs.readFileSync(path.join(SITE, 'pkg/inclinocal_bg.wasm')) });
   data = pkg.simulate({ poses: 20000, seed: 4 }).data;
   fs.writeFileSync(path.join(ARTIFACTS, 'large-points.txt'), data.points_text);
   fs.writeFileSync(path.join(ARTIFACTS, 'large-readings.txt'), data.readings_text);

@@ -3,7 +3,7 @@ import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import path from 'node:path';
 import fs from 'node:fs';
-import { setup, teardown, openPage, ARTIFACTS, WWW } from './helpers.mjs';
+import { setup, teardown, openPage, ARTIFACTS, SITE } from './helpers.mjs';
 
 let env;
 before(async () => { env = await setup(); });
@@ -148,8 +148,8 @@ test('the simulator generates data, calibrates it and shows true vs recovered', 
 });
 
 test('one verdict: a passing fit with precise data is not shown beside a red warning, and the σ settings are named', async () => {
-  const pkg = await import(path.join(WWW, 'pkg/inclinocal.js'));
-  pkg.initSync({ module: fs.readFileSync(path.join(WWW, 'pkg/inclinocal_bg.wasm')) });
+  const pkg = await import(path.join(SITE, 'pkg/inclinocal.js'));
+  pkg.initSync({ module: fs.readFileSync(path.join(SITE, 'pkg/inclinocal_bg.wasm')) });
   const d = pkg.simulate({ poses: 20, seed: 9, psi_deg: 0, point_sigma_mm: 0.02, reading_sigma_deg: 0.001 }).data;
   const { page, context, errors } = await openPage(env.browser, env.url);
   await page.selectOption('#opt-reading-kind', 'tilts');

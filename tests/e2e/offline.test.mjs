@@ -7,17 +7,17 @@ import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
-import { setup, teardown, openPage, WWW } from './helpers.mjs';
+import { setup, teardown, openPage, SITE } from './helpers.mjs';
 import { startServer } from '../../scripts/serve.mjs';
 
 let env;
 before(async () => { env = await setup(); });
 after(async () => { await teardown(env); });
 
-/** A copy of www/ served on its own port, to change a deployed version under a page. */
+/** A copy of the built site served on its own port, to change a deployed version under a page. */
 async function servedCopy() {
   const root = fs.mkdtempSync(path.join(os.tmpdir(), 'inclinocal-www-'));
-  fs.cpSync(WWW, root, { recursive: true, filter: (f) => !f.includes('bench-pkg') });
+  fs.cpSync(SITE, root, { recursive: true, filter: (f) => !f.includes('bench-pkg') });
   const { server, url } = await startServer(root, 0);
   return { root, server, url, close: () => new Promise((r) => server.close(r)).then(() => fs.rmSync(root, { recursive: true, force: true })) };
 }
@@ -65,14 +65,14 @@ test('a return visit is answered from the cache alone, offline too; a newer vers
 });
 
 test('the page has a web app manifest for the home screen', async () => {
-  const manifest = JSON.parse(fs.readFileSync(path.join(WWW, 'manifest.webmanifest'), 'utf8'));
+  const manifest = JSON.parse(fs.readFileSync(path.join(SITE, 'manifest.webmanifest'), 'utf8'));
   assert.equal(manifest.display, 'standalone');
   assert.equal(manifest.start_url, './');
-  assert.ok(manifest.icons.every((i) => fs.existsSync(path.join(WWW, i.src))));
+  assert.ok(manifest.icons.every((i) => fs.existsSync(path.join(SITE, i.src))));
   // PNG icons of 192 and 512 px for the home screen, as installing browsers ask.
   assert.deepEqual(manifest.icons.filter((i) => i.type === 'image/png').map((i) => i.sizes), ['192x192', '512x512']);
   for (const [f, size] of [['icon-192.png', 192], ['icon-512.png', 512]]) {
-    const png = fs.readFileSync(path.join(WWW, f));
+    const png = fs.readFileSync(path.join(SITE, f));
     assert.deepEqual([png.readUInt32BE(16), png.readUInt32BE(20)], [size, size]);
   }
   const { page, context } = await openPage(env.browser, env.url, { context: { serviceWorkers: 'block' } });

@@ -3,7 +3,7 @@
 // link, and a return visit with the network off. Times from navigation start to the
 // report on screen (the page's 'report-painted' mark), three runs each. Not a test.
 import { chromium } from 'playwright-core';
-import { CHROMIUM_ARGS, WWW } from './helpers.mjs';
+import { CHROMIUM_ARGS, SITE } from './helpers.mjs';
 import { serveApart } from './cold-load.mjs';
 
 /** 400 ms round trip, 400 kbit/s each way (Chrome's throttling is per request). */
@@ -39,7 +39,7 @@ async function visit(browser, url, conditions, warm) {
   return ms;
 }
 
-const server = await serveApart(WWW);
+const server = await serveApart(SITE);
 const browser = await chromium.launch({ executablePath: '/usr/bin/chromium', args: CHROMIUM_ARGS });
 const cases = [
   ['open, first visit, 400 ms RTT 400 kbit/s', SLOW, false],

@@ -5,7 +5,8 @@ import assert from 'node:assert/strict';
 import path from 'node:path';
 import fs from 'node:fs';
 import { pathToFileURL } from 'node:url';
-import { setup, teardown, openPage, WWW, ARTIFACTS, saved } from './helpers.mjs';
+import { chromium } from 'playwright-core';
+import { setup, teardown, openPage, SITE, ARTIFACTS, CHROMIUM_ARGS, saved } from './helpers.mjs';
 
 let env;
 before(async () => { env = await setup(); });
@@ -109,7 +110,7 @@ test('a damaged or foreign link is refused with a message and the page still wor
 });
 
 test('the single HTML file computes the example from file:// with the network off', async () => {
-  const file = pathToFileURL(path.join(WWW, 'inclinocal-offline.html')).href;
+  const file = pathToFileURL(path.join(SITE, 'inclinocal-offline.html')).href;
   const { page, context, errors } = await openPage(env.browser, file, { beforeGoto: (_, c) => c.setOffline(true) });
   assert.match(await page.textContent('[data-param="M2-k1"]'), /^1\.005962/);
   assert.equal(await page.isVisible('#offline-copy'), false);
@@ -135,8 +136,30 @@ test('the single HTML file computes the example from file:// with the network of
   await page.waitForFunction(() => document.getElementById('link-status').dataset.length);
   const link = await page.evaluate(() => document.getElementById('link-status').dataset.link);
   assert.match(link, /^https:\/\/survey\.example\.cn\/inclinocal\/#.{40,}/);
+  // A file is a secure page: the live connection is offered (the browser asks for the
+  // port when it is pressed).
+  assert.equal(await page.evaluate(() => isSecureContext && 'serial' in navigator), true);
+  assert.equal(await page.isEnabled('#live-connect'), true);
+  assert.match(await page.textContent('#live-support'), /Choose the port/);
   assert.deepEqual(errors, []);
   await context.close();
+});
+
+test('over plain http from another address the page works but says the live connection and offline use need https', async () => {
+  // The site's address as a tablet on the site network would see it (not localhost).
+  const port = new URL(env.url).port;
+  const browser = await chromium.launch({ executablePath: '/usr/bin/chromium', args: [...CHROMIUM_ARGS, '--host-resolver-rules=MAP inclinocal.lan 127.0.0.1'] });
+  try {
+    const { page, context, errors } = await openPage(browser, `http://inclinocal.lan:${port}/`);
+    assert.match(await page.textContent('[data-param="M2-k1"]'), /^1\.005962/);
+    assert.deepEqual(await page.evaluate(() => [isSecureContext, 'serial' in navigator, 'serviceWorker' in navigator]), [false, false, false]);
+    assert.equal(await page.isEnabled('#live-connect'), false);
+    assert.match(await page.textContent('#live-support'), /needs the page over https .* no Web Serial and no offline use/);
+    assert.deepEqual(errors, []);
+    await context.close();
+  } finally {
+    await browser.close();
+  }
 });
 
 test('language switch covers labels and messages and is remembered', async () => {
@@ -244,8 +267,8 @@ test('opening a link keeps earlier local work recoverable, even after a reload',
 });
 
 test('with hundreds of poses the tables page through the core\'s rows, and the CSV holds every pose', async () => {
-  const pkg = await import(path.join(WWW, 'pkg/inclinocal.js'));
-  pkg.initSync({ module: fs.readFileSync(path.join(WWW, 'pkg/inclinocal_bg.wasm')) });
+  const pkg = await import(path.join(SITE, 'pkg/inclinocal.js'));
+  pkg.initSync({ module: fs.readFileSync(path.join(SITE, 'pkg/inclinocal_bg.wasm')) });
   const data = pkg.simulate({ poses: 450, seed: 6 }).data;
   const { page, context, errors } = await openPage(env.browser, env.url);
   await page.selectOption('#opt-reading-kind', 'tilts');
@@ -285,7 +308,7 @@ test('with hundreds of poses the tables page through the core\'s rows, and the C
 });
 
 test('every point format the site exports imports from a file into the same report', async () => {
-  const dir = path.join(WWW, '../tests/fixtures/formats');
+  const dir = path.join(SITE, '../tests/fixtures/formats');
   const { page, context, errors } = await openPage(env.browser, env.url);
   await page.fill('#in-references', '');
   await page.fill('#in-readings', fs.readFileSync(path.join(dir, 'readings.txt'), 'utf8'));

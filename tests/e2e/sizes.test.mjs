@@ -8,10 +8,10 @@ import fs from 'node:fs';
 import path from 'node:path';
 import zlib from 'node:zlib';
 import crypto from 'node:crypto';
-import { WWW } from './helpers.mjs';
+import { SITE, SOURCE } from './helpers.mjs';
 import { inlineBoot } from '../../scripts/bundle.mjs';
 
-const gz = (f) => zlib.gzipSync(fs.readFileSync(path.join(WWW, f)), { level: 9 }).length;
+const gz = (f) => zlib.gzipSync(fs.readFileSync(path.join(SITE, f)), { level: 9 }).length;
 
 /** Names of the wasm's custom sections. */
 function customSections(bytes) {
@@ -42,13 +42,13 @@ function customSections(bytes) {
 
 test('the shipped wasm modules carry no name or producers section', () => {
   for (const f of ['pkg-core/inclinocal_bg.wasm', 'pkg/inclinocal_bg.wasm']) {
-    const names = customSections(fs.readFileSync(path.join(WWW, f)));
+    const names = customSections(fs.readFileSync(path.join(SITE, f)));
     assert.ok(!names.includes('name') && !names.includes('producers'), `${f}: ${names.join(', ')}`);
   }
 });
 
 test('the first module has the fit-mode entries only; the whole module has all', () => {
-  const exported = (f) => [...fs.readFileSync(path.join(WWW, f), 'utf8').matchAll(/^export function (\w+)/gm)].map((m) => m[1]).sort();
+  const exported = (f) => [...fs.readFileSync(path.join(SITE, f), 'utf8').matchAll(/^export function (\w+)/gm)].map((m) => m[1]).sort();
   assert.deepEqual(exported('pkg-core/inclinocal.js'), ['calibrateText', 'example', 'version']);
   assert.deepEqual(exported('pkg/inclinocal.js'), ['calibrate', 'calibrateText', 'checkState', 'correct', 'datasetFromText', 'example', 'readLog', 'simulate', 'verify', 'verifyText', 'version']);
 });
@@ -59,7 +59,7 @@ test('the first wasm module and the first view stay within their budgets; the wh
   // The first view: index.html, every file its <link>/<script> elements load, and the
   // wasm its inline boot script fetches on a fresh visit (modules.test.mjs checks in
   // Chromium that a fresh visit fetches exactly these).
-  const html = fs.readFileSync(path.join(WWW, 'index.html'), 'utf8');
+  const html = fs.readFileSync(path.join(SITE, 'index.html'), 'utf8');
   // (app.js is named twice: preloaded before the stylesheet, and run.)
   const loaded = new Set([...html.matchAll(/<(?:link|script)\b[^>]*\b(?:href|src)="([^"]+)"/g)].map((m) => m[1]));
   assert.deepEqual([...loaded].sort(), ['app.js', 'icon-192.png', 'icon.svg', 'manifest.webmanifest', 'style.css']);
@@ -79,14 +79,17 @@ test('the first wasm module and the first view stay within their budgets; the wh
 
 test('the glue is wasm-bindgen\'s as generated, and the core imports no Math function', () => {
   for (const dir of ['pkg-core', 'pkg']) {
-    const glue = fs.readFileSync(path.join(WWW, dir, 'inclinocal.js'), 'utf8');
+    const glue = fs.readFileSync(path.join(SITE, dir, 'inclinocal.js'), 'utf8');
     assert.doesNotMatch(glue, /Math\.(sin|cos|asin|acos|atan2|log10)\b/, dir);
   }
 });
 
-test('index.html carries boot.js inline, allowed by its hash in the CSP', () => {
-  const html = fs.readFileSync(path.join(WWW, 'index.html'), 'utf8');
-  assert.equal(inlineBoot(html, fs.readFileSync(path.join(WWW, 'boot.js'), 'utf8')), html, 'run node scripts/bundle.mjs');
+test('the built index.html carries boot.js inline, allowed by its hash in the CSP; the source is not written', () => {
+  const html = fs.readFileSync(path.join(SITE, 'index.html'), 'utf8');
+  const source = fs.readFileSync(path.join(SOURCE, 'index.html'), 'utf8');
+  assert.equal(inlineBoot(source, fs.readFileSync(path.join(SOURCE, 'boot.js'), 'utf8')), html, 'run ./scripts/build');
+  assert.match(source, /<script id="boot"><\/script>/);
+  assert.match(source, /'sha256-BOOT'/);
   const inline = html.match(/<script id="boot">([\s\S]*?)<\/script>/)[1];
   const hash = crypto.createHash('sha256').update(inline).digest('base64');
   assert.ok(html.includes(`script-src 'self' 'sha256-${hash}'`));
@@ -94,7 +97,7 @@ test('index.html carries boot.js inline, allowed by its hash in the CSP', () => 
 });
 
 test('the head starts the wasm before the stylesheet, preloads app.js and lets app.js block the first frame', () => {
-  const head = fs.readFileSync(path.join(WWW, 'index.html'), 'utf8').split('</head>')[0];
+  const head = fs.readFileSync(path.join(SITE, 'index.html'), 'utf8').split('</head>')[0];
   const at = (re) => head.search(re);
   // A script after a stylesheet waits for it: the boot script (the wasm's fetch) comes first.
   assert.ok(at(/<script id="boot">/) >= 0 && at(/<script id="boot">/) < at(/<link rel="stylesheet"/));

@@ -7,19 +7,19 @@ import assert from 'node:assert/strict';
 import path from 'node:path';
 import fs from 'node:fs';
 import { execFileSync } from 'node:child_process';
-import { setup, teardown, openPage, WWW, ARTIFACTS } from './helpers.mjs';
+import { setup, teardown, openPage, SITE, ARTIFACTS } from './helpers.mjs';
 
 let env;
 let pkg;
 before(async () => {
   env = await setup();
-  pkg = await import(path.join(WWW, 'pkg/inclinocal.js'));
-  pkg.initSync({ module: fs.readFileSync(path.join(WWW, 'pkg/inclinocal_bg.wasm')) });
+  pkg = await import(path.join(SITE, 'pkg/inclinocal.js'));
+  pkg.initSync({ module: fs.readFileSync(path.join(SITE, 'pkg/inclinocal_bg.wasm')) });
 });
 after(async () => { await teardown(env); });
 
-const FORMATS = path.resolve(WWW, '../tests/fixtures/formats');
-const LOGS = path.resolve(WWW, '../tests/fixtures/logs');
+const FORMATS = path.resolve(SITE, '../tests/fixtures/formats');
+const LOGS = path.resolve(SITE, '../tests/fixtures/logs');
 
 /** A 12-pose calibration on a local grid (E, N a few metres), precise enough that the
  * right reading passes 0.02° with M3 and M4; readings are raw tilts. */
