@@ -3,8 +3,8 @@
 use crate::dataset::Reading;
 use crate::files::coefficient_set::CoefficientSet;
 use crate::inclinometer::angles_from_tilts;
+use crate::problem::Input;
 use crate::problem::Problem;
-use crate::problem::INPUT_READINGS;
 use crate::readings::ReadingKind;
 use crate::text::units::AngleUnit;
 
@@ -99,7 +99,7 @@ pub fn correct(set: &CoefficientSet, readings: &[ReadingIn]) -> Corrected {
         Err(m) => Corrected {
             model: None,
             corrected: Vec::new(),
-            problems: vec![Problem::new(m).input("coefficients")],
+            problems: vec![Problem::new(m).input(Input::Coefficients)],
         },
     }
 }
@@ -118,7 +118,7 @@ pub fn correct_text(
     };
     let rows = crate::readings::rows::parse_angle_rows(
         text,
-        INPUT_READINGS,
+        Input::Readings,
         names,
         unit,
         crate::readings::rows::Ids::Optional,

@@ -46,17 +46,66 @@ fn summary(code: &str, count: usize, example: &str) -> Problem {
     ))
 }
 
-/// The names of the texts a problem can be in (its `input`).
-pub const INPUT_POINTS: &str = "points";
-pub const INPUT_READINGS: &str = "readings";
-pub const INPUT_REFERENCES: &str = "references";
+/// Which input a problem is in: one of the texts, the settings, or an argument of the JS
+/// API (in JSON its snake_case name: `"points"`, `"options"`, …).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Input {
+    /// The reflector points text.
+    Points,
+    /// The inclinometer readings text (or the readings to correct).
+    Readings,
+    /// The reference angles text.
+    References,
+    /// The settings.
+    Options,
+    /// A data set object (`calibrate`, `verify`).
+    Dataset,
+    /// A coefficient set.
+    Coefficients,
+    /// A page state (a link, the autosave).
+    State,
+    /// The simulator's parameters.
+    Simulator,
+    /// The live connection's samples (`readLog`).
+    Live,
+    /// `example`'s name.
+    Name,
+    /// `readLog`'s text.
+    Text,
+}
+
+impl std::fmt::Display for Input {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.as_str())
+    }
+}
+
+impl Input {
+    /// Its name in JSON and in messages.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Input::Points => "points",
+            Input::Readings => "readings",
+            Input::References => "references",
+            Input::Options => "options",
+            Input::Dataset => "dataset",
+            Input::Coefficients => "coefficients",
+            Input::State => "state",
+            Input::Simulator => "simulator",
+            Input::Live => "live",
+            Input::Name => "name",
+            Input::Text => "text",
+        }
+    }
+}
 
 /// One problem, naming where it was found as precisely as possible.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct Problem {
-    /// Which input: `"points"`, `"readings"`, `"references"`, `"dataset"`, `"options"`.
+    /// Which input.
     #[serde(skip_serializing_if = "Option::is_none")]
-    pub input: Option<String>,
+    pub input: Option<Input>,
     /// 1-based line number in that input.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub line: Option<usize>,
@@ -95,9 +144,9 @@ impl Problem {
     }
 
     /// A problem at a line of an input.
-    pub fn at_line(input: &str, line: usize, message: Message) -> Self {
+    pub fn at_line(input: Input, line: usize, message: Message) -> Self {
         Problem {
-            input: Some(input.to_string()),
+            input: Some(input),
             line: Some(line),
             ..Problem::new(message)
         }
@@ -124,8 +173,8 @@ impl Problem {
     }
 
     /// Names the input.
-    pub fn input(mut self, input: impl Into<String>) -> Self {
-        self.input = Some(input.into());
+    pub fn input(mut self, input: Input) -> Self {
+        self.input = Some(input);
         self
     }
 }

@@ -153,15 +153,15 @@ fn degenerate_reflectors_are_errors_not_panics() {
     let b = Vector3::new(1.0, 0.0, 0.0);
     assert_eq!(
         three_point_frame(&a, &a, &b),
-        Err(FrameError::Coincident('a', 'b'))
+        Err(TargetFrameError::Coincident('a', 'b'))
     );
     assert_eq!(
         three_point_frame(&a, &b, &Vector3::new(2.0, 0.0, 0.0)),
-        Err(FrameError::Collinear)
+        Err(TargetFrameError::Collinear)
     );
     assert_eq!(
         three_point_frame(&a, &b, &Vector3::new(f64::NAN, 0.0, 0.0)),
-        Err(FrameError::NotFinite)
+        Err(TargetFrameError::NotFinite)
     );
 }
 

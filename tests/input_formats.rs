@@ -157,7 +157,7 @@ fn n_and_e_swapped_on_a_national_grid_is_said() {
         .filter(|p| p.code == "grid_swapped")
         .collect();
     assert_eq!(swapped.len(), 1, "{problems:?}");
-    assert_eq!(swapped[0].input.as_deref(), Some("points"));
+    assert_eq!(swapped[0].input, Some(inclinocal::problem::Input::Points));
     // The right order: nothing said.
     let (_, problems, _) = read(&fixture("reference_enh.txt"), TextOptions::default());
     assert!(!problems.iter().any(|p| p.code == "grid_swapped"));

@@ -138,7 +138,8 @@ fn problems_name_line_pose_and_field() {
     // Repeated readings of a pose are samples to average, not an error.
     assert!(!problems
         .iter()
-        .any(|p| p.input.as_deref() == Some("readings") && p.message.contains("twice")));
+        .any(|p| p.input == Some(inclinocal::problem::Input::Readings)
+            && p.message.contains("twice")));
     let orphan = find("reading has no reference").expect("orphan reading");
     assert_eq!(orphan.pose.as_deref(), Some("9"));
     assert!(ds.poses.is_empty());

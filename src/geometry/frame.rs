@@ -6,9 +6,9 @@
 
 use nalgebra::{Matrix3, Vector3};
 
-/// Why a frame could not be built.
+/// Why the target frame could not be built from the reflectors.
 #[derive(Debug, Clone, PartialEq)]
-pub enum FrameError {
+pub enum TargetFrameError {
     /// A coordinate is NaN or infinite.
     NotFinite,
     /// Two reflectors coincide (within 1e-6 m), naming them.
@@ -17,21 +17,21 @@ pub enum FrameError {
     Collinear,
 }
 
-impl FrameError {
+impl TargetFrameError {
     /// What is wrong, for a person.
     pub fn message(&self) -> crate::message::Message {
         match *self {
-            FrameError::NotFinite => crate::message!(
+            TargetFrameError::NotFinite => crate::message!(
                 "frame_not_finite",
                 "a reflector coordinate is not a finite number (or too large to compute with)"
             ),
-            FrameError::Coincident(first, second) => crate::message!(
+            TargetFrameError::Coincident(first, second) => crate::message!(
                 "frame_coincident",
                 "reflectors {first} and {second} coincide: no frame can be built",
                 first,
                 second
             ),
-            FrameError::Collinear => crate::message!(
+            TargetFrameError::Collinear => crate::message!(
                 "frame_collinear",
                 "reflectors a, b, c are collinear: no frame can be built"
             ),
@@ -39,7 +39,7 @@ impl FrameError {
     }
 }
 
-impl std::fmt::Display for FrameError {
+impl std::fmt::Display for TargetFrameError {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         f.write_str(&self.message().message)
     }
@@ -47,14 +47,14 @@ impl std::fmt::Display for FrameError {
 
 const MIN_SEPARATION_M: f64 = 1e-6;
 
-fn check_points(pts: &[(char, Vector3<f64>)]) -> Result<(), FrameError> {
+fn check_points(pts: &[(char, Vector3<f64>)]) -> Result<(), TargetFrameError> {
     if pts.iter().any(|(_, p)| p.iter().any(|v| !v.is_finite())) {
-        return Err(FrameError::NotFinite);
+        return Err(TargetFrameError::NotFinite);
     }
     for (i, (ni, pi)) in pts.iter().enumerate() {
         for (nj, pj) in pts.iter().skip(i + 1) {
             if (pi - pj).norm() < MIN_SEPARATION_M {
-                return Err(FrameError::Coincident(*ni, *nj));
+                return Err(TargetFrameError::Coincident(*ni, *nj));
             }
         }
     }
@@ -73,20 +73,20 @@ pub fn three_point_frame(
     a: &Vector3<f64>,
     b: &Vector3<f64>,
     c: &Vector3<f64>,
-) -> Result<Matrix3<f64>, FrameError> {
+) -> Result<Matrix3<f64>, TargetFrameError> {
     check_points(&[('a', *a), ('b', *b), ('c', *c)])?;
     let ab = b - a;
     let ac = c - a;
     let x = ab.normalize();
     let n = ac.cross(&ab);
     if n.norm() < 1e-6 * ab.norm() * ac.norm() {
-        return Err(FrameError::Collinear);
+        return Err(TargetFrameError::Collinear);
     }
     let y = n.normalize();
     let r = matrix_from_axes(x, y);
     // Coordinates near f64's range overflow in the products: refuse rather than NaN.
     if r.iter().any(|v| !v.is_finite()) {
-        return Err(FrameError::NotFinite);
+        return Err(TargetFrameError::NotFinite);
     }
     Ok(r)
 }
@@ -99,7 +99,7 @@ pub fn four_point_frame(
     b: &Vector3<f64>,
     c: &Vector3<f64>,
     d: &Vector3<f64>,
-) -> Result<Matrix3<f64>, FrameError> {
+) -> Result<Matrix3<f64>, TargetFrameError> {
     check_points(&[('a', *a), ('b', *b), ('c', *c), ('d', *d)])?;
     let three = three_point_frame(a, b, c)?;
     four_point_frame_from(&three, a, b, c, d)
@@ -112,13 +112,13 @@ pub fn four_point_frame_from(
     b: &Vector3<f64>,
     c: &Vector3<f64>,
     d: &Vector3<f64>,
-) -> Result<Matrix3<f64>, FrameError> {
+) -> Result<Matrix3<f64>, TargetFrameError> {
     if d.iter().any(|v| !v.is_finite()) {
-        return Err(FrameError::NotFinite);
+        return Err(TargetFrameError::NotFinite);
     }
     for (n, p) in [('a', a), ('b', b), ('c', c)] {
         if (d - p).norm_squared() < MIN_SEPARATION_M * MIN_SEPARATION_M {
-            return Err(FrameError::Coincident(n, 'd'));
+            return Err(TargetFrameError::Coincident(n, 'd'));
         }
     }
     let centroid = (a + b + c + d) / 4.0;
@@ -138,11 +138,11 @@ pub fn four_point_frame_from(
     let ab = b - a;
     let x_in_plane = ab - y * ab.dot(&y);
     if x_in_plane.norm() < MIN_SEPARATION_M {
-        return Err(FrameError::Collinear);
+        return Err(TargetFrameError::Collinear);
     }
     let r = matrix_from_axes(x_in_plane.normalize(), y.normalize());
     if r.iter().any(|v| !v.is_finite()) {
-        return Err(FrameError::NotFinite);
+        return Err(TargetFrameError::NotFinite);
     }
     Ok(r)
 }

@@ -40,5 +40,5 @@ pub use euler::{
 };
 pub use frame::{
     four_point_frame, four_point_frame_from, rotation_angle_between,
-    smallest_eigenvector as smallest_eigenvector_for_tests, three_point_frame, FrameError,
+    smallest_eigenvector as smallest_eigenvector_for_tests, three_point_frame, TargetFrameError,
 };

@@ -5,8 +5,8 @@ use crate::input::options::TextInput;
 use crate::message;
 use crate::points::read::parse_points;
 use crate::points::{Grouping, PointsOptions, PosePoints};
+use crate::problem::Input;
 use crate::problem::Problem;
-use crate::problem::{INPUT_READINGS, INPUT_REFERENCES};
 use crate::readings::rows::{aggregate, first_per_pose, parse_angle_rows, AngleRow, Ids};
 use crate::readings::ReadingKind;
 use crate::sensor_log::detect::looks_like_log;
@@ -134,7 +134,7 @@ pub fn dataset_and_preview(input: &TextInput) -> (Dataset, Vec<Problem>, Preview
                     "reflectors per pose must be 3 or 4, not {count}; using 4",
                     count = other
                 ))
-                .input("options")
+                .input(Input::Options)
                 .field("reflectors"),
             );
             4
@@ -159,13 +159,13 @@ pub fn dataset_and_preview(input: &TextInput) -> (Dataset, Vec<Problem>, Preview
     let mut reference_problems = Vec::new();
     let reference_rows = parse_angle_rows(
         &input.references,
-        INPUT_REFERENCES,
+        Input::References,
         ["roll α", "pitch β"],
         opts.reference_unit,
         Ids::Required,
         &mut reference_problems,
     );
-    let references = first_per_pose(reference_rows, INPUT_REFERENCES, &mut reference_problems);
+    let references = first_per_pose(reference_rows, Input::References, &mut reference_problems);
     let as_log = match opts.readings_format {
         ReadingsFormat::Log => true,
         ReadingsFormat::Poses => false,
@@ -176,7 +176,7 @@ pub fn dataset_and_preview(input: &TextInput) -> (Dataset, Vec<Problem>, Preview
             &input.readings,
             &opts.log,
             opts.reading_unit,
-            INPUT_READINGS,
+            Input::Readings,
             // The surveyed poses, in order (points first, then reference angles), which
             // the log's plateaus pair with (asked for only when a log is read).
             || {
@@ -194,7 +194,7 @@ pub fn dataset_and_preview(input: &TextInput) -> (Dataset, Vec<Problem>, Preview
     } else {
         let reading_rows = parse_angle_rows(
             &input.readings,
-            INPUT_READINGS,
+            Input::Readings,
             names,
             opts.reading_unit,
             Ids::Required,
@@ -215,7 +215,7 @@ pub fn dataset_and_preview(input: &TextInput) -> (Dataset, Vec<Problem>, Preview
         if g.has_points {
             crate::problem::push_bounded(&mut problems,
                 Problem::at_line(
-                    INPUT_REFERENCES,
+                    Input::References,
                     *line,
                     message!(
                         "reference_and_reflectors",
@@ -265,7 +265,7 @@ pub fn dataset_and_preview(input: &TextInput) -> (Dataset, Vec<Problem>, Preview
                     &g.id,
                     message!("reading_missing", "no inclinometer reading for this pose"),
                 )
-                    .input(INPUT_READINGS),
+                    .input(Input::Readings),
             ),
             (Some(_), false) if !g.has_points => crate::problem::push_bounded(&mut problems,
                 Problem::at_pose(
@@ -275,7 +275,7 @@ pub fn dataset_and_preview(input: &TextInput) -> (Dataset, Vec<Problem>, Preview
                         "reading has no reference: no reflectors and no reference angles for this pose"
                     ),
                 )
-                .input(INPUT_READINGS),
+                .input(Input::Readings),
             ),
             _ => {}
         }
@@ -342,7 +342,7 @@ fn add_points(
                         missing = missing.join(", ")
                     ),
                 )
-                .input("points"),
+                .input(Input::Points),
             );
         } else if per_pose == 4 && pp.slots[3].is_none() {
             crate::problem::push_bounded(
@@ -354,7 +354,7 @@ fn add_points(
                         "reflector d missing (4 reflectors per pose chosen); a, b, c used"
                     ),
                 )
-                .input("points"),
+                .input(Input::Points),
             );
         }
     }

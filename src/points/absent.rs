@@ -5,7 +5,7 @@
 use crate::message;
 use crate::points::columns::Layout;
 use crate::points::{Grouping, PointsOptions, PointsParse};
-use crate::problem::{Problem, INPUT_POINTS};
+use crate::problem::{Input, Problem};
 use crate::text::table::split_text;
 
 /// What the reader gives for an empty text; a text that is not blank is refused.
@@ -16,7 +16,7 @@ pub fn parse_points(text: &str, opts: &PointsOptions, problems: &mut Vec<Problem
                 "points_need_whole_module",
                 "reflector points are read by the whole module (this one reads angle tables only); the points are ignored"
             ))
-            .input(INPUT_POINTS),
+            .input(Input::Points),
         );
     }
     PointsParse {

@@ -3,8 +3,8 @@
 
 use crate::message;
 use crate::points::{Point, PosePoints};
+use crate::problem::Input;
 use crate::problem::Problem;
-use crate::problem::INPUT_POINTS;
 use std::collections::HashMap;
 
 /// Splits an id into (pose, reflector index 0–3) when it ends in a letter a–d; the pose
@@ -42,7 +42,7 @@ pub(super) fn group_by_id(points: &[Point], problems: &mut Vec<Problem>) -> Vec<
             crate::problem::push_bounded(
                 problems,
                 Problem::at_line(
-                    INPUT_POINTS,
+                    Input::Points,
                     p.line,
                     message!(
                         "point_letter_missing",
@@ -72,7 +72,7 @@ pub(super) fn group_by_id(points: &[Point], problems: &mut Vec<Problem>) -> Vec<
         if let Some((_, first)) = entry {
             crate::problem::push_bounded(problems,
                 Problem::at_line(
-                    INPUT_POINTS,
+                    Input::Points,
                     p.line,
                     message!(
                         "reflector_repeated",
@@ -108,7 +108,7 @@ pub(super) fn group_by_order(
             for p in chunk {
                 crate::problem::push_bounded(problems,
                     Problem::at_line(
-                        INPUT_POINTS,
+                        Input::Points,
                         p.line,
                         message!(
                             "points_left_over",

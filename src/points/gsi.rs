@@ -11,8 +11,8 @@
 
 use crate::message;
 use crate::message::Message;
+use crate::problem::Input;
 use crate::problem::Problem;
-use crate::problem::INPUT_POINTS;
 
 const FOOT_M: f64 = 0.3048;
 
@@ -141,7 +141,7 @@ pub fn parse_gsi(text: &str, problems: &mut Vec<Problem>) -> Vec<GsiPoint> {
                 Err(m) => {
                     crate::problem::push_bounded(
                         problems,
-                        Problem::at_line(INPUT_POINTS, line, m).field(field),
+                        Problem::at_line(Input::Points, line, m).field(field),
                     );
                     continue;
                 }
@@ -164,7 +164,7 @@ pub fn parse_gsi(text: &str, problems: &mut Vec<Problem>) -> Vec<GsiPoint> {
                         (Ok(_), None) => crate::problem::push_bounded(
                             problems,
                             Problem::at_line(
-                                INPUT_POINTS,
+                                Input::Points,
                                 line,
                                 message!(
                                     "gsi_coordinate_before_id",
@@ -175,7 +175,7 @@ pub fn parse_gsi(text: &str, problems: &mut Vec<Problem>) -> Vec<GsiPoint> {
                         ),
                         (Err(m), _) => crate::problem::push_bounded(
                             problems,
-                            Problem::at_line(INPUT_POINTS, line, m).field(field),
+                            Problem::at_line(Input::Points, line, m).field(field),
                         ),
                     }
                 }

@@ -15,8 +15,8 @@ use crate::points::records::{
 };
 use crate::points::table::parse_table;
 use crate::points::{Grouping, Point, PointsFormat, PointsOptions, PointsParse};
+use crate::problem::Input;
 use crate::problem::Problem;
-use crate::problem::INPUT_POINTS;
 use std::borrow::Cow;
 
 /// The format the text says it is in, for [`PointsFormat::Auto`].
@@ -81,7 +81,7 @@ pub fn parse_points(text: &str, opts: &PointsOptions, problems: &mut Vec<Problem
                             count = pts.len()
                         )
                     })
-                    .input(INPUT_POINTS),
+                    .input(Input::Points),
                 );
             }
             let points = pts
@@ -96,7 +96,7 @@ pub fn parse_points(text: &str, opts: &PointsOptions, problems: &mut Vec<Problem
                     _ => {
                         crate::problem::push_bounded(problems,
                             Problem::at_line(
-                                INPUT_POINTS,
+                                Input::Points,
                                 p.line,
                                 message!(
                                     "gsi_point_incomplete",
@@ -151,7 +151,7 @@ pub fn parse_points(text: &str, opts: &PointsOptions, problems: &mut Vec<Problem
         ));
     }
     if let Some(m) = swapped_grid(&points) {
-        crate::problem::push_bounded(problems, Problem::new(m).input(INPUT_POINTS));
+        crate::problem::push_bounded(problems, Problem::new(m).input(Input::Points));
     }
     let lettered = points
         .iter()

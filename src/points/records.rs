@@ -17,8 +17,8 @@
 
 use crate::message;
 use crate::message::Message;
+use crate::problem::Input;
 use crate::problem::Problem;
-use crate::problem::INPUT_POINTS;
 use crate::text::table::{parse_number, Separator};
 
 /// A point read from records.
@@ -70,7 +70,7 @@ fn three_numbers(text: &str, line: usize, problems: &mut Vec<Problem>) -> Option
         crate::problem::push_bounded(
             problems,
             Problem::at_line(
-                INPUT_POINTS,
+                Input::Points,
                 line,
                 message!(
                     "record_coordinates",
@@ -88,7 +88,7 @@ fn three_numbers(text: &str, line: usize, problems: &mut Vec<Problem>) -> Option
             Err(m) => {
                 crate::problem::push_bounded(
                     problems,
-                    Problem::at_line(INPUT_POINTS, line, m).field(["1", "2", "3"][k]),
+                    Problem::at_line(Input::Points, line, m).field(["1", "2", "3"][k]),
                 );
                 return None;
             }
@@ -140,7 +140,7 @@ pub fn parse_south(
                 None => crate::problem::push_bounded(
                     problems,
                     Problem::at_line(
-                        INPUT_POINTS,
+                        Input::Points,
                         line,
                         message!(
                             "record_without_point",
@@ -195,7 +195,7 @@ pub fn parse_south(
                 stations,
                 records = if other_list.is_empty() { "–".to_string() } else { other_list }
             ))
-            .input(INPUT_POINTS),
+            .input(Input::Points),
         );
     }
     out
@@ -286,7 +286,7 @@ pub fn parse_sdr33(
                 Err(m) => {
                     crate::problem::push_bounded(
                         problems,
-                        Problem::at_line(INPUT_POINTS, line, m)
+                        Problem::at_line(Input::Points, line, m)
                             .field(format!("08{derivation} columns {from}–{to}")),
                     );
                     ok = false;
@@ -345,7 +345,7 @@ pub fn parse_sdr33(
                 "no point read from this SDR33 file: it holds {records}. Points are read from coordinate records (08, any derivation code: KI, TP, …); a 02 record is the instrument's station",
                 records = seen
             )
-        }).input(INPUT_POINTS));
+        }).input(Input::Points));
     }
     out
 }

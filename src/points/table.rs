@@ -8,8 +8,8 @@ use crate::points::groups::split_pose_letter;
 use crate::points::PointsFormat;
 use crate::points::XyAxes;
 use crate::points::{Point, PointsOptions};
+use crate::problem::Input;
 use crate::problem::Problem;
-use crate::problem::INPUT_POINTS;
 use crate::text::table::{parse_number, split_text, Row, Separator};
 use std::borrow::Cow;
 
@@ -28,7 +28,7 @@ fn parse_row<'a>(
     if f.len() < needed {
         let expected: Vec<&str> = layout.roles.iter().take(needed).map(|r| r.name()).collect();
         return Err(Box::new(Problem::at_line(
-            INPUT_POINTS,
+            Input::Points,
             row.line,
             message!(
                 "point_row_too_few_fields",
@@ -42,7 +42,7 @@ fn parse_row<'a>(
     let mut v = [0.0; 3];
     for (k, &col) in layout.enh.iter().enumerate() {
         v[k] = parse_number(f[col], sep).map_err(|m| {
-            let p = Problem::at_line(INPUT_POINTS, row.line, m).field(["E", "N", "H"][k]);
+            let p = Problem::at_line(Input::Points, row.line, m).field(["E", "N", "H"][k]);
             Box::new(match id {
                 Some(i) => p.pose(split_pose_letter(i).map_or(i, |(pose, _)| pose).to_string()),
                 None => p,

@@ -2,7 +2,7 @@
 //! Used for inclinometer readings (α′ β′, or θx θy) and for reference angles (α β).
 
 use crate::message;
-use crate::problem::Problem;
+use crate::problem::{Input, Problem};
 use crate::text::table::{parse_number, split_text, Row, Separator};
 use crate::text::units::{parse_angle, AngleUnit};
 use std::collections::HashMap;
@@ -39,7 +39,7 @@ pub enum Ids {
 /// value columns. Repeated pose ids are kept (see [`first_per_pose`], [`aggregate`]).
 pub fn parse_angle_rows(
     text: &str,
-    input: &str,
+    input: Input,
     names: [&str; 2],
     unit: AngleUnit,
     ids: Ids,
@@ -149,7 +149,7 @@ pub fn parse_angle_rows(
 /// Keeps the first row of each pose; later repeats are reported and ignored.
 pub fn first_per_pose(
     rows: Vec<AngleRow>,
-    input: &str,
+    input: Input,
     problems: &mut Vec<Problem>,
 ) -> Vec<AngleRow> {
     let mut first_line: HashMap<String, usize> = HashMap::default();

@@ -21,7 +21,7 @@ pub use types::*;
 use crate::dataset::Dataset;
 use crate::files::coefficient_set::CoefficientSet;
 use crate::models::ModelId;
-use crate::problem::Problem;
+use crate::problem::{Input, Problem};
 use crate::quality::rigid::pair_distances;
 
 /// Poses evaluated once, shared by [`calibrate`] and [`verify`].
@@ -236,7 +236,8 @@ pub fn verify(dataset: &Dataset, set: &CoefficientSet) -> Report {
             vec![model_report::given_report(&c, &e.columns(&var))]
         }
         Err(msg) => {
-            e.problems.push(Problem::new(msg).input("coefficients"));
+            e.problems
+                .push(Problem::new(msg).input(Input::Coefficients));
             Vec::new()
         }
     };

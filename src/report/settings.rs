@@ -2,7 +2,7 @@
 
 use crate::dataset::{FrameKind, Settings, SurveyAccuracy};
 use crate::message;
-use crate::problem::Problem;
+use crate::problem::{Input, Problem};
 
 /// Default pass/fail tolerance, degrees (the paper's claimed accuracy).
 pub const DEFAULT_TOLERANCE_DEG: f64 = 0.02;
@@ -65,7 +65,7 @@ fn pick(
                     default = default_text
                 ),
             };
-            problems.push(Problem::new(m).input("options").field(field));
+            problems.push(Problem::new(m).input(Input::Options).field(field));
             default
         }
     }
@@ -80,7 +80,7 @@ pub fn resolve(s: &Settings, problems: &mut Vec<Problem>) -> Resolved {
             Err(msg) => {
                 problems.push(
                     Problem::new(msg.defaults_used())
-                        .input("options")
+                        .input(Input::Options)
                         .field("survey"),
                 );
                 SurveyAccuracy::default()

@@ -2,7 +2,7 @@
 //! not read; one problem says that the whole module reads it.
 
 use crate::message;
-use crate::problem::Problem;
+use crate::problem::{Input, Problem};
 use crate::readings::rows::Aggregated;
 use crate::sensor_log::preview::LogPreview;
 use crate::sensor_log::settings::LogOptions;
@@ -13,7 +13,7 @@ pub fn log_rows(
     _text: &str,
     _opts: &LogOptions,
     _unit: AngleUnit,
-    input: &str,
+    input: Input,
     _surveyed: impl FnOnce() -> Vec<String>,
     problems: &mut Vec<Problem>,
 ) -> (Vec<Aggregated>, usize, Option<LogPreview>) {

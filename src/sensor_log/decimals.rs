@@ -4,7 +4,7 @@
 
 use crate::format::fixed;
 use crate::message;
-use crate::problem::Problem;
+use crate::problem::{Input, Problem};
 use crate::sensor_log::parse::{parse_log, ParsedLog};
 use crate::sensor_log::preview::LogFormat;
 use crate::text::units::AngleUnit;
@@ -32,7 +32,7 @@ pub fn parse_log_detecting(
     text: &str,
     decimals: Frame68Decimals,
     unit: AngleUnit,
-    input: &str,
+    input: Input,
     problems: &mut Vec<Problem>,
 ) -> (ParsedLog, u8, Option<crate::message::Message>) {
     let first = decimals.unwrap_or(2);

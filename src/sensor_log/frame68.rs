@@ -21,9 +21,9 @@ pub struct Frame {
     pub values: Option<[f64; 2]>,
 }
 
-/// Why bytes were not a frame.
+/// Why bytes were not a 68-protocol frame.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum FrameError {
+pub enum Frame68Error {
     Checksum {
         expected: u8,
         found: u8,
@@ -55,34 +55,34 @@ pub fn bcd_value(b: [u8; 3], decimals: u8) -> Option<f64> {
 
 /// Every frame in `bytes` (a line of a hex dump may hold several), and what was wrong
 /// with the bytes that were not one.
-pub fn decode_frames(bytes: &[u8], decimals: u8) -> (Vec<Frame>, Vec<FrameError>) {
+pub fn decode_frames(bytes: &[u8], decimals: u8) -> (Vec<Frame>, Vec<Frame68Error>) {
     let mut frames = Vec::new();
     let mut errors = Vec::new();
     let mut at = 0;
     while at < bytes.len() {
         let Some(start) = bytes[at..].iter().position(|&b| b == 0x68).map(|k| at + k) else {
-            errors.push(FrameError::Garbage {
+            errors.push(Frame68Error::Garbage {
                 bytes: bytes.len() - at,
             });
             break;
         };
         if start > at {
-            errors.push(FrameError::Garbage { bytes: start - at });
+            errors.push(Frame68Error::Garbage { bytes: start - at });
         }
         let Some(&len) = bytes.get(start + 1) else {
-            errors.push(FrameError::Truncated { missing: 1 });
+            errors.push(Frame68Error::Truncated { missing: 1 });
             break;
         };
         let len = usize::from(len);
         // The shortest frame: length, address, command, checksum.
         if len < 4 {
-            errors.push(FrameError::Garbage { bytes: 2 });
+            errors.push(Frame68Error::Garbage { bytes: 2 });
             at = start + 2;
             continue;
         }
         let end = start + 1 + len;
         let Some(frame) = bytes.get(start + 1..end) else {
-            errors.push(FrameError::Truncated {
+            errors.push(Frame68Error::Truncated {
                 missing: end - bytes.len(),
             });
             break;
@@ -91,7 +91,7 @@ pub fn decode_frames(bytes: &[u8], decimals: u8) -> (Vec<Frame>, Vec<FrameError>
         let (body, cs) = frame.split_at(len - 1);
         let sum = body.iter().fold(0u8, |s, &b| s.wrapping_add(b));
         if sum != cs[0] {
-            errors.push(FrameError::Checksum {
+            errors.push(Frame68Error::Checksum {
                 expected: sum,
                 found: cs[0],
             });
@@ -104,7 +104,7 @@ pub fn decode_frames(bytes: &[u8], decimals: u8) -> (Vec<Frame>, Vec<FrameError>
             match (x, y) {
                 (Some(x), Some(y)) => Some([x, y]),
                 _ => {
-                    errors.push(FrameError::NotBcd);
+                    errors.push(Frame68Error::NotBcd);
                     continue;
                 }
             }
@@ -143,13 +143,13 @@ mod tests {
         let (f, e) = decode_frames(&[0x68, 0x04, 0x00, 0x04, 0x08], 2);
         assert_eq!((f.len(), f[0].values, e.len()), (1, None, 0));
         let (f, e) = decode_frames(&[0xFF, 0x00, 0x68, 0x04, 0x00, 0x04, 0x08], 2);
-        assert_eq!((f.len(), e), (1, vec![FrameError::Garbage { bytes: 2 }]));
+        assert_eq!((f.len(), e), (1, vec![Frame68Error::Garbage { bytes: 2 }]));
         let (_, e) = decode_frames(&[0x68, 0x0D, 0x00, 0x84, 0x10], 2);
-        assert_eq!(e, vec![FrameError::Truncated { missing: 9 }]);
+        assert_eq!(e, vec![Frame68Error::Truncated { missing: 9 }]);
         let bad = [
             0x68, 0x0D, 0x00, 0x84, 0x1A, 0x00, 0x07, 0x10, 0x00, 0x25, 0x00, 0x31, 0x10, 0x28,
         ];
-        assert_eq!(decode_frames(&bad, 2).1, vec![FrameError::NotBcd]);
+        assert_eq!(decode_frames(&bad, 2).1, vec![Frame68Error::NotBcd]);
         assert_eq!(bcd_value([0x20, 0, 0], 2), None);
     }
 }

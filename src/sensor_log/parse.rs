@@ -15,8 +15,8 @@
 //! first is named; a 68 frame whose checksum fails is a problem on its line.
 
 use crate::message;
-use crate::problem::Problem;
-use crate::sensor_log::frame68::{decode_frames, FrameError};
+use crate::problem::{Input, Problem};
+use crate::sensor_log::frame68::{decode_frames, Frame68Error};
 use crate::sensor_log::line::{axis_value, hex_bytes};
 use crate::sensor_log::line_prefix::{strip_direction, strip_time, Direction};
 use crate::sensor_log::preview::{LogFormat, TimeSource};
@@ -52,7 +52,7 @@ pub fn parse_log(
     text: &str,
     decimals: u8,
     unit: AngleUnit,
-    input: &str,
+    input: Input,
     problems: &mut Vec<Problem>,
 ) -> ParsedLog {
     let mut log = ParsedLog {
@@ -100,7 +100,7 @@ pub fn parse_log(
         if let Some(bytes) = hex_bytes(rest) {
             let (frames, errors) = decode_frames(&bytes, decimals);
             for e in errors {
-                if let FrameError::Garbage { bytes } = e {
+                if let Frame68Error::Garbage { bytes } = e {
                     // Noise on the line between frames: said once for the whole log.
                     garbage.0 += bytes;
                     garbage.1.get_or_insert(line);
@@ -176,7 +176,7 @@ pub fn parse_log(
     }
     if let (bytes, Some(first)) = garbage {
         problems
-            .push(Problem::new(frame_message(FrameError::Garbage { bytes }, first)).input(input));
+            .push(Problem::new(frame_message(Frame68Error::Garbage { bytes }, first)).input(input));
     }
     let n = log.samples.len();
     // Times are used when every sample has one; else none is (the interval setting).
@@ -196,25 +196,25 @@ pub fn parse_log(
 }
 
 /// What is wrong with a frame on line `line` (garbage: the first line with some).
-fn frame_message(e: FrameError, line: usize) -> crate::message::Message {
+fn frame_message(e: Frame68Error, line: usize) -> crate::message::Message {
     match e {
-        FrameError::Checksum { expected, found } => message!(
+        Frame68Error::Checksum { expected, found } => message!(
             "frame68_checksum",
             "68-protocol frame with a wrong checksum (computed {expected}, received {found}): frame rejected",
             expected = format!("{expected:02X}"),
             found = format!("{found:02X}")
         ),
-        FrameError::Truncated { missing } => message!(
+        Frame68Error::Truncated { missing } => message!(
             "frame68_truncated",
             "68-protocol frame cut short ({missing} byte(s) missing): frame rejected",
             missing
         ),
-        FrameError::NotBcd => message!(
+        Frame68Error::NotBcd => message!(
             "frame68_not_bcd",
             "68-protocol frame whose value is not BCD (a digit above 9): frame rejected"
         ),
         // (Counted over the log and said once: see `parse_log`.)
-        FrameError::Garbage { bytes } => message!(
+        Frame68Error::Garbage { bytes } => message!(
             "frame68_garbage",
             "{bytes} byte(s) that are not part of a 68-protocol frame skipped (the first on line {first})",
             bytes,
@@ -255,7 +255,13 @@ mod tests {
 
     fn parse(text: &str) -> (ParsedLog, Vec<Problem>) {
         let mut p = Vec::new();
-        let log = parse_log(text, 2, AngleUnit::Deg, "readings", &mut p);
+        let log = parse_log(
+            text,
+            2,
+            AngleUnit::Deg,
+            crate::problem::Input::Readings,
+            &mut p,
+        );
         (log, p)
     }
 

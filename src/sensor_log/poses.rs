@@ -3,7 +3,7 @@
 //! poses, each plateau's samples then averaged as repeated readings are.
 
 use crate::message;
-use crate::problem::Problem;
+use crate::problem::{Input, Problem};
 use crate::readings::rows::{aggregate_values, Aggregated};
 use crate::sensor_log::decimals::parse_log_detecting;
 use crate::sensor_log::plateaus::{apply_edits, detect};
@@ -55,7 +55,7 @@ fn setting(v: f64, ok: bool, default: f64, field: &str, problems: &mut Vec<Probl
             value = v,
             default
         ))
-        .input("options")
+        .input(Input::Options)
         .field(field),
     );
     default
@@ -69,7 +69,7 @@ pub fn log_rows(
     text: &str,
     opts: &LogOptions,
     unit: AngleUnit,
-    input: &str,
+    input: Input,
     surveyed: impl FnOnce() -> Vec<String>,
     problems: &mut Vec<Problem>,
 ) -> (Vec<Aggregated>, usize, Option<LogPreview>) {
@@ -138,7 +138,7 @@ pub fn log_rows(
                 plateau = e.plateau,
                 count = e.count
             ))
-            .input("options")
+            .input(Input::Options)
             .field("log.edits"),
         );
     }

@@ -6,7 +6,7 @@
 
 use crate::input::TextInput;
 use crate::message;
-use crate::problem::Problem;
+use crate::problem::{Input, Problem};
 use crate::report::{AnglePair, ModelReport, PoseReport};
 use js_sys::{Array, Float64Array, Object, Reflect, JSON};
 use serde::de::DeserializeOwned;
@@ -44,7 +44,7 @@ pub(super) fn from_js<T: DeserializeOwned>(v: &JsValue) -> Result<T, String> {
 /// JSON's rules (`toJSON`, boxed primitives, `NaN` and `Infinity` as `null`, `undefined`
 /// and functions left out), and what `JSON.stringify` refuses (a BigInt, a cycle, a
 /// throwing getter) is an `Err` naming the argument, not an exception or a trap.
-pub(super) fn json_value(v: &JsValue, what: &str) -> Result<JsValue, Problem> {
+pub(super) fn json_value(v: &JsValue, what: Input) -> Result<JsValue, Problem> {
     let refused = |why: String| {
         Problem::new(message!(
             "argument_not_json",
@@ -71,7 +71,7 @@ fn js_error_text(e: &JsValue) -> String {
 
 /// An argument read with JSON's rules ([`json_value`]) into a core value; a problem of
 /// input `what` when it does not fit (`options: tolerance_deg: invalid type: …`).
-pub(super) fn argument<T: DeserializeOwned>(v: &JsValue, what: &str) -> Result<T, Problem> {
+pub(super) fn argument<T: DeserializeOwned>(v: &JsValue, what: Input) -> Result<T, Problem> {
     let v = json_value(v, what)?;
     from_js(&v).map_err(|detail| {
         Problem::new(message!(
@@ -97,7 +97,7 @@ pub(super) fn member(obj: &JsValue, key: &str) -> JsValue {
 }
 
 /// The problem of an argument `what` that should be a string.
-pub(super) fn not_a_string(what: &str) -> Problem {
+pub(super) fn not_a_string(what: Input) -> Problem {
     Problem::new(message!(
         "text_not_string",
         "{key} must be a string",
@@ -108,11 +108,11 @@ pub(super) fn not_a_string(what: &str) -> Problem {
 
 /// Member `key` of `obj`, or `undefined`; a getter that throws is a problem of input
 /// `key` (`points could not be read: its getter threw (Error: …)`), not a silent default.
-pub(super) fn member_checked(obj: &JsValue, key: &str, problems: &mut Vec<Problem>) -> JsValue {
+pub(super) fn member_checked(obj: &JsValue, key: Input, problems: &mut Vec<Problem>) -> JsValue {
     if !obj.is_object() {
         return JsValue::UNDEFINED;
     }
-    match Reflect::get(obj, &JsValue::from_str(key)) {
+    match Reflect::get(obj, &JsValue::from_str(key.as_str())) {
         Ok(v) => v,
         Err(e) => {
             problems.push(
@@ -148,9 +148,9 @@ pub(super) fn text_input_from_js(input: &JsValue, problems: &mut Vec<Problem>) -
     // The texts are read as JS strings directly (they can be megabytes); only the small
     // options object goes through serde.
     for (k, (key, slot)) in [
-        ("points", &mut text.points),
-        ("readings", &mut text.readings),
-        ("references", &mut text.references),
+        (Input::Points, &mut text.points),
+        (Input::Readings, &mut text.readings),
+        (Input::References, &mut text.references),
     ]
     .into_iter()
     .enumerate()
@@ -171,9 +171,9 @@ pub(super) fn text_input_from_js(input: &JsValue, problems: &mut Vec<Problem>) -
             ),
         }
     }
-    let opts = member_checked(input, "options", problems);
+    let opts = member_checked(input, Input::Options, problems);
     if !is_absent(&opts) {
-        match argument(&opts, "options") {
+        match argument(&opts, Input::Options) {
             Ok(o) => text.options = o,
             Err(p) => problems.push(p),
         }

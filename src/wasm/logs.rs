@@ -1,7 +1,7 @@
 //! `readLog`: a sensor log's samples for the live connection (the whole module only).
 
 use super::convert::to_js;
-use crate::problem::Problem;
+use crate::problem::{Input, Problem};
 use crate::text::units::AngleUnit;
 use wasm_bindgen::prelude::*;
 
@@ -15,7 +15,7 @@ use wasm_bindgen::prelude::*;
 pub fn read_log(text: JsValue, frame68_decimals: JsValue) -> Result<JsValue, JsError> {
     let mut problems = Vec::new();
     let text = text.as_string().unwrap_or_else(|| {
-        problems.push(super::convert::not_a_string("text"));
+        problems.push(super::convert::not_a_string(Input::Text));
         String::new()
     });
     let text = text.as_str();
@@ -28,10 +28,10 @@ pub fn read_log(text: JsValue, frame68_decimals: JsValue) -> Result<JsValue, JsE
         text,
         decimals,
         AngleUnit::Deg,
-        "live",
+        Input::Live,
         &mut problems,
     );
-    problems.extend(note.map(|m| Problem::new(m).input("live")));
+    problems.extend(note.map(|m| Problem::new(m).input(Input::Live)));
     let flat: Vec<f64> = log
         .samples
         .iter()

@@ -5,7 +5,7 @@
 use crate::dataset::Dataset;
 use crate::examples;
 use crate::input::{Preview, TextOptions};
-use crate::problem::Problem;
+use crate::problem::{Input, Problem};
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
 
@@ -119,7 +119,7 @@ struct Example {
 pub fn example(name: JsValue) -> Result<JsValue, JsError> {
     let Some(name) = name.as_string() else {
         return to_js(&NotAnExample {
-            problems: vec![convert::not_a_string("name")],
+            problems: vec![convert::not_a_string(Input::Name)],
         });
     };
     let ex = match name.as_str() {

@@ -5,7 +5,7 @@
 use super::convert::{from_js, json_value, member, to_js};
 use crate::files::share::{repair_state, ShareState};
 use crate::message;
-use crate::problem::Problem;
+use crate::problem::{Input, Problem};
 use js_sys::{Array, JSON};
 use wasm_bindgen::prelude::*;
 
@@ -23,7 +23,7 @@ fn refused(m: crate::message::Message) -> Result<JsValue, JsError> {
     to_js(&StateCheck {
         ok: false,
         state: None,
-        problems: vec![Problem::new(m).input("state")],
+        problems: vec![Problem::new(m).input(Input::State)],
     })
 }
 
@@ -46,14 +46,14 @@ fn field_by_field(v: &JsValue, problems: &mut Vec<Problem>) -> ShareState {
                             "state_coefficients_kept_as_text",
                             "the coefficient box did not hold a usable coefficient set ({why}): kept as text",
                             why = detail
-                        )).input("state"));
+                        )).input(Input::State));
                     }
                     Err(detail) => problems.push(Problem::new(message!(
                         "state_field_unreadable",
                         "the saved {field} could not be read ({detail}): left at its default",
                         field = stringify!($name),
                         detail
-                    )).input("state")),
+                    )).input(Input::State)),
                 }
             }
         )*};
@@ -85,7 +85,7 @@ fn field_by_field(v: &JsValue, problems: &mut Vec<Problem>) -> ShareState {
 /// no state at all (not an object, another version).
 #[wasm_bindgen(js_name = checkState)]
 pub fn check_state(value: JsValue) -> Result<JsValue, JsError> {
-    let v = match json_value(&value, "state") {
+    let v = match json_value(&value, Input::State) {
         Ok(v) => v,
         Err(p) => return refused(p.text()),
     };
@@ -116,7 +116,10 @@ pub fn check_state(value: JsValue) -> Result<JsValue, JsError> {
                 .and_then(|t| t.as_string())
                 .unwrap_or_default();
             }
-            problems.extend(said.into_iter().map(|m| Problem::new(m).input("state")));
+            problems.extend(
+                said.into_iter()
+                    .map(|m| Problem::new(m).input(Input::State)),
+            );
             to_js(&StateCheck {
                 ok: true,
                 state: Some(state),

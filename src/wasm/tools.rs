@@ -11,7 +11,7 @@ use crate::dataset::{Dataset, PoseInput, Settings, SurveyAccuracy};
 use crate::files::coefficient_set::CoefficientSet;
 use crate::input::{dataset_and_preview, Preview, TextOptions};
 use crate::message;
-use crate::problem::Problem;
+use crate::problem::{Input, Problem};
 use crate::readings::ReadingKind;
 use crate::report::calibrate as core_calibrate;
 use crate::report::verify as core_verify;
@@ -116,7 +116,7 @@ pub fn correct(
         let opts = if is_absent(&options) {
             CorrectOptions::default()
         } else {
-            match argument::<CorrectOptions>(&options, "options") {
+            match argument::<CorrectOptions>(&options, Input::Options) {
                 Ok(o) => o,
                 Err(p) => {
                     read.push(p);
@@ -130,7 +130,7 @@ pub fn correct(
     }
     let mut problems = Vec::new();
     let mut list = Vec::new();
-    match json_value(&readings, "readings") {
+    match json_value(&readings, Input::Readings) {
         Ok(items) if Array::is_array(&items) => {
             for (i, item) in Array::from(&items).iter().enumerate() {
                 match from_js::<ReadingIn>(&item) {
@@ -143,7 +143,7 @@ pub fn correct(
                             index = i + 1,
                             detail = e
                         ))
-                        .input("readings"),
+                        .input(Input::Readings),
                     ),
                 }
             }
@@ -153,7 +153,7 @@ pub fn correct(
                 "readings_not_array",
                 "readings must be an array or a text"
             ))
-            .input("readings"),
+            .input(Input::Readings),
         ),
         Err(p) => problems.push(p),
     }
@@ -166,7 +166,7 @@ pub fn correct(
 /// others still compute; a malformed setting is named and left at its default.
 fn dataset_from_js(value: &JsValue, problems: &mut Vec<Problem>) -> Dataset {
     let mut dataset = Dataset::default();
-    let value = match json_value(value, "dataset") {
+    let value = match json_value(value, Input::Dataset) {
         Ok(v) => v,
         Err(p) => {
             problems.push(p);
@@ -180,7 +180,7 @@ fn dataset_from_js(value: &JsValue, problems: &mut Vec<Problem>) -> Dataset {
                 "dataset_not_object",
                 "dataset must be an object with a 'poses' array"
             ))
-            .input("dataset"),
+            .input(Input::Dataset),
         );
         return dataset;
     }
@@ -213,7 +213,7 @@ fn dataset_from_js(value: &JsValue, problems: &mut Vec<Problem>) -> Dataset {
                                 detail = e
                             ),
                         )
-                        .input("dataset"),
+                        .input(Input::Dataset),
                     );
                 }
             }
@@ -224,7 +224,7 @@ fn dataset_from_js(value: &JsValue, problems: &mut Vec<Problem>) -> Dataset {
                 "poses_not_array",
                 "dataset.poses must be an array"
             ))
-            .input("dataset")
+            .input(Input::Dataset)
             .field("poses"),
         );
     }
@@ -248,7 +248,7 @@ fn settings_from_js(obj: &JsValue, problems: &mut Vec<Problem>) -> Settings {
                             field = stringify!($f),
                             detail = e
                         ))
-                        .input("dataset")
+                        .input(Input::Dataset)
                         .field(stringify!($f)),
                     ),
                 }
@@ -268,13 +268,13 @@ fn settings_from_js(obj: &JsValue, problems: &mut Vec<Problem>) -> Settings {
 }
 
 fn coefficient_set_from_js(value: &JsValue) -> Result<CoefficientSet, Problem> {
-    let value = &json_value(value, "coefficients")?;
+    let value = &json_value(value, Input::Coefficients)?;
     if !value.is_object() || Array::is_array(value) {
         return Err(Problem::new(message!(
             "coefficients_not_object",
             "coefficients must be a coefficient-set object"
         ))
-        .input("coefficients"));
+        .input(Input::Coefficients));
     }
     let set: CoefficientSet = from_js(value).map_err(|e| {
         Problem::new(message!(
@@ -282,10 +282,10 @@ fn coefficient_set_from_js(value: &JsValue) -> Result<CoefficientSet, Problem> {
             "not a valid coefficient set: {detail}",
             detail = e
         ))
-        .input("coefficients")
+        .input(Input::Coefficients)
     })?;
     set.coefficients()
-        .map_err(|e| Problem::new(e).input("coefficients"))?;
+        .map_err(|e| Problem::new(e).input(Input::Coefficients))?;
     Ok(set)
 }
 
@@ -330,7 +330,7 @@ pub fn simulate(params: JsValue) -> Result<JsValue, JsError> {
     let parsed = if is_absent(&params) {
         Ok(SynthParams::default())
     } else {
-        json_value(&params, "simulator")
+        json_value(&params, Input::Simulator)
             .map_err(|p| p.text())
             .and_then(|v| {
                 from_js::<SynthParams>(&v).map_err(|detail| {
@@ -350,7 +350,7 @@ pub fn simulate(params: JsValue) -> Result<JsValue, JsError> {
         },
         Err(e) => Simulated {
             data: None,
-            problems: vec![Problem::new(e).input("simulator")],
+            problems: vec![Problem::new(e).input(Input::Simulator)],
         },
     };
     to_js(&out)

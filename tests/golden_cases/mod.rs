@@ -280,7 +280,8 @@ pub fn output(case: &Case, inputs: &Value) -> Value {
                 Some(Ok(s)) => inclinocal::report::verify(&dataset, &s),
                 Some(Err(e)) => inclinocal::report::without_models(
                     &dataset,
-                    inclinocal::problem::Problem::new(e).input("coefficients"),
+                    inclinocal::problem::Problem::new(e)
+                        .input(inclinocal::problem::Input::Coefficients),
                 ),
             };
             json!({ "problems": v(&problems), "preview": v(&preview), "report": v(&report) })
@@ -302,7 +303,8 @@ pub fn output(case: &Case, inputs: &Value) -> Value {
                 Err(e) => v(&inclinocal::apply::Corrected {
                     model: None,
                     corrected: Vec::new(),
-                    problems: vec![inclinocal::problem::Problem::new(e).input("coefficients")],
+                    problems: vec![inclinocal::problem::Problem::new(e)
+                        .input(inclinocal::problem::Input::Coefficients)],
                 }),
             }
         }
