@@ -47,7 +47,8 @@ export function wireGutters() {
     const watch = new ResizeObserver((entries) => entries.forEach((e) => paint(e.target)));
     for (const id of TEXT_IDS) watch.observe($(id));
   }
-  refreshGutters();
+  // (Painted by the page's first refresh: painting here, before the report is built,
+  // would lay the page out once more in its first task.)
 }
 
 /** The text box of a problem's `input` ('points', 'readings', 'references'), or null. */
