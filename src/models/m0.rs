@@ -1,7 +1,6 @@
 //! M0, mean offset (the paper's "existing method"): `α = α′ + b₁`, `β = β′ + b₂`.
 
 use super::axis::pair_fit;
-use super::stats::{deg, opt_deg};
 use super::{Coefficients, ModelFit, Obs, Parameters};
 use nalgebra::SVector;
 
@@ -31,10 +30,10 @@ pub(super) fn fit(obs: &[Obs]) -> Result<ModelFit, crate::message::Message> {
         coefficients: make(&roll.theta, &pitch.theta),
         loo_residual_rad: fit.loo,
         parameters: Parameters::M0(M0Params {
-            b1_deg: deg(roll.theta.x),
-            b2_deg: deg(pitch.theta.x),
-            se_b1_deg: opt_deg(roll.se(0)),
-            se_b2_deg: opt_deg(pitch.se(0)),
+            b1_deg: roll.theta.x.to_degrees(),
+            b2_deg: pitch.theta.x.to_degrees(),
+            se_b1_deg: roll.se(0).map(f64::to_degrees),
+            se_b2_deg: pitch.se(0).map(f64::to_degrees),
         }),
         studentized: Some(fit.studentized),
         notes: Vec::new(),

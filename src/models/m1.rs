@@ -11,7 +11,6 @@
 //! `Xᵀy = (β − β′, α′ − α)`; leaving it out subtracts that share (a 2×2 solve per pose).
 
 use super::linear::{invert_spd, solve, FitError};
-use super::stats::{deg, opt_deg};
 use super::{fit_error_message, Coefficients, ModelFit, Obs, Parameters};
 use crate::geometry::{rot_x, rot_y};
 use nalgebra::{Matrix2, SVector, Vector2};
@@ -89,10 +88,10 @@ pub(super) fn fit(obs: &[Obs]) -> Result<ModelFit, crate::message::Message> {
             })
             .collect(),
         parameters: Parameters::M1(M1Params {
-            delta_alpha_deg: deg(da),
-            delta_beta_deg: deg(db),
-            se_delta_alpha_deg: opt_deg(fit.se(0)),
-            se_delta_beta_deg: opt_deg(fit.se(1)),
+            delta_alpha_deg: da.to_degrees(),
+            delta_beta_deg: db.to_degrees(),
+            se_delta_alpha_deg: fit.se(0).map(f64::to_degrees),
+            se_delta_beta_deg: fit.se(1).map(f64::to_degrees),
             delta: [[1.0, 0.0, -db], [0.0, 1.0, da], [db, -da, 1.0]],
             delta_exact,
         }),

@@ -1,7 +1,6 @@
 //! M2, per-axis linear (eq. 13, the paper's final model): `α = k₁α′ + b₁`, `β = k₂β′ + b₂`.
 
 use super::axis::pair_fit;
-use super::stats::{deg, opt_deg};
 use super::{Coefficients, ModelFit, Obs, Parameters};
 use nalgebra::SVector;
 
@@ -45,13 +44,13 @@ pub(super) fn fit(obs: &[Obs]) -> Result<ModelFit, crate::message::Message> {
         loo_residual_rad: fit.loo,
         parameters: Parameters::M2(M2Params {
             k1: roll.theta.x,
-            b1_deg: deg(roll.theta.y),
+            b1_deg: roll.theta.y.to_degrees(),
             k2: pitch.theta.x,
-            b2_deg: deg(pitch.theta.y),
+            b2_deg: pitch.theta.y.to_degrees(),
             se_k1: roll.se(0),
-            se_b1_deg: opt_deg(roll.se(1)),
+            se_b1_deg: roll.se(1).map(f64::to_degrees),
             se_k2: pitch.se(0),
-            se_b2_deg: opt_deg(pitch.se(1)),
+            se_b2_deg: pitch.se(1).map(f64::to_degrees),
             r2_roll: fit.r2[0],
             r2_pitch: fit.r2[1],
         }),

@@ -3,7 +3,6 @@
 //! coupling a heading (azimuth) mounting error ψ causes; ψ is read off K.
 
 use super::axis::pair_fit;
-use super::stats::{deg, opt_deg};
 use super::{psi_from_k, Coefficients, ModelFit, Obs, Parameters};
 use nalgebra::{Matrix2, SVector, Vector2};
 
@@ -89,10 +88,13 @@ pub(super) fn fit(obs: &[Obs]) -> Result<ModelFit, crate::message::Message> {
         loo_residual_rad: fit.loo,
         parameters: Parameters::M3(M3Params {
             K: [[r.x, r.y], [p.x, p.y]],
-            b_deg: [deg(r.z), deg(p.z)],
-            psi_deg: deg(psi_from_k(&k)),
+            b_deg: [r.z.to_degrees(), p.z.to_degrees()],
+            psi_deg: psi_from_k(&k).to_degrees(),
             se_K: se_k,
-            se_b_deg: [opt_deg(roll.se(2)), opt_deg(pitch.se(2))],
+            se_b_deg: [
+                roll.se(2).map(f64::to_degrees),
+                pitch.se(2).map(f64::to_degrees),
+            ],
             r2_roll: fit.r2[0],
             r2_pitch: fit.r2[1],
         }),

@@ -7,7 +7,6 @@
 //! `Q(δα, δβ, ψ)·u_s` and `s² = Σ‖u_q − Q·u_s‖² / (2n − 3)` (each unit vector carries two
 //! degrees of freedom).
 
-use super::stats::{deg, opt_deg};
 use super::{Coefficients, Corrector, ModelFit, Obs, Parameters};
 use crate::geometry::{attitude_from_matrix, rot_x, rot_y, rot_z};
 use nalgebra::{Matrix3, Vector3};
@@ -248,12 +247,12 @@ pub(super) fn fit(obs: &[Obs]) -> Result<ModelFit, crate::message::Message> {
         coefficients,
         loo_residual_rad: loo,
         parameters: Parameters::M4(M4Params {
-            delta_alpha_deg: deg(delta_alpha_rad),
-            delta_beta_deg: deg(delta_beta_rad),
-            psi_deg: deg(psi_rad),
-            se_delta_alpha_deg: opt_deg(se(0)),
-            se_delta_beta_deg: opt_deg(se(1)),
-            se_psi_deg: opt_deg(se(2)),
+            delta_alpha_deg: delta_alpha_rad.to_degrees(),
+            delta_beta_deg: delta_beta_rad.to_degrees(),
+            psi_deg: psi_rad.to_degrees(),
+            se_delta_alpha_deg: se(0).map(f64::to_degrees),
+            se_delta_beta_deg: se(1).map(f64::to_degrees),
+            se_psi_deg: se(2).map(f64::to_degrees),
         }),
         studentized: None,
         notes,

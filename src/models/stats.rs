@@ -16,13 +16,3 @@ pub fn studentized<const P: usize>(fit: &LinearFit<P>, e: f64, one_minus_h: f64)
     }
     Some(e / (s2_i * one_minus_h).sqrt())
 }
-
-/// Degrees from radians, for the report edge.
-pub fn deg(rad: f64) -> f64 {
-    rad.to_degrees()
-}
-
-/// Optional radians to optional degrees.
-pub fn opt_deg(rad: Option<f64>) -> Option<f64> {
-    rad.map(f64::to_degrees)
-}

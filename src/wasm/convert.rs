@@ -15,9 +15,8 @@ use wasm_bindgen::prelude::*;
 
 /// A core value as a JS value: structs as plain objects, `None` as `null`.
 pub(super) fn to_js<T: Serialize + ?Sized>(value: &T) -> Result<JsValue, JsError> {
-    let s = serde_wasm_bindgen::Serializer::new()
-        .serialize_missing_as_null(true)
-        .serialize_maps_as_objects(true);
+    // `null` for `None` and plain objects for maps, as `JSON.parse` would give.
+    let s = serde_wasm_bindgen::Serializer::json_compatible();
     value
         .serialize(&s)
         .map_err(|e| JsError::new(&format!("result could not be converted: {e}")))
@@ -298,20 +297,10 @@ pub(super) fn put_columns(
 }
 
 /// `input.rows`: index ranges `[start, end)` of the poses to convert (the rows a page
-/// shows); `None` when absent or not an array of pairs of numbers (then every pose).
+/// shows); `None` when absent or not an array of pairs of non-negative integers (then
+/// every pose).
 pub(super) fn pose_windows(input: &JsValue) -> Option<Vec<(usize, usize)>> {
-    let rows = member(input, "rows");
-    if !Array::is_array(&rows) {
-        return None;
-    }
-    Array::from(&rows)
-        .iter()
-        .map(|w| {
-            let pair = Array::is_array(&w).then(|| Array::from(&w))?;
-            let at = |i| pair.get(i).as_f64().filter(|v| v.is_finite() && *v >= 0.0);
-            Some((at(0)? as usize, at(1)? as usize))
-        })
-        .collect()
+    serde_wasm_bindgen::from_value(member(input, "rows")).ok()
 }
 
 /// `report.poses` as an array of `poses.len()` entries in which only those in
