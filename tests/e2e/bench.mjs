@@ -152,8 +152,9 @@ try {
           else await page.keyboard.press(k % 2 ? 'Backspace' : 'Digit7');
           await page.waitForFunction((n) => window.benchEdits.length > n, before);
           // The first two edits are a warm-up, each followed by a pause in typing (as a
-          // user pauses after pasting), so that a cold start does not decide the rest.
-          if (k < 2) await page.waitForTimeout(600);
+          // user pauses after pasting) until the page has saved it and is idle, so that a
+          // cold start does not decide the rest.
+          if (k < 2) await page.waitForFunction(() => document.body.dataset.saving === 'done');
         }
         results[kind] = (await page.evaluate(() => window.benchEdits)).slice(2);
       }

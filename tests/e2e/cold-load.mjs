@@ -4,7 +4,7 @@
 import fs from 'node:fs';
 import path from 'node:path';
 import { spawn } from 'node:child_process';
-import { SITE } from './helpers.mjs';
+import { SITE, marksOf } from './helpers.mjs';
 
 const sleep = (ms) => new Promise((r) => { setTimeout(r, ms); });
 
@@ -77,14 +77,7 @@ export async function coldLoad(browser, url, names) {
   await settle();
   await page.goto(url, { waitUntil: 'commit' });
   await sleep(1000);
-  const times = await page.evaluate((wanted) => new Promise((resolve) => {
-    const look = () => {
-      const found = wanted.map((n) => performance.getEntriesByName(n)[0]?.startTime);
-      if (found.every((v) => v !== undefined)) resolve(found);
-      else setTimeout(look, 20);
-    };
-    look();
-  }), names);
+  const times = await marksOf(page, names);
   await context.close();
   return times;
 }

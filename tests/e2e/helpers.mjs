@@ -74,3 +74,19 @@ export async function saved(page) {
 export async function computed(page) {
   await page.waitForFunction(() => document.body.dataset.report === 'current', null, { timeout: 60_000 });
 }
+
+/** The start times of the page's performance marks `names`, once all are there (a
+ * buffered PerformanceObserver: the page's own signal, whenever it came). */
+export function marksOf(page, names) {
+  return page.evaluate((wanted) => new Promise((resolve) => {
+    const found = new Map();
+    const observer = new PerformanceObserver((list) => {
+      for (const e of list.getEntries()) if (wanted.includes(e.name) && !found.has(e.name)) found.set(e.name, e.startTime);
+      if (found.size === wanted.length) {
+        observer.disconnect();
+        resolve(wanted.map((n) => found.get(n)));
+      }
+    });
+    observer.observe({ type: 'mark', buffered: true });
+  }), names);
+}

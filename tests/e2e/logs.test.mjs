@@ -101,6 +101,9 @@ test('a log with reference angles on the first module: the whole module is fetch
  * writes is kept in `window.fakeSerialWrites`.
  */
 function fakeSerial({ chunks, repeat }) {
+  // The simulated sensor's pace (the live panel times samples as they arrive): not a
+  // wait of the test, which waits on what the page shows.
+  const SEND_INTERVAL_MS = 40;
   const port = {
     opened: null,
     async open(options) { port.opened = options; },
@@ -109,7 +112,7 @@ function fakeSerial({ chunks, repeat }) {
       async start(controller) {
         for (let r = 0; r < repeat; r += 1) {
           for (const c of chunks) {
-            await new Promise((res) => { setTimeout(res, 40); });
+            await new Promise((res) => { setTimeout(res, SEND_INTERVAL_MS); });
             controller.enqueue(new Uint8Array(c));
           }
         }

@@ -146,17 +146,19 @@ test('two tabs keep their own work through reloads; closed, both are in Recent w
 test('what is typed while the page is still loading is kept, saved, and older work offered to Undo', async () => {
   const context = await env.browser.newContext({ serviceWorkers: 'block' });
   const page = await context.newPage();
-  // A slow first visit: the wasm arrives only when released.
-  let hold = true;
+  // A slow first visit: the wasm arrives only when the gate is released (and the gate
+  // is armed again before each further load).
+  const gate = { arm() { this.opened = new Promise((r) => { this.release = r; }); } };
+  gate.arm();
   await page.route(/\.wasm$/, async (route) => {
-    while (hold) await new Promise((r) => setTimeout(r, 50));
+    await gate.opened;
     await route.continue();
   });
   const early = async (d) => {
     await page.waitForSelector('#in-readings');
     await fill(page, d);
     assert.notEqual(await page.getAttribute('body', 'data-ready'), 'true');
-    hold = false;
+    gate.release();
     await page.waitForSelector('body[data-ready="true"]');
   };
   page.goto(env.url).catch(() => {});
@@ -167,7 +169,7 @@ test('what is typed while the page is still loading is kept, saved, and older wo
   assert.equal(await page.textContent('#example-label'), '');
   await page.waitForFunction(() => Object.keys(localStorage).some((k) => k.startsWith('inclinocal.work.')));
   // Saved as this tab's work: a reload (now with saved work, while loading again) brings it.
-  hold = true;
+  gate.arm();
   page.reload().catch(() => {});
   await early(B);
   assert.equal(await page.inputValue('#in-references'), B.refs);
@@ -177,7 +179,7 @@ test('what is typed while the page is still loading is kept, saved, and older wo
   assert.equal(await page.inputValue('#inst-target'), A.target);
   // A link opened on a slow load: the link is shown, what was typed meanwhile is Undo's.
   const link = `${env.url}#${await page.evaluate(() => import('./share.js').then((m) => m.encodeState({ v: 1, mode: 'fit', readings: 'L1 0 0\n', references: 'L1 0 0\n' })))}`;
-  hold = true;
+  gate.arm();
   await page.goto('about:blank');
   page.goto(link).catch(() => {});
   await early(B);

@@ -3,7 +3,7 @@
 // link, and a return visit with the network off. Times from navigation start to the
 // report on screen (the page's 'report-painted' mark), three runs each. Not a test.
 import { chromium } from 'playwright-core';
-import { CHROMIUM_ARGS, SITE } from './helpers.mjs';
+import { CHROMIUM_ARGS, SITE, marksOf } from './helpers.mjs';
 import { serveApart } from './cold-load.mjs';
 
 /** 400 ms round trip, 400 kbit/s each way (Chrome's throttling is per request). */
@@ -11,13 +11,7 @@ const SLOW = { offline: false, latency: 400, downloadThroughput: 400_000 / 8, up
 const OFF = { offline: true, latency: 0, downloadThroughput: -1, uploadThroughput: -1 };
 const RUNS = 3;
 
-const painted = (page) => page.evaluate(() => new Promise((resolve) => {
-  const look = () => {
-    const mark = performance.getEntriesByName('report-painted')[0];
-    if (mark) resolve(mark.startTime); else setTimeout(look, 20);
-  };
-  look();
-}));
+const painted = async (page) => (await marksOf(page, ['report-painted']))[0];
 
 async function visit(browser, url, conditions, warm) {
   const context = await browser.newContext();
