@@ -1,4 +1,4 @@
-//! The bad-input matrix (README "Bad input"): each input gets a clear message naming
+//! The bad-input matrix (docs/bad-input.md): each input gets a clear message naming
 //! its line, pose or field, the rest still computes, and the next good call works.
 #![cfg(not(target_arch = "wasm32"))]
 
