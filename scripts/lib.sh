@@ -44,7 +44,7 @@ setup_chromium() {
 bindgen_into() {
   local wasm="$1" out="dist/$2"
   rm -rf "$out"
-  wasm-bindgen --target web --no-typescript --remove-name-section --remove-producers-section --out-dir "$out" "$wasm"
+  wasm-bindgen --target web --remove-name-section --remove-producers-section --out-dir "$out" "$wasm"
   tests/e2e/node_modules/.bin/wasm-opt -O3 --enable-bulk-memory --enable-nontrapping-float-to-int \
     --enable-sign-ext --enable-mutable-globals --enable-reference-types --enable-multivalue \
     "$out/inclinocal_bg.wasm" -o "$out/inclinocal_bg.wasm"
