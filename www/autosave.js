@@ -357,7 +357,7 @@ export function wireAutosave(problem, changed) {
       try { localStorage.removeItem(LEGACY); } catch { /* kept */ }
     }
   }
-  addEventListener('pagehide', flush);
+  addEventListener('pagehide', () => flush());
   document.addEventListener('visibilitychange', () => { if (document.visibilityState === 'hidden') flush(); });
   addEventListener('storage', (e) => { if (e.key === INDEX) changed(); });
   if (typeof BroadcastChannel === 'undefined') return;
