@@ -4,7 +4,7 @@ import { renderProblems, renderComparison, renderParameters, renderResiduals, re
 import { fitPlot, residualPlot, showPlot, setPlotWidth } from './plots.js';
 import { readOptions, currentMode } from './state.js';
 import { el, num } from './dom.js';
-import { poseColumns } from './pairs.js';
+import { ReportView, postedSource } from './view.js';
 import { t, msg, term } from './i18n.js';
 import { renderSummary, coefficientTerms, termText } from './summary.js';
 import { renderLog } from './log.js';
@@ -80,25 +80,25 @@ function watchPlots() {
   }, { rootMargin: '25% 0px' }).observe($('plots-section'));
 }
 
-function plotsNow(app, report) {
+function plotsNow(app, view) {
   plotJob = null;
-  if (!report.models.length) return;
+  if (!view.report.models.length) return;
   performance.mark('plots-start');
   // The figure's border and padding (10 px) are not the drawing's.
   setPlotWidth($('plot-fit-roll').clientWidth - 10);
-  showPlot($('plot-fit-roll'), fitPlot(report, app.model, 'roll'), 'fit-roll.svg');
-  showPlot($('plot-fit-pitch'), fitPlot(report, app.model, 'pitch'), 'fit-pitch.svg');
-  showPlot($('plot-res-roll'), residualPlot(report, 'roll'), 'residuals-roll.svg');
-  showPlot($('plot-res-pitch'), residualPlot(report, 'pitch'), 'residuals-pitch.svg');
+  showPlot($('plot-fit-roll'), fitPlot(view, app.model, 'roll'), 'fit-roll.svg');
+  showPlot($('plot-fit-pitch'), fitPlot(view, app.model, 'pitch'), 'fit-pitch.svg');
+  showPlot($('plot-res-roll'), residualPlot(view, 'roll'), 'residuals-roll.svg');
+  showPlot($('plot-res-pitch'), residualPlot(view, 'pitch'), 'residuals-pitch.svg');
   document.body.dataset.plots = 'drawn';
   performance.measure('plots', 'plots-start');
 }
 
-function drawPlots(app, report) {
+function drawPlots(app, view) {
   cancelAnimationFrame(plotFrame);
   watchPlots();
-  plotJob = () => plotsNow(app, report);
-  if (plotsNear && report.poses.length <= DEFER_PLOTS_ABOVE) {
+  plotJob = () => plotsNow(app, view);
+  if (plotsNear && view.count <= DEFER_PLOTS_ABOVE) {
     plotJob();
     return;
   }
@@ -115,16 +115,16 @@ export const PRINT_ROWS = 2000;
  * `afterPrint` puts the pages back.
  */
 export function beforePrint(app) {
-  const report = fullReport(app);
-  if (!report || currentMode() === 'apply') return;
-  renderResiduals($('residuals'), report, app.model, 0, () => {}, PRINT_ROWS);
-  renderPoses($('poses'), report, 0, PRINT_ROWS);
-  const n = report.poses.length;
+  const view = fullView(app);
+  if (!view || currentMode() === 'apply') return;
+  renderResiduals($('residuals'), view, app.model, 0, () => {}, PRINT_ROWS);
+  renderPoses($('poses'), view, 0, PRINT_ROWS);
+  const n = view.count;
   $('print-rows').textContent = n > PRINT_ROWS ? t('print_rows').replace('{shown}', PRINT_ROWS).replace('{total}', n) : '';
 }
 
 export function afterPrint(app) {
-  if (app.last && currentMode() !== 'apply') renderReport(app, app.last);
+  if (app.view && currentMode() !== 'apply') renderReport(app, app.view);
 }
 
 /** Draws plots still waiting (for their frame, or to come near the viewport) now:
@@ -134,8 +134,9 @@ export function flushPlots() {
   plotJob?.();
 }
 
-/** Renders a fit or verify report. */
-export function renderReport(app, report) {
+/** Renders a fit or verify report (a ReportView). */
+export function renderReport(app, view) {
+  const { report } = view;
   renderProblems($('problems'), report.problems, app.goTo);
   renderComparison($('comparison'), report);
   fillModelChoice(app, report);
@@ -143,24 +144,24 @@ export function renderReport(app, report) {
   const show = (id) => {
     app.model = id;
     app.modelChosen = true;
-    renderReport(app, report);
+    renderReport(app, view);
   };
   renderSummary($('summary-body'), currentMode(), report, app.model, show);
   renderSuggestion($('recommendation'), report, app.model, show);
   renderAccuracy($('accuracy'), report, app.model);
   $('export-json').textContent = `${t('download_model')} ${app.model} ${t('download_model_after')}`.trim();
-  const n = report.poses.length;
-  // A report holding only the shown rows is asked again for another page.
-  const rerender = () => (report.windowed ? app.schedule() : renderReport(app, report));
+  const n = view.count;
+  // A worker's answer holds the rows shown when it was asked: another page asks again.
+  const rerender = () => (rowsMissing(app, view) ? app.schedule() : renderReport(app, view));
   app.residualPage = renderPager($('residual-pager'), n, app.residualPage, (p) => { app.residualPage = p; rerender(); });
-  renderResiduals($('residuals'), report, app.model, app.residualPage, (id, exclude) => {
+  renderResiduals($('residuals'), view, app.model, app.residualPage, (id, exclude) => {
     if (exclude) app.excluded.add(id); else app.excluded.delete(id);
     app.edited();
   });
   app.posePage = renderPager($('poses-pager'), n, app.posePage, (p) => { app.posePage = p; rerender(); });
-  renderPoses($('poses'), report, app.posePage);
-  drawPlots(app, report);
-  renderPrintHead(app, report);
+  renderPoses($('poses'), view, app.posePage);
+  drawPlots(app, view);
+  renderPrintHead(app, view);
   const verdict = $('verify-verdict');
   const m = report.models[0];
   verdict.textContent = m ? `${t(m.pass ? 'verify_pass' : 'verify_fail')} (${report.tolerance_deg}°)` : '';
@@ -168,14 +169,15 @@ export function renderReport(app, report) {
 }
 
 /** The printed report's head: the job fields as typed, the data, the model used and why. */
-function renderPrintHead(app, report) {
+function renderPrintHead(app, view) {
+  const { report } = view;
   const dl = $('print-job');
   const fields = readInstruments();
   dl.replaceChildren(...Object.entries(fields).flatMap(([k, v]) => [el('dt', { text: t(`job_${k}`) }), el('dd', { 'data-field': k, text: v })]));
-  const withRefl = poseColumns(report).reference_azimuth_deg.reduce((c, v) => c + (Number.isNaN(v) ? 0 : 1), 0);
+  const withRefl = view.column('reference_azimuth_deg').reduce((c, v) => c + (Number.isNaN(v) ? 0 : 1), 0);
   $('print-summary').textContent = t('print_data')
-    .replace('{poses}', report.poses.length).replace('{used}', report.used_count).replace('{reflectors}', withRefl)
-    .replace('{angles}', report.poses.length - withRefl).replace('{frame}', t(`frame_name_${report.frame}`))
+    .replace('{poses}', report.pose_count).replace('{used}', report.used_count).replace('{reflectors}', withRefl)
+    .replace('{angles}', report.pose_count - withRefl).replace('{frame}', t(`frame_name_${report.frame}`))
     .replace('{tolerance}', report.tolerance_deg).replace('{reading_unit}', term(app.preview?.reading_unit ?? '–'))
     .replace('{reading_columns}', app.preview?.reading_columns?.map(term).join(t('list_sep')) ?? '–').replace('{reference_unit}', term(app.preview?.reference_unit ?? '–'));
   const m = report.models.find((x) => x.id === app.model);
@@ -199,38 +201,53 @@ function renderPrintHead(app, report) {
   }
 }
 
-/** Above this many poses the page asks the core for the rows its two tables show only
- * (`rows` of calibrateText): converting every pose to a JS object was most of a
- * 1,000-pose edit. */
-const WINDOW_ABOVE = 200;
-
 /** The row ranges of the residual and pose tables' current pages, for `n` poses. */
 function windowsFor(app, n) {
   const page = (p) => Math.min(p ?? 0, Math.max(0, Math.ceil(n / PAGE_ROWS) - 1));
   return [app.residualPage, app.posePage].map((p) => [page(p) * PAGE_ROWS, (page(p) + 1) * PAGE_ROWS]);
 }
 
-/** The fit or verify call of `mode` (`rows` as calibrateText's); the parser's problems
- * before the report's. */
-function textReport(app, api, mode, rows) {
-  const input = { ...textInput(app), layout: 'columns', rows };
+/** Whether the tables' current pages need pose rows `view` does not hold. */
+function rowsMissing(app, view) {
+  return windowsFor(app, view.count).some(([start, end]) => !view.has(start, end));
+}
+
+/** One Workbench (the core's state: texts, data set, last report) per wasm module. */
+const benches = new WeakMap();
+function benchOf(api) {
+  let bench = benches.get(api);
+  if (!bench) {
+    bench = new api.Workbench();
+    benches.set(api, bench);
+  }
+  return bench;
+}
+
+/** The fit or verify of `mode` on the Workbench of `api`: `{ problems, preview, view }`,
+ * the parser's problems before the report's. */
+function textReport(app, api, mode) {
+  const bench = benchOf(api);
+  const input = textInput(app);
+  let parsed;
   if (mode === 'verify') {
     const { coef, problem } = coefficientsFromText();
-    const parsed = api.verifyText(input, coef);
+    parsed = bench.verify(input, coef);
     if (problem) parsed.problems.unshift(problem);
-    return parsed;
+  } else {
+    parsed = bench.update(input);
   }
-  return api.calibrateText(input);
+  return { problems: parsed.problems, preview: parsed.preview, view: new ReportView(parsed.report, bench) };
 }
 
-/** A fit or verify report of the current inputs with every pose (for exports). */
-export function fullReport(app) {
-  if (!app.last?.windowed) return app.last;
+/** A view of the current fit or verify with every pose at hand (for exports and print):
+ * the one shown, unless a worker computed it (then computed again here). */
+export function fullView(app) {
+  if (!app.view || !app.view.source.has) return app.view;
   const needsWhole = currentMode() !== 'fit' || textOf('in-points').trim() !== '' || app.logSeen;
-  return textReport(app, needsWhole ? wholeApi() : firstApi(), currentMode()).report;
+  return textReport(app, needsWhole ? wholeApi() : firstApi(), currentMode()).view;
 }
 
-/** Shows a parsed fit or verify (`{ problems, preview, report }`); returns the report. */
+/** Shows a parsed fit or verify (`{ problems, preview, view }`); returns the view. */
 function showParsed(app, parsed, mode) {
   renderPreview($('preview-summary'), $('preview'), parsed.preview);
   app.preview = parsed.preview;
@@ -238,12 +255,14 @@ function showParsed(app, parsed, mode) {
     app.logEdits = e ? [...app.logEdits, e] : [];
     app.edited();
   });
-  const { report } = parsed;
+  const { view } = parsed;
+  const { report } = view;
   report.problems = [...parsed.problems, ...report.problems];
   if (mode === 'fit') app.lastFit = report;
   app.last = report;
-  renderReport(app, report);
-  return report;
+  app.view = view;
+  renderReport(app, view);
+  return view;
 }
 
 /** Above this many lines of input a fit is computed in a worker (worker.js): the core's
@@ -291,8 +310,7 @@ function offThread(app) {
     return false;
   }
   const id = asked;
-  const before = app.last?.poses.length ?? 0;
-  const input = { ...textInput(app), layout: 'columns', rows: before > WINDOW_ABOVE ? windowsFor(app, before) : undefined };
+  const input = textInput(app);
   worker.onmessage = (e) => {
     answered += 1;
     document.body.dataset.worker = answered === posted ? 'idle' : 'busy';
@@ -306,13 +324,11 @@ function offThread(app) {
       reportIs('current');
       return;
     }
-    const parsed = e.data.out;
-    const n = parsed.report.poses.length;
-    parsed.report.windowed = n > WINDOW_ABOVE && before > WINDOW_ABOVE;
-    // (Another size than asked for: asked again with the rows the tables will show.)
-    const again = (n > WINDOW_ABOVE) !== (before > WINDOW_ABOVE);
+    const { out, columns, rows } = e.data;
+    const view = showParsed(app, { ...out, view: new ReportView(out.report, postedSource(columns, rows)) }, 'fit');
+    // (The pages moved meanwhile: asked again for their rows.)
+    const again = rowsMissing(app, view);
     if (again) app.schedule();
-    showParsed(app, parsed, 'fit');
     document.body.dataset.ready = 'true';
     reportIs(again ? 'pending' : 'current');
   };
@@ -322,7 +338,7 @@ function offThread(app) {
     document.body.dataset.worker = 'idle';
     app.schedule();
   };
-  worker.postMessage({ id, input });
+  worker.postMessage({ id, input, pages: [app.residualPage ?? 0, app.posePage ?? 0], pageRows: PAGE_ROWS });
   posted += 1;
   document.body.dataset.worker = 'busy';
   document.getElementById('summary-body').textContent = t('offthread_running');
@@ -335,7 +351,7 @@ export function reportIs(state) {
   document.body.dataset.report = state;
 }
 
-/** Recomputes for the current mode; returns the report (fit/verify) or the corrections (apply). */
+/** Recomputes for the current mode; returns the ReportView (fit/verify) or the corrections (apply). */
 export function compute(app) {
   const mode = currentMode();
   performance.mark('compute-start');
@@ -367,16 +383,7 @@ export function compute(app) {
   } else if (mode === 'fit' && costly() && offThread(app)) {
     out = null;
   } else {
-    const before = app.last?.poses.length ?? 0;
-    const api = whole ?? firstApi();
-    let parsed = textReport(app, api, mode, before > WINDOW_ABOVE ? windowsFor(app, before) : undefined);
-    const n = parsed.report.poses.length;
-    const windowed = before > WINDOW_ABOVE;
-    // The data changed size: ask again with the rows the tables will show.
-    if (windowed && (n <= WINDOW_ABOVE || windowsFor(app, n).join() !== windowsFor(app, before).join())) {
-      parsed = textReport(app, api, mode, n > WINDOW_ABOVE ? windowsFor(app, n) : undefined);
-    }
-    parsed.report.windowed = n > WINDOW_ABOVE && windowed;
+    const parsed = textReport(app, whole ?? firstApi(), mode);
     out = showParsed(app, parsed, mode);
     // A sensor log is read by the whole module: fetched once, then this runs again.
     if (!whole && parsed.problems.some((p) => p.code === 'log_needs_whole_module')) {

@@ -12,7 +12,7 @@
 // compilation (`??=`), the other reuses it, so the module is fetched and compiled once;
 // a failed start (null) makes startCore load the module itself.
 import './boot.js';
-import initCore, { calibrateText, example } from './pkg-core/inclinocal.js';
+import initCore, { Workbench, example } from './pkg-core/inclinocal.js';
 
 let first = null;
 let whole = null;
@@ -31,10 +31,10 @@ export async function startCore() {
   const compiled = await boot.compile;
   // (The glue is bundled into app.js, so its default path would miss pkg-core/.)
   await initCore({ module_or_path: compiled ?? new URL(FIRST_WASM, document.baseURI) });
-  first = { calibrateText, example };
+  first = { Workbench, example };
 }
 
-/** The API the page started with: calibrateText and example (the paper's) at least. */
+/** The API the page started with: Workbench and example (the paper's) at least. */
 export function firstApi() {
   return first;
 }

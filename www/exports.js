@@ -1,5 +1,4 @@
 // Downloads: residual table as CSV, coefficient set as JSON; the print report.
-import { pairAt } from './pairs.js';
 
 export function download(name, mime, text) {
   const url = URL.createObjectURL(new Blob([text], { type: mime }));
@@ -21,17 +20,18 @@ function csvCell(v) {
   return /[",\n\r]/.test(safe) ? `"${safe.replace(/"/g, '""')}"` : safe;
 }
 
-/** The residual table of one model as CSV (degrees). */
-export function residualCsv(report, modelId) {
+/** The residual table of one model as CSV (degrees), from a ReportView (view.js). */
+export function residualCsv(view, modelId) {
+  const { report } = view;
   const m = report.models.find((x) => x.id === modelId) ?? report.models[0];
   if (!m) return '';
   const head = ['pose', 'used', 'reading_roll_deg', 'corrected_roll_deg', 'reference_roll_deg', 'difference_roll_deg', 'loo_difference_roll_deg',
     'reading_pitch_deg', 'corrected_pitch_deg', 'reference_pitch_deg', 'difference_pitch_deg', 'loo_difference_pitch_deg', 'reference_azimuth_deg'];
   const lines = [`# model ${m.id}: ${m.name}; tolerance ${report.tolerance_deg} deg; difference = reference - corrected`, head.join(',')];
-  report.poses.forEach((p, i) => {
-    const c = pairAt(m.corrected, i);
-    const r = pairAt(m.residuals, i);
-    const l = pairAt(m.loo_residuals, i);
+  view.poses(0, view.count).forEach((p, i) => {
+    const c = view.pair('corrected', m.id, i);
+    const r = view.pair('residual', m.id, i);
+    const l = view.pair('loo_residual', m.id, i);
     lines.push([p.id, p.used, p.reading?.roll_deg, c?.roll_deg, p.reference?.roll_deg, r?.roll_deg, l?.roll_deg,
       p.reading?.pitch_deg, c?.pitch_deg, p.reference?.pitch_deg, r?.pitch_deg, l?.pitch_deg, p.reference?.azimuth_deg].map(csvCell).join(','));
   });

@@ -1,6 +1,6 @@
 // The page: wiring of inputs, modes, links, autosave, files and exports.
 import { startCore, firstApi, wholeApi, loadWhole } from './engine.js';
-import { compute, reportIs, renderReport, flushPlots, fullReport, beforePrint, afterPrint } from './compute.js';
+import { compute, reportIs, renderReport, flushPlots, fullView, beforePrint, afterPrint } from './compute.js';
 import { readState, applyState, readInstruments, fillUnitSelects, currentMode } from './state.js';
 import { wireFiles, wireTextFile, sayEncoding } from './files.js';
 import { wireDocs, fillDocs } from './docs.js';
@@ -36,7 +36,9 @@ const app = {
   model: 'M2',
   modelChosen: false,
   lang: 'en',
+  /** The last fit or verify: its summary report and its ReportView (view.js). */
   last: null,
+  view: null,
   lastFit: null,
   /** The texts of the example last loaded (box id → text), while any box still holds
    * one: the user's own file, paste or live recording replaces them all (Undo keeps
@@ -335,7 +337,7 @@ function wire() {
     app.model = $('model-choice').value;
     app.modelChosen = true;
     app.dirty = true;
-    if (app.last) renderReport(app, app.last);
+    if (app.view) renderReport(app, app.view);
     save(readState(app));
   });
   $('load-example').addEventListener('click', () => loadExample($('example').value));
@@ -380,7 +382,7 @@ function wire() {
   });
   $('export-csv').addEventListener('click', async () => {
     const x = await extras();
-    if (x && app.last) x.download(`residuals-${app.model}.csv`, 'text/csv', x.residualCsv(fullReport(app), app.model));
+    if (x && app.last) x.download(`residuals-${app.model}.csv`, 'text/csv', x.residualCsv(fullView(app), app.model));
   });
   $('print').addEventListener('click', async () => {
     await fillDocs();

@@ -3,7 +3,6 @@
 // (Fig. 14–15).
 import { el, clear } from './dom.js';
 import { t } from './i18n.js';
-import { columnOf, poseColumns } from './pairs.js';
 
 const NS = 'http://www.w3.org/2000/svg';
 // The drawing's size in its own units: the width of the box a plot is shown in (320–640
@@ -109,18 +108,17 @@ const q = (v) => Math.round(v * Q);
 const quarterGroup = () => s('g', { transform: `scale(${1 / Q})` });
 
 /** Reading vs reference per pose, with the chosen model's corrected values as its line. */
-export function fitPlot(report, modelId, angle) {
+export function fitPlot(view, modelId, angle) {
   const k = KEY[angle];
-  const m = report.models.find((x) => x.id === modelId);
-  const n = report.poses.length;
+  const m = view.report.models.find((x) => x.id === modelId);
+  const n = view.count;
   // x (reading), y (reference), c (the model's corrected reading, NaN where none),
   // and whether the pose is used: the plot's numbers, memo key and drawing input.
   const numbers = new Float64Array(4 * n).fill(NaN);
-  const cols = poseColumns(report);
-  numbers.set(cols[`reading_${k}`], 0);
-  numbers.set(cols[`reference_${k}`], n);
-  if (m) numbers.set(columnOf(m.corrected, k, n), 2 * n);
-  numbers.set(cols.used, 3 * n);
+  numbers.set(view.column(`reading_${k}`), 0);
+  numbers.set(view.column(`reference_${k}`), n);
+  if (m) numbers.set(view.column(`corrected_${k}`, m.id), 2 * n);
+  numbers.set(view.column('used'), 3 * n);
   return memoized(`fit-${angle}`, `${t('plot_fit_title')} ${modelId}`, numbers, () => drawFit(numbers, n, modelId, angle));
 }
 
@@ -167,20 +165,22 @@ function drawFit(numbers, n, modelId, angle) {
 }
 
 /** Residual per pose for every fitted model, side by side, with the tolerance band. */
-export function residualPlot(report, angle) {
+export function residualPlot(view, angle) {
+  const { report } = view;
   const k = KEY[angle];
   const models = report.models.filter((m) => m.ok);
-  const n = report.poses.length;
+  const n = view.count;
+  const ids = n <= 40 ? view.poses(0, n).map((p) => p.id) : [];
   const numbers = new Float64Array((models.length + 1) * n + 3);
-  numbers.set(poseColumns(report).used, 3);
-  models.forEach((m, j) => numbers.set(columnOf(m.residuals, k, n), 3 + (j + 1) * n));
+  numbers.set(view.column('used'), 3);
+  models.forEach((m, j) => numbers.set(view.column(`residual_${k}`, m.id), 3 + (j + 1) * n));
   const tol = report.tolerance_deg;
   const yr = range([numbers.subarray(3 + n), [tol, -tol]]);
   [numbers[1], numbers[2]] = yr;
-  const label = `${t('plot_residuals')} ${models.map((m) => m.id).join()} ${n <= 40 ? report.poses.map((p) => p.id).join('\u0000') : ''}`;
+  const label = `${t('plot_residuals')} ${models.map((m) => m.id).join()} ${ids.join('\u0000')}`;
   // The bars depend on the residuals and the y range only: a new tolerance inside the
   // range redraws the band, not the thousands of bars.
-  const bars = memoized(`res-bars-${angle}`, label, numbers, () => drawBars(report, models, numbers, n, yr));
+  const bars = memoized(`res-bars-${angle}`, label, numbers, () => drawBars(ids, models, numbers, n, yr));
   const withTol = numbers.slice();
   withTol[0] = tol;
   return memoized(`res-${angle}`, label, withTol, () => {
@@ -200,7 +200,7 @@ export function residualPlot(report, angle) {
 
 /** The residual bars (and pose labels for small sets) in the plot's coordinates;
  * `numbers` as residualPlot lays them out (used flags, then each model's residuals). */
-function drawBars(report, models, numbers, n, yr) {
+function drawBars(ids, models, numbers, n, yr) {
   const px = (x) => M.l + (x / Math.max(n, 1)) * (W - M.l - M.r);
   const py = (y) => H - M.b - ((y - yr[0]) / (yr[1] - yr[0])) * (H - M.t - M.b);
   const used = numbers.subarray(3, 3 + n);
@@ -252,7 +252,7 @@ function drawBars(report, models, numbers, n, yr) {
   }
   if (n <= 40) {
     const g = s('g', { 'font-size': 12, fill: '#5b6673', 'text-anchor': 'middle', 'font-family': 'system-ui, sans-serif' });
-    report.poses.forEach((p, i) => g.append(s('text', { x: px(i + 0.5), y: H - M.b + 30 }, p.id)));
+    ids.forEach((id, i) => g.append(s('text', { x: px(i + 0.5), y: H - M.b + 30 }, id)));
     svg.append(g);
   }
   return svg;

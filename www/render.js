@@ -1,7 +1,6 @@
 // Renders a report (from the wasm core) into the page. Long tables are paged.
 import { el, clear, num, fillTable } from './dom.js';
 import { t, msg, term } from './i18n.js';
-import { pairAt } from './pairs.js';
 
 export const PAGE_ROWS = 100;
 
@@ -233,8 +232,9 @@ export function renderPager(div, total, page, onPage) {
   return p;
 }
 
-/** The residual table of model `modelId`: page `page` of `perPage` rows. */
-export function renderResiduals(table, report, modelId, page, onToggle, perPage = PAGE_ROWS) {
+/** The residual table of model `modelId`: page `page` of `perPage` rows of a ReportView. */
+export function renderResiduals(table, view, modelId, page, onToggle, perPage = PAGE_ROWS) {
+  const { report } = view;
   const m = report.models.find((x) => x.id === modelId) ?? report.models[0];
   if (!m) { clear(table); return; }
   const flagged = new Map(m.flags.map((f) => [`${f.index}:${f.angle}`, f]));
@@ -243,11 +243,11 @@ export function renderResiduals(table, report, modelId, page, onToggle, perPage 
     ['', `${t('reading')} α′`, t('corrected'), `${t('reference')} α`, t('difference'), t('loo_diff'), `${t('reading')} β′`, t('corrected'), `${t('reference')} β`, t('difference'), t('loo_diff'), ''],
   ];
   const start = page * perPage;
-  const rows = report.poses.slice(start, start + perPage).map((p, k) => {
+  const rows = view.poses(start, start + perPage).map((p, k) => {
     const i = start + k;
-    const c = pairAt(m.corrected, i);
-    const r = pairAt(m.residuals, i);
-    const l = pairAt(m.loo_residuals, i);
+    const c = view.pair('corrected', m.id, i);
+    const r = view.pair('residual', m.id, i);
+    const l = view.pair('loo_residual', m.id, i);
     const diffCell = (v, angle) => {
       const flag = flagged.get(`${i}:${angle}`);
       const over = v !== null && Math.abs(v) > report.tolerance_deg;
@@ -279,11 +279,12 @@ export function renderResiduals(table, report, modelId, page, onToggle, perPage 
   table.dataset.model = m.id;
 }
 
-export function renderPoses(table, report, page, perPage = PAGE_ROWS) {
+/** The pose table: page `page` of `perPage` rows of a ReportView. */
+export function renderPoses(table, view, page, perPage = PAGE_ROWS) {
   const head = [['#', `${t('reference')} α (°)`, `${t('reference')} β (°)`, `${t('reference')} γ (°)`, 'σ α, β (°)', `${t('reading')} α′ (°)`, `${t('reading')} β′ (°)`,
     'θx, θy (°)', `${t('sample_stats')} n, s (°)`, `${t('four_vs_three')} (°)`, `${t('rigid')} (mm)`, t('status')]];
   const start = page * perPage;
-  const rows = report.poses.slice(start, start + perPage).map((p) => ({
+  const rows = view.poses(start, start + perPage).map((p) => ({
     class: p.used ? undefined : 'unused',
     cells: [
       p.id,

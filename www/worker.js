@@ -1,14 +1,18 @@
 // Recomputations of very large inputs (a sensor log of a million samples, tens of
-// megabytes) off the page's thread: the whole module's calibrateText runs here, so that
+// megabytes) off the page's thread: the whole module's Workbench runs here, so that
 // the page keeps answering while it reads and segments the log (compute.js sends the
 // inputs above OFF_THREAD_CHARS; the single-file copy, which has no separate files,
-// computes on the page). Long links are decoded and checked here too.
-import init, { calibrateText, checkState } from './app-whole.js';
+// computes on the page). The answer carries the summary, every per-pose column (moved,
+// not copied) and the pose rows of the tables' pages. Long links are decoded and checked
+// here too.
+import init, { Workbench, checkState } from './app-whole.js';
+import { POSE_COLUMNS, MODEL_COLUMNS } from './view.js';
 
 const ready = init({ module_or_path: new URL('pkg/inclinocal_bg.wasm', self.location.href) });
+let bench = null;
 
 self.onmessage = async (e) => {
-  const { id, input, link } = e.data;
+  const { id, input, link, pages, pageRows } = e.data;
   try {
     await ready;
     if (link !== undefined) {
@@ -18,7 +22,19 @@ self.onmessage = async (e) => {
       self.postMessage({ id, checked: checkState(await decodeState(link)) });
       return;
     }
-    self.postMessage({ id, out: calibrateText(input) });
+    bench ??= new Workbench();
+    const out = bench.update(input);
+    const n = out.report.pose_count;
+    const columns = {};
+    for (const what of POSE_COLUMNS) columns[what] = bench.column(what);
+    for (const m of out.report.models) for (const what of MODEL_COLUMNS) columns[`${m.id}:${what}`] = bench.column(what, m.id);
+    // The pages as the pager shows them (the last one when past the end).
+    const last = Math.max(0, Math.ceil(n / pageRows) - 1);
+    const rows = pages.map((p) => {
+      const start = Math.min(p, last) * pageRows;
+      return [start, bench.poses(start, start + pageRows)];
+    });
+    self.postMessage({ id, out, columns, rows }, Object.values(columns).map((c) => c.buffer));
   } catch (err) {
     self.postMessage({ id, error: String(err?.message ?? err) });
   }

@@ -153,6 +153,7 @@ fn finish(mut e: Evaluated, mut models: Vec<ModelReport>, recommend_model: bool)
             e.cfg.tolerance_deg,
         ),
         used_count: e.used.iter().filter(|u| **u).count(),
+        pose_count: e.poses.len(),
         poses: e.poses,
         models,
         problems: e.problems,

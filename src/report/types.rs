@@ -161,6 +161,9 @@ pub struct ModelReport {
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct Report {
     pub poses: Vec<PoseReport>,
+    /// Number of poses (`poses.length`; the workbench's `update` leaves `poses` empty and
+    /// says how many here).
+    pub pose_count: usize,
     pub models: Vec<ModelReport>,
     pub problems: Vec<Problem>,
     /// The tolerance used, degrees.

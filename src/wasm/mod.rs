@@ -2,9 +2,8 @@
 //! types. Bad data comes back as `problems` inside the returned object; nothing here
 //! panics or throws on user input. See the README's "JS API" for the shapes.
 
-use crate::dataset::Dataset;
 use crate::examples;
-use crate::input::{Preview, TextOptions};
+use crate::input::TextOptions;
 use crate::problem::{Input, Problem};
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
@@ -12,7 +11,6 @@ use wasm_bindgen::prelude::*;
 /// `benchCalibrate`, only in the benchmark's build (`--features bench`): not shipped.
 #[cfg(feature = "bench")]
 mod bench;
-mod cache;
 mod convert;
 /// `readLog`: not in the page's first module.
 #[cfg(feature = "tools")]
@@ -23,78 +21,21 @@ mod state;
 /// Verify, apply and the data-set-object entries: not in the page's first module either.
 #[cfg(feature = "tools")]
 mod tools;
+/// The page's handle: the texts, the data set and the last report.
+mod workbench;
 
 #[cfg(feature = "bench")]
 pub use bench::bench_calibrate;
-use cache::parsed_text;
-use convert::{
-    pose_windows, put_columns, put_poses, take_columns, text_input_from_js, to_js, wants_columns,
-};
+use convert::to_js;
 #[cfg(feature = "tools")]
 pub use logs::read_log;
 #[cfg(feature = "tools")]
 pub use state::check_state;
 #[cfg(feature = "tools")]
-pub use tools::{calibrate, correct, dataset_from_text_js, simulate, verify, verify_text};
-
-#[derive(Serialize)]
-struct TextReport<'a> {
-    problems: Vec<Problem>,
-    preview: Preview,
-    report: &'a crate::report::Report,
-}
-
-/// `calibrateText({ points, readings, references, options, layout?, rows? }) -> {
-/// problems, preview, report }` (with `layout: "columns"` each model's `corrected`,
-/// `residuals` and `loo_residuals` come as `{ roll_deg, pitch_deg }` Float64Arrays, NaN
-/// for none, and with `rows: [[start, end], …]` too, `report.poses` holds only the poses
-/// of those index ranges, the rest of its `length` entries empty):
-/// `datasetFromText` and `calibrate` in one call, without handing the data set to JS
-/// and back (the page's path; the report's own `problems` are the
-/// calibration's, `problems` the parser's).
-#[wasm_bindgen(js_name = calibrateText)]
-pub fn calibrate_text(input: JsValue) -> Result<JsValue, JsError> {
-    text_report(&input, crate::report::calibrate)
-}
-
-/// Reads the texts (parser problems first), makes the report with `make`, and returns
-/// `{ problems, preview, report }` in the layout the input asks for.
-fn text_report(
-    input: &JsValue,
-    make: impl FnOnce(&Dataset) -> crate::report::Report,
-) -> Result<JsValue, JsError> {
-    let mut problems = Vec::new();
-    let text = text_input_from_js(input, &mut problems);
-    let (dataset, mut more, preview) = parsed_text(text);
-    problems.append(&mut more);
-    let mut report = make(&dataset);
-    let columns = wants_columns(input);
-    let taken = columns.then(|| take_columns(&mut report.models));
-    // With pose windows only the poses in them are converted (see `put_poses`).
-    let windows = if columns { pose_windows(input) } else { None };
-    let poses = match windows {
-        Some(_) => std::mem::take(&mut report.poses),
-        None => Vec::new(),
-    };
-    let js = to_js(&TextReport {
-        problems,
-        preview,
-        report: &report,
-    })?;
-    if let Some(taken) = taken {
-        let report_js = convert::member(&js, "report");
-        let all = if windows.is_some() {
-            &poses
-        } else {
-            &report.poses
-        };
-        put_columns(&report_js, &taken, all)?;
-        if let Some(w) = &windows {
-            put_poses(&report_js, &poses, w)?;
-        }
-    }
-    Ok(js)
-}
+pub use tools::{
+    calibrate, calibrate_text, correct, dataset_from_text_js, simulate, verify, verify_text,
+};
+pub use workbench::Workbench;
 
 /// What `example` gives for a name that is not a string.
 #[derive(Serialize)]

@@ -4,8 +4,10 @@
 //! `simulate` and the `"synthetic"` example (the generator). The page loads the whole
 //! module when one of these is first used.
 
+use super::convert::TextCache;
 use super::convert::{argument, from_js, is_absent, json_value, member, text_input_from_js, to_js};
-use super::{text_report, Example};
+use super::workbench::Workbench;
+use super::Example;
 use crate::apply::{correct as core_correct, correct_text, ReadingIn};
 use crate::dataset::{Dataset, PoseInput, Settings, SurveyAccuracy};
 use crate::files::coefficient_set::CoefficientSet;
@@ -48,7 +50,7 @@ struct ParsedText {
 #[wasm_bindgen(js_name = datasetFromText)]
 pub fn dataset_from_text_js(input: JsValue) -> Result<JsValue, JsError> {
     let mut problems = Vec::new();
-    let text = text_input_from_js(&input, &mut problems);
+    let text = text_input_from_js(&input, &mut problems, &mut TextCache::default());
     let (dataset, mut more, preview) = dataset_and_preview(&text);
     problems.append(&mut more);
     to_js(&ParsedText {
@@ -58,15 +60,28 @@ pub fn dataset_from_text_js(input: JsValue) -> Result<JsValue, JsError> {
     })
 }
 
+/// `calibrateText({ points, readings, references, options }) -> { problems, preview,
+/// report }`: `datasetFromText` and `calibrate` in one call, without handing the data set
+/// to JS and back (the report's own `problems` are the calibration's, `problems` the
+/// parser's). The page uses a [`Workbench`], which keeps the texts between calls.
+#[wasm_bindgen(js_name = calibrateText)]
+pub fn calibrate_text(input: JsValue) -> Result<JsValue, JsError> {
+    let mut bench = Workbench::new();
+    bench.compute(&input, core_calibrate);
+    bench.report()
+}
+
 /// `verifyText(input, coefficients) -> { problems, preview, report }`: as
 /// `calibrateText` with `verify`.
 #[wasm_bindgen(js_name = verifyText)]
 pub fn verify_text(input: JsValue, coefficients: JsValue) -> Result<JsValue, JsError> {
     let set = coefficient_set_from_js(&coefficients);
-    text_report(&input, |dataset| match set {
+    let mut bench = Workbench::new();
+    bench.compute(&input, |dataset| match set {
         Ok(set) => core_verify(dataset, &set),
         Err(p) => crate::report::without_models(dataset, p),
-    })
+    });
+    bench.report()
 }
 
 /// `verify(dataset, coefficients) -> report`: residuals of a given coefficient set, no
@@ -267,7 +282,7 @@ fn settings_from_js(obj: &JsValue, problems: &mut Vec<Problem>) -> Settings {
     s
 }
 
-fn coefficient_set_from_js(value: &JsValue) -> Result<CoefficientSet, Problem> {
+pub(super) fn coefficient_set_from_js(value: &JsValue) -> Result<CoefficientSet, Problem> {
     let value = &json_value(value, Input::Coefficients)?;
     if !value.is_object() || Array::is_array(value) {
         return Err(Problem::new(message!(

@@ -100,27 +100,29 @@ test('both modules give the same report for angle tables; the first refuses refl
     await core.default({ module_or_path: new URL('pkg-core/inclinocal_bg.wasm', document.baseURI) });
     const whole = await import('./pkg/inclinocal.js');
     await whole.default({ module_or_path: new URL('pkg/inclinocal_bg.wasm', document.baseURI) });
+    // The first module has the page's Workbench only; the whole one the free functions too.
+    const full = (mod, input) => { const b = new mod.Workbench(); b.update(input); return b.report(); };
     const ex = core.example('paper-table2');
     const inputs = [
       { readings: ex.readings, references: ex.references, options: ex.options },
-      { readings: ex.readings, references: ex.references, layout: 'columns',
+      { readings: ex.readings, references: ex.references,
         options: { excluded: ['3'], tolerance_deg: 0.05, reference_sigma_deg: 0.002, inclinometer_sigma_deg: 0.01 } },
       // Raw tilts in gon, references in degrees, one malformed line.
       { readings: 'P1 0.1 0.2\nP2 1.2 -0.4\nP3 -0.8 1.9\nP4 2.2 2.1\nP5 x 1\n', references: 'P1 0.1 0.2\nP2 1.1 -0.3\nP3 -0.7 1.7\nP4 2 1.9\n',
         options: { reading_kind: 'tilts', reading_unit: 'gon' } },
     ];
-    const same = inputs.map((i) => JSON.stringify(core.calibrateText(i)) === JSON.stringify(whole.calibrateText(i)));
+    const same = inputs.map((i) => [full(whole, i), whole.calibrateText(i)].every((r) => JSON.stringify(full(core, i)) === JSON.stringify(r)));
     const withPoints = { points, readings, options: { reflectors: 3 } };
-    const c = core.calibrateText(withPoints);
+    const c = full(core, withPoints);
     const w = whole.calibrateText(withPoints);
     return {
       same,
-      models: core.calibrateText(inputs[0]).report.models.length,
+      models: full(core, inputs[0]).report.models.length,
       coreProblems: c.problems.map((p) => p.message),
       corePoses: c.report.poses.length,
       wholeProblems: w.problems.map((p) => p.message),
       wholePoses: w.report.poses.length,
-      coreHas: ['checkState', 'verifyText', 'simulate'].filter((f) => f in core),
+      coreHas: ['checkState', 'calibrateText', 'verifyText', 'simulate'].filter((f) => f in core).concat(['verify'].filter((f) => f in core.Workbench.prototype)),
     };
   }, { points: POINTS, readings: READINGS });
   assert.deepEqual(out.same, [true, true, true]);
@@ -140,7 +142,8 @@ test('arguments are read with JSON.stringify\'s rules, and what it refuses is a 
     const core = await import('./pkg-core/inclinocal.js');
     await core.default({ module_or_path: new URL('pkg-core/inclinocal_bg.wasm', document.baseURI) });
     const ex = core.example('paper-table2');
-    const run = (options) => JSON.stringify(core.calibrateText({ readings: ex.readings, references: ex.references, options }));
+    const bench = new core.Workbench();
+    const run = (options) => { bench.update({ readings: ex.readings, references: ex.references, options }); return JSON.stringify(bench.report()); };
     // Members JSON.stringify leaves out or changes: toJSON (a Date, an own method),
     // boxed primitives, NaN and Infinity (null: the default), undefined, functions and
     // symbols (left out), holes and undefined in arrays (null; in a member the core

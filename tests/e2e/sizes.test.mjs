@@ -48,9 +48,9 @@ test('the shipped wasm modules carry no name or producers section', () => {
 });
 
 test('the first module has the fit-mode entries only; the whole module has all', () => {
-  const exported = (f) => [...fs.readFileSync(path.join(SITE, f), 'utf8').matchAll(/^export function (\w+)/gm)].map((m) => m[1]).sort();
-  assert.deepEqual(exported('pkg-core/inclinocal.js'), ['calibrateText', 'example', 'version']);
-  assert.deepEqual(exported('pkg/inclinocal.js'), ['calibrate', 'calibrateText', 'checkState', 'correct', 'datasetFromText', 'example', 'readLog', 'simulate', 'verify', 'verifyText', 'version']);
+  const exported = (f) => [...fs.readFileSync(path.join(SITE, f), 'utf8').matchAll(/^export (?:function|class) (\w+)/gm)].map((m) => m[1]).sort();
+  assert.deepEqual(exported('pkg-core/inclinocal.js'), ['Workbench', 'example', 'version']);
+  assert.deepEqual(exported('pkg/inclinocal.js'), ['Workbench', 'calibrate', 'calibrateText', 'checkState', 'correct', 'datasetFromText', 'example', 'readLog', 'simulate', 'verify', 'verifyText', 'version']);
 });
 
 test('the first wasm module and the first view stay within their budgets; the whole module within the regression guard', () => {

@@ -2,9 +2,11 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { residualCsv, coefficientJson } from '../../www/exports.js';
+import { ReportView, plainSource } from '../../www/view.js';
 
 const report = {
   tolerance_deg: 0.02,
+  pose_count: 3,
   poses: [
     { id: '1', used: true, reading: { roll_deg: -1.4329, pitch_deg: -0.8734 }, reference: { roll_deg: -0.7486, pitch_deg: -2.1073, azimuth_deg: null } },
     { id: '=HYPERLINK("x")', used: false, reading: { roll_deg: 0.1, pitch_deg: 0.2 }, reference: null },
@@ -23,7 +25,8 @@ const report = {
 };
 
 test('the residual CSV: a header line, one row per pose, numbers without binary noise, cells quoted and formulas neutralised', () => {
-  const csv = residualCsv(report, 'M2');
+  const view = (r) => new ReportView(r, plainSource(r));
+  const csv = residualCsv(view(report), 'M2');
   assert.equal(csv, [
     '# model M2: eq. 13; tolerance 0.02 deg; difference = reference - corrected',
     'pose,used,reading_roll_deg,corrected_roll_deg,reference_roll_deg,difference_roll_deg,loo_difference_roll_deg,reading_pitch_deg,corrected_pitch_deg,reference_pitch_deg,difference_pitch_deg,loo_difference_pitch_deg,reference_azimuth_deg',
@@ -33,8 +36,8 @@ test('the residual CSV: a header line, one row per pose, numbers without binary 
     '',
   ].join('\n'));
   // An unknown model id gives the first model's table; no model, nothing.
-  assert.equal(residualCsv(report, 'M9'), csv);
-  assert.equal(residualCsv({ ...report, models: [] }, 'M2'), '');
+  assert.equal(residualCsv(view(report), 'M9'), csv);
+  assert.equal(residualCsv(view({ ...report, models: [] }), 'M2'), '');
 });
 
 test('the coefficient file: the set with its date and instruments; none for a model that failed', () => {
