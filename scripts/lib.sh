@@ -21,8 +21,8 @@ setup_rust() {
 
 setup_node() {
   command -v node >/dev/null || { as_root apt-get update && as_root apt-get install -y nodejs npm; }
-  if [ ! -d tests/e2e/node_modules/playwright-core ] || [ ! -d tests/e2e/node_modules/esbuild ] || [ ! -x tests/e2e/node_modules/.bin/wasm-opt ]; then
-    echo "== installing npm packages (bundler, wasm-opt, browser tests)"
+  if [ ! -d tests/e2e/node_modules/playwright-core ] || [ ! -d tests/e2e/node_modules/esbuild ] || [ ! -x tests/e2e/node_modules/.bin/wasm-opt ] || [ ! -x tests/e2e/node_modules/.bin/tsc ]; then
+    echo "== installing npm packages (bundler, wasm-opt, TypeScript, browser tests)"
     (cd tests/e2e && (npm ci --no-audit --no-fund || npm install --no-audit --no-fund))
   fi
 }

@@ -22,6 +22,7 @@ pub struct ReadingIn {
 /// One corrected reading, degrees; `null` angles with a `problem` when it cannot be
 /// corrected.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub struct CorrectedOut {
     pub id: Option<crate::dataset::PoseId>,
     /// The reading as angles α′, β′.
@@ -33,6 +34,7 @@ pub struct CorrectedOut {
 
 /// Everything `correct` returns.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub struct Corrected {
     pub model: Option<String>,
     pub corrected: Vec<CorrectedOut>,

@@ -5,6 +5,7 @@
 
 /// A full data set.
 #[derive(Debug, Clone, Default, PartialEq, serde::Serialize, serde::Deserialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub struct Dataset {
     /// The poses, in the order the report lists them.
     pub poses: Vec<PoseInput>,
@@ -15,6 +16,7 @@ pub struct Dataset {
 
 /// Data-set-wide settings. Every field is optional; defaults as documented.
 #[derive(Debug, Clone, Default, PartialEq, serde::Serialize, serde::Deserialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[serde(default)]
 pub struct Settings {
     /// Pass/fail tolerance on max |residual|, degrees, > 0; default 0.02°.
@@ -58,6 +60,7 @@ pub const SETTINGS_FIELDS: [&str; 7] = [
 
 /// Accuracy of the total station that measured the reflectors.
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[serde(default)]
 pub struct SurveyAccuracy {
     /// Angle σ, arc seconds, ≥ 0 (the paper's Leica TS12: 2″).
@@ -126,6 +129,7 @@ impl SurveyAccuracy {
 
 /// Reference frame construction.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[serde(rename_all = "snake_case")]
 pub enum FrameKind {
     /// `x̂ = unit(b − a)`, `ŷ = unit((c − a) × (b − a))`, `ẑ = x̂ × ŷ`.
@@ -141,6 +145,7 @@ pub type PoseId = std::sync::Arc<str>;
 
 /// One pose of the test frame.
 #[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub struct PoseInput {
     /// Pose identifier (a string; numbers are accepted and turned into strings). Shared,
     /// not copied, by the report's pose entries ([`PoseId`]).
@@ -186,6 +191,7 @@ impl PoseInput {
 
 /// Statistics of the samples averaged into one reading (both columns, degrees).
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub struct ReadingStats {
     /// Samples kept.
     pub count: usize,
@@ -200,6 +206,7 @@ pub struct ReadingStats {
 
 /// Reflectors a, b, c (and optionally d) on the front screen, `[E, N, H]` in metres.
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub struct Reflectors {
     pub a: [f64; 3],
     pub b: [f64; 3],
@@ -210,6 +217,7 @@ pub struct Reflectors {
 
 /// Reference roll α and pitch β in degrees.
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub struct ReferenceAngles {
     /// α, roll about the target X axis, degrees, |α| < 90.
     pub roll_deg: f64,
@@ -221,6 +229,7 @@ pub struct ReferenceAngles {
 /// In JSON the two members of one variant (`{roll_deg, pitch_deg}` or
 /// `{tilt_x_deg, tilt_y_deg}`), no tag.
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[serde(untagged, try_from = "ReadingMembers")]
 pub enum Reading {
     /// α′ (roll) and β′ (pitch) in degrees, already in the paper's decomposition.

@@ -11,6 +11,7 @@ use serde::{Serialize, Serializer};
 
 /// A message: in JSON `{ code, params, message }`.
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub struct Message {
     /// Stable identifier of the text (`number_unreadable`), never changed once used.
     pub code: &'static str,

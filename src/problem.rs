@@ -49,6 +49,7 @@ fn summary(code: &str, count: usize, example: &str) -> Problem {
 /// Which input a problem is in: one of the texts, the settings, or an argument of the JS
 /// API (in JSON its snake_case name: `"points"`, `"options"`, …).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[serde(rename_all = "snake_case")]
 pub enum Input {
     /// The reflector points text.
@@ -102,6 +103,7 @@ impl Input {
 
 /// One problem, naming where it was found as precisely as possible.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub struct Problem {
     /// Which input.
     #[serde(skip_serializing_if = "Option::is_none")]

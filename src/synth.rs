@@ -21,6 +21,7 @@ use nalgebra::Vector3;
 /// Generator settings.
 /// Every member is optional in JSON (defaults as [`SynthParams::default`]).
 #[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[serde(default)]
 pub struct SynthParams {
     /// Number of poses, 1–200 000.
@@ -78,6 +79,7 @@ impl Default for SynthParams {
 
 /// One generated pose, with its true values.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub struct SynthPose {
     pub id: String,
     /// True attitude, degrees.
@@ -92,6 +94,7 @@ pub struct SynthPose {
 
 /// Generated data, also as pasteable texts.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub struct SynthData {
     pub poses: Vec<SynthPose>,
     /// `id E N H` lines, tab separated, ids `1a 1b 1c (1d)`.

@@ -1,3 +1,4 @@
+// @ts-check
 // One recomputation: parse, fit / verify / apply, render. Pure wiring over the wasm API.
 import { firstApi, wholeApi, loadWhole } from './engine.js';
 import { renderProblems, renderComparison, renderParameters, renderResiduals, renderPoses, renderAccuracy, renderPreview, renderApply, renderPager, renderSuggestion, PAGE_ROWS } from './render.js';
@@ -11,7 +12,8 @@ import { renderLog } from './log.js';
 import { readInstruments } from './state.js';
 import { textOf } from './texts.js';
 
-const $ = (id) => document.getElementById(id);
+/** The element of `id` (any: the page's elements are checked by the browser tests, the calls into the core by TypeScript). */
+const $ = (id) => /** @type {any} */ (document.getElementById(id));
 
 function coefficientsFromText() {
   const text = $('in-coefficients').value.trim();
@@ -23,6 +25,7 @@ function coefficientsFromText() {
   }
 }
 
+/** @returns {import('./pkg-core/inclinocal.js').TextInput} */
 function textInput(app) {
   return {
     points: textOf('in-points'),
@@ -80,6 +83,7 @@ function watchPlots() {
   }, { rootMargin: '25% 0px' }).observe($('plots-section'));
 }
 
+/** @param {any} app  @param {ReportViewT} view */
 function plotsNow(app, view) {
   plotJob = null;
   if (!view.report.models.length) return;
@@ -94,6 +98,7 @@ function plotsNow(app, view) {
   performance.measure('plots', 'plots-start');
 }
 
+/** @param {any} app  @param {ReportViewT} view */
 function drawPlots(app, view) {
   cancelAnimationFrame(plotFrame);
   watchPlots();
@@ -135,6 +140,7 @@ export function flushPlots() {
 }
 
 /** Renders a fit or verify report (a ReportView). */
+/** @param {any} app  @param {ReportViewT} view */
 export function renderReport(app, view) {
   const { report } = view;
   renderProblems($('problems'), report.problems, app.goTo);
@@ -169,6 +175,7 @@ export function renderReport(app, view) {
 }
 
 /** The printed report's head: the job fields as typed, the data, the model used and why. */
+/** @param {any} app  @param {ReportViewT} view */
 function renderPrintHead(app, view) {
   const { report } = view;
   const dl = $('print-job');
@@ -208,12 +215,18 @@ function windowsFor(app, n) {
 }
 
 /** Whether the tables' current pages need pose rows `view` does not hold. */
+/** @param {any} app  @param {ReportViewT} view */
 function rowsMissing(app, view) {
   return windowsFor(app, view.count).some(([start, end]) => !view.has(start, end));
 }
 
-/** One Workbench (the core's state: texts, data set, last report) per wasm module. */
+/** @typedef {import('./pkg-core/inclinocal.js').Workbench | import('./pkg/inclinocal.js').Workbench} Bench */
+/** @typedef {import('./view.js').ReportView} ReportViewT */
+
+/** One Workbench (the core's state: texts, data set, last report) per wasm module.
+ * @type {WeakMap<object, Bench>} */
 const benches = new WeakMap();
+/** @param {{ Workbench: new () => Bench }} api  @returns {Bench} */
 function benchOf(api) {
   let bench = benches.get(api);
   if (!bench) {
@@ -231,7 +244,8 @@ function textReport(app, api, mode) {
   let parsed;
   if (mode === 'verify') {
     const { coef, problem } = coefficientsFromText();
-    parsed = bench.verify(input, coef);
+    // (Verify mode runs on the whole module.)
+    parsed = /** @type {import('./pkg/inclinocal.js').Workbench} */ (bench).verify(input, coef);
     if (problem) parsed.problems.unshift(problem);
   } else {
     parsed = bench.update(input);

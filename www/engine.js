@@ -1,3 +1,4 @@
+// @ts-check
 // The wasm core comes in two builds (scripts/lib.sh): pkg-core, what a fresh visit's
 // first view needs (fit mode on angle tables, the paper's example); and pkg, the whole
 // JS API (reflector points, verify, apply, link and autosave checks, the simulator and

@@ -1,3 +1,4 @@
+// @ts-check
 // Downloads: residual table as CSV, coefficient set as JSON; the print report.
 
 export function download(name, mime, text) {

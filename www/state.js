@@ -45,7 +45,7 @@ export function readOptions(excluded, edits = []) {
   for (const [k, [id, d]] of Object.entries(SURVEY)) survey[k] = numberOf(id) ?? d;
   const iso = numberOf('opt-point-sigma');
   if (iso !== null) survey.point_sigma_mm = iso;
-  const station = ['opt-station-e', 'opt-station-n', 'opt-station-h'].map(numberOf);
+  const station = /** @type {[number, number, number]} */ (['opt-station-e', 'opt-station-n', 'opt-station-h'].map(numberOf));
   if (station.every((v) => v !== null)) survey.station_enh = station;
   const o = { reflectors: Number($('opt-reflectors').value), survey, excluded: [...excluded] };
   for (const [k, id] of Object.entries(SELECTS)) o[k] = $(id).value;

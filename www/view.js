@@ -1,3 +1,4 @@
+// @ts-check
 // What the page reads of a fit or verify report: the summary (`report`: everything but the
 // per-pose lists, `report.pose_count` poses) and the per-pose values on demand from its
 // source, the core's Workbench (`poses(start, end)`, `column(what, model)`) or what a
@@ -9,11 +10,13 @@ export const POSE_COLUMNS = ['reading_roll_deg', 'reading_pitch_deg', 'reference
 export const MODEL_COLUMNS = ['corrected', 'residual', 'loo_residual'].flatMap((k) => [`${k}_roll_deg`, `${k}_pitch_deg`]);
 
 /**
- * @typedef {{ poses(start: number, end: number): any[], column(what: string, model?: string): Float64Array | undefined, has?(start: number, end: number): boolean }} PoseSource
+ * @typedef {import('./pkg-core/inclinocal.js').PoseColumn | import('./pkg-core/inclinocal.js').ModelColumn} Column
+ * @typedef {import('./pkg-core/inclinocal.js').ModelId} ModelId
+ * @typedef {{ poses(start: number, end: number): import('./pkg-core/inclinocal.js').PoseReport[], column(what: Column, model?: ModelId): Float64Array | undefined, has?(start: number, end: number): boolean }} PoseSource
  */
 
 export class ReportView {
-  /** @param {any} report the summary  @param {PoseSource} source */
+  /** @param {import('./pkg-core/inclinocal.js').Report} report the summary  @param {PoseSource} source */
   constructor(report, source) {
     this.report = report;
     this.source = source;
@@ -38,7 +41,8 @@ export class ReportView {
   }
 
   /** One number per pose (NaN where none; see POSE_COLUMNS and MODEL_COLUMNS), fetched
-   * once per view. */
+   * once per view.
+   * @param {Column} what  @param {ModelId} [model] */
   column(what, model) {
     const key = model ? `${model}:${what}` : what;
     let col = this.columns.get(key);
@@ -49,8 +53,8 @@ export class ReportView {
     return col;
   }
 
-  /** Pose `i`'s `{ roll_deg, pitch_deg }` of `kind` (corrected, residual, loo_residual)
-   * under `model`, or null. */
+  /** Pose `i`'s `{ roll_deg, pitch_deg }` of `kind` under `model`, or null.
+   * @param {'corrected' | 'residual' | 'loo_residual'} kind  @param {ModelId} model  @param {number} i */
   pair(kind, model, i) {
     const r = this.column(`${kind}_roll_deg`, model)[i];
     const p = this.column(`${kind}_pitch_deg`, model)[i];

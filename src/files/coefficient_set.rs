@@ -16,6 +16,7 @@ pub const VERSION: u32 = 1;
 /// Model parameters in `angle_unit` (k and K dimensionless). Only those of the model
 /// are present.
 #[derive(Debug, Clone, Default, PartialEq, serde::Serialize, serde::Deserialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[allow(non_snake_case)]
 pub struct SetParameters {
     #[serde(skip_serializing_if = "Option::is_none")]
@@ -40,6 +41,7 @@ pub struct SetParameters {
 
 /// Fit statistics stored with the coefficients (degrees).
 #[derive(Debug, Clone, Default, PartialEq, serde::Serialize, serde::Deserialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub struct FitSummary {
     #[serde(default)]
     pub poses: usize,
@@ -54,6 +56,7 @@ pub struct FitSummary {
 /// Free-text identifiers of the instruments and the job (each at most 1,000 characters in
 /// a link or autosave).
 #[derive(Debug, Clone, Default, PartialEq, serde::Serialize, serde::Deserialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[serde(default)]
 pub struct Instruments {
     /// Site or job name (left out of the file when empty).
@@ -72,6 +75,7 @@ pub struct Instruments {
 
 /// The file.
 #[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub struct CoefficientSet {
     /// Always `"inclinocal-coefficients"`.
     pub format: String,

@@ -19,6 +19,7 @@ pub const MAX_EXCLUDED: usize = 100_000;
 /// The page state.
 /// Every member is optional in JSON (defaults: empty texts, default options).
 #[derive(Debug, Clone, Default, PartialEq, serde::Serialize, serde::Deserialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[serde(default)]
 pub struct ShareState {
     /// State version, 1.

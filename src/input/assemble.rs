@@ -17,6 +17,7 @@ use std::collections::HashMap;
 
 /// How the texts were read, for the preview shown before trusting the numbers.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub struct Preview {
     /// `"table"`, `"gsi8"` or `"gsi16"`.
     pub points_format: &'static str,
@@ -47,6 +48,7 @@ pub struct Preview {
 
 /// One pose of the preview.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub struct PreviewGroup {
     pub pose: String,
     pub lines: [Option<usize>; 4],

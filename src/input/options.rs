@@ -9,6 +9,7 @@ use crate::text::units::AngleUnit;
 /// Options of [`dataset_from_text`].
 /// In JSON the settings sit flat beside the other members; every member is optional.
 #[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[serde(default)]
 pub struct TextOptions {
     /// Coordinate column order of a table without a header the tool can read.
@@ -56,6 +57,7 @@ impl Default for TextOptions {
 
 /// The texts a user pastes, and the options.
 #[derive(Debug, Clone, Default, PartialEq, serde::Serialize, serde::Deserialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[serde(default)]
 pub struct TextInput {
     pub points: String,

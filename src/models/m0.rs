@@ -6,6 +6,7 @@ use nalgebra::SVector;
 
 /// M0 parameters, degrees.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub struct M0Params {
     pub b1_deg: f64,
     pub b2_deg: f64,

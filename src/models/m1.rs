@@ -17,6 +17,7 @@ use nalgebra::{Matrix2, SVector, Vector2};
 
 /// M1 parameters: δα, δβ in degrees, δ of eq. 11 and the exact `Ry(δβ)·Rx(δα)` of eq. 10.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub struct M1Params {
     pub delta_alpha_deg: f64,
     pub delta_beta_deg: f64,

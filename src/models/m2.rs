@@ -6,6 +6,7 @@ use nalgebra::SVector;
 
 /// M2 parameters; k dimensionless, b in degrees, with standard errors and R².
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub struct M2Params {
     pub k1: f64,
     pub b1_deg: f64,

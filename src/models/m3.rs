@@ -8,6 +8,7 @@ use nalgebra::{Matrix2, SVector, Vector2};
 
 /// M3 parameters: K dimensionless, b in degrees, with standard errors.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[allow(non_snake_case)]
 pub struct M3Params {
     /// K as rows `[[K₁₁, K₁₂], [K₂₁, K₂₂]]`.

@@ -16,6 +16,7 @@ const POORLY_DETERMINED_DEG: f64 = 0.1;
 
 /// M4 parameters in degrees with first-order standard errors.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub struct M4Params {
     pub delta_alpha_deg: f64,
     pub delta_beta_deg: f64,

@@ -36,6 +36,7 @@ pub struct Obs {
 /// Model parameters as shown to users (degrees where angular).
 /// Serialized as the model's own parameter object, untagged (`models[i].id` says which).
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[serde(untagged)]
 pub enum Parameters {
     M0(m0::M0Params),

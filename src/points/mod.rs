@@ -26,6 +26,7 @@ use crate::text::table::Separator;
 
 /// Column order of the coordinates after the point id.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub enum ColumnOrder {
     /// Easting, northing, height.
     #[default]
@@ -57,6 +58,7 @@ impl ColumnOrder {
 /// How a header's bare `X` and `Y` are read: survey X is North in China (and much of
 /// Europe's surveying), East elsewhere. Never guessed: the preview says which was used.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[serde(rename_all = "snake_case")]
 pub enum XyAxes {
     /// X = North, Y = East (Chinese survey convention).
@@ -69,6 +71,7 @@ pub enum XyAxes {
 /// Format of the points text (auto-detected: GSI words, SDR33 records, South-family
 /// records, CASS rows, else a table).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[serde(rename_all = "snake_case")]
 pub enum PointsFormat {
     /// GSI when the first word looks like a GSI word, else a table.
@@ -134,6 +137,7 @@ impl PosePoints {
 
 /// How the points were grouped.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[serde(rename_all = "snake_case")]
 pub enum Grouping {
     ById,

@@ -9,6 +9,7 @@ const PAIR_NAMES: [&str; 6] = ["a–b", "a–c", "a–d", "b–c", "b–d", "c�
 
 /// Result of the check for one pose.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub struct RigidCheck {
     /// Largest |distance − median| over the pose's pairs, millimetres.
     pub max_deviation_mm: f64,

@@ -5,6 +5,7 @@ pub mod rows;
 
 /// What the two reading columns hold.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[serde(rename_all = "snake_case")]
 pub enum ReadingKind {
     /// α′ (roll) and β′ (pitch), degrees.

@@ -9,6 +9,7 @@ use crate::quality::RigidCheck;
 
 /// A roll/pitch pair in degrees.
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub struct AnglePair {
     pub roll_deg: f64,
     pub pitch_deg: f64,
@@ -16,6 +17,7 @@ pub struct AnglePair {
 
 /// A per-angle statistic in degrees.
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub struct PerAngle {
     pub roll: f64,
     pub pitch: f64,
@@ -23,6 +25,7 @@ pub struct PerAngle {
 
 /// An attitude (or its 1σ), degrees: a pose's reference angles and their uncertainty.
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub struct AttitudeDeg {
     /// α, roll about the target X axis.
     pub roll_deg: f64,
@@ -34,6 +37,7 @@ pub struct AttitudeDeg {
 
 /// One of the two angles a model corrects; in JSON `"roll"` or `"pitch"`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[serde(rename_all = "snake_case")]
 pub enum Angle {
     Roll,
@@ -42,6 +46,7 @@ pub enum Angle {
 
 /// An outlier test; in JSON `"studentized"` or `"loo_ratio"`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[serde(rename_all = "snake_case")]
 pub enum OutlierTest {
     /// The externally studentized residual (models fitted per angle).
@@ -52,6 +57,7 @@ pub enum OutlierTest {
 
 /// One pose in the report.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub struct PoseReport {
     pub id: crate::dataset::PoseId,
     /// `null` when the reflectors or reference angles are unusable.
@@ -79,6 +85,7 @@ pub struct PoseReport {
 
 /// Raw axis tilts, degrees.
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub struct TiltsOut {
     pub tilt_x_deg: f64,
     pub tilt_y_deg: f64,
@@ -86,6 +93,7 @@ pub struct TiltsOut {
 
 /// A pose flagged by a model's outlier test.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub struct Flag {
     /// Index into `report.poses`.
     pub index: usize,
@@ -98,6 +106,7 @@ pub struct Flag {
 
 /// One compensation model in the report.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub struct ModelReport {
     pub id: crate::models::ModelId,
     pub name: &'static str,
@@ -159,6 +168,7 @@ pub struct ModelReport {
 
 /// The whole report.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub struct Report {
     pub poses: Vec<PoseReport>,
     /// Number of poses (`poses.length`; the workbench's `update` leaves `poses` empty and
@@ -182,6 +192,7 @@ pub struct Report {
 
 /// The noise budget against the tolerance.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub struct Accuracy {
     /// Median reference σ over the used poses, degrees (`null` when unknown).
     pub reference_sigma_deg: Option<PerAngle>,

@@ -2,6 +2,7 @@
 
 /// What the log's samples were written as.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[serde(rename_all = "snake_case")]
 pub enum LogFormat {
     /// `X=… Y=…` ASCII frames.
@@ -14,6 +15,7 @@ pub enum LogFormat {
 
 /// Where the samples' times came from.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[serde(rename_all = "snake_case")]
 pub enum TimeSource {
     /// A clock time before each line.
@@ -26,6 +28,7 @@ pub enum TimeSource {
 
 /// One plateau as shown before anything is fitted.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub struct PlateauOut {
     /// 1-based, as the edits name it.
     pub number: usize,
@@ -47,6 +50,7 @@ pub struct PlateauOut {
 /// The log, thinned for a time plot: at most about [`SERIES_POINTS`] points, each
 /// stretch of samples by its smallest and largest value per axis.
 #[derive(Debug, Clone, Default, PartialEq, serde::Serialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub struct Series {
     pub t_s: Vec<f64>,
     pub first: Vec<f64>,
@@ -58,6 +62,7 @@ pub const SERIES_POINTS: usize = 2000;
 
 /// How a log was read: the preview's `log`.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub struct LogPreview {
     pub format: Option<LogFormat>,
     pub samples: usize,

@@ -3,6 +3,7 @@
 
 /// How the readings text is read.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[serde(rename_all = "snake_case")]
 pub enum ReadingsFormat {
     /// A log when its lines look like one (times, directions, `X=` frames, 68 hex),
@@ -17,6 +18,7 @@ pub enum ReadingsFormat {
 
 /// Settings of a log's reading.
 #[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[serde(default)]
 pub struct LogOptions {
     /// Digits after the decimal point of 68-protocol values: 2 (`SXXX.XX`, RION
@@ -47,6 +49,7 @@ impl Default for LogOptions {
 
 /// What an edit does to a plateau.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[serde(rename_all = "snake_case")]
 pub enum EditOp {
     /// The plateau and the next become one (the samples between them included).
@@ -62,6 +65,7 @@ pub enum EditOp {
 /// they stand after the edits before it). In JSON `{ "op": "merge", "plateau": 7 }`.
 // (A struct, not an enum tagged by `op`: serde's tagged enums cost 15 KB of wasm.)
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub struct PlateauEdit {
     pub op: EditOp,
     /// 1-based.

@@ -16,6 +16,7 @@ use crate::text::table::{parse_number, Separator};
 
 /// An angle unit.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[serde(rename_all = "snake_case")]
 pub enum AngleUnit {
     #[default]

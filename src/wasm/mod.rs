@@ -37,6 +37,13 @@ pub use tools::{
 };
 pub use workbench::Workbench;
 
+/// Declarations the types derived with `tsify` refer to but cannot derive.
+#[wasm_bindgen(typescript_custom_section)]
+const ALIASES: &str = r#"
+/** A pose's id (`Arc<str>` in the core). */
+export type PoseId = string;
+"#;
+
 /// What `example` gives for a name that is not a string.
 #[derive(Serialize)]
 struct NotAnExample {

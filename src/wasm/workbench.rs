@@ -25,7 +25,7 @@ struct Parsed {
 
 /// What `update` and `report()` return: the parser's problems (the report's own are the
 /// calibration's), the preview of what was read, and the report.
-#[derive(Serialize)]
+#[derive(Serialize, tsify::Tsify)]
 pub(super) struct TextReport<'a> {
     pub problems: &'a [Problem],
     pub preview: &'a Preview,
@@ -55,12 +55,17 @@ impl Workbench {
     /// model. In the result `report.poses` and each model's `corrected`, `residuals` and
     /// `loo_residuals` are empty; `report.pose_count` says how many poses there are, and
     /// `poses` / `column` give them.
-    pub fn update(&mut self, input: JsValue) -> Result<JsValue, JsError> {
+    #[wasm_bindgen(unchecked_return_type = "TextReport")]
+    pub fn update(
+        &mut self,
+        #[wasm_bindgen(unchecked_param_type = "TextInput")] input: JsValue,
+    ) -> Result<JsValue, JsError> {
         self.run(&input, crate::report::calibrate)
     }
 
     /// The whole last report as `calibrateText` gives it (every pose; `null` before the
     /// first update).
+    #[wasm_bindgen(unchecked_return_type = "TextReport | null")]
     pub fn report(&self) -> Result<JsValue, JsError> {
         match (&self.report, &self.parsed) {
             (Some(report), Some(parsed)) => to_js(&TextReport {
@@ -74,6 +79,7 @@ impl Workbench {
 
     /// The pose records `start` (inclusive) to `end` (exclusive) of the last report, as
     /// in `report.poses`; indices past the end are left out.
+    #[wasm_bindgen(unchecked_return_type = "PoseReport[]")]
     pub fn poses(&self, start: usize, end: usize) -> Result<JsValue, JsError> {
         let poses = self.report.as_ref().map_or(&[][..], |r| &r.poses[..]);
         let end = end.min(poses.len());
@@ -85,7 +91,11 @@ impl Workbench {
     /// `reference_azimuth_deg`, `used` (1 or 0). With a model id (`"M2"`): `corrected_*`,
     /// `residual_*`, `loo_residual_*` with `*` = `roll_deg` or `pitch_deg`. `undefined` for
     /// another name or a model not in the report.
-    pub fn column(&self, what: &str, model: Option<String>) -> Option<Float64Array> {
+    pub fn column(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "PoseColumn | ModelColumn")] what: &str,
+        #[wasm_bindgen(unchecked_optional_param_type = "ModelId")] model: Option<String>,
+    ) -> Option<Float64Array> {
         let report = self.report.as_ref()?;
         let values: Vec<f64> = match model {
             None => pose_column(&report.poses, what)?,
@@ -103,7 +113,12 @@ impl Workbench {
 impl Workbench {
     /// `verify(input, coefficients) -> { problems, preview, report }`: as `update` with the
     /// residuals of the given coefficient set instead of a fit.
-    pub fn verify(&mut self, input: JsValue, coefficients: JsValue) -> Result<JsValue, JsError> {
+    #[wasm_bindgen(unchecked_return_type = "TextReport")]
+    pub fn verify(
+        &mut self,
+        #[wasm_bindgen(unchecked_param_type = "TextInput")] input: JsValue,
+        coefficients: JsValue,
+    ) -> Result<JsValue, JsError> {
         let set = super::tools::coefficient_set_from_js(&coefficients);
         self.run(&input, |dataset| match set {
             Ok(set) => crate::report::verify(dataset, &set),
@@ -190,6 +205,16 @@ fn take_columns(m: &mut ModelReport) -> [Vec<Option<AnglePair>>; 3] {
 fn nan_or(v: Option<f64>) -> f64 {
     v.unwrap_or(f64::NAN)
 }
+
+/// The names `column` knows (checked against `pose_column` and `model_column` by the
+/// wasm tests).
+#[wasm_bindgen(typescript_custom_section)]
+const COLUMN_NAMES: &str = r#"
+/** What `Workbench.column(what)` gives per pose without a model. */
+export type PoseColumn = "reading_roll_deg" | "reading_pitch_deg" | "reference_roll_deg" | "reference_pitch_deg" | "reference_azimuth_deg" | "used";
+/** What `Workbench.column(what, model)` gives per pose of a model. */
+export type ModelColumn = `${"corrected" | "residual" | "loo_residual"}_${"roll_deg" | "pitch_deg"}`;
+"#;
 
 fn pose_column(poses: &[PoseReport], what: &str) -> Option<Vec<f64>> {
     let f: fn(&PoseReport) -> f64 = match what {
