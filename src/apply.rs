@@ -26,7 +26,7 @@ pub struct ReadingIn {
 pub struct CorrectedOut {
     pub id: Option<crate::dataset::PoseId>,
     /// The reading as angles α′, β′.
-    pub reading: Option<[f64; 2]>,
+    pub reading: Option<crate::angles::RollPitch>,
     pub roll_deg: Option<f64>,
     pub pitch_deg: Option<f64>,
     pub problem: Option<crate::message::Message>,
@@ -71,7 +71,10 @@ fn one(c: &crate::models::Coefficients, r: &ReadingIn) -> CorrectedOut {
     };
     match angles {
         Ok((a, b)) => {
-            out.reading = Some([a.to_degrees(), b.to_degrees()]);
+            out.reading = Some(crate::angles::RollPitch::new(
+                a.to_degrees(),
+                b.to_degrees(),
+            ));
             match c.correct(a, b) {
                 Some((x, y)) => {
                     out.roll_deg = Some(x.to_degrees());

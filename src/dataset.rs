@@ -3,6 +3,8 @@
 //! This is the JS API's `dataset` object. Coordinates are `[E, N, H]` in metres
 //! (engineering frame X, Y, Z: right-handed, Z up); angles in degrees.
 
+pub use crate::angles::RollPitch;
+
 /// A full data set.
 #[derive(Debug, Clone, Default, PartialEq, serde::Serialize, serde::Deserialize)]
 #[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
@@ -157,7 +159,7 @@ pub struct PoseInput {
     pub reflectors: Option<Reflectors>,
     /// Reference angles given directly (instead of reflectors), degrees.
     #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub reference: Option<ReferenceAngles>,
+    pub reference: Option<RollPitch>,
     /// The inclinometer reading.
     pub inclinometer: Reading,
     /// Left out of every fit when true.
@@ -213,16 +215,6 @@ pub struct Reflectors {
     pub c: [f64; 3],
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub d: Option<[f64; 3]>,
-}
-
-/// Reference roll α and pitch β in degrees.
-#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
-#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
-pub struct ReferenceAngles {
-    /// α, roll about the target X axis, degrees, |α| < 90.
-    pub roll_deg: f64,
-    /// β, pitch about the target Y axis, degrees.
-    pub pitch_deg: f64,
 }
 
 /// An inclinometer reading, either as angles α′, β′ or as raw axis tilts θx, θy.

@@ -28,9 +28,10 @@
 //! assert_eq!(m0.id.as_str(), "M0");
 //! // Mean offsets: roll −0.1°, pitch −(0.2 + 0.2 + 0.2)/3 = −0.2°.
 //! let max = m0.max_abs_deg.unwrap();
-//! assert!(max.roll < 1e-12 && max.pitch < 1e-12);
+//! assert!(max.roll_deg < 1e-12 && max.pitch_deg < 1e-12);
 //! ```
 
+pub mod angles;
 pub mod apply;
 pub mod dataset;
 pub mod examples;

@@ -3,7 +3,7 @@
 //! with the member's name.
 #![cfg(not(target_arch = "wasm32"))]
 
-use inclinocal::dataset::{Dataset, PoseInput, Reading, ReferenceAngles};
+use inclinocal::dataset::{Dataset, PoseInput, Reading, RollPitch};
 use inclinocal::files::coefficient_set::CoefficientSet;
 use inclinocal::files::share::ShareState;
 
@@ -82,7 +82,7 @@ fn datasets_and_states_read_back_what_was_written() {
         poses: vec![PoseInput {
             id: "p\"1".into(),
             reflectors: None,
-            reference: Some(ReferenceAngles {
+            reference: Some(RollPitch {
                 roll_deg: -0.1,
                 pitch_deg: 1e-9,
             }),
@@ -154,4 +154,54 @@ mod properties {
             let _ = serde_json::from_str::<Dataset>(&s);
         }
     }
+}
+
+/// The coefficient file: version 2 written (fit statistics as `{ roll_deg, pitch_deg }`,
+/// the shape of every roll–pitch pair), version 1 (`[roll, pitch]`) still read to the same
+/// values and coefficients, other versions refused by name.
+#[test]
+fn coefficient_files_of_version_1_and_2_are_read_and_2_is_written() {
+    use inclinocal::examples::{PAPER_TABLE2_READINGS, PAPER_TABLE2_REFERENCES};
+    use inclinocal::files::coefficient_set::VERSION;
+    use inclinocal::input::{dataset_from_text, TextInput};
+    let (ds, _) = dataset_from_text(&TextInput {
+        readings: PAPER_TABLE2_READINGS.into(),
+        references: PAPER_TABLE2_REFERENCES.into(),
+        ..TextInput::default()
+    });
+    let report = inclinocal::report::calibrate(&ds);
+    let set = report.models[2].coefficient_set.clone().expect("M2 fitted");
+    assert_eq!(VERSION, 2);
+    let written: serde_json::Value = serde_json::to_value(&set).unwrap();
+    assert_eq!(written["version"], 2);
+    let rms = set.fit.as_ref().unwrap().rms_deg.unwrap();
+    assert_eq!(written["fit"]["rms_deg"]["roll_deg"], rms.roll_deg);
+    assert_eq!(written["fit"]["rms_deg"]["pitch_deg"], rms.pitch_deg);
+    // The same file as version 1 wrote it.
+    let mut v1 = written.clone();
+    v1["version"] = 1.into();
+    for k in ["rms_deg", "max_abs_deg", "loo_rms_deg", "loo_max_abs_deg"] {
+        let p = &written["fit"][k];
+        v1["fit"][k] = serde_json::json!([p["roll_deg"], p["pitch_deg"]]);
+    }
+    let read: CoefficientSet = serde_json::from_value(v1).unwrap();
+    assert_eq!(read.fit, set.fit);
+    assert_eq!(read.coefficients().unwrap(), set.coefficients().unwrap());
+    // Neither shape of a statistic: refused.
+    let mut odd = written.clone();
+    odd["fit"]["rms_deg"] = serde_json::json!({"roll": 1, "pitch": 2});
+    assert!(serde_json::from_value::<CoefficientSet>(odd).is_err());
+    // Version 3: read, then refused with the versions this tool reads.
+    let mut v3 = written;
+    v3["version"] = 3.into();
+    let e = serde_json::from_value::<CoefficientSet>(v3)
+        .unwrap()
+        .coefficients()
+        .unwrap_err();
+    assert_eq!(e.code, "set_version");
+    assert!(
+        e.message.contains("reads versions 1 and 2"),
+        "{}",
+        e.message
+    );
 }

@@ -29,7 +29,7 @@ fn angle_pose(id: String, reference: (f64, f64), reading: (f64, f64)) -> PoseInp
     PoseInput {
         id: id.into(),
         reflectors: None,
-        reference: Some(inclinocal::dataset::ReferenceAngles {
+        reference: Some(inclinocal::dataset::RollPitch {
             roll_deg: reference.0,
             pitch_deg: reference.1,
         }),
@@ -56,7 +56,7 @@ fn model<'a>(r: &'a Report, id: &str) -> &'a ModelReport {
 
 fn worst(m: &ModelReport) -> f64 {
     let x = m.max_abs_deg.unwrap();
-    x.roll.max(x.pitch)
+    x.roll_deg.max(x.pitch_deg)
 }
 
 #[test]
@@ -112,7 +112,7 @@ fn exact_data_without_mounting_error_leaves_no_residual_in_any_model() {
     for m in &r.models {
         assert!(worst(m) < 1e-9, "{} {}", m.id, worst(m));
         let loo = m.loo_max_abs_deg.unwrap();
-        assert!(loo.roll.max(loo.pitch) < 1e-9, "{} loo", m.id);
+        assert!(loo.roll_deg.max(loo.pitch_deg) < 1e-9, "{} loo", m.id);
     }
 }
 
@@ -297,7 +297,7 @@ fn the_verdict_and_the_noise_check_say_what_the_data_support() {
     assert!(m4.pass, "{:?}", m4.max_abs_deg);
     // The default survey σ predicts ~0.2° of roll noise, but the residuals show the
     // tolerance: the report says the data decide, not "not measurable" beside a pass.
-    assert!(r.accuracy.expected_sigma_deg.roll > 0.1);
+    assert!(r.accuracy.expected_sigma_deg.roll_deg > 0.1);
     assert!(r.accuracy.measurable);
     assert_eq!(r.accuracy.message.code, "accuracy_shown_by_data");
     let v = m4.verdict.as_ref().unwrap();
@@ -306,9 +306,13 @@ fn the_verdict_and_the_noise_check_say_what_the_data_support() {
     // Independent: 1.96 · RMS · √(n/(n − p)) · √(1 + p/n) with n = 20, p = 1.5, never
     // below 1.96 × the inclinometer σ set (0.005°): a corrected reading carries its noise.
     let rms = m4.rms_deg.unwrap();
-    let want = (1.96 * rms.roll * (20.0f64 / 18.5).sqrt() * (1.0 + 1.5 / 20.0f64).sqrt())
+    let want = (1.96 * rms.roll_deg * (20.0f64 / 18.5).sqrt() * (1.0 + 1.5 / 20.0f64).sqrt())
         .max(1.96 * 0.005);
-    assert!((p.roll - want).abs() < 1e-12 * want, "{} vs {want}", p.roll);
+    assert!(
+        (p.roll_deg - want).abs() < 1e-12 * want,
+        "{} vs {want}",
+        p.roll_deg
+    );
     assert_eq!(
         m4.noise_check.as_ref().map(|m| m.code),
         Some("noise_pessimistic"),

@@ -33,9 +33,13 @@ fn eq13_fit_gives_the_figures_quoted_and_fails_the_tolerance() {
     assert!((p.k2 - 0.820130).abs() < 1e-6, "k2 {}", p.k2);
     assert!((p.b2_deg - -1.187798).abs() < 1e-6, "b2 {}", p.b2_deg);
     let max = m2.max_abs_deg.unwrap();
-    assert!((max.roll - 0.0202).abs() < 5e-5, "roll max {}", max.roll);
+    assert!(
+        (max.roll_deg - 0.0202).abs() < 5e-5,
+        "roll max {}",
+        max.roll_deg
+    );
     // Pitch fits no straight line to better than 0.2° (pose 1 stands out).
-    assert!(max.pitch > 0.2);
+    assert!(max.pitch_deg > 0.2);
     assert!(!m2.pass, "0.0202° roll exceeds the default 0.02° tolerance");
 }
 

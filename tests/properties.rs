@@ -281,7 +281,7 @@ proptest! {
         let (r1, r2) = (calibrate(&ds), calibrate(&shuffled));
         for (m1, m2) in r1.models.iter().zip(&r2.models) {
             let (a, b) = (m1.rms_deg.unwrap(), m2.rms_deg.unwrap());
-            prop_assert!((a.roll - b.roll).abs() < 1e-10 && (a.pitch - b.pitch).abs() < 1e-10, "{}", m1.id);
+            prop_assert!((a.roll_deg - b.roll_deg).abs() < 1e-10 && (a.pitch_deg - b.pitch_deg).abs() < 1e-10, "{}", m1.id);
         }
     }
 
@@ -290,7 +290,7 @@ proptest! {
         let r = calibrate(&synth_dataset(seed, psi, false));
         let m4 = r.models.iter().find(|m| m.id.as_str() == "M4").unwrap();
         let x = m4.max_abs_deg.unwrap();
-        prop_assert!(x.roll < 1e-9 && x.pitch < 1e-9);
+        prop_assert!(x.roll_deg < 1e-9 && x.pitch_deg < 1e-9);
     }
 
     #[test]

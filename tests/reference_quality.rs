@@ -262,11 +262,11 @@ fn tolerance_is_not_measurable_with_a_ts12_reference_at_twelve_metres() {
     let r = calibrate(&ds);
     assert!(!r.accuracy.measurable, "{}", r.accuracy.message);
     let sigma = r.accuracy.expected_sigma_deg;
-    assert!(sigma.roll > 0.05 && sigma.pitch > 0.02, "{sigma:?}");
+    assert!(sigma.roll_deg > 0.05 && sigma.pitch_deg > 0.02, "{sigma:?}");
     let (ds, _) = dataset(
         &p,
         Settings {
-            tolerance_deg: Some(3.0 * sigma.roll.max(sigma.pitch) * 1.01),
+            tolerance_deg: Some(3.0 * sigma.roll_deg.max(sigma.pitch_deg) * 1.01),
             ..Settings::default()
         },
     );

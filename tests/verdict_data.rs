@@ -191,9 +191,9 @@ fn a_corrected_reading_is_never_better_than_the_inclinometer() {
         input.options.settings.inclinometer_sigma_deg = Some(sigma);
         let r = report(&input);
         let m2 = r.models.iter().find(|m| m.id.as_str() == "M2").unwrap();
-        assert!(m2.rms_deg.unwrap().roll < 1e-12);
+        assert!(m2.rms_deg.unwrap().roll_deg < 1e-12);
         let p = m2.predicted_95_deg.unwrap();
-        assert_eq!((p.roll, p.pitch), (1.96 * sigma, 1.96 * sigma));
+        assert_eq!((p.roll_deg, p.pitch_deg), (1.96 * sigma, 1.96 * sigma));
     }
 }
 

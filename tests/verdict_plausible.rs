@@ -84,7 +84,7 @@ fn north_and_east_swapped_never_pass_and_the_refit_names_the_setting() {
     // The reflection fits as well as the truth: without the rule M3 would pass.
     assert!(det < -0.9, "det K = {det}");
     let rms = m3.rms_deg.unwrap();
-    assert!(rms.roll < 0.01 && rms.pitch < 0.01, "{rms:?}");
+    assert!(rms.roll_deg < 0.01 && rms.pitch_deg < 0.01, "{rms:?}");
     assert_eq!(
         m3.implausible.as_ref().unwrap().code,
         "implausible_mirrored"
@@ -178,7 +178,7 @@ fn raw_tilts_read_as_angles_are_a_quarter_turn_and_the_refit_says_so() {
         .models
         .iter()
         .filter_map(|m| m.rms_deg)
-        .map(|r| r.roll.hypot(r.pitch))
+        .map(|r| r.roll_deg.hypot(r.pitch_deg))
         .fold(f64::INFINITY, f64::min);
     assert!(best < 0.01);
     let said = refit
@@ -230,7 +230,7 @@ fn one_accuracy_statement_the_data_override_pessimistic_settings() {
         ReadingKind::Tilts,
         false,
     );
-    assert!(r.accuracy.expected_sigma_deg.roll > 0.1);
+    assert!(r.accuracy.expected_sigma_deg.roll_deg > 0.1);
     assert_eq!(r.accuracy.message.code, "accuracy_shown_by_data");
     assert!(r.accuracy.measurable);
     let m4 = model(&r, "M4");
@@ -270,7 +270,7 @@ fn scale_case(gain: f64) {
     };
     let r = calibrate(&dataset_and_preview(&input).0);
     let m2 = model(&r, "M2");
-    assert!(m2.rms_deg.unwrap().roll < 1e-9, "{:?}", m2.parameters);
+    assert!(m2.rms_deg.unwrap().roll_deg < 1e-9, "{:?}", m2.parameters);
     assert_eq!(
         m2.implausible.as_ref().map(|m| m.code),
         Some("implausible_scale"),
@@ -310,7 +310,7 @@ fn more_poses_are_named_when_the_scatter_allows_it() {
         .iter()
         .filter(|m| m.implausible.is_none() && m.insufficient.is_none())
         .filter_map(|m| Some((m, m.predicted_95_deg?)))
-        .map(|(m, p)| (m, p.roll.max(p.pitch)))
+        .map(|(m, p)| (m, p.roll_deg.max(p.pitch_deg)))
         .min_by(|a, b| a.1.total_cmp(&b.1))
         .unwrap();
     let tol = worst95 * 0.97;
@@ -334,7 +334,7 @@ fn more_poses_are_named_when_the_scatter_allows_it() {
     // Independently: s per angle = RMS·√(n/(n − p)); n ≥ p / ((tol / 1.96 s)² − 1).
     let (n, pp) = (6.0, best.parameter_count as f64 / 2.0);
     let rms = best.rms_deg.unwrap();
-    let s = rms.roll.max(rms.pitch) * (n / (n - pp)).sqrt();
+    let s = rms.roll_deg.max(rms.pitch_deg) * (n / (n - pp)).sqrt();
     let want = (pp / ((tol / (1.96 * s)).powi(2) - 1.0)).ceil();
     assert_eq!(said, want);
     assert!(said > 6.0);

@@ -3,7 +3,7 @@
 #![cfg(not(target_arch = "wasm32"))]
 
 use inclinocal::apply::{correct, correct_text, ReadingIn};
-use inclinocal::dataset::{Dataset, PoseInput, Reading, ReferenceAngles};
+use inclinocal::dataset::{Dataset, PoseInput, Reading, RollPitch};
 use inclinocal::files::coefficient_set::{CoefficientSet, FORMAT};
 use inclinocal::geometry::{roll_pitch_from_up, rot_x, rot_y, rot_z, up_from_roll_pitch};
 use inclinocal::readings::ReadingKind;
@@ -38,7 +38,7 @@ fn poses() -> Vec<PoseInput> {
     .map(|(i, &(ra, rb, a, b))| PoseInput {
         id: format!("P{i}").into(),
         reflectors: None,
-        reference: Some(ReferenceAngles {
+        reference: Some(RollPitch {
             roll_deg: ra,
             pitch_deg: rb,
         }),
@@ -232,9 +232,13 @@ fn goodness_of_fit_counts_fitted_parameters_and_none_for_a_given_set() {
             m.gof
         );
         let per = m.gof_per_angle.unwrap();
-        assert!(close(per.roll, (chi[0] / (n - p / 2.0)).sqrt()), "{}", m.id);
         assert!(
-            close(per.pitch, (chi[1] / (n - p / 2.0)).sqrt()),
+            close(per.roll_deg, (chi[0] / (n - p / 2.0)).sqrt()),
+            "{}",
+            m.id
+        );
+        assert!(
+            close(per.pitch_deg, (chi[1] / (n - p / 2.0)).sqrt()),
             "{}",
             m.id
         );

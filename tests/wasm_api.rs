@@ -70,8 +70,23 @@ fn report_has_the_documented_shape() {
         assert!(v.as_f64().is_some() || v.is_null(), "{key}");
     }
     assert_eq!(len(&report, "models.2.residuals"), 3);
-    assert!(num(&report, "models.2.rms_deg.roll") >= 0.0);
-    assert!(num(&report, "models.2.max_abs_deg.pitch") >= 0.0);
+    // The statistics as `{ roll_deg, pitch_deg }`, equal to the residuals' own RMS and
+    // largest |value| (computed here from the per-pose list).
+    for (angle, stat) in [("roll_deg", "rms_deg"), ("pitch_deg", "max_abs_deg")] {
+        let r: Vec<f64> = (0..3)
+            .map(|i| num(&report, &format!("models.2.residuals.{i}.{angle}")))
+            .collect();
+        let want = if stat == "rms_deg" {
+            (r.iter().map(|v| v * v).sum::<f64>() / 3.0).sqrt()
+        } else {
+            r.iter().fold(0.0_f64, |m, v| m.max(v.abs()))
+        };
+        let got = num(&report, &format!("models.2.{stat}.{angle}"));
+        assert!(
+            (got - want).abs() <= 1e-12 * want.max(1e-9),
+            "{stat}.{angle}: {got} vs {want}"
+        );
+    }
     assert!(get(&report, "models.2.pass").as_bool().is_some());
     assert!(get(&report, "problems").is_array());
     assert_eq!(num(&report, "tolerance_deg"), 0.05);

@@ -202,7 +202,7 @@ function renderPrintHead(app, view) {
     const ok = !m.implausible && !m.insufficient && (verify ? m.pass : m.verdict?.code === 'verdict_within');
     const status = m.implausible ? t('not_valid') : m.insufficient ? t('no_verdict') : t(ok ? 'pass' : 'fail');
     const p95 = m.predicted_95_deg;
-    const acc = p95 && !verify ? ` · 95 % ±${num(p95.roll, 4)}° / ±${num(p95.pitch, 4)}°` : '';
+    const acc = p95 && !verify ? ` · 95 % ±${num(p95.roll_deg, 4)}° / ±${num(p95.pitch_deg, 4)}°` : '';
     line.textContent = `${status.toUpperCase()} · ${t('print_verdict_model')} ${m.id}${acc} · ${t('tolerance_short')} ${report.tolerance_deg}°${m.implausible || m.insufficient ? ` · ${msg(m.implausible ?? m.insufficient)}` : ''}`;
     line.className = `print-verdict ${ok ? 'pass' : 'fail'}`;
   }

@@ -51,7 +51,7 @@ export function renderProblems(ul, problems, goTo) {
 }
 
 function pair(stat) {
-  return stat ? [num(stat.roll), num(stat.pitch)] : ['–', '–'];
+  return stat ? [num(stat.roll_deg), num(stat.pitch_deg)] : ['–', '–'];
 }
 
 function verdict(ok) {
@@ -271,8 +271,8 @@ export function renderResiduals(table, view, modelId, page, onToggle, perPage = 
   });
   const status = m.ok ? t(m.pass ? 'pass' : 'fail').toUpperCase() : t('not_fitted');
   const foot = [
-    ['RMS', '', '', '', num(m.rms_deg?.roll), num(m.loo_rms_deg?.roll), '', '', '', num(m.rms_deg?.pitch), num(m.loo_rms_deg?.pitch), ''],
-    [t('col_max'), '', '', '', num(m.max_abs_deg?.roll), num(m.loo_max_abs_deg?.roll), '', '', '', num(m.max_abs_deg?.pitch), num(m.loo_max_abs_deg?.pitch), ''],
+    ['RMS', '', '', '', num(m.rms_deg?.roll_deg), num(m.loo_rms_deg?.roll_deg), '', '', '', num(m.rms_deg?.pitch_deg), num(m.loo_rms_deg?.pitch_deg), ''],
+    [t('col_max'), '', '', '', num(m.max_abs_deg?.roll_deg), num(m.loo_max_abs_deg?.roll_deg), '', '', '', num(m.max_abs_deg?.pitch_deg), num(m.loo_max_abs_deg?.pitch_deg), ''],
     [{ text: `${m.id} ${t('against_tol')} ${report.tolerance_deg}°: ${status} (${t('leave_one_out')}: ${m.ok ? t(m.loo_pass ? 'pass' : 'fail') : '–'})`, colspan: 12, class: m.pass ? 'pass' : 'fail' }],
   ];
   fillTable(table, head, rows, foot);
@@ -322,7 +322,7 @@ export function renderPreview(summary, table, preview) {
 /** Apply mode: the corrected readings. */
 export function renderApply(table, result) {
   const rows = result.corrected.slice(0, 1000).map((c) => ({
-    cells: [c.id ?? '', c.reading ? `${num(c.reading[0])}, ${num(c.reading[1])}` : '–',
+    cells: [c.id ?? '', c.reading ? `${num(c.reading.roll_deg)}, ${num(c.reading.pitch_deg)}` : '–',
       c.problem ? { text: msg(c.problem), class: 'fail' } : `${num(c.roll_deg)}, ${num(c.pitch_deg)}`],
   }));
   fillTable(table, [[t('apply_id'), t('apply_reading'), `${t('apply_corrected')} ${result.model ?? ''}`]], rows);

@@ -77,7 +77,7 @@ export function renderSummary(div, mode, report, modelId, onShow = () => {}) {
         items.push(el('span', {
           class: `verdict ${within ? 'pass' : 'fail'}`,
           title: msg(m.verdict),
-          text: `${t(within ? 'pass' : 'fail').toUpperCase()}: 95 % ±${num(m.predicted_95_deg.roll, 4)}° / ±${num(m.predicted_95_deg.pitch, 4)}° (${t('tolerance_short')} ${report.tolerance_deg}°)`,
+          text: `${t(within ? 'pass' : 'fail').toUpperCase()}: 95 % ±${num(m.predicted_95_deg.roll_deg, 4)}° / ±${num(m.predicted_95_deg.pitch_deg, 4)}° (${t('tolerance_short')} ${report.tolerance_deg}°)`,
         }));
       } else {
         items.push(el('span', { class: 'verdict fail', text: t('not_fitted') }));

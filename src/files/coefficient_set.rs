@@ -1,6 +1,7 @@
 //! The coefficient-set file (JSON): a fitted model's coefficients with their context,
 //! exported from a fit and loaded by verify and apply. Documented in the README.
 
+use crate::angles::RollPitch;
 use crate::format::fixed;
 use crate::message;
 use crate::message::Message;
@@ -10,8 +11,10 @@ use nalgebra::{Matrix2, Vector2};
 
 /// The value of the `format` field.
 pub const FORMAT: &str = "inclinocal-coefficients";
-/// The current file version.
-pub const VERSION: u32 = 1;
+/// The version written: 2, in which the fit statistics are `{ roll_deg, pitch_deg }`.
+pub const VERSION: u32 = 2;
+/// The versions read: 1 (the fit statistics as `[roll, pitch]` arrays) and 2.
+pub const VERSIONS_READ: [u32; 2] = [1, 2];
 
 /// Model parameters in `angle_unit` (k and K dimensionless). Only those of the model
 /// are present.
@@ -39,18 +42,40 @@ pub struct SetParameters {
     pub psi: Option<f64>,
 }
 
-/// Fit statistics stored with the coefficients (degrees).
+/// Fit statistics stored with the coefficients (degrees): written as
+/// `{ roll_deg, pitch_deg }`, read in that shape or as version 1's `[roll, pitch]`.
 #[derive(Debug, Clone, Default, PartialEq, serde::Serialize, serde::Deserialize)]
 #[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub struct FitSummary {
     #[serde(default)]
     pub poses: usize,
-    pub rms_deg: Option<[f64; 2]>,
-    pub max_abs_deg: Option<[f64; 2]>,
-    pub loo_rms_deg: Option<[f64; 2]>,
-    pub loo_max_abs_deg: Option<[f64; 2]>,
+    #[serde(default, deserialize_with = "stored_pair")]
+    pub rms_deg: Option<RollPitch>,
+    #[serde(default, deserialize_with = "stored_pair")]
+    pub max_abs_deg: Option<RollPitch>,
+    #[serde(default, deserialize_with = "stored_pair")]
+    pub loo_rms_deg: Option<RollPitch>,
+    #[serde(default, deserialize_with = "stored_pair")]
+    pub loo_max_abs_deg: Option<RollPitch>,
     pub pass: Option<bool>,
     pub gof: Option<f64>,
+}
+
+/// A fit statistic as either version stores it.
+#[derive(serde::Deserialize)]
+#[serde(untagged)]
+enum StoredPair {
+    Named(RollPitch),
+    /// Version 1: `[roll, pitch]`.
+    Array([f64; 2]),
+}
+
+fn stored_pair<'de, D: serde::Deserializer<'de>>(d: D) -> Result<Option<RollPitch>, D::Error> {
+    use serde::Deserialize;
+    Ok(Option::<StoredPair>::deserialize(d)?.map(|p| match p {
+        StoredPair::Named(p) => p,
+        StoredPair::Array([r, p]) => RollPitch::new(r, p),
+    }))
 }
 
 /// Free-text identifiers of the instruments and the job (each at most 1,000 characters in
@@ -79,7 +104,7 @@ pub struct Instruments {
 pub struct CoefficientSet {
     /// Always `"inclinocal-coefficients"`.
     pub format: String,
-    /// File version, currently 1.
+    /// File version: 2 written, 1 and 2 read.
     pub version: u32,
     /// `"M0"` … `"M4"`.
     pub model: String,
@@ -124,12 +149,12 @@ impl CoefficientSet {
                 format = FORMAT
             ));
         }
-        if self.version != VERSION {
+        if !VERSIONS_READ.contains(&self.version) {
             return Err(message!(
                 "set_version",
-                "coefficient-set version {version} is not supported (this tool reads version {supported})",
+                "coefficient-set version {version} is not supported (this tool reads versions {supported})",
                 version = self.version,
-                supported = VERSION
+                supported = "1 and 2"
             ));
         }
         if matches!(self.angle_unit, AngleUnit::Dms | AngleUnit::DddMmss) {

@@ -1,6 +1,7 @@
 //! Joining points, readings and references into poses.
 
-use crate::dataset::{Dataset, PoseInput, Reading, ReadingStats, ReferenceAngles, Reflectors};
+use crate::angles::RollPitch;
+use crate::dataset::{Dataset, PoseInput, Reading, ReadingStats, Reflectors};
 use crate::input::options::TextInput;
 use crate::message;
 use crate::points::read::parse_points;
@@ -80,7 +81,7 @@ struct Gathered {
     id: String,
     reflectors: Option<Reflectors>,
     has_points: bool,
-    reference: Option<ReferenceAngles>,
+    reference: Option<RollPitch>,
     reading: Option<Reading>,
     stats: Option<ReadingStats>,
     /// A reflector computed from the other three (see [`PosePoints::completed`]).
@@ -227,7 +228,7 @@ pub fn dataset_and_preview(input: &TextInput) -> (Dataset, Vec<Problem>, Preview
                 .pose(pose.clone()),
             );
         } else {
-            g.reference = Some(ReferenceAngles {
+            g.reference = Some(RollPitch {
                 roll_deg: values[0],
                 pitch_deg: values[1],
             });

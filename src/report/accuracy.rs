@@ -1,6 +1,6 @@
 //! Goodness of fit against the expected noise, and whether the tolerance is measurable.
 
-use super::types::{Accuracy, AnglePair, ModelReport, PerAngle, PoseReport};
+use super::types::{Accuracy, ModelReport, PoseReport, RollPitch};
 use crate::format::{fixed, num};
 use crate::stats::median;
 
@@ -39,7 +39,7 @@ pub struct ChiSquared {
 
 impl ChiSquared {
     /// Adds a pose in use: its residual (degrees) and expected variances (deg²).
-    pub fn add(&mut self, r: &AnglePair, v: &[f64; 2]) {
+    pub fn add(&mut self, r: &RollPitch, v: &[f64; 2]) {
         if v[0] <= 0.0 || v[1] <= 0.0 {
             self.undefined = true;
         }
@@ -51,7 +51,7 @@ impl ChiSquared {
     /// Goodness of fit `√(χ²/ν)` over both angles (ν = 2n − parameters) and per angle
     /// (ν = n − parameters/2), for a model with `parameters` fitted parameters; `None`
     /// without degrees of freedom.
-    pub fn goodness_of_fit(&self, parameters: usize) -> Option<(f64, PerAngle)> {
+    pub fn goodness_of_fit(&self, parameters: usize) -> Option<(f64, RollPitch)> {
         let p = parameters as f64;
         let nu_all = 2.0 * self.n as f64 - p;
         let nu_angle = self.n as f64 - p / 2.0;
@@ -60,9 +60,9 @@ impl ChiSquared {
         }
         Some((
             ((self.chi[0] + self.chi[1]) / nu_all).sqrt(),
-            PerAngle {
-                roll: (self.chi[0] / nu_angle).sqrt(),
-                pitch: (self.chi[1] / nu_angle).sqrt(),
+            RollPitch {
+                roll_deg: (self.chi[0] / nu_angle).sqrt(),
+                pitch_deg: (self.chi[1] / nu_angle).sqrt(),
             },
         ))
     }
@@ -70,7 +70,7 @@ impl ChiSquared {
 
 /// The median reference σ over the used poses (`None` when no pose has one) and the σ
 /// per angle the settings predict for a pose's residual: √(reference σ² + inclinometer σ²).
-pub fn expected_sigma(poses: &[PoseReport], incl_sigma_deg: f64) -> (Option<PerAngle>, PerAngle) {
+pub fn expected_sigma(poses: &[PoseReport], incl_sigma_deg: f64) -> (Option<RollPitch>, RollPitch) {
     let (mut roll, mut pitch) = (
         Vec::with_capacity(poses.len()),
         Vec::with_capacity(poses.len()),
@@ -84,13 +84,16 @@ pub fn expected_sigma(poses: &[PoseReport], incl_sigma_deg: f64) -> (Option<PerA
         pitch.push(s.pitch_deg);
     }
     let reference = match (median(&mut roll), median(&mut pitch)) {
-        (Some(roll), Some(pitch)) => Some(PerAngle { roll, pitch }),
+        (Some(roll), Some(pitch)) => Some(RollPitch {
+            roll_deg: roll,
+            pitch_deg: pitch,
+        }),
         _ => None,
     };
-    let (rr, rp) = reference.map_or((0.0, 0.0), |r| (r.roll, r.pitch));
-    let expected = PerAngle {
-        roll: (rr * rr + incl_sigma_deg * incl_sigma_deg).sqrt(),
-        pitch: (rp * rp + incl_sigma_deg * incl_sigma_deg).sqrt(),
+    let (rr, rp) = reference.map_or((0.0, 0.0), |r| (r.roll_deg, r.pitch_deg));
+    let expected = RollPitch {
+        roll_deg: (rr * rr + incl_sigma_deg * incl_sigma_deg).sqrt(),
+        pitch_deg: (rp * rp + incl_sigma_deg * incl_sigma_deg).sqrt(),
     };
     (reference, expected)
 }
@@ -112,7 +115,11 @@ fn poses_to_show(
     }
     let p = m.parameter_count as f64 / 2.0;
     let rms = m.rms_deg?;
-    let s = super::verdict::scatter(rms.roll, p, n)?.max(super::verdict::scatter(rms.pitch, p, n)?);
+    let s = super::verdict::scatter(rms.roll_deg, p, n)?.max(super::verdict::scatter(
+        rms.pitch_deg,
+        p,
+        n,
+    )?);
     let q = (tolerance_deg / (super::verdict::Z95 * s)).powi(2) - 1.0;
     (q > 0.0).then(|| (p / q).ceil().max(p + 1.0))
 }
@@ -127,7 +134,7 @@ pub fn accuracy(
     tolerance_deg: f64,
 ) -> Accuracy {
     let (reference, expected) = expected_sigma(poses, incl_sigma_deg);
-    let worst = expected.roll.max(expected.pitch);
+    let worst = expected.roll_deg.max(expected.pitch_deg);
     let by_settings = 3.0 * worst <= tolerance_deg;
     let plausible = || {
         models
@@ -136,8 +143,13 @@ pub fn accuracy(
     };
     let best = plausible()
         .filter_map(|m| Some((m, m.predicted_95_deg?)))
-        .min_by(|a, b| a.1.roll.max(a.1.pitch).total_cmp(&b.1.roll.max(b.1.pitch)));
-    let by_data = best.is_some_and(|(_, p)| p.roll <= tolerance_deg && p.pitch <= tolerance_deg);
+        .min_by(|a, b| {
+            a.1.roll_deg
+                .max(a.1.pitch_deg)
+                .total_cmp(&b.1.roll_deg.max(b.1.pitch_deg))
+        });
+    let by_data =
+        best.is_some_and(|(_, p)| p.roll_deg <= tolerance_deg && p.pitch_deg <= tolerance_deg);
     let used = poses.iter().filter(|p| p.used).count();
     // Fitted models, none of which can give a verdict: nothing can show the tolerance.
     let judged = best.is_some() || !models.iter().any(|m| m.ok);
@@ -146,8 +158,8 @@ pub fn accuracy(
             "accuracy_no_verdict",
             "Not measurable with these data: no model can show the tolerance {tolerance_deg}° (see the problems: too few poses, poses that do not tilt the target, or fits the target cannot have); the settings predict σ ≈ {roll_deg}° roll, {pitch_deg}° pitch per pose.",
             tolerance_deg = num(tolerance_deg),
-            roll_deg = fixed(expected.roll, 4),
-            pitch_deg = fixed(expected.pitch, 4)
+            roll_deg = fixed(expected.roll_deg, 4),
+            pitch_deg = fixed(expected.pitch_deg, 4)
         ),
         (None, _, _) => crate::message!(
             "accuracy_reference_unknown",
@@ -159,28 +171,28 @@ pub fn accuracy(
         (Some(_), true, _) => crate::message!(
             "accuracy_measurable",
             "Measurable: the expected noise (reference and inclinometer) is σ ≈ {roll_deg}° roll, {pitch_deg}° pitch; 3σ fits within the tolerance {tolerance_deg}°.",
-            roll_deg = fixed(expected.roll, 4),
-            pitch_deg = fixed(expected.pitch, 4),
+            roll_deg = fixed(expected.roll_deg, 4),
+            pitch_deg = fixed(expected.pitch_deg, 4),
             tolerance_deg = num(tolerance_deg)
         ),
         (Some(_), false, true) => crate::message!(
             "accuracy_shown_by_data",
             "The survey settings predict σ ≈ {roll_deg}° roll, {pitch_deg}° pitch per pose, too coarse for the tolerance {tolerance_deg}°, but the residuals show far less noise: the data show the tolerance, and the verdict rests on them.",
-            roll_deg = fixed(expected.roll, 4),
-            pitch_deg = fixed(expected.pitch, 4),
+            roll_deg = fixed(expected.roll_deg, 4),
+            pitch_deg = fixed(expected.pitch_deg, 4),
             tolerance_deg = num(tolerance_deg)
         ),
         (Some(_), false, false) => {
             let best_deg = best.map_or("–".to_string(), |(_, p)| {
-                format!("±{}°", fixed(p.roll.max(p.pitch), 4))
+                format!("±{}°", fixed(p.roll_deg.max(p.pitch_deg), 4))
             });
             let sigma_deg = fixed(tolerance_deg / super::verdict::Z95, 4);
             match poses_to_show(best.map(|b| b.0), used, tolerance_deg, incl_sigma_deg) {
                 Some(poses) => crate::message!(
                     "accuracy_needs_poses",
                     "Not measurable yet: neither the settings (σ ≈ {roll_deg}° roll, {pitch_deg}° pitch per pose, 3σ beyond the tolerance {tolerance_deg}°) nor the residuals (the best model's 95 %: {best_deg}) show the tolerance. With this scatter, about {poses} poses in all would.",
-                    roll_deg = fixed(expected.roll, 4),
-                    pitch_deg = fixed(expected.pitch, 4),
+                    roll_deg = fixed(expected.roll_deg, 4),
+                    pitch_deg = fixed(expected.pitch_deg, 4),
                     tolerance_deg = num(tolerance_deg),
                     best_deg,
                     poses = num(poses)
@@ -188,8 +200,8 @@ pub fn accuracy(
                 None => crate::message!(
                     "accuracy_not_measurable",
                     "Not measurable: neither the settings (σ ≈ {roll_deg}° roll, {pitch_deg}° pitch per pose, 3σ beyond the tolerance {tolerance_deg}°) nor the residuals (the best model's 95 %: {best_deg}) can show the tolerance, and more poses cannot: the noise of each pose must fall below {sigma_deg}°, by a more precise reference (a closer station, a more precise total station) or a more precise inclinometer.",
-                    roll_deg = fixed(expected.roll, 4),
-                    pitch_deg = fixed(expected.pitch, 4),
+                    roll_deg = fixed(expected.roll_deg, 4),
+                    pitch_deg = fixed(expected.pitch_deg, 4),
                     tolerance_deg = num(tolerance_deg),
                     best_deg,
                     sigma_deg

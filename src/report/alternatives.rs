@@ -3,7 +3,7 @@
 //! kind, N and E, the inclinometer's two axes); a reading that fits far better is said
 //! with the numbers, so the user knows which setting to change.
 
-use super::types::{ModelReport, PerAngle, Report};
+use super::types::{ModelReport, Report, RollPitch};
 use crate::dataset::{Dataset, Reading};
 use crate::format::fixed;
 use crate::message;
@@ -83,12 +83,12 @@ fn apply(variant: Variant, d: &Dataset) -> Dataset {
     d
 }
 
-fn combined(r: PerAngle) -> f64 {
-    r.roll.hypot(r.pitch)
+fn combined(r: RollPitch) -> f64 {
+    r.roll_deg.hypot(r.pitch_deg)
 }
 
 /// The plausible model with the smallest combined RMS, and that RMS.
-fn best(models: &[ModelReport]) -> Option<(&ModelReport, PerAngle)> {
+fn best(models: &[ModelReport]) -> Option<(&ModelReport, RollPitch)> {
     models
         .iter()
         .filter(|m| m.ok && m.implausible.is_none())
@@ -109,14 +109,14 @@ fn said(
     variant: Variant,
     d: &Dataset,
     model: &ModelReport,
-    rms: PerAngle,
+    rms: RollPitch,
     now: &AsRead,
 ) -> Message {
     let tilts = d
         .poses
         .iter()
         .any(|p| matches!(p.inclinometer, Reading::Tilts { .. }));
-    let (roll_deg, pitch_deg) = (fixed(rms.roll, 4), fixed(rms.pitch, 4));
+    let (roll_deg, pitch_deg) = (fixed(rms.roll_deg, 4), fixed(rms.pitch_deg, 4));
     match variant {
         Variant::OtherReadingKind if tilts => message!(
             "refit_as_angles",
@@ -172,8 +172,8 @@ pub fn diagnose(dataset: &Dataset, report: &mut Report, fit: impl Fn(&Dataset) -
     let now = match current {
         Some((m, r)) => AsRead {
             model: m.id.as_str().to_string(),
-            roll_deg: fixed(r.roll, 4),
-            pitch_deg: fixed(r.pitch, 4),
+            roll_deg: fixed(r.roll_deg, 4),
+            pitch_deg: fixed(r.pitch_deg, 4),
         },
         None => AsRead {
             model: "–".into(),

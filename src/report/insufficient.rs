@@ -6,7 +6,7 @@
 //! errors for its parameters. A model without them never passes and is never
 //! recommended; one sentence says why and what would do.
 
-use super::types::{ModelReport, PerAngle, PoseReport};
+use super::types::{ModelReport, PoseReport, RollPitch};
 use crate::format::fixed;
 use crate::message;
 use crate::message::Message;
@@ -19,7 +19,7 @@ pub const MIN_DOF: f64 = 3.0;
 
 /// The span (max − min) of the used poses' reference roll and pitch, degrees; 0 for
 /// fewer than two.
-pub fn reference_span(poses: &[PoseReport]) -> PerAngle {
+pub fn reference_span(poses: &[PoseReport]) -> RollPitch {
     let mut lo = [f64::INFINITY; 2];
     let mut hi = [f64::NEG_INFINITY; 2];
     for r in poses.iter().filter(|p| p.used).filter_map(|p| p.reference) {
@@ -29,9 +29,9 @@ pub fn reference_span(poses: &[PoseReport]) -> PerAngle {
         }
     }
     let span = |k: usize| if hi[k] >= lo[k] { hi[k] - lo[k] } else { 0.0 };
-    PerAngle {
-        roll: span(0),
-        pitch: span(1),
+    RollPitch {
+        roll_deg: span(0),
+        pitch_deg: span(1),
     }
 }
 
@@ -54,7 +54,7 @@ fn standard_errors_known(p: &Parameters) -> bool {
 /// Why model `m`, over `n` poses whose references span `span`, cannot show a verdict.
 /// `fitted`: its parameters were fitted to these poses (a coefficient set being verified
 /// was not: it needs no degrees of freedom and brings no standard errors).
-pub fn why(m: &ModelReport, n: usize, span: PerAngle, fitted: bool) -> Option<Message> {
+pub fn why(m: &ModelReport, n: usize, span: RollPitch, fitted: bool) -> Option<Message> {
     let model = m.id.as_str();
     let p = m.parameter_count as f64 / 2.0;
     let dof = n as f64 - p;
@@ -70,12 +70,12 @@ pub fn why(m: &ModelReport, n: usize, span: PerAngle, fitted: bool) -> Option<Me
             needed = crate::format::num(needed)
         ));
     }
-    if span.roll < MIN_SPAN_DEG || span.pitch < MIN_SPAN_DEG {
+    if span.roll_deg < MIN_SPAN_DEG || span.pitch_deg < MIN_SPAN_DEG {
         return Some(message!(
             "insufficient_span",
             "the poses' reference angles span only {roll_deg}° of roll and {pitch_deg}° of pitch: poses that do not tilt the target test nothing but an offset at one attitude, so no verdict; tilt the target over at least {min_deg}° on each axis",
-            roll_deg = fixed(span.roll, 3),
-            pitch_deg = fixed(span.pitch, 3),
+            roll_deg = fixed(span.roll_deg, 3),
+            pitch_deg = fixed(span.pitch_deg, 3),
             min_deg = crate::format::num(MIN_SPAN_DEG)
         ));
     }

@@ -2,7 +2,7 @@
 //! each model, filled in one pass over the poses for all the models.
 
 use super::accuracy::ChiSquared;
-use super::types::{Angle, AnglePair, Flag, ModelReport, OutlierTest, PerAngle, PoseReport};
+use super::types::{Angle, Flag, ModelReport, OutlierTest, PoseReport, RollPitch};
 use crate::files::coefficient_set::{CoefficientSet, FitSummary};
 use crate::models::{fit_model, parameters_of, Coefficients, Corrector, ModelFit, ModelId, Obs};
 
@@ -18,7 +18,7 @@ struct Summary {
 }
 
 impl Summary {
-    fn add(&mut self, p: &AnglePair) {
+    fn add(&mut self, p: &RollPitch) {
         self.n += 1;
         for (j, v) in [p.roll_deg, p.pitch_deg].into_iter().enumerate() {
             self.ss[j] += v * v;
@@ -27,32 +27,32 @@ impl Summary {
     }
 
     /// (RMS, max |·|); `None` without values.
-    fn finish(&self) -> Option<(PerAngle, PerAngle)> {
+    fn finish(&self) -> Option<(RollPitch, RollPitch)> {
         let rms = |j: usize| (self.ss[j] / self.n as f64).sqrt();
         (self.n > 0).then(|| {
             (
-                PerAngle {
-                    roll: rms(0),
-                    pitch: rms(1),
+                RollPitch {
+                    roll_deg: rms(0),
+                    pitch_deg: rms(1),
                 },
-                PerAngle {
-                    roll: self.max[0],
-                    pitch: self.max[1],
+                RollPitch {
+                    roll_deg: self.max[0],
+                    pitch_deg: self.max[1],
                 },
             )
         })
     }
 }
 
-fn within(max: &Option<PerAngle>, tol: f64) -> bool {
-    max.is_some_and(|m| m.roll <= tol && m.pitch <= tol)
+fn within(max: &Option<RollPitch>, tol: f64) -> bool {
+    max.is_some_and(|m| m.roll_deg <= tol && m.pitch_deg <= tol)
 }
 
 /// Flags from studentized residuals when the model has them, else from the ratio of a
 /// pose's leave-one-out residual to the RMS of the other poses' leave-one-out residuals.
 fn flags(
     fit: &ModelFit,
-    loo: &[Option<AnglePair>],
+    loo: &[Option<RollPitch>],
     loo_stats: &Summary,
     used_idx: &[usize],
     poses: &[PoseReport],
@@ -200,16 +200,12 @@ fn empty(id: ModelId, n: usize) -> ModelReport {
 }
 
 /// `n` times `None`, for the columns of a model that could not be fitted.
-fn nones(n: usize) -> Vec<Option<AnglePair>> {
+fn nones(n: usize) -> Vec<Option<RollPitch>> {
     (0..n).map(|_| None).collect()
 }
 
-fn pair_of(p: Option<PerAngle>) -> Option<[f64; 2]> {
-    p.map(|v| [v.roll, v.pitch])
-}
-
-fn degrees((roll_rad, pitch_rad): (f64, f64)) -> AnglePair {
-    AnglePair {
+fn degrees((roll_rad, pitch_rad): (f64, f64)) -> RollPitch {
+    RollPitch {
         roll_deg: roll_rad.to_degrees(),
         pitch_deg: pitch_rad.to_degrees(),
     }
@@ -228,9 +224,9 @@ struct Columns<'a> {
     corrector: Corrector,
     /// The fit's leave-one-out residuals: the k-th used pose has the k-th.
     loo_rad: std::slice::Iter<'a, Option<(f64, f64)>>,
-    corrected: Vec<Option<AnglePair>>,
-    residuals: Vec<Option<AnglePair>>,
-    loo_residuals: Vec<Option<AnglePair>>,
+    corrected: Vec<Option<RollPitch>>,
+    residuals: Vec<Option<RollPitch>>,
+    loo_residuals: Vec<Option<RollPitch>>,
     stats: Summary,
     loo_stats: Summary,
     chi2: ChiSquared,
@@ -294,10 +290,10 @@ impl<'a> Columns<'a> {
         set.tolerance_deg = Some(tolerance_deg);
         set.fit = Some(FitSummary {
             poses: used_idx.len(),
-            rms_deg: pair_of(stats.map(|s| s.0)),
-            max_abs_deg: pair_of(max_abs_deg),
-            loo_rms_deg: pair_of(loo_stats.map(|s| s.0)),
-            loo_max_abs_deg: pair_of(loo_max_abs_deg),
+            rms_deg: stats.map(|s| s.0),
+            max_abs_deg,
+            loo_rms_deg: loo_stats.map(|s| s.0),
+            loo_max_abs_deg,
             pass: Some(pass),
             gof: gof.map(|g| g.0),
         });

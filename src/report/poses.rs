@@ -1,7 +1,7 @@
 //! Turning each input pose into a reference attitude and a reading, with its problems.
 
 use super::settings::Resolved;
-use super::types::{AnglePair, AttitudeDeg, PoseReport, TiltsOut};
+use super::types::{AttitudeDeg, PoseReport, RollPitch, TiltsOut};
 use crate::dataset::{FrameKind, PoseInput, Reading};
 use crate::geometry::{
     attitude_from_matrix, four_point_frame_from, rotation_angle_between, three_point_frame,
@@ -233,7 +233,7 @@ pub fn evaluate_pose(pose: &PoseInput, cfg: &Resolved) -> (PoseReport, Option<Ob
             pitch_deg: r.pitch.to_degrees(),
             azimuth_deg: r.azimuth.map(f64::to_degrees),
         }),
-        reading: reading.map(|((a, b), _)| AnglePair {
+        reading: reading.map(|((a, b), _)| RollPitch {
             roll_deg: a.to_degrees(),
             pitch_deg: b.to_degrees(),
         }),

@@ -9,7 +9,7 @@ const SIMPLER_MARGIN: f64 = 0.05;
 
 fn score(m: &ModelReport) -> Option<f64> {
     let r = m.loo_rms_deg?;
-    Some((r.roll * r.roll + r.pitch * r.pitch).sqrt())
+    Some((r.roll_deg * r.roll_deg + r.pitch_deg * r.pitch_deg).sqrt())
 }
 
 /// The model with the smallest combined leave-one-out RMS `√(roll² + pitch²)`; among

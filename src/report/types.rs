@@ -1,27 +1,12 @@
 //! The report: what `calibrate` returns (the JS API's `report` object).
 
+pub use crate::angles::RollPitch;
 use crate::dataset::{FrameKind, ReadingStats};
 use crate::files::coefficient_set::CoefficientSet;
 use crate::message::Message;
 use crate::models::Parameters;
 use crate::problem::Problem;
 use crate::quality::RigidCheck;
-
-/// A roll/pitch pair in degrees.
-#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
-#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
-pub struct AnglePair {
-    pub roll_deg: f64,
-    pub pitch_deg: f64,
-}
-
-/// A per-angle statistic in degrees.
-#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
-#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
-pub struct PerAngle {
-    pub roll: f64,
-    pub pitch: f64,
-}
 
 /// An attitude (or its 1σ), degrees: a pose's reference angles and their uncertainty.
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
@@ -63,7 +48,7 @@ pub struct PoseReport {
     /// `null` when the reflectors or reference angles are unusable.
     pub reference: Option<AttitudeDeg>,
     /// Inclinometer angles α′, β′ (after conversion from raw tilts); `null` when unusable.
-    pub reading: Option<AnglePair>,
+    pub reading: Option<RollPitch>,
     /// The raw tilts θx, θy when the reading was given as tilts.
     pub tilts: Option<TiltsOut>,
     /// In every fit: valid and not excluded.
@@ -120,22 +105,22 @@ pub struct ModelReport {
     /// statistics), ready to export.
     pub coefficient_set: Option<CoefficientSet>,
     /// Corrected angles per pose (`null` without a usable reading).
-    pub corrected: Vec<Option<AnglePair>>,
+    pub corrected: Vec<Option<RollPitch>>,
     /// reference − corrected per pose, degrees (`null` where either is missing).
-    pub residuals: Vec<Option<AnglePair>>,
+    pub residuals: Vec<Option<RollPitch>>,
     /// Leave-one-out prediction residuals per pose, degrees.
-    pub loo_residuals: Vec<Option<AnglePair>>,
+    pub loo_residuals: Vec<Option<RollPitch>>,
     /// Over the poses in use.
-    pub rms_deg: Option<PerAngle>,
-    pub max_abs_deg: Option<PerAngle>,
-    pub loo_rms_deg: Option<PerAngle>,
-    pub loo_max_abs_deg: Option<PerAngle>,
+    pub rms_deg: Option<RollPitch>,
+    pub max_abs_deg: Option<RollPitch>,
+    pub loo_rms_deg: Option<RollPitch>,
+    pub loo_max_abs_deg: Option<RollPitch>,
     /// Goodness of fit: `√(χ²/ν)` with χ² the residuals over the expected noise (reference
     /// σ and inclinometer σ combined) and ν = 2n − parameters. About 1: nothing
     /// systematic left; well above 1: the model misses something.
     pub gof: Option<f64>,
     /// The same per angle (ν = n − parameters per angle).
-    pub gof_per_angle: Option<PerAngle>,
+    pub gof_per_angle: Option<RollPitch>,
     /// Number of fitted parameters.
     pub parameter_count: usize,
     /// max |residual| ≤ tolerance on both angles.
@@ -149,7 +134,7 @@ pub struct ModelReport {
     /// angle: `1.96·s·√(1 + p/n)` with s the residual scatter (`RMS·√(n/(n − p))`), p the
     /// parameters per angle and n the poses used (p/n the mean leverage: the parameters'
     /// own uncertainty). `null` without enough poses.
-    pub predicted_95_deg: Option<PerAngle>,
+    pub predicted_95_deg: Option<RollPitch>,
     /// Why the fit is one the target cannot have (a reflection, a quarter or half turn,
     /// a scale near 0; see `report::plausible`): such a model never passes and is never
     /// recommended. `null` for a plausible fit.
@@ -195,11 +180,11 @@ pub struct Report {
 #[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub struct Accuracy {
     /// Median reference σ over the used poses, degrees (`null` when unknown).
-    pub reference_sigma_deg: Option<PerAngle>,
+    pub reference_sigma_deg: Option<RollPitch>,
     /// Inclinometer σ used, degrees.
     pub inclinometer_sigma_deg: f64,
     /// √(reference σ² + inclinometer σ²), degrees.
-    pub expected_sigma_deg: PerAngle,
+    pub expected_sigma_deg: RollPitch,
     /// 3 × expected σ ≤ tolerance on both angles.
     pub measurable: bool,
     pub message: Message,

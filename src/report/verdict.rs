@@ -3,7 +3,7 @@
 //! the noise the survey and inclinometer settings predict (the verdict trusts the
 //! residuals: they are what the instruments achieved on this calibration).
 
-use super::types::{ModelReport, PerAngle};
+use super::types::{ModelReport, RollPitch};
 use crate::format::fixed;
 use crate::message;
 
@@ -40,22 +40,27 @@ pub fn judge(
     models: &mut [ModelReport],
     n: usize,
     tolerance_deg: f64,
-    expected: PerAngle,
+    expected: RollPitch,
     incl_sigma_deg: f64,
 ) {
     let floor = Z95 * incl_sigma_deg;
     for m in models.iter_mut().filter(|m| m.ok) {
         let Some(rms) = m.rms_deg else { continue };
         let p = m.parameter_count as f64 / 2.0;
-        let (Some(roll), Some(pitch)) = (predicted(rms.roll, p, n), predicted(rms.pitch, p, n))
-        else {
+        let (Some(roll), Some(pitch)) = (
+            predicted(rms.roll_deg, p, n),
+            predicted(rms.pitch_deg, p, n),
+        ) else {
             if let Some(why) = &m.insufficient {
                 m.verdict = Some(insufficient_verdict(m.id.as_str(), why));
             }
             continue;
         };
         let (roll, pitch) = (roll.max(floor), pitch.max(floor));
-        m.predicted_95_deg = Some(PerAngle { roll, pitch });
+        m.predicted_95_deg = Some(RollPitch {
+            roll_deg: roll,
+            pitch_deg: pitch,
+        });
         let (r, pi, tol) = (
             fixed(roll, 4),
             fixed(pitch, 4),
@@ -95,17 +100,20 @@ pub fn judge(
         };
         let (Some(per), Some(s_roll), Some(s_pitch)) = (
             m.gof_per_angle,
-            scatter(rms.roll, p, n),
-            scatter(rms.pitch, p, n),
+            scatter(rms.roll_deg, p, n),
+            scatter(rms.pitch_deg, p, n),
         ) else {
             continue;
         };
         // Per angle: the residual scatter against the settings' σ for that angle (their
         // ratio is the angle's goodness of fit); the angle furthest from 1 decides.
-        let (high, low) = (per.roll.max(per.pitch), per.roll.min(per.pitch));
+        let (high, low) = (
+            per.roll_deg.max(per.pitch_deg),
+            per.roll_deg.min(per.pitch_deg),
+        );
         let (data_roll_deg, data_pitch_deg) = (fixed(s_roll, 4), fixed(s_pitch, 4));
         let (settings_roll_deg, settings_pitch_deg) =
-            (fixed(expected.roll, 4), fixed(expected.pitch, 4));
+            (fixed(expected.roll_deg, 4), fixed(expected.pitch_deg, 4));
         let gof = fixed(gof, 2);
         m.noise_check = Some(if high > FACTOR {
             message!(

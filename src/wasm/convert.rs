@@ -3,6 +3,8 @@
 //! and the member (`options: tolerance_deg: invalid type: string "x", expected f64`);
 //! nothing here throws on user data.
 
+#[cfg(feature = "tools")]
+use crate::files::coefficient_set::CoefficientSet;
 use crate::input::TextInput;
 use crate::message;
 use crate::problem::{Input, Problem};
@@ -195,4 +197,29 @@ impl TextCache {
             *entry = Some((v.clone(), s.to_string()));
         }
     }
+}
+
+/// A coefficient-set argument, checked (format, version, parameters); a problem of input
+/// `coefficients` saying what is wrong.
+#[cfg(feature = "tools")]
+pub(super) fn coefficient_set_from_js(value: &JsValue) -> Result<CoefficientSet, Problem> {
+    let value = &json_value(value, Input::Coefficients)?;
+    if !value.is_object() || Array::is_array(value) {
+        return Err(Problem::new(message!(
+            "coefficients_not_object",
+            "coefficients must be a coefficient-set object"
+        ))
+        .input(Input::Coefficients));
+    }
+    let set: CoefficientSet = from_js(value).map_err(|e| {
+        Problem::new(message!(
+            "coefficients_malformed",
+            "not a valid coefficient set: {detail}",
+            detail = e
+        ))
+        .input(Input::Coefficients)
+    })?;
+    set.coefficients()
+        .map_err(|e| Problem::new(e).input(Input::Coefficients))?;
+    Ok(set)
 }

@@ -5,12 +5,14 @@
 //! module when one of these is first used.
 
 use super::convert::TextCache;
-use super::convert::{argument, from_js, is_absent, json_value, member, text_input_from_js, to_js};
+use super::convert::{
+    argument, coefficient_set_from_js, from_js, is_absent, json_value, member, text_input_from_js,
+    to_js,
+};
 use super::workbench::Workbench;
 use super::Example;
 use crate::apply::{correct as core_correct, correct_text, ReadingIn};
 use crate::dataset::{Dataset, PoseInput, Settings, SurveyAccuracy};
-use crate::files::coefficient_set::CoefficientSet;
 use crate::input::{dataset_and_preview, Preview, TextOptions};
 use crate::message;
 use crate::problem::{Input, Problem};
@@ -280,28 +282,6 @@ fn settings_from_js(obj: &JsValue, problems: &mut Vec<Problem>) -> Settings {
         sensor_reversed_confirmed
     );
     s
-}
-
-pub(super) fn coefficient_set_from_js(value: &JsValue) -> Result<CoefficientSet, Problem> {
-    let value = &json_value(value, Input::Coefficients)?;
-    if !value.is_object() || Array::is_array(value) {
-        return Err(Problem::new(message!(
-            "coefficients_not_object",
-            "coefficients must be a coefficient-set object"
-        ))
-        .input(Input::Coefficients));
-    }
-    let set: CoefficientSet = from_js(value).map_err(|e| {
-        Problem::new(message!(
-            "coefficients_malformed",
-            "not a valid coefficient set: {detail}",
-            detail = e
-        ))
-        .input(Input::Coefficients)
-    })?;
-    set.coefficients()
-        .map_err(|e| Problem::new(e).input(Input::Coefficients))?;
-    Ok(set)
 }
 
 /// The `"synthetic"` example: the generator's default data set.

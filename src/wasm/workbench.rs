@@ -9,7 +9,7 @@ use super::convert::{text_input_from_js, to_js, TextCache};
 use crate::dataset::{Dataset, Settings};
 use crate::input::{dataset_and_preview, Preview, TextInput};
 use crate::problem::Problem;
-use crate::report::{AnglePair, ModelReport, PoseReport, Report};
+use crate::report::{ModelReport, PoseReport, Report, RollPitch};
 use js_sys::Float64Array;
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
@@ -119,7 +119,7 @@ impl Workbench {
         #[wasm_bindgen(unchecked_param_type = "TextInput")] input: JsValue,
         coefficients: JsValue,
     ) -> Result<JsValue, JsError> {
-        let set = super::tools::coefficient_set_from_js(&coefficients);
+        let set = super::convert::coefficient_set_from_js(&coefficients);
         self.run(&input, |dataset| match set {
             Ok(set) => crate::report::verify(dataset, &set),
             Err(p) => crate::report::without_models(dataset, p),
@@ -194,7 +194,7 @@ impl Workbench {
     }
 }
 
-fn take_columns(m: &mut ModelReport) -> [Vec<Option<AnglePair>>; 3] {
+fn take_columns(m: &mut ModelReport) -> [Vec<Option<RollPitch>>; 3] {
     [
         std::mem::take(&mut m.corrected),
         std::mem::take(&mut m.residuals),
@@ -240,6 +240,6 @@ fn model_column(m: &ModelReport, what: &str) -> Option<Vec<f64>> {
         "loo_residual" => &m.loo_residuals,
         _ => return None,
     };
-    let pick = |p: &AnglePair| if angle { p.roll_deg } else { p.pitch_deg };
+    let pick = |p: &RollPitch| if angle { p.roll_deg } else { p.pitch_deg };
     Some(list.iter().map(|p| nan_or(p.as_ref().map(pick))).collect())
 }

@@ -48,6 +48,39 @@ for (const n of [10, 1000, 100000]) {
     out({ layer, poses: n, median_ms: times[times.length >> 1], runs: times.length });
   }
 }
+// The page's path on its handle (compute.js): update, the plots' columns of every pose
+// (six of the poses, the fit plot's corrected values and every fitted model's residuals
+// per angle) and a table page of pose records; with new texts (a new Workbench: parsed
+// and fitted) and after a settings edit (the texts kept: fitted only).
+const pageColumns = (bench, report) => {
+  for (const what of ['reading_roll_deg', 'reading_pitch_deg', 'reference_roll_deg', 'reference_pitch_deg', 'reference_azimuth_deg', 'used']) bench.column(what);
+  for (const k of ['roll_deg', 'pitch_deg']) {
+    bench.column(`corrected_${k}`, 'M2');
+    for (const m of report.models.filter((x) => x.ok)) bench.column(`residual_${k}`, m.id);
+  }
+  bench.poses(0, 100);
+};
+for (const n of [1000, 100000]) {
+  const sim = pkg.simulate({ poses: n, seed: 1 });
+  const input = { points: sim.data.points_text, readings: sim.data.readings_text, options: { reading_kind: 'tilts' } };
+  const kept = new pkg.Workbench();
+  kept.update(input);
+  let tolerance = 0.02;
+  const paths = [
+    ['page-path-new-texts-node', () => { const b = new pkg.Workbench(); pageColumns(b, b.update(input).report); b.free(); }],
+    ['page-path-settings-edit-node', () => { tolerance += 0.001; pageColumns(kept, kept.update({ ...input, options: { ...input.options, tolerance_deg: tolerance } }).report); }],
+  ];
+  for (const [layer, fn] of paths) {
+    const times = [];
+    for (let i = 0; i < Math.min(RUNS[n], 9); i += 1) {
+      const t0 = performance.now();
+      fn();
+      times.push(performance.now() - t0);
+    }
+    times.sort((a, b) => a - b);
+    out({ layer, poses: n, median_ms: times[times.length >> 1], min_ms: times[0], runs: times.length });
+  }
+}
 
 // --- Chromium ---
 const env = await setup();

@@ -14,12 +14,12 @@ pkg.initSync({ module: fs.readFileSync(path.join(SITE, 'pkg/inclinocal_bg.wasm')
 const logs = {};
 // (The core keeps its last parse: each run reads a text of its own, its first line a
 // comment that differs.)
-pkg.calibrateText({ points: LOG_POINTS, readings: bigLog(1000), options: { reading_kind: 'tilts' }, layout: 'columns' });
+pkg.calibrateText({ points: LOG_POINTS, readings: bigLog(1000), options: { reading_kind: 'tilts' } });
 for (const n of [10_000, 100_000, 1_000_000]) {
   logs[n] = bigLog(n);
   const times = [];
   for (let k = 0; k < 3; k += 1) {
-    const input = { points: LOG_POINTS, readings: `# run ${k}\n${logs[n]}`, options: { reading_kind: 'tilts' }, layout: 'columns' };
+    const input = { points: LOG_POINTS, readings: `# run ${k}\n${logs[n]}`, options: { reading_kind: 'tilts' } };
     const t = performance.now();
     const r = pkg.calibrateText(input);
     times.push(performance.now() - t);

@@ -3,7 +3,7 @@
 #![no_main]
 use inclinocal::files::coefficient_set::CoefficientSet;
 use inclinocal::dataset::{
-    Dataset, FrameKind, PoseInput, Reading, ReferenceAngles, Reflectors, Settings, SurveyAccuracy,
+    Dataset, FrameKind, PoseInput, Reading, RollPitch, Reflectors, Settings, SurveyAccuracy,
 };
 use inclinocal::models::Coefficients;
 use libfuzzer_sys::fuzz_target;
@@ -50,7 +50,7 @@ fuzz_target!(|data: &[u8]| {
             c: b.p3(),
             d: (flags & 2 == 2).then(|| b.p3()),
         });
-        let reference = (flags & 4 == 4).then(|| ReferenceAngles {
+        let reference = (flags & 4 == 4).then(|| RollPitch {
             roll_deg: b.f64(),
             pitch_deg: b.f64(),
         });

@@ -3,7 +3,7 @@
 #![no_main]
 use inclinocal::apply::{correct, correct_text, ReadingIn};
 use inclinocal::files::coefficient_set::CoefficientSet;
-use inclinocal::dataset::{Dataset, PoseInput, Reading, ReferenceAngles};
+use inclinocal::dataset::{Dataset, PoseInput, Reading, RollPitch};
 use inclinocal::text::units::AngleUnit;
 use inclinocal::readings::ReadingKind;
 use libfuzzer_sys::fuzz_target;
@@ -49,7 +49,7 @@ fuzz_target!(|data: &[u8]| {
         .map(|i| PoseInput {
             id: i.to_string().into(),
             reflectors: None,
-            reference: Some(ReferenceAngles {
+            reference: Some(RollPitch {
                 roll_deg: i as f64,
                 pitch_deg: 1.0 - i as f64,
             }),
