@@ -10,7 +10,7 @@ import { t, msg, term } from './i18n.js';
 import { renderSummary, coefficientTerms, termText } from './summary.js';
 import { renderLog } from './log.js';
 import { readInstruments } from './state.js';
-import { textOf } from './texts.js';
+import { textOf, blobOf } from './texts.js';
 
 /** The element of `id` (any: the page's elements are checked by the browser tests, the calls into the core by TypeScript). */
 const $ = (id) => /** @type {any} */ (document.getElementById(id));
@@ -325,6 +325,15 @@ function offThread(app) {
   }
   const id = asked;
   const input = textInput(app);
+  // A text read from a file goes as the file (the worker reads it), not as a copy.
+  const files = {};
+  for (const [key, box] of [['points', 'in-points'], ['readings', 'in-readings'], ['references', 'in-references']]) {
+    const blob = blobOf(box);
+    if (blob) {
+      files[key] = blob;
+      input[key] = '';
+    }
+  }
   worker.onmessage = (e) => {
     answered += 1;
     document.body.dataset.worker = answered === posted ? 'idle' : 'busy';
@@ -352,7 +361,7 @@ function offThread(app) {
     document.body.dataset.worker = 'idle';
     app.schedule();
   };
-  worker.postMessage({ id, input, pages: [app.residualPage ?? 0, app.posePage ?? 0], pageRows: PAGE_ROWS });
+  worker.postMessage({ id, input, files, pages: [app.residualPage ?? 0, app.posePage ?? 0], pageRows: PAGE_ROWS });
   posted += 1;
   document.body.dataset.worker = 'busy';
   document.getElementById('summary-body').textContent = t('offthread_running');

@@ -2,11 +2,10 @@
 // the first view), filled in once, in the page's language; opening the glossary (or
 // tapping a comparison heading, render.js) scrolls to the entry asked for (`data-want`).
 import { el } from './dom.js';
-import { useLang } from './i18n.js';
+import { translate } from './i18n.js';
 
 const $ = (id) => document.getElementById(id);
 let extrasOf = async () => null;
-let langOf = () => 'en';
 let filled = null;
 
 /** Fills the glossary and the printed method (once); resolves when done. */
@@ -21,7 +20,9 @@ export function fillDocs() {
     const method = $('print-method-text');
     method.dataset.i18n = 'print_method';
     method.textContent = x.PRINT_METHOD;
-    await useLang(langOf());
+    // In the page's language; the rest of the page is left as it is.
+    translate($('glossary-list'));
+    translate(method.parentElement);
   })();
   return filled;
 }
@@ -33,9 +34,8 @@ async function showEntry() {
   if (gl.dataset.want) $(`gl-${gl.dataset.want}`)?.scrollIntoView({ block: 'center' });
 }
 
-/** `extras()` resolves to extras.js (or null), `lang()` is the page's language. */
-export function wireDocs(extras, lang) {
+/** `extras()` resolves to extras.js (or null). */
+export function wireDocs(extras) {
   extrasOf = extras;
-  langOf = lang;
   $('glossary').addEventListener('toggle', showEntry);
 }

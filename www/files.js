@@ -41,7 +41,12 @@ async function readInto(file, textarea, onError, before, onNote) {
   }
   let text = await file.text();
   let guessed = null;
-  if (text.includes('\uFFFD')) {
+  // A file of megabytes is read, checked and counted in separate tasks (each scans it).
+  const pause = () => new Promise((r) => { setTimeout(r, 0); });
+  await pause();
+  const utf8 = !text.includes('\uFFFD');
+  await pause();
+  if (!utf8) {
     // Not UTF-8: many instrument exports are GBK or Windows-1252. The guess is said, with
     // the other reading one click away.
     const buf = new Uint8Array(await file.arrayBuffer());
@@ -64,7 +69,8 @@ async function readInto(file, textarea, onError, before, onNote) {
     }
   }
   before(textarea.id);
-  setText(textarea.id, text, file.name);
+  setText(textarea.id, text, file.name, utf8 ? file : null);
+  await pause();
   textarea.dispatchEvent(new Event('input', { bubbles: true }));
 }
 

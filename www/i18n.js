@@ -104,17 +104,24 @@ export async function useLang(value) {
   return lang;
 }
 
-/** Sets the page language (the Chinese texts must be loaded: see `useLang`). */
-function setLang(value, remember) {
-  lang = value === 'zh-CN' && zh ? 'zh-CN' : 'en';
-  document.documentElement.lang = lang;
-  for (const el of document.querySelectorAll('[data-i18n]')) {
+/** The static texts (`data-i18n`) under `root` in the current language: the page's at a
+ * language change, or elements added later (the glossary), which must not put back the
+ * static texts of elements the page has since written (the export button's model). */
+export function translate(root) {
+  for (const el of root.querySelectorAll('[data-i18n]')) {
     const key = el.dataset.i18n;
     if (!(key in EN_STATIC)) EN_STATIC[key] = el.textContent;
     const text = lang === 'zh-CN' ? (zh?.ZH[key] ?? EN_STATIC[key]) : EN_STATIC[key];
     // Unchanged text is left alone (no style or layout work for English at start-up).
     if (el.textContent !== text) el.textContent = text;
   }
+}
+
+/** Sets the page language (the Chinese texts must be loaded: see `useLang`). */
+function setLang(value, remember) {
+  lang = value === 'zh-CN' && zh ? 'zh-CN' : 'en';
+  document.documentElement.lang = lang;
+  translate(document);
   // Accessible names: data-i18n-aria keys, English read from the page like the texts.
   for (const el of document.querySelectorAll('[data-i18n-aria]')) {
     const key = el.dataset.i18nAria;

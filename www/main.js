@@ -388,7 +388,7 @@ function wire() {
     await fillDocs();
     window.print();
   });
-  wireDocs(extras, () => app.lang);
+  wireDocs(extras);
   addEventListener('hashchange', () => { if (location.hash.length > 1) openLink(location.hash.slice(1)); });
   wireFiles((m) => status(m, false), replaceExample, sayEncoding);
   // A paste into a box that holds the example replaces the example as a file would.

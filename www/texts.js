@@ -22,7 +22,8 @@ export function isLarge(text) {
 export const TEXT_IDS = ['in-points', 'in-readings', 'in-references'];
 
 const $ = (id) => document.getElementById(id);
-/** Text box id → { text, label } for the texts kept out of their boxes. */
+/** Text box id → { text, label, lines, blob } for the texts kept out of their boxes
+ * (`blob`: the file the text was read from as UTF-8, when it was). */
 const aside = new Map();
 
 /** The text of input `id`, wherever it is kept. */
@@ -41,12 +42,19 @@ function describe(id) {
   return `${label}: ${(text.length / 1e6).toFixed(1)} ${t('large_text_mchars')}, ${lines} ${t('large_text_lines')} — ${t('large_text_kept')}`;
 }
 
-/** Puts `text` into input `id` (its box, or aside when too large); `label` names it. */
-export function setText(id, text, label = t('large_text_pasted')) {
+/** The file a text kept aside was read from as UTF-8, or null: a worker is handed the
+ * file (a reference) instead of the text (tens of megabytes copied on the page's thread). */
+export function blobOf(id) {
+  return aside.get(id)?.blob ?? null;
+}
+
+/** Puts `text` into input `id` (its box, or aside when too large); `label` names it;
+ * `blob` is the file it was read from as UTF-8, if it was. */
+export function setText(id, text, label = t('large_text_pasted'), blob = null) {
   const box = $(id);
   if (isLarge(text)) {
     // (Counted once: a million lines take some 30 ms.)
-    aside.set(id, { text, label, lines: lineCount(text) });
+    aside.set(id, { text, label, lines: lineCount(text), blob });
     box.value = '';
     box.readOnly = true;
     box.placeholder = describe(id);

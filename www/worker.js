@@ -3,8 +3,8 @@
 // the page keeps answering while it reads and segments the log (compute.js sends the
 // inputs above OFF_THREAD_CHARS; the single-file copy, which has no separate files,
 // computes on the page). The answer carries the summary, every per-pose column (moved,
-// not copied) and the pose rows of the tables' pages. Long links are decoded and checked
-// here too.
+// not copied) and the pose rows of the tables' pages. A text the page read from a file
+// comes as the file. Long links are decoded and checked here too.
 import init, { Workbench, checkState } from './app-whole.js';
 import { POSE_COLUMNS, MODEL_COLUMNS } from './view.js';
 
@@ -12,7 +12,7 @@ const ready = init({ module_or_path: new URL('pkg/inclinocal_bg.wasm', self.loca
 let bench = null;
 
 self.onmessage = async (e) => {
-  const { id, input, link, pages, pageRows } = e.data;
+  const { id, input, files, link, pages, pageRows } = e.data;
   try {
     await ready;
     if (link !== undefined) {
@@ -22,6 +22,8 @@ self.onmessage = async (e) => {
       self.postMessage({ id, checked: checkState(await decodeState(link)) });
       return;
     }
+    // Texts read from files come as the files: read here.
+    for (const [key, blob] of Object.entries(files ?? {})) input[key] = await blob.text();
     bench ??= new Workbench();
     const out = bench.update(input);
     const n = out.report.pose_count;

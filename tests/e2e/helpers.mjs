@@ -7,8 +7,9 @@ import { fileURLToPath } from 'node:url';
 import { startServer } from '../../scripts/serve.mjs';
 
 const here = path.dirname(fileURLToPath(import.meta.url));
-/** The built site (scripts/build writes it from www/, the sources). */
-export const SITE = path.resolve(here, '../../dist');
+/** The built site (scripts/build writes it from www/, the sources); the benchmark drivers
+ * can be pointed at another build with INCLINOCAL_SITE=DIR (the tests never are). */
+export const SITE = path.resolve(process.env.INCLINOCAL_SITE ?? path.join(here, '../../dist'));
 /** The page's sources. */
 export const SOURCE = path.resolve(here, '../../www');
 export const ARTIFACTS = path.resolve(here, 'artifacts');

@@ -2,7 +2,7 @@
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import path from 'node:path';
-import { setup, teardown, openPage, paste, residualCell, ARTIFACTS } from './helpers.mjs';
+import { setup, teardown, openPage, paste, residualCell, computed, ARTIFACTS } from './helpers.mjs';
 
 let env;
 before(async () => { env = await setup(); });
@@ -74,6 +74,7 @@ test('the synthetic reflector example computes with azimuth shown', async () => 
   await page.selectOption('#example', 'synthetic');
   await page.click('#load-example');
   await page.waitForFunction(() => document.querySelector('#example-label').textContent.includes('Synthetic'));
+  await computed(page);
   assert.equal(await page.locator('#problems li.problem').count(), 0);
   const azimuth = await page.locator('#poses tbody tr').first().locator('td').nth(3).textContent();
   assert.ok(Math.abs(Number(azimuth) - 30) <= 5, azimuth);
@@ -84,6 +85,10 @@ test('the synthetic reflector example computes with azimuth shown', async () => 
   await page.click('#recommendation button');
   await page.waitForFunction((m) => document.querySelector('#model-choice').value === m, better);
   assert.match(await page.textContent('#recommendation'), new RegExp(`^Recommended: ${better}\\.`));
+  assert.equal(await page.textContent('#export-json'), `Download ${better} coefficients (JSON)`);
+  // The glossary and the printed method, filled in a second after the report, leave the
+  // button's model alone (they once put its static text back).
+  await page.waitForFunction(() => document.getElementById('glossary-list').children.length > 0);
   assert.equal(await page.textContent('#export-json'), `Download ${better} coefficients (JSON)`);
   assert.deepEqual(errors, []);
   await context.close();
