@@ -41,11 +41,15 @@ async function readInto(file, textarea, onError, before, onNote) {
   }
   let text = await file.text();
   let guessed = null;
-  // A file of megabytes is read, checked and counted in separate tasks (each scans it).
-  const pause = () => new Promise((r) => { setTimeout(r, 0); });
-  await pause();
-  const utf8 = !text.includes('\uFFFD');
-  await pause();
+  // A file of megabytes is checked and its lines counted a slice per task, so that the
+  // page keeps answering (one scan of 34 MB was a 50–100 ms task).
+  let bad = false;
+  let newlines = 0;
+  await inSlices(text, (part) => {
+    bad ||= part.includes('\uFFFD');
+    for (let i = part.indexOf('\n'); i >= 0; i = part.indexOf('\n', i + 1)) newlines += 1;
+  });
+  const utf8 = !bad;
   if (!utf8) {
     // Not UTF-8: many instrument exports are GBK or Windows-1252. The guess is said, with
     // the other reading one click away.
@@ -69,9 +73,27 @@ async function readInto(file, textarea, onError, before, onNote) {
     }
   }
   before(textarea.id);
-  setText(textarea.id, text, file.name, utf8 ? file : null);
+  const lines = utf8 ? newlines + (text.length && !text.endsWith('\n') ? 1 : 0) : undefined;
+  setText(textarea.id, text, file.name, utf8 ? file : null, lines);
   await pause();
   textarea.dispatchEvent(new Event('input', { bubbles: true }));
+}
+
+const pause = () => new Promise((r) => { setTimeout(r, 0); });
+/** Characters scanned per task. */
+const SLICE = 2_000_000;
+
+/** Calls `step` on `text` a slice at a time, a task each when there are several. */
+async function inSlices(text, step) {
+  if (text.length <= SLICE) {
+    step(text);
+    return;
+  }
+  for (let at = 0; at < text.length; at += SLICE) {
+    await pause();
+    step(text.slice(at, at + SLICE));
+  }
+  await pause();
 }
 
 /** Wires the file pickers and drop zones. `before(id)` runs just before a file's text goes

@@ -49,12 +49,13 @@ export function blobOf(id) {
 }
 
 /** Puts `text` into input `id` (its box, or aside when too large); `label` names it;
- * `blob` is the file it was read from as UTF-8, if it was. */
-export function setText(id, text, label = t('large_text_pasted'), blob = null) {
+ * `blob` is the file it was read from as UTF-8, if it was; `lines` its line count when
+ * the caller has counted them. */
+export function setText(id, text, label = t('large_text_pasted'), blob = null, lines = undefined) {
   const box = $(id);
   if (isLarge(text)) {
     // (Counted once: a million lines take some 30 ms.)
-    aside.set(id, { text, label, lines: lineCount(text), blob });
+    aside.set(id, { text, label, lines: lines ?? lineCount(text), blob });
     box.value = '';
     box.readOnly = true;
     box.placeholder = describe(id);
