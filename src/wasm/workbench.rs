@@ -206,8 +206,8 @@ fn nan_or(v: Option<f64>) -> f64 {
     v.unwrap_or(f64::NAN)
 }
 
-/// The names `column` knows (checked against `pose_column` and `model_column` by the
-/// wasm tests).
+/// The names `column` knows, as `pose_column` and `model_column` match them
+/// (tests/wasm_workbench.rs calls each in the module, tests/types/calls.js type-checks each).
 #[wasm_bindgen(typescript_custom_section)]
 const COLUMN_NAMES: &str = r#"
 /** What `Workbench.column(what)` gives per pose without a model. */

@@ -12,6 +12,9 @@ export const count = out.report.pose_count;
 export const firstId = bench.poses(0, 1)[0]?.id;
 export const residuals = bench.column('residual_roll_deg', 'M2');
 export const used = bench.column('used');
+// Every name the core knows (tests/wasm_workbench.rs calls the same in the module).
+for (const what of /** @type {const} */ (['reading_roll_deg', 'reading_pitch_deg', 'reference_roll_deg', 'reference_pitch_deg', 'reference_azimuth_deg', 'used'])) bench.column(what);
+for (const what of /** @type {const} */ (['corrected_roll_deg', 'corrected_pitch_deg', 'residual_roll_deg', 'residual_pitch_deg', 'loo_residual_roll_deg', 'loo_residual_pitch_deg'])) bench.column(what, 'M4');
 export const verified = new WholeWorkbench().verify({ readings: '' }, {});
 
 // @ts-expect-error: not a column name
