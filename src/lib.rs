@@ -42,6 +42,7 @@ pub mod inclinometer;
 pub mod input;
 pub mod message;
 pub mod models;
+pub mod plan;
 pub mod points;
 pub mod problem;
 pub mod quality;
