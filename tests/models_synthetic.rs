@@ -303,11 +303,13 @@ fn the_verdict_and_the_noise_check_say_what_the_data_support() {
     let v = m4.verdict.as_ref().unwrap();
     assert_eq!(v.code, "verdict_within", "{}", v.message);
     let p = m4.predicted_95_deg.unwrap();
-    // Independent: 1.96 · RMS · √(n/(n − p)) · √(1 + p/n) with n = 20, p = 1.5, never
-    // below 1.96 × the inclinometer σ set (0.005°): a corrected reading carries its noise.
+    // Independent: with s = RMS · √(n/(n − p)), n = 20, p = 1.5, the settings' σ per
+    // pose (~0.2°) explaining all of s, a corrected reading errs by its own noise (the
+    // inclinometer σ set, 0.005°) and the parameters' part s²·p/n:
+    // 1.96 · √(0.005² + s²·1.5/20).
     let rms = m4.rms_deg.unwrap();
-    let want = (1.96 * rms.roll_deg * (20.0f64 / 18.5).sqrt() * (1.0 + 1.5 / 20.0f64).sqrt())
-        .max(1.96 * 0.005);
+    let s = rms.roll_deg * (20.0f64 / 18.5).sqrt();
+    let want = 1.96 * (0.005f64.powi(2) + s * s * 1.5 / 20.0).sqrt();
     assert!(
         (p.roll_deg - want).abs() < 1e-12 * want,
         "{} vs {want}",

@@ -34,9 +34,20 @@ struct Case {
     incl_sigma_deg: f64,
 }
 
-/// The empirical 95 % error of corrected new readings over `runs` simulated calibrations
-/// of the plan, and the prediction.
-fn simulate(c: &Case, runs: usize, seed: u64) -> (RollPitch, RollPitch) {
+/// What `runs` simulated calibrations of a plan show.
+struct Seen {
+    /// The empirical 95 % error of corrected new readings.
+    q95: RollPitch,
+    /// The planner's prediction.
+    predicted: RollPitch,
+    /// The share of new readings within the 95 % the report of their own calibration
+    /// states (its data and settings, the settings true).
+    coverage: RollPitch,
+    /// The mean of the reports' stated 95 %.
+    stated: RollPitch,
+}
+
+fn simulate(c: &Case, runs: usize, seed: u64) -> Seen {
     let range = RollPitch::new(c.range_deg, c.range_deg);
     let tilts = suggested_tilts(c.poses, range);
     let survey = SurveyAccuracy {
@@ -57,6 +68,7 @@ fn simulate(c: &Case, runs: usize, seed: u64) -> (RollPitch, RollPitch) {
     let (k, b) = ([1.004, 0.993], [0.35, -0.6]);
     let mut rng = Rng::new(seed);
     let (mut roll_err, mut pitch_err) = (Vec::new(), Vec::new());
+    let (mut within, mut stated) = ([0usize; 2], [0.0f64; 2]);
     let (w, h) = c.half;
     let layout = [
         Vector3::new(-w, 0.0, -h),
@@ -99,34 +111,46 @@ fn simulate(c: &Case, runs: usize, seed: u64) -> (RollPitch, RollPitch) {
                 }
             })
             .collect();
-        let ds = Dataset {
-            poses,
-            settings: Settings::default(),
+        // The settings as the instruments are: the survey's σ per point, the sensor's σ.
+        let settings = Settings {
+            survey: Some(survey),
+            inclinometer_sigma_deg: Some(c.incl_sigma_deg),
+            ..Settings::default()
         };
-        let report = calibrate(&ds);
+        let report = calibrate(&Dataset { poses, settings });
         let Some(Parameters::M2(m2)) = report.models[2].parameters.clone() else {
             panic!("M2 not fitted: {:?}", report.problems);
         };
+        let bound = report.models[2].predicted_95_deg.expect("a stated 95 %");
+        stated[0] += bound.roll_deg / runs as f64;
+        stated[1] += bound.pitch_deg / runs as f64;
         for _ in 0..20 {
             let truth = [0, 1].map(|_| (2.0 * rng.uniform() - 1.0) * c.range_deg);
             let reading =
                 [0, 1].map(|a| (truth[a] - b[a]) / k[a] + rng.normal() * c.incl_sigma_deg);
-            roll_err.push((m2.k1 * reading[0] + m2.b1_deg - truth[0]).abs());
-            pitch_err.push((m2.k2 * reading[1] + m2.b2_deg - truth[1]).abs());
+            let er = (m2.k1 * reading[0] + m2.b1_deg - truth[0]).abs();
+            let ep = (m2.k2 * reading[1] + m2.b2_deg - truth[1]).abs();
+            within[0] += usize::from(er <= bound.roll_deg);
+            within[1] += usize::from(ep <= bound.pitch_deg);
+            roll_err.push(er);
+            pitch_err.push(ep);
         }
     }
     let q95 = |v: &mut Vec<f64>| {
         v.sort_by(f64::total_cmp);
         v[(v.len() as f64 * 0.95) as usize]
     };
-    (
-        RollPitch::new(q95(&mut roll_err), q95(&mut pitch_err)),
+    let all = roll_err.len() as f64;
+    Seen {
+        q95: RollPitch::new(q95(&mut roll_err), q95(&mut pitch_err)),
         predicted,
-    )
+        coverage: RollPitch::new(within[0] as f64 / all, within[1] as f64 / all),
+        stated: RollPitch::new(stated[0], stated[1]),
+    }
 }
 
 #[test]
-fn the_predicted_95_percent_error_matches_simulated_calibrations_within_10_percent() {
+fn the_plan_and_each_calibrations_verdict_match_simulated_calibrations() {
     let cases = [
         // The plan: 12 poses ±5°, a 0.4 m × 0.3 m rectangle, 0.3 mm per coordinate.
         Case {
@@ -154,16 +178,31 @@ fn the_predicted_95_percent_error_matches_simulated_calibrations_within_10_perce
         },
     ];
     for (i, c) in cases.iter().enumerate() {
-        let (seen, predicted) = simulate(c, 300, 7 + i as u64);
-        for (angle, s, p) in [
-            ("roll", seen.roll_deg, predicted.roll_deg),
-            ("pitch", seen.pitch_deg, predicted.pitch_deg),
+        let seen = simulate(c, 300, 7 + i as u64);
+        for (angle, pick) in [
+            (
+                "roll",
+                (|v: &RollPitch| v.roll_deg) as fn(&RollPitch) -> f64,
+            ),
+            ("pitch", |v| v.pitch_deg),
         ] {
+            let (s, p) = (pick(&seen.q95), pick(&seen.predicted));
             let ratio = s / p;
-            println!("case {i} {angle}: simulated {s:.5}°, predicted {p:.5}° (ratio {ratio:.3})");
+            let (cover, stated) = (pick(&seen.coverage), pick(&seen.stated));
+            println!("case {i} {angle}: simulated {s:.5}°, predicted {p:.5}° (ratio {ratio:.3}); the reports state {stated:.5}° on average and cover {:.1} % of new readings", 100.0 * cover);
             assert!(
                 (0.9..=1.1).contains(&ratio),
                 "case {i} {angle}: simulated {s:.5}°, predicted {p:.5}° (ratio {ratio:.3})"
+            );
+            // The verdict of each calibration, from its own data and settings, covers the
+            // truth as a 95 % bound should, and agrees with the plan on average.
+            assert!(
+                (0.93..=0.97).contains(&cover),
+                "case {i} {angle}: coverage {cover}"
+            );
+            assert!(
+                (stated / p - 1.0).abs() <= 0.1,
+                "case {i} {angle}: stated {stated} vs planned {p}"
             );
         }
     }
@@ -186,22 +225,15 @@ fn more_poses_help_until_the_sensor_noise_and_a_plan_without_spread_is_refused()
     let at = |n| predict_m2(&plan(n)).unwrap().predicted_95_deg;
     let (a, b, c) = (at(12), at(48), at(4800));
     assert!(b.roll_deg < a.roll_deg && c.roll_deg < b.roll_deg);
-    // The part the parameters add falls as the grid's: with n tilts evenly from −R to R,
-    // Σt² = nR²(n + 1)/(3(n − 1)), so its variance is (s²/n)·(1 + (n − 1)/(n + 1)) at a
-    // reading uniform in ±R: √(0.15385/0.04082) = 1.941 from 12 to 48 poses.
+    // The part the parameters add is the noise per pose times the mean leverage p/n of
+    // the planned tilts (p = 2): a quarter from 12 to 48 poses, 1/400 at 4,800 —
+    // approaching, never reaching, 1.96 × the sensor's σ.
     let floor = 1.96 * 0.003;
     let part = |v: f64| (v * v - floor * floor).sqrt();
-    let grid = |n: f64| (1.0 + (n - 1.0) / (n + 1.0)) / n;
-    let want = (grid(12.0) / grid(48.0)).sqrt();
     for (x, y) in [(a.roll_deg, b.roll_deg), (a.pitch_deg, b.pitch_deg)] {
-        assert!(
-            (part(x) / part(y) / want - 1.0).abs() < 0.01,
-            "{a:?} {b:?} {want}"
-        );
+        assert!((part(x) / part(y) / 2.0 - 1.0).abs() < 0.01, "{a:?} {b:?}");
     }
-    // At 4,800 poses the same law, approaching (never reaching) 1.96 × the sensor's σ.
-    let far = (grid(12.0) / grid(4800.0)).sqrt();
-    let expect = (floor * floor + (part(a.roll_deg) / far).powi(2)).sqrt();
+    let expect = (floor * floor + (part(a.roll_deg) / 20.0).powi(2)).sqrt();
     assert!(
         c.roll_deg > floor && (c.roll_deg / expect - 1.0).abs() < 0.01,
         "{c:?} {expect}"

@@ -11,8 +11,9 @@
 //! design rows `x_i = [1, t_i]` (t the planned tilt, degrees) the parameters' covariance
 //! is `V = (XᵀX)⁻¹ (Σ s_i² x_i x_iᵀ) (XᵀX)⁻¹`. A new reading at a true tilt t₀, corrected,
 //! errs by `[1, t₀]·(p̂ − p) + k·ε` with ε its own noise (σ_incl): variance
-//! `[1, t₀] V [1, t₀]ᵀ + σ_incl²`, averaged over t₀ uniform in the plan's range
-//! (`V₀₀ + V₁₁·R²/3`); the 95 % error is 1.96 × its square root. The reference's own noise
+//! `[1, t₀] V [1, t₀]ᵀ + σ_incl²`, averaged over the planned tilts (their mean leverage,
+//! as the report's verdict takes p/n: `src/report/verdict.rs`); the 95 % error is 1.96 ×
+//! its square root. The reference's own noise
 //! enters only through the parameters: it is not an error of the corrected reading.
 //! `tests/plan_simulation.rs` checks the prediction against simulated calibrations.
 
@@ -32,8 +33,8 @@ const Z95: f64 = 1.96;
 pub struct PlanInput {
     /// The poses' true tilts (roll α, pitch β), degrees; at least 3.
     pub tilts_deg: Vec<RollPitch>,
-    /// Half-range of the tilts a corrected reading is used at, degrees, > 0 per angle
-    /// (the prediction averages over tilts uniform in ±range).
+    /// Half-range of the tilts the target is used at, degrees, > 0 per angle (checked; the
+    /// planned tilts are meant to span it).
     pub use_range_deg: RollPitch,
     /// Half-width (along target X, a–b) and half-height (a–c) of the reflector
     /// rectangle, metres, > 0.
@@ -167,7 +168,7 @@ pub fn predict_m2(p: &PlanInput) -> Result<PlanPrediction, Message> {
         ));
     }
     let reading_var = p.inclinometer_sigma_deg.powi(2) / p.readings_per_pose as f64;
-    let per_angle = |tilt: fn(&RollPitch) -> f64, range: f64| -> Result<(f64, f64, f64), Message> {
+    let per_angle = |tilt: fn(&RollPitch) -> f64| -> Result<(f64, f64, f64), Message> {
         let mut xtx = Matrix2::zeros();
         let mut meat = Matrix2::zeros();
         for (t, s) in p.tilts_deg.iter().zip(&sigma) {
@@ -186,12 +187,22 @@ pub fn predict_m2(p: &PlanInput) -> Result<PlanPrediction, Message> {
                 )
             })?;
         let v = inv * meat * inv;
-        let mean_var =
-            v[(0, 0)] + v[(1, 1)] * range * range / 3.0 + p.inclinometer_sigma_deg.powi(2);
+        // The parameters' part at the planned tilts themselves (their mean leverage, as
+        // the verdict's p/n), plus the reading's own noise.
+        let at_poses = p
+            .tilts_deg
+            .iter()
+            .map(|t| {
+                let x = Vector2::new(1.0, tilt(t));
+                (x.transpose() * v * x)[(0, 0)]
+            })
+            .sum::<f64>()
+            / p.tilts_deg.len() as f64;
+        let mean_var = at_poses + p.inclinometer_sigma_deg.powi(2);
         Ok((Z95 * mean_var.sqrt(), v[(1, 1)].sqrt(), v[(0, 0)].sqrt()))
     };
-    let (roll95, se_k1, se_b1) = per_angle(|t| t.roll_deg, p.use_range_deg.roll_deg)?;
-    let (pitch95, se_k2, se_b2) = per_angle(|t| t.pitch_deg, p.use_range_deg.pitch_deg)?;
+    let (roll95, se_k1, se_b1) = per_angle(|t| t.roll_deg)?;
+    let (pitch95, se_k2, se_b2) = per_angle(|t| t.pitch_deg)?;
     let median = |f: fn(&RollPitch) -> f64| {
         let mut v: Vec<f64> = sigma.iter().map(f).collect();
         crate::stats::median(&mut v).unwrap_or(f64::NAN)

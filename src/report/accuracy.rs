@@ -98,15 +98,16 @@ pub fn expected_sigma(poses: &[PoseReport], incl_sigma_deg: f64) -> (Option<Roll
     (reference, expected)
 }
 
-/// With the verdict's own formula `1.96·s·√(1 + p/n)` and the residual scatter `s` of
-/// `best`: the number of poses that would show the tolerance, or `None` when no number
-/// can (1.96·s itself beyond it: the noise per pose must fall).
-/// No number can when the tolerance is within 1.96 × the inclinometer σ `incl_sigma_deg`
-/// (the verdict's floor).
+/// With the verdict's own error model ([`super::verdict::corrected_95`]) and the residual
+/// scatter of `best`: the number of poses that would show the tolerance (the parameters'
+/// part `s²·p/n` shrinking with n), or `None` when no number can: the reading's own noise
+/// and the scatter the settings do not explain already reach the tolerance (within
+/// 1.96 × the inclinometer σ `incl_sigma_deg` no number ever can).
 fn poses_to_show(
     best: Option<&ModelReport>,
     n: usize,
     tolerance_deg: f64,
+    expected: RollPitch,
     incl_sigma_deg: f64,
 ) -> Option<f64> {
     let m = best?;
@@ -115,13 +116,21 @@ fn poses_to_show(
     }
     let p = m.parameter_count as f64 / 2.0;
     let rms = m.rms_deg?;
-    let s = super::verdict::scatter(rms.roll_deg, p, n)?.max(super::verdict::scatter(
-        rms.pitch_deg,
-        p,
-        n,
-    )?);
-    let q = (tolerance_deg / (super::verdict::Z95 * s)).powi(2) - 1.0;
-    (q > 0.0).then(|| (p / q).ceil().max(p + 1.0))
+    let mut needed: f64 = p + 1.0;
+    let e = super::verdict::explained(m, expected, incl_sigma_deg);
+    for (rms, e) in [(rms.roll_deg, e.roll_deg), (rms.pitch_deg, e.pitch_deg)] {
+        let s = super::verdict::scatter(rms, p, n)?;
+        // The verdict's terms but the parameters' (which shrink with n), at this n.
+        let fixed_part = (super::verdict::corrected_95(s, 0.0, n as f64, e, incl_sigma_deg)
+            / super::verdict::Z95)
+            .powi(2);
+        let room = (tolerance_deg / super::verdict::Z95).powi(2) - fixed_part;
+        if room <= 0.0 {
+            return None;
+        }
+        needed = needed.max(s * s * p / room);
+    }
+    Some(needed.ceil())
 }
 
 /// The noise budget against the tolerance. The tolerance can be shown when the settings
@@ -187,7 +196,7 @@ pub fn accuracy(
                 format!("±{}°", fixed(p.roll_deg.max(p.pitch_deg), 4))
             });
             let sigma_deg = fixed(tolerance_deg / super::verdict::Z95, 4);
-            match poses_to_show(best.map(|b| b.0), used, tolerance_deg, incl_sigma_deg) {
+            match poses_to_show(best.map(|b| b.0), used, tolerance_deg, expected, incl_sigma_deg) {
                 Some(poses) => crate::message!(
                     "accuracy_needs_poses",
                     "Not measurable yet: neither the settings (σ ≈ {roll_deg}° roll, {pitch_deg}° pitch per pose, 3σ beyond the tolerance {tolerance_deg}°) nor the residuals (the best model's 95 %: {best_deg}) show the tolerance. With this scatter, about {poses} poses in all would.",

@@ -20,15 +20,55 @@ pub fn scatter(rms: f64, parameters_per_angle: f64, n: usize) -> Option<f64> {
         .then(|| rms * (n / (n - parameters_per_angle)).sqrt())
 }
 
-/// `1.96·s·√(1 + p/n)` per angle, s from [`scatter`] (p/n the mean leverage of the
-/// parameters); `None` unless n > p.
-fn predicted(rms: f64, parameters_per_angle: f64, n: usize) -> Option<f64> {
-    let n = n as f64;
-    (n > parameters_per_angle && rms.is_finite()).then(|| {
-        Z95 * rms
-            * (n / (n - parameters_per_angle)).sqrt()
-            * (1.0 + parameters_per_angle / n).sqrt()
-    })
+/// The 95 % error of one corrected reading on one angle, degrees: `1.96·√(σ_incl² + m² +
+/// σ²·p/n)`, σ² the noise per pose (the settings' e² when the scatter is within chance of
+/// it, else s²), with s the residual scatter ([`scatter`]) of n poses, p/n the parameters' mean
+/// leverage, σ_incl the σ of one reading (its own noise in use) and m² the scatter the
+/// σ per pose `expected` (reference and inclinometer, see [`explained`]) does not explain,
+/// counted as an error of every corrected reading (a misfit, or instruments less precise
+/// than set): what s² exceeds beyond what chance gives 95 % of the time with n − p
+/// degrees of freedom (`s² − e²·χ²₀.₉₅(ν)/ν`, the quantile by Wilson and Hilferty's
+/// cube-root formula), else 0. The reference's own noise is not an error of a corrected reading: it enters through
+/// the parameters only. The planner (`src/plan`) predicts the same quantity. When nothing
+/// but the reading's own noise is explained (`e` = σ_incl: the reference's σ unknown, or
+/// settings the residuals contradict) all the scatter counts: `1.96·s·√(1 + p/n)`.
+pub fn corrected_95(s: f64, p: f64, n: f64, expected: f64, incl_sigma: f64) -> f64 {
+    let nu = (n - p).max(1.0);
+    let h = 2.0 / (9.0 * nu);
+    let chance = (1.0 - h + 1.645 * h.sqrt()).powi(3);
+    // Scatter within chance of the settings: their σ is the better estimate of the noise
+    // per pose (not itself a noisy estimate from n − p residuals); beyond it, the data's.
+    let (misfit2, per_pose2) = if expected <= incl_sigma {
+        // Nothing but the reading's own noise is explained (the reference's σ unknown, or
+        // settings the residuals contradict): all the rest of the scatter counts.
+        ((s * s - incl_sigma * incl_sigma).max(0.0), s * s)
+    } else if s * s > expected * expected * chance {
+        ((s * s - expected * expected * chance).max(0.0), s * s)
+    } else {
+        (0.0, expected * expected)
+    };
+    Z95 * (incl_sigma * incl_sigma + misfit2 + per_pose2 * p / n).sqrt()
+}
+
+/// The σ per pose, per angle, that the verdict takes as explained by the instruments: the
+/// settings' (reference and inclinometer) where the model's residuals agree with them
+/// (goodness of fit within a factor 3 on that angle), else the inclinometer σ alone, so
+/// that all the scatter counts as an error of a corrected reading. Settings the residuals
+/// contradict cannot say which part of the scatter is the reference's: the reading's own
+/// noise may be in it (a pessimistic survey σ would otherwise hide a noisy inclinometer).
+pub fn explained(m: &ModelReport, expected: RollPitch, incl_sigma_deg: f64) -> RollPitch {
+    let agrees = |g: f64| g.is_finite() && (1.0 / FACTOR..=FACTOR).contains(&g);
+    let pick = |g: Option<f64>, e: f64| {
+        if g.is_some_and(agrees) {
+            e
+        } else {
+            incl_sigma_deg
+        }
+    };
+    RollPitch::new(
+        pick(m.gof_per_angle.map(|g| g.roll_deg), expected.roll_deg),
+        pick(m.gof_per_angle.map(|g| g.pitch_deg), expected.pitch_deg),
+    )
 }
 
 /// Fills `predicted_95_deg`, `verdict` and `noise_check` of every fitted model; `n` is the
@@ -47,9 +87,13 @@ pub fn judge(
     for m in models.iter_mut().filter(|m| m.ok) {
         let Some(rms) = m.rms_deg else { continue };
         let p = m.parameter_count as f64 / 2.0;
+        let explained = explained(m, expected, incl_sigma_deg);
+        let predicted = |rms: f64, expected: f64| {
+            scatter(rms, p, n).map(|s| corrected_95(s, p, n as f64, expected, incl_sigma_deg))
+        };
         let (Some(roll), Some(pitch)) = (
-            predicted(rms.roll_deg, p, n),
-            predicted(rms.pitch_deg, p, n),
+            predicted(rms.roll_deg, explained.roll_deg),
+            predicted(rms.pitch_deg, explained.pitch_deg),
         ) else {
             if let Some(why) = &m.insufficient {
                 m.verdict = Some(insufficient_verdict(m.id.as_str(), why));
@@ -165,11 +209,30 @@ mod tests {
     use super::*;
 
     #[test]
-    fn the_prediction_widens_for_few_poses_and_many_parameters() {
-        // n = 10, p = 2: 1.96 · 0.01 · √(10/8) · √(1.2).
-        let want = 1.96 * 0.01 * (10.0f64 / 8.0).sqrt() * 1.2f64.sqrt();
-        assert!((predicted(0.01, 2.0, 10).unwrap() - want).abs() < 1e-15);
-        assert!(predicted(0.01, 2.0, 2).is_none());
-        assert!(predicted(0.01, 0.0, 5).unwrap() - 1.96 * 0.01 < 1e-15);
+    fn the_prediction_is_the_reading_noise_the_unexplained_scatter_and_the_parameters() {
+        // n = 10, p = 2, RMS 0.01: s = 0.01·√(10/8).
+        let s = scatter(0.01, 2.0, 10).unwrap();
+        assert!((s - 0.01 * 1.25f64.sqrt()).abs() < 1e-15);
+        assert!(scatter(0.01, 2.0, 2).is_none());
+        // The reference's σ unknown (the settings explain σ_incl only): the scatter beyond
+        // it counts whole, which is 1.96·s·√(1 + p/n).
+        let incl = 0.005;
+        let old = 1.96 * s * 1.2f64.sqrt();
+        assert!((corrected_95(s, 2.0, 10.0, incl, incl) - old).abs() < 1e-15);
+        // The settings explain all of it (reference σ 0.02° per pose, the scatter within
+        // chance): the reading's own noise and the parameters' part, with the settings' σ.
+        let e = (0.02f64.powi(2) + incl * incl).sqrt();
+        let want = 1.96 * (incl * incl + e * e * 0.2).sqrt();
+        assert!((corrected_95(s, 2.0, 10.0, e, incl) - want).abs() < 1e-15);
+        // A scatter far beyond them (0.1°, ν = 8: χ²₀.₉₅/ν ≈ 1.94 by the cube-root formula,
+        // tables 1.938): the excess beyond chance counts, with the data's σ.
+        let big = 0.1;
+        let h = 2.0f64 / 72.0;
+        let chance = (1.0 - h + 1.645 * h.sqrt()).powi(3);
+        assert!((chance - 1.938).abs() < 0.01, "{chance}");
+        let want = 1.96 * (incl * incl + big * big - e * e * chance + big * big * 0.2).sqrt();
+        assert!((corrected_95(big, 2.0, 10.0, e, incl) - want).abs() < 1e-15);
+        // Never below 1.96 × the reading's own σ.
+        assert!(corrected_95(0.0, 2.0, 10.0, e, incl) >= 1.96 * incl - 1e-15);
     }
 }

@@ -56,6 +56,8 @@ test('a knocked pose makes 13 plateaus for 12 poses: said once, nothing fitted, 
   assert.match(await page.textContent('#summary-body'), /not fitted/);
   await page.locator('#log-section').scrollIntoViewIfNeeded();
   await page.screenshot({ path: path.join(ARTIFACTS, 'log-13-plateaus.png') });
+  // (The report of what is shown is current: the plateau table is not redrawn under the click.)
+  await computed(page);
   await page.click('button[aria-label="merge with next 7"]');
   await page.waitForFunction(() => document.getElementById('log-summary').textContent.includes('12 stationary plateaus'));
   assert.match(await page.textContent('#log-edits'), /1 plateau edit/);
@@ -64,12 +66,14 @@ test('a knocked pose makes 13 plateaus for 12 poses: said once, nothing fitted, 
   await page.locator('#log-section').scrollIntoViewIfNeeded();
   await page.screenshot({ path: path.join(ARTIFACTS, 'log-merged.png') });
   // A click in plateau 3's shade splits it at that time: 13 again, 3 and 4 its halves.
+  await computed(page);
   const shade = page.locator('#log-plot rect[data-plateau="3"]');
   const box = await shade.boundingBox();
   await shade.click({ position: { x: box.width / 2, y: box.height / 2 } });
   await page.waitForFunction(() => document.getElementById('log-summary').textContent.includes('13 stationary plateaus'));
   const halves = await page.locator('#log-plateaus tbody tr').nth(2).locator('td').nth(5).textContent();
   assert.ok(Number(halves) >= 35 && Number(halves) <= 45, halves);
+  await computed(page);
   await page.click('button[aria-label="merge with next 3"]');
   await page.waitForFunction(() => document.getElementById('log-summary').textContent.includes('12 stationary plateaus'));
   assert.match(await page.textContent('#log-edits'), /3 plateau edit/);
