@@ -74,6 +74,8 @@ pub enum Input {
     Name,
     /// `readLog`'s text.
     Text,
+    /// The planner's parameters (`plan`).
+    Plan,
 }
 
 impl std::fmt::Display for Input {
@@ -97,6 +99,7 @@ impl Input {
             Input::Live => "live",
             Input::Name => "name",
             Input::Text => "text",
+            Input::Plan => "plan",
         }
     }
 }

@@ -214,3 +214,57 @@ pub fn predict_m2(p: &PlanInput) -> Result<PlanPrediction, Message> {
         se_b_deg: RollPitch::new(se_b1, se_b2),
     })
 }
+
+/// The smallest number of poses, spread by [`suggested_tilts`] over `range_deg`, whose
+/// predicted 95 % error is within `tolerance_deg` on both angles (the rest of `base` as
+/// given), searched up to `limit`; `Err` with the reason when none is: the sensor's own
+/// noise (1.96 σ_incl) already reaches the tolerance, or `limit` poses do not suffice.
+pub fn poses_needed(
+    base: &PlanInput,
+    range_deg: RollPitch,
+    tolerance_deg: f64,
+    limit: usize,
+) -> Result<usize, Message> {
+    if !(tolerance_deg.is_finite() && tolerance_deg > 0.0) {
+        return Err(message!("plan_tolerance", "the tolerance must be positive"));
+    }
+    if Z95 * base.inclinometer_sigma_deg >= tolerance_deg {
+        return Err(message!(
+            "plan_sensor_noise",
+            "no number of poses can show {tolerance_deg}°: one reading of the inclinometer alone errs by ±{floor_deg}° (95 %); a more precise inclinometer, or averaging readings in use, is needed",
+            tolerance_deg = crate::format::num(tolerance_deg),
+            floor_deg = crate::format::fixed(Z95 * base.inclinometer_sigma_deg, 4)
+        ));
+    }
+    let within = |n: usize| -> Result<bool, Message> {
+        let plan = PlanInput {
+            tilts_deg: suggested_tilts(n, range_deg),
+            ..base.clone()
+        };
+        let p = predict_m2(&plan)?.predicted_95_deg;
+        Ok(p.roll_deg <= tolerance_deg && p.pitch_deg <= tolerance_deg)
+    };
+    // The prediction falls with n: doubling, then bisecting.
+    let mut hi = 3;
+    while !within(hi)? {
+        if hi >= limit {
+            return Err(message!(
+                "plan_poses_beyond",
+                "{limit} poses would not show {tolerance_deg}°: the reference is too coarse for it (a closer station, a more precise total station or a larger reflector rectangle)",
+                limit,
+                tolerance_deg = crate::format::num(tolerance_deg)
+            ));
+        }
+        hi = (hi * 2).min(limit);
+    }
+    let mut lo = hi / 2;
+    while lo + 1 < hi {
+        let mid = (lo + hi) / 2;
+        if mid >= 3 && within(mid)? {
+            hi = mid;
+        } else {
+            lo = mid;
+        }
+    }
+    Ok(hi.max(3))
+}

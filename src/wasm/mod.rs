@@ -15,6 +15,9 @@ mod convert;
 /// `readLog`: not in the page's first module.
 #[cfg(feature = "tools")]
 mod logs;
+/// `plan`: not in the page's first module.
+#[cfg(feature = "tools")]
+mod plan;
 /// `checkState`: not in the page's first module.
 #[cfg(feature = "tools")]
 mod state;
@@ -29,6 +32,8 @@ pub use bench::bench_calibrate;
 use convert::to_js;
 #[cfg(feature = "tools")]
 pub use logs::read_log;
+#[cfg(feature = "tools")]
+pub use plan::plan;
 #[cfg(feature = "tools")]
 pub use state::check_state;
 #[cfg(feature = "tools")]

@@ -1,0 +1,92 @@
+//! `plan(params)` under node: the core's prediction as a JS object, the poses a tolerance
+//! needs, and malformed parameters or an impossible tolerance said as problems.
+#![cfg(target_arch = "wasm32")]
+
+use inclinocal::angles::RollPitch;
+use inclinocal::dataset::SurveyAccuracy;
+use inclinocal::plan::{predict_m2, suggested_tilts, PlanInput};
+use inclinocal::wasm::plan;
+use wasm_bindgen_test::*;
+
+mod js_helpers;
+use js_helpers::{get, js, len, num};
+
+#[wasm_bindgen_test]
+fn a_plan_gives_the_cores_prediction_and_the_poses_needed() {
+    let out = plan(js(r#"{"poses": 12, "tolerance_deg": 0.05, "tilt_range_deg": {"roll_deg": 5, "pitch_deg": 5},
+        "target": {"width_m": 0.4, "height_m": 0.3}, "survey": {"point_sigma_mm": 0.3}, "inclinometer_sigma_deg": 0.003}"#))
+    .unwrap();
+    let core = predict_m2(&PlanInput {
+        tilts_deg: suggested_tilts(12, RollPitch::new(5.0, 5.0)),
+        use_range_deg: RollPitch::new(5.0, 5.0),
+        half_width_m: 0.2,
+        half_height_m: 0.15,
+        survey: SurveyAccuracy {
+            point_sigma_mm: Some(0.3),
+            ..SurveyAccuracy::default()
+        },
+        inclinometer_sigma_deg: 0.003,
+        readings_per_pose: 1,
+    })
+    .unwrap();
+    assert_eq!(
+        num(&out, "predicted_95_deg.roll_deg"),
+        core.predicted_95_deg.roll_deg
+    );
+    assert_eq!(
+        num(&out, "predicted_95_deg.pitch_deg"),
+        core.predicted_95_deg.pitch_deg
+    );
+    assert_eq!(num(&out, "se_k.roll_deg"), core.se_k.roll_deg);
+    assert_eq!(len(&out, "tilts_deg"), 12);
+    assert_eq!(len(&out, "problems"), 0);
+    // 0.0653° at 12 poses: more are needed for 0.05°, and that many predict within it.
+    let needed = num(&out, "poses_needed") as usize;
+    assert!(needed > 12, "{needed}");
+    let at = |n: usize| {
+        let p = plan(js(&format!(r#"{{"poses": {n}, "tolerance_deg": 0.05, "survey": {{"point_sigma_mm": 0.3}}, "inclinometer_sigma_deg": 0.003}}"#))).unwrap();
+        num(&p, "predicted_95_deg.roll_deg").max(num(&p, "predicted_95_deg.pitch_deg"))
+    };
+    assert!(
+        at(needed) <= 0.05 && at(needed - 1) > 0.05,
+        "{needed}: {} {}",
+        at(needed),
+        at(needed - 1)
+    );
+    // Without `poses`, the plan is for the poses needed.
+    let auto = plan(js(r#"{"tolerance_deg": 0.05, "survey": {"point_sigma_mm": 0.3}, "inclinometer_sigma_deg": 0.003}"#)).unwrap();
+    assert_eq!(num(&auto, "poses") as usize, needed);
+}
+
+#[wasm_bindgen_test]
+fn what_no_plan_can_show_and_malformed_parameters_are_said() {
+    // 1.96 × 0.003° = 0.0059° > 0.005°: no number of poses.
+    let out = plan(js(
+        r#"{"tolerance_deg": 0.005, "inclinometer_sigma_deg": 0.003}"#,
+    ))
+    .unwrap();
+    assert!(get(&out, "poses_needed").is_null());
+    assert_eq!(
+        get(&out, "poses_needed_reason.code").as_string().as_deref(),
+        Some("plan_sensor_noise")
+    );
+    // Still a prediction, for 12 poses.
+    assert_eq!(num(&out, "poses"), 12.0);
+    assert!(num(&out, "predicted_95_deg.roll_deg") > 0.005);
+    let bad = plan(js(r#"{"poses": "many"}"#)).unwrap();
+    assert_eq!(len(&bad, "problems"), 1);
+    let text = get(&bad, "problems.0.message").as_string().unwrap();
+    assert!(
+        text.starts_with("plan: poses: invalid type: string \"many\""),
+        "{text}"
+    );
+    let flat = plan(js(r#"{"tilts_deg": [{"roll_deg": 1, "pitch_deg": 1}, {"roll_deg": 1, "pitch_deg": 1}, {"roll_deg": 1, "pitch_deg": 1}]}"#)).unwrap();
+    assert_eq!(
+        get(&flat, "problems.0.code").as_string().as_deref(),
+        Some("plan_span")
+    );
+    assert!(get(&flat, "predicted_95_deg").is_null());
+    // Nothing: the defaults.
+    let none = plan(wasm_bindgen::JsValue::UNDEFINED).unwrap();
+    assert_eq!(len(&none, "problems"), 0);
+}
