@@ -39,7 +39,7 @@ export const MESSAGES = {
   south_no_points: '此南方系列记录文件未读出任何点：其中有 {stations} 条测站记录以及 {records}。点从点行（SC、SS、SO、PT、FS、BS）及其后的坐标行（NEZ 或 ENZ）读取',
   accuracy_not_measurable: '无法检验：设置（每个姿态 σ ≈ 滚转 {roll_deg}°、俯仰 {pitch_deg}°，3σ 超出容差 {tolerance_deg}°）与残差（最佳模型的 95%：{best_deg}）都不能证明该容差，增加姿态也不能：每个姿态的噪声须低于 {sigma_deg}°，需要更精确的参考值（更近的测站、更精密的全站仪）或更精密的倾斜仪。',
   accuracy_needs_poses: '尚不能检验：设置（每个姿态 σ ≈ 滚转 {roll_deg}°、俯仰 {pitch_deg}°，3σ 超出容差 {tolerance_deg}°）与残差（最佳模型的 95%：{best_deg}）都未证明该容差。按此离散程度，共约 {poses} 个姿态即可证明。',
-  accuracy_shown_by_data: '测量设置预期每个姿态 σ ≈ 滚转 {roll_deg}°、俯仰 {pitch_deg}°，对容差 {tolerance_deg}° 而言过粗，但残差显示的噪声小得多：数据证明了该容差，结论以数据为准。',
+  accuracy_shown_by_data: '测量设置预期每个姿态 σ ≈ 滚转 {roll_deg}°、俯仰 {pitch_deg}°，3σ 超出容差 {tolerance_deg}°，但校正后读数的误差小于单个姿态的参考误差（其噪声在各姿态间平均）：数据证明了该容差，结论以数据为准。',
   implausible_mirrored: '{model} 使一个轴成镜像（{detail}），安装在标靶上的传感器不可能如此：点坐标中的 N 与 E 可能颠倒（请检查“坐标列顺序”或文件表头），或传感器某轴反装（若确实如此安装，请确认“传感器轴确为反装”）',
   implausible_quarter_turn: '{model} 使传感器绕竖直轴转动 ψ = {psi_deg}°，约四分之一圈，这不是安装误差：读数可能是另一种类型（原始轴倾角 θx、θy 或角度 α′、β′：请检查“读数类型”），或倾斜仪两轴互换，或点坐标中的 N 与 E 颠倒',
   implausible_half_turn: '{model} 使传感器绕竖直轴转动 ψ = {psi_deg}°，约半圈：两轴读数均反向。请检查传感器的安装与符号设置；若确实调转安装，请确认“传感器轴确为反装”',

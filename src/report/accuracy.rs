@@ -186,7 +186,7 @@ pub fn accuracy(
         ),
         (Some(_), false, true) => crate::message!(
             "accuracy_shown_by_data",
-            "The survey settings predict σ ≈ {roll_deg}° roll, {pitch_deg}° pitch per pose, too coarse for the tolerance {tolerance_deg}°, but the residuals show far less noise: the data show the tolerance, and the verdict rests on them.",
+            "The survey settings predict σ ≈ {roll_deg}° roll, {pitch_deg}° pitch per pose, 3σ beyond the tolerance {tolerance_deg}°, but a corrected reading errs by less than one pose's reference (its noise is averaged over the poses): the data show the tolerance, and the verdict rests on them.",
             roll_deg = fixed(expected.roll_deg, 4),
             pitch_deg = fixed(expected.pitch_deg, 4),
             tolerance_deg = num(tolerance_deg)
