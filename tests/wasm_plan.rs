@@ -86,6 +86,18 @@ fn what_no_plan_can_show_and_malformed_parameters_are_said() {
         Some("plan_span")
     );
     assert!(get(&flat, "predicted_95_deg").is_null());
+    // More than 10,000 poses or tilts: refused (the cost stays bounded).
+    let many = plan(js(r#"{"poses": 20000}"#)).unwrap();
+    assert_eq!(
+        get(&many, "problems.0.code").as_string().as_deref(),
+        Some("plan_too_many")
+    );
+    let tilts = vec![r#"{"roll_deg": 1, "pitch_deg": 2}"#; 10_001].join(",");
+    let many = plan(js(&format!(r#"{{"tilts_deg": [{tilts}]}}"#))).unwrap();
+    assert_eq!(
+        get(&many, "problems.0.code").as_string().as_deref(),
+        Some("plan_too_many")
+    );
     // Nothing: the defaults.
     let none = plan(wasm_bindgen::JsValue::UNDEFINED).unwrap();
     assert_eq!(len(&none, "problems"), 0);

@@ -129,16 +129,16 @@ fn plan_of(p: &PlanParams) -> PlanResult {
         Err(why) => out.poses_needed_reason = Some(why),
     }
     let tilts = match (&p.tilts_deg, p.poses) {
-        (Some(t), _) => t.clone(),
+        (Some(t), _) if t.len() <= 10_000 => t.clone(),
         (None, Some(n)) if n <= 10_000 => suggested_tilts(n, p.tilt_range_deg),
-        (None, Some(_)) => {
+        _ if p.tilts_deg.is_some() || p.poses.is_some() => {
             out.problems.push(problem(crate::message!(
                 "plan_too_many",
                 "at most 10000 poses can be planned"
             )));
             return out;
         }
-        (None, None) => suggested_tilts(out.poses_needed.unwrap_or(12), p.tilt_range_deg),
+        _ => suggested_tilts(out.poses_needed.unwrap_or(12), p.tilt_range_deg),
     };
     out.poses = tilts.len();
     out.tilts_deg = tilts.clone();
