@@ -2,7 +2,8 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { residualCsv, coefficientJson } from '../../www/exports.js';
-import { ReportView, plainSource } from '../../www/view.js';
+import { ReportView } from '../../www/view.js';
+import { plainSource } from './plain-source.mjs';
 
 const report = {
   tolerance_deg: 0.02,

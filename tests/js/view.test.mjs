@@ -2,7 +2,8 @@
 // (plainSource), from what a worker posts (postedSource) and says which rows it holds.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { ReportView, plainSource, postedSource, POSE_COLUMNS, MODEL_COLUMNS } from '../../www/view.js';
+import { ReportView, postedSource, POSE_COLUMNS, MODEL_COLUMNS } from '../../www/view.js';
+import { plainSource } from './plain-source.mjs';
 
 const poses = [
   { id: 'P1', used: true, reading: { roll_deg: 1, pitch_deg: 2 }, reference: { roll_deg: 1.1, pitch_deg: 2.2, azimuth_deg: null } },
