@@ -60,19 +60,23 @@ pub const SETTINGS_FIELDS: [&str; 7] = [
     "sensor_reversed_confirmed",
 ];
 
-/// Accuracy of the total station that measured the reflectors.
+/// Accuracy of the total station that measured the reflectors. The defaults are a 1″,
+/// 1 mm + 1.5 ppm instrument (the class of Leica's TS16 I 1″, as its datasheet states
+/// them by ISO 17123-3 and ISO 17123-4) at 50 m, with 0.3 mm of its distance error random
+/// between the prisms of one pose (docs/method.md, "Survey precision").
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 #[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[serde(default)]
 pub struct SurveyAccuracy {
-    /// Angle σ, arc seconds, ≥ 0 (the paper's Leica TS12: 2″).
+    /// Angle σ, arc seconds, ≥ 0: the pointing's random error across the line of sight;
+    /// default 1.
     pub angle_sigma_arcsec: f64,
-    /// Distance σ, constant part, millimetres, ≥ 0.
+    /// Distance σ, constant part, millimetres, ≥ 0 (the datasheet's); default 1.
     pub distance_sigma_mm: f64,
-    /// Distance σ, proportional part, ppm, ≥ 0.
+    /// Distance σ, proportional part, ppm, ≥ 0 (the datasheet's); default 1.5.
     pub distance_ppm: f64,
     /// Station-to-target distance, metres, > 0, used when `station_enh` is absent (the
-    /// line of sight is then the screen normal).
+    /// line of sight is then the screen normal); default 50.
     pub distance_m: f64,
     /// Station position `[E, N, H]`, metres.
     #[serde(skip_serializing_if = "Option::is_none")]
@@ -80,17 +84,24 @@ pub struct SurveyAccuracy {
     /// Isotropic σ per coordinate, millimetres: replaces the angle/distance model.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub point_sigma_mm: Option<f64>,
+    /// The part of the distance error that differs between the prisms of one pose,
+    /// millimetres, ≥ 0; default 0.3. The rest of `distance_sigma_mm` and all of the ppm
+    /// are common to the pose's prisms (additive constant, scale, atmosphere) and move the
+    /// whole target, not its roll and pitch. `null`: all of the stated distance σ is taken
+    /// as random per point (the most pessimistic reading of a datasheet).
+    pub distance_random_mm: Option<f64>,
 }
 
 impl Default for SurveyAccuracy {
     fn default() -> Self {
         SurveyAccuracy {
-            angle_sigma_arcsec: 2.0,
+            angle_sigma_arcsec: 1.0,
             distance_sigma_mm: 1.0,
             distance_ppm: 1.5,
-            distance_m: 12.0,
+            distance_m: 50.0,
             station_enh: None,
             point_sigma_mm: None,
+            distance_random_mm: Some(0.3),
         }
     }
 }
@@ -103,6 +114,7 @@ impl SurveyAccuracy {
             self.distance_sigma_mm,
             self.distance_ppm,
             self.point_sigma_mm.unwrap_or(0.0),
+            self.distance_random_mm.unwrap_or(0.0),
         ];
         if non_neg.iter().any(|v| !v.is_finite() || *v < 0.0) {
             return Err(crate::message!(

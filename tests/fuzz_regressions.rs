@@ -38,6 +38,7 @@ fn fuzz_regression_overflowing_reflector_coordinates() {
             distance_m: 0.0,
             station_enh: Some([0.0; 3]),
             point_sigma_mm: None,
+            distance_random_mm: None,
         }),
         ..Settings::default()
     };

@@ -285,8 +285,13 @@ fn the_verdict_and_the_noise_check_say_what_the_data_support() {
                 },
                 ..Default::default()
             });
-            ds.settings.survey = survey_mm.map(|mm| inclinocal::dataset::SurveyAccuracy {
-                point_sigma_mm: Some(mm),
+            // Without an isotropic σ: the paper's TS12 (2″, 1 mm + 1.5 ppm at 12 m) with
+            // all of its distance σ taken as random per point, ~0.2° of roll per pose.
+            ds.settings.survey = Some(inclinocal::dataset::SurveyAccuracy {
+                point_sigma_mm: survey_mm,
+                angle_sigma_arcsec: 2.0,
+                distance_m: 12.0,
+                distance_random_mm: None,
                 ..Default::default()
             });
             ds.settings.inclinometer_sigma_deg = Some(set_sigma);
@@ -295,7 +300,7 @@ fn the_verdict_and_the_noise_check_say_what_the_data_support() {
     let r = run(0.02, 0.001, 0.005, None);
     let m4 = model(&r, "M4");
     assert!(m4.pass, "{:?}", m4.max_abs_deg);
-    // The default survey σ predicts ~0.2° of roll noise, but the residuals show the
+    // The pessimistic survey σ predicts ~0.2° of roll noise, but the residuals show the
     // tolerance: the report says the data decide, not "not measurable" beside a pass.
     assert!(r.accuracy.expected_sigma_deg.roll_deg > 0.1);
     assert!(r.accuracy.measurable);
@@ -324,7 +329,7 @@ fn the_verdict_and_the_noise_check_say_what_the_data_support() {
     // Noisy readings (0.05°) against a 0.0001° inclinometer σ and precise reflectors.
     let r = run(0.02, 0.05, 0.0001, None);
     let m4 = model(&r, "M4");
-    // Per angle: the default survey σ predicts ~0.2° of roll noise, four times the 0.05°
+    // Per angle: the pessimistic survey σ predicts ~0.2° of roll noise, four times the 0.05°
     // the residuals show, while pitch agrees: the roll settings are what is off.
     assert_eq!(
         m4.noise_check.as_ref().map(|m| m.code),

@@ -4,9 +4,9 @@
 
 use inclinocal::dataset::{Dataset, Settings, SurveyAccuracy};
 use inclinocal::geometry::{
-    attitude_from_matrix, matrix_from_attitude, three_point_frame, Attitude,
+    attitude_from_matrix, four_point_frame, matrix_from_attitude, three_point_frame, Attitude,
 };
-use inclinocal::quality::{attitude_sigma, point_covariance};
+use inclinocal::quality::{attitude_covariance, attitude_sigma, point_covariance};
 use inclinocal::report::{calibrate, Report};
 use inclinocal::synth::{generate, Rng, SynthParams};
 use nalgebra::{Matrix3, Vector3};
@@ -35,8 +35,11 @@ fn first_order_sigma_agrees_with_monte_carlo_within_ten_percent() {
     let pts = standard_points();
     let r0 = three_point_frame(&pts[0], &pts[1], &pts[2]).unwrap();
     let station = pts[0] - Vector3::new(r0[(1, 0)], r0[(1, 1)], r0[(1, 2)]) * 12.0;
+    // A 2″ instrument whose whole 1 mm + 1.5 ppm counts per point.
     let acc = SurveyAccuracy {
         station_enh: Some([station.x, station.y, station.z]),
+        angle_sigma_arcsec: 2.0,
+        distance_random_mm: None,
         ..SurveyAccuracy::default()
     };
     let first = attitude_sigma(&pts, &acc).unwrap();
@@ -165,6 +168,138 @@ fn first_order_sigma_matches_a_finite_difference_jacobian() {
             );
         }
     }
+}
+
+/// The full first-order covariance of (α, β, γ), for the three-point frame and the
+/// four-point least-squares frame, against central differences of the frames themselves
+/// (each coordinate moved by ±1 µm) propagated through each point's covariance: 600 random
+/// screens (any heading, roll and pitch within ±40°, reflectors 0.1–1 m apart, d up to
+/// 1 mm off the plane), with the station given, without it (the random EDM part or all of
+/// it) and isotropic. Tolerance 1e-5 of √(σᵢ²σⱼ²) per element.
+#[test]
+fn first_order_covariance_of_both_frames_matches_finite_differences() {
+    let mut rng = Rng::new(91);
+    let wrap = |d: f64| {
+        (d + std::f64::consts::PI).rem_euclid(std::f64::consts::TAU) - std::f64::consts::PI
+    };
+    for case in 0..600 {
+        let r = matrix_from_attitude(&Attitude {
+            roll_rad: (rng.uniform() - 0.5) * 80f64.to_radians(),
+            pitch_rad: (rng.uniform() - 0.5) * 80f64.to_radians(),
+            azimuth_rad: rng.uniform() * std::f64::consts::TAU,
+        });
+        let centre = Vector3::new(-20.0, 700.0, 5.0);
+        let size = 0.1 + 0.9 * rng.uniform();
+        let pts: Vec<Vector3<f64>> = [(-0.5, -0.5), (0.5, -0.5), (-0.5, 0.5), (0.5, 0.5)]
+            .iter()
+            .map(|&(x, z): &(f64, f64)| {
+                let local = Vector3::new(
+                    x * size + 0.1 * size * rng.normal(),
+                    1e-3 * rng.normal(),
+                    z * size + 0.1 * size * rng.normal(),
+                );
+                r.transpose() * local + centre
+            })
+            .collect();
+        let r3 = three_point_frame(&pts[0], &pts[1], &pts[2]).unwrap();
+        let normal = Vector3::new(r3[(1, 0)], r3[(1, 1)], r3[(1, 2)]);
+        let station = centre - normal * (5.0 + 60.0 * rng.uniform());
+        let acc = match case % 4 {
+            0 => SurveyAccuracy {
+                station_enh: Some([station.x, station.y, station.z]),
+                ..SurveyAccuracy::default()
+            },
+            1 => SurveyAccuracy {
+                distance_m: 3.0 + 80.0 * rng.uniform(),
+                ..SurveyAccuracy::default()
+            },
+            2 => SurveyAccuracy {
+                distance_random_mm: None,
+                ..SurveyAccuracy::default()
+            },
+            _ => SurveyAccuracy {
+                point_sigma_mm: Some(0.2 + rng.uniform()),
+                ..SurveyAccuracy::default()
+            },
+        };
+        let four = case % 2 == 0;
+        let used = if four { &pts[..] } else { &pts[..3] };
+        let frame = |p: &[Vector3<f64>]| {
+            if four {
+                four_point_frame(&p[0], &p[1], &p[2], &p[3]).unwrap()
+            } else {
+                three_point_frame(&p[0], &p[1], &p[2]).unwrap()
+            }
+        };
+        let angles = |p: &[Vector3<f64>]| {
+            let a = attitude_from_matrix(&frame(p)).unwrap();
+            [a.roll_rad, a.pitch_rad, a.azimuth_rad]
+        };
+        let h = 1e-6;
+        let mut want = Matrix3::<f64>::zeros();
+        for k in 0..used.len() {
+            let mut jac = Matrix3::zeros();
+            for c in 0..3 {
+                let (mut lo, mut hi) = (used.to_vec(), used.to_vec());
+                lo[k][c] -= h;
+                hi[k][c] += h;
+                let (a_lo, a_hi) = (angles(&lo), angles(&hi));
+                for i in 0..3 {
+                    jac[(i, c)] = wrap(a_hi[i] - a_lo[i]) / (2.0 * h);
+                }
+            }
+            // Without a station the line of sight is the normal of the frame in use.
+            let r = frame(used);
+            let in_use = Vector3::new(r[(1, 0)], r[(1, 1)], r[(1, 2)]);
+            want += jac * point_covariance(&used[k], &in_use, &acc) * jac.transpose();
+        }
+        let got = attitude_covariance(used, &frame(used), &acc).unwrap();
+        for i in 0..3 {
+            for j in 0..3 {
+                let scale = (want[(i, i)] * want[(j, j)]).sqrt();
+                assert!(
+                    (got[(i, j)] - want[(i, j)]).abs() <= 1e-5 * scale,
+                    "case {case} (four: {four}), [{i},{j}]: analytic {}, differences {}",
+                    got[(i, j)],
+                    want[(i, j)]
+                );
+            }
+        }
+    }
+}
+
+/// The default survey (1″ at 50 m: 0.242 mm across the line of sight; 0.3 mm of random
+/// distance error along it) on a 0.4 m × 0.3 m rectangle facing the station: roll comes
+/// from the distances to a and c, 0.3 m apart (σ = 0.3·√2/300 rad = 0.0810°), pitch from
+/// their positions across the line of sight over the 0.4 m of a–b
+/// (σ = 0.2424·√2/400 rad = 0.0491°).
+#[test]
+fn the_random_edm_part_sets_the_roll_sigma_and_the_angle_the_pitch() {
+    let (w, h) = (0.2, 0.15);
+    let pts = [(-w, -h), (w, -h), (-w, h)].map(|(x, z)| Vector3::new(x, 0.0, z));
+    let s = attitude_sigma(&pts, &SurveyAccuracy::default()).unwrap();
+    let roll = (0.3e-3 * 2f64.sqrt() / (2.0 * h)).to_degrees();
+    let across_m = 50.0 * (1.0f64 / 3600.0).to_radians();
+    let pitch = (across_m * 2f64.sqrt() / (2.0 * w)).to_degrees();
+    assert!(
+        (s.roll_rad.to_degrees() - roll).abs() < 1e-3 * roll,
+        "{s:?} vs {roll}"
+    );
+    assert!(
+        (s.pitch_rad.to_degrees() - pitch).abs() < 1e-3 * pitch,
+        "{s:?} vs {pitch}"
+    );
+    // All of 1 mm + 1.5 ppm at 50 m per point: 1.075 mm, 3.58 times as much roll.
+    let all = attitude_sigma(
+        &pts,
+        &SurveyAccuracy {
+            distance_random_mm: None,
+            ..SurveyAccuracy::default()
+        },
+    )
+    .unwrap();
+    let ratio = all.roll_rad / s.roll_rad;
+    assert!((ratio - 1.075 / 0.3).abs() < 1e-3, "{ratio}");
 }
 
 #[test]

@@ -21,6 +21,27 @@ fn precise_local() -> SynthParams {
 }
 
 fn report(p: &SynthParams, columns: ColumnOrder, kind: ReadingKind, confirmed: bool) -> Report {
+    report_surveyed(p, columns, kind, confirmed, None)
+}
+
+/// The paper's TS12 (2″, 1 mm + 1.5 ppm at 12 m) with all of its stated distance σ taken
+/// as random per point: ~0.2° of roll per pose, far more than these data show.
+fn pessimistic_survey() -> inclinocal::dataset::SurveyAccuracy {
+    inclinocal::dataset::SurveyAccuracy {
+        angle_sigma_arcsec: 2.0,
+        distance_m: 12.0,
+        distance_random_mm: None,
+        ..Default::default()
+    }
+}
+
+fn report_surveyed(
+    p: &SynthParams,
+    columns: ColumnOrder,
+    kind: ReadingKind,
+    confirmed: bool,
+    survey: Option<inclinocal::dataset::SurveyAccuracy>,
+) -> Report {
     let d = generate(p).unwrap();
     let mut input = TextInput {
         points: d.points_text,
@@ -30,6 +51,7 @@ fn report(p: &SynthParams, columns: ColumnOrder, kind: ReadingKind, confirmed: b
     input.options.columns = columns;
     input.options.reading_kind = kind;
     input.options.settings.sensor_reversed_confirmed = Some(confirmed);
+    input.options.settings.survey = survey;
     let (ds, problems, _) = dataset_and_preview(&input);
     assert!(problems.is_empty(), "{problems:?}");
     calibrate(&ds)
@@ -221,14 +243,14 @@ fn an_undetermined_scale_is_not_called_a_misreading() {
 
 #[test]
 fn one_accuracy_statement_the_data_override_pessimistic_settings() {
-    // The default survey settings (2″, 1 mm + 1.5 ppm at 12 m) predict ~0.2° per pose; the
-    // data are far better: the report says the data show the tolerance, not "not
-    // measurable" beside a pass.
-    let r = report(
+    // Pessimistic survey settings predict ~0.2° per pose; the data are far better: the
+    // report says the data show the tolerance, not "not measurable" beside a pass.
+    let r = report_surveyed(
         &precise_local(),
         ColumnOrder::ENH,
         ReadingKind::Tilts,
         false,
+        Some(pessimistic_survey()),
     );
     assert!(r.accuracy.expected_sigma_deg.roll_deg > 0.1);
     assert_eq!(r.accuracy.message.code, "accuracy_shown_by_data");
@@ -240,7 +262,13 @@ fn one_accuracy_statement_the_data_override_pessimistic_settings() {
         point_sigma_mm: 0.5,
         ..precise_local()
     };
-    let r = report(&noisy, ColumnOrder::ENH, ReadingKind::Tilts, false);
+    let r = report_surveyed(
+        &noisy,
+        ColumnOrder::ENH,
+        ReadingKind::Tilts,
+        false,
+        Some(pessimistic_survey()),
+    );
     assert!(!r.accuracy.measurable);
     assert_eq!(r.accuracy.message.code, "accuracy_not_measurable");
     assert!(r.accuracy.message.message.contains("closer station"));

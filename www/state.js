@@ -25,8 +25,8 @@ const NUMBERS = {
   rigid_tolerance_mm: 'opt-rigid',
 };
 const SURVEY = {
-  angle_sigma_arcsec: ['opt-angle-sigma', 2], distance_sigma_mm: ['opt-dist-sigma', 1],
-  distance_ppm: ['opt-dist-ppm', 1.5], distance_m: ['opt-distance', 12],
+  angle_sigma_arcsec: ['opt-angle-sigma', 1], distance_sigma_mm: ['opt-dist-sigma', 1],
+  distance_ppm: ['opt-dist-ppm', 1.5], distance_m: ['opt-distance', 50],
 };
 const INSTRUMENTS = {
   site: 'inst-site', survey_date: 'inst-date',
@@ -43,6 +43,8 @@ function numberOf(id) {
 export function readOptions(excluded, edits = []) {
   const survey = {};
   for (const [k, [id, d]] of Object.entries(SURVEY)) survey[k] = numberOf(id) ?? d;
+  // Empty: all of the stated distance σ is random per prism (null).
+  survey.distance_random_mm = numberOf('opt-dist-random');
   const iso = numberOf('opt-point-sigma');
   if (iso !== null) survey.point_sigma_mm = iso;
   const station = /** @type {[number, number, number]} */ (['opt-station-e', 'opt-station-n', 'opt-station-h'].map(numberOf));
@@ -107,6 +109,9 @@ export function applyState(app, s) {
   for (const [k, id] of Object.entries(NUMBERS)) $(id).value = o[k] ?? '';
   $('opt-sensor-reversed').checked = o.sensor_reversed_confirmed === true;
   for (const [k, [id, d]] of Object.entries(SURVEY)) $(id).value = o.survey?.[k] ?? d;
+  // Absent (an older state): the default; null: all of the distance σ per prism.
+  const random = o.survey === undefined || !('distance_random_mm' in o.survey) ? 0.3 : o.survey.distance_random_mm;
+  $('opt-dist-random').value = random ?? '';
   $('opt-point-sigma').value = o.survey?.point_sigma_mm ?? '';
   ['opt-station-e', 'opt-station-n', 'opt-station-h'].forEach((id, k) => { $(id).value = o.survey?.station_enh?.[k] ?? ''; });
   if (!$('opt-tolerance').value) $('opt-tolerance').value = '0.02';

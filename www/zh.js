@@ -15,7 +15,7 @@ export const ZH = {
   columns: '坐标列顺序', reflectors: '每个姿态的反射片数', reading_kind: '读数类型', kind_angles: '角度 α′ β′', kind_tilts: '原始倾角 θx θy',
   reading_unit: '读数单位', reference_unit: '参考角单位', frame: '参考坐标系', frame_three: '三点法 (a, b, c)', frame_four: '四点平面 (a, b, c, d)',
   tolerance: '容差 (°)', accuracy_summary: '仪器精度（用于参考值不确定度与拟合优度）', angle_sigma: '全站仪测角 σ (″)', dist_sigma: '测距 σ (mm)',
-  dist_ppm: '测距 σ (ppm)', distance: '测站至标靶距离 (m)', point_sigma: '或各向同性点位 σ (mm)', incl_sigma: '倾斜仪 σ (°)',
+  dist_ppm: '测距 σ (ppm)', dist_random: '各棱镜的随机部分 (mm；留空：全部)', distance: '测站至标靶距离 (m)', point_sigma: '或各向同性点位 σ (mm)', incl_sigma: '倾斜仪 σ (°)',
   ref_sigma: '直接给定参考角的 σ (°)', rigid_tol: '刚体检查容差 (mm)', sensor_reversed: '传感器轴确为反装（已确认）：比例接近 −1 属预期', in_points: '反射片坐标', in_points_hint: '点号 E N H，单位米（点号如 1a 1b 1c 1d，或按顺序）；或带列名表头、CASS .dat、NEZ/ENZ 记录、SDR33、GSI',
   in_readings: '倾斜仪读数', in_readings_hint: '姿态号 滚转 俯仰；重复的姿态号取平均', in_references: '参考角（代替反射片）', in_references_hint: '姿态号 滚转角 α 俯仰角 β',
   open_file: '打开文件…', preview: '输入的读取方式（预览）', coefficients: '系数组', load_coefficients: '载入系数文件…', coef_from_fit: '使用上次拟合的模型',

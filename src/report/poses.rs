@@ -79,8 +79,14 @@ fn reference_of(pose: &PoseInput, cfg: &Resolved, problems: &mut Vec<Message>) -
                 ));
             }
         }
-        let sigma = attitude_sigma_in_frame(&[a, b, c], &three, &cfg.survey)
-            .map(|s| [s.roll_rad, s.pitch_rad, s.azimuth_rad]);
+        // σ of the frame in use: the four-point frame averages its points' noise.
+        let sigma = match (frame, r.d) {
+            (FrameKind::FourPoint, Some(d)) => {
+                attitude_sigma_in_frame(&[a, b, c, vec3(&d)], &chosen, &cfg.survey)
+            }
+            _ => attitude_sigma_in_frame(&[a, b, c], &three, &cfg.survey),
+        }
+        .map(|s| [s.roll_rad, s.pitch_rad, s.azimuth_rad]);
         let Some(att) = attitude_from_matrix(&chosen) else {
             problems.push(message!(
                 "reference_horizontal",

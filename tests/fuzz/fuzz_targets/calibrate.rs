@@ -94,6 +94,7 @@ fuzz_target!(|data: &[u8]| {
             distance_m: b.f64(),
             station_enh: (s & 8 == 8).then(|| b.p3()),
             point_sigma_mm: (s & 16 == 16).then(|| b.f64()),
+            distance_random_mm: (b.u8() & 1 == 1).then(|| b.f64()),
         }),
         inclinometer_sigma_deg: (s & 32 == 32).then(|| b.f64()),
         reference_sigma_deg: (s & 64 == 64).then(|| b.f64()),
