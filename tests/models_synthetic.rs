@@ -1,6 +1,7 @@
 //! Models on simulated data with known mounting errors (the M3/M4 claims of docs/method.md).
 #![cfg(not(target_arch = "wasm32"))]
 
+mod m4_leverage;
 use inclinocal::dataset::{Dataset, PoseInput, Reading};
 use inclinocal::models::Parameters;
 use inclinocal::report::{calibrate, ModelReport, Report};
@@ -308,15 +309,28 @@ fn the_verdict_and_the_noise_check_say_what_the_data_support() {
     let v = m4.verdict.as_ref().unwrap();
     assert_eq!(v.code, "verdict_within", "{}", v.message);
     let p = m4.predicted_95_deg.unwrap();
-    // Independent: with s = RMS · √(n/(n − p)), n = 20, p = 1.5, the settings' σ per
-    // pose (~0.2°) explaining all of s, a corrected reading errs by its own noise (the
-    // inclinometer σ set, 0.005°) and the parameters' part s²·p/n:
-    // 1.96 · √(0.005² + s²·1.5/20).
+    // Independent: with s = RMS · √(n/(n − p)) per angle, n = 20, p = 1.5, all of s
+    // counted per pose, a corrected reading errs by its own noise (the inclinometer σ set,
+    // 0.005°) and the parameters' part: M4's ψ is shared, so roll's part is
+    // w₀₀·s_roll² + w₀₁·s_pitch² with the leverage weights of the readings (written
+    // independently in tests/m4_leverage; about 1.5/20 in all).
     let rms = m4.rms_deg.unwrap();
-    let s = rms.roll_deg * (20.0f64 / 18.5).sqrt();
-    let want = 1.96 * (0.005f64.powi(2) + s * s * 1.5 / 20.0).sqrt();
+    let k = (20.0f64 / 18.5).sqrt();
+    let (s, s_pitch) = (rms.roll_deg * k, rms.pitch_deg * k);
+    let readings: Vec<(f64, f64)> = r
+        .poses
+        .iter()
+        .filter(|p| p.used)
+        .map(|p| {
+            let q = p.reading.unwrap();
+            (q.roll_deg.to_radians(), q.pitch_deg.to_radians())
+        })
+        .collect();
+    let w = m4_leverage::weights(&readings);
+    assert!(((w[0][0] + w[0][1]) * 20.0 - 1.5).abs() < 0.2, "{w:?}");
+    let want = 1.96 * (0.005f64.powi(2) + w[0][0] * s * s + w[0][1] * s_pitch * s_pitch).sqrt();
     assert!(
-        (p.roll_deg - want).abs() < 1e-12 * want,
+        (p.roll_deg - want).abs() < 1e-6 * want,
         "{} vs {want}",
         p.roll_deg
     );

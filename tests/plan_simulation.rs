@@ -1,17 +1,21 @@
 //! The planner's prediction (src/plan) against simulated calibrations written here:
 //! reflectors placed by the documented convention (`R = Ry(β)·Rx(α)·Rz(γ)`, a point of the
-//! target at `p = Rᵀ·p_s + t`) with normal noise per coordinate, readings with normal
-//! noise, the crate's M2 fit, then new readings at true tilts uniform in the range,
-//! corrected with the fitted coefficients: the empirical 95 % of |corrected − true|
-//! matches `predicted_95_deg` within 10 %, and a plan that cannot show less than the
-//! sensor's own noise says so.
+//! target at `p = Rᵀ·p_s + t`) with normal noise per point (isotropic, or a total station's
+//! across and along a fixed line of sight), a sensor mounted with a scale and offset (M2)
+//! or a rotation (M4: `u_q = Q·u_s`) with normal noise per reading, the crate's fit, then
+//! new readings at true tilts uniform in the range, corrected with the fitted
+//! coefficients: the empirical 95 % of |corrected − true| matches `predicted_95_deg`
+//! within 10 %, and each calibration's own stated 95 % (its report, the settings true)
+//! covers 93–97 % of new readings — for M2 and M4, three- and four-point frames, three
+//! precisions. A larger table is in docs/method.md (`cargo test --release --test
+//! plan_simulation -- --ignored --nocapture` prints it).
 #![cfg(not(target_arch = "wasm32"))]
 
 use inclinocal::dataset::{
-    Dataset, PoseInput, Reading, Reflectors, RollPitch, Settings, SurveyAccuracy,
+    Dataset, FrameKind, PoseInput, Reading, Reflectors, RollPitch, Settings, SurveyAccuracy,
 };
-use inclinocal::models::Parameters;
-use inclinocal::plan::{predict_m2, suggested_tilts, PlanInput};
+use inclinocal::models::{ModelId, Parameters};
+use inclinocal::plan::{predict, rectangle, suggested_tilts, PlanInput};
 use inclinocal::report::calibrate;
 use inclinocal::synth::Rng;
 use nalgebra::{Matrix3, Vector3};
@@ -26,11 +30,62 @@ fn rot(roll: f64, pitch: f64, azimuth: f64) -> Matrix3<f64> {
     ry * rx * rz
 }
 
+/// "Up" in the sensor's frame for roll α and pitch β (radians), and back.
+fn up(roll: f64, pitch: f64) -> Vector3<f64> {
+    Vector3::new(
+        -roll.cos() * pitch.sin(),
+        roll.sin(),
+        roll.cos() * pitch.cos(),
+    )
+}
+
+fn angles_of(u: &Vector3<f64>) -> [f64; 2] {
+    let u = u.normalize();
+    [u.y.asin(), (-u.x).atan2(u.z)]
+}
+
+/// The survey's precision in a simulation.
+#[derive(Clone, Copy)]
+enum Noise {
+    /// σ per coordinate, millimetres.
+    Isotropic(f64),
+    /// A total station head-on at `distance_m`: `angle″·D` across the line of sight,
+    /// `random_mm` along it.
+    Station {
+        angle_arcsec: f64,
+        random_mm: f64,
+        distance_m: f64,
+    },
+}
+
+impl Noise {
+    fn settings(self) -> SurveyAccuracy {
+        match self {
+            Noise::Isotropic(mm) => SurveyAccuracy {
+                point_sigma_mm: Some(mm),
+                ..SurveyAccuracy::default()
+            },
+            Noise::Station {
+                angle_arcsec,
+                random_mm,
+                distance_m,
+            } => SurveyAccuracy {
+                angle_sigma_arcsec: angle_arcsec,
+                distance_random_mm: Some(random_mm),
+                distance_m,
+                ..SurveyAccuracy::default()
+            },
+        }
+    }
+}
+
 struct Case {
+    model: ModelId,
+    frame: FrameKind,
     poses: usize,
     range_deg: f64,
-    half: (f64, f64),
-    point_sigma_mm: f64,
+    size_m: (f64, f64),
+    noise: Noise,
     incl_sigma_deg: f64,
 }
 
@@ -50,55 +105,77 @@ struct Seen {
 fn simulate(c: &Case, runs: usize, seed: u64) -> Seen {
     let range = RollPitch::new(c.range_deg, c.range_deg);
     let tilts = suggested_tilts(c.poses, range);
-    let survey = SurveyAccuracy {
-        point_sigma_mm: Some(c.point_sigma_mm),
-        ..SurveyAccuracy::default()
-    };
+    let survey = c.noise.settings();
+    let layout = rectangle(c.size_m.0, c.size_m.1);
     let plan = PlanInput {
+        model: c.model,
+        frame: c.frame,
         tilts_deg: tilts.clone(),
         use_range_deg: range,
-        half_width_m: c.half.0,
-        half_height_m: c.half.1,
+        layout_m: layout,
         survey,
         inclinometer_sigma_deg: c.incl_sigma_deg,
         readings_per_pose: 1,
     };
-    let predicted = predict_m2(&plan).expect("a valid plan").predicted_95_deg;
-    // The sensor as mounted: reading = (true − b) / k per angle, plus its noise.
+    let predicted = predict(&plan).expect("a valid plan").predicted_95_deg;
+    // The sensor as mounted. M2: reading = (true − b) / k per angle; M4: u_q = Q·u_s.
     let (k, b) = ([1.004, 0.993], [0.35, -0.6]);
+    let q = rot(
+        0.3f64.to_radians(),
+        (-0.5f64).to_radians(),
+        1.2f64.to_radians(),
+    );
+    let read = |truth_deg: [f64; 2]| -> [f64; 2] {
+        if c.model == ModelId::M4 {
+            let u = q * up(truth_deg[0].to_radians(), truth_deg[1].to_radians());
+            angles_of(&u).map(f64::to_degrees)
+        } else {
+            [0, 1].map(|a| (truth_deg[a] - b[a]) / k[a])
+        }
+    };
+    let heading = 0.5f64;
+    // The station's fixed line of sight: the screen's normal at zero tilt.
+    let sight = rot(0.0, 0.0, heading).transpose() * Vector3::y();
+    let centre = Vector3::new(500_000.0, 3_000_000.0, 20.0);
     let mut rng = Rng::new(seed);
     let (mut roll_err, mut pitch_err) = (Vec::new(), Vec::new());
     let (mut within, mut stated) = ([0usize; 2], [0.0f64; 2]);
-    let (w, h) = c.half;
-    let layout = [
-        Vector3::new(-w, 0.0, -h),
-        Vector3::new(w, 0.0, -h),
-        Vector3::new(-w, 0.0, h),
-    ];
-    let centre = Vector3::new(500_000.0, 3_000_000.0, 20.0);
     for _ in 0..runs {
         let poses = tilts
             .iter()
             .enumerate()
             .map(|(i, t)| {
-                let r = rot(t.roll_deg.to_radians(), t.pitch_deg.to_radians(), 0.5);
+                let r = rot(t.roll_deg.to_radians(), t.pitch_deg.to_radians(), heading);
                 let pts: Vec<[f64; 3]> = layout
                     .iter()
                     .map(|ps| {
                         let p = r.transpose() * ps + centre;
-                        [0, 1, 2].map(|k| p[k] + rng.normal() * c.point_sigma_mm / 1000.0)
+                        let e = Vector3::new(rng.normal(), rng.normal(), rng.normal());
+                        let noise = match c.noise {
+                            Noise::Isotropic(mm) => e * mm / 1000.0,
+                            Noise::Station {
+                                angle_arcsec,
+                                random_mm,
+                                distance_m,
+                            } => {
+                                let across = distance_m * (angle_arcsec / 3600.0f64).to_radians();
+                                let along = sight * sight.dot(&e);
+                                along * random_mm / 1000.0 + (e - along) * across
+                            }
+                        };
+                        let p = p + noise;
+                        [p.x, p.y, p.z]
                     })
                     .collect();
-                let truth = [t.roll_deg, t.pitch_deg];
                 let reading =
-                    [0, 1].map(|a| (truth[a] - b[a]) / k[a] + rng.normal() * c.incl_sigma_deg);
+                    read([t.roll_deg, t.pitch_deg]).map(|v| v + rng.normal() * c.incl_sigma_deg);
                 PoseInput {
                     id: (i + 1).to_string().into(),
                     reflectors: Some(Reflectors {
                         a: pts[0],
                         b: pts[1],
                         c: pts[2],
-                        d: None,
+                        d: Some(pts[3]),
                     }),
                     reference: None,
                     inclinometer: Reading::Angles {
@@ -113,23 +190,45 @@ fn simulate(c: &Case, runs: usize, seed: u64) -> Seen {
             .collect();
         // The settings as the instruments are: the survey's σ per point, the sensor's σ.
         let settings = Settings {
+            frame: Some(c.frame),
             survey: Some(survey),
             inclinometer_sigma_deg: Some(c.incl_sigma_deg),
             ..Settings::default()
         };
         let report = calibrate(&Dataset { poses, settings });
-        let Some(Parameters::M2(m2)) = report.models[2].parameters.clone() else {
-            panic!("M2 not fitted: {:?}", report.problems);
-        };
-        let bound = report.models[2].predicted_95_deg.expect("a stated 95 %");
+        let m = report
+            .models
+            .iter()
+            .find(|m| m.id == c.model)
+            .expect("the model planned");
+        let bound = m.predicted_95_deg.expect("a stated 95 %");
         stated[0] += bound.roll_deg / runs as f64;
         stated[1] += bound.pitch_deg / runs as f64;
+        let correct: Box<dyn Fn([f64; 2]) -> [f64; 2]> = match m.parameters.clone() {
+            Some(Parameters::M2(p)) => {
+                Box::new(move |r: [f64; 2]| [p.k1 * r[0] + p.b1_deg, p.k2 * r[1] + p.b2_deg])
+            }
+            Some(Parameters::M4(p)) => {
+                let q = rot(
+                    p.delta_alpha_deg.to_radians(),
+                    p.delta_beta_deg.to_radians(),
+                    p.psi_deg.to_radians(),
+                );
+                Box::new(move |r: [f64; 2]| {
+                    let u = q.transpose() * up(r[0].to_radians(), r[1].to_radians());
+                    angles_of(&u).map(f64::to_degrees)
+                })
+            }
+            other => panic!("{:?} not fitted: {other:?} {:?}", c.model, report.problems),
+        };
         for _ in 0..20 {
             let truth = [0, 1].map(|_| (2.0 * rng.uniform() - 1.0) * c.range_deg);
-            let reading =
-                [0, 1].map(|a| (truth[a] - b[a]) / k[a] + rng.normal() * c.incl_sigma_deg);
-            let er = (m2.k1 * reading[0] + m2.b1_deg - truth[0]).abs();
-            let ep = (m2.k2 * reading[1] + m2.b2_deg - truth[1]).abs();
+            let reading = read(truth).map(|v| v + rng.normal() * c.incl_sigma_deg);
+            let corrected = correct(reading);
+            let (er, ep) = (
+                (corrected[0] - truth[0]).abs(),
+                (corrected[1] - truth[1]).abs(),
+            );
             within[0] += usize::from(er <= bound.roll_deg);
             within[1] += usize::from(ep <= bound.pitch_deg);
             roll_err.push(er);
@@ -149,72 +248,105 @@ fn simulate(c: &Case, runs: usize, seed: u64) -> Seen {
     }
 }
 
+/// The three precisions of the checks: the 0.3 mm per coordinate, a precise
+/// survey where the inclinometer's noise dominates, and the default total station (1″ at
+/// 50 m across, 0.3 mm random along the line of sight).
+/// (survey, poses, tilt range °, rectangle width and height m, inclinometer σ °).
+type Precision = (Noise, usize, f64, (f64, f64), f64);
+
+fn precisions() -> [Precision; 3] {
+    [
+        (Noise::Isotropic(0.3), 12, 5.0, (0.4, 0.3), 0.003),
+        (Noise::Isotropic(0.02), 10, 8.0, (0.4, 0.4), 0.005),
+        (
+            Noise::Station {
+                angle_arcsec: 1.0,
+                random_mm: 0.3,
+                distance_m: 50.0,
+            },
+            24,
+            3.0,
+            (0.5, 0.3),
+            0.003,
+        ),
+    ]
+}
+
+fn cases() -> Vec<Case> {
+    let mut out = Vec::new();
+    for model in [ModelId::M2, ModelId::M4] {
+        for frame in [FrameKind::ThreePoint, FrameKind::FourPoint] {
+            for (noise, poses, range_deg, size_m, incl_sigma_deg) in precisions() {
+                out.push(Case {
+                    model,
+                    frame,
+                    poses,
+                    range_deg,
+                    size_m,
+                    noise,
+                    incl_sigma_deg,
+                });
+            }
+        }
+    }
+    out
+}
+
+fn check(c: &Case, seen: &Seen, name: &str) {
+    for (angle, pick) in [
+        (
+            "roll",
+            (|v: &RollPitch| v.roll_deg) as fn(&RollPitch) -> f64,
+        ),
+        ("pitch", |v| v.pitch_deg),
+    ] {
+        let (s, p) = (pick(&seen.q95), pick(&seen.predicted));
+        let ratio = s / p;
+        let (cover, stated) = (pick(&seen.coverage), pick(&seen.stated));
+        println!("{name} {:?} {:?} {} poses {angle}: simulated {s:.5}°, predicted {p:.5}° (ratio {ratio:.3}); the reports state {stated:.5}° on average and cover {:.1} % of new readings", c.model, c.frame, c.poses, 100.0 * cover);
+        assert!(
+            (0.9..=1.1).contains(&ratio),
+            "{name} {angle}: simulated {s:.5}°, predicted {p:.5}° (ratio {ratio:.3})"
+        );
+        // The verdict of each calibration, from its own data and settings, covers the
+        // truth as a 95 % bound should, and agrees with the plan on average.
+        assert!(
+            (0.93..=0.97).contains(&cover),
+            "{name} {angle}: coverage {cover}"
+        );
+        assert!(
+            (stated / p - 1.0).abs() <= 0.1,
+            "{name} {angle}: stated {stated} vs planned {p}"
+        );
+    }
+}
+
 #[test]
 fn the_plan_and_each_calibrations_verdict_match_simulated_calibrations() {
-    let cases = [
-        // The plan: 12 poses ±5°, a 0.4 m × 0.3 m rectangle, 0.3 mm per coordinate.
-        Case {
-            poses: 12,
-            range_deg: 5.0,
-            half: (0.2, 0.15),
-            point_sigma_mm: 0.3,
-            incl_sigma_deg: 0.003,
-        },
-        // A precise survey, where the inclinometer's own noise dominates.
-        Case {
-            poses: 10,
-            range_deg: 8.0,
-            half: (0.2, 0.2),
-            point_sigma_mm: 0.02,
-            incl_sigma_deg: 0.005,
-        },
-        // A coarse survey over many poses.
-        Case {
-            poses: 40,
-            range_deg: 3.0,
-            half: (0.25, 0.15),
-            point_sigma_mm: 1.0,
-            incl_sigma_deg: 0.003,
-        },
-    ];
-    for (i, c) in cases.iter().enumerate() {
+    for (i, c) in cases().iter().enumerate() {
         let seen = simulate(c, 300, 7 + i as u64);
-        for (angle, pick) in [
-            (
-                "roll",
-                (|v: &RollPitch| v.roll_deg) as fn(&RollPitch) -> f64,
-            ),
-            ("pitch", |v| v.pitch_deg),
-        ] {
-            let (s, p) = (pick(&seen.q95), pick(&seen.predicted));
-            let ratio = s / p;
-            let (cover, stated) = (pick(&seen.coverage), pick(&seen.stated));
-            println!("case {i} {angle}: simulated {s:.5}°, predicted {p:.5}° (ratio {ratio:.3}); the reports state {stated:.5}° on average and cover {:.1} % of new readings", 100.0 * cover);
-            assert!(
-                (0.9..=1.1).contains(&ratio),
-                "case {i} {angle}: simulated {s:.5}°, predicted {p:.5}° (ratio {ratio:.3})"
-            );
-            // The verdict of each calibration, from its own data and settings, covers the
-            // truth as a 95 % bound should, and agrees with the plan on average.
-            assert!(
-                (0.93..=0.97).contains(&cover),
-                "case {i} {angle}: coverage {cover}"
-            );
-            assert!(
-                (stated / p - 1.0).abs() <= 0.1,
-                "case {i} {angle}: stated {stated} vs planned {p}"
-            );
-        }
+        check(c, &seen, &format!("case {i}"));
+    }
+}
+
+/// The larger table of docs/method.md: 2,000 calibrations per case (run on purpose).
+#[test]
+#[ignore]
+fn the_larger_simulation_table() {
+    for (i, c) in cases().iter().enumerate() {
+        let seen = simulate(c, 2000, 1000 + i as u64);
+        check(c, &seen, &format!("case {i}"));
     }
 }
 
 #[test]
 fn more_poses_help_until_the_sensor_noise_and_a_plan_without_spread_is_refused() {
     let plan = |n: usize| PlanInput {
+        model: ModelId::M2,
+        frame: FrameKind::ThreePoint,
         tilts_deg: suggested_tilts(n, RollPitch::new(5.0, 5.0)),
         use_range_deg: RollPitch::new(5.0, 5.0),
-        half_width_m: 0.2,
-        half_height_m: 0.15,
+        layout_m: rectangle(0.4, 0.3),
         survey: SurveyAccuracy {
             point_sigma_mm: Some(0.3),
             ..SurveyAccuracy::default()
@@ -222,7 +354,7 @@ fn more_poses_help_until_the_sensor_noise_and_a_plan_without_spread_is_refused()
         inclinometer_sigma_deg: 0.003,
         readings_per_pose: 1,
     };
-    let at = |n| predict_m2(&plan(n)).unwrap().predicted_95_deg;
+    let at = |n| predict(&plan(n)).unwrap().predicted_95_deg;
     let (a, b, c) = (at(12), at(48), at(4800));
     assert!(b.roll_deg < a.roll_deg && c.roll_deg < b.roll_deg);
     // The part the parameters add is the noise per pose times the mean leverage p/n of
@@ -241,10 +373,10 @@ fn more_poses_help_until_the_sensor_noise_and_a_plan_without_spread_is_refused()
     // Tilts that do not vary: refused, by name.
     let mut flat = plan(12);
     flat.tilts_deg = vec![RollPitch::new(1.0, 1.0); 12];
-    assert_eq!(predict_m2(&flat).unwrap_err().code, "plan_span");
+    assert_eq!(predict(&flat).unwrap_err().code, "plan_span");
     let mut few = plan(12);
     few.tilts_deg.truncate(2);
-    assert_eq!(predict_m2(&few).unwrap_err().code, "plan_poses");
+    assert_eq!(predict(&few).unwrap_err().code, "plan_poses");
 }
 
 #[test]

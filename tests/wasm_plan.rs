@@ -3,8 +3,9 @@
 #![cfg(target_arch = "wasm32")]
 
 use inclinocal::angles::RollPitch;
-use inclinocal::dataset::SurveyAccuracy;
-use inclinocal::plan::{predict_m2, suggested_tilts, PlanInput};
+use inclinocal::dataset::{FrameKind, SurveyAccuracy};
+use inclinocal::models::ModelId;
+use inclinocal::plan::{predict, rectangle, suggested_tilts, PlanInput};
 use inclinocal::wasm::plan;
 use wasm_bindgen_test::*;
 
@@ -16,11 +17,12 @@ fn a_plan_gives_the_cores_prediction_and_the_poses_needed() {
     let out = plan(js(r#"{"poses": 12, "tolerance_deg": 0.05, "tilt_range_deg": {"roll_deg": 5, "pitch_deg": 5},
         "target": {"width_m": 0.4, "height_m": 0.3}, "survey": {"point_sigma_mm": 0.3}, "inclinometer_sigma_deg": 0.003}"#))
     .unwrap();
-    let core = predict_m2(&PlanInput {
+    let core = predict(&PlanInput {
+        model: ModelId::M2,
+        frame: FrameKind::ThreePoint,
         tilts_deg: suggested_tilts(12, RollPitch::new(5.0, 5.0)),
         use_range_deg: RollPitch::new(5.0, 5.0),
-        half_width_m: 0.2,
-        half_height_m: 0.15,
+        layout_m: rectangle(0.4, 0.3),
         survey: SurveyAccuracy {
             point_sigma_mm: Some(0.3),
             ..SurveyAccuracy::default()
@@ -37,7 +39,11 @@ fn a_plan_gives_the_cores_prediction_and_the_poses_needed() {
         num(&out, "predicted_95_deg.pitch_deg"),
         core.predicted_95_deg.pitch_deg
     );
-    assert_eq!(num(&out, "se_k.roll_deg"), core.se_k.roll_deg);
+    assert_eq!(num(&out, "se_k.roll_deg"), core.se("k1").unwrap());
+    assert_eq!(num(&out, "se_b_deg.pitch_deg"), core.se("b2").unwrap());
+    assert_eq!(num(&out, "detectable_psi_deg"), core.detectable_psi_deg);
+    assert_eq!(len(&out, "standard_errors"), 4);
+    assert_eq!(num(&out, "minimum_poses"), 5.0);
     assert_eq!(len(&out, "tilts_deg"), 12);
     assert_eq!(len(&out, "problems"), 0);
     // 0.0653° at 12 poses: more are needed for 0.05°, and that many predict within it.
@@ -101,4 +107,57 @@ fn what_no_plan_can_show_and_malformed_parameters_are_said() {
     // Nothing: the defaults.
     let none = plan(wasm_bindgen::JsValue::UNDEFINED).unwrap();
     assert_eq!(len(&none, "problems"), 0);
+}
+
+#[wasm_bindgen_test]
+fn m4_four_point_plans_measured_layouts_and_the_curve() {
+    // M4 in the four-point frame: its own prediction, three standard errors.
+    let four = plan(js(r#"{"model": "M4", "frame": "four_point", "poses": 12, "survey": {"point_sigma_mm": 0.3}, "inclinometer_sigma_deg": 0.003}"#)).unwrap();
+    let three = plan(js(r#"{"model": "M4", "poses": 12, "survey": {"point_sigma_mm": 0.3}, "inclinometer_sigma_deg": 0.003}"#)).unwrap();
+    assert_eq!(len(&four, "problems"), 0);
+    assert_eq!(len(&four, "standard_errors"), 3);
+    assert_eq!(
+        get(&four, "standard_errors.2.parameter")
+            .as_string()
+            .as_deref(),
+        Some("psi")
+    );
+    assert!(get(&four, "se_k").is_null());
+    // Four points average their noise: a better reference per pose.
+    assert!(
+        num(&four, "reference_sigma_deg.roll_deg") < num(&three, "reference_sigma_deg.roll_deg")
+    );
+    assert!(num(&four, "predicted_95_deg.roll_deg") < num(&three, "predicted_95_deg.roll_deg"));
+    // Reflectors as measured (a 0.4 × 0.3 rectangle, turned and far from the origin) plan
+    // like the rectangle itself.
+    let measured = plan(js(r#"{"poses": 12, "target": {"reflectors": {
+        "a": [500000.0, 3000000.0, 10.0], "b": [500000.4, 3000000.0, 10.0], "c": [500000.0, 3000000.0, 10.3]}}}"#)).unwrap();
+    let rect = plan(js(r#"{"poses": 12}"#)).unwrap();
+    let (m, r) = (
+        num(&measured, "predicted_95_deg.roll_deg"),
+        num(&rect, "predicted_95_deg.roll_deg"),
+    );
+    assert!((m - r).abs() < 1e-9 * r, "{m} vs {r}");
+    // The curve: one point per number asked for, falling with the poses; each the plan of
+    // that many poses.
+    let c = plan(js(
+        r#"{"curve_poses": [6, 12, 24, 48], "survey": {"point_sigma_mm": 0.3}}"#,
+    ))
+    .unwrap();
+    assert_eq!(len(&c, "curve"), 4);
+    let at = |i: usize| num(&c, &format!("curve.{i}.predicted_95_deg.roll_deg"));
+    assert!(at(0) > at(1) && at(1) > at(2) && at(2) > at(3));
+    let twelve = plan(js(r#"{"poses": 12, "survey": {"point_sigma_mm": 0.3}}"#)).unwrap();
+    assert_eq!(at(1), num(&twelve, "predicted_95_deg.roll_deg"));
+    // M1 is not planned; a curve too long is refused.
+    let m1 = plan(js(r#"{"model": "M1", "poses": 12}"#)).unwrap();
+    assert_eq!(
+        get(&m1, "problems.0.code").as_string().as_deref(),
+        Some("plan_model")
+    );
+    let long = plan(js(r#"{"curve_poses": [10000, 10000, 10000, 10000, 10000, 10000, 10000, 10000, 10000, 10000, 10000, 10000, 10000, 10000, 10000, 10000, 10000, 10000, 10000, 10000, 10000]}"#)).unwrap();
+    assert_eq!(
+        get(&long, "problems.0.code").as_string().as_deref(),
+        Some("plan_curve_too_long")
+    );
 }

@@ -7,7 +7,7 @@ use nalgebra::{Matrix2, Matrix3, Vector2};
 
 /// Model identifiers, in the order the report lists them.
 /// In JSON `"M0"` … `"M4"`.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, serde::Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, serde::Serialize, serde::Deserialize)]
 #[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub enum ModelId {
     /// Mean offset, the paper's "existing method".

@@ -7,6 +7,7 @@
 mod axis;
 pub mod coefficients;
 mod given;
+pub mod leverage;
 pub mod linear;
 pub mod m0;
 pub mod m1;

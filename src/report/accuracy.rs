@@ -98,17 +98,19 @@ pub fn expected_sigma(poses: &[PoseReport], incl_sigma_deg: f64) -> (Option<Roll
     (reference, expected)
 }
 
-/// With the verdict's own error model ([`super::verdict::corrected_95`]) and the residual
-/// scatter of `best`: the number of poses that would show the tolerance (the parameters'
-/// part `s²·p/n` shrinking with n), or `None` when no number can: the reading's own noise
-/// and the scatter the settings do not explain already reach the tolerance (within
-/// 1.96 × the inclinometer σ `incl_sigma_deg` no number ever can).
-fn poses_to_show(
+/// With the verdict's own error model ([`super::verdict::noise_terms`],
+/// [`super::verdict::parameters_part`]) and the residual scatter of `best`: the number of
+/// poses that would show the tolerance (the parameters' part shrinking as 1/n), or `None`
+/// when no number can: the reading's own noise and the scatter the settings do not explain
+/// already reach the tolerance (within 1.96 × the inclinometer σ `incl_sigma_deg` no
+/// number ever can).
+pub fn poses_to_show(
     best: Option<&ModelReport>,
     n: usize,
     tolerance_deg: f64,
     expected: RollPitch,
     incl_sigma_deg: f64,
+    m4_weights: Option<[[f64; 2]; 2]>,
 ) -> Option<f64> {
     let m = best?;
     if tolerance_deg <= super::verdict::Z95 * incl_sigma_deg {
@@ -116,19 +118,26 @@ fn poses_to_show(
     }
     let p = m.parameter_count as f64 / 2.0;
     let rms = m.rms_deg?;
-    let mut needed: f64 = p + 1.0;
     let e = super::verdict::explained(m, expected, incl_sigma_deg);
-    for (rms, e) in [(rms.roll_deg, e.roll_deg), (rms.pitch_deg, e.pitch_deg)] {
-        let s = super::verdict::scatter(rms, p, n)?;
-        // The verdict's terms but the parameters' (which shrink with n), at this n.
-        let fixed_part = (super::verdict::corrected_95(s, 0.0, n as f64, e, incl_sigma_deg)
-            / super::verdict::Z95)
-            .powi(2);
-        let room = (tolerance_deg / super::verdict::Z95).powi(2) - fixed_part;
+    let terms = |rms: f64, e: f64| {
+        super::verdict::scatter(rms, p, n)
+            .map(|s| super::verdict::noise_terms(s, p, n as f64, e, incl_sigma_deg))
+    };
+    let (roll, pitch) = (
+        terms(rms.roll_deg, e.roll_deg)?,
+        terms(rms.pitch_deg, e.pitch_deg)?,
+    );
+    let weights = m4_weights.filter(|_| m.id == crate::models::ModelId::M4);
+    let part = super::verdict::parameters_part([roll.1, pitch.1], p, n as f64, weights);
+    let mut needed: f64 = p + 1.0;
+    for ((misfit2, _), part) in [roll, pitch].into_iter().zip(part) {
+        let room = (tolerance_deg / super::verdict::Z95).powi(2)
+            - incl_sigma_deg * incl_sigma_deg
+            - misfit2;
         if room <= 0.0 {
             return None;
         }
-        needed = needed.max(s * s * p / room);
+        needed = needed.max(part * n as f64 / room);
     }
     Some(needed.ceil())
 }
@@ -141,6 +150,7 @@ pub fn accuracy(
     models: &[ModelReport],
     incl_sigma_deg: f64,
     tolerance_deg: f64,
+    m4_weights: Option<[[f64; 2]; 2]>,
 ) -> Accuracy {
     let (reference, expected) = expected_sigma(poses, incl_sigma_deg);
     let worst = expected.roll_deg.max(expected.pitch_deg);
@@ -196,7 +206,14 @@ pub fn accuracy(
                 format!("±{}°", fixed(p.roll_deg.max(p.pitch_deg), 4))
             });
             let sigma_deg = fixed(tolerance_deg / super::verdict::Z95, 4);
-            match poses_to_show(best.map(|b| b.0), used, tolerance_deg, expected, incl_sigma_deg) {
+            match poses_to_show(
+                best.map(|b| b.0),
+                used,
+                tolerance_deg,
+                expected,
+                incl_sigma_deg,
+                m4_weights,
+            ) {
                 Some(poses) => crate::message!(
                     "accuracy_needs_poses",
                     "Not measurable yet: neither the settings (σ ≈ {roll_deg}° roll, {pitch_deg}° pitch per pose, 3σ beyond the tolerance {tolerance_deg}°) nor the residuals (the best model's 95 %: {best_deg}) show the tolerance. With this scatter, about {poses} poses in all would.",

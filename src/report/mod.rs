@@ -133,12 +133,15 @@ fn finish(mut e: Evaluated, mut models: Vec<ModelReport>, recommend_model: bool)
             m.insufficient = Some(why);
         }
     }
+    let readings: Vec<(f64, f64)> = e.used_obs.iter().map(|o| o.reading_rad).collect();
+    let m4_weights = crate::models::leverage::m4_leverage_weights(&readings);
     verdict::judge(
         &mut models,
         used,
         e.cfg.tolerance_deg,
         expected,
         e.cfg.inclinometer_sigma_deg,
+        m4_weights,
     );
     let (recommended, recommendation) =
         match recommend::recommend(&models).filter(|_| recommend_model) {
@@ -151,6 +154,7 @@ fn finish(mut e: Evaluated, mut models: Vec<ModelReport>, recommend_model: bool)
             &models,
             e.cfg.inclinometer_sigma_deg,
             e.cfg.tolerance_deg,
+            m4_weights,
         ),
         used_count: e.used.iter().filter(|u| **u).count(),
         pose_count: e.poses.len(),

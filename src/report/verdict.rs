@@ -31,14 +31,22 @@ pub fn scatter(rms: f64, parameters_per_angle: f64, n: usize) -> Option<f64> {
 /// cube-root formula), else 0. The reference's own noise is not an error of a corrected reading: it enters through
 /// the parameters only. The planner (`src/plan`) predicts the same quantity. When nothing
 /// but the reading's own noise is explained (`e` = σ_incl: the reference's σ unknown, or
-/// settings the residuals contradict) all the scatter counts: `1.96·s·√(1 + p/n)`.
+/// settings the residuals contradict) all the scatter counts: `1.96·s·√(1 + p/n)`. For
+/// M4, whose ψ is shared by the angles, `σ²·p/n` is [`parameters_part`]'s instead.
 pub fn corrected_95(s: f64, p: f64, n: f64, expected: f64, incl_sigma: f64) -> f64 {
+    let (misfit2, per_pose2) = noise_terms(s, p, n, expected, incl_sigma);
+    Z95 * (incl_sigma * incl_sigma + misfit2 + per_pose2 * p / n).sqrt()
+}
+
+/// The terms of [`corrected_95`] that do not shrink with the parameters' leverage: `(m²,
+/// σ²)`, the unexplained scatter and the noise per pose, degrees².
+pub fn noise_terms(s: f64, p: f64, n: f64, expected: f64, incl_sigma: f64) -> (f64, f64) {
     let nu = (n - p).max(1.0);
     let h = 2.0 / (9.0 * nu);
     let chance = (1.0 - h + 1.645 * h.sqrt()).powi(3);
     // Scatter within chance of the settings: their σ is the better estimate of the noise
     // per pose (not itself a noisy estimate from n − p residuals); beyond it, the data's.
-    let (misfit2, per_pose2) = if expected <= incl_sigma {
+    if expected <= incl_sigma {
         // Nothing but the reading's own noise is explained (the reference's σ unknown, or
         // settings the residuals contradict): all the rest of the scatter counts.
         ((s * s - incl_sigma * incl_sigma).max(0.0), s * s)
@@ -46,8 +54,23 @@ pub fn corrected_95(s: f64, p: f64, n: f64, expected: f64, incl_sigma: f64) -> f
         ((s * s - expected * expected * chance).max(0.0), s * s)
     } else {
         (0.0, expected * expected)
-    };
-    Z95 * (incl_sigma * incl_sigma + misfit2 + per_pose2 * p / n).sqrt()
+    }
+}
+
+/// The parameters' part of a corrected reading's variance per angle, degrees², from each
+/// angle's noise per pose `per_pose2`: `σ²·p/n` for the models whose parameters belong to
+/// one angle each; for M4, whose ψ is shared, the leverage weights of its readings
+/// (`crate::models::leverage::m4_leverage_weights`, `Σ_b w[a][b]·σ_b²`).
+pub fn parameters_part(
+    per_pose2: [f64; 2],
+    p: f64,
+    n: f64,
+    m4_weights: Option<[[f64; 2]; 2]>,
+) -> [f64; 2] {
+    match m4_weights {
+        Some(w) => [0, 1].map(|a| w[a][0] * per_pose2[0] + w[a][1] * per_pose2[1]),
+        None => per_pose2.map(|v| v * p / n),
+    }
 }
 
 /// The σ per pose, per angle, that the verdict takes as explained by the instruments: the
@@ -82,23 +105,38 @@ pub fn judge(
     tolerance_deg: f64,
     expected: RollPitch,
     incl_sigma_deg: f64,
+    m4_weights: Option<[[f64; 2]; 2]>,
 ) {
     let floor = Z95 * incl_sigma_deg;
     for m in models.iter_mut().filter(|m| m.ok) {
         let Some(rms) = m.rms_deg else { continue };
         let p = m.parameter_count as f64 / 2.0;
         let explained = explained(m, expected, incl_sigma_deg);
-        let predicted = |rms: f64, expected: f64| {
-            scatter(rms, p, n).map(|s| corrected_95(s, p, n as f64, expected, incl_sigma_deg))
-        };
-        let (Some(roll), Some(pitch)) = (
-            predicted(rms.roll_deg, explained.roll_deg),
-            predicted(rms.pitch_deg, explained.pitch_deg),
-        ) else {
+        let (Some(s_roll), Some(s_pitch)) =
+            (scatter(rms.roll_deg, p, n), scatter(rms.pitch_deg, p, n))
+        else {
             if let Some(why) = &m.insufficient {
                 m.verdict = Some(insufficient_verdict(m.id.as_str(), why));
             }
             continue;
+        };
+        let nf = n as f64;
+        let (roll, pitch) = match m4_weights.filter(|_| m.id == crate::models::ModelId::M4) {
+            None => (
+                corrected_95(s_roll, p, nf, explained.roll_deg, incl_sigma_deg),
+                corrected_95(s_pitch, p, nf, explained.pitch_deg, incl_sigma_deg),
+            ),
+            Some(w) => {
+                // ψ is shared: each angle's parameters' part mixes both angles' noise.
+                let r = noise_terms(s_roll, p, nf, explained.roll_deg, incl_sigma_deg);
+                let q = noise_terms(s_pitch, p, nf, explained.pitch_deg, incl_sigma_deg);
+                let part = parameters_part([r.1, q.1], p, nf, Some(w));
+                let incl2 = incl_sigma_deg * incl_sigma_deg;
+                (
+                    Z95 * (incl2 + r.0 + part[0]).sqrt(),
+                    Z95 * (incl2 + q.0 + part[1]).sqrt(),
+                )
+            }
         };
         let (roll, pitch) = (roll.max(floor), pitch.max(floor));
         m.predicted_95_deg = Some(RollPitch {
