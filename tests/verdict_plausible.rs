@@ -389,5 +389,35 @@ fn more_poses_are_named_when_the_scatter_allows_it() {
         .fold(pp + 1.0, f64::max)
         .ceil();
     assert_eq!(said, want, "{}", best.id.as_str());
+    // As you go: the same model's verdict line names the poses still missing (the same
+    // count) and where to put them, spread over the tilts covered so far.
+    let best_now = r.models.iter().find(|m| m.id == best.id).unwrap();
+    let more = best_now.more_poses.as_ref().unwrap();
+    assert_eq!(
+        more.message.code, "more_poses_needed",
+        "{}",
+        more.message.message
+    );
+    assert_eq!(more.count, Some(want as usize - 6));
+    assert_eq!(more.tilts_deg.len(), want as usize - 6);
+    let cover = r
+        .poses
+        .iter()
+        .filter_map(|p| p.reference.as_ref())
+        .map(|a| a.roll_deg.abs())
+        .fold(0.5, f64::max);
+    assert!(more
+        .tilts_deg
+        .iter()
+        .all(|t| t.roll_deg.abs() <= cover + 1e-12));
+    // With the tolerance as wide as the 95 % itself, it is shown: no more are needed.
+    input.options.settings.tolerance_deg = Some(worst95 * 1.01);
+    let r = calibrate(&dataset_and_preview(&input).0);
+    let m = r.models.iter().find(|m| m.id == best.id).unwrap();
+    let more = m.more_poses.as_ref().unwrap();
+    assert_eq!(
+        (more.message.code, more.count),
+        ("more_poses_shown", Some(0))
+    );
     assert!(said > 6.0);
 }

@@ -3,6 +3,7 @@
 use crate::message;
 mod accuracy;
 mod alternatives;
+mod as_you_go;
 mod insufficient;
 mod model_report;
 mod plausible;
@@ -137,6 +138,15 @@ fn finish(mut e: Evaluated, mut models: Vec<ModelReport>, recommend_model: bool)
     let m4_weights = crate::models::leverage::m4_leverage_weights(&readings);
     verdict::judge(
         &mut models,
+        used,
+        e.cfg.tolerance_deg,
+        expected,
+        e.cfg.inclinometer_sigma_deg,
+        m4_weights,
+    );
+    as_you_go::fill(
+        &mut models,
+        &e.poses,
         used,
         e.cfg.tolerance_deg,
         expected,

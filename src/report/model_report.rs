@@ -196,6 +196,7 @@ fn empty(id: ModelId, n: usize) -> ModelReport {
         insufficient: None,
         verdict: None,
         noise_check: None,
+        more_poses: None,
     }
 }
 

@@ -149,6 +149,22 @@ pub struct ModelReport {
     /// When the scatter disagrees with the σ settings by more than a factor 3 (goodness
     /// of fit below 1/3 or above 3): which one the data support and what to change.
     pub noise_check: Option<Message>,
+    /// As you go: whether the tolerance is shown, and if not, how many more poses, at
+    /// which tilts, would show it with the scatter so far (the verdict's error model).
+    /// `null` for a model without a verdict, or one the target cannot have.
+    pub more_poses: Option<MorePoses>,
+}
+
+/// What more poses would do for a model's verdict.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
+pub struct MorePoses {
+    /// Poses to add: 0 when the tolerance is shown; `null` when no number can show it.
+    pub count: Option<usize>,
+    /// Where to put them: spread over the tilts the poses so far cover (at most 200
+    /// listed), degrees.
+    pub tilts_deg: Vec<RollPitch>,
+    pub message: Message,
 }
 
 /// The whole report.
