@@ -35,8 +35,7 @@ pub fn fill(
 ) {
     let range = covered(poses);
     let tol = num(tolerance_deg);
-    for i in 0..models.len() {
-        let m = &models[i];
+    for m in models.iter_mut() {
         if !m.ok || m.implausible.is_some() || m.insufficient.is_some() {
             continue;
         }
@@ -54,7 +53,7 @@ pub fn fill(
             }
         } else {
             match super::accuracy::poses_to_show(
-                Some(m),
+                Some(&*m),
                 n,
                 tolerance_deg,
                 expected,
@@ -93,6 +92,6 @@ pub fn fill(
                 },
             }
         };
-        models[i].more_poses = Some(more);
+        m.more_poses = Some(more);
     }
 }
