@@ -394,6 +394,10 @@ export function compute(app) {
     renderProblems($('problems'), [{ message: t('loading_whole') }]);
     loadWhole().then(() => app.schedule(), (e) => renderProblems($('problems'), [{ message: `${t('loading_whole_failed')}: ${e.message}` }]));
     out = null;
+  } else if (mode === 'plan') {
+    // Nothing of the fit is shown beside a plan; a plan, or null while planner.js loads.
+    renderSummary($('summary-body'), 'plan', null);
+    out = app.showPlan(whole);
   } else if (mode === 'apply') {
     const { coef, problem } = coefficientsFromText();
     const result = coef

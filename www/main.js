@@ -1,7 +1,7 @@
 // The page: wiring of inputs, modes, links, autosave, files and exports.
 import { startCore, firstApi, wholeApi, loadWhole } from './engine.js';
 import { compute, reportIs, renderReport, flushPlots, fullView, beforePrint, afterPrint } from './compute.js';
-import { readState, applyState, readInstruments, fillUnitSelects, currentMode } from './state.js';
+import { readState, applyState, readInstruments, readOptions, fillUnitSelects, currentMode } from './state.js';
 import { wireFiles, wireTextFile, sayEncoding } from './files.js';
 import { wireDocs, fillDocs } from './docs.js';
 import { save, saved, pushUndo, popUndo, canUndo, wireAutosave, seedUndoFromPreviousVisit } from './autosave.js';
@@ -9,9 +9,11 @@ import { renderRecent as showRecent, storageProblem as sayStorage } from './rece
 import { wireGutters, refreshGutters, boxOf, goToLine } from './editor.js';
 import { wireOverflow } from './overflow.js';
 import { lineText } from './render.js';
+import { el } from './dom.js';
+import { frame as plotFrame, s as svgEl, showPlot } from './plots.js';
 import { wireUpdates } from './updates.js';
 import { wireLive } from './live.js';
-import { useLang, rememberedLang, t, msg } from './i18n.js';
+import { useLang, rememberedLang, t, msg, translate } from './i18n.js';
 import { runSimulation } from './simulator.js';
 import { copyLink, checkedLink } from './links.js';
 import { textOf, setText, TEXT_IDS, wireLargePaste, describeAside } from './texts.js';
@@ -53,10 +55,28 @@ const app = {
   /** True once the page shows what it opened with (this tab's work, a link or the
    * example): edits are saved from then on. */
   ready: false,
+  /** The Plan mode's form (PlanParams) and its three station distances; null until used. */
+  plan: null,
+  planDistances: null,
   schedule,
   edited,
   goTo,
+  showPlan,
 };
+
+/** The Plan mode (planner.js, fetched when first shown): its form built once, the plan
+ * computed with the whole module `whole`. Null while the module is being fetched. */
+let planner = null;
+function showPlan(whole) {
+  if (!planner) {
+    import('./planner.js').then((m) => { planner = m; schedule(); }, (e) => status(`${t('extras_failed')}: ${e.message}`, false));
+    return null;
+  }
+  const deps = { t, msg, el, translate, frame: plotFrame, s: svgEl, showPlot, loadWhole, textOf, readOptions: () => readOptions(app.excluded, app.logEdits) };
+  planner.mount($('plan-root'), $('plan-out'), app, deps, edited);
+  if (!app.planWritten) { planner.write(app); app.planWritten = true; }
+  return planner.render(app, whole);
+}
 
 /** A change made by the user: saved from now on, and recomputed. */
 function edited() {

@@ -17,7 +17,8 @@ export function setPlotWidth(px) {
 const M = { l: 64, r: 16, t: 28, b: 46 };
 export const MODEL_COLORS = { M0: '#8a8f98', M1: '#b86e00', M2: '#1f5fa8', M3: '#7a3db8', M4: '#11703a' };
 
-function s(tag, attrs = {}, text) {
+/** An SVG element with attributes and text (exported for the planner's plot). */
+export function s(tag, attrs = {}, text) {
   const n = document.createElementNS(NS, tag);
   for (const [k, v] of Object.entries(attrs)) n.setAttribute(k, String(v));
   if (text !== undefined) n.textContent = text;
@@ -34,7 +35,8 @@ function niceTicks(lo, hi, count = 6) {
   return { ticks, step };
 }
 
-function frame(title, xLabel, yLabel, xr, yr) {
+/** An empty plot: its svg and the maps from data to drawing coordinates. */
+export function frame(title, xLabel, yLabel, xr, yr) {
   const svg = s('svg', { xmlns: NS, viewBox: `0 0 ${W} ${H}`, role: 'img', class: 'plot' });
   svg.append(s('title', {}, title));
   svg.append(s('rect', { x: 0, y: 0, width: W, height: H, fill: '#fff' }));

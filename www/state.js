@@ -90,6 +90,8 @@ export function readState(app) {
     instruments: readInstruments(),
     apply_kind: $('apply-kind').value,
     apply_unit: $('apply-unit').value,
+    ...(app.plan ? { plan: app.plan } : {}),
+    ...(app.planDistances ? { plan_distances_m: app.planDistances } : {}),
   };
 }
 
@@ -124,9 +126,12 @@ export function applyState(app, s) {
   setSelect('opt-frame68', o.log?.frame68_decimals ?? 'auto');
   for (const [k, [id, d]] of Object.entries(LOG)) $(id).value = o.log?.[k] ?? d;
   app.logEdits = Array.isArray(o.log?.edits) ? [...o.log.edits] : [];
+  app.plan = s.plan ?? null;
+  app.planDistances = s.plan_distances_m?.length === 3 ? [...s.plan_distances_m] : null;
+  app.planWritten = false;
   app.model = s.model || 'M2';
   app.modelChosen = Boolean(s.model_chosen);
-  const mode = document.querySelector(`input[name=mode][value="${['fit', 'verify', 'apply'].includes(s.mode) ? s.mode : 'fit'}"]`);
+  const mode = document.querySelector(`input[name=mode][value="${['fit', 'verify', 'apply', 'plan'].includes(s.mode) ? s.mode : 'fit'}"]`);
   if (mode) mode.checked = true;
 }
 

@@ -24,7 +24,7 @@ pub const MAX_EXCLUDED: usize = 100_000;
 pub struct ShareState {
     /// State version, 1.
     pub v: u32,
-    /// `"fit"`, `"verify"` or `"apply"`.
+    /// `"fit"`, `"verify"`, `"apply"` or `"plan"`.
     pub mode: String,
     pub points: String,
     pub readings: String,
@@ -49,6 +49,12 @@ pub struct ShareState {
     /// What the readings to correct hold, and their unit (apply mode).
     pub apply_kind: crate::readings::ReadingKind,
     pub apply_unit: crate::text::units::AngleUnit,
+    /// The Plan mode's form (`null` until it is first used).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub plan: Option<crate::plan::PlanParams>,
+    /// The station distances the Plan mode's plot compares, metres (at most 3).
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub plan_distances_m: Vec<f64>,
 }
 
 /// Longest job or instrument field, characters.
@@ -69,7 +75,7 @@ pub fn repair_state(s: &mut ShareState) -> Result<Vec<Message>, Message> {
         ));
     }
     let mut said = Vec::new();
-    if !matches!(s.mode.as_str(), "" | "fit" | "verify" | "apply") {
+    if !matches!(s.mode.as_str(), "" | "fit" | "verify" | "apply" | "plan") {
         said.push(message!(
             "state_mode_repaired",
             "the mode '{mode}' is unknown: Fit is shown",
@@ -128,6 +134,29 @@ pub fn repair_state(s: &mut ShareState) -> Result<Vec<Message>, Message> {
             ));
             *t = t.chars().take(MAX_FIELD_CHARS).collect();
         }
+    }
+    if s.plan_distances_m.len() > 3
+        || s.plan_distances_m
+            .iter()
+            .any(|d| !(d.is_finite() && *d > 0.0 && *d < 10_000.0))
+    {
+        said.push(message!(
+            "state_plan_distances_repaired",
+            "the plan's station distances were not up to three positive distances: 20, 50 and 100 m are used"
+        ));
+        s.plan_distances_m.clear();
+    }
+    if s.plan
+        .as_ref()
+        .and_then(|p| p.tilts_deg.as_ref())
+        .is_some_and(|t| t.len() > crate::plan::POSES_LIMIT)
+        || s.plan.as_ref().is_some_and(|p| p.curve_poses.len() > 200)
+    {
+        said.push(message!(
+            "state_plan_repaired",
+            "the plan held more than 10000 tilts or 200 curve points: its form is reset"
+        ));
+        s.plan = None;
     }
     if s.options.excluded.len() > MAX_EXCLUDED {
         said.push(message!(

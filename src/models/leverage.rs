@@ -46,22 +46,19 @@ pub fn m4_leverage_weights(readings_rad: &[(f64, f64)]) -> Option<[[f64; 2]; 2]>
             *part += row * row.transpose();
         }
     }
-    let a = parts[0] + parts[1];
-    let eig = a.symmetric_eigen();
-    let (lo, hi) = eig
-        .eigenvalues
-        .iter()
-        .fold((f64::INFINITY, 0.0f64), |(lo, hi), v| {
-            (lo.min(*v), hi.max(*v))
-        });
-    if !(lo.is_finite() && hi.is_finite()) || lo <= 1e-12 * hi {
-        return None;
-    }
-    let inv = a.try_inverse()?;
+    let inv = well_conditioned_inverse(&(parts[0] + parts[1]))?;
     let n = readings_rad.len() as f64;
     let w = |a_: usize, b: usize| (inv * parts[b] * inv * parts[a_]).trace() / n;
     let out = [[w(0, 0), w(0, 1)], [w(1, 0), w(1, 1)]];
     out.iter().flatten().all(|v| v.is_finite()).then_some(out)
+}
+
+/// The inverse of a normal matrix `a`, `None` when it is singular or its condition
+/// (`‖A‖·‖A⁻¹‖`, Frobenius) exceeds 10¹²: its parameters are not determined.
+pub fn well_conditioned_inverse(a: &Matrix3<f64>) -> Option<Matrix3<f64>> {
+    let inv = a.try_inverse()?;
+    let cond = a.norm() * inv.norm();
+    (cond.is_finite() && cond <= 1e12).then_some(inv)
 }
 
 #[cfg(test)]

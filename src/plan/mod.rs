@@ -21,10 +21,12 @@
 //! corrected reading. `tests/plan_simulation.rs` checks the prediction against simulated
 //! calibrations.
 
+mod api;
 mod design;
 mod predict;
 mod search;
 
+pub use api::{plan_of, CurvePoint, PlanParams, PlanReflectors, PlanResult, PlanTarget};
 pub use design::{layout_from_reflectors, rectangle, suggested_tilts};
 pub use predict::predict;
 pub use search::{curve, minimum_poses, poses_needed, POSES_LIMIT};

@@ -1,4 +1,7 @@
-//! The prediction of one plan (the error model: `src/plan/mod.rs`).
+//! The prediction of one plan (the error model: `src/plan/mod.rs`). Every model's normal
+//! equations fit in 3 × 3: the per-angle models (M0, M2, M3) have at most 3 parameters per
+//! angle (a smaller design is padded with the identity, which leaves its parameters'
+//! covariance exactly as it is), and M4 has 3 in all.
 
 use super::{ParameterSe, PlanInput, PlanPrediction, Z80, Z95};
 use crate::angles::RollPitch;
@@ -7,12 +10,13 @@ use crate::geometry::euler::{matrix_from_attitude, Attitude};
 use crate::geometry::{four_point_frame, three_point_frame};
 use crate::message;
 use crate::message::Message;
-use crate::models::leverage::m4_jacobian;
+use crate::models::leverage::{m4_jacobian, well_conditioned_inverse};
 use crate::models::ModelId;
 use crate::quality::attitude_covariance;
-use nalgebra::{DMatrix, Matrix2, Vector3};
+use nalgebra::{Matrix2, Matrix3, Vector3};
 
-/// The parameters of a model, as the report names them, with their units.
+/// The parameters of a model, as the report names them, with their units: per angle
+/// (roll's, then pitch's) for M0, M2, M3; M4's three.
 fn parameters(model: ModelId) -> &'static [(&'static str, &'static str)] {
     match model {
         ModelId::M0 => &[("b1", "deg"), ("b2", "deg")],
@@ -33,28 +37,27 @@ fn parameters(model: ModelId) -> &'static [(&'static str, &'static str)] {
     }
 }
 
-/// The model's Jacobian (2 × p) at a reading `t` (degrees): how the corrected roll and
-/// pitch move with each parameter near the truth (k = 1, K = I, Q = I).
-fn jacobian(model: ModelId, t: RollPitch) -> DMatrix<f64> {
-    let (a, b) = (t.roll_deg, t.pitch_deg);
+/// Parameters per angle of the per-angle models.
+fn per_angle(model: ModelId) -> usize {
     match model {
-        ModelId::M0 => DMatrix::from_row_slice(2, 2, &[1.0, 0.0, 0.0, 1.0]),
-        ModelId::M2 => DMatrix::from_row_slice(2, 4, &[1.0, a, 0.0, 0.0, 0.0, 0.0, 1.0, b]),
-        ModelId::M3 => {
-            DMatrix::from_row_slice(2, 6, &[1.0, a, b, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, a, b])
-        }
-        _ => {
-            // M4 at Q = I (`crate::models::leverage`); degrees per degree as radians per radian.
-            let mut j = DMatrix::from_element(2, 3, f64::NAN);
-            if let Some(rows) = m4_jacobian(a.to_radians(), b.to_radians()) {
-                for (r, row) in rows.iter().enumerate() {
-                    for k in 0..3 {
-                        j[(r, k)] = row[k];
-                    }
-                }
-            }
-            j
-        }
+        ModelId::M0 => 1,
+        ModelId::M2 => 2,
+        _ => 3,
+    }
+}
+
+/// Angle `a`'s design row at a reading `t` (degrees), padded to 3: how the corrected angle
+/// moves with each parameter near the truth (k = 1, K = I, Q = I). M4: its Jacobian's row
+/// (`crate::models::leverage`; degrees per degree as radians per radian).
+fn row(model: ModelId, t: RollPitch, a: usize) -> Vector3<f64> {
+    let own = if a == 0 { t.roll_deg } else { t.pitch_deg };
+    match model {
+        ModelId::M0 => Vector3::new(1.0, 0.0, 0.0),
+        ModelId::M2 => Vector3::new(1.0, own, 0.0),
+        ModelId::M3 => Vector3::new(1.0, t.roll_deg, t.pitch_deg),
+        _ => m4_jacobian(t.roll_deg.to_radians(), t.pitch_deg.to_radians())
+            .map(|j| j[a])
+            .unwrap_or_else(|| Vector3::repeat(f64::NAN)),
     }
 }
 
@@ -115,13 +118,12 @@ fn reference_covariance(p: &PlanInput, tilt: RollPitch) -> Result<Matrix2<f64>, 
         azimuth_rad: 0.0,
     });
     let pts: [Vector3<f64>; 4] = p.layout_m.map(|q| r.transpose() * q);
-    let frame = match p.frame {
-        FrameKind::ThreePoint => three_point_frame(&pts[0], &pts[1], &pts[2]),
-        FrameKind::FourPoint => four_point_frame(&pts[0], &pts[1], &pts[2], &pts[3]),
-    };
-    let used = match p.frame {
-        FrameKind::ThreePoint => &pts[..3],
-        FrameKind::FourPoint => &pts[..],
+    let (frame, used) = match p.frame {
+        FrameKind::ThreePoint => (three_point_frame(&pts[0], &pts[1], &pts[2]), &pts[..3]),
+        FrameKind::FourPoint => (
+            four_point_frame(&pts[0], &pts[1], &pts[2], &pts[3]),
+            &pts[..],
+        ),
     };
     let survey = crate::dataset::SurveyAccuracy {
         station_enh: None,
@@ -139,49 +141,79 @@ fn reference_covariance(p: &PlanInput, tilt: RollPitch) -> Result<Matrix2<f64>, 
     Ok(Matrix2::new(c[(0, 0)], c[(0, 1)], c[(1, 0)], c[(1, 1)]) * deg2)
 }
 
-/// What least squares of `model` on the planned poses gives: the parameters' covariance
-/// and the mean leverage per angle (degrees²).
-fn fit_covariance(
-    model: ModelId,
-    tilts: &[RollPitch],
-    residual: &[Matrix2<f64>],
-) -> Result<(DMatrix<f64>, [f64; 2]), Message> {
-    let np = parameters(model).len();
-    let mut a = DMatrix::<f64>::zeros(np, np);
-    let mut meat = DMatrix::<f64>::zeros(np, np);
-    let jacobians: Vec<DMatrix<f64>> = tilts.iter().map(|t| jacobian(model, *t)).collect();
-    for (j, s) in jacobians.iter().zip(residual) {
-        let s = DMatrix::from_row_slice(2, 2, &[s[(0, 0)], s[(0, 1)], s[(1, 0)], s[(1, 1)]]);
-        a += j.transpose() * j;
-        meat += j.transpose() * s * j;
-    }
-    let undetermined = || {
-        message!(
-            "plan_span",
-            "the planned tilts do not vary enough to determine the model's parameters"
-        )
-    };
-    // Refuse a near-singular design (condition beyond 10¹²) rather than invert rounding.
-    let eig = a.clone().symmetric_eigen();
-    let (lo, hi) = eig
-        .eigenvalues
-        .iter()
-        .fold((f64::INFINITY, 0.0f64), |(lo, hi), v| {
-            (lo.min(*v), hi.max(*v))
-        });
-    if !(lo.is_finite() && hi.is_finite()) || lo <= 1e-12 * hi {
-        return Err(undetermined());
-    }
-    let inv = a.try_inverse().ok_or_else(undetermined)?;
-    let v = &inv * meat * &inv;
-    let mut lev = [0.0; 2];
-    for j in &jacobians {
-        let jvj = j * &v * j.transpose();
-        lev[0] += jvj[(0, 0)];
-        lev[1] += jvj[(1, 1)];
-    }
+/// What least squares gives on the planned poses: the parameters' covariance (per angle for
+/// the per-angle models, roll's then pitch's; M4's once) and the mean leverage per angle
+/// (degrees²).
+struct Fit {
+    covariance: Vec<Matrix3<f64>>,
+    leverage: [f64; 2],
+}
+
+fn undetermined() -> Message {
+    message!(
+        "plan_span",
+        "the planned tilts do not vary enough to determine the model's parameters"
+    )
+}
+
+fn fit(model: ModelId, tilts: &[RollPitch], residual: &[Matrix2<f64>]) -> Result<Fit, Message> {
     let n = tilts.len() as f64;
-    Ok((v, lev.map(|l| l / n)))
+    let sandwich = |a: Matrix3<f64>, meat: Matrix3<f64>| -> Result<Matrix3<f64>, Message> {
+        let inv = well_conditioned_inverse(&a).ok_or_else(undetermined)?;
+        Ok(inv * meat * inv)
+    };
+    if model == ModelId::M4 {
+        let (mut a, mut meat) = (Matrix3::zeros(), Matrix3::zeros());
+        for (t, s) in tilts.iter().zip(residual) {
+            let j = [row(model, *t, 0), row(model, *t, 1)];
+            for (u, ju) in j.iter().enumerate() {
+                a += ju * ju.transpose();
+                for (v, jv) in j.iter().enumerate() {
+                    meat += ju * jv.transpose() * s[(u, v)];
+                }
+            }
+        }
+        let v = sandwich(a, meat)?;
+        let mut leverage = [0.0; 2];
+        for t in tilts {
+            for (angle, l) in leverage.iter_mut().enumerate() {
+                let j = row(model, *t, angle);
+                *l += j.dot(&(v * j)) / n;
+            }
+        }
+        return Ok(Fit {
+            covariance: vec![v],
+            leverage,
+        });
+    }
+    let p = per_angle(model);
+    let mut covariance = Vec::with_capacity(2);
+    let mut leverage = [0.0; 2];
+    for (angle, l) in leverage.iter_mut().enumerate() {
+        // The unused parameters' rows and columns: the identity in A, 0 in the meat.
+        let mut a =
+            Matrix3::from_diagonal(&Vector3::from_fn(|k, _| if k >= p { 1.0 } else { 0.0 }));
+        let mut meat = Matrix3::zeros();
+        for (t, s) in tilts.iter().zip(residual) {
+            let x = row(model, *t, angle);
+            a += x * x.transpose();
+            meat += x * x.transpose() * s[(angle, angle)];
+        }
+        let v = sandwich(a, meat)?;
+        *l = tilts
+            .iter()
+            .map(|t| {
+                let x = row(model, *t, angle);
+                x.dot(&(v * x))
+            })
+            .sum::<f64>()
+            / n;
+        covariance.push(v);
+    }
+    Ok(Fit {
+        covariance,
+        leverage,
+    })
 }
 
 /// The planned poses' reference covariances and residual covariances (deg²).
@@ -210,39 +242,42 @@ fn predicted_of(p: &PlanInput, lev: [f64; 2]) -> RollPitch {
 /// Only the 95 % error of a corrected reading (for the searches).
 pub(super) fn predicted_95(p: &PlanInput) -> Result<RollPitch, Message> {
     let (_, residual) = covariances(p)?;
-    let (_, lev) = fit_covariance(p.model, &p.tilts_deg, &residual)?;
-    Ok(predicted_of(p, lev))
+    Ok(predicted_of(
+        p,
+        fit(p.model, &p.tilts_deg, &residual)?.leverage,
+    ))
 }
 
 /// The prediction of a plan; `Err` names the first setting out of range, or why the poses
 /// cannot determine the model.
 pub fn predict(p: &PlanInput) -> Result<PlanPrediction, Message> {
     let (reference, residual) = covariances(p)?;
-    let (v, lev) = fit_covariance(p.model, &p.tilts_deg, &residual)?;
-    let standard_errors = parameters(p.model)
+    let f = fit(p.model, &p.tilts_deg, &residual)?;
+    let names = parameters(p.model);
+    let per = names.len() / f.covariance.len();
+    let standard_errors = names
         .iter()
         .enumerate()
         .map(|(i, (parameter, unit))| ParameterSe {
             parameter,
-            se: v[(i, i)].max(0.0).sqrt(),
+            se: f.covariance[i / per][(i % per, i % per)].max(0.0).sqrt(),
             unit,
         })
         .collect();
     // ψ as M4 estimates it, whatever the model planned (the report fits M4 too).
-    let se_psi = if p.model == ModelId::M4 {
-        v[(2, 2)].max(0.0).sqrt()
+    let m4 = if p.model == ModelId::M4 {
+        f.covariance[0]
     } else {
-        let (v4, _) = fit_covariance(ModelId::M4, &p.tilts_deg, &residual)?;
-        v4[(2, 2)].max(0.0).sqrt()
+        fit(ModelId::M4, &p.tilts_deg, &residual)?.covariance[0]
     };
     let median = |f: fn(&Matrix2<f64>) -> f64| {
         let mut v: Vec<f64> = reference.iter().map(|c| f(c).max(0.0).sqrt()).collect();
         crate::stats::median(&mut v).unwrap_or(f64::NAN)
     };
     Ok(PlanPrediction {
-        predicted_95_deg: predicted_of(p, lev),
+        predicted_95_deg: predicted_of(p, f.leverage),
         reference_sigma_deg: RollPitch::new(median(|c| c[(0, 0)]), median(|c| c[(1, 1)])),
         standard_errors,
-        detectable_psi_deg: (Z95 + Z80) * se_psi,
+        detectable_psi_deg: (Z95 + Z80) * m4[(2, 2)].max(0.0).sqrt(),
     })
 }

@@ -1,0 +1,119 @@
+// The Plan mode in Chromium: the poses each station distance needs, the plot of the
+// predicted 95 % against the number of poses at three distances with the tolerance line,
+// the printable tilt table, the same numbers as the JS API's plan(), the form kept by a
+// link and by autosave, filled from the data entered, and in Chinese.
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import path from 'node:path';
+import fs from 'node:fs';
+import { setup, teardown, openPage, saved, computed, SITE, ARTIFACTS } from './helpers.mjs';
+
+let env;
+let pkg;
+before(async () => {
+  env = await setup();
+  pkg = await import(path.join(SITE, 'pkg/inclinocal.js'));
+  pkg.initSync({ module: fs.readFileSync(path.join(SITE, 'pkg/inclinocal_bg.wasm')) });
+});
+after(async () => { await teardown(env); });
+
+/** Waits until the plan shown is for the form as it is (the page's `data-plan`). */
+const planned = (page) => page.waitForFunction(() => document.body.dataset.plan === 'ready', null, { timeout: 60_000 });
+
+async function toPlan(page) {
+  await page.check('input[name=mode][value=plan]');
+  await planned(page);
+}
+
+async function setField(page, id, value) {
+  await page.fill(`#${id}`, String(value));
+  await planned(page);
+}
+
+test('the plan: poses needed per distance, the plot at three distances, the tilt table, as plan() says', async () => {
+  const { page, context, errors } = await openPage(env.browser, env.url);
+  await toPlan(page);
+  // Only the plan is shown in this mode.
+  assert.equal(await page.isVisible('#inputs'), false);
+  assert.equal(await page.isVisible('#plan-form'), true);
+  // The issue's example: 0.3 mm per coordinate, inclinometer 0.003°, ±5°, 0.4 × 0.3 m.
+  await setField(page, 'plan-point', 0.3);
+  await setField(page, 'plan-incl', 0.003);
+  await setField(page, 'plan-tolerance', 0.05);
+  const api = pkg.plan({ tolerance_deg: 0.05, survey: { point_sigma_mm: 0.3 }, inclinometer_sigma_deg: 0.003 });
+  assert.equal(api.poses_needed, 21);
+  const text = await page.textContent('#plan-summary');
+  assert.match(text, /Poses needed for 0\.05°: 20 m → 21; 50 m → 21; 100 m → 21/);
+  assert.ok(text.includes(`±${api.predicted_95_deg.roll_deg.toFixed(4)}° roll`), text);
+  // The tilt table: one row per planned pose, the API's tilts.
+  const rows = page.locator('#plan-tilts tbody tr');
+  assert.equal(await rows.count(), 21);
+  assert.equal(await rows.nth(0).locator('td').nth(1).textContent(), api.tilts_deg[0].roll_deg.toFixed(2));
+  assert.equal(await rows.nth(20).locator('td').nth(2).textContent(), api.tilts_deg[20].pitch_deg.toFixed(2));
+  // The plot: three curves (one per distance) and the tolerance line.
+  assert.equal(await page.locator('#plan-plot svg polyline').count(), 3);
+  assert.equal(await page.locator('#plan-plot svg line[stroke="#b3261e"]').count(), 1);
+  // The survey model instead of an isotropic σ: the distance matters, nearer needs fewer.
+  await setField(page, 'plan-point', '');
+  await setField(page, 'plan-tolerance', 0.02);
+  const near = pkg.plan({ tolerance_deg: 0.02, survey: { distance_m: 20 }, inclinometer_sigma_deg: 0.003 }).poses_needed;
+  const mid = pkg.plan({ tolerance_deg: 0.02, survey: { distance_m: 50 }, inclinometer_sigma_deg: 0.003 }).poses_needed;
+  const far = pkg.plan({ tolerance_deg: 0.02, survey: { distance_m: 100 }, inclinometer_sigma_deg: 0.003 }).poses_needed;
+  // Roll comes from the random distance part (the same at every distance), pitch from the
+  // angle σ times the distance: beyond some distance, pitch decides.
+  assert.ok(near <= mid && mid < far, `${near} ${mid} ${far}`);
+  assert.match(await page.textContent('#plan-summary'), new RegExp(`20 m → ${near}; 50 m → ${mid}; 100 m → ${far}`));
+  await page.screenshot({ path: path.join(ARTIFACTS, 'plan.png'), fullPage: true });
+  // The plot alone, for the README.
+  await page.locator('#plan-plot svg').screenshot({ path: path.join(ARTIFACTS, 'plan-plot.png') });
+  // A fixed number of poses and M4 in the four-point frame.
+  await page.selectOption('#plan-model', 'M4');
+  await planned(page);
+  await page.selectOption('#plan-frame', 'four_point');
+  await planned(page);
+  await setField(page, 'plan-poses', 12);
+  const m4 = pkg.plan({ model: 'M4', frame: 'four_point', poses: 12, tolerance_deg: 0.02, survey: { distance_m: 50 }, inclinometer_sigma_deg: 0.003 });
+  assert.ok((await page.textContent('#plan-summary')).includes(`M4, 12 poses, station at 50 m: ±${m4.predicted_95_deg.roll_deg.toFixed(4)}°`));
+  assert.equal(await rows.count(), 12);
+  // Kept by a link and by autosave.
+  await saved(page);
+  await page.click('#copy-link');
+  await page.waitForFunction(() => document.querySelector('#link-status').dataset.link);
+  const link = await page.getAttribute('#link-status', 'data-link');
+  const other = await openPage(env.browser, link);
+  await planned(other.page);
+  assert.equal(await other.page.inputValue('#plan-model'), 'M4');
+  assert.equal(await other.page.inputValue('#plan-poses'), '12');
+  assert.equal(await other.page.textContent('#plan-summary'), await page.textContent('#plan-summary'));
+  await other.context.close();
+  await page.reload();
+  await planned(page);
+  assert.equal(await page.inputValue('#plan-frame'), 'four_point');
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('the plan takes the settings and a pose\'s reflectors from the data, and speaks Chinese', async () => {
+  const { page, context, errors } = await openPage(env.browser, env.url);
+  await page.selectOption('#example', 'synthetic');
+  await page.click('#load-example');
+  await page.waitForFunction(() => document.querySelector('#example-label').textContent.includes('Synthetic'));
+  await computed(page);
+  await page.fill('#opt-tolerance', '0.05');
+  await computed(page);
+  await toPlan(page);
+  await page.click('#plan-fill');
+  await page.waitForFunction(() => document.querySelector('#plan-layout').textContent.startsWith('Reflector layout: as measured in pose'));
+  await planned(page);
+  assert.equal(await page.inputValue('#plan-tolerance'), '0.05');
+  assert.match(await page.textContent('#plan-summary'), /Poses needed for 0\.05°/);
+  await page.click('#plan-rectangle');
+  await page.waitForFunction(() => document.querySelector('#plan-layout').textContent.startsWith('Reflector layout: the rectangle'));
+  await page.selectOption('#lang', 'zh-CN');
+  await page.waitForFunction(() => document.querySelector('#plan-root h2').textContent === '计划一次标定');
+  await planned(page);
+  assert.match(await page.textContent('#plan-summary'), /证明容差所需姿态数/);
+  await page.screenshot({ path: path.join(ARTIFACTS, 'plan-zh.png'), fullPage: true });
+  assert.deepEqual(errors, []);
+  await context.close();
+});
