@@ -38,14 +38,17 @@ setup_chromium() {
 }
 
 # wasm-bindgen's glue for a built core ($1) into a directory of dist ($2), the wasm then
-# optimised by npm's binaryen (wasm-opt -O3; Debian's wasm-opt 108 breaks this output in
-# the browser): 2.7 % smaller gzipped, which keeps the first view within its budget
-# (docs/performance.md). The features are the ones Rust's wasm32 target emits.
+# optimised by npm's binaryen (Debian's wasm-opt 108 breaks this output in the browser)
+# with the passes $3 (-O3 by default: 2.7 % smaller gzipped; the first module, which
+# computes only small angle tables, takes -Oz --converge, another 0.3 %, which keeps the
+# first view within its budget: docs/performance.md). The features are the ones Rust's
+# wasm32 target emits.
 bindgen_into() {
-  local wasm="$1" out="dist/$2"
+  local wasm="$1" out="dist/$2" passes="${3:--O3}"
   rm -rf "$out"
   wasm-bindgen --target web --remove-name-section --remove-producers-section --out-dir "$out" "$wasm"
-  tests/e2e/node_modules/.bin/wasm-opt -O3 --enable-bulk-memory --enable-nontrapping-float-to-int \
+  # shellcheck disable=SC2086
+  tests/e2e/node_modules/.bin/wasm-opt $passes --enable-bulk-memory --enable-nontrapping-float-to-int \
     --enable-sign-ext --enable-mutable-globals --enable-reference-types --enable-multivalue \
     "$out/inclinocal_bg.wasm" -o "$out/inclinocal_bg.wasm"
 }
@@ -63,7 +66,7 @@ wasm_build() {
 # from www/, the wasm core in its two builds with their glue, dist/pkg-core (what the
 # page's first view needs: fit mode, examples, simulator, link checks;
 # `--no-default-features`) and dist/pkg (the whole JS API, which the page loads for
-# verify and apply); the bundled page (app.js, app-zh.js, app-whole.js, app-extras.js,
+# verify and apply); the bundled page (app.js and its lazily fetched app-*.js,
 # index.html with boot.js inline) and the single-file offline copy. dist/ is what a
 # static host serves. Needs setup_rust and setup_node.
 build_wasm() {
@@ -72,7 +75,7 @@ build_wasm() {
   mkdir -p dist
   cp -R www/. dist/
   wasm_build target/wasm-core --no-default-features
-  bindgen_into target/wasm-core/wasm32-unknown-unknown/release/inclinocal.wasm pkg-core
+  bindgen_into target/wasm-core/wasm32-unknown-unknown/release/inclinocal.wasm pkg-core "-Oz --converge"
   wasm_build target/wasm
   bindgen_into target/wasm/wasm32-unknown-unknown/release/inclinocal.wasm pkg
   node scripts/bundle.mjs dist

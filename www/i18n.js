@@ -2,15 +2,11 @@
 // the page itself); dynamic texts use t(); messages from the core are translated by
 // code (messages.zh.js), falling back to English for anything not listed. The
 // Chinese texts (zh.js) are loaded when first needed: `useLang`.
-
 /** zh.js once loaded: `{ ZH, translateMessage }`. */
 let zh = null;
-
 const EN_DYNAMIC = {
   plot_roll: 'α roll', plot_pitch: 'β pitch', plot_fit_title: 'reading vs reference', plot_residuals: 'residual per pose', plot_pose: 'pose', download_svg: 'Download SVG',
-  sim_about_x: 'about target X', sim_about_y: 'about target Y', sim_about_z: 'heading, about the vertical', sim_from_k: 'implied by K', sim_scale_row: 'scale error (k − 1),',
-  sim_parameter: 'parameter', sim_true: 'true', sim_recovered: 'recovered', sim_from: 'from',
-  extras_failed: 'Links and exports could not be loaded (offline, and never cached?)',
+  extras_failed: 'Links and exports could not be loaded (offline, and never cached?)', part_failed: 'This part of the page could not be loaded (offline, and never cached?)',
   large_text_mchars: 'million characters', large_text_lines: 'lines', large_text_pasted: 'pasted text', large_text_saved: 'saved text',
   large_text_kept: 'kept out of this box (too large to show here) and used as it is; Clear inputs, an example or another file replaces it',
   input_points: 'points', input_readings: 'readings', input_references: 'references', input_options: 'options', input_dataset: 'dataset', input_coefficients: 'coefficients', input_link: 'link', input_simulator: 'simulator',
@@ -36,12 +32,9 @@ const EN_DYNAMIC = {
   log_spread_short: 'spread', log_split_here: 'click to split this plateau here', log_time: 'time', log_lines: 'lines', log_count: 'samples', log_pose: 'pose', log_edit: 'edit',
   live_record: 'Record pose', live_unsupported: 'This browser has no Web Serial (Chrome and Edge on a computer, and recent Chrome on Android, have it; Firefox and Safari do not): open or paste the sensor\'s log instead.',
   live_insecure: 'The live connection needs the page over https (or opened on this computer): this page came over plain http, so the browser gives it no Web Serial and no offline use. Open it from an https:// address or use the offline file; or open or paste the sensor\'s log.',
-  live_supported: 'Choose the port the sensor\'s USB adapter is on; nothing leaves this computer.', live_spread: 'spread over', live_rejected: 'frames rejected (checksum)',
-  live_nothing: 'No sample arrived while recording', live_recorded: 'Recorded pose', live_failed: 'Could not open the port', live_connected: 'Connected: reading the sensor…',
-  live_lost: 'Connection lost', live_disconnected: 'Disconnected', live_pose_needed: 'Give the pose and a time over 0 s', live_recording: 'Recording pose',
+  live_supported: 'Choose the port the sensor\'s USB adapter is on; nothing leaves this computer.',
   offthread_running: 'Reading the large input in the background…', offthread_failed: 'The background computation failed',
-  print_rows: 'The first {shown} of {total} poses are printed; the CSV export holds them all.',
-  seed_word: 'seed', no_coefficients: 'no coefficient set: load a file, paste one, or use the last fit',
+  print_rows: 'The first {shown} of {total} poses are printed; the CSV export holds them all.', no_coefficients: 'no coefficient set: load a file, paste one, or use the last fit',
   coef_loaded: 'Coefficient set loaded', coef_invalid: 'The coefficient set is not valid JSON',
   line_n: 'line {n}', list_sep: ', ', colon: ': ', angle_roll: 'roll', angle_pitch: 'pitch',
   test_studentized: 'externally studentized residual', test_loo_ratio: 'leave-one-out residual over the others\' RMS',
@@ -60,31 +53,25 @@ const EN_DYNAMIC = {
   storage_trimmed: 'The browser storage was full: the oldest recent data sets were removed to save this one.',
   sample_stats: 'samples', all_poses: 'all poses', print_summary: 'Data', undo_done: 'Undone', cleared: 'Cleared (Undo brings it back)', encoding_guessed: '{file} is not UTF-8: read as {encoding}.', encoding_other: 'Read as {encoding} instead', restored_repaired: 'Set right while restoring:', link_not_made: 'No link made, it would not open as it is', example_replaced: 'Your data replaced the example: its other boxes were cleared (Undo brings the example back).', example_loaded: 'Example loaded (Undo brings back what was there)',
 };
-
 const EN_STATIC = {};
 let lang = 'en';
-
 export function currentLang() {
   return lang;
 }
-
 /** Dynamic text by key. */
 export function t(key) {
   return (lang === 'zh-CN' ? zh?.ZH[key] : undefined) ?? EN_DYNAMIC[key] ?? EN_STATIC[key] ?? key;
 }
-
 /** A message (`{ code, params, message }`, from the core or the page) in the current
  * language; a plain string as it is. */
 export function msg(m) {
   if (m === null || typeof m !== 'object') return String(m ?? '');
   return lang === 'zh-CN' && zh ? zh.translateMessage(m) : String(m.message ?? '');
 }
-
 /** A term of the core's (a column, unit, separator or format name) in the current language. */
 export function term(text) {
   return lang === 'zh-CN' && zh ? zh.translateTerm(text) : String(text ?? '');
 }
-
 /**
  * Sets the page language and remembers it, loading the Chinese texts first when they
  * are asked for. Resolves to the language set: English if they could not be loaded
@@ -103,7 +90,6 @@ export async function useLang(value) {
   setLang(value, true);
   return lang;
 }
-
 /** The static texts (`data-i18n`) under `root` in the current language: the page's at a
  * language change, or elements added later (the glossary), which must not put back the
  * static texts of elements the page has since written (the export button's model). */
@@ -116,7 +102,6 @@ export function translate(root) {
     if (el.textContent !== text) el.textContent = text;
   }
 }
-
 /** Sets the page language (the Chinese texts must be loaded: see `useLang`). */
 function setLang(value, remember) {
   lang = value === 'zh-CN' && zh ? 'zh-CN' : 'en';
@@ -131,7 +116,6 @@ function setLang(value, remember) {
   }
   if (remember) try { localStorage.setItem('inclinocal.lang', lang); } catch { /* private mode */ }
 }
-
 export function rememberedLang() {
   try { return localStorage.getItem('inclinocal.lang'); } catch { return null; }
 }

@@ -1,58 +1,15 @@
-// The live connection to the inclinometer (Web Serial, where the browser has it): the
-// port's bytes are cut into lines (ASCII frames) or frames (the 68 protocol, whose read
-// command is sent ten times a second), stamped with the clock and read by the core
-// (readLog: the same parser as a pasted log); roll and pitch are shown live with their
-// spread, and "Record pose N" appends the next few seconds' samples to the readings as
-// `N v1 v2` lines, which are then averaged, saved and linked like typed text.
-import { t } from './i18n.js';
+// The live connection to the inclinometer (Web Serial, where the browser has it): what
+// the page shows before it is used (whether this browser can, the Record button's pose);
+// the session itself (serial.js, see there) is fetched at the first Connect.
 
 const $ = (id) => document.getElementById(id);
-const READ_XY = new Uint8Array([0x68, 0x04, 0x00, 0x04, 0x08]);
-/** Seconds of samples kept for the live display. */
-const KEEP_S = 30;
-/** Seconds over which the live spread is shown. */
-const SPREAD_S = 2;
 
-const stamp = (d = new Date()) => `[${d.toTimeString().slice(0, 8)}.${String(d.getMilliseconds()).padStart(3, '0')}]`;
-const hex = (bytes) => [...bytes].map((b) => b.toString(16).padStart(2, '0')).join(' ');
-
-/**
- * Cuts the bytes received so far into 68-protocol frames: returns the hex lines of the
- * complete ones (with any bytes before a frame, which the core reports) and keeps the
- * rest in `buf.bytes`.
- */
-export function frames68(buf, chunk) {
-  let bytes = new Uint8Array(buf.bytes.length + chunk.length);
-  bytes.set(buf.bytes);
-  bytes.set(chunk, buf.bytes.length);
-  const lines = [];
-  for (;;) {
-    const k = bytes.indexOf(0x68);
-    if (k < 0) {
-      if (bytes.length) lines.push(hex(bytes));
-      bytes = new Uint8Array(0);
-      break;
-    }
-    if (bytes.length < k + 2) break;
-    const end = k + 1 + bytes[k + 1];
-    if (bytes.length < end) break;
-    lines.push(hex(bytes.subarray(0, end)));
-    bytes = bytes.slice(end);
-  }
-  buf.bytes = bytes;
-  return lines;
-}
-
-export function wireLive(loadApi, onRecord) {
+/** `loadSerial()` resolves to serial.js; `t` is the page's text lookup. */
+export function wireLive(loadApi, onRecord, loadSerial, t) {
   const supported = typeof navigator !== 'undefined' && 'serial' in navigator;
   const support = $('live-support');
   const connect = $('live-connect');
-  const disconnect = $('live-disconnect');
   const record = $('live-record');
-  const status = (text, ok = true) => {
-    $('live-status').textContent = text;
-    $('live-status').className = ok ? 'note' : 'note fail';
-  };
   const poseLabel = () => {
     record.textContent = `${t('live_record')} ${$('live-pose').value.trim() || '?'}`;
     // Browsers give Web Serial (and offline use) to secure pages only: https, this
@@ -66,142 +23,16 @@ export function wireLive(loadApi, onRecord) {
     connect.disabled = true;
     return { relabel: poseLabel };
   }
-  let session = null;
-  /** Samples received: { t (s of the day), v: [x, y] }, the last KEEP_S seconds. */
-  let samples = [];
-  let recording = null;
-  let rejected = 0;
-
-  const show = () => {
-    const last = samples[samples.length - 1];
-    if (!last) return;
-    const recent = samples.filter((s) => s.t >= last.t - SPREAD_S);
-    const spread = [0, 1].map((a) => Math.max(...recent.map((s) => s.v[a])) - Math.min(...recent.map((s) => s.v[a])));
-    $('live-now').textContent = `θx / α′ ${last.v[0].toFixed(3)}°  ·  θy / β′ ${last.v[1].toFixed(3)}°  ·  ${t('live_spread')} ${SPREAD_S} s: ${spread[0].toFixed(3)}° / ${spread[1].toFixed(3)}°${rejected ? `  ·  ${rejected} ${t('live_rejected')}` : ''}`;
-  };
-
-  const take = (api, lines, decimals) => {
-    if (!lines.length) return;
-    const out = api.readLog(lines.join('\n'), decimals);
-    rejected += out.problems.filter((p) => ['frame68_checksum', 'frame68_truncated', 'frame68_not_bcd'].includes(p.code)).length;
-    const flat = out.samples;
-    for (let k = 0; k + 2 < flat.length; k += 3) samples.push({ t: flat[k], v: [flat[k + 1], flat[k + 2]] });
-    const used = out.frame68_decimals;
-    const last = samples[samples.length - 1];
-    if (last) samples = samples.filter((s) => s.t >= last.t - KEEP_S);
-    if (recording && last) {
-      recording.got.push(...samples.filter((s) => s.t > recording.seen));
-      recording.seen = last.t;
-      if (last.t >= recording.until) finish();
-    }
-    show();
-    return used;
-  };
-
-  const finish = () => {
-    const r = recording;
-    recording = null;
-    record.disabled = !session;
-    const got = r.got.filter((s) => s.t <= r.until);
-    if (!got.length) {
-      status(t('live_nothing'), false);
-      return;
-    }
-    onRecord(r.pose, got.map((s) => s.v));
-    status(`${t('live_recorded')} ${r.pose}: ${got.length} ${t('log_samples')}`);
-    // The next pose's number, when poses are numbered.
-    if (/^\d+$/.test(r.pose)) $('live-pose').value = String(Number(r.pose) + 1);
-    poseLabel();
-  };
-
-  const stop = async (why, ok) => {
-    const s = session;
-    session = null;
-    if (!s) return;
-    clearInterval(s.timer);
-    try { await s.reader?.cancel(); } catch { /* already gone */ }
-    try { s.writer?.releaseLock(); } catch { /* idem */ }
-    try { await s.port.close(); } catch { /* idem */ }
-    connect.disabled = false;
-    disconnect.disabled = true;
-    record.disabled = true;
-    if (recording) { recording = null; }
-    status(why, ok);
-  };
-
+  let controls = null;
   connect.addEventListener('click', async () => {
-    let api;
     try {
-      api = await loadApi();
+      controls ??= (await loadSerial()).liveSession({ t, loadApi, onRecord, poseLabel });
     } catch (e) {
-      status(`${t('loading_whole_failed')}: ${e.message}`, false);
+      $('live-status').textContent = `${t('part_failed')}: ${e.message}`;
+      $('live-status').className = 'note fail';
       return;
     }
-    const protocol = $('live-protocol').value;
-    // 2 or 3 as set; 0 detects from the values, and a detection of 3 is kept for the session.
-    let decimals = { auto: 0, 2: 2, 3: 3 }[$('opt-frame68').value] ?? 0;
-    let port;
-    try {
-      port = await navigator.serial.requestPort();
-      await port.open({ baudRate: Number($('live-baud').value), dataBits: 8, stopBits: 1, parity: $('live-parity').value });
-    } catch (e) {
-      status(`${t('live_failed')}: ${e.message}`, false);
-      return;
-    }
-    session = { port, reader: port.readable.getReader(), writer: null, timer: 0 };
-    samples = [];
-    rejected = 0;
-    connect.disabled = true;
-    disconnect.disabled = false;
-    record.disabled = false;
-    status(t('live_connected'));
-    if (protocol === 'frame68') {
-      session.writer = port.writable.getWriter();
-      const w = session.writer;
-      session.timer = setInterval(() => { w.write(READ_XY).catch(() => {}); }, 100);
-    }
-    const decoder = new TextDecoder();
-    let text = '';
-    const buf = { bytes: new Uint8Array(0) };
-    const mine = session;
-    try {
-      for (;;) {
-        const { value, done } = await mine.reader.read();
-        if (done) break;
-        const now = stamp();
-        if (protocol === 'frame68') {
-          const used = take(api, frames68(buf, value).map((l) => `${now}${l}`), decimals);
-          if (decimals === 0 && used === 3) decimals = 3;
-        } else {
-          text += decoder.decode(value, { stream: true });
-          const lines = text.split(/\r?\n|\r/);
-          text = lines.pop();
-          // A frame written as an X line then a Y line is read as one: an X line still
-          // waiting for its Y waits for the next chunk.
-          if (lines.length && /X\s*[=:]/i.test(lines[lines.length - 1]) && !/Y\s*[=:]/i.test(lines[lines.length - 1])) {
-            text = `${lines.pop()}\n${text}`;
-          }
-          take(api, lines.filter((l) => l.trim()).map((l) => `${now}${l}`), decimals);
-        }
-      }
-      if (session === mine) await stop(t('live_lost'), false);
-    } catch (e) {
-      if (session === mine) await stop(`${t('live_lost')}: ${e.message}`, false);
-    }
-  });
-  disconnect.addEventListener('click', () => stop(t('live_disconnected'), true));
-  record.addEventListener('click', () => {
-    const pose = $('live-pose').value.trim();
-    const seconds = Number($('live-seconds').value);
-    if (!pose || !(seconds > 0)) {
-      status(t('live_pose_needed'), false);
-      return;
-    }
-    const last = samples[samples.length - 1];
-    const from = last?.t ?? 0;
-    recording = { pose, until: from + seconds, seen: from, got: [] };
-    record.disabled = true;
-    status(`${t('live_recording')} ${pose} (${seconds} s)…`);
+    await controls.connect();
   });
   return { relabel: poseLabel };
 }

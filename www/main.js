@@ -11,10 +11,8 @@ import { wireOverflow } from './overflow.js';
 import { lineText } from './render.js';
 import { el } from './dom.js';
 import { frame as plotFrame, s as svgEl, showPlot } from './plots.js';
-import { wireUpdates } from './updates.js';
 import { wireLive } from './live.js';
 import { useLang, rememberedLang, t, msg, translate } from './i18n.js';
-import { runSimulation } from './simulator.js';
 import { copyLink, checkedLink } from './links.js';
 import { textOf, setText, TEXT_IDS, wireLargePaste, describeAside } from './texts.js';
 
@@ -69,7 +67,7 @@ const app = {
 let planner = null;
 function showPlan(whole) {
   if (!planner) {
-    import('./planner.js').then((m) => { planner = m; schedule(); }, (e) => status(`${t('extras_failed')}: ${e.message}`, false));
+    import('./planner.js').then((m) => { planner = m; schedule(); }, (e) => status(`${t('part_failed')}: ${e.message}`, false));
     return null;
   }
   const deps = { t, msg, el, translate, frame: plotFrame, s: svgEl, showPlot, loadWhole, textOf, readOptions: () => readOptions(app.excluded, app.logEdits) };
@@ -362,12 +360,24 @@ function wire() {
   });
   $('load-example').addEventListener('click', () => loadExample($('example').value));
   $('log-edits-clear').addEventListener('click', () => { app.logEdits = []; edited(); });
-  $('sim-run').addEventListener('click', () => runSimulation({
-    current: () => readState(app),
-    replace: (next) => replaceState(next),
-    label: exampleLabel,
-    report: () => app.last,
-  }));
+  $('sim-run').addEventListener('click', async () => {
+    let sim;
+    try {
+      sim = await import('./simulator.js');
+    } catch (e) {
+      status(`${t('part_failed')}: ${e.message}`, false);
+      return;
+    }
+    await sim.runSimulation({
+      current: () => readState(app),
+      replace: (next) => replaceState(next),
+      label: exampleLabel,
+      report: () => app.last,
+      loadWhole,
+      text: t,
+      message: msg,
+    });
+  });
   $('copy-link').addEventListener('click', () => copyLink(readState(app), extras, status, loadWhole));
   $('undo').addEventListener('click', () => {
     const prev = popUndo();
@@ -420,7 +430,7 @@ function wire() {
   wireLargePaste();
   wireGutters();
   wireAutosave(storageProblem, renderRecent);
-  live = wireLive(loadWhole, recordPose);
+  live = wireLive(loadWhole, recordPose, () => import('./serial.js'), t);
   $('link-base').addEventListener('change', () => {
     try { localStorage.setItem('inclinocal.linkbase', $('link-base').value.trim()); } catch { /* private mode */ }
   });
@@ -474,7 +484,8 @@ async function main() {
   // support is set up then, not in the report's way.
   requestAnimationFrame(() => setTimeout(() => {
     performance.mark('report-painted');
-    wireUpdates($('update-notice'), $('update-reload'));
+    // (updates.js is fetched then too: nothing of it is needed for the first view.)
+    import('./updates.js').then((u) => u.wireUpdates($('update-notice'), $('update-reload')), () => { /* offline support is optional */ });
     // The glossary and the printed method, fetched once the report is on screen (the
     // browser's own Print menu gives no time to fetch them then).
     setTimeout(fillDocs, 1000);

@@ -167,7 +167,7 @@ export const MESSAGES = {
   plan_poses_beyond: '{limit} 个姿态仍无法证明 {tolerance_deg}°：参考基准太粗（缩短测站距离、使用更精密的全站仪或更大的反射片矩形）',
   more_poses_shown: '这 {poses} 个姿态已证明 {tolerance_deg}°：无需更多姿态',
   more_poses_needed: '尚未证明：按目前的离散程度，再加约 {count} 个姿态（共 {total} 个），分布在横滚 ±{roll_deg}°、俯仰 ±{pitch_deg}° 内，即可证明 {tolerance_deg}°',
-  more_poses_cannot: '按此离散程度，增加姿态也无法证明 {tolerance_deg}°：读数自身噪声与设置无法解释的离散已达到该值（需要更精密的参考或倾角仪，或更合适的模型）',
+  more_poses_cannot: '增加姿态也无法证明 {tolerance_deg}°：读数自身噪声与设置无法解释的离散已达到该值',
   state_plan_distances_repaired: '计划的测站距离不是至多三个正距离：改用 20、50 和 100 m',
   state_plan_repaired: '计划中倾角超过 10000 个或曲线点超过 200 个：其表单已重置',
   plan_too_many: '最多可计划 10000 个姿态',

@@ -27,7 +27,7 @@ const NUMBERS = [
   ['plan-width', 'plan_width', 'Reflectors a–b (m)', ['target', 'width_m'], 0.01],
   ['plan-height', 'plan_height', 'Reflectors a–c (m)', ['target', 'height_m'], 0.01],
   ['plan-angle', 'angle_sigma', 'Total station angle σ (″)', ['survey', 'angle_sigma_arcsec'], 0.1],
-  ['plan-random', 'dist_random', 'Random part per prism (mm; empty: all of it)', ['survey', 'distance_random_mm'], 0.05],
+  ['plan-random', 'dist_random', 'Random part per prism (mm; empty: all)', ['survey', 'distance_random_mm'], 0.05],
   ['plan-point', 'point_sigma', 'Or isotropic point σ (mm)', ['survey', 'point_sigma_mm'], 0.01],
   ['plan-incl', 'incl_sigma', 'Inclinometer σ (°)', ['inclinometer_sigma_deg'], 0.001],
 ];

@@ -1,8 +1,26 @@
 // The paper's §2.1 in the page: generate a full data set with known mounting errors
 // and noise, push it through the same pipeline, and compare true vs recovered values.
-import { loadWhole } from './engine.js';
+// Fetched at the first Generate (as app-simulator.js); the page's language and its whole
+// module come in the call (this bundle has no copy of their state).
 import { fillTable, num } from './dom.js';
-import { t, msg } from './i18n.js';
+
+/** The English of this module's texts (zh.js has the Chinese; the page's `t` gives the
+ * key back for a text it does not hold). */
+const EN = {
+  sim_about_x: 'about target X',
+  sim_about_y: 'about target Y',
+  sim_about_z: 'heading, about the vertical',
+  sim_from: 'from',
+  sim_from_k: 'implied by K',
+  sim_parameter: 'parameter',
+  sim_recovered: 'recovered',
+  sim_scale_row: 'scale error (k − 1),',
+  sim_true: 'true',
+  seed_word: 'seed',
+};
+
+let t = (key) => key;
+let msg = (m) => String(m?.message ?? m);
 
 const FIELDS = [
   ['sim-poses', 'poses', 'int'],
@@ -26,11 +44,6 @@ export function simulatorParams(doc = document) {
   return params;
 }
 
-/** Runs the generator (in the whole wasm module, fetched if need be); resolves to
- * { data, problems }. */
-export async function runSimulator(params) {
-  return (await loadWhole()).simulate(params);
-}
 
 /** True vs recovered parameters. */
 export function renderTruth(table, params, report) {
@@ -51,8 +64,11 @@ export function renderTruth(table, params, report) {
 
 /** Generates a data set from the simulator's settings and shows it: `current()` is the
  * page's state, `replace(state)` shows the new one (the old kept for Undo), `label(key,
- * suffix)` names it, `report()` is the report computed on it. */
-export async function runSimulation({ current, replace, label, report }) {
+ * suffix)` names it, `report()` is the report computed on it; `loadWhole()` the whole
+ * module, `text` and `message` the page's t and msg. */
+export async function runSimulation({ current, replace, label, report, loadWhole, text, message }) {
+  t = (key) => { const v = text(key); return v === key ? (EN[key] ?? key) : v; };
+  msg = message;
   const params = simulatorParams();
   const line = document.getElementById('sim-status');
   const say = (text, ok = true) => {
@@ -62,7 +78,7 @@ export async function runSimulation({ current, replace, label, report }) {
   let out;
   try {
     say(t('loading_whole'));
-    out = await runSimulator(params);
+    out = (await loadWhole()).simulate(params);
   } catch (e) {
     say(`${t('loading_whole_failed')}: ${e.message}`, false);
     return;

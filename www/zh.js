@@ -4,7 +4,7 @@
 export { translateMessage, translateTerm } from './messages.zh.js';
 
 export const ZH = {
-  extras_failed: '无法载入链接与导出功能（离线且从未缓存？）',
+  extras_failed: '无法载入链接与导出功能（离线且从未缓存？）', part_failed: '无法载入页面的这一部分（离线且从未缓存？）',
   large_text_mchars: '百万字符', large_text_lines: '行', large_text_pasted: '粘贴的文本', large_text_saved: '保存的文本',
   large_text_kept: '未放入此框（太大，无法在此显示），按原样使用；“清空输入”、示例或另一个文件可替换它',
   title: '倾斜仪安装误差标定', language: '语言',

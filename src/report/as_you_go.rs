@@ -86,7 +86,7 @@ pub fn fill(
                     tilts_deg: Vec::new(),
                     message: message!(
                         "more_poses_cannot",
-                        "More poses cannot show {tolerance_deg}° with this scatter: the reading's own noise and the scatter the settings do not explain already reach it (a more precise reference or inclinometer, or a model that fits)",
+                        "More poses cannot show {tolerance_deg}°: the reading's own noise and the scatter the settings do not explain already reach it",
                         tolerance_deg = tol.clone()
                     ),
                 },
