@@ -57,3 +57,28 @@ fn another_version_is_refused() {
     s.v = 9;
     assert_eq!(repair_state(&mut s).unwrap_err().code, "state_version");
 }
+
+#[test]
+fn a_plan_is_kept_and_its_distances_set_right() {
+    // The page's Plan mode: its form and three station distances, as JSON.
+    let json = r#"{"v": 1, "mode": "plan", "plan": {"model": "M4", "frame": "four_point", "poses": 16,
+        "target": {"width_m": 0.5, "height_m": 0.3, "reflectors": null},
+        "survey": {"angle_sigma_arcsec": 2, "distance_random_mm": null, "distance_m": 30}},
+        "plan_distances_m": [10, 30, 60]}"#;
+    let mut s: ShareState = serde_json::from_str(json).unwrap();
+    assert!(repair_state(&mut s).unwrap().is_empty());
+    let p = s.plan.as_ref().unwrap();
+    assert_eq!((p.model.as_str(), p.poses), ("M4", Some(16)));
+    assert_eq!(p.survey.distance_random_mm, None);
+    // Omitted members are the defaults: 0.02°, ±5°, 0.005°.
+    assert_eq!(p.tolerance_deg, 0.02);
+    assert_eq!(p.inclinometer_sigma_deg, 0.005);
+    // Four distances, or one not positive: the plot's defaults, said.
+    for bad in [vec![1.0, 2.0, 3.0, 4.0], vec![10.0, -1.0, 20.0]] {
+        let mut s = base();
+        s.plan_distances_m = bad;
+        let said = repair_state(&mut s).unwrap();
+        assert_eq!(said[0].code, "state_plan_distances_repaired");
+        assert!(s.plan_distances_m.is_empty());
+    }
+}

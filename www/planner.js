@@ -224,10 +224,13 @@ function plot(curves, distances, tolerance, needed) {
   svg.append(s('clipPath', { id: clip }, undefined));
   svg.lastChild.append(s('rect', { x: px(xs[0]), y: py(top * 1.05), width: px(xs[xs.length - 1]) - px(xs[0]), height: py(0) - py(top * 1.05) }));
   const lines = s('g', { 'clip-path': `url(#${clip})`, fill: 'none', 'stroke-width': 2 });
-  curves.forEach((c, i) => {
-    const pts = c.filter((q) => q.predicted_95_deg).map((q) => `${px(q.poses).toFixed(1)},${py(worse(q.predicted_95_deg)).toFixed(1)}`);
-    lines.append(s('polyline', { points: pts.join(' '), stroke: COLORS[i], 'stroke-width': i === 1 ? 3 : 2 }));
-  });
+  // The plan's distance first and widest, the others over it (dashed): a curve that
+  // coincides with the plan's (roll, set by the distance's random part, decides) shows.
+  for (const i of [1, 0, 2]) {
+    const pts = curves[i].filter((q) => q.predicted_95_deg).map((q) => `${px(q.poses).toFixed(1)},${py(worse(q.predicted_95_deg)).toFixed(1)}`);
+    const dashed = i === 1 ? {} : { 'stroke-dasharray': '7 4' };
+    lines.append(s('polyline', { points: pts.join(' '), stroke: COLORS[i], 'stroke-width': i === 1 ? 4 : 2, ...dashed }));
+  }
   lines.append(s('line', { x1: px(xs[0]), x2: px(xs[xs.length - 1]), y1: py(tolerance), y2: py(tolerance), stroke: '#b3261e', 'stroke-dasharray': '6 4' }));
   if (needed && needed <= xs[xs.length - 1]) lines.append(s('line', { x1: px(needed), x2: px(needed), y1: py(0), y2: py(top * 1.05), stroke: COLORS[1], 'stroke-dasharray': '2 3' }));
   svg.append(lines);

@@ -79,6 +79,13 @@ export function renderAccuracy(p, report, shown) {
   const m = report.models.find((x) => x.id === shown && x.ok);
   const lines = [];
   if (m?.verdict) lines.push({ text: msg(m.verdict), class: verdictClass(m) });
+  // As you go: shown, or how many more poses (and where) would show it.
+  const more = m?.more_poses;
+  if (more) {
+    const tilts = more.tilts_deg.slice(0, 24).map((x) => `${x.roll_deg.toFixed(1)}/${x.pitch_deg.toFixed(1)}`).join(' · ');
+    const rest = more.tilts_deg.length > 24 ? ' …' : '';
+    lines.push({ text: tilts ? `${msg(more.message)} (α/β °: ${tilts}${rest})` : msg(more.message), class: 'advice' });
+  }
   if (m?.implausible) lines.push({ text: msg(m.implausible), class: 'fail' });
   if (m?.insufficient) lines.push({ text: msg(m.insufficient), class: 'fail' });
   if (m?.noise_check) lines.push({ text: msg(m.noise_check), class: 'advice' });

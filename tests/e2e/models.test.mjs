@@ -161,8 +161,10 @@ test('one verdict: a passing fit with precise data is not shown beside a red war
   assert.match(text, /^M2 corrects a reading to ±[\d.]+° roll and ±[\d.]+° pitch \(95 %\): within the tolerance 0\.02°/);
   // One statement: the residuals' noise against the settings' prediction, reconciled;
   // no "not measurable" beside the pass.
-  assert.match(text, /The residuals scatter σ ≈ 0\.0\d+° roll, 0\.0\d+° pitch; the survey and inclinometer settings predict σ ≈ 0\.2\d+°, 0\.\d+° per pose \(goodness of fit [\d.]+, down to 1\/[\d.]+ on one angle\)/);
+  assert.match(text, /The residuals scatter σ ≈ 0\.0\d+° roll, 0\.0\d+° pitch; the survey and inclinometer settings predict σ ≈ 0\.0[5-7]\d+°, 0\.\d+° per pose \(goodness of fit [\d.]+, down to 1\/[\d.]+ on one angle\)/);
   assert.match(text, /the verdict trusts the residuals.*the σ settings are too pessimistic/);
+  // As you go: the tolerance is shown, no more poses are needed.
+  assert.match(text, /0\.02° is shown with these 20 poses: no more are needed/);
   assert.doesNotMatch(text, /Not measurable/);
   // Nothing in red beside the pass.
   assert.equal(await page.locator('#accuracy .fail').count(), 0);

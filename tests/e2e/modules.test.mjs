@@ -32,7 +32,9 @@ test('the first view loads only the first wasm module; verify fetches the whole 
   // navigation, not a resource entry; the icon is fetched last, sometimes after the
   // report is ready).
   await page.waitForFunction(() => performance.getEntriesByType('resource').some((e) => e.name.endsWith('/icon.svg')));
-  const first = await fetched();
+  // (updates.js, which registers the offline worker, is fetched once the report is
+  // painted, after the first view: it may or may not be in by now.)
+  const first = (await fetched()).filter((f) => f !== '/app-updates.js');
   assert.deepEqual([...new Set(first)].sort(), FIRST_VIEW, first.join(' '));
   // The whole module cannot be fetched (as offline before it was ever cached): the page
   // says so instead of a report, and the fit mode keeps working.
