@@ -1,7 +1,7 @@
 //! Models on simulated data with known mounting errors (the M3/M4 claims of docs/method.md).
 #![cfg(not(target_arch = "wasm32"))]
 
-mod m4_leverage;
+mod independent;
 use inclinocal::dataset::{Dataset, PoseInput, Reading};
 use inclinocal::models::Parameters;
 use inclinocal::report::{calibrate, ModelReport, Report};
@@ -313,20 +313,12 @@ fn the_verdict_and_the_noise_check_say_what_the_data_support() {
     // counted per pose, a corrected reading errs by its own noise (the inclinometer σ set,
     // 0.005°) and the parameters' part: M4's ψ is shared, so roll's part is
     // w₀₀·s_roll² + w₀₁·s_pitch² with the leverage weights of the readings (written
-    // independently in tests/m4_leverage; about 1.5/20 in all).
+    // independently in tests/independent; about 1.5/20 in all).
     let rms = m4.rms_deg.unwrap();
     let k = (20.0f64 / 18.5).sqrt();
     let (s, s_pitch) = (rms.roll_deg * k, rms.pitch_deg * k);
-    let readings: Vec<(f64, f64)> = r
-        .poses
-        .iter()
-        .filter(|p| p.used)
-        .map(|p| {
-            let q = p.reading.unwrap();
-            (q.roll_deg.to_radians(), q.pitch_deg.to_radians())
-        })
-        .collect();
-    let w = m4_leverage::weights(&readings);
+    let readings = independent::used_readings(&r);
+    let w = independent::weights(&readings);
     assert!(((w[0][0] + w[0][1]) * 20.0 - 1.5).abs() < 0.2, "{w:?}");
     let want = 1.96 * (0.005f64.powi(2) + w[0][0] * s * s + w[0][1] * s_pitch * s_pitch).sqrt();
     assert!(

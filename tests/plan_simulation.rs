@@ -18,31 +18,10 @@ use inclinocal::models::{ModelId, Parameters};
 use inclinocal::plan::{predict, rectangle, suggested_tilts, PlanInput};
 use inclinocal::report::calibrate;
 use inclinocal::synth::Rng;
-use nalgebra::{Matrix3, Vector3};
+use nalgebra::Vector3;
 
-fn rot(roll: f64, pitch: f64, azimuth: f64) -> Matrix3<f64> {
-    let (sa, ca) = roll.sin_cos();
-    let (sb, cb) = pitch.sin_cos();
-    let (sg, cg) = azimuth.sin_cos();
-    let rx = Matrix3::new(1.0, 0.0, 0.0, 0.0, ca, sa, 0.0, -sa, ca);
-    let ry = Matrix3::new(cb, 0.0, -sb, 0.0, 1.0, 0.0, sb, 0.0, cb);
-    let rz = Matrix3::new(cg, sg, 0.0, -sg, cg, 0.0, 0.0, 0.0, 1.0);
-    ry * rx * rz
-}
-
-/// "Up" in the sensor's frame for roll α and pitch β (radians), and back.
-fn up(roll: f64, pitch: f64) -> Vector3<f64> {
-    Vector3::new(
-        -roll.cos() * pitch.sin(),
-        roll.sin(),
-        roll.cos() * pitch.cos(),
-    )
-}
-
-fn angles_of(u: &Vector3<f64>) -> [f64; 2] {
-    let u = u.normalize();
-    [u.y.asin(), (-u.x).atan2(u.z)]
-}
+mod independent;
+use independent::{angles_of, rot, up};
 
 /// The survey's precision in a simulation.
 #[derive(Clone, Copy)]

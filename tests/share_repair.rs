@@ -59,6 +59,7 @@ fn another_version_is_refused() {
 }
 
 #[test]
+#[cfg(not(target_arch = "wasm32"))]
 fn a_plan_is_kept_and_its_distances_set_right() {
     // The page's Plan mode: its form and three station distances, as JSON.
     let json = r#"{"v": 1, "mode": "plan", "plan": {"model": "M4", "frame": "four_point", "poses": 16,

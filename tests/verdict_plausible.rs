@@ -2,7 +2,7 @@
 //! the wrong kind (a quarter turn, a scale near 0), a sensor turned round; the refits that
 //! name the setting; and one accuracy statement that the verdict and the settings share.
 
-mod m4_leverage;
+mod independent;
 use inclinocal::input::{dataset_and_preview, TextInput};
 use inclinocal::models::Parameters;
 use inclinocal::points::ColumnOrder;
@@ -364,21 +364,13 @@ fn more_poses_are_named_when_the_scatter_allows_it() {
     // σ are far from it), so a corrected reading's variance is s² plus the parameters'
     // part c/N: c = s²·p for the per-angle models, and for M4 (ψ shared)
     // n·(w[a][0]·s_roll² + w[a][1]·s_pitch²) with the leverage weights of its readings
-    // (tests/m4_leverage); N ≥ c / ((tol/1.96)² − s²) on both angles.
+    // (tests/independent); N ≥ c / ((tol/1.96)² − s²) on both angles.
     let (n, pp) = (6.0, best.parameter_count as f64 / 2.0);
     let rms = best.rms_deg.unwrap();
     let s = [rms.roll_deg, rms.pitch_deg].map(|v| v * (n / (n - pp)).sqrt());
     let c = if best.id.as_str() == "M4" {
-        let readings: Vec<(f64, f64)> = r
-            .poses
-            .iter()
-            .filter(|p| p.used)
-            .map(|p| {
-                let q = p.reading.unwrap();
-                (q.roll_deg.to_radians(), q.pitch_deg.to_radians())
-            })
-            .collect();
-        let w = m4_leverage::weights(&readings);
+        let readings = independent::used_readings(&r);
+        let w = independent::weights(&readings);
         [0, 1].map(|a| n * (w[a][0] * s[0] * s[0] + w[a][1] * s[1] * s[1]))
     } else {
         s.map(|v| v * v * pp)

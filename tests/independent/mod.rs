@@ -1,5 +1,6 @@
-//! M4's mean leverage weights written independently of the crate, for the tests that
-//! check the verdict's 95 % by hand: the Jacobian of a hand-written correction
+//! Written independently of the crate, for the tests that check it by hand: the
+//! documented rotation `R = Ry(β)·Rx(α)·Rz(γ)` and "up" vector, and M4's mean leverage
+//! weights (the verdict's 95 %): the Jacobian of a hand-written correction
 //! (`Q = Ry(δβ)·Rx(δα)·Rz(ψ)`, `u_s = Qᵀ·u_q`, `α = asin u_y`, `β = atan2(−u_x, u_z)`,
 //! `u = (−cos α sin β, sin α, cos α cos β)`) by central differences at `Q = I`, then least
 //! squares' sandwich averaged over the readings: `w[a][b]` is the share of angle b's
@@ -8,7 +9,8 @@
 
 use nalgebra::{DMatrix, Matrix3, Vector3};
 
-fn rot(roll: f64, pitch: f64, azimuth: f64) -> Matrix3<f64> {
+/// `R = Ry(β)·Rx(α)·Rz(γ)` (radians), the documented convention.
+pub fn rot(roll: f64, pitch: f64, azimuth: f64) -> Matrix3<f64> {
     let (sa, ca) = roll.sin_cos();
     let (sb, cb) = pitch.sin_cos();
     let (sg, cg) = azimuth.sin_cos();
@@ -18,11 +20,34 @@ fn rot(roll: f64, pitch: f64, azimuth: f64) -> Matrix3<f64> {
     ry * rx * rz
 }
 
+/// "Up" in the sensor's frame for roll α and pitch β (radians): `(−cos α sin β, sin α,
+/// cos α cos β)`.
+pub fn up(roll: f64, pitch: f64) -> Vector3<f64> {
+    Vector3::new(
+        -roll.cos() * pitch.sin(),
+        roll.sin(),
+        roll.cos() * pitch.cos(),
+    )
+}
+
+/// Roll and pitch (radians) of an "up" vector.
+pub fn angles_of(u: &Vector3<f64>) -> [f64; 2] {
+    let u = u.normalize();
+    [u.y.asin(), (-u.x).atan2(u.z)]
+}
+
 fn corrected(reading: (f64, f64), p: [f64; 3]) -> [f64; 2] {
-    let (a, b) = reading;
-    let u = Vector3::new(-a.cos() * b.sin(), a.sin(), a.cos() * b.cos());
-    let s = rot(p[0], p[1], p[2]).transpose() * u;
-    [s.y.asin(), (-s.x).atan2(s.z)]
+    angles_of(&(rot(p[0], p[1], p[2]).transpose() * up(reading.0, reading.1)))
+}
+
+/// The readings (radians) of a report's used poses.
+pub fn used_readings(r: &inclinocal::report::Report) -> Vec<(f64, f64)> {
+    r.poses
+        .iter()
+        .filter(|p| p.used)
+        .filter_map(|p| p.reading.as_ref())
+        .map(|q| (q.roll_deg.to_radians(), q.pitch_deg.to_radians()))
+        .collect()
 }
 
 /// `w[a][b]` for readings in radians.
