@@ -64,6 +64,13 @@ test('the plan: poses needed per distance, the plot at three distances, the tilt
   assert.ok(near <= mid && mid < far, `${near} ${mid} ${far}`);
   assert.match(await page.textContent('#plan-summary'), new RegExp(`20 m → ${near}; 50 m → ${mid}; 100 m → ${far}`));
   await page.screenshot({ path: path.join(ARTIFACTS, 'plan.png'), fullPage: true });
+  // Printed: the plan, its plot and the tilt table, without the form and the buttons.
+  await page.emulateMedia({ media: 'print' });
+  assert.equal(await page.isVisible('#plan-form'), false);
+  assert.equal(await page.isVisible('#plan-print'), false);
+  assert.equal(await page.isVisible('#plan-tilts'), true);
+  assert.equal(await page.isVisible('#plan-plot svg'), true);
+  await page.emulateMedia({ media: 'screen' });
   // The plot alone, for the README.
   await page.locator('#plan-plot svg').screenshot({ path: path.join(ARTIFACTS, 'plan-plot.png') });
   // A fixed number of poses and M4 in the four-point frame.
