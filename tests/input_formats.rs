@@ -347,8 +347,9 @@ fn a_recognised_file_that_yields_no_point_says_what_it_holds() {
         "{}",
         p.message
     );
-    // GSI-16 with polar words only: one problem for the file, not one per point.
-    let gsi = "*110001+0000000000000001 21.322+0000000012345678 22.322+0000000009123456 31..00+0000000000012345\n*110002+0000000000000002 21.322+0000000012345678 22.322+0000000009123456 31..00+0000000000012345\n";
+    // GSI-16 with polar words but no slope distance (31): one problem for the file, not
+    // one per point.
+    let gsi = "*110001+0000000000000001 21.322+0000000012345678 22.322+0000000009123456\n*110002+0000000000000002 21.322+0000000012345678 22.322+0000000009123456\n";
     let (_, problems, _) = read(gsi, TextOptions::default());
     assert_eq!(
         problems

@@ -4,10 +4,21 @@
 //! is a 2-digit index (WI), 4 information characters (the 4th, i.e. the word's 6th
 //! character, is the units code), a sign and 8 (GSI-8) or 16 (GSI-16) data characters.
 //! Read here: WI 11 point id (starts a new point, so several blocks may share a line),
-//! WI 81/82/83 target easting/northing/height. Length units codes: 0 m (3 decimals),
-//! 1 ft (3), 6 m (4), 7 ft (4), 8 m (5). Other words are skipped; malformed words are
-//! reported with line and word number. GSI-8 cannot hold coordinates over 99999.999
-//! (they are cut by the instrument): use GSI-16 for grid coordinates.
+//! WI 81/82/83 target easting/northing/height, and the polar observation: WI 21 Hz
+//! (horizontal direction, clockwise), 22 V (zenith angle), 31 slope distance, 87 reflector
+//! height, 88 instrument height. Length units codes: 0 m (3 decimals), 1 ft (3), 6 m (4),
+//! 7 ft (4), 8 m (5); angle units codes: 2 gon (5 decimals), 3 decimal degrees (5), 4
+//! sexagesimal degrees `DDDMMSSs` (tenths of a second), 5 mil of 6400 (4). Other words are
+//! skipped; malformed words are reported with line and word number. GSI-8 cannot hold
+//! coordinates over 99999.999 (they are cut by the instrument): use GSI-16 for grid
+//! coordinates.
+//!
+//! A point with Hz, V and a slope distance has coordinates in the instrument's own frame
+//! ([`GsiPolar::local_enh`]): `E = D·sin V·sin Hz`, `N = D·sin V·cos Hz`,
+//! `H = D·cos V + instrument height − reflector height`. The instrument is levelled, so
+//! its vertical is the plumb line: roll and pitch from these coordinates are those from
+//! grid coordinates, whatever the station's position and orientation; only azimuths are
+//! relative to the instrument's Hz zero.
 
 use crate::message;
 use crate::message::Message;
@@ -23,8 +34,42 @@ pub struct GsiPoint {
     pub id: String,
     /// `[E, N, H]` metres; `None` where the word was missing.
     pub enh: [Option<f64>; 3],
-    /// The point carries polar words (21 Hz, 22 V, 31 slope distance).
-    pub polar: bool,
+    /// The polar words the point carries (21 Hz, 22 V, 31 slope distance, 87, 88).
+    pub polar: GsiPolar,
+}
+
+/// A point's polar observation, as far as its words give it.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct GsiPolar {
+    /// Horizontal direction Hz, radians (clockwise).
+    pub hz_rad: Option<f64>,
+    /// Zenith angle V, radians.
+    pub v_rad: Option<f64>,
+    /// Slope distance, metres.
+    pub slope_m: Option<f64>,
+    /// Reflector height (87), metres.
+    pub reflector_m: Option<f64>,
+    /// Instrument height (88), metres.
+    pub instrument_m: Option<f64>,
+}
+
+impl GsiPolar {
+    /// Whether any polar word was read.
+    pub fn any(&self) -> bool {
+        self.hz_rad.is_some() || self.v_rad.is_some() || self.slope_m.is_some()
+    }
+
+    /// `[E, N, H]` in the instrument's frame (metres), when Hz, V and the slope distance
+    /// are all there; the heights count as 0 when absent.
+    pub fn local_enh(&self) -> Option<[f64; 3]> {
+        let (hz, v, d) = (self.hz_rad?, self.v_rad?, self.slope_m?);
+        let horizontal = d * v.sin();
+        Some([
+            horizontal * hz.sin(),
+            horizontal * hz.cos(),
+            d * v.cos() + self.instrument_m.unwrap_or(0.0) - self.reflector_m.unwrap_or(0.0),
+        ])
+    }
 }
 
 /// True when the first data token looks like a GSI word (`11....+…` or `*11....+…`).
@@ -124,6 +169,45 @@ fn length_m(w: &Word) -> Result<f64, Message> {
     Ok(if w.negative { -m } else { m })
 }
 
+/// The angle of an angle word, radians.
+fn angle_rad(w: &Word) -> Result<f64, Message> {
+    let unreadable = || {
+        message!(
+            "gsi_data_unreadable",
+            "data '{data}' is not a number",
+            data = w.data
+        )
+    };
+    if !w.data.bytes().all(|c| c.is_ascii_digit()) {
+        return Err(unreadable());
+    }
+    let n = w.data.parse::<u64>().map_err(|_| unreadable())?;
+    let deg = match w.units {
+        b'2' => n as f64 / 1e5 * 0.9,
+        b'3' => n as f64 / 1e5,
+        b'4' => {
+            let (tenths, ss, mm, ddd) = (n % 10, (n / 10) % 100, (n / 1000) % 100, n / 100_000);
+            if ss >= 60 || mm >= 60 {
+                return Err(message!(
+                    "gsi_sexagesimal",
+                    "data '{data}' is not an angle DDDMMSSs (minutes and seconds under 60)",
+                    data = w.data
+                ));
+            }
+            ddd as f64 + mm as f64 / 60.0 + (ss as f64 + tenths as f64 / 10.0) / 3600.0
+        }
+        b'5' => n as f64 / 1e4 * 360.0 / 6400.0,
+        other => {
+            return Err(message!(
+                "gsi_angle_units",
+                "units code '{code}' is not an angle unit (2 gon, 3 degrees, 4 sexagesimal, 5 mil)",
+                code = other as char
+            ))
+        }
+    };
+    Ok(if w.negative { -deg } else { deg }.to_radians())
+}
+
 /// Parses GSI text into points; problems name line and word (1-based within the line).
 pub fn parse_gsi(text: &str, problems: &mut Vec<Problem>) -> Vec<GsiPoint> {
     let mut points: Vec<GsiPoint> = Vec::new();
@@ -154,7 +238,7 @@ pub fn parse_gsi(text: &str, problems: &mut Vec<Problem>) -> Vec<GsiPoint> {
                         line,
                         id: id.to_string(),
                         enh: [None; 3],
-                        polar: false,
+                        polar: GsiPolar::default(),
                     });
                 }
                 81..=83 => {
@@ -179,9 +263,29 @@ pub fn parse_gsi(text: &str, problems: &mut Vec<Problem>) -> Vec<GsiPoint> {
                         ),
                     }
                 }
-                21 | 22 | 31 => {
-                    if let Some(p) = points.last_mut() {
-                        p.polar = true;
+                21 | 22 | 31 | 87 | 88 => {
+                    let value = if w.index <= 22 {
+                        angle_rad(&w)
+                    } else {
+                        length_m(&w)
+                    };
+                    match (value, points.last_mut()) {
+                        (Ok(v), Some(p)) => {
+                            let slot = match w.index {
+                                21 => &mut p.polar.hz_rad,
+                                22 => &mut p.polar.v_rad,
+                                31 => &mut p.polar.slope_m,
+                                87 => &mut p.polar.reflector_m,
+                                _ => &mut p.polar.instrument_m,
+                            };
+                            *slot = Some(v);
+                        }
+                        // Words before any point id belong to no point (a station block).
+                        (Ok(_), None) => {}
+                        (Err(m), _) => crate::problem::push_bounded(
+                            problems,
+                            Problem::at_line(Input::Points, line, m).field(field),
+                        ),
                     }
                 }
                 _ => {}

@@ -63,16 +63,36 @@ pub fn parse_points(text: &str, opts: &PointsOptions, problems: &mut Vec<Problem
                 .iter()
                 .filter(|p| p.enh.iter().all(Option::is_some))
                 .count();
-            if complete == 0 && !pts.is_empty() {
+            let polar = pts.iter().filter(|p| p.polar.local_enh().is_some()).count();
+            let both = pts
+                .iter()
+                .filter(|p| p.enh.iter().all(Option::is_some) && p.polar.any())
+                .count();
+            // Polar observations give instrument-frame coordinates; they are used when no
+            // point has grid coordinates (one frame for the whole file, never a mix).
+            let use_polar = complete == 0 && polar > 0;
+            if use_polar {
+                notes.push(message!(
+                    "gsi_polar_local",
+                    "polar observations (Hz, V, slope distance: words 21, 22, 31), in the instrument's frame: roll and pitch need no orientation or station coordinates; azimuths are relative to the instrument's Hz zero"
+                ));
+            } else if both > 0 {
+                notes.push(message!(
+                    "gsi_polar_and_coordinates",
+                    "{count} point(s) hold both coordinates (words 81, 82, 83) and polar observations: the coordinates are used",
+                    count = both
+                ));
+            }
+            if complete == 0 && polar == 0 && !pts.is_empty() {
                 // Nothing usable: one problem for the file, not one per point.
-                let polar = pts.iter().filter(|p| p.polar).count();
+                let partial = pts.iter().filter(|p| p.polar.any()).count();
                 crate::problem::push_bounded(problems,
-                    Problem::new(if polar > 0 {
+                    Problem::new(if partial > 0 {
                         message!(
                             "gsi_no_points_polar",
-                            "no point read from this GSI file: its {count} point(s) hold no coordinates (words 81, 82, 83); {polar} hold polar observations only (Hz, V, slope distance: words 21, 22, 31), which are not turned into coordinates here — export coordinates from the instrument",
+                            "no point read from this GSI file: its {count} point(s) hold no coordinates (words 81, 82, 83), and {polar} hold polar words without all of Hz, V and the slope distance (21, 22, 31)",
                             count = pts.len(),
-                            polar
+                            polar = partial
                         )
                     } else {
                         message!(
@@ -86,37 +106,57 @@ pub fn parse_points(text: &str, opts: &PointsOptions, problems: &mut Vec<Problem
             }
             let points = pts
                 .into_iter()
-                .filter_map(|p| match p.enh {
-                    [Some(e), Some(n), Some(h)] => Some(Point {
-                        line: p.line,
-                        id: Some(Cow::Owned(p.id)),
-                        enh: [e, n, h],
-                    }),
-                    _ if complete == 0 => None,
-                    _ => {
-                        crate::problem::push_bounded(problems,
-                            Problem::at_line(
-                                Input::Points,
-                                p.line,
-                                message!(
-                                    "gsi_point_incomplete",
-                                    "point {point} lacks easting, northing or height (words 81, 82, 83)",
-                                    point = &p.id
-                                ),
-                            )
-                            .field("81/82/83"),
-                        );
-                        None
+                .filter_map(|p| {
+                    let enh = if use_polar {
+                        p.polar.local_enh().map(|[e, n, h]| [Some(e), Some(n), Some(h)]).unwrap_or([None; 3])
+                    } else {
+                        p.enh
+                    };
+                    match enh {
+                        [Some(e), Some(n), Some(h)] => Some(Point {
+                            line: p.line,
+                            id: Some(Cow::Owned(p.id)),
+                            enh: [e, n, h],
+                        }),
+                        _ if complete == 0 && !use_polar => None,
+                        _ => {
+                            crate::problem::push_bounded(problems,
+                                Problem::at_line(
+                                    Input::Points,
+                                    p.line,
+                                    if use_polar {
+                                        message!(
+                                            "gsi_point_polar_incomplete",
+                                            "point {point} lacks Hz, V or the slope distance (words 21, 22, 31)",
+                                            point = &p.id
+                                        )
+                                    } else {
+                                        message!(
+                                            "gsi_point_incomplete",
+                                            "point {point} lacks easting, northing or height (words 81, 82, 83)",
+                                            point = &p.id
+                                        )
+                                    },
+                                )
+                                .field(if use_polar { "21/22/31" } else { "81/82/83" }),
+                            );
+                            None
+                        }
                     }
                 })
                 .collect();
-            (
-                points,
-                fmt,
-                None,
-                None,
-                vec!["11 id", "81 E", "82 N", "83 H"],
-            )
+            let columns = if use_polar {
+                vec![
+                    "11 id",
+                    "21 Hz",
+                    "22 V",
+                    "31 slope distance",
+                    "87/88 heights",
+                ]
+            } else {
+                vec!["11 id", "81 E", "82 N", "83 H"]
+            };
+            (points, fmt, None, None, columns)
         }
         PointsFormat::South => {
             let pts = records(parse_south(text, problems, &mut notes));
