@@ -40,6 +40,7 @@ pub mod format;
 pub mod geometry;
 pub mod inclinometer;
 pub mod input;
+pub mod instrument;
 pub mod message;
 pub mod models;
 pub mod plan;

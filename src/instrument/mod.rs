@@ -1,0 +1,5 @@
+//! Talking to a total station: the requests the page sends over its serial line and the
+//! replies read back, checked here (the page only moves the bytes), like the
+//! inclinometer's 68 frames (`crate::sensor_log::frame68`).
+
+pub mod geocom;
