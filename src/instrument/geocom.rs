@@ -306,12 +306,12 @@ mod tests {
             "%R1Q,2108:5000,1\r\n"
         );
         assert_eq!(request(rpc::NULL_PROC, &[]), "%R1Q,0:\r\n");
-        let r = parse_reply("%R1P,0,0:0,0.7853981634,1.5707963268,25.01234\r\n").unwrap();
+        let r = parse_reply("%R1P,0,0:0,0.7123456789,1.5432109876,25.01234\r\n").unwrap();
         assert_eq!((r.com_code, r.transaction, r.return_code), (0, Some(0), 0));
         let s = simple_measurement(&r).unwrap();
         assert_eq!(
             (s.hz_rad, s.v_rad, s.slope_m),
-            (0.7853981634, 1.5707963268, 25.01234)
+            (0.7123456789, 1.5432109876, 25.01234)
         );
         // A warning keeps the values and says why.
         let w = parse_reply("%R1P,0,0:1284,0.1,1.6,12.5").unwrap();
