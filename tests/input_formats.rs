@@ -317,18 +317,23 @@ fn sdr33_computed_records_are_read_and_the_rest_is_named() {
 
 #[test]
 fn a_recognised_file_that_yields_no_point_says_what_it_holds() {
-    // SDR33 with observations (09) only.
+    // SDR33 with observations (09) only: read in the instrument's frame (tests/input_polar.rs);
+    // an SDR33 file with neither coordinates nor observations says what it holds.
     let (_, problems, preview) = read(&fixture("sokkia_observations.sdr"), TextOptions::default());
     assert_eq!(preview.points_format, "sdr33");
+    assert!(
+        !problems
+            .iter()
+            .any(|p| p.code == "sdr_no_points_observations"),
+        "{problems:?}"
+    );
+    let header_only = "00NMSDR33 V04-04.02     00-000-00 00:00 211111\n02TP        000000313401221.970     512337.274      44.053          1.505           11\n";
+    let (_, problems, _) = read(header_only, TextOptions::default());
     let p = problems
         .iter()
-        .find(|p| p.code == "sdr_no_points_observations")
+        .find(|p| p.code == "sdr_no_points")
         .expect("said");
-    assert!(
-        p.message.contains("09F1 ×4") && p.message.contains("02TP ×1"),
-        "{}",
-        p.message
-    );
+    assert!(p.message.contains("02TP ×1"), "{}", p.message);
     // South-family records with observation lines but no coordinates.
     let south = "JOB calib\nSTN ST1,1.500,\nXYZ 100.000,200.000,10.000\nSS 1a,1.600,\nHV 12.3456,91.2345\nSD 12.3456,91.2345,10.500\n";
     let (_, problems, _) = read(

@@ -146,3 +146,47 @@ fn polar_observations_give_the_grid_coordinates_roll_and_pitch() {
         other => panic!("{other:?}"),
     }
 }
+
+#[test]
+fn sdr33_observations_by_hand() {
+    // The fixture: gon (header character 41 is 2), metres; instrument height 1.505 (02TP),
+    // target height 1.600 (03NM); point 1 at slope distance 12.345 m, zenith 91.2345 gon,
+    // horizontal angle 10 gon.
+    let text = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/tests/fixtures/formats/sokkia_observations.sdr"
+    ))
+    .unwrap();
+    let (mut problems, mut notes) = (Vec::new(), Vec::new());
+    let pts = inclinocal::points::records::parse_sdr33(&text, &mut problems, &mut notes);
+    assert!(problems.is_empty(), "{problems:?}");
+    assert!(
+        notes.iter().any(|n| n.code == "sdr_observations_local"),
+        "{notes:?}"
+    );
+    assert_eq!(pts.len(), 4);
+    let gon = |g: f64| (g * 0.9f64).to_radians();
+    let (d, v, hz) = (12.345, gon(91.2345), gon(10.0));
+    let want = [
+        d * v.sin() * hz.sin(),
+        d * v.sin() * hz.cos(),
+        d * v.cos() + 1.505 - 1.600,
+    ];
+    assert_eq!(pts[0].id, "1");
+    for (got, want) in pts[0].enh.iter().zip(want) {
+        assert!((got - want).abs() < 1e-9, "{got} vs {want}");
+    }
+    // A face-2 observation of the same point (Hz + 200 gon, V = 400 gon − V) is the same
+    // point: averaged, not a second one.
+    let f2 = format!(
+        "{text}09F2        00000031        00000001{:<16}{:<16}{:<16}11\n",
+        "12.34500000", "308.76550000", "210.00000000"
+    );
+    let (mut problems, mut notes) = (Vec::new(), Vec::new());
+    let pts2 = inclinocal::points::records::parse_sdr33(&f2, &mut problems, &mut notes);
+    assert!(problems.is_empty(), "{problems:?}");
+    assert_eq!(pts2.len(), 4);
+    for (a, b) in pts2[0].enh.iter().zip(&pts[0].enh) {
+        assert!((a - b).abs() < 1e-9, "{a} vs {b}");
+    }
+}

@@ -260,6 +260,17 @@ pub fn parse_sdr33(
     });
     let mut out = Vec::new();
     let (mut read, mut stations, mut other) = (Seen::default(), Seen::default(), Seen::default());
+    let header = text
+        .lines()
+        .find(|l| l.starts_with("00NM"))
+        .map(str::as_bytes);
+    let units = SdrUnits {
+        angle: header.and_then(|h| h.get(40).copied()).unwrap_or(b'1'),
+        distance: header.and_then(|h| h.get(41).copied()).unwrap_or(b'1'),
+        clockwise: header.and_then(|h| h.get(45).copied()) != Some(b'2'),
+    };
+    let (mut observations, mut seen_obs) = (Vec::new(), Seen::default());
+    let (mut instrument_m, mut target_m) = (0.0, 0.0);
     for (i, l) in text.lines().enumerate() {
         let Some((record, derivation)) = sdr_record(l) else {
             continue;
@@ -268,6 +279,24 @@ pub fn parse_sdr33(
         match record {
             "02" => {
                 stations.add(key);
+                instrument_m = sdr_length(columns(l, 69, 84), &units).unwrap_or(0.0);
+                continue;
+            }
+            "03" => {
+                target_m = sdr_length(columns(l, 5, 20), &units).unwrap_or(0.0);
+                other.add(key);
+                continue;
+            }
+            "09" if matches!(derivation, "F1" | "F2") => {
+                seen_obs.add(key);
+                match sdr_observation(l, i + 1, &units, instrument_m, target_m, derivation == "F2")
+                {
+                    Ok(p) => observations.push(p),
+                    Err(m) => crate::problem::push_bounded(
+                        problems,
+                        Problem::at_line(Input::Points, i + 1, m).field(format!("09{derivation}")),
+                    ),
+                }
                 continue;
             }
             "08" => {}
@@ -322,6 +351,20 @@ pub fn parse_sdr33(
             records = other.list()
         ));
     }
+    // Without coordinate records, face-1 and face-2 observations give coordinates in the
+    // instrument's frame (never mixed with coordinates).
+    if out.is_empty() && !observations.is_empty() {
+        notes.push(message!(
+            "sdr_observations_local",
+            "{count} observation(s) read ({records}: slope distance, zenith angle, horizontal angle), in the instrument's frame: roll and pitch need no orientation or station coordinates; azimuths are relative to the instrument's Hz zero",
+            count = observations.len(),
+            records = seen_obs.list()
+        ));
+        return merge_faces(observations);
+    }
+    for (k, n) in seen_obs.0 {
+        other.0.push((k, n));
+    }
     if out.is_empty() {
         let mut seen = stations;
         for (k, n) in other.0 {
@@ -336,7 +379,7 @@ pub fn parse_sdr33(
         crate::problem::push_bounded(problems, Problem::new(if observations {
             message!(
                 "sdr_no_points_observations",
-                "no point read from this SDR33 file: it holds {records}. Points are read from coordinate records (08, any derivation code); its observations (09 records: angles and distances) are not turned into coordinates here — export coordinates (08 records) from the instrument",
+                "no point read from this SDR33 file: it holds {records}. Points are read from coordinate records (08, any derivation code) or face-1 and face-2 observations (09F1, 09F2), and none of its observations could be read (see their problems)",
                 records = seen
             )
         } else {
@@ -348,6 +391,89 @@ pub fn parse_sdr33(
         }).input(Input::Points));
     }
     out
+}
+
+/// The header's units: angle (1 degrees, 2 gon, 3 mil), distance (1 m, 2 ft), and
+/// whether horizontal angles are clockwise (GeoEasy's `sdr.tcl` reads them so).
+struct SdrUnits {
+    angle: u8,
+    distance: u8,
+    clockwise: bool,
+}
+
+fn sdr_length(text: &str, u: &SdrUnits) -> Option<f64> {
+    let v = text.parse::<f64>().ok().filter(|v| v.is_finite())?;
+    Some(if u.distance == b'2' { v * 0.3048 } else { v })
+}
+
+fn sdr_angle_rad(text: &str, u: &SdrUnits) -> Option<f64> {
+    let v = text.parse::<f64>().ok().filter(|v| v.is_finite())?;
+    let deg = match u.angle {
+        b'2' => v * 0.9,
+        b'3' => v * 360.0 / 6400.0,
+        _ => v,
+    };
+    Some(deg.to_radians())
+}
+
+/// A `09F1`/`09F2` record (columns 5–20 station, 21–36 target, 37–52 slope distance,
+/// 53–68 zenith angle, 69–84 horizontal angle) as instrument-frame coordinates, the
+/// target's height (03) below the prism and the instrument's (02) above the mark; a
+/// face-2 observation turned to face 1 (Hz − 180°, V = 360° − V).
+fn sdr_observation(
+    l: &str,
+    line: usize,
+    u: &SdrUnits,
+    instrument_m: f64,
+    target_m: f64,
+    face2: bool,
+) -> Result<RecordPoint, Message> {
+    let id = columns(l, 21, 36).trim_start_matches('0');
+    let id = if id.is_empty() { "0" } else { id }.to_string();
+    let (Some(d), Some(v), Some(hz)) = (
+        sdr_length(columns(l, 37, 52), u),
+        sdr_angle_rad(columns(l, 53, 68), u),
+        sdr_angle_rad(columns(l, 69, 84), u),
+    ) else {
+        return Err(message!(
+            "sdr_observation_unreadable",
+            "observation of point {point}: the slope distance, zenith or horizontal angle (columns 37–84) is not a number",
+            point = id
+        ));
+    };
+    let (mut v, mut hz) = (v, if u.clockwise { hz } else { -hz });
+    if face2 {
+        v = std::f64::consts::TAU - v;
+        hz -= std::f64::consts::PI;
+    }
+    let horizontal = d * v.sin();
+    Ok(RecordPoint {
+        line,
+        id,
+        enh: [
+            horizontal * hz.sin(),
+            horizontal * hz.cos(),
+            d * v.cos() + instrument_m - target_m,
+        ],
+    })
+}
+
+/// One point per target: the mean of its face-1 and face-2 observations when both were
+/// made (in the order first seen).
+fn merge_faces(points: Vec<RecordPoint>) -> Vec<RecordPoint> {
+    let mut out: Vec<(RecordPoint, f64)> = Vec::new();
+    for p in points {
+        match out.iter_mut().find(|(q, _)| q.id == p.id) {
+            Some((q, n)) => {
+                for k in 0..3 {
+                    q.enh[k] = (q.enh[k] * *n + p.enh[k]) / (*n + 1.0);
+                }
+                *n += 1.0;
+            }
+            None => out.push((p, 1.0)),
+        }
+    }
+    out.into_iter().map(|(p, _)| p).collect()
 }
 
 #[cfg(test)]

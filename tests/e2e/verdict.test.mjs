@@ -110,9 +110,11 @@ test('a real SDR33 export (08TP points, 02TP station) is read; one with observat
   assert.match(preview, /24 coordinate record\(s\) read: 08TP ×24/);
   assert.match(preview, /station record\(s\) skipped \(the instrument, not a reflector\): 02TP ×1/);
   assert.match(preview, /00NM ×1, 10NM ×1, 06NM ×1, 01NM ×1, 13PC ×1, 03NM ×1/);
+  // Observations only (09F1): read in the instrument's frame, and said so.
   await page.setInputFiles('input[type=file][data-target="in-points"]', path.join(FORMATS, 'sokkia_observations.sdr'));
-  await page.waitForFunction(() => document.querySelector('#problems').textContent.includes('no point read from this SDR33 file'));
-  assert.match(await page.textContent('#problems'), /it holds 02TP ×1, 00NM ×1.*09F1 ×4.*observations \(09 records/);
+  await page.waitForFunction(() => document.querySelector('#preview-summary').textContent.includes("in the instrument's frame"));
+  assert.match(await page.textContent('#preview-summary'), /4 observation\(s\) read \(09F1 ×4: slope distance, zenith angle, horizontal angle\), in the instrument's frame/);
+  assert.doesNotMatch(await page.textContent('#problems'), /no point read from this SDR33 file/);
   assert.deepEqual(errors, []);
   await context.close();
 });
