@@ -12,6 +12,9 @@ use wasm_bindgen::prelude::*;
 #[cfg(feature = "bench")]
 mod bench;
 mod convert;
+/// `geocomRequest`, `geocomReply`: not in the page's first module.
+#[cfg(feature = "tools")]
+mod instrument;
 /// `readLog`: not in the page's first module.
 #[cfg(feature = "tools")]
 mod logs;
@@ -30,6 +33,8 @@ mod workbench;
 #[cfg(feature = "bench")]
 pub use bench::bench_calibrate;
 use convert::to_js;
+#[cfg(feature = "tools")]
+pub use instrument::{geocom_reply, geocom_request};
 #[cfg(feature = "tools")]
 pub use logs::read_log;
 #[cfg(feature = "tools")]

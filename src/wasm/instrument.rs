@@ -1,0 +1,29 @@
+//! `geocomRequest`, `geocomReply`: the total station's GeoCOM lines written and read by
+//! the core (`src/instrument/geocom.rs`) for the page's serial connection and for scripts.
+
+use super::convert::to_js;
+use crate::instrument::geocom::{report_reply, request};
+use wasm_bindgen::prelude::*;
+
+/// `geocomRequest(procedure, parameters) -> string`: the request line with its CR LF
+/// (`geocomRequest(2108, ["5000", "1"])` → `"%R1Q,2108:5000,1\r\n"`). A procedure outside
+/// 0–65535 is an error.
+#[wasm_bindgen(js_name = geocomRequest)]
+pub fn geocom_request(procedure: u32, parameters: Vec<String>) -> Result<String, JsError> {
+    let procedure = u16::try_from(procedure)
+        .map_err(|_| JsError::new("a GeoCOM procedure number is 0 to 65535"))?;
+    let parameters: Vec<&str> = parameters.iter().map(String::as_str).collect();
+    Ok(request(procedure, &parameters))
+}
+
+/// `geocomReply(line, procedure) -> ReplyReport`: what a reply to `procedure` means
+/// (`outcome`: ok, warning, retry, failed; the return code's name and message) and what
+/// it holds (`simple`: Hz, V, slope distance and the instrument-frame point, for 2108;
+/// `coordinate`, for 2082). A line that is not a reply is a failed one with its message.
+#[wasm_bindgen(js_name = geocomReply, unchecked_return_type = "ReplyReport")]
+pub fn geocom_reply(line: &str, procedure: u32) -> Result<JsValue, JsError> {
+    to_js(&report_reply(
+        line,
+        u16::try_from(procedure).unwrap_or(u16::MAX),
+    ))
+}

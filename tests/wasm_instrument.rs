@@ -1,0 +1,49 @@
+//! `geocomRequest` and `geocomReply` under node: the lines as the GeoCOM reference writes
+//! them, the instrument-frame point of a simple measurement (its formula written here),
+//! and the replies that are not plainly good said with their meaning.
+#![cfg(target_arch = "wasm32")]
+
+use inclinocal::wasm::{geocom_reply, geocom_request};
+use wasm_bindgen_test::*;
+
+mod js_helpers;
+use js_helpers::{get, num};
+
+#[wasm_bindgen_test]
+fn requests_and_replies_for_the_page() {
+    assert_eq!(
+        geocom_request(2108, vec!["5000".into(), "1".into()]).unwrap(),
+        "%R1Q,2108:5000,1\r\n"
+    );
+    assert!(geocom_request(70_000, vec![]).is_err());
+    let (hz, v, d): (f64, f64, f64) = (0.6, 1.55, 25.012);
+    let r = geocom_reply(&format!("%R1P,0,0:0,{hz},{v},{d}"), 2108).unwrap();
+    assert_eq!(get(&r, "outcome").as_string().as_deref(), Some("ok"));
+    let e = d * v.sin() * hz.sin();
+    let n = d * v.sin() * hz.cos();
+    assert!((num(&r, "simple.local_enh.0") - e).abs() < 1e-12);
+    assert!((num(&r, "simple.local_enh.1") - n).abs() < 1e-12);
+    assert!((num(&r, "simple.local_enh.2") - d * v.cos()).abs() < 1e-12);
+    // A warning keeps the values; no prism found and "angles only" do not.
+    let w = geocom_reply("%R1P,0,0:1284,0.6,1.55,25.0", 2108).unwrap();
+    assert_eq!(get(&w, "outcome").as_string().as_deref(), Some("warning"));
+    assert!(!get(&w, "simple").is_null());
+    for (line, name) in [
+        ("%R1P,0,0:8710", "GRC_AUT_NO_TARGET"),
+        ("%R1P,0,0:1285,0.6,1.55,0", "GRC_TMC_ANGLE_OK"),
+    ] {
+        let f = geocom_reply(line, 2108).unwrap();
+        assert_eq!(get(&f, "outcome").as_string().as_deref(), Some("failed"));
+        assert_eq!(get(&f, "name").as_string().as_deref(), Some(name));
+        assert!(get(&f, "simple").is_null());
+    }
+    let busy = geocom_reply("%R1P,0,0:1293", 2108).unwrap();
+    assert_eq!(get(&busy, "outcome").as_string().as_deref(), Some("retry"));
+    let bad = geocom_reply("garbage", 2108).unwrap();
+    assert_eq!(
+        get(&bad, "message.code").as_string().as_deref(),
+        Some("geocom_reply_malformed")
+    );
+    let c = geocom_reply("%R1P,0,0:0,500123.4,3000456.7,12.3,0", 2082).unwrap();
+    assert_eq!(num(&c, "coordinate.1"), 3000456.7);
+}
