@@ -40,6 +40,7 @@ pub mod format;
 pub mod geometry;
 pub mod inclinometer;
 pub mod input;
+#[cfg(feature = "points")]
 pub mod instrument;
 pub mod message;
 pub mod models;
