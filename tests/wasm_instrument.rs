@@ -3,7 +3,7 @@
 //! and the replies that are not plainly good said with their meaning.
 #![cfg(target_arch = "wasm32")]
 
-use inclinocal::wasm::{geocom_reply, geocom_request};
+use inclinocal::wasm::{geocom_reply, geocom_request, gsi_online_reply, gsi_online_request};
 use wasm_bindgen_test::*;
 
 mod js_helpers;
@@ -46,4 +46,31 @@ fn requests_and_replies_for_the_page() {
     );
     let c = geocom_reply("%R1P,0,0:0,500123.4,3000456.7,12.3,0", 2082).unwrap();
     assert_eq!(num(&c, "coordinate.1"), 3000456.7);
+}
+
+#[wasm_bindgen_test]
+fn gsi_online_requests_and_replies() {
+    assert_eq!(
+        gsi_online_request(true, vec![21, 22, 31]).unwrap(),
+        "GET/M/WI21/WI22/WI31\r\n"
+    );
+    assert!(gsi_online_request(true, vec![100]).is_err());
+    // Hz 100 gon, V 95 gon, 25.123 m: the point in the instrument's frame, written here.
+    let r = gsi_online_reply("21.322+10000000 22.322+09500000 31..00+00025123").unwrap();
+    let v: f64 = (95.0f64 * 0.9).to_radians();
+    assert!((num(&r, "local_enh.0") - 25.123 * v.sin()).abs() < 1e-9);
+    assert!(num(&r, "local_enh.1").abs() < 1e-9);
+    assert!(get(&r, "message").is_null());
+    // Angles only: incomplete, said; an @ code: nothing, said.
+    let a = gsi_online_reply("21.322+10000000 22.322+09500000").unwrap();
+    assert!(get(&a, "local_enh").is_null());
+    assert_eq!(
+        get(&a, "message.code").as_string().as_deref(),
+        Some("gsi_online_incomplete")
+    );
+    let e = gsi_online_reply("@W427").unwrap();
+    assert_eq!(
+        get(&e, "message.code").as_string().as_deref(),
+        Some("gsi_online_code")
+    );
 }

@@ -1,5 +1,6 @@
-//! `geocomRequest`, `geocomReply`: the total station's GeoCOM lines written and read by
-//! the core (`src/instrument/geocom.rs`) for the page's serial connection and for scripts.
+//! `geocomRequest`, `geocomReply`, `gsiOnlineRequest`, `gsiOnlineReply`: the total
+//! station's lines written and read by the core (`src/instrument/geocom.rs`,
+//! `src/points/gsi.rs`) for the page's serial connection and for scripts.
 
 use super::convert::to_js;
 use crate::instrument::geocom::{report_reply, request};
@@ -26,4 +27,25 @@ pub fn geocom_reply(line: &str, procedure: u32) -> Result<JsValue, JsError> {
         line,
         u16::try_from(procedure).unwrap_or(u16::MAX),
     ))
+}
+
+/// `gsiOnlineRequest(measure, words) -> string`: `GET/M/WI21/WI22/WI31` and CR LF
+/// (`measure` false: `GET/I/…`, the last values without measuring). A word index outside
+/// 0–99 is an error.
+#[wasm_bindgen(js_name = gsiOnlineRequest)]
+pub fn gsi_online_request(measure: bool, words: Vec<u32>) -> Result<String, JsError> {
+    let words: Vec<u8> = words
+        .iter()
+        .map(|w| u8::try_from(*w).ok().filter(|w| *w < 100))
+        .collect::<Option<_>>()
+        .ok_or_else(|| JsError::new("a GSI word index is 0 to 99"))?;
+    Ok(crate::points::gsi::online_request(measure, &words))
+}
+
+/// `gsiOnlineReply(line) -> OnlineReport`: a GSI Online reply's Hz, V, slope distance and
+/// heights, the point in the instrument's frame, or why nothing was measured (`@…` codes,
+/// unreadable words, no polar word).
+#[wasm_bindgen(js_name = gsiOnlineReply, unchecked_return_type = "OnlineReport")]
+pub fn gsi_online_reply(line: &str) -> Result<JsValue, JsError> {
+    to_js(&crate::points::gsi::report_online(line))
 }

@@ -12,7 +12,8 @@ use wasm_bindgen::prelude::*;
 #[cfg(feature = "bench")]
 mod bench;
 mod convert;
-/// `geocomRequest`, `geocomReply`: not in the page's first module.
+/// `geocomRequest`, `geocomReply`, `gsiOnlineRequest`, `gsiOnlineReply`: not in the page's
+/// first module.
 #[cfg(feature = "tools")]
 mod instrument;
 /// `readLog`: not in the page's first module.
@@ -34,7 +35,7 @@ mod workbench;
 pub use bench::bench_calibrate;
 use convert::to_js;
 #[cfg(feature = "tools")]
-pub use instrument::{geocom_reply, geocom_request};
+pub use instrument::{geocom_reply, geocom_request, gsi_online_reply, gsi_online_request};
 #[cfg(feature = "tools")]
 pub use logs::read_log;
 #[cfg(feature = "tools")]

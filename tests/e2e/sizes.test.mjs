@@ -50,7 +50,7 @@ test('the shipped wasm modules carry no name or producers section', () => {
 test('the first module has the fit-mode entries only; the whole module has all', () => {
   const exported = (f) => [...fs.readFileSync(path.join(SITE, f), 'utf8').matchAll(/^export (?:function|class) (\w+)/gm)].map((m) => m[1]).sort();
   assert.deepEqual(exported('pkg-core/inclinocal.js'), ['Workbench', 'example', 'version']);
-  assert.deepEqual(exported('pkg/inclinocal.js'), ['Workbench', 'calibrate', 'calibrateText', 'checkState', 'correct', 'datasetFromText', 'example', 'geocomReply', 'geocomRequest', 'plan', 'readLog', 'simulate', 'verify', 'verifyText', 'version']);
+  assert.deepEqual(exported('pkg/inclinocal.js'), ['Workbench', 'calibrate', 'calibrateText', 'checkState', 'correct', 'datasetFromText', 'example', 'geocomReply', 'geocomRequest', 'gsiOnlineReply', 'gsiOnlineRequest', 'plan', 'readLog', 'simulate', 'verify', 'verifyText', 'version']);
 });
 
 test('the first wasm module and the first view stay within their budgets; the whole module within the regression guard', () => {
