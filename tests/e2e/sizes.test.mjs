@@ -71,8 +71,9 @@ test('the first wasm module and the first view stay within their budgets; the wh
   // cannot show a verdict, the field-by-field repair of saved states, the bounded problem
   // lists and the ambiguity messages to 250 KB; the planner (M0, M2, M3, M4 in both frames,
   // its searches, plan() and the plan in the page's state) and the four-point frame's own
-  // σ to 267 KB.)
-  assert.ok(wholeWasm <= 272_000, `whole wasm module ${wholeWasm} B gzipped`);
+  // σ to 267 KB; polar observations in GSI and SDR33, and the GeoCOM and GSI Online
+  // readers with their JS API to 280 KB.)
+  assert.ok(wholeWasm <= 288_000, `whole wasm module ${wholeWasm} B gzipped`);
   // The first module is the whole one less reflector points, verify, apply, the link
   // checks, the generator and the data-set-object entries.
   assert.ok(firstWasm < wholeWasm - 25_000, `${firstWasm} vs ${wholeWasm}`);
