@@ -9,7 +9,10 @@
 
 use inclinocal::input::{dataset_from_text, TextInput, TextOptions};
 use inclinocal::report::calibrate;
-use nalgebra::{Matrix3, Vector3};
+use nalgebra::Vector3;
+
+mod independent;
+use independent::rot;
 
 #[test]
 fn a_polar_point_by_hand() {
@@ -38,17 +41,6 @@ fn a_polar_point_by_hand() {
         "{e} {n}"
     );
     assert!((h - -0.2891).abs() < 1e-3, "{h}");
-}
-
-/// `R = Ry(β)·Rx(α)·Rz(γ)`, the documented convention.
-fn rot(roll: f64, pitch: f64, azimuth: f64) -> Matrix3<f64> {
-    let (sa, ca) = roll.sin_cos();
-    let (sb, cb) = pitch.sin_cos();
-    let (sg, cg) = azimuth.sin_cos();
-    let rx = Matrix3::new(1.0, 0.0, 0.0, 0.0, ca, sa, 0.0, -sa, ca);
-    let ry = Matrix3::new(cb, 0.0, -sb, 0.0, 1.0, 0.0, sb, 0.0, cb);
-    let rz = Matrix3::new(cg, sg, 0.0, -sg, cg, 0.0, 0.0, 0.0, 1.0);
-    ry * rx * rz
 }
 
 /// A GSI-16 word: index, units code, value as an integer of the unit's last digit.

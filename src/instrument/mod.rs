@@ -3,3 +3,4 @@
 //! inclinometer's 68 frames (`crate::sensor_log::frame68`).
 
 pub mod geocom;
+pub mod geocom_report;

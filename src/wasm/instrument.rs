@@ -3,7 +3,8 @@
 //! `src/points/gsi.rs`) for the page's serial connection and for scripts.
 
 use super::convert::to_js;
-use crate::instrument::geocom::{report_reply, request};
+use crate::instrument::geocom::request;
+use crate::instrument::geocom_report::report_reply;
 use wasm_bindgen::prelude::*;
 
 /// `geocomRequest(procedure, parameters) -> string`: the request line with its CR LF

@@ -1,6 +1,7 @@
 //! GeoCOM replies on arbitrary bytes: a reply's meaning or a message, never a panic.
 #![no_main]
-use inclinocal::instrument::geocom::{parse_reply, report_reply, rpc};
+use inclinocal::instrument::geocom::{parse_reply, rpc};
+use inclinocal::instrument::geocom_report::report_reply;
 use libfuzzer_sys::fuzz_target;
 
 fuzz_target!(|data: &[u8]| {
