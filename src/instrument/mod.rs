@@ -4,3 +4,4 @@
 
 pub mod geocom;
 pub mod geocom_report;
+pub mod run;

@@ -54,48 +54,71 @@ pub fn rigid_check_distances(dists: &[[f64; 6]], tolerance_mm: f64) -> Vec<Optio
     if dists.iter().filter(|d| with_three(d)).count() < 3 {
         return vec![None; dists.len()];
     }
+    let medians = medians_of(dists);
+    dists
+        .iter()
+        .map(|d| judge(d, &medians, tolerance_mm))
+        .collect()
+}
+
+/// The median of each pair's distance over `dists` (`None` where no pose has it).
+fn medians_of(dists: &[[f64; 6]]) -> [Option<f64>; 6] {
     let mut column = Vec::with_capacity(dists.len());
-    let medians: [Option<f64>; 6] = std::array::from_fn(|k| {
+    std::array::from_fn(|k| {
         column.clear();
         column.extend(dists.iter().map(|d| d[k]).filter(|d| d.is_finite()));
         crate::stats::median(&mut column)
+    })
+}
+
+/// Checks a new pose's distances `pose` against the medians of the poses measured before
+/// it (`earlier`), as a calibration run does the moment a pose is measured: `None` when
+/// the pose has fewer than three reflectors or no earlier pose has three.
+pub fn check_against(
+    earlier: &[[f64; 6]],
+    pose: &[f64; 6],
+    tolerance_mm: f64,
+) -> Option<RigidCheck> {
+    let with_three = |d: &[f64; 6]| d.iter().filter(|v| v.is_finite()).count() >= 3;
+    if !earlier.iter().any(with_three) {
+        return None;
+    }
+    judge(pose, &medians_of(earlier), tolerance_mm)
+}
+
+/// One pose's distances against the medians.
+fn judge(d: &[f64; 6], medians: &[Option<f64>; 6], tolerance_mm: f64) -> Option<RigidCheck> {
+    if d.iter().filter(|v| v.is_finite()).count() < 3 {
+        return None;
+    }
+    let mut per_reflector = [0.0f64; 4];
+    let mut worst: Option<(f64, usize)> = None;
+    for (k, &pair) in PAIRS.iter().enumerate() {
+        let (true, Some(m)) = (d[k].is_finite(), medians[k]) else {
+            continue;
+        };
+        let dev_mm = (d[k] - m).abs() * 1000.0;
+        per_reflector[pair.0] += dev_mm;
+        per_reflector[pair.1] += dev_mm;
+        if worst.is_none_or(|(w, _)| dev_mm > w) {
+            worst = Some((dev_mm, k));
+        }
+    }
+    let (max_dev, worst_k) = worst?;
+    let ok = max_dev <= tolerance_mm;
+    let suspect = (!ok).then(|| {
+        let mut best = 0;
+        for r in 1..4 {
+            if per_reflector[r] > per_reflector[best] {
+                best = r;
+            }
+        }
+        letter(best)
     });
-    dists
-        .iter()
-        .map(|d| {
-            if !with_three(d) {
-                return None;
-            }
-            let mut per_reflector = [0.0f64; 4];
-            let mut worst: Option<(f64, usize)> = None;
-            for (k, &pair) in PAIRS.iter().enumerate() {
-                let (true, Some(m)) = (d[k].is_finite(), medians[k]) else {
-                    continue;
-                };
-                let dev_mm = (d[k] - m).abs() * 1000.0;
-                per_reflector[pair.0] += dev_mm;
-                per_reflector[pair.1] += dev_mm;
-                if worst.is_none_or(|(w, _)| dev_mm > w) {
-                    worst = Some((dev_mm, k));
-                }
-            }
-            let (max_dev, worst_k) = worst?;
-            let ok = max_dev <= tolerance_mm;
-            let suspect = (!ok).then(|| {
-                let mut best = 0;
-                for r in 1..4 {
-                    if per_reflector[r] > per_reflector[best] {
-                        best = r;
-                    }
-                }
-                letter(best)
-            });
-            Some(RigidCheck {
-                max_deviation_mm: max_dev,
-                worst_pair: PAIR_NAMES[worst_k],
-                suspect,
-                ok,
-            })
-        })
-        .collect()
+    Some(RigidCheck {
+        max_deviation_mm: max_dev,
+        worst_pair: PAIR_NAMES[worst_k],
+        suspect,
+        ok,
+    })
 }

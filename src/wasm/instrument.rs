@@ -50,3 +50,95 @@ pub fn gsi_online_request(measure: bool, words: Vec<u32>) -> Result<String, JsEr
 pub fn gsi_online_reply(line: &str) -> Result<JsValue, JsError> {
     to_js(&crate::points::gsi::report_online(line))
 }
+
+/// A malformed argument of the run's functions (written by the page, not typed by the
+/// user): an error naming the member.
+fn run_argument<T: serde::de::DeserializeOwned>(v: &JsValue) -> Result<T, JsError> {
+    super::convert::argument::<T>(v, crate::problem::Input::Live)
+        .map_err(|p| JsError::new(&p.message.to_string()))
+}
+
+/// `prismStart(settings, lastTransaction) -> PrismStep`: one prism's measurement begun
+/// (`settings`: `{ protocol: "geocom" | "gsi_online", aim_rad?, atr?, max_attempts?,
+/// terminator? }`): its `send` is the first line to write. `lastTransaction`: the GeoCOM
+/// transaction id used last on this connection (0 at first).
+#[wasm_bindgen(js_name = prismStart, unchecked_return_type = "PrismStep")]
+pub fn prism_start(
+    #[wasm_bindgen(unchecked_param_type = "PrismSettings")] settings: JsValue,
+    last_transaction: u32,
+) -> Result<JsValue, JsError> {
+    let settings = run_argument(&settings)?;
+    to_js(&crate::instrument::run::PrismStep::start(
+        settings,
+        last_transaction,
+    ))
+}
+
+/// `prismReply(step, line) -> PrismStep`: the step after the instrument's reply `line`
+/// (`null`: none came in time). `send` is the next line to write (`null`: keep waiting,
+/// or finished); `said` what this reply made known; `stage` `"done"` with `point`, or
+/// `"failed"`.
+#[wasm_bindgen(js_name = prismReply, unchecked_return_type = "PrismStep")]
+pub fn prism_reply(
+    #[wasm_bindgen(unchecked_param_type = "PrismStep")] step: JsValue,
+    line: Option<String>,
+) -> Result<JsValue, JsError> {
+    let step: crate::instrument::run::PrismStep = run_argument(&step)?;
+    to_js(&step.reply(line.as_deref()))
+}
+
+/// `directionOf([E, N, H]) -> [Hz, V] | null`: the direction (radians) a motorised
+/// instrument turns to for a point in its own frame.
+#[wasm_bindgen(js_name = directionOf, unchecked_return_type = "[number, number] | null")]
+pub fn direction_of(point: Vec<f64>) -> Result<JsValue, JsError> {
+    let p =
+        <[f64; 3]>::try_from(point.as_slice()).map_err(|_| JsError::new("a point is [E, N, H]"))?;
+    to_js(&crate::instrument::run::direction_of(p))
+}
+
+/// `poseCheck(earlier, pose, toleranceMm) -> RigidCheck | null`: a pose's reflectors
+/// (`[a, b, c, d]`, each `[E, N, H]` or `null`) against the poses measured before it,
+/// the moment it is measured (the rigid-target check against their medians); `null`
+/// before any earlier pose has three reflectors.
+#[wasm_bindgen(js_name = poseCheck, unchecked_return_type = "RigidCheck | null")]
+pub fn pose_check(
+    #[wasm_bindgen(unchecked_param_type = "([number, number, number] | null)[][]")]
+    earlier: JsValue,
+    #[wasm_bindgen(unchecked_param_type = "([number, number, number] | null)[]")] pose: JsValue,
+    tolerance_mm: f64,
+) -> Result<JsValue, JsError> {
+    use crate::quality::rigid::{check_against, pair_distances};
+    let four = |v: Vec<Option<[f64; 3]>>| -> [Option<[f64; 3]>; 4] {
+        std::array::from_fn(|k| v.get(k).copied().flatten())
+    };
+    let earlier: Vec<Vec<Option<[f64; 3]>>> = run_argument(&earlier)?;
+    let pose: Vec<Option<[f64; 3]>> = run_argument(&pose)?;
+    let earlier: Vec<[f64; 6]> = earlier
+        .into_iter()
+        .map(|p| pair_distances(&four(p)))
+        .collect();
+    to_js(&check_against(
+        &earlier,
+        &pair_distances(&four(pose)),
+        tolerance_mm,
+    ))
+}
+
+/// `poseLines(pose, prisms, samples) -> { points, readings }`: the lines a measured pose
+/// adds to the page's texts (`prisms`: `[["a", [E, N, H]], …]`; `samples`: `[[x, y], …]`).
+#[wasm_bindgen(js_name = poseLines, unchecked_return_type = "{ points: string, readings: string }")]
+pub fn pose_lines(
+    pose: &str,
+    #[wasm_bindgen(unchecked_param_type = "[string, [number, number, number]][]")] prisms: JsValue,
+    #[wasm_bindgen(unchecked_param_type = "[number, number][]")] samples: JsValue,
+) -> Result<JsValue, JsError> {
+    let prisms: Vec<(char, [f64; 3])> = run_argument(&prisms)?;
+    let samples: Vec<[f64; 2]> = run_argument(&samples)?;
+    let (points, readings) = crate::instrument::run::pose_lines(pose, &prisms, &samples);
+    #[derive(serde::Serialize)]
+    struct Lines {
+        points: String,
+        readings: String,
+    }
+    to_js(&Lines { points, readings })
+}

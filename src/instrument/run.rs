@@ -1,0 +1,458 @@
+//! One prism measured by a total station over its serial line, as a calibration run does
+//! it: a small state machine ([`PrismStep`]) that says which request line to send, reads
+//! each reply (or the lack of one) and ends with the prism's point in the instrument's
+//! frame, or with the reason it was not measured. The page only moves the bytes; what the
+//! replies mean is decided here, so the same sequence runs in native tests.
+//!
+//! GeoCOM: with a stored direction, `AUT_MakePositioning` turns the telescope there; with
+//! ATR, `AUT_FineAdjust` centres the prism; then `TMC_DoMeasure` measures the distance
+//! and `TMC_GetSimpleMea` returns Hz, V and the slope distance. Each request carries a
+//! transaction id, so a late reply to an earlier attempt is recognised and ignored. GSI
+//! Online: `GET/M/WI21/WI22/WI31` measures and returns the three words in one block.
+//!
+//! A reply worth repeating (busy, weak signal, timeout) is retried up to `max_attempts`
+//! times; a failure leaves the prism unmeasured with its message. A prism is never given
+//! values older than its own measurement.
+
+use super::geocom::{meaning, parse_reply, reply_message, rpc, simple_measurement, Outcome};
+use crate::message;
+use crate::message::Message;
+use crate::points::gsi::{online_reply, online_request, GsiPolar};
+
+/// The total station's protocol.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "snake_case")]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
+pub enum Protocol {
+    Geocom,
+    GsiOnline,
+}
+
+/// Where a prism's measurement stands.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "snake_case")]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
+pub enum Stage {
+    /// Turning to the stored direction (GeoCOM 9027).
+    Position,
+    /// Centring the prism with ATR (GeoCOM 9037).
+    FineAdjust,
+    /// Measuring the distance (GeoCOM 2008; GSI Online `GET/M`).
+    Measure,
+    /// Reading Hz, V and the slope distance (GeoCOM 2108).
+    Get,
+    /// Measured: `point` holds it.
+    Done,
+    /// Not measured: the last message says why.
+    Failed,
+}
+
+/// How the prism is measured: set once, at [`PrismStep::start`].
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
+pub struct PrismSettings {
+    pub protocol: Protocol,
+    /// The direction to turn to first, `[Hz, V]` in radians (a motorised instrument, a
+    /// prism measured in an earlier pose); `null` when the user has aimed.
+    #[serde(default)]
+    pub aim_rad: Option<[f64; 2]>,
+    /// Centre the prism with ATR before measuring (motorised instruments with ATR).
+    #[serde(default)]
+    pub atr: bool,
+    /// Requests sent per stage before the prism is given up (1 to 10; default 3).
+    #[serde(default = "default_attempts")]
+    pub max_attempts: u32,
+    /// The line end the instrument expects (`"\r\n"`, `"\r"` or `"\n"`).
+    #[serde(default = "default_terminator")]
+    pub terminator: String,
+}
+
+fn default_attempts() -> u32 {
+    3
+}
+
+fn default_terminator() -> String {
+    "\r\n".into()
+}
+
+/// ATR's search range around the stored direction, radians each way (0.5 gon): the
+/// prisms of a tilted target move a few centimetres, a few hundredths of a gon at 20 m.
+pub const SEARCH_RAD: f64 = 0.007_853_981_633_974_483;
+
+/// One prism's measurement in progress: what to send and what was learnt.
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
+pub struct PrismStep {
+    pub settings: PrismSettings,
+    pub stage: Stage,
+    /// Requests sent for the current stage.
+    pub attempts: u32,
+    /// The transaction id of the GeoCOM request in flight (1 to 65535, then again 1).
+    pub transaction: u32,
+    /// The line to send now; `null` while waiting for the reply and once finished.
+    pub send: Option<String>,
+    /// The point in the instrument's frame `[E, N, H]`, metres, once measured.
+    pub point: Option<[f64; 3]>,
+    /// Hz, V (radians) and the slope distance (metres), once measured.
+    pub polar: Option<[f64; 3]>,
+    /// What the last reply (or its absence) made known: a warning kept with the values, a
+    /// retry, the failure. Not read back: the caller keeps what it wants of it.
+    #[serde(skip_deserializing, default)]
+    pub said: Vec<Message>,
+    /// True when the last reply was not for the request in flight (ignored).
+    #[serde(default)]
+    pub ignored: bool,
+}
+
+impl PrismStep {
+    /// The first request for one prism; `transaction` is the id last used (its first
+    /// request gets the next one).
+    pub fn start(settings: PrismSettings, transaction: u32) -> PrismStep {
+        let mut settings = settings;
+        settings.max_attempts = settings.max_attempts.clamp(1, 10);
+        if !matches!(settings.terminator.as_str(), "\r\n" | "\r" | "\n") {
+            settings.terminator = default_terminator();
+        }
+        let stage = match settings.protocol {
+            Protocol::GsiOnline => Stage::Measure,
+            Protocol::Geocom if settings.aim_rad.is_some() => Stage::Position,
+            Protocol::Geocom if settings.atr => Stage::FineAdjust,
+            Protocol::Geocom => Stage::Measure,
+        };
+        let mut step = PrismStep {
+            settings,
+            stage,
+            attempts: 0,
+            transaction: transaction % 65_535,
+            send: None,
+            point: None,
+            polar: None,
+            said: Vec::new(),
+            ignored: false,
+        };
+        step.send_stage();
+        step
+    }
+
+    /// Whether the prism is finished (measured or given up).
+    pub fn finished(&self) -> bool {
+        matches!(self.stage, Stage::Done | Stage::Failed)
+    }
+
+    /// Reads the reply to the request in flight; `None` when none came in time.
+    pub fn reply(mut self, line: Option<&str>) -> PrismStep {
+        self.send = None;
+        self.ignored = false;
+        self.said.clear();
+        if self.finished() {
+            self.ignored = true;
+            return self;
+        }
+        match line {
+            None => self.retry(message!(
+                "run_no_reply",
+                "the total station did not answer in time (attempt {attempt} of {attempts})",
+                attempt = self.attempts,
+                attempts = self.settings.max_attempts
+            )),
+            Some(line) => match self.settings.protocol {
+                Protocol::Geocom => self.geocom(line),
+                Protocol::GsiOnline => self.gsi_online(line),
+            },
+        }
+        self
+    }
+
+    fn procedure(&self) -> u16 {
+        match self.stage {
+            Stage::Position => rpc::MAKE_POSITIONING,
+            Stage::FineAdjust => rpc::FINE_ADJUST,
+            Stage::Measure => rpc::DO_MEASURE,
+            _ => rpc::GET_SIMPLE_MEA,
+        }
+    }
+
+    /// Writes the current stage's request (a new transaction id for each).
+    fn send_stage(&mut self) {
+        self.attempts += 1;
+        let end = &self.settings.terminator;
+        self.send = Some(match self.settings.protocol {
+            Protocol::GsiOnline => {
+                let line = online_request(true, &[21, 22, 31]);
+                format!("{}{end}", line.trim_end())
+            }
+            Protocol::Geocom => {
+                self.transaction = self.transaction % 65_535 + 1;
+                let parameters = match self.stage {
+                    Stage::Position => {
+                        let [hz, v] = self.settings.aim_rad.unwrap_or([0.0, 0.0]);
+                        // Normal positioning, ATR on when it is there, the one reserved 0.
+                        format!("{hz:.9},{v:.9},0,{},0", u8::from(self.settings.atr))
+                    }
+                    Stage::FineAdjust => format!("{SEARCH_RAD:.9},{SEARCH_RAD:.9},0"),
+                    // The default distance program, the inclination measured automatically.
+                    Stage::Measure => "1,1".into(),
+                    // Waits up to 5 s for the distance; the automatic inclination.
+                    _ => "5000,1".into(),
+                };
+                format!(
+                    "%R1Q,{},{}:{parameters}{end}",
+                    self.procedure(),
+                    self.transaction
+                )
+            }
+        });
+    }
+
+    /// The next stage, or done.
+    fn advance(&mut self) {
+        self.attempts = 0;
+        self.stage = match self.stage {
+            Stage::Position if self.settings.atr => Stage::FineAdjust,
+            Stage::Position | Stage::FineAdjust => Stage::Measure,
+            Stage::Measure if self.settings.protocol == Protocol::Geocom => Stage::Get,
+            _ => Stage::Done,
+        };
+        if !self.finished() {
+            self.send_stage();
+        }
+    }
+
+    fn fail(&mut self, m: Message) {
+        self.said.push(m);
+        self.stage = Stage::Failed;
+        self.send = None;
+    }
+
+    /// The same stage again, or given up after `max_attempts`.
+    fn retry(&mut self, m: Message) {
+        if self.attempts >= self.settings.max_attempts {
+            self.fail(m);
+            self.said.push(message!(
+                "run_gave_up",
+                "gave up after {attempts} attempts: the prism is not measured",
+                attempts = self.attempts
+            ));
+        } else {
+            self.said.push(m);
+            self.send_stage();
+        }
+    }
+
+    fn geocom(&mut self, line: &str) {
+        let r = match parse_reply(line) {
+            Ok(r) => r,
+            Err(m) => {
+                // Noise on the line (a half reply after a reconnection): the request is
+                // still in flight, so wait for its own reply.
+                self.ignored = true;
+                self.said.push(m);
+                return;
+            }
+        };
+        if r.transaction.is_some_and(|id| id != self.transaction) {
+            self.ignored = true;
+            return;
+        }
+        let procedure = self.procedure();
+        let outcome = match (r.com_code, meaning(r.return_code)) {
+            (0, (_, _, o)) => o,
+            (3077, _) => Outcome::Retry,
+            _ => Outcome::Failed,
+        };
+        let said = reply_message(procedure, &r);
+        match outcome {
+            Outcome::Retry => {
+                let m = said.unwrap_or_else(|| unknown_reply(procedure));
+                self.retry(m);
+            }
+            Outcome::Failed => {
+                let m = said.unwrap_or_else(|| unknown_reply(procedure));
+                self.fail(m);
+            }
+            Outcome::Ok | Outcome::Warning => {
+                self.said.extend(said);
+                if self.stage == Stage::Get {
+                    match simple_measurement(&r) {
+                        Ok(s) => self.take(GsiPolar {
+                            hz_rad: Some(s.hz_rad),
+                            v_rad: Some(s.v_rad),
+                            slope_m: Some(s.slope_m),
+                            ..Default::default()
+                        }),
+                        Err(m) => self.fail(m),
+                    }
+                } else {
+                    self.advance();
+                }
+            }
+        }
+    }
+
+    fn gsi_online(&mut self, line: &str) {
+        match online_reply(line) {
+            Ok(p) => self.take(p),
+            Err(m) => self.fail(m),
+        }
+    }
+
+    /// A complete polar measurement becomes the prism's point; an incomplete one fails.
+    fn take(&mut self, p: GsiPolar) {
+        match (p.local_enh(), p.hz_rad, p.v_rad, p.slope_m) {
+            (Some(point), Some(hz), Some(v), Some(d)) => {
+                self.point = Some(point);
+                self.polar = Some([hz, v, d]);
+                self.stage = Stage::Done;
+                self.send = None;
+            }
+            _ => self.fail(message!(
+                "gsi_online_incomplete",
+                "the reply lacks Hz, V or the slope distance (words 21, 22, 31): the measurement is incomplete"
+            )),
+        }
+    }
+}
+
+fn unknown_reply(procedure: u16) -> Message {
+    message!(
+        "run_reply_unusable",
+        "procedure {procedure}: the reply could not be used",
+        procedure
+    )
+}
+
+/// The direction `[Hz, V]` (radians; Hz clockwise from the instrument's zero, V from the
+/// zenith) of a point in the instrument's frame, for a motorised instrument to turn to;
+/// `None` for the instrument's own position or a point that is not finite.
+pub fn direction_of(point: [f64; 3]) -> Option<[f64; 2]> {
+    let [e, n, h] = point;
+    let flat = e.hypot(n);
+    if !(flat.is_finite() && h.is_finite()) || flat.hypot(h) < 1e-9 {
+        return None;
+    }
+    let hz = e.atan2(n).rem_euclid(std::f64::consts::TAU);
+    Some([hz, flat.atan2(h)])
+}
+
+/// The lines a measured pose adds to the page's texts: its prisms as
+/// `<pose><letter> E N H` (metres, 0.01 mm) and the inclinometer's samples over the same
+/// interval as `<pose> x y` (one line each, averaged by the reader as repeated ids are).
+pub fn pose_lines(
+    pose: &str,
+    prisms: &[(char, [f64; 3])],
+    samples: &[[f64; 2]],
+) -> (String, String) {
+    let points = prisms
+        .iter()
+        .map(|(letter, [e, n, h])| format!("{pose}{letter}\t{e:.5}\t{n:.5}\t{h:.5}\n"))
+        .collect();
+    let readings = samples
+        .iter()
+        .map(|[x, y]| format!("{pose}\t{x:.6}\t{y:.6}\n"))
+        .collect();
+    (points, readings)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn geocom(aim: Option<[f64; 2]>, atr: bool) -> PrismStep {
+        PrismStep::start(
+            PrismSettings {
+                protocol: Protocol::Geocom,
+                aim_rad: aim,
+                atr,
+                max_attempts: 2,
+                terminator: "\r\n".into(),
+            },
+            0,
+        )
+    }
+
+    #[test]
+    fn a_motorised_prism_turns_centres_measures_and_reads() {
+        let s = geocom(Some([1.0, 1.5]), true);
+        assert_eq!(
+            s.send.as_deref(),
+            Some("%R1Q,9027,1:1.000000000,1.500000000,0,1,0\r\n")
+        );
+        let s = s.reply(Some("%R1P,0,1:0"));
+        assert_eq!(
+            s.send.as_deref(),
+            Some("%R1Q,9037,2:0.007853982,0.007853982,0\r\n")
+        );
+        let s = s.reply(Some("%R1P,0,2:0"));
+        assert_eq!(s.send.as_deref(), Some("%R1Q,2008,3:1,1\r\n"));
+        let s = s.reply(Some("%R1P,0,3:0"));
+        assert_eq!(s.send.as_deref(), Some("%R1Q,2108,4:5000,1\r\n"));
+        // Hz 90°, V 90°, 10 m: 10 m east, level with the instrument.
+        let s = s.reply(Some("%R1P,0,4:0,1.5707963268,1.5707963268,10.000"));
+        assert_eq!(s.stage, Stage::Done);
+        let p = s.point.unwrap();
+        assert!((p[0] - 10.0).abs() < 1e-9 && p[1].abs() < 1e-9 && p[2].abs() < 1e-9);
+    }
+
+    #[test]
+    fn a_late_reply_is_ignored_and_a_timeout_retried_then_given_up() {
+        let s = geocom(None, false).reply(None);
+        assert_eq!(s.send.as_deref(), Some("%R1Q,2008,2:1,1\r\n"));
+        assert_eq!(s.said[0].code, "run_no_reply");
+        // The first attempt's reply, arriving late, is not the second's.
+        let s = s.reply(Some("%R1P,0,1:0"));
+        assert!(s.ignored && s.send.is_none() && s.stage == Stage::Measure);
+        let s = s.reply(None);
+        assert_eq!(s.stage, Stage::Failed);
+        let codes: Vec<_> = s.said.iter().map(|m| m.code).collect();
+        assert_eq!(codes, ["run_no_reply", "run_gave_up"]);
+    }
+
+    #[test]
+    fn a_warning_keeps_the_values_and_no_prism_fails_without_values() {
+        let s = geocom(None, false).reply(Some("%R1P,0,1:0"));
+        let s = s.reply(Some("%R1P,0,2:1284,0.5,1.6,20.0"));
+        assert_eq!(s.stage, Stage::Done);
+        assert_eq!(s.said[0].code, "geocom_return");
+        let s = geocom(None, true).reply(Some("%R1P,0,1:8710"));
+        assert_eq!(s.stage, Stage::Failed);
+        assert!(s.point.is_none() && s.send.is_none());
+        // Only the angles: no distance, so no point.
+        let s = geocom(None, false).reply(Some("%R1P,0,1:0"));
+        let s = s.reply(Some("%R1P,0,2:1285,0.5,1.6,0"));
+        assert_eq!(s.stage, Stage::Failed);
+        assert!(s.point.is_none());
+    }
+
+    #[test]
+    fn gsi_online_measures_in_one_request() {
+        let s = PrismStep::start(
+            PrismSettings {
+                protocol: Protocol::GsiOnline,
+                aim_rad: None,
+                atr: false,
+                max_attempts: 3,
+                terminator: "\r".into(),
+            },
+            0,
+        );
+        assert_eq!(s.send.as_deref(), Some("GET/M/WI21/WI22/WI31\r"));
+        let s = s.reply(Some(
+            "*21.324+0000000009000000 22.324+0000000009000000 31..00+0000000000010000",
+        ));
+        assert_eq!(s.stage, Stage::Done, "{:?}", s.said);
+        let p = s.point.unwrap();
+        assert!((p[0] - 10.0).abs() < 1e-6, "{p:?}");
+        let s = PrismStep::start(s.settings.clone(), 0).reply(Some("@W127"));
+        assert_eq!(s.stage, Stage::Failed);
+    }
+
+    #[test]
+    fn directions_point_back_at_the_points() {
+        let [hz, v] = direction_of([3.0, -4.0, 1.0]).unwrap();
+        // Clockwise from north: east of south.
+        assert!((hz - (3.0f64).atan2(-4.0).rem_euclid(std::f64::consts::TAU)).abs() < 1e-12);
+        assert!((v - (5.0f64).atan2(1.0)).abs() < 1e-12);
+        assert!(direction_of([0.0, 0.0, 0.0]).is_none());
+        assert!(direction_of([f64::NAN, 0.0, 1.0]).is_none());
+    }
+}
