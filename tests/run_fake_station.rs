@@ -15,7 +15,7 @@ use inclinocal::report::{calibrate, Report};
 use inclinocal::synth::{generate, SynthData, SynthParams};
 
 mod fake_station;
-use fake_station::{FakeStation, Fault};
+use fake_station::{typed_poses, FakeStation, Fault};
 
 const LETTERS: [char; 4] = ['a', 'b', 'c', 'd'];
 
@@ -96,8 +96,11 @@ fn record(gen: &SynthData, gsi_online: bool) -> (String, String, Vec<&'static st
     let (mut points, mut readings, mut said) = (String::new(), String::new(), Vec::new());
     let mut directions: Vec<[f64; 2]> = Vec::new();
     let mut transaction = 0;
-    for (n, pose) in gen.poses.iter().enumerate() {
-        station.prisms = pose.points.clone();
+    for (n, (prisms_typed, reading)) in typed_poses(&gen.points_text, &gen.readings_text)
+        .into_iter()
+        .enumerate()
+    {
+        station.prisms = prisms_typed;
         let mut prisms = Vec::new();
         for (k, letter) in LETTERS.iter().enumerate() {
             // The first pose (and every pose over GSI Online, which cannot turn): the
@@ -120,7 +123,7 @@ fn record(gen: &SynthData, gsi_online: bool) -> (String, String, Vec<&'static st
             prisms.push((*letter, point));
         }
         // The inclinometer, still during the pose: five samples of the pose's reading.
-        let samples = vec![pose.reading; 5];
+        let samples = vec![reading; 5];
         let (p, r) = pose_lines(&(n + 1).to_string(), &prisms, &samples);
         points += &p;
         readings += &r;
@@ -135,6 +138,13 @@ fn same_coefficients(a: &Report, b: &Report, tol: f64) {
         match (a, b) {
             (Number(x), Number(y)) => {
                 let (x, y) = (x.as_f64().unwrap(), y.as_f64().unwrap());
+                // ψ is read from how the two angles couple over the ±5° tilts: an
+                // error in the angles reaches it amplified by about 1 / 0.087.
+                let tol = if path.contains("psi") {
+                    tol * 10.0
+                } else {
+                    tol
+                };
                 assert!((x - y).abs() <= tol, "{path}: {x} vs {y}");
             }
             (Object(x), Object(y)) => {
@@ -180,15 +190,15 @@ fn geocom_run_gives_the_generators_coefficients() {
     }
     let run = fit(&points, &readings);
     assert_eq!(run.poses.len(), 12);
-    // The generator's texts round to 0.01 mm; the fake station writes 1e-12 rad and
-    // 1 µm: the two data sets differ by the texts' rounding only (under 0.01 mm over the
-    // 0.4 m target: 1e-5 rad, 6e-4°; the coefficients, fitted over 12 poses, within 1e-3).
-    same_coefficients(&typed, &run, 1e-3);
+    // The station's prisms sit at the typed coordinates; it writes 1e-12 rad and 1 µm,
+    // and the run's texts keep 1 µm: under 1 µm over the 0.4 m target is 2.5e-6 rad
+    // (1.4e-4°) per pose, and every coefficient agrees within 2e-4 (ψ within 2e-3).
+    same_coefficients(&typed, &run, 2e-4);
     // And the angles themselves, pose by pose.
     for (g, r) in typed.poses.iter().zip(&run.poses) {
         let (g, r) = (g.reference.as_ref().unwrap(), r.reference.as_ref().unwrap());
-        assert!((g.roll_deg - r.roll_deg).abs() < 2e-3, "{g:?} {r:?}");
-        assert!((g.pitch_deg - r.pitch_deg).abs() < 2e-3, "{g:?} {r:?}");
+        assert!((g.roll_deg - r.roll_deg).abs() < 2e-4, "{g:?} {r:?}");
+        assert!((g.pitch_deg - r.pitch_deg).abs() < 2e-4, "{g:?} {r:?}");
     }
 }
 
@@ -199,10 +209,8 @@ fn gsi_online_run_gives_the_generators_coefficients() {
     let (points, readings, said) = record(&gen, true);
     assert!(said.contains(&"gsi_online_code"), "{said:?}");
     let run = fit(&points, &readings);
-    // GSI-16 words: 1e-5 gon (4 µm at 25 m) and 0.01 mm, rounded again after the
-    // generator's texts' 0.01 mm: M4's ψ, the least determined parameter (its standard
-    // error is tenths of a degree), moves by 0.0024°, everything else by less.
-    same_coefficients(&typed, &run, 5e-3);
+    // GSI-16 words: 1e-5 gon (4 µm at 25 m) and 0.01 mm: within 1e-3 (ψ 1e-2).
+    same_coefficients(&typed, &run, 1e-3);
 }
 
 #[test]

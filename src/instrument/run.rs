@@ -335,7 +335,7 @@ pub fn direction_of(point: [f64; 3]) -> Option<[f64; 2]> {
 }
 
 /// The lines a measured pose adds to the page's texts: its prisms as
-/// `<pose><letter> E N H` (metres, 0.01 mm) and the inclinometer's samples over the same
+/// `<pose><letter> E N H` (metres, to 1 µm: no rounding beyond the instrument's) and the inclinometer's samples over the same
 /// interval as `<pose> x y` (one line each, averaged by the reader as repeated ids are).
 pub fn pose_lines(
     pose: &str,
@@ -344,7 +344,7 @@ pub fn pose_lines(
 ) -> (String, String) {
     let points = prisms
         .iter()
-        .map(|(letter, [e, n, h])| format!("{pose}{letter}\t{e:.5}\t{n:.5}\t{h:.5}\n"))
+        .map(|(letter, [e, n, h])| format!("{pose}{letter}\t{e:.6}\t{n:.6}\t{h:.6}\n"))
         .collect();
     let readings = samples
         .iter()

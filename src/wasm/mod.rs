@@ -35,7 +35,10 @@ mod workbench;
 pub use bench::bench_calibrate;
 use convert::to_js;
 #[cfg(feature = "tools")]
-pub use instrument::{geocom_reply, geocom_request, gsi_online_reply, gsi_online_request};
+pub use instrument::{
+    direction_of, geocom_reply, geocom_request, gsi_online_reply, gsi_online_request, pose_check,
+    pose_lines, prism_reply, prism_start,
+};
 #[cfg(feature = "tools")]
 pub use logs::read_log;
 #[cfg(feature = "tools")]

@@ -156,3 +156,33 @@ impl FakeStation {
         }
     }
 }
+
+/// The generator's texts as a user would type them: each pose's prisms (`id E N H`
+/// lines, ids `1a 1b 1c 1d`, in order) and its reading (`id x y`), at the texts'
+/// precision, so that the station's prisms sit where the typed data put them.
+pub fn typed_poses(points_text: &str, readings_text: &str) -> Vec<(Vec<[f64; 3]>, [f64; 2])> {
+    let numbers = |line: &str| -> Vec<f64> {
+        line.split_whitespace()
+            .skip(1)
+            .filter_map(|v| v.parse().ok())
+            .collect()
+    };
+    let rows = |text: &str| -> Vec<Vec<f64>> {
+        text.lines()
+            .filter(|l| !l.trim().is_empty() && !l.starts_with('#'))
+            .map(numbers)
+            .collect()
+    };
+    let points = rows(points_text);
+    rows(readings_text)
+        .iter()
+        .enumerate()
+        .map(|(k, r)| {
+            let prisms = points[4 * k..4 * k + 4]
+                .iter()
+                .map(|p| [p[0], p[1], p[2]])
+                .collect();
+            (prisms, [r[0], r[1]])
+        })
+        .collect()
+}

@@ -1,0 +1,139 @@
+//! The calibration run through the JS API under node: `prismStart` / `prismReply` talk
+//! to the simulated total station (`fake_station`, GeoCOM with ATR after the first
+//! pose), `directionOf` stores pose 1's directions, `poseCheck` checks each pose at once,
+//! `poseLines` writes the texts; `calibrateText` of those texts gives the generator's
+//! coefficients typed in (within the texts' rounding, as the native run test states).
+#![cfg(target_arch = "wasm32")]
+
+use inclinocal::synth::{generate, SynthParams};
+use inclinocal::wasm::{
+    calibrate_text, direction_of, pose_check, pose_lines, prism_reply, prism_start,
+};
+use js_sys::JSON;
+use wasm_bindgen::JsValue;
+use wasm_bindgen_test::*;
+
+mod fake_station;
+mod js_helpers;
+use fake_station::{typed_poses, FakeStation, Fault};
+use js_helpers::{get, js, num};
+
+fn json(v: &impl serde::Serialize) -> JsValue {
+    v.serialize(&serde_wasm_bindgen::Serializer::json_compatible())
+        .unwrap()
+}
+
+fn fit(points: &str, readings: &str) -> JsValue {
+    let input = js_sys::Object::new();
+    let set = |k: &str, v: JsValue| js_sys::Reflect::set(&input, &k.into(), &v).unwrap();
+    set("points", points.into());
+    set("readings", readings.into());
+    set(
+        "options",
+        js(r#"{ "reflectors": 4, "reading_kind": "tilts" }"#),
+    );
+    calibrate_text(input.into()).unwrap()
+}
+
+#[wasm_bindgen_test]
+fn a_geocom_run_through_the_js_api() {
+    let gen = generate(&SynthParams {
+        poses: 12,
+        tilt_range_deg: 5.0,
+        ..SynthParams::default()
+    })
+    .unwrap();
+    let mut station = FakeStation::new(
+        false,
+        [500_000.0 - 12.5, 3_000_000.0 - 21.650_635, 21.5],
+        0.3,
+    );
+    station.faults = [Fault::Warning, Fault::NoPrism, Fault::Silent].into();
+    let (mut points, mut readings) = (String::new(), String::new());
+    let mut directions: Vec<JsValue> = Vec::new();
+    let mut earlier: Vec<Vec<[f64; 3]>> = Vec::new();
+    let mut transaction = 0u32;
+    let mut said: Vec<String> = Vec::new();
+    for (n, (prisms_typed, reading)) in typed_poses(&gen.points_text, &gen.readings_text)
+        .into_iter()
+        .enumerate()
+    {
+        station.prisms = prisms_typed;
+        let mut prisms: Vec<(String, [f64; 3])> = Vec::new();
+        for (k, letter) in ["a", "b", "c", "d"].iter().enumerate() {
+            let settings = if n == 0 {
+                station.aim_by_hand(k);
+                js(r#"{"protocol":"geocom"}"#)
+            } else {
+                let aim = JSON::stringify(&directions[k])
+                    .unwrap()
+                    .as_string()
+                    .unwrap();
+                js(&format!(
+                    r#"{{"protocol":"geocom","aim_rad":{aim},"atr":true}}"#
+                ))
+            };
+            let mut point = None;
+            for _press in 0..2 {
+                let mut step = prism_start(settings.clone(), transaction).unwrap();
+                while let Some(line) = get(&step, "send").as_string() {
+                    let reply = station.answer(&line);
+                    step = prism_reply(step, reply).unwrap();
+                    for k in 0..js_sys::Array::from(&get(&step, "said")).length() {
+                        said.push(get(&step, &format!("said.{k}.code")).as_string().unwrap());
+                    }
+                }
+                transaction = num(&step, "transaction") as u32;
+                if get(&step, "stage").as_string().as_deref() == Some("done") {
+                    point = Some([0, 1, 2].map(|i| num(&step, &format!("point.{i}"))));
+                    break;
+                }
+                assert!(
+                    get(&step, "point").is_null(),
+                    "a failed prism holds no point"
+                );
+            }
+            let point = point.expect("measured within two presses");
+            if n == 0 {
+                let d = direction_of(point.to_vec()).unwrap();
+                assert!(!d.is_null());
+                directions.push(d);
+            }
+            prisms.push((letter.to_string(), point));
+        }
+        let this: Vec<[f64; 3]> = prisms.iter().map(|p| p.1).collect();
+        let check = pose_check(json(&earlier), json(&this), 2.0).unwrap();
+        if n == 0 {
+            assert!(check.is_null(), "nothing to compare the first pose with");
+        } else {
+            assert_eq!(get(&check, "ok").as_bool(), Some(true), "pose {}", n + 1);
+        }
+        earlier.push(this);
+        let lines =
+            pose_lines(&(n + 1).to_string(), json(&prisms), json(&vec![reading; 4])).unwrap();
+        points += &get(&lines, "points").as_string().unwrap();
+        readings += &get(&lines, "readings").as_string().unwrap();
+    }
+    for code in ["geocom_return", "run_no_reply"] {
+        assert!(said.iter().any(|s| s == code), "{said:?}");
+    }
+    let (typed, run) = (
+        fit(&gen.points_text, &gen.readings_text),
+        fit(&points, &readings),
+    );
+    assert_eq!(js_sys::Array::from(&get(&run, "report.poses")).length(), 12);
+    for path in [
+        "report.models.2.parameters.k1",
+        "report.models.2.parameters.b1_deg",
+        "report.models.2.parameters.k2",
+        "report.models.2.parameters.b2_deg",
+        "report.models.4.parameters.psi_deg",
+    ] {
+        let (a, b) = (num(&typed, path), num(&run, path));
+        // ψ, read from how the angles couple over ±5°, amplifies their 1 µm rounding.
+        let tol = if path.contains("psi") { 2e-3 } else { 2e-4 };
+        assert!((a - b).abs() < tol, "{path}: {a} vs {b}");
+    }
+    // A malformed step is an error naming the member, not a trap.
+    assert!(prism_reply(js(r#"{"stage":"measure"}"#), None).is_err());
+}
