@@ -21,7 +21,7 @@ import esbuild from '../tests/e2e/node_modules/esbuild/lib/main.js';
 const here = path.dirname(fileURLToPath(import.meta.url));
 
 /** What a dynamic import of a lazily loaded source becomes in the bundle. */
-export const LAZY = { './zh.js': './app-zh.js', './pkg/inclinocal.js': './app-whole.js', './extras.js': './app-extras.js', './planner.js': './app-planner.js', './serial.js': './app-serial.js', './simulator.js': './app-simulator.js', './updates.js': './app-updates.js' };
+export const LAZY = { './zh.js': './app-zh.js', './pkg/inclinocal.js': './app-whole.js', './extras.js': './app-extras.js', './planner.js': './app-planner.js', './serial.js': './app-serial.js', './simulator.js': './app-simulator.js', './updates.js': './app-updates.js', './run.js': './app-run.js', './log.js': './app-log.js' };
 
 /** esbuild's minified bundle of `root`/`entry`; `more` are further esbuild options. */
 export function bundle(root, entry, more) {
@@ -43,7 +43,7 @@ export function bundle(root, entry, more) {
 const lazyApart = {
   name: 'lazy-apart',
   setup(build) {
-    build.onResolve({ filter: /^\.\/(zh|pkg\/inclinocal|extras|planner|serial|simulator|updates)\.js$/ }, (args) => (args.kind === 'dynamic-import'
+    build.onResolve({ filter: /^\.\/(zh|pkg\/inclinocal|extras|planner|serial|simulator|updates|run|log)\.js$/ }, (args) => (args.kind === 'dynamic-import'
       ? { path: LAZY[args.path], external: true }
       : undefined));
   },
@@ -65,7 +65,7 @@ export function inlineBoot(html, source) {
  * wasm modules, the Chinese texts, the manifest and the worker for very large inputs,
  * so that all of it works offline. */
 export const OFFLINE_FILES = ['./', './index.html', './style.css', './app.js', './icon.svg', './manifest.webmanifest', './icon-192.png', './icon-512.png',
-  './pkg-core/inclinocal_bg.wasm', './app-zh.js', './app-whole.js', './pkg/inclinocal_bg.wasm', './app-extras.js', './app-planner.js', './app-serial.js', './app-simulator.js', './app-updates.js', './worker.js', './view.js'];
+  './pkg-core/inclinocal_bg.wasm', './app-zh.js', './app-whole.js', './pkg/inclinocal_bg.wasm', './app-extras.js', './app-planner.js', './app-serial.js', './app-simulator.js', './app-updates.js', './app-run.js', './app-log.js', './worker.js', './view.js'];
 
 /** Writes DIR/sw-version.js (imported by sw.js): the files to cache and a version that is
  * a hash of their contents, so that any change to them makes the browser install a new
@@ -81,7 +81,7 @@ function writeWorkerVersion(root) {
 if (process.argv[1] === fileURLToPath(import.meta.url)) {
   const root = path.resolve(process.argv[2] ?? path.join(here, '../dist'));
   if (root === path.resolve(here, '../www')) throw new Error('www/ is the source: bundle a copy of it (scripts/build writes dist/)');
-  const jobs = [['main.js', 'app.js', [lazyApart]], ['zh.js', 'app-zh.js', []], ['pkg/inclinocal.js', 'app-whole.js', []], ['extras.js', 'app-extras.js', []], ['planner.js', 'app-planner.js', []], ['serial.js', 'app-serial.js', []], ['simulator.js', 'app-simulator.js', []], ['updates.js', 'app-updates.js', []]];
+  const jobs = [['main.js', 'app.js', [lazyApart]], ['zh.js', 'app-zh.js', []], ['pkg/inclinocal.js', 'app-whole.js', []], ['extras.js', 'app-extras.js', []], ['planner.js', 'app-planner.js', []], ['serial.js', 'app-serial.js', []], ['simulator.js', 'app-simulator.js', []], ['updates.js', 'app-updates.js', []], ['run.js', 'app-run.js', []], ['log.js', 'app-log.js', []]];
   const lines = [];
   for (const [entry, out, plugins] of jobs) {
     const result = await bundle(root, entry, { outfile: path.join(root, out), plugins });

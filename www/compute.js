@@ -8,7 +8,6 @@ import { el, num } from './dom.js';
 import { ReportView, postedSource } from './view.js';
 import { t, msg, term } from './i18n.js';
 import { renderSummary, coefficientTerms, termText } from './summary.js';
-import { renderLog } from './log.js';
 import { readInstruments } from './state.js';
 import { textOf, blobOf } from './texts.js';
 
@@ -261,14 +260,25 @@ export function fullView(app) {
   return textReport(app, needsWhole ? wholeApi() : firstApi(), currentMode()).view;
 }
 
+/** The sensor log's section (log.js, fetched at the first log, as app-log.js). */
+let logView = null;
+function showLog(app, log) {
+  if (!log) { $('log-section').hidden = true; return; }
+  if (!logView) {
+    import('./log.js').then((m) => { logView = m; app.schedule(); }, (e) => { $('log-summary').textContent = `${t('part_failed')}: ${e.message}`; $('log-section').hidden = false; });
+    return;
+  }
+  logView.renderLog(log, app.logEdits, (e) => {
+    app.logEdits = e ? [...app.logEdits, e] : [];
+    app.edited();
+  }, { t, msg, term });
+}
+
 /** Shows a parsed fit or verify (`{ problems, preview, view }`); returns the view. */
 function showParsed(app, parsed, mode) {
   renderPreview($('preview-summary'), $('preview'), parsed.preview);
   app.preview = parsed.preview;
-  renderLog(parsed.preview?.log ?? null, app.logEdits, (e) => {
-    app.logEdits = e ? [...app.logEdits, e] : [];
-    app.edited();
-  });
+  showLog(app, parsed.preview?.log ?? null);
   const { view } = parsed;
   const { report } = view;
   report.problems = [...parsed.problems, ...report.problems];

@@ -21,7 +21,7 @@ export function wireLive(loadApi, onRecord, loadSerial, t) {
   $('live-pose').addEventListener('input', poseLabel);
   if (!supported) {
     connect.disabled = true;
-    return { relabel: poseLabel };
+    return { relabel: poseLabel, samples: () => [] };
   }
   let controls = null;
   connect.addEventListener('click', async () => {
@@ -34,5 +34,5 @@ export function wireLive(loadApi, onRecord, loadSerial, t) {
     }
     await controls.connect();
   });
-  return { relabel: poseLabel };
+  return { relabel: poseLabel, samples: () => controls?.samples() ?? [] };
 }

@@ -4,7 +4,22 @@
 // a plateau (kept in app.logEdits, sent to the core as
 // options.log.edits, saved and linked with the rest of the state).
 import { el, clear, num, fillTable } from './dom.js';
-import { t, msg, term } from './i18n.js';
+
+/** The English of this module's texts (zh.js has the Chinese); the page's lookups come
+ * with each render (this bundle, fetched at the first log as app-log.js, has no copy of
+ * the page's language). */
+const EN = {
+  log_plot_title: 'sensor log: the two axes over time, stationary plateaus shaded', log_axis_first: 'θx / α′', log_axis_second: 'θy / β′', log_seconds: 's',
+  log_format: 'log', log_format_xy_frames: 'ASCII X/Y frames', log_format_frame68: '68-protocol frames', log_format_numbers: 'numbers', log_format_none: 'no samples found',
+  log_times_clock: 'clock times', log_times_column: 'a time column', log_times_interval: 'no times: the sample interval setting',
+  log_sent: 'frames sent to the sensor skipped', log_plateaus: 'stationary plateaus', log_surveyed: 'poses surveyed', log_paired: 'paired in order with the surveyed poses',
+  log_not_paired: 'not paired: the counts differ', log_edit_count: 'plateau edit(s)', log_merge: 'merge with next', log_split: 'split', log_drop: 'drop',
+  log_spread_short: 'spread', log_split_here: 'click to split this plateau here', log_time: 'time', log_lines: 'lines', log_count: 'samples', log_pose: 'pose', log_edit: 'edit',
+};
+let page = null;
+const t = (key) => { const v = page.t(key); return v === key ? (EN[key] ?? key) : v; };
+const msg = (m) => page.msg(m);
+const term = (x) => page.term(x);
 
 const NS = 'http://www.w3.org/2000/svg';
 // The drawing's width in its own units: the plot box's (320–960 px), so that its text
@@ -76,8 +91,10 @@ export function logPlot(log, split) {
   return svg;
 }
 
-/** Renders `log` (the preview's) into the log section; `edit(e)` adds an edit, null clears them. */
-export function renderLog(log, edits, edit) {
+/** Renders `log` (the preview's) into the log section; `edit(e)` adds an edit, null
+ * clears them; `lookups`: the page's `{ t, msg, term }`. */
+export function renderLog(log, edits, edit, lookups) {
+  page = lookups;
   const section = document.getElementById('log-section');
   section.hidden = !log;
   if (!log) return;

@@ -62,15 +62,21 @@ const app = {
   showPlan,
 };
 
+/** A part of the page that could not be fetched (offline before it was ever cached). */
+const partFailed = (e) => status(`${t('part_failed')}: ${e.message}`, false);
+
+/** What the parts fetched later (the Plan mode, Calibrate live) use of the page. */
+const deps = { app, t, msg, el, translate, frame: plotFrame, s: svgEl, showPlot, loadWhole, textOf, replaceExample,
+  readOptions: () => readOptions(app.excluded, app.logEdits), liveSamples: () => live.samples() };
+
 /** The Plan mode (planner.js, fetched when first shown): its form built once, the plan
  * computed with the whole module `whole`. Null while the module is being fetched. */
 let planner = null;
 function showPlan(whole) {
   if (!planner) {
-    import('./planner.js').then((m) => { planner = m; schedule(); }, (e) => status(`${t('part_failed')}: ${e.message}`, false));
+    import('./planner.js').then((m) => { planner = m; schedule(); }, partFailed);
     return null;
   }
-  const deps = { t, msg, el, translate, frame: plotFrame, s: svgEl, showPlot, loadWhole, textOf, readOptions: () => readOptions(app.excluded, app.logEdits) };
   planner.mount($('plan-root'), $('plan-out'), app, deps, edited);
   if (!app.planWritten) { planner.write(app); app.planWritten = true; }
   return planner.render(app, whole);
@@ -365,7 +371,7 @@ function wire() {
     try {
       sim = await import('./simulator.js');
     } catch (e) {
-      status(`${t('part_failed')}: ${e.message}`, false);
+      partFailed(e);
       return;
     }
     await sim.runSimulation({
@@ -431,6 +437,8 @@ function wire() {
   wireGutters();
   wireAutosave(storageProblem, renderRecent);
   live = wireLive(loadWhole, recordPose, () => import('./serial.js'), t);
+  // Calibrate live (run.js), fetched at its first use.
+  $('run-open').addEventListener('click', () => import('./run.js').then((m) => m.openRun(deps), partFailed));
   $('link-base').addEventListener('change', () => {
     try { localStorage.setItem('inclinocal.linkbase', $('link-base').value.trim()); } catch { /* private mode */ }
   });

@@ -54,8 +54,9 @@ function put(o, path, v) {
 }
 const copy = (o) => JSON.parse(JSON.stringify(o));
 
-/** app.plan completed with the defaults (a saved plan may hold only some members). */
-function params(app) {
+/** app.plan completed with the defaults (a saved plan may hold only some members); the
+ * calibration run (run.js) takes its poses from it too. */
+export function planParams(app) {
   const p = copy(DEFAULTS);
   const saved = app.plan ?? {};
   for (const k of Object.keys(saved)) {
@@ -102,7 +103,7 @@ export function mount(root, out, app, d, edited) {
     node.addEventListener('change', () => { read(app); pending(); edited(); });
   }
   fill.addEventListener('click', () => { pending(); fillFromData(app).then(edited); });
-  rect.addEventListener('click', () => { pending(); app.plan = { ...params(app), target: { ...params(app).target, reflectors: null } }; write(app); edited(); });
+  rect.addEventListener('click', () => { pending(); app.plan = { ...planParams(app), target: { ...planParams(app).target, reflectors: null } }; write(app); edited(); });
   print.addEventListener('click', () => window.print());
   write(app);
 }
@@ -112,7 +113,7 @@ const pending = () => { document.body.dataset.plan = 'pending'; };
 
 /** The form into app.plan and app.planDistances. */
 function read(app) {
-  const p = params(app);
+  const p = planParams(app);
   const value = (id) => { const v = Number.parseFloat($(id).value); return Number.isFinite(v) ? v : null; };
   p.model = $('plan-model').value;
   p.frame = $('plan-frame').value;
@@ -132,7 +133,7 @@ function read(app) {
 /** app.plan into the form. */
 export function write(app) {
   if (!$('plan-form')) return;
-  const p = params(app);
+  const p = planParams(app);
   $('plan-model').value = p.model;
   $('plan-frame').value = p.frame;
   for (const [id, , , path] of NUMBERS) $(id).value = get(p, path) ?? '';
@@ -145,7 +146,7 @@ export function write(app) {
 async function fillFromData(app) {
   const api = await deps.loadWhole();
   const o = deps.readOptions();
-  const p = params(app);
+  const p = planParams(app);
   if (o.tolerance_deg) p.tolerance_deg = o.tolerance_deg;
   if (o.inclinometer_sigma_deg) p.inclinometer_sigma_deg = o.inclinometer_sigma_deg;
   p.frame = o.frame;
@@ -173,7 +174,7 @@ const worse = (p) => (p ? Math.max(p.roll_deg, p.pitch_deg) : null);
 export function render(app, api) {
   const { msg, el } = deps;
   const t = tr;
-  const p = params(app);
+  const p = planParams(app);
   const distances = app.planDistances?.length === 3 ? app.planDistances : [DISTANCES[0], p.survey.distance_m, DISTANCES[2]];
   const at = (d, extra = {}) => api.plan({ ...p, survey: { ...p.survey, distance_m: d }, ...extra });
   const main = at(distances[1]);

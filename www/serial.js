@@ -57,7 +57,7 @@ export function frames68(buf, chunk) {
 }
 
 /** The session's controls, wired at the first Connect: `connect()` opens a port and reads
- * it until it is closed or lost. */
+ * it until it is closed or lost; `samples()` the last seconds' samples (`{ t, v }`). */
 export function liveSession({ t, loadApi, onRecord, poseLabel }) {
   const page = t;
   t = (key) => { const v = page(key); return v === key ? (EN[key] ?? key) : v; };
@@ -205,5 +205,5 @@ export function liveSession({ t, loadApi, onRecord, poseLabel }) {
     record.disabled = true;
     status(`${t('live_recording')} ${pose} (${seconds} s)…`);
   });
-  return { connect: open };
+  return { connect: open, samples: () => samples };
 }

@@ -54,8 +54,7 @@ pub fn gsi_online_reply(line: &str) -> Result<JsValue, JsError> {
 /// A malformed argument of the run's functions (written by the page, not typed by the
 /// user): an error naming the member.
 fn run_argument<T: serde::de::DeserializeOwned>(v: &JsValue) -> Result<T, JsError> {
-    super::convert::argument::<T>(v, crate::problem::Input::Live)
-        .map_err(|p| JsError::new(&p.message.to_string()))
+    serde_wasm_bindgen::from_value(v.clone()).map_err(|e| JsError::new(&e.to_string()))
 }
 
 /// `prismStart(settings, lastTransaction) -> PrismStep`: one prism's measurement begun

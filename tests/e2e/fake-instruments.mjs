@@ -1,0 +1,142 @@
+// Fake instruments on a fake Web Serial (navigator.serial), installed into the page by
+// addInitScript: `requestPort()` hands out the ports named in `window.fakeQueue` in turn
+// ('inclinometer' or 'station'; a new station port each time, as after re-plugging).
+//
+// The world (`window.fakeWorld`): the target's current pose (`pose`, 1-based) among the
+// generator's poses (`poses[i].prisms`: a, b, c, d in grid E, N, H; `poses[i].reading`:
+// the inclinometer's x, y), the station's axis and Hz zero, and the prism aimed at by
+// hand (`aimed`). The inclinometer sends `X=…` / `Y=…` frames every 50 ms for the
+// current pose (plus `inclNoise` degrees, alternating in sign). The station answers
+// GeoCOM (0 link check, 9027 turn, 9037 ATR, 2008 measure, 2108 Hz/V/slope distance,
+// the transaction id echoed) or GSI Online (`GET/M/WI21/WI22/WI31`, GSI-16 words: gon
+// to 1e-5, metres to 0.01 mm), its polar values written here from the geometry (Hz
+// clockwise from the zero, V from the zenith). `faults` (consumed in order) make the next
+// matching request meet: 'warning' (2108 with 1284, values kept), 'noprism' (9037 with
+// 8710; GSI Online @E139), 'slow' (the reply comes after `slowMs`); `dropAfter` = k
+// loses the port instead of answering the (k + 1)-th request from now. What the page
+// writes is kept in `fakeWorld.requests`.
+export function installFakes(world) {
+  window.fakeWorld = { requests: [], faults: [], aimed: null, telescope: [0, 0], inclNoise: 0, slowMs: 1600, ...world };
+  window.fakeQueue = [];
+  window.fakeOpened = [];
+  const w = window.fakeWorld;
+  const TAU = 2 * Math.PI;
+  const polar = (p) => {
+    const d = [p[0] - w.axis[0], p[1] - w.axis[1], p[2] - w.axis[2]];
+    const slope = Math.hypot(...d);
+    const hz = (((Math.atan2(d[0], d[1]) - w.orientationRad) % TAU) + TAU) % TAU;
+    return [hz, Math.acos(d[2] / slope), slope];
+  };
+  const prisms = () => w.poses[w.pose - 1].prisms;
+  /** The user aims the telescope at prism `k` by hand. */
+  window.fakeAim = (k) => {
+    w.aimed = k;
+    const [hz, v] = polar(prisms()[k]);
+    w.telescope = [hz, v];
+  };
+  const fault = (name) => {
+    if (w.faults[0] !== name) return false;
+    w.faults.shift();
+    return true;
+  };
+  const answerGeocom = (line) => {
+    const m = /^%R1Q,(\d+)(?:,(\d+))?:(.*)$/.exec(line);
+    if (!m) return null;
+    const [rpc, id, params] = [Number(m[1]), m[2] ?? '0', m[3].split(',').map(Number)];
+    const reply = (rc, values = '') => `%R1P,0,${id}:${rc}${values}`;
+    if (rpc === 0 || rpc === 2008) return reply(0);
+    if (rpc === 9027) { w.telescope = [params[0], params[1]]; w.aimed = null; return reply(0); }
+    if (rpc === 9037) {
+      if (fault('noprism')) return reply(8710);
+      let best = null;
+      prisms().forEach((p, k) => {
+        const [hz, v] = polar(p);
+        const dhz = Math.abs(((hz - w.telescope[0] + 3 * Math.PI) % TAU) - Math.PI);
+        const dv = Math.abs(v - w.telescope[1]);
+        if (dhz <= params[0] && dv <= params[1] && (!best || Math.hypot(dhz, dv) < best.off)) best = { k, off: Math.hypot(dhz, dv) };
+      });
+      if (!best) return reply(8710);
+      w.aimed = best.k;
+      return reply(0);
+    }
+    if (rpc === 2108) {
+      if (w.aimed === null) return reply(1292);
+      const [hz, v, d] = polar(prisms()[w.aimed]);
+      return reply(fault('warning') ? 1284 : 0, `,${hz.toFixed(12)},${v.toFixed(12)},${d.toFixed(6)}`);
+    }
+    return reply(3081);
+  };
+  const answerGsi = (line) => {
+    if (line !== 'GET/M/WI21/WI22/WI31') return '@W127';
+    if (fault('noprism')) return '@E139';
+    if (w.aimed === null) return '@E139';
+    const [hz, v, d] = polar(prisms()[w.aimed]);
+    const word = (head, value) => `${head}+${String(Math.round(value)).padStart(16, '0')}`;
+    const gon = (r) => (r * 200 / Math.PI) * 1e5;
+    return `*${word('21.322', gon(hz))} ${word('22.322', gon(v))} ${word('31..08', d * 1e5)}`;
+  };
+  const encoder = new TextEncoder();
+  const station = () => {
+    let controller;
+    let text = '';
+    const port = {
+      async open(options) { window.fakeOpened.push(['station', options]); },
+      async close() {},
+      readable: new ReadableStream({ start(c) { controller = c; } }),
+      writable: new WritableStream({
+        write(chunk) {
+          text += new TextDecoder().decode(chunk);
+          const lines = text.split(/\r\n|\r|\n/);
+          text = lines.pop();
+          for (const line of lines) {
+            w.requests.push(line);
+            if (w.dropAfter != null && (w.dropAfter -= 1) < 0) {
+              w.dropAfter = null;
+              controller.error(new DOMException('The device has been lost.', 'NetworkError'));
+              return;
+            }
+            const reply = w.protocol === 'gsi_online' ? answerGsi(line) : answerGeocom(line);
+            if (reply === null) continue;
+            const send = () => { try { controller.enqueue(encoder.encode(`${reply}\r\n`)); } catch { /* closed */ } };
+            if (fault('slow')) setTimeout(send, w.slowMs); else setTimeout(send, 5);
+          }
+        },
+      }),
+    };
+    return port;
+  };
+  const inclinometer = () => {
+    let timer = 0;
+    let sign = 1;
+    const port = {
+      async open(options) { window.fakeOpened.push(['inclinometer', options]); },
+      async close() { clearInterval(timer); },
+      readable: new ReadableStream({
+        start(c) {
+          // The sensor's own pace (not a wait of the test).
+          timer = setInterval(() => {
+            const [x, y] = w.poses[w.pose - 1].reading;
+            sign = -sign;
+            const f = (v) => `${v >= 0 ? '+' : ''}${(v + sign * w.inclNoise).toFixed(6)}`;
+            try { c.enqueue(encoder.encode(`X=${f(x)}\r\nY=${f(y)}\r\n`)); } catch { clearInterval(timer); }
+          }, 50);
+        },
+      }),
+      writable: new WritableStream({ write() {} }),
+    };
+    return port;
+  };
+  Object.defineProperty(navigator, 'serial', {
+    value: {
+      requestPort: async () => (window.fakeQueue.shift() === 'inclinometer' ? inclinometer() : station()),
+      getPorts: async () => [],
+    },
+  });
+}
+
+/** The generator's texts as typed: each pose's prisms and reading, at the texts' precision. */
+export function typedPoses(pointsText, readingsText) {
+  const rows = (t) => t.split('\n').filter((l) => l.trim() && !l.startsWith('#')).map((l) => l.trim().split(/\s+/).slice(1).map(Number));
+  const points = rows(pointsText);
+  return rows(readingsText).map((r, k) => ({ prisms: points.slice(4 * k, 4 * k + 4), reading: [r[0], r[1]] }));
+}

@@ -1,0 +1,233 @@
+// "Calibrate live" in Chromium against fake instruments (fake-instruments.mjs): a
+// 12-pose calibration recorded through a fake GeoCOM total station with ATR (a warning,
+// a "no prism found", a slow reply and a dropped connection on the way) and a fake GSI
+// Online one (aimed by hand, with noise), each with the fake inclinometer, gives the
+// coefficients of the generator's data set typed in; a misfit pose is caught at once;
+// without Web Serial the poses are typed.
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import path from 'node:path';
+import fs from 'node:fs';
+import { setup, teardown, openPage, computed, saved, SITE, ARTIFACTS } from './helpers.mjs';
+import { installFakes, typedPoses } from './fake-instruments.mjs';
+
+let env;
+let pkg;
+let poses;
+let generated;
+before(async () => {
+  env = await setup();
+  pkg = await import(path.join(SITE, 'pkg/inclinocal.js'));
+  pkg.initSync({ module: fs.readFileSync(path.join(SITE, 'pkg/inclinocal_bg.wasm')) });
+  generated = pkg.simulate({ poses: 12, tilt_range_deg: 5 }).data;
+  poses = typedPoses(generated.points_text, generated.readings_text);
+});
+after(async () => { await teardown(env); });
+
+const OPTIONS = { reflectors: 4, reading_kind: 'tilts' };
+/** The model parameters the JS API fits to these texts. */
+const fitted = (points, readings) => pkg.calibrateText({ points, readings, options: OPTIONS }).report;
+
+/** Every model's parameters agree within `tol` (ψ within 10 × `tol`: it is read from how
+ * the angles couple over ±5°, which amplifies their rounding). */
+function sameCoefficients(a, b, tol) {
+  let compared = 0;
+  for (const [i, m] of a.models.entries()) {
+    if (!m.parameters) continue;
+    for (const [k, v] of Object.entries(m.parameters)) {
+      if (typeof v !== 'number') continue;
+      const t = k.includes('psi') ? tol * 10 : tol;
+      assert.ok(Math.abs(v - b.models[i].parameters[k]) <= t, `${m.id}.${k}: ${v} vs ${b.models[i].parameters[k]}`);
+      compared += 1;
+    }
+  }
+  assert.ok(compared >= 12, `${compared} parameters compared`);
+}
+
+const idle = (page) => page.waitForFunction(() => document.getElementById('run').dataset.busy !== 'true');
+const added = (page, n) => page.waitForFunction((k) => document.getElementById('run').dataset.added === String(k), n);
+
+/** The page set for the generator's data: raw tilts, four reflectors, the plan of 12
+ * poses, quick plateaus; the run opened. */
+async function openRun(page) {
+  await page.selectOption('#opt-reading-kind', 'tilts');
+  await page.check('input[name=mode][value=plan]');
+  await page.waitForFunction(() => document.body.dataset.plan === 'ready', null, { timeout: 60_000 });
+  await page.fill('#plan-poses', '12');
+  await page.waitForFunction(() => document.body.dataset.plan === 'ready', null, { timeout: 60_000 });
+  await page.check('input[name=mode][value=fit]');
+  await page.click('#log-settings summary');
+  await page.fill('#opt-min-duration', '0.5');
+  await page.click('#run-open');
+  await page.waitForFunction(() => document.querySelectorAll('#run-poses tbody tr').length === 12);
+}
+
+/** Tilts the (fake) target to pose `n` and waits until the page shows it still. */
+async function tilt(page, n) {
+  await page.evaluate((k) => { window.fakeWorld.pose = k; }, n);
+  await page.waitForFunction((want) => {
+    const live = document.getElementById('run-live');
+    const now = /now (-?[\d.]+)°/.exec(live.textContent);
+    return live.dataset.still === 'true' && now && Math.abs(Number(now[1]) - want) < 0.01;
+  }, poses[n - 1].reading[0], { timeout: 20_000 });
+}
+
+async function connectBoth(page, protocol) {
+  await page.evaluate(() => { window.fakeQueue.push('inclinometer'); });
+  await page.click('#live summary');
+  await page.click('#live-connect');
+  await page.waitForFunction(() => document.getElementById('live-now').textContent.includes('θx'));
+  await page.selectOption('#run-protocol', protocol);
+  await page.evaluate(() => { window.fakeQueue.push('station'); });
+  await page.click('#run-connect');
+  await page.waitForFunction(() => document.getElementById('run-disconnect').disabled === false);
+}
+
+const world = (protocol) => ({
+  protocol, poses, pose: 1,
+  // 25 m behind the target along its azimuth, the Hz zero 37.5° east of north.
+  axis: [500000 - 12.5, 3000000 - 21.650635, 21.5], orientationRad: 37.5 * Math.PI / 180,
+});
+
+test('GeoCOM with ATR: 12 poses through the fake station and inclinometer give the generator\'s coefficients, through a warning, no prism, a slow reply and a dropped connection', async () => {
+  const { page, context, pageErrors } = await openPage(env.browser, env.url, {
+    context: { viewport: { width: 1366, height: 1000 } },
+    beforeGoto: (p) => p.addInitScript(installFakes, world('geocom')),
+  });
+  await openRun(page);
+  await page.check('#run-atr');
+  await page.fill('#run-timeout', '1');
+  await page.dispatchEvent('#run-timeout', 'change');
+  await connectBoth(page, 'geocom');
+  await page.waitForFunction(() => document.getElementById('run-status').textContent.includes('link checked'));
+  // Pose 1: aimed by hand, prism by prism.
+  await tilt(page, 1);
+  for (const [k, letter] of ['a', 'b', 'c', 'd'].entries()) {
+    assert.equal(await page.textContent('#run-measure'), `Measure prism ${letter} (Pose 1)`);
+    await page.evaluate((i) => window.fakeAim(i), k);
+    await page.click('#run-measure');
+    await idle(page);
+  }
+  await added(page, 1);
+  assert.match(await page.inputValue('#in-points'), /^1a\t[-\d.]+\t[-\d.]+\t[-\d.]+\n1b/m);
+  for (let n = 2; n <= 12; n += 1) {
+    await tilt(page, n);
+    if (n === 2) await page.evaluate(() => { window.fakeWorld.faults.push('warning'); });
+    if (n === 3) await page.evaluate(() => { window.fakeWorld.faults.push('noprism'); });
+    if (n === 4) await page.evaluate(() => { window.fakeWorld.faults.push('slow'); });
+    // Four requests a prism (turn, ATR, measure, read): lost after prisms a and b.
+    if (n === 5) await page.evaluate(() => { window.fakeWorld.dropAfter = 9; });
+    assert.equal(await page.textContent('#run-measure'), `Measure pose ${n}`);
+    await page.click('#run-measure');
+    await idle(page);
+    if (n === 2) assert.match(await page.textContent('#run-log'), /GRC_TMC_ACCURACY_GUARANTEE \(1284\)/, 'the warning is said, its values kept');
+    // The slow reply is retried with a new transaction id; its late answer is not taken
+    // for the retry's (the coefficients below would show it).
+    if (n === 4) assert.match(await page.textContent('#run-log'), /did not answer in time/);
+    if (n === 3) {
+      // No prism found: the prism is left, said, and measured at the next press.
+      assert.match(await page.textContent('#run-log'), /GRC_AUT_NO_TARGET \(8710\): no prism found \(ATR\)/);
+      assert.match(await page.textContent('#run-current'), /still to measure: a, b, c, d|still to measure: [a-d]/);
+      await page.click('#run-measure');
+      await idle(page);
+    }
+    if (n === 5) {
+      // The connection dropped mid-pose: nothing measured is lost; connect and go on.
+      await page.waitForFunction(() => document.getElementById('run-status').textContent.startsWith('Connection to the total station lost'));
+      assert.match(await page.textContent('#run-current'), /Pose 5.*still to measure: c, d/);
+      await page.evaluate(() => { window.fakeQueue.push('station'); });
+      await page.click('#run-connect');
+      await page.waitForFunction(() => document.getElementById('run-status').textContent.includes('link checked'));
+      await page.click('#run-measure');
+      await idle(page);
+    }
+    await added(page, n);
+  }
+  const requests = await page.evaluate(() => window.fakeWorld.requests);
+  assert.ok(requests.some((r) => r.startsWith('%R1Q,9027,')), 'later poses turn to the stored directions');
+  await computed(page);
+  await saved(page);
+  const points = await page.inputValue('#in-points');
+  const readings = await page.inputValue('#in-readings');
+  assert.equal(points.trim().split('\n').length, 48);
+  sameCoefficients(fitted(generated.points_text, generated.readings_text), fitted(points, readings), 2e-4);
+  // The page's own report of the run: 12 poses, and the plan's poses all measured.
+  assert.match(await page.textContent('#run-needed'), /all the plan's poses are measured/);
+  fs.mkdirSync(ARTIFACTS, { recursive: true });
+  await page.locator('#run').screenshot({ path: path.join(ARTIFACTS, 'run.png') });
+  // A reload keeps the run's data (autosaved pose by pose).
+  await page.reload();
+  await page.waitForSelector('body[data-ready="true"]');
+  assert.equal((await page.inputValue('#in-points')).trim().split('\n').length, 48);
+  assert.deepEqual(pageErrors, []);
+  await context.close();
+});
+
+test('GSI Online, aimed by hand, with noise: 12 poses give the generator\'s coefficients within their standard errors', async () => {
+  const { page, context, pageErrors } = await openPage(env.browser, env.url, {
+    beforeGoto: (p) => p.addInitScript(installFakes, { ...world('gsi_online'), inclNoise: 0.002 }),
+  });
+  await openRun(page);
+  await connectBoth(page, 'gsi_online');
+  assert.deepEqual((await page.evaluate(() => window.fakeOpened)).map((o) => o[0]), ['inclinometer', 'station']);
+  for (let n = 1; n <= 12; n += 1) {
+    await tilt(page, n);
+    if (n === 2) await page.evaluate(() => { window.fakeWorld.faults.push('noprism'); });
+    for (const [k, letter] of ['a', 'b', 'c', 'd'].entries()) {
+      await page.evaluate((i) => window.fakeAim(i), k);
+      assert.equal(await page.textContent('#run-measure'), `Measure prism ${letter} (Pose ${n})`);
+      await page.click('#run-measure');
+      await idle(page);
+      if (n === 2 && k === 0) {
+        assert.match(await page.textContent('#run-log'), /@E139/);
+        await page.click('#run-measure');
+        await idle(page);
+      }
+    }
+    await added(page, n);
+  }
+  assert.ok((await page.evaluate(() => window.fakeWorld.requests)).every((r) => r === 'GET/M/WI21/WI22/WI31'));
+  await computed(page);
+  const typed = fitted(generated.points_text, generated.readings_text);
+  const run = fitted(await page.inputValue('#in-points'), await page.inputValue('#in-readings'));
+  // The inclinometer's ±0.002° alternates from sample to sample: a pose's mean moves by
+  // 0.002° / samples at most (an odd count), GSI's 1e-5 gon and 0.01 mm add 1e-3 as in
+  // the native test: within 2e-3 (ψ 2e-2), a tenth of M2's standard errors.
+  sameCoefficients(typed, run, 2e-3);
+  assert.deepEqual(pageErrors, []);
+  await context.close();
+});
+
+test('a pose that does not fit the target is shown at once and measured again; without Web Serial the poses are typed', async () => {
+  const { page, context, pageErrors } = await openPage(env.browser, env.url, {
+    beforeGoto: (p) => p.addInitScript(() => { delete Navigator.prototype.serial; }),
+  });
+  await openRun(page);
+  assert.match(await page.textContent('#run-status'), /no Web Serial/);
+  assert.equal(await page.inputValue('#run-protocol'), 'typed');
+  const lines = (n, shift = 0) => poses[n - 1].prisms.map((p, k) => `${p[0] + (k === 2 ? shift : 0)} ${p[1]} ${p[2]}`).join('\n');
+  for (let n = 1; n <= 3; n += 1) {
+    await page.fill('#run-typed', lines(n));
+    await page.fill('#run-reading', poses[n - 1].reading.join(' '));
+    await page.click('#run-measure');
+    await added(page, n);
+  }
+  // Pose 4 with prism c 6 mm off: not added, said with the suspect.
+  await page.fill('#run-typed', lines(4, 0.006));
+  await page.fill('#run-reading', poses[3].reading.join(' '));
+  await page.click('#run-measure');
+  await page.waitForFunction(() => document.getElementById('run-check').dataset.check === 'misfit');
+  assert.match(await page.textContent('#run-check'), /Pose 4 does not fit the target: .* mm \(> 2 mm\); reflector probably mis-sighted: c/);
+  assert.equal((await page.inputValue('#in-points')).trim().split('\n').length, 12);
+  await page.click('#run-remeasure');
+  await page.fill('#run-typed', lines(4));
+  await page.click('#run-measure');
+  await added(page, 4);
+  assert.match(await page.textContent('#run-check'), /Pose 4 fits the target/);
+  await computed(page);
+  const typed4 = poses.slice(0, 4);
+  assert.equal((await page.inputValue('#in-points')).trim().split('\n').length, 16);
+  assert.equal(typed4.length, 4);
+  assert.deepEqual(pageErrors, []);
+  await context.close();
+});

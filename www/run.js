@@ -1,0 +1,474 @@
+// "Calibrate live" (fetched at its first use, as app-run.js): the plan's poses as a
+// checklist, the total station on a serial port (Web Serial: GeoCOM or GSI Online) and
+// the inclinometer's live samples (the live panel's connection), recorded pose by pose.
+// "Measure pose N" measures the prisms a, b, c, d (the first pose, and any pose of an
+// instrument without motor: the user aims at each and presses; a motorised one turns to
+// the first pose's directions and centres each prism with ATR), averages the
+// inclinometer over the same interval, checks the pose against the earlier ones at once
+// (rigid target) and adds it to the texts, where the report, links, autosave and print
+// treat it as typed data. What each reply means is decided by the core (prismStart,
+// prismReply: src/instrument/run.rs); this module moves the bytes. Without Web Serial the
+// prisms (and the reading) are typed or pasted per pose. The page's state and helpers
+// come in `deps`: this bundle has no copy of them.
+import { planParams } from './planner.js';
+
+/** The English of this module's texts (zh.js has the Chinese). */
+const EN = {
+  run_pose: 'Pose', run_set: 'set', run_now: 'inclinometer now', run_still: 'still', run_moving: 'moving',
+  run_no_live: 'inclinometer not connected (Connect the inclinometer above, or type the reading)',
+  run_measured: 'measured', run_todo: 'to do', run_partial: 'measured so far', run_missing: 'still to measure',
+  run_aim: 'Aim at prism', run_then: 'then press', run_measure: 'Measure pose', run_measure_prism: 'Measure prism',
+  run_turning: 'Turning to and measuring the prisms of pose', run_connected: 'Total station connected',
+  run_link_ok: 'link checked (GeoCOM COM_NullProc)', run_no_link: 'no answer to the link check: check the baud rate, parity and terminator',
+  run_lost: 'Connection to the total station lost: what was measured is kept; connect again and press Measure',
+  run_disconnected: 'Total station disconnected', run_failed_open: 'Could not open the port',
+  run_fits: 'fits the target: largest deviation', run_misfit: 'does not fit the target:', run_suspect: 'reflector probably mis-sighted:',
+  run_added: 'added to the data', run_stopped: 'Stopped: what was measured is kept',
+  run_need_reading: 'Give the reading (two numbers) or connect the inclinometer',
+  run_need_prisms: 'Give three or four prisms, one per line: E N H (the last three numbers of each line)',
+  run_still_needed: 'Poses still needed', run_all_done: 'all the plan\'s poses are measured',
+  run_no_samples: 'no inclinometer sample arrived while the prisms were measured',
+  run_motorised_first: 'pose 1 is aimed by hand: its directions are stored for the next poses',
+  run_no_serial: 'This browser has no Web Serial: type or paste each pose\'s prisms below.',
+};
+const LETTERS = ['a', 'b', 'c', 'd'];
+const STORE = 'inclinocal.run';
+const $ = (id) => document.getElementById(id);
+
+let deps = null;
+let tr = (key) => EN[key] ?? key;
+/** The whole module (prismStart, …), the plan's tilts, the serial link, the run's state. */
+let api = null;
+let tilts = [];
+let link = null;
+let busy = false;
+let stopAsked = false;
+/** Saved between visits: the settings, the first pose's directions, a pose measured in
+ * part (its prisms so far and its samples). */
+let run = { settings: null, directions: null, partial: null, transaction: 0 };
+
+const load = () => { try { return JSON.parse(localStorage.getItem(STORE) ?? 'null'); } catch { return null; } };
+const keep = () => { try { localStorage.setItem(STORE, JSON.stringify(run)); } catch { /* private mode */ } };
+
+/** The pose ids already in the reflector text (`3a …` lines), as numbers. */
+function posesInData() {
+  const ids = new Set();
+  for (const m of deps.textOf('in-points').matchAll(/^\s*(\d+)[a-d]\b/gm)) ids.add(Number(m[1]));
+  return ids;
+}
+function nextPose() {
+  const done = posesInData();
+  let n = 1;
+  while (done.has(n)) n += 1;
+  return n;
+}
+
+/** Opens the panel (built once) and shows the plan's poses. */
+export async function openRun(d) {
+  deps = d;
+  tr = (key) => { const v = deps.t(key); return v === key ? (EN[key] ?? key) : v; };
+  run = { ...run, ...(load() ?? {}) };
+  if (!$('run')) build();
+  $('run').hidden = false;
+  $('run').scrollIntoView?.({ block: 'start' });
+  try {
+    api = await deps.loadWhole();
+  } catch (e) {
+    say(`${deps.t('loading_whole_failed')}: ${e.message}`, false);
+    return;
+  }
+  const plan = api.plan(planParams(deps.app));
+  tilts = plan.tilts_deg ?? [];
+  render();
+}
+
+function build() {
+  const { el } = deps;
+  const label = (key, text, input) => el('label', {}, [el('span', { 'data-i18n': key, text }), input]);
+  const select = (id, options, value) => {
+    const s = el('select', { id }, options.map(([v, key, text]) => el('option', { value: v, 'data-i18n': key, text })));
+    s.value = value;
+    return s;
+  };
+  const s = run.settings ?? {};
+  const serial = typeof navigator !== 'undefined' && 'serial' in navigator;
+  const section = el('section', { id: 'run', class: 'run', 'aria-live': 'polite' }, [
+    el('h2', { 'data-i18n': 'run_title', text: 'Calibrate live' }),
+    el('p', { class: 'note', 'data-i18n': 'run_about', text: 'The plan\'s poses, one after the other: tilt the target to the pose, wait for "still", press Measure. Each pose is checked against the earlier ones and added to the data as it is measured (saved at once); the run can stop and go on later.' }),
+    el('div', { class: 'options' }, [
+      label('run_protocol', 'Total station', select('run-protocol', [['geocom', 'run_geocom', 'Leica GeoCOM (TPS1200, TS/TM/MS)'], ['gsi_online', 'run_gsi', 'Leica GSI Online (older instruments)'], ['typed', 'run_typed', 'none: type or paste the prisms']], s.protocol ?? (serial ? 'geocom' : 'typed'))),
+      label('live_baud', 'Baud rate', select('run-baud', [1200, 2400, 4800, 9600, 19200, 38400, 57600, 115200].map((b) => [b, null, String(b)]), s.baud ?? 9600)),
+      label('live_parity', 'Parity', select('run-parity', [['none', 'parity_none', 'none (8N1)'], ['even', 'parity_even', 'even (8E1)'], ['odd', 'parity_odd', 'odd (8O1)']], s.parity ?? 'none')),
+      label('run_terminator', 'Line end', select('run-terminator', [['\r\n', null, 'CR LF'], ['\r', null, 'CR'], ['\n', null, 'LF']], s.terminator ?? '\r\n')),
+      label('run_timeout', 'Reply within (s)', el('input', { id: 'run-timeout', type: 'number', min: 0.5, step: 0.5, value: s.timeout_s ?? 8 })),
+      label('run_attempts', 'Attempts per request', el('input', { id: 'run-attempts', type: 'number', min: 1, max: 10, step: 1, value: s.attempts ?? 3 })),
+      el('label', { class: 'check' }, [el('input', { id: 'run-atr', type: 'checkbox', checked: s.atr ?? false }), el('span', { 'data-i18n': 'run_atr', text: 'Motorised with ATR: later poses turn to the first pose\'s directions' })]),
+      el('button', { id: 'run-connect', type: 'button', disabled: !serial, onclick: connect, 'data-i18n': 'run_connect', text: 'Connect total station' }),
+      el('button', { id: 'run-disconnect', type: 'button', class: 'secondary', disabled: true, onclick: () => drop(tr('run_disconnected'), true), 'data-i18n': 'live_disconnect', text: 'Disconnect' }),
+    ]),
+    el('p', { id: 'run-status', class: 'note' }, serial ? [] : [tr('run_no_serial')]),
+    el('p', { id: 'run-live', class: 'live-now' }),
+    el('div', { class: 'scroll' }, el('table', { id: 'run-poses' })),
+    el('p', { id: 'run-current', class: 'run-current' }),
+    el('div', { class: 'toolbar' }, [
+      el('button', { id: 'run-measure', type: 'button', onclick: measure }),
+      el('button', { id: 'run-stop', type: 'button', class: 'secondary', disabled: true, onclick: () => { stopAsked = true; }, 'data-i18n': 'run_stop', text: 'Stop' }),
+      el('button', { id: 'run-remeasure', type: 'button', class: 'secondary', hidden: true, onclick: remeasure, 'data-i18n': 'run_remeasure', text: 'Measure the pose again' }),
+      el('button', { id: 'run-add-anyway', type: 'button', class: 'secondary', hidden: true, onclick: () => add(true), 'data-i18n': 'run_add_anyway', text: 'Add it anyway' }),
+    ]),
+    el('div', { id: 'run-typed-box', class: 'options' }, [
+      label('run_prisms', 'Prisms a, b, c, d of this pose (E N H per line)', el('textarea', { id: 'run-typed', rows: 4, cols: 40, spellcheck: 'false' })),
+      label('run_reading', 'Reading of this pose (x y), when the inclinometer is not connected', el('input', { id: 'run-reading', type: 'text', size: 20 })),
+    ]),
+    el('p', { id: 'run-check', class: 'note' }),
+    el('p', { id: 'run-needed', class: 'note' }),
+    el('ol', { id: 'run-log', class: 'run-log' }),
+  ]);
+  const inputs = $('inputs');
+  inputs.insertBefore(section, inputs.querySelector('.texts'));
+  for (const id of ['run-protocol', 'run-baud', 'run-parity', 'run-terminator', 'run-timeout', 'run-attempts', 'run-atr']) {
+    $(id).addEventListener('change', () => { saveSettings(); render(); });
+  }
+  deps.translate(section);
+  // The report is recomputed after each pose: the poses still needed follow it.
+  new MutationObserver(() => { if (document.body.dataset.report === 'current') showNeeded(); })
+    .observe(document.body, { attributes: true, attributeFilter: ['data-report'] });
+  setInterval(showLive, 250);
+}
+
+function saveSettings() {
+  run.settings = {
+    protocol: $('run-protocol').value, baud: Number($('run-baud').value), parity: $('run-parity').value,
+    terminator: $('run-terminator').value, timeout_s: Number($('run-timeout').value) || 8,
+    attempts: Math.min(10, Math.max(1, Math.round(Number($('run-attempts').value) || 3))), atr: $('run-atr').checked,
+  };
+  keep();
+  return run.settings;
+}
+
+function say(text, ok = true) {
+  $('run-status').textContent = text;
+  $('run-status').className = ok ? 'note' : 'note fail';
+}
+/** A line of the run's log (what each reply made known), newest last. */
+function note(text, ok = true) {
+  const log = $('run-log');
+  log.append(deps.el('li', { class: ok ? '' : 'fail', text }));
+  while (log.children.length > 30) log.firstChild.remove();
+}
+
+/** The live samples of the last `seconds`: their mean and spread per axis. */
+function recent(seconds) {
+  const samples = deps.liveSamples();
+  const last = samples[samples.length - 1];
+  if (!last) return null;
+  const got = samples.filter((s) => s.t >= last.t - seconds);
+  const axis = (a) => got.map((s) => s.v[a]);
+  const mean = (v) => v.reduce((x, y) => x + y, 0) / v.length;
+  const spread = (v) => Math.max(...v) - Math.min(...v);
+  return { mean: [mean(axis(0)), mean(axis(1))], spread: Math.max(spread(axis(0)), spread(axis(1))), span: last.t - got[0].t, last };
+}
+
+/** The live reading against the pose's tilt, and "still" when the last seconds form a
+ * plateau (the log settings' spread and duration). */
+function showLive() {
+  if (!$('run') || $('run').hidden) return;
+  const n = nextPose();
+  const target = tilts[n - 1];
+  const minS = Number($('opt-min-duration').value) || 3;
+  const r = recent(minS);
+  if (!r) { $('run-live').textContent = tr('run_no_live'); return; }
+  const still = r.span >= minS * 0.8 && r.spread <= (Number($('opt-spread').value) || 0.05);
+  const vs = target ? `  ·  ${tr('run_set')} ${target.roll_deg.toFixed(2)}° / ${target.pitch_deg.toFixed(2)}°  (Δ ${(r.mean[0] - target.roll_deg).toFixed(2)}° / ${(r.mean[1] - target.pitch_deg).toFixed(2)}°)` : '';
+  $('run-live').textContent = `${tr('run_now')} ${r.last.v[0].toFixed(3)}° / ${r.last.v[1].toFixed(3)}°${vs}  ·  ${tr(still ? 'run_still' : 'run_moving')}`;
+  $('run-live').dataset.still = String(still);
+}
+
+/** The checklist, the current pose and the Measure button as the data now stand. */
+function render() {
+  if (!$('run')) return;
+  const { el } = deps;
+  const done = posesInData();
+  const n = nextPose();
+  const rows = tilts.map((x, i) => {
+    const id = i + 1;
+    const state = done.has(id) ? tr('run_measured') : run.partial?.pose === id ? `${tr('run_partial')}: ${Object.keys(run.partial.prisms).join(', ')}` : tr('run_todo');
+    return el('tr', { class: id === n ? 'current' : '' }, [el('td', { text: String(id) }), el('td', { text: x.roll_deg.toFixed(2) }), el('td', { text: x.pitch_deg.toFixed(2) }), el('td', { text: done.has(id) ? '☑' : '☐' }), el('td', { text: state })]);
+  });
+  const head = el('tr', {}, [tr('run_pose'), 'roll (°)', 'pitch (°)', '', ''].map((h) => el('th', { text: h })));
+  $('run-poses').replaceChildren(el('thead', {}, head), el('tbody', {}, rows));
+  const typed = $('run-protocol').value === 'typed' || !link;
+  $('run-typed-box').hidden = !typed;
+  const target = tilts[n - 1];
+  const missing = missingPrisms(n);
+  const motorised = motorisedNow(n);
+  let current = `${tr('run_pose')} ${n}${target ? `: ${tr('run_set')} roll ${target.roll_deg.toFixed(2)}°, pitch ${target.pitch_deg.toFixed(2)}°` : ''}`;
+  if (run.partial?.pose === n) current += ` · ${tr('run_missing')}: ${missing.join(', ')}`;
+  if (!typed && !motorised) current += ` · ${tr('run_aim')} ${missing[0]}, ${tr('run_then')} ${tr('run_measure_prism')} ${missing[0]}`;
+  $('run-current').textContent = current;
+  const button = $('run-measure');
+  button.textContent = typed || motorised ? `${tr('run_measure')} ${n}` : `${tr('run_measure_prism')} ${missing[0]} (${tr('run_pose')} ${n})`;
+  button.disabled = busy;
+  button.dataset.pose = String(n);
+  showNeeded();
+}
+
+function reflectorCount() {
+  return Number($('opt-reflectors').value) === 3 ? 3 : 4;
+}
+function missingPrisms(n) {
+  const have = run.partial?.pose === n ? run.partial.prisms : {};
+  return LETTERS.slice(0, reflectorCount()).filter((l) => !have[l]);
+}
+/** Whether this pose is measured by turning to stored directions (GeoCOM with ATR, after
+ * the first pose's directions were stored). */
+function motorisedNow(n) {
+  return link?.protocol === 'geocom' && $('run-atr').checked && Boolean(run.directions) && n > 1;
+}
+
+/** "Poses still needed" of the model in use, from the report as it is now. */
+function showNeeded() {
+  const report = deps.app.last;
+  const model = report?.models?.find((m) => m.id === deps.app.model) ?? report?.models?.find((m) => m.id === report.recommended);
+  const more = model?.more_poses;
+  const left = tilts.length - [...posesInData()].filter((id) => id <= tilts.length).length;
+  const plan = left > 0 ? `${left} / ${tilts.length}` : tr('run_all_done');
+  $('run-needed').textContent = `${tr('run_still_needed')}: ${plan}${more ? ` · ${model.id}: ${deps.msg(more)}` : ''}`;
+}
+
+// --- The serial link --------------------------------------------------------------
+
+async function connect() {
+  const s = saveSettings();
+  if (s.protocol === 'typed') return;
+  let port;
+  try {
+    port = await navigator.serial.requestPort();
+    await port.open({ baudRate: s.baud, dataBits: 8, stopBits: 1, parity: s.parity });
+  } catch (e) {
+    say(`${tr('run_failed_open')}: ${e.message}`, false);
+    return;
+  }
+  const l = { port, protocol: s.protocol, reader: port.readable.getReader(), writer: port.writable.getWriter(), lines: [], waiter: null, lost: false };
+  link = l;
+  $('run-connect').disabled = true;
+  $('run-disconnect').disabled = false;
+  say(tr('run_connected'));
+  read(l);
+  if (s.protocol === 'geocom') {
+    // COM_NullProc: the link (baud rate, parity, line end) answers.
+    const reply = await exchange(`%R1Q,0:${s.terminator}`, s.timeout_s * 1000).catch(() => null);
+    const r = reply === null ? null : api.geocomReply(reply, 0);
+    say(`${tr('run_connected')}: ${r?.outcome === 'ok' ? tr('run_link_ok') : tr('run_no_link')}`, r?.outcome === 'ok');
+  }
+  render();
+}
+
+/** Reads lines from the port until it is closed or lost. */
+async function read(l) {
+  const decoder = new TextDecoder();
+  let text = '';
+  try {
+    for (;;) {
+      const { value, done } = await l.reader.read();
+      if (done) break;
+      text += decoder.decode(value, { stream: true });
+      const parts = text.split(/\r\n|\r|\n/);
+      text = parts.pop();
+      for (const p of parts) if (p.trim()) { l.lines.push(p); l.waiter?.(); }
+    }
+  } catch { /* lost: said below */ }
+  if (link === l) await drop(tr('run_lost'), false);
+}
+
+async function drop(why, ok) {
+  const l = link;
+  link = null;
+  if (!l) return;
+  l.lost = true;
+  l.waiter?.();
+  try { await l.reader.cancel(); } catch { /* already gone */ }
+  try { l.writer.releaseLock(); } catch { /* idem */ }
+  try { await l.port.close(); } catch { /* idem */ }
+  $('run-connect').disabled = false;
+  $('run-disconnect').disabled = true;
+  say(why, ok);
+  render();
+}
+
+/** The next line received within `ms` (null when none came); throws when the link is lost. */
+function nextLine(ms) {
+  const l = link;
+  return new Promise((resolve, reject) => {
+    if (!l || l.lost) { reject(new Error('lost')); return; }
+    const done = () => {
+      clearTimeout(timer);
+      l.waiter = null;
+      if (l.lost) reject(new Error('lost')); else resolve(l.lines.shift() ?? null);
+    };
+    const timer = setTimeout(done, ms);
+    l.waiter = done;
+    if (l.lines.length) done();
+  });
+}
+
+/** Writes a request (what came before it unread is dropped) and waits for a line. */
+async function exchange(line, ms) {
+  const l = link;
+  if (!l || l.lost) throw new Error('lost');
+  l.lines.length = 0;
+  await l.writer.write(new TextEncoder().encode(line));
+  return nextLine(ms);
+}
+
+// --- Measuring --------------------------------------------------------------------
+
+/** One prism to the end: its point, or null (the reason said). */
+async function prism(letter, n) {
+  const s = run.settings;
+  const k = LETTERS.indexOf(letter);
+  const motorised = motorisedNow(n);
+  let step = api.prismStart({ protocol: link.protocol, aim_rad: motorised ? run.directions[k] : null, atr: link.protocol === 'geocom' && s.atr, max_attempts: s.attempts, terminator: s.terminator }, run.transaction);
+  let line = step.send;
+  for (;;) {
+    const reply = line ? await exchange(line, s.timeout_s * 1000) : await nextLine(s.timeout_s * 1000);
+    step = api.prismReply(step, reply);
+    for (const m of step.said) note(`${letter}: ${deps.msg(m)}`, step.stage !== 'failed');
+    if (step.stage === 'done' || step.stage === 'failed') break;
+    line = step.send;
+  }
+  run.transaction = step.transaction;
+  return step.stage === 'done' ? step.point : null;
+}
+
+/** "Measure": the missing prisms of the current pose (one, when aimed by hand), with the
+ * inclinometer's samples over the same interval; the pose checked and added when all are
+ * there. */
+async function measure() {
+  const n = nextPose();
+  if (!link) { typedPose(n); return; }
+  if (run.partial?.pose !== n) run.partial = { pose: n, prisms: {}, samples: [], from: null };
+  const p = run.partial;
+  busy = true;
+  $('run').dataset.busy = 'true';
+  stopAsked = false;
+  $('run-stop').disabled = false;
+  render();
+  p.from ??= deps.liveSamples().at(-1)?.t ?? null;
+  try {
+    const todo = motorisedNow(n) ? missingPrisms(n) : missingPrisms(n).slice(0, 1);
+    if (motorisedNow(n)) say(`${tr('run_turning')} ${n}…`);
+    for (const letter of todo) {
+      if (stopAsked) { say(tr('run_stopped')); break; }
+      const point = await prism(letter, n);
+      if (!point) break;
+      p.prisms[letter] = point;
+      note(`${tr('run_pose')} ${n}${letter}: ${point.map((v) => v.toFixed(4)).join(' ')}`);
+      keep();
+    }
+  } catch {
+    // The link went: drop() has said so; the prisms measured are kept.
+  }
+  collectSamples(p);
+  busy = false;
+  $('run').dataset.busy = 'false';
+  $('run-stop').disabled = true;
+  keep();
+  if (!missingPrisms(n).length) finishPose(n);
+  render();
+}
+
+/** The inclinometer samples since the pose's measurement began. */
+function collectSamples(p) {
+  if (p.from === null) return;
+  const got = deps.liveSamples().filter((s) => s.t > p.from).map((s) => s.v);
+  p.samples.push(...got);
+  p.from = deps.liveSamples().at(-1)?.t ?? p.from;
+}
+
+/** A pose whose prisms are all measured: its reading, the check, then added. */
+function finishPose(n) {
+  const p = run.partial;
+  if (!p.samples.length) {
+    const typed = readingTyped();
+    if (!typed) { $('run-check').textContent = `${tr('run_no_samples')} · ${tr('run_need_reading')}`; $('run-typed-box').hidden = false; return; }
+    p.samples = [typed];
+  }
+  if (n === 1 && link?.protocol === 'geocom') {
+    run.directions = LETTERS.slice(0, reflectorCount()).map((l) => api.directionOf(p.prisms[l]));
+    if ($('run-atr').checked) note(tr('run_motorised_first'));
+  }
+  check(n);
+}
+
+function readingTyped() {
+  const v = ($('run-reading').value.match(/[-+]?\d+(?:\.\d*)?(?:[eE][-+]?\d+)?/g) ?? []).map(Number);
+  return v.length >= 2 ? [v[0], v[1]] : null;
+}
+
+/** The rigid-target check of the pose against the poses in the data, at once. */
+function check(n) {
+  const p = run.partial;
+  const four = LETTERS.map((l) => p.prisms[l] ?? null);
+  const ds = api.datasetFromText({ points: deps.textOf('in-points'), readings: deps.textOf('in-readings'), references: '', options: deps.readOptions() });
+  const earlier = (ds.dataset?.poses ?? []).filter((q) => q.reflectors).map((q) => [q.reflectors.a, q.reflectors.b, q.reflectors.c, q.reflectors.d ?? null]);
+  const tol = Number($('opt-rigid').value) || 2;
+  const c = api.poseCheck(earlier, four, tol);
+  const out = $('run-check');
+  if (c && !c.ok) {
+    out.textContent = `${tr('run_pose')} ${n} ${tr('run_misfit')} ${c.worst_pair} ${c.max_deviation_mm.toFixed(1)} mm (> ${tol} mm); ${tr('run_suspect')} ${c.suspect}`;
+    out.className = 'note fail';
+    out.dataset.check = 'misfit';
+    $('run-remeasure').hidden = false;
+    $('run-add-anyway').hidden = false;
+    return;
+  }
+  out.textContent = c ? `${tr('run_pose')} ${n} ${tr('run_fits')} ${c.max_deviation_mm.toFixed(2)} mm (${c.worst_pair})` : '';
+  out.className = 'note';
+  out.dataset.check = 'fits';
+  add(false);
+}
+
+/** Adds the measured pose to the texts (the example's are put aside first). */
+function add(anyway) {
+  const p = run.partial;
+  if (!p) return;
+  const n = p.pose;
+  const prisms = LETTERS.filter((l) => p.prisms[l]).map((l) => [l, p.prisms[l]]);
+  const lines = api.poseLines(String(n), prisms, p.samples);
+  deps.replaceExample('in-points');
+  for (const [id, text] of [['in-points', lines.points], ['in-readings', lines.readings]]) {
+    const box = $(id);
+    box.value = `${box.value}${box.value && !box.value.endsWith('\n') ? '\n' : ''}${text}`;
+    box.dispatchEvent(new Event('input', { bubbles: true }));
+  }
+  run.partial = null;
+  keep();
+  $('run-remeasure').hidden = true;
+  $('run-add-anyway').hidden = true;
+  $('run-typed').value = '';
+  $('run-reading').value = '';
+  note(`${tr('run_pose')} ${n} ${tr('run_added')}${anyway ? ` (${tr('run_misfit')})` : ''}`);
+  $('run').dataset.added = String(n);
+  render();
+}
+
+function remeasure() {
+  run.partial = null;
+  keep();
+  $('run-check').textContent = '';
+  $('run-remeasure').hidden = true;
+  $('run-add-anyway').hidden = true;
+  render();
+}
+
+/** A pose typed or pasted: the last three numbers of each line are E, N, H. */
+function typedPose(n) {
+  const rows = $('run-typed').value.split('\n').map((l) => (l.match(/[-+]?\d+(?:\.\d*)?(?:[eE][-+]?\d+)?/g) ?? []).map(Number)).filter((v) => v.length >= 3);
+  if (rows.length < 3 || rows.length > 4) { say(tr('run_need_prisms'), false); return; }
+  const live = recent(Number($('opt-min-duration').value) || 3);
+  const reading = live ? live.mean : readingTyped();
+  if (!reading) { say(tr('run_need_reading'), false); return; }
+  run.partial = { pose: n, prisms: Object.fromEntries(rows.map((v, i) => [LETTERS[i], v.slice(-3)])), samples: [reading], from: null };
+  check(n);
+}
