@@ -154,7 +154,7 @@ function say(text, ok = true) {
 function note(text, ok = true) {
   const log = $('run-log');
   log.append(deps.el('li', { class: ok ? '' : 'fail', text }));
-  while (log.children.length > 30) log.firstChild.remove();
+  while (log.children.length > 12) log.firstChild.remove();
 }
 
 /** The live samples of the last `seconds`: their mean and spread per axis. */
@@ -233,7 +233,7 @@ function showNeeded() {
   const more = model?.more_poses;
   const left = tilts.length - [...posesInData()].filter((id) => id <= tilts.length).length;
   const plan = left > 0 ? `${left} / ${tilts.length}` : tr('run_all_done');
-  $('run-needed').textContent = `${tr('run_still_needed')}: ${plan}${more ? ` · ${model.id}: ${deps.msg(more)}` : ''}`;
+  $('run-needed').textContent = `${tr('run_still_needed')}: ${plan}${more ? ` · ${model.id}: ${deps.msg(more.message)}` : ''}`;
 }
 
 // --- The serial link --------------------------------------------------------------
@@ -338,7 +338,9 @@ async function prism(letter, n) {
     line = step.send;
   }
   run.transaction = step.transaction;
-  return step.stage === 'done' ? step.point : null;
+  if (step.stage === 'done') return step.point;
+  say(`${tr('run_pose')} ${n}${letter}: ${step.said.map(deps.msg).join(' · ')}`, false);
+  return null;
 }
 
 /** "Measure": the missing prisms of the current pose (one, when aimed by hand), with the
@@ -449,6 +451,7 @@ function add(anyway) {
   $('run-typed').value = '';
   $('run-reading').value = '';
   note(`${tr('run_pose')} ${n} ${tr('run_added')}${anyway ? ` (${tr('run_misfit')})` : ''}`);
+  say(`${tr('run_pose')} ${n} ${tr('run_added')}`);
   $('run').dataset.added = String(n);
   render();
 }

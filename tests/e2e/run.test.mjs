@@ -154,7 +154,9 @@ test('GeoCOM with ATR: 12 poses through the fake station and inclinometer give t
   // The page's own report of the run: 12 poses, and the plan's poses all measured.
   assert.match(await page.textContent('#run-needed'), /all the plan's poses are measured/);
   fs.mkdirSync(ARTIFACTS, { recursive: true });
-  await page.locator('#run').screenshot({ path: path.join(ARTIFACTS, 'run.png') });
+  // (The README's picture of the run: docs/run.png is this file.)
+  await page.evaluate(() => document.getElementById('run-poses').scrollIntoView({ block: 'center' }));
+  await page.screenshot({ path: path.join(ARTIFACTS, 'run.png') });
   // A reload keeps the run's data (autosaved pose by pose).
   await page.reload();
   await page.waitForSelector('body[data-ready="true"]');
