@@ -163,3 +163,26 @@ fn a_message_carries_its_code_and_values() {
         serde_json::json!({"code": "too_few_poses", "params": {"count": "3"}, "message": "only 3 usable pose(s)"})
     );
 }
+
+#[test]
+fn every_geocom_return_code_has_its_chinese_meaning() {
+    // The names `meaning` gives (src/instrument/geocom.rs), each with a Chinese meaning in
+    // messages.zh.js's GRC table: the "geocom_return" message says it in the page's
+    // language, not the English text of its parameter.
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let rust = std::fs::read_to_string(root.join("src/instrument/geocom.rs")).unwrap();
+    let zh = std::fs::read_to_string(root.join("www/messages.zh.js")).unwrap();
+    let table = &zh[zh.find("const GRC = {").expect("the GRC table")..];
+    let table = &table[..table.find("};").unwrap()];
+    let names: BTreeSet<&str> = rust
+        .split('"')
+        .filter(|s| s.starts_with("GRC_") && s.chars().all(|c| c.is_ascii_uppercase() || c == '_'))
+        .collect();
+    assert!(names.len() >= 25, "{names:?}");
+    for name in names {
+        assert!(
+            table.contains(&format!("{name}: '")),
+            "{name} has no Chinese meaning"
+        );
+    }
+}

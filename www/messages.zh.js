@@ -242,11 +242,27 @@ const TERM_PARAMS = new Set(['what', 'field', 'angle', 'axis', 'first_name', 'se
 
 /** A message (`{ code, params, message }`) in Chinese; its English text when its code
  * is unknown, and a plain string as it is. */
+/** The GeoCOM return codes' meanings (src/instrument/geocom.rs `meaning`), by name. */
+const GRC = {
+  GRC_OK: '完成', GRC_IVPARAM: '参数无效', GRC_TIME_OUT: '过程超时', GRC_SYSBUSY: '仪器正忙于其他任务',
+  GRC_INSTRUMENT_TILT: '仪器倾斜超出补偿器范围：请整平', GRC_NOTOK: '过程未完成',
+  GRC_NA: '此仪器不提供（固件或许可证不支持）', GRC_EDM_SIGN_LOW_ERR: '回波信号太弱（棱镜太远或光路被挡）',
+  GRC_EDM_TIMEOUT: '测距超时（信号太弱或光束被遮断）', GRC_TMC_NO_FULL_CORRECTION: '测量未经完整改正（补偿器或改正已关闭）',
+  GRC_TMC_ACCURACY_GUARANTEE: '已测量，但不能保证精度', GRC_TMC_ANGLE_OK: '只有角度有效：未测距离',
+  GRC_TMC_ANGLE_NOT_FULL_CORR: '只有角度有效且未完整改正：无距离', GRC_TMC_ANGLE_NO_ACC_GUARANTY: '只有角度有效且不保证精度：无距离',
+  GRC_TMC_ANGLE_ERROR: '无角度测量', GRC_TMC_DIST_PPM: '测距仪的 ppm 或 mm 设置错误',
+  GRC_TMC_DIST_ERROR: '未测得距离（未瞄准棱镜）', GRC_TMC_BUSY: '测量系统正忙：未测量', GRC_TMC_SIGNAL_ERROR: '测距仪无信号',
+  GRC_COM_TIMEDOUT: '请求在线路上超时', GRC_COM_PROC_UNAVAIL: '仪器不认识此过程',
+  GRC_AUT_TIMEOUT: '未按时到达位置', GRC_AUT_MOTOR_ERROR: '马达错误', GRC_AUT_INCACC: '未精确到达位置',
+  GRC_AUT_NO_TARGET: '未找到棱镜（ATR）', GRC_AUT_MULTIPLE_TARGETS: '视场中有多个棱镜（ATR）',
+  GRC_AUT_BAD_ENVIRONMENT: '目标搜索条件不良', GRC_AUT_NOT_ENABLED: '目标识别（ATR）未启用', GRC_AUT_ACCURACY: '未精确到达棱镜位置',
+};
+
 export function translateMessage(m) {
   if (m === null || typeof m !== 'object') return String(m ?? '');
   const template = MESSAGES[m.code];
   if (template === undefined) return String(m.message ?? '');
-  const params = m.params ?? {};
+  const params = m.code === 'geocom_return' && GRC[m.params?.name] ? { ...m.params, text: GRC[m.params.name] } : m.params ?? {};
   let text = template.replace(/\{(\w+)\}/g, (whole, k) => {
     if (!(k in params)) return whole;
     return TERM_PARAMS.has(k) ? translateTerm(params[k]) : String(params[k]);
