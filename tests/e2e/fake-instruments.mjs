@@ -6,7 +6,8 @@
 // generator's poses (`poses[i].prisms`: a, b, c, d in grid E, N, H; `poses[i].reading`:
 // the inclinometer's x, y), the station's axis and Hz zero, and the prism aimed at by
 // hand (`aimed`). The inclinometer sends `X=…` / `Y=…` frames every 50 ms for the
-// current pose (plus `inclNoise` degrees, alternating in sign). The station answers
+// current pose (plus `inclNoise` degrees, alternating in sign). The station answers,
+// with normal pointing noise of `angleNoiseRad` on Hz and V when set,
 // GeoCOM (0 link check, 9027 turn, 9037 ATR, 2008 measure, 2108 Hz/V/slope distance,
 // the transaction id echoed) or GSI Online (`GET/M/WI21/WI22/WI31`, GSI-16 words: gon
 // to 1e-5, metres to 0.01 mm), its polar values written here from the geometry (Hz
@@ -28,6 +29,16 @@ export function installFakes(world) {
     return [hz, Math.acos(d[2] / slope), slope];
   };
   const prisms = () => w.poses[w.pose - 1].prisms;
+  // The station's pointing noise: normal, `angleNoiseRad` on Hz and V of each measurement
+  // (a seeded generator: the same run every time).
+  let seed = 20261222;
+  const uniform = () => { seed = (seed * 1103515245 + 12345) % 2147483648; return (seed + 0.5) / 2147483648; };
+  const normal = () => Math.sqrt(-2 * Math.log(uniform())) * Math.cos(2 * Math.PI * uniform());
+  const measured = (p) => {
+    const [hz, v, d] = polar(p);
+    const n = w.angleNoiseRad ?? 0;
+    return [hz + n * normal(), v + n * normal(), d];
+  };
   /** The user aims the telescope at prism `k` by hand. */
   window.fakeAim = (k) => {
     w.aimed = k;
@@ -61,7 +72,7 @@ export function installFakes(world) {
     }
     if (rpc === 2108) {
       if (w.aimed === null) return reply(1292);
-      const [hz, v, d] = polar(prisms()[w.aimed]);
+      const [hz, v, d] = measured(prisms()[w.aimed]);
       return reply(fault('warning') ? 1284 : 0, `,${hz.toFixed(12)},${v.toFixed(12)},${d.toFixed(6)}`);
     }
     return reply(3081);
@@ -70,7 +81,7 @@ export function installFakes(world) {
     if (line !== 'GET/M/WI21/WI22/WI31') return '@W127';
     if (fault('noprism')) return '@E139';
     if (w.aimed === null) return '@E139';
-    const [hz, v, d] = polar(prisms()[w.aimed]);
+    const [hz, v, d] = measured(prisms()[w.aimed]);
     const word = (head, value) => `${head}+${String(Math.round(value)).padStart(16, '0')}`;
     const gon = (r) => (r * 200 / Math.PI) * 1e5;
     return `*${word('21.322', gon(hz))} ${word('22.322', gon(v))} ${word('31..08', d * 1e5)}`;

@@ -165,9 +165,10 @@ test('GeoCOM with ATR: 12 poses through the fake station and inclinometer give t
   await context.close();
 });
 
-test('GSI Online, aimed by hand, with noise: 12 poses give the generator\'s coefficients within their standard errors', async () => {
+test('GSI Online, aimed by hand, with pointing and inclinometer noise: 12 poses give the generator\'s coefficients within half their standard errors', async () => {
   const { page, context, pageErrors } = await openPage(env.browser, env.url, {
-    beforeGoto: (p) => p.addInitScript(installFakes, { ...world('gsi_online'), inclNoise: 0.002 }),
+    // 2e-6 rad (0.4″) of pointing noise: 0.05 mm at 25 m, about 0.01° of roll per pose.
+    beforeGoto: (p) => p.addInitScript(installFakes, { ...world('gsi_online'), inclNoise: 0.002, angleNoiseRad: 2e-6 }),
   });
   await openRun(page);
   await connectBoth(page, 'gsi_online');
@@ -192,10 +193,15 @@ test('GSI Online, aimed by hand, with noise: 12 poses give the generator\'s coef
   await computed(page);
   const typed = fitted(generated.points_text, generated.readings_text);
   const run = fitted(await page.inputValue('#in-points'), await page.inputValue('#in-readings'));
-  // The inclinometer's ±0.002° alternates from sample to sample: a pose's mean moves by
-  // 0.002° / samples at most (an odd count), GSI's 1e-5 gon and 0.01 mm add 1e-3 as in
-  // the native test: within 2e-3 (ψ 2e-2), a tenth of M2's standard errors.
-  sameCoefficients(typed, run, 2e-3);
+  // With the noise, the run's coefficients are another calibration of the same target:
+  // within half their standard errors of the typed data's (the noise adds about 0.01° per
+  // pose to references whose scatter about M2 is 0.1°), and the same verdict.
+  const m2 = (r) => r.models.find((m) => m.id === 'M2').parameters;
+  for (const k of ['k1', 'b1_deg', 'k2', 'b2_deg']) {
+    const [a, b] = [m2(typed)[k], m2(run)[k]];
+    assert.ok(Math.abs(a - b) <= 0.5 * m2(typed)[`se_${k}`], `${k}: ${a} vs ${b} (se ${m2(typed)[`se_${k}`]})`);
+  }
+  assert.deepEqual(run.models.map((m) => m.pass), typed.models.map((m) => m.pass));
   assert.deepEqual(pageErrors, []);
   await context.close();
 });
