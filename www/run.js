@@ -11,6 +11,7 @@
 // prisms (and the reading) are typed or pasted per pose. The page's state and helpers
 // come in `deps`: this bundle has no copy of them.
 import { planParams } from './planner.js';
+import { openStation } from './station-link.js';
 
 /** The English of this module's texts (zh.js has the Chinese). */
 const EN = {
@@ -241,85 +242,46 @@ function showNeeded() {
 async function connect() {
   const s = saveSettings();
   if (s.protocol === 'typed') return;
-  let port;
+  let l;
   try {
-    port = await navigator.serial.requestPort();
-    await port.open({ baudRate: s.baud, dataBits: 8, stopBits: 1, parity: s.parity });
+    l = await openStation({ baudRate: s.baud, parity: s.parity }, () => {
+      if (link?.line === l) lost(tr('run_lost'), false);
+    });
   } catch (e) {
     say(`${tr('run_failed_open')}: ${e.message}`, false);
     return;
   }
-  const l = { port, protocol: s.protocol, reader: port.readable.getReader(), writer: port.writable.getWriter(), lines: [], waiter: null, lost: false };
-  link = l;
+  link = { line: l, protocol: s.protocol };
   $('run-connect').disabled = true;
   $('run-disconnect').disabled = false;
   say(tr('run_connected'));
-  read(l);
   if (s.protocol === 'geocom') {
     // COM_NullProc: the link (baud rate, parity, line end) answers.
-    const reply = await exchange(`%R1Q,0:${s.terminator}`, s.timeout_s * 1000).catch(() => null);
+    const reply = await l.exchange(`%R1Q,0:${s.terminator}`, s.timeout_s * 1000).catch(() => null);
     const r = reply === null ? null : api.geocomReply(reply, 0);
     say(`${tr('run_connected')}: ${r?.outcome === 'ok' ? tr('run_link_ok') : tr('run_no_link')}`, r?.outcome === 'ok');
   }
   render();
 }
 
-/** Reads lines from the port until it is closed or lost. */
-async function read(l) {
-  const decoder = new TextDecoder();
-  let text = '';
-  try {
-    for (;;) {
-      const { value, done } = await l.reader.read();
-      if (done) break;
-      text += decoder.decode(value, { stream: true });
-      const parts = text.split(/\r\n|\r|\n/);
-      text = parts.pop();
-      for (const p of parts) if (p.trim()) { l.lines.push(p); l.waiter?.(); }
-    }
-  } catch { /* lost: said below */ }
-  if (link === l) await drop(tr('run_lost'), false);
-}
-
-async function drop(why, ok) {
-  const l = link;
+/** The link is gone (lost, or closed by Disconnect): said; what was measured is kept. */
+function lost(why, ok) {
   link = null;
-  if (!l) return;
-  l.lost = true;
-  l.waiter?.();
-  try { await l.reader.cancel(); } catch { /* already gone */ }
-  try { l.writer.releaseLock(); } catch { /* idem */ }
-  try { await l.port.close(); } catch { /* idem */ }
   $('run-connect').disabled = false;
   $('run-disconnect').disabled = true;
   say(why, ok);
   render();
 }
 
-/** The next line received within `ms` (null when none came); throws when the link is lost. */
-function nextLine(ms) {
-  const l = link;
-  return new Promise((resolve, reject) => {
-    if (!l || l.lost) { reject(new Error('lost')); return; }
-    const done = () => {
-      clearTimeout(timer);
-      l.waiter = null;
-      if (l.lost) reject(new Error('lost')); else resolve(l.lines.shift() ?? null);
-    };
-    const timer = setTimeout(done, ms);
-    l.waiter = done;
-    if (l.lines.length) done();
-  });
+async function drop(why, ok) {
+  const l = link?.line;
+  if (!l) return;
+  lost(why, ok);
+  await l.close();
 }
 
-/** Writes a request (what came before it unread is dropped) and waits for a line. */
-async function exchange(line, ms) {
-  const l = link;
-  if (!l || l.lost) throw new Error('lost');
-  l.lines.length = 0;
-  await l.writer.write(new TextEncoder().encode(line));
-  return nextLine(ms);
-}
+const exchange = (line, ms) => (link ? link.line.exchange(line, ms) : Promise.reject(new Error('lost')));
+const nextLine = (ms) => (link ? link.line.next(ms) : Promise.reject(new Error('lost')));
 
 // --- Measuring --------------------------------------------------------------------
 
