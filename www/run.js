@@ -191,13 +191,19 @@ function render() {
   const { el } = deps;
   const done = posesInData();
   const n = nextPose();
-  const rows = tilts.map((x, i) => {
+  // A long plan shows the poses around the current one; the rest are counted.
+  const from = Math.max(0, Math.min(n - 4, tilts.length - 10));
+  const to = Math.min(tilts.length, from + 10);
+  const rows = tilts.slice(from, to).map((x, k) => {
+    const i = from + k;
     const id = i + 1;
     const state = done.has(id) ? tr('run_measured') : run.partial?.pose === id ? `${tr('run_partial')}: ${Object.keys(run.partial.prisms).join(', ')}` : tr('run_todo');
     return el('tr', { class: id === n ? 'current' : '' }, [el('td', { text: String(id) }), el('td', { text: x.roll_deg.toFixed(2) }), el('td', { text: x.pitch_deg.toFixed(2) }), el('td', { text: done.has(id) ? '☑' : '☐' }), el('td', { text: state })]);
   });
   const head = el('tr', {}, [tr('run_pose'), 'roll (°)', 'pitch (°)', '', ''].map((h) => el('th', { text: h })));
-  $('run-poses').replaceChildren(el('thead', {}, head), el('tbody', {}, rows));
+  const more = (a, b) => (b > a ? el('tr', { class: 'more' }, el('td', { colspan: 5, text: `${tr('run_pose')} ${a}–${b}: ${[...done].filter((d) => d >= a && d <= b).length} / ${b - a + 1} ${tr('run_measured')}` })) : null);
+  $('run-poses').dataset.poses = String(tilts.length);
+  $('run-poses').replaceChildren(el('thead', {}, head), el('tbody', {}, [more(1, from), ...rows, more(to + 1, tilts.length)].filter(Boolean)));
   const typed = $('run-protocol').value === 'typed' || !link;
   $('run-typed-box').hidden = !typed;
   const target = tilts[n - 1];

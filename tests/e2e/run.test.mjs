@@ -59,7 +59,7 @@ async function openRun(page) {
   await page.click('#log-settings summary');
   await page.fill('#opt-min-duration', '0.5');
   await page.click('#run-open');
-  await page.waitForFunction(() => document.querySelectorAll('#run-poses tbody tr').length === 12);
+  await page.waitForFunction(() => document.getElementById('run-poses')?.dataset.poses === '12');
 }
 
 /** Tilts the (fake) target to pose `n` and waits until the page shows it still. */
