@@ -161,6 +161,12 @@ test('GeoCOM with ATR: 12 poses through the fake station and inclinometer give t
   await page.reload();
   await page.waitForSelector('body[data-ready="true"]');
   assert.equal((await page.inputValue('#in-points')).trim().split('\n').length, 48);
+  // …and the run goes on where it stopped: the settings kept, the next pose 13.
+  await page.click('#run-open');
+  await page.waitForFunction(() => document.getElementById('run-poses')?.dataset.poses === '12');
+  assert.equal(await page.getAttribute('#run-measure', 'data-pose'), '13');
+  assert.equal(await page.isChecked('#run-atr'), true);
+  assert.equal(await page.inputValue('#run-timeout'), '1');
   assert.deepEqual(pageErrors, []);
   await context.close();
 });
