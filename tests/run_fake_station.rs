@@ -46,13 +46,14 @@ fn fit(points: &str, readings: &str) -> Report {
 }
 
 /// One prism measured to the end (a failure retried once, as the user presses Measure
-/// again), the step's lines sent to the station; the codes said, collected.
+/// again), the step's lines sent to the station; the codes said, collected. Returns the
+/// point and Hz, V, slope distance.
 fn measure(
     station: &mut FakeStation,
     settings: PrismSettings,
     transaction: &mut u32,
     said: &mut Vec<&'static str>,
-) -> [f64; 3] {
+) -> ([f64; 3], [f64; 3]) {
     for _press in 0..2 {
         let mut step = PrismStep::start(settings.clone(), *transaction);
         while let Some(line) = step.send.clone() {
@@ -62,7 +63,7 @@ fn measure(
         }
         *transaction = step.transaction;
         match step.stage {
-            Stage::Done => return step.point.unwrap(),
+            Stage::Done => return (step.point.unwrap(), step.polar.unwrap()),
             Stage::Failed => {
                 // The page says why and leaves the prism to measure again; the prisms
                 // already measured are kept. Nothing stale is ever returned.
@@ -75,7 +76,11 @@ fn measure(
 }
 
 /// The whole run: texts as the page would hold them, and what was said.
-fn record(gen: &SynthData, gsi_online: bool) -> (String, String, Vec<&'static str>) {
+fn record(
+    gen: &SynthData,
+    gsi_online: bool,
+    coordinates: bool,
+) -> (String, String, Vec<&'static str>) {
     // 25 m behind the target along its azimuth (30°: the station looks down the tunnel
     // at the prisms), the Hz zero 37.5° east of north, the axis 1.5 m above the centre.
     let mut station = FakeStation::new(
@@ -113,12 +118,19 @@ fn record(gen: &SynthData, gsi_online: bool) -> (String, String, Vec<&'static st
                 protocol,
                 aim_rad: motorised.then(|| directions[k]),
                 atr: motorised,
+                coordinates,
                 max_attempts: 3,
                 terminator: "\r\n".into(),
             };
-            let point = measure(&mut station, settings, &mut transaction, &mut said);
+            let (point, polar) = measure(&mut station, settings, &mut transaction, &mut said);
             if n == 0 {
-                directions.push(direction_of(point).unwrap());
+                // The direction to turn to in the later poses: the instrument's own Hz
+                // and V, which in the instrument's frame is the point's direction.
+                if !coordinates {
+                    let d = direction_of(point).unwrap();
+                    assert!((d[0] - polar[0]).abs() < 1e-9 && (d[1] - polar[1]).abs() < 1e-9);
+                }
+                directions.push([polar[0], polar[1]]);
             }
             prisms.push((*letter, point));
         }
@@ -181,7 +193,7 @@ fn same_coefficients(a: &Report, b: &Report, tol: f64) {
 fn geocom_run_gives_the_generators_coefficients() {
     let gen = generated();
     let typed = fit(&gen.points_text, &gen.readings_text);
-    let (points, readings, said) = record(&gen, false);
+    let (points, readings, said) = record(&gen, false, false);
     assert_eq!(points.lines().count(), 48);
     // The warning was said and its values kept; no prism found, then found; the silent
     // request retried.
@@ -206,11 +218,29 @@ fn geocom_run_gives_the_generators_coefficients() {
 fn gsi_online_run_gives_the_generators_coefficients() {
     let gen = generated();
     let typed = fit(&gen.points_text, &gen.readings_text);
-    let (points, readings, said) = record(&gen, true);
+    let (points, readings, said) = record(&gen, true, false);
     assert!(said.contains(&"gsi_online_code"), "{said:?}");
     let run = fit(&points, &readings);
     // GSI-16 words: 1e-5 gon (4 µm at 25 m) and 0.01 mm: within 1e-3 (ψ 1e-2).
     same_coefficients(&typed, &run, 1e-3);
+}
+
+#[test]
+fn geocom_coordinates_give_the_typed_grid_points() {
+    // A station set up on the grid (2082): the run's points are the typed points (to the
+    // 1 µm the run writes), azimuths included.
+    let gen = generated();
+    let (points, readings, _) = record(&gen, false, true);
+    let typed = fit(&gen.points_text, &gen.readings_text);
+    let run = fit(&points, &readings);
+    same_coefficients(&typed, &run, 1e-5);
+    for (g, r) in typed.poses.iter().zip(&run.poses) {
+        let (g, r) = (g.reference.as_ref().unwrap(), r.reference.as_ref().unwrap());
+        assert!(
+            (g.azimuth_deg.unwrap() - r.azimuth_deg.unwrap()).abs() < 1e-4,
+            "{g:?} {r:?}"
+        );
+    }
 }
 
 #[test]

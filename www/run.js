@@ -104,6 +104,7 @@ function build() {
       label('run_timeout', 'Reply within (s)', el('input', { id: 'run-timeout', type: 'number', min: 0.5, step: 0.5, value: s.timeout_s ?? 8 })),
       label('run_attempts', 'Attempts per request', el('input', { id: 'run-attempts', type: 'number', min: 1, max: 10, step: 1, value: s.attempts ?? 3 })),
       el('label', { class: 'check' }, [el('input', { id: 'run-atr', type: 'checkbox', checked: s.atr ?? false }), el('span', { 'data-i18n': 'run_atr', text: 'Motorised with ATR: later poses turn to the first pose\'s directions' })]),
+      el('label', { class: 'check' }, [el('input', { id: 'run-coordinates', type: 'checkbox', checked: s.coordinates ?? false }), el('span', { 'data-i18n': 'run_coordinates', text: 'Coordinates from the instrument\'s station setup (GeoCOM 2082; otherwise Hz, V, distance in the instrument\'s frame)' })]),
       el('button', { id: 'run-connect', type: 'button', disabled: !serial, onclick: connect, 'data-i18n': 'run_connect', text: 'Connect total station' }),
       el('button', { id: 'run-disconnect', type: 'button', class: 'secondary', disabled: true, onclick: () => drop(tr('run_disconnected'), true), 'data-i18n': 'live_disconnect', text: 'Disconnect' }),
     ]),
@@ -127,7 +128,7 @@ function build() {
   ]);
   const inputs = $('inputs');
   inputs.insertBefore(section, inputs.querySelector('.texts'));
-  for (const id of ['run-protocol', 'run-baud', 'run-parity', 'run-terminator', 'run-timeout', 'run-attempts', 'run-atr']) {
+  for (const id of ['run-protocol', 'run-baud', 'run-parity', 'run-terminator', 'run-timeout', 'run-attempts', 'run-atr', 'run-coordinates']) {
     $(id).addEventListener('change', () => { saveSettings(); render(); });
   }
   deps.translate(section);
@@ -142,6 +143,7 @@ function saveSettings() {
     protocol: $('run-protocol').value, baud: Number($('run-baud').value), parity: $('run-parity').value,
     terminator: $('run-terminator').value, timeout_s: Number($('run-timeout').value) || 8,
     attempts: Math.min(10, Math.max(1, Math.round(Number($('run-attempts').value) || 3))), atr: $('run-atr').checked,
+    coordinates: $('run-coordinates').checked,
   };
   keep();
   return run.settings;
@@ -291,12 +293,13 @@ const nextLine = (ms) => (link ? link.line.next(ms) : Promise.reject(new Error('
 
 // --- Measuring --------------------------------------------------------------------
 
-/** One prism to the end: its point, or null (the reason said). */
+/** One prism to the end: its point and Hz, V, slope distance, or null (the reason said). */
 async function prism(letter, n) {
   const s = run.settings;
   const k = LETTERS.indexOf(letter);
   const motorised = motorisedNow(n);
-  let step = api.prismStart({ protocol: link.protocol, aim_rad: motorised ? run.directions[k] : null, atr: link.protocol === 'geocom' && s.atr, max_attempts: s.attempts, terminator: s.terminator }, run.transaction);
+  const geocom = link.protocol === 'geocom';
+  let step = api.prismStart({ protocol: link.protocol, aim_rad: motorised ? run.directions[k] : null, atr: geocom && s.atr, coordinates: geocom && s.coordinates, max_attempts: s.attempts, terminator: s.terminator }, run.transaction);
   let line = step.send;
   for (;;) {
     const reply = line ? await exchange(line, s.timeout_s * 1000) : await nextLine(s.timeout_s * 1000);
@@ -306,7 +309,7 @@ async function prism(letter, n) {
     line = step.send;
   }
   run.transaction = step.transaction;
-  if (step.stage === 'done') return step.point;
+  if (step.stage === 'done') return { point: step.point, polar: step.polar };
   say(`${tr('run_pose')} ${n}${letter}: ${step.said.map(deps.msg).join(' · ')}`, false);
   return null;
 }
@@ -330,9 +333,12 @@ async function measure() {
     if (motorisedNow(n)) say(`${tr('run_turning')} ${n}…`);
     for (const letter of todo) {
       if (stopAsked) { say(tr('run_stopped')); break; }
-      const point = await prism(letter, n);
-      if (!point) break;
+      const got = await prism(letter, n);
+      if (!got) break;
+      const { point } = got;
       p.prisms[letter] = point;
+      // The direction to turn to for this prism in later poses: the instrument's own.
+      if (got.polar) (p.polar ??= {})[letter] = [got.polar[0], got.polar[1]];
       note(`${tr('run_pose')} ${n}${letter}: ${point.map((v) => v.toFixed(4)).join(' ')}`);
       keep();
     }
@@ -365,7 +371,7 @@ function finishPose(n) {
     p.samples = [typed];
   }
   if (n === 1 && link?.protocol === 'geocom') {
-    run.directions = LETTERS.slice(0, reflectorCount()).map((l) => api.directionOf(p.prisms[l]));
+    run.directions = LETTERS.slice(0, reflectorCount()).map((l) => p.polar?.[l] ?? api.directionOf(p.prisms[l]));
     if ($('run-atr').checked) note(tr('run_motorised_first'));
   }
   check(n);

@@ -20,6 +20,7 @@ export const ZH = {
   run_open: '现场标定…', run_title: '现场标定', run_about: '按计划的姿态逐个进行：把标靶倾斜到该姿态，等待“静止”，按“测量”。每个姿态一测完就与之前的姿态比对并加入数据（立即保存）；可随时停止，以后继续。',
   run_protocol: '全站仪', run_geocom: '徕卡 GeoCOM（TPS1200、TS/TM/MS）', run_gsi: '徕卡 GSI Online（较旧的仪器）', run_typed: '无：输入或粘贴棱镜坐标',
   run_terminator: '行结束符', run_timeout: '回复时限（秒）', run_attempts: '每个请求的尝试次数', run_atr: '带 ATR 的马达驱动：之后的姿态转向第一个姿态的方向',
+  run_coordinates: '采用仪器按测站设置算出的坐标（GeoCOM 2082；否则为仪器坐标系中的水平角、竖直角、距离）',
   run_connect: '连接全站仪', run_stop: '停止', run_remeasure: '重新测量该姿态', run_add_anyway: '仍然加入',
   run_prisms: '该姿态的棱镜 a、b、c、d（每行 E N H）', run_reading: '该姿态的读数（x y），倾斜仪未连接时填写',
   run_pose: '姿态', run_set: '设置', run_now: '倾斜仪当前', run_still: '静止', run_moving: '在动',

@@ -14,7 +14,9 @@
 //! times; a failure leaves the prism unmeasured with its message. A prism is never given
 //! values older than its own measurement.
 
-use super::geocom::{meaning, parse_reply, reply_message, rpc, simple_measurement, Outcome};
+use super::geocom::{
+    coordinate, meaning, parse_reply, reply_message, rpc, simple_measurement, Outcome,
+};
 use crate::message;
 use crate::message::Message;
 use crate::points::gsi::{online_reply, online_request, GsiPolar};
@@ -41,6 +43,8 @@ pub enum Stage {
     Measure,
     /// Reading Hz, V and the slope distance (GeoCOM 2108).
     Get,
+    /// Reading the coordinates the instrument computes (GeoCOM 2082), with `coordinates`.
+    Coordinates,
     /// Measured: `point` holds it.
     Done,
     /// Not measured: the last message says why.
@@ -59,6 +63,11 @@ pub struct PrismSettings {
     /// Centre the prism with ATR before measuring (motorised instruments with ATR).
     #[serde(default)]
     pub atr: bool,
+    /// GeoCOM: after Hz, V and the slope distance (2108), read the point's coordinates as
+    /// the instrument computes them from its station setup (2082 `TMC_GetCoordinate`:
+    /// grid E, N, H, azimuths in the grid) instead of the instrument's frame.
+    #[serde(default)]
+    pub coordinates: bool,
     /// Requests sent per stage before the prism is given up (1 to 10; default 3).
     #[serde(default = "default_attempts")]
     pub max_attempts: u32,
@@ -91,9 +100,11 @@ pub struct PrismStep {
     pub transaction: u32,
     /// The line to send now; `null` while waiting for the reply and once finished.
     pub send: Option<String>,
-    /// The point in the instrument's frame `[E, N, H]`, metres, once measured.
+    /// The point `[E, N, H]`, metres, once measured: in the instrument's frame, or the
+    /// instrument's coordinates with `coordinates`.
     pub point: Option<[f64; 3]>,
-    /// Hz, V (radians) and the slope distance (metres), once measured.
+    /// Hz, V (radians) and the slope distance (metres), once measured: `[Hz, V]` is the
+    /// direction to turn to for this prism in a later pose.
     pub polar: Option<[f64; 3]>,
     /// What the last reply (or its absence) made known: a warning kept with the values, a
     /// retry, the failure. Not read back: the caller keeps what it wants of it.
@@ -168,6 +179,7 @@ impl PrismStep {
             Stage::Position => rpc::MAKE_POSITIONING,
             Stage::FineAdjust => rpc::FINE_ADJUST,
             Stage::Measure => rpc::DO_MEASURE,
+            Stage::Coordinates => rpc::GET_COORDINATE,
             _ => rpc::GET_SIMPLE_MEA,
         }
     }
@@ -193,6 +205,8 @@ impl PrismStep {
                     // The default distance program, the inclination measured automatically.
                     Stage::Measure => "1,1".into(),
                     // Waits up to 5 s for the distance; the automatic inclination.
+                    // Wait up to 5 s for the distance; the automatic inclination
+                    // (2108 and 2082 alike).
                     _ => "5000,1".into(),
                 };
                 format!(
@@ -211,6 +225,7 @@ impl PrismStep {
             Stage::Position if self.settings.atr => Stage::FineAdjust,
             Stage::Position | Stage::FineAdjust => Stage::Measure,
             Stage::Measure if self.settings.protocol == Protocol::Geocom => Stage::Get,
+            Stage::Get if self.settings.coordinates => Stage::Coordinates,
             _ => Stage::Done,
         };
         if !self.finished() {
@@ -272,8 +287,20 @@ impl PrismStep {
             }
             Outcome::Ok | Outcome::Warning => {
                 self.said.extend(said);
-                if self.stage == Stage::Get {
+                if self.stage == Stage::Coordinates {
+                    match coordinate(&r) {
+                        Ok(point) => {
+                            self.point = Some(point);
+                            self.stage = Stage::Done;
+                        }
+                        Err(m) => self.fail(m),
+                    }
+                } else if self.stage == Stage::Get {
                     match simple_measurement(&r) {
+                        Ok(s) if self.settings.coordinates => {
+                            self.polar = Some([s.hz_rad, s.v_rad, s.slope_m]);
+                            self.advance();
+                        }
                         Ok(s) => self.take(GsiPolar {
                             hz_rad: Some(s.hz_rad),
                             v_rad: Some(s.v_rad),
@@ -363,6 +390,7 @@ mod tests {
                 protocol: Protocol::Geocom,
                 aim_rad: aim,
                 atr,
+                coordinates: false,
                 max_attempts: 2,
                 terminator: "\r\n".into(),
             },
@@ -430,6 +458,7 @@ mod tests {
                 protocol: Protocol::GsiOnline,
                 aim_rad: None,
                 atr: false,
+                coordinates: false,
                 max_attempts: 3,
                 terminator: "\r".into(),
             },
@@ -444,6 +473,30 @@ mod tests {
         assert!((p[0] - 10.0).abs() < 1e-6, "{p:?}");
         let s = PrismStep::start(s.settings.clone(), 0).reply(Some("@W127"));
         assert_eq!(s.stage, Stage::Failed);
+    }
+
+    #[test]
+    fn coordinates_come_from_the_instruments_setup() {
+        let mut s = geocom(None, false);
+        s.settings.coordinates = true;
+        let s = s.reply(Some("%R1P,0,1:0"));
+        assert_eq!(s.send.as_deref(), Some("%R1Q,2108,2:5000,1\r\n"));
+        let s = s.reply(Some("%R1P,0,2:0,0.5,1.6,20.0"));
+        assert_eq!(s.send.as_deref(), Some("%R1Q,2082,3:5000,1\r\n"));
+        let s = s.reply(Some("%R1P,0,3:0,500012.3412,3000021.118,20.1021,0,0,0,0,0"));
+        assert_eq!(s.stage, Stage::Done);
+        assert_eq!(s.point, Some([500_012.3412, 3_000_021.118, 20.1021]));
+        // The direction to turn to later is the instrument's own.
+        assert_eq!(s.polar, Some([0.5, 1.6, 20.0]));
+        // Without a distance the instrument has no coordinates: nothing taken.
+        let mut f = geocom(None, false);
+        f.settings.coordinates = true;
+        let f = f
+            .reply(Some("%R1P,0,1:0"))
+            .reply(Some("%R1P,0,2:0,0.5,1.6,20.0"))
+            .reply(Some("%R1P,0,3:1285,0,0,0"));
+        assert_eq!(f.stage, Stage::Failed);
+        assert!(f.point.is_none());
     }
 
     #[test]

@@ -9,7 +9,8 @@
 // current pose (plus `inclNoise` degrees, alternating in sign). The station answers,
 // with normal pointing noise of `angleNoiseRad` on Hz and V when set,
 // GeoCOM (0 link check, 9027 turn, 9037 ATR, 2008 measure, 2108 Hz/V/slope distance,
-// the transaction id echoed) or GSI Online (`GET/M/WI21/WI22/WI31`, GSI-16 words: gon
+// 2082 the grid coordinates of a station set up on the grid, the transaction id echoed)
+// or GSI Online (`GET/M/WI21/WI22/WI31`, GSI-16 words: gon
 // to 1e-5, metres to 0.01 mm), its polar values written here from the geometry (Hz
 // clockwise from the zero, V from the zenith). `faults` (consumed in order) make the next
 // matching request meet: 'warning' (2108 with 1284, values kept), 'noprism' (9037 with
@@ -74,6 +75,12 @@ export function installFakes(world) {
       if (w.aimed === null) return reply(1292);
       const [hz, v, d] = measured(prisms()[w.aimed]);
       return reply(fault('warning') ? 1284 : 0, `,${hz.toFixed(12)},${v.toFixed(12)},${d.toFixed(6)}`);
+    }
+    if (rpc === 2082) {
+      // A station set up on the grid: the prism's own grid coordinates.
+      if (w.aimed === null) return reply(1292);
+      const [e, n, h] = prisms()[w.aimed];
+      return reply(0, `,${e.toFixed(6)},${n.toFixed(6)},${h.toFixed(6)},0,0,0,0,0`);
     }
     return reply(3081);
   };

@@ -171,6 +171,41 @@ test('GeoCOM with ATR: 12 poses through the fake station and inclinometer give t
   await context.close();
 });
 
+test('GeoCOM coordinates (a station set up on the grid): the run writes the grid points themselves', async () => {
+  const { page, context, pageErrors } = await openPage(env.browser, env.url, {
+    beforeGoto: (p) => p.addInitScript(installFakes, world('geocom')),
+  });
+  await openRun(page);
+  await page.check('#run-atr');
+  await page.check('#run-coordinates');
+  await connectBoth(page, 'geocom');
+  await tilt(page, 1);
+  for (const k of [0, 1, 2, 3]) {
+    await page.evaluate((i) => window.fakeAim(i), k);
+    await page.click('#run-measure');
+    await idle(page);
+  }
+  await added(page, 1);
+  for (const n of [2, 3]) {
+    await tilt(page, n);
+    await page.click('#run-measure');
+    await added(page, n);
+  }
+  const requests = await page.evaluate(() => window.fakeWorld.requests);
+  assert.ok(requests.some((r) => r.startsWith('%R1Q,2082,')));
+  // Later poses still turn by the instrument's own directions (Hz, V of pose 1).
+  assert.ok(requests.some((r) => r.startsWith('%R1Q,9027,')));
+  const rows = (await page.inputValue('#in-points')).trim().split('\n').map((l) => l.split('\t'));
+  assert.equal(rows.length, 12);
+  for (const [i, row] of rows.entries()) {
+    const want = poses[Math.floor(i / 4)].prisms[i % 4];
+    assert.equal(row[0], `${Math.floor(i / 4) + 1}${'abcd'[i % 4]}`);
+    for (const c of [0, 1, 2]) assert.ok(Math.abs(Number(row[c + 1]) - want[c]) < 2e-6, `${row} vs ${want}`);
+  }
+  assert.deepEqual(pageErrors, []);
+  await context.close();
+});
+
 test('GSI Online, aimed by hand, with pointing and inclinometer noise: 12 poses give the generator\'s coefficients within half their standard errors', async () => {
   const { page, context, pageErrors } = await openPage(env.browser, env.url, {
     // 2e-6 rad (0.4″) of pointing noise: 0.05 mm at 25 m, about 0.01° of roll per pose.

@@ -1,7 +1,8 @@
 //! A simulated total station for the calibration run's tests: its prisms sit on a target
 //! posed by the built-in generator (grid coordinates), seen from a station at `axis`
 //! whose Hz zero points `orientation_rad` east of north. It answers GeoCOM requests
-//! (9027 turn, 9037 ATR fine adjust, 2008 measure, 2108 Hz/V/slope distance, with the
+//! (9027 turn, 9037 ATR fine adjust, 2008 measure, 2108 Hz/V/slope distance, 2082 the
+//! grid coordinates of a station set up on the grid, with the
 //! transaction id) or GSI Online's `GET/M/WI21/WI22/WI31` (GSI-16 words, gon to 1e-5,
 //! metres to 0.01 mm), and can be told to answer once with a warning, once with "no
 //! prism found", or not at all. The polar values are written from the geometry here
@@ -150,6 +151,14 @@ impl FakeStation {
                     let [hz, v, d] = self.polar(self.prisms[k]);
                     let rc = if self.fault(Fault::Warning) { 1284 } else { 0 };
                     reply(rc, &format!(",{hz:.12},{v:.12},{d:.6}"))
+                }
+            },
+            // The station set up on the grid: the prism's grid coordinates.
+            2082 => match self.aimed {
+                None => reply(1292, ""),
+                Some(k) => {
+                    let [e, n, h] = self.prisms[k];
+                    reply(0, &format!(",{e:.6},{n:.6},{h:.6},0,0,0,0,0"))
                 }
             },
             _ => reply(3081, ""),

@@ -19,6 +19,7 @@ fuzz_target!(|data: &[u8]| {
         protocol: if first & 1 == 0 { Protocol::Geocom } else { Protocol::GsiOnline },
         aim_rad: (first & 2 != 0).then_some([1.0, 1.5]),
         atr: first & 4 != 0,
+        coordinates: first & 8 != 0,
         max_attempts: u32::from(first >> 4),
         terminator: "\r\n".into(),
     };
