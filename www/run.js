@@ -242,7 +242,8 @@ function showNeeded() {
   const more = model?.more_poses;
   const left = tilts.length - [...posesInData()].filter((id) => id <= tilts.length).length;
   const plan = left > 0 ? `${left} / ${tilts.length}` : tr('run_all_done');
-  $('run-needed').textContent = `${tr('run_still_needed')}: ${plan}${more ? ` · ${model.id}: ${deps.msg(more.message)}` : ''}`;
+  const c = deps.t('colon');
+  $('run-needed').textContent = `${tr('run_still_needed')}${c}${plan}${more ? ` · ${model.id}${c}${deps.msg(more.message)}` : ''}`;
 }
 
 // --- The serial link --------------------------------------------------------------

@@ -206,6 +206,46 @@ test('GeoCOM coordinates (a station set up on the grid): the run writes the grid
   await context.close();
 });
 
+test('Stop ends the run after the prism in flight; Measure goes on with the rest; the panel in Chinese', async () => {
+  const { page, context, pageErrors } = await openPage(env.browser, env.url, {
+    beforeGoto: (p) => p.addInitScript(installFakes, { ...world('geocom'), slowMs: 700 }),
+  });
+  await openRun(page);
+  await page.check('#run-atr');
+  await page.fill('#run-timeout', '3');
+  await page.dispatchEvent('#run-timeout', 'change');
+  await connectBoth(page, 'geocom');
+  await tilt(page, 1);
+  for (const k of [0, 1, 2, 3]) {
+    await page.evaluate((i) => window.fakeAim(i), k);
+    await page.click('#run-measure');
+    await idle(page);
+  }
+  await added(page, 1);
+  await tilt(page, 2);
+  // The first request of pose 2 answers after 0.7 s (within the 3 s allowed): Stop is
+  // pressed meanwhile, so prism a is finished and nothing more is sent.
+  await page.evaluate(() => { window.fakeWorld.faults.push('slow'); });
+  await page.click('#run-measure');
+  await page.click('#run-stop');
+  await idle(page);
+  assert.match(await page.textContent('#run-status'), /^Stopped: what was measured is kept/);
+  assert.match(await page.textContent('#run-current'), /Pose 2.*still to measure: b, c, d/);
+  assert.equal((await page.inputValue('#in-points')).trim().split('\n').length, 4);
+  await page.click('#run-measure');
+  await added(page, 2);
+  assert.equal((await page.inputValue('#in-points')).trim().split('\n').length, 8);
+  // In Chinese: the panel's labels and the button.
+  await page.selectOption('#lang', 'zh-CN');
+  await page.waitForFunction(() => document.documentElement.lang === 'zh-CN');
+  await page.click('#run-open');
+  await page.waitForFunction(() => document.getElementById('run-measure').textContent.startsWith('测量姿态 3'));
+  assert.equal(await page.textContent('#run h2'), '现场标定');
+  assert.match(await page.textContent('#run-needed'), /^尚需姿态：/);
+  assert.deepEqual(pageErrors, []);
+  await context.close();
+});
+
 test('GSI Online, aimed by hand, with pointing and inclinometer noise: 12 poses give the generator\'s coefficients within half their standard errors', async () => {
   const { page, context, pageErrors } = await openPage(env.browser, env.url, {
     // 2e-6 rad (0.4″) of pointing noise: 0.05 mm at 25 m, about 0.01° of roll per pose.
