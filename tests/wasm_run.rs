@@ -1,8 +1,9 @@
 //! The calibration run through the JS API under node: `prismStart` / `prismReply` talk
-//! to the simulated total station (`fake_station`, GeoCOM with ATR after the first
-//! pose), `directionOf` stores pose 1's directions, `poseCheck` checks each pose at once,
-//! `poseLines` writes the texts; `calibrateText` of those texts gives the generator's
-//! coefficients typed in (within the texts' rounding, as the native run test states).
+//! to the simulated total station (`fake_station`: GeoCOM with ATR after the first pose,
+//! or GSI Online aimed by hand), `directionOf` stores pose 1's directions, `poseCheck`
+//! checks each pose at once, `poseLines` writes the texts; `calibrateText` of those texts
+//! gives the generator's coefficients typed in (within the texts' rounding, as the native
+//! run test states).
 #![cfg(target_arch = "wasm32")]
 
 use inclinocal::synth::{generate, SynthParams};
@@ -35,8 +36,9 @@ fn fit(points: &str, readings: &str) -> JsValue {
     calibrate_text(input.into()).unwrap()
 }
 
-#[wasm_bindgen_test]
-fn a_geocom_run_through_the_js_api() {
+/// The 12 poses recorded through the JS API (GeoCOM with ATR after pose 1, or GSI Online
+/// aimed by hand): the typed data's fit, the run's, and the codes said.
+fn run_through_the_js_api(gsi_online: bool) -> (JsValue, JsValue, Vec<String>) {
     let gen = generate(&SynthParams {
         poses: 12,
         tilt_range_deg: 5.0,
@@ -44,11 +46,15 @@ fn a_geocom_run_through_the_js_api() {
     })
     .unwrap();
     let mut station = FakeStation::new(
-        false,
+        gsi_online,
         [500_000.0 - 12.5, 3_000_000.0 - 21.650_635, 21.5],
         0.3,
     );
-    station.faults = [Fault::Warning, Fault::NoPrism, Fault::Silent].into();
+    station.faults = if gsi_online {
+        [Fault::NoPrism, Fault::Silent].into()
+    } else {
+        [Fault::Warning, Fault::NoPrism, Fault::Silent].into()
+    };
     let (mut points, mut readings) = (String::new(), String::new());
     let mut directions: Vec<JsValue> = Vec::new();
     let mut earlier: Vec<Vec<[f64; 3]>> = Vec::new();
@@ -61,7 +67,10 @@ fn a_geocom_run_through_the_js_api() {
         station.prisms = prisms_typed;
         let mut prisms: Vec<(String, [f64; 3])> = Vec::new();
         for (k, letter) in ["a", "b", "c", "d"].iter().enumerate() {
-            let settings = if n == 0 {
+            let settings = if gsi_online {
+                station.aim_by_hand(k);
+                js(r#"{"protocol":"gsi_online"}"#)
+            } else if n == 0 {
                 station.aim_by_hand(k);
                 js(r#"{"protocol":"geocom"}"#)
             } else {
@@ -114,26 +123,54 @@ fn a_geocom_run_through_the_js_api() {
         points += &get(&lines, "points").as_string().unwrap();
         readings += &get(&lines, "readings").as_string().unwrap();
     }
-    for code in ["geocom_return", "run_no_reply"] {
-        assert!(said.iter().any(|s| s == code), "{said:?}");
-    }
     let (typed, run) = (
         fit(&gen.points_text, &gen.readings_text),
         fit(&points, &readings),
     );
     assert_eq!(js_sys::Array::from(&get(&run, "report.poses")).length(), 12);
+    (typed, run, said)
+}
+
+/// M2's and M4's parameters agree within `tol` (ψ, read from how the angles couple over
+/// ±5°, amplifies the texts' rounding: 10 × `tol`).
+fn same_coefficients(typed: &JsValue, run: &JsValue, tol: f64) {
     for path in [
         "report.models.2.parameters.k1",
         "report.models.2.parameters.b1_deg",
         "report.models.2.parameters.k2",
         "report.models.2.parameters.b2_deg",
+        "report.models.4.parameters.delta_alpha_deg",
+        "report.models.4.parameters.delta_beta_deg",
         "report.models.4.parameters.psi_deg",
     ] {
-        let (a, b) = (num(&typed, path), num(&run, path));
-        // ψ, read from how the angles couple over ±5°, amplifies their 1 µm rounding.
-        let tol = if path.contains("psi") { 2e-3 } else { 2e-4 };
+        let (a, b) = (num(typed, path), num(run, path));
+        let tol = if path.contains("psi") {
+            tol * 10.0
+        } else {
+            tol
+        };
         assert!((a - b).abs() < tol, "{path}: {a} vs {b}");
     }
+}
+
+#[wasm_bindgen_test]
+fn a_geocom_run_through_the_js_api() {
+    let (typed, run, said) = run_through_the_js_api(false);
+    for code in ["geocom_return", "run_no_reply"] {
+        assert!(said.iter().any(|s| s == code), "{said:?}");
+    }
+    // The run's texts keep 1 µm (as the native run test states).
+    same_coefficients(&typed, &run, 2e-4);
     // A malformed step is an error naming the member, not a trap.
     assert!(prism_reply(js(r#"{"stage":"measure"}"#), None).is_err());
+}
+
+#[wasm_bindgen_test]
+fn a_gsi_online_run_through_the_js_api() {
+    let (typed, run, said) = run_through_the_js_api(true);
+    for code in ["gsi_online_code", "run_no_reply"] {
+        assert!(said.iter().any(|s| s == code), "{said:?}");
+    }
+    // GSI-16 words: 1e-5 gon and 0.01 mm.
+    same_coefficients(&typed, &run, 1e-3);
 }

@@ -1,8 +1,9 @@
 // "Calibrate live" in Chromium against fake instruments (fake-instruments.mjs): a
 // 12-pose calibration recorded through a fake GeoCOM total station with ATR (a warning,
 // a "no prism found", a slow reply and a dropped connection on the way) and a fake GSI
-// Online one (aimed by hand, with noise), each with the fake inclinometer, gives the
-// coefficients of the generator's data set typed in; a misfit pose is caught at once;
+// Online one (aimed by hand), each with the fake inclinometer, gives the coefficients of
+// the generator's data set typed in (with pointing and inclinometer noise: within half
+// their standard errors); a misfit pose is caught at once;
 // without Web Serial the poses are typed.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
@@ -246,10 +247,11 @@ test('Stop ends the run after the prism in flight; Measure goes on with the rest
   await context.close();
 });
 
-test('GSI Online, aimed by hand, with pointing and inclinometer noise: 12 poses give the generator\'s coefficients within half their standard errors', async () => {
+/** A 12-pose run over GSI Online, aimed by hand prism by prism (a "no prism" on the way);
+ * returns the typed data's fit and the run's. */
+async function gsiRun(noise) {
   const { page, context, pageErrors } = await openPage(env.browser, env.url, {
-    // 2e-6 rad (0.4″) of pointing noise: 0.05 mm at 25 m, about 0.01° of roll per pose.
-    beforeGoto: (p) => p.addInitScript(installFakes, { ...world('gsi_online'), inclNoise: 0.002, angleNoiseRad: 2e-6 }),
+    beforeGoto: (p) => p.addInitScript(installFakes, { ...world('gsi_online'), ...noise }),
   });
   await openRun(page);
   await connectBoth(page, 'gsi_online');
@@ -274,6 +276,21 @@ test('GSI Online, aimed by hand, with pointing and inclinometer noise: 12 poses 
   await computed(page);
   const typed = fitted(generated.points_text, generated.readings_text);
   const run = fitted(await page.inputValue('#in-points'), await page.inputValue('#in-readings'));
+  assert.deepEqual(pageErrors, []);
+  await context.close();
+  return { typed, run };
+}
+
+test('GSI Online, aimed by hand: 12 poses give the generator\'s coefficients', async () => {
+  const { typed, run } = await gsiRun({});
+  // GSI-16 words: 1e-5 gon (4 µm at 25 m) and 0.01 mm, as in the native test.
+  sameCoefficients(typed, run, 1e-3);
+});
+
+test('GSI Online with pointing and inclinometer noise: the coefficients within half their standard errors', async () => {
+  // 2e-6 rad (0.4″) of pointing noise: 0.05 mm at 25 m, about 0.01° of roll per pose;
+  // the inclinometer ±0.002° from sample to sample.
+  const { typed, run } = await gsiRun({ inclNoise: 0.002, angleNoiseRad: 2e-6 });
   // With the noise, the run's coefficients are another calibration of the same target:
   // within half their standard errors of the typed data's (the noise adds about 0.01° per
   // pose to references whose scatter about M2 is 0.1°), and the same verdict.
@@ -283,8 +300,6 @@ test('GSI Online, aimed by hand, with pointing and inclinometer noise: 12 poses 
     assert.ok(Math.abs(a - b) <= 0.5 * m2(typed)[`se_${k}`], `${k}: ${a} vs ${b} (se ${m2(typed)[`se_${k}`]})`);
   }
   assert.deepEqual(run.models.map((m) => m.pass), typed.models.map((m) => m.pass));
-  assert.deepEqual(pageErrors, []);
-  await context.close();
 });
 
 test('a pose that does not fit the target is shown at once and measured again; without Web Serial the poses are typed', async () => {
