@@ -485,7 +485,7 @@ mod tests {
         assert_eq!(s.send.as_deref(), Some("%R1Q,2082,3:5000,1\r\n"));
         let s = s.reply(Some("%R1P,0,3:0,500012.3412,3000021.118,20.1021,0,0,0,0,0"));
         assert_eq!(s.stage, Stage::Done);
-        assert_eq!(s.point, Some([500_012.3412, 3_000_021.118, 20.1021]));
+        assert_eq!(s.point, Some([500_012.341_2, 3_000_021.118, 20.102_1]));
         // The direction to turn to later is the instrument's own.
         assert_eq!(s.polar, Some([0.5, 1.6, 20.0]));
         // Without a distance the instrument has no coordinates: nothing taken.
