@@ -132,8 +132,9 @@ function build() {
     $(id).addEventListener('change', () => { saveSettings(); render(); });
   }
   deps.translate(section);
-  // The report is recomputed after each pose: the poses still needed follow it.
-  new MutationObserver(() => { if (document.body.dataset.report === 'current') showNeeded(); })
+  // The report is recomputed after each pose (and a change of language): the checklist
+  // and the poses still needed follow it.
+  new MutationObserver(() => { if (document.body.dataset.report === 'current' && !$('run').hidden) render(); })
     .observe(document.body, { attributes: true, attributeFilter: ['data-report'] });
   setInterval(showLive, 250);
 }
@@ -202,7 +203,8 @@ function render() {
     const state = done.has(id) ? tr('run_measured') : run.partial?.pose === id ? `${tr('run_partial')}: ${Object.keys(run.partial.prisms).join(', ')}` : tr('run_todo');
     return el('tr', { class: id === n ? 'current' : '' }, [el('td', { text: String(id) }), el('td', { text: x.roll_deg.toFixed(2) }), el('td', { text: x.pitch_deg.toFixed(2) }), el('td', { text: done.has(id) ? '☑' : '☐' }), el('td', { text: state })]);
   });
-  const head = el('tr', {}, [tr('run_pose'), 'roll (°)', 'pitch (°)', '', ''].map((h) => el('th', { text: h })));
+  const [roll, pitch] = [deps.t('angle_roll'), deps.t('angle_pitch')];
+  const head = el('tr', {}, [tr('run_pose'), `${roll} (°)`, `${pitch} (°)`, '', ''].map((h) => el('th', { text: h })));
   const more = (a, b) => (b > a ? el('tr', { class: 'more' }, el('td', { colspan: 5, text: `${tr('run_pose')} ${a}–${b}: ${[...done].filter((d) => d >= a && d <= b).length} / ${b - a + 1} ${tr('run_measured')}` })) : null);
   $('run-poses').dataset.poses = String(tilts.length);
   $('run-poses').replaceChildren(el('thead', {}, head), el('tbody', {}, [more(1, from), ...rows, more(to + 1, tilts.length)].filter(Boolean)));
@@ -211,7 +213,7 @@ function render() {
   const target = tilts[n - 1];
   const missing = missingPrisms(n);
   const motorised = motorisedNow(n);
-  let current = `${tr('run_pose')} ${n}${target ? `: ${tr('run_set')} roll ${target.roll_deg.toFixed(2)}°, pitch ${target.pitch_deg.toFixed(2)}°` : ''}`;
+  let current = `${tr('run_pose')} ${n}${target ? `: ${tr('run_set')} ${roll} ${target.roll_deg.toFixed(2)}°, ${pitch} ${target.pitch_deg.toFixed(2)}°` : ''}`;
   if (run.partial?.pose === n) current += ` · ${tr('run_missing')}: ${missing.join(', ')}`;
   if (!typed && !motorised) current += ` · ${tr('run_aim')} ${missing[0]}, ${tr('run_then')} ${tr('run_measure_prism')} ${missing[0]}`;
   $('run-current').textContent = current;
