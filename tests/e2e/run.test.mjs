@@ -73,6 +73,19 @@ async function tilt(page, n) {
   }, poses[n - 1].reading[0], { timeout: 20_000 });
 }
 
+/** Pose 1 aimed by hand: the target tilted to it, then prism by prism the page names the
+ * prism, the (fake) telescope is aimed at it and Measure pressed; the pose is added. */
+async function poseOneByHand(page) {
+  await tilt(page, 1);
+  for (const [k, letter] of ['a', 'b', 'c', 'd'].entries()) {
+    assert.equal(await page.textContent('#run-measure'), `Measure prism ${letter} (Pose 1)`);
+    await page.evaluate((i) => window.fakeAim(i), k);
+    await page.click('#run-measure');
+    await idle(page);
+  }
+  await added(page, 1);
+}
+
 async function connectBoth(page, protocol) {
   await page.evaluate(() => { window.fakeQueue.push('inclinometer'); });
   await page.click('#live summary');
@@ -102,14 +115,7 @@ test('GeoCOM with ATR: 12 poses through the fake station and inclinometer give t
   await connectBoth(page, 'geocom');
   await page.waitForFunction(() => document.getElementById('run-status').textContent.includes('link checked'));
   // Pose 1: aimed by hand, prism by prism.
-  await tilt(page, 1);
-  for (const [k, letter] of ['a', 'b', 'c', 'd'].entries()) {
-    assert.equal(await page.textContent('#run-measure'), `Measure prism ${letter} (Pose 1)`);
-    await page.evaluate((i) => window.fakeAim(i), k);
-    await page.click('#run-measure');
-    await idle(page);
-  }
-  await added(page, 1);
+  await poseOneByHand(page);
   assert.match(await page.inputValue('#in-points'), /^1a\t[-\d.]+\t[-\d.]+\t[-\d.]+\n1b/m);
   for (let n = 2; n <= 12; n += 1) {
     await tilt(page, n);
@@ -180,13 +186,7 @@ test('GeoCOM coordinates (a station set up on the grid): the run writes the grid
   await page.check('#run-atr');
   await page.check('#run-coordinates');
   await connectBoth(page, 'geocom');
-  await tilt(page, 1);
-  for (const k of [0, 1, 2, 3]) {
-    await page.evaluate((i) => window.fakeAim(i), k);
-    await page.click('#run-measure');
-    await idle(page);
-  }
-  await added(page, 1);
+  await poseOneByHand(page);
   for (const n of [2, 3]) {
     await tilt(page, n);
     await page.click('#run-measure');
@@ -216,13 +216,7 @@ test('Stop ends the run after the prism in flight; Measure goes on with the rest
   await page.fill('#run-timeout', '3');
   await page.dispatchEvent('#run-timeout', 'change');
   await connectBoth(page, 'geocom');
-  await tilt(page, 1);
-  for (const k of [0, 1, 2, 3]) {
-    await page.evaluate((i) => window.fakeAim(i), k);
-    await page.click('#run-measure');
-    await idle(page);
-  }
-  await added(page, 1);
+  await poseOneByHand(page);
   await tilt(page, 2);
   // The first request of pose 2 answers after 0.7 s (within the 3 s allowed): Stop is
   // pressed meanwhile, so prism a is finished and nothing more is sent.
