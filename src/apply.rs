@@ -109,14 +109,32 @@ pub fn correct(set: &CoefficientSet, readings: &[ReadingIn]) -> Corrected {
     }
 }
 
-/// Corrects a pasted list (`id  v1  v2` per line, every line kept, in `unit`).
+/// Corrects a pasted list (`id  v1  v2` per line, every line kept), read as `kind` in
+/// `unit`; `None` for either: as the set says (its `readings`; angles in degrees for a
+/// set that does not say, and that is a problem). A kind or unit that contradicts the
+/// set's corrects nothing and is a problem naming both.
 pub fn correct_text(
     set: &CoefficientSet,
     text: &str,
-    kind: ReadingKind,
-    unit: AngleUnit,
+    kind: Option<ReadingKind>,
+    unit: Option<AngleUnit>,
 ) -> Corrected {
     let mut problems = Vec::new();
+    let (kind, unit) = match crate::files::coefficient_set::reading_convention(set, kind, unit) {
+        Ok((k, u, note)) => {
+            if let Some(n) = note {
+                problems.push(Problem::new(n).input(Input::Coefficients));
+            }
+            (k, u)
+        }
+        Err(m) => {
+            return Corrected {
+                model: None,
+                corrected: Vec::new(),
+                problems: vec![Problem::new(m).input(Input::Coefficients)],
+            }
+        }
+    };
     let names = match kind {
         ReadingKind::Angles => ["roll α′", "pitch β′"],
         ReadingKind::Tilts => ["θx", "θy"],

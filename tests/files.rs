@@ -156,11 +156,12 @@ mod properties {
     }
 }
 
-/// The coefficient file: version 2 written (fit statistics as `{ roll_deg, pitch_deg }`,
-/// the shape of every roll–pitch pair), version 1 (`[roll, pitch]`) still read to the same
-/// values and coefficients, other versions refused by name.
+/// The coefficient file: version 3 written (fit statistics as `{ roll_deg, pitch_deg }`,
+/// the shape of every roll–pitch pair, and how its readings are read), versions 2 (no
+/// `readings`) and 1 (`[roll, pitch]`) still read to the same values and coefficients,
+/// other versions refused by name.
 #[test]
-fn coefficient_files_of_version_1_and_2_are_read_and_2_is_written() {
+fn coefficient_files_of_version_1_to_3_are_read_and_3_is_written() {
     use inclinocal::examples::{PAPER_TABLE2_READINGS, PAPER_TABLE2_REFERENCES};
     use inclinocal::files::coefficient_set::VERSION;
     use inclinocal::input::{dataset_from_text, TextInput};
@@ -171,15 +172,26 @@ fn coefficient_files_of_version_1_and_2_are_read_and_2_is_written() {
     });
     let report = inclinocal::report::calibrate(&ds);
     let set = report.models[2].coefficient_set.clone().expect("M2 fitted");
-    assert_eq!(VERSION, 2);
+    assert_eq!(VERSION, 3);
     let written: serde_json::Value = serde_json::to_value(&set).unwrap();
-    assert_eq!(written["version"], 2);
+    assert_eq!(written["version"], 3);
+    assert_eq!(written["readings"]["reading_kind"], "angles");
+    assert_eq!(written["readings"]["reading_unit"], "deg");
+    assert_eq!(written["readings"]["axis_order"], "roll_pitch");
+    // As version 2 wrote it: no `readings`.
+    let mut v2 = written.clone();
+    v2["version"] = 2.into();
+    v2.as_object_mut().unwrap().remove("readings");
+    let read: CoefficientSet = serde_json::from_value(v2).unwrap();
+    assert_eq!(read.readings, None);
+    assert_eq!(read.coefficients().unwrap(), set.coefficients().unwrap());
     let rms = set.fit.as_ref().unwrap().rms_deg.unwrap();
     assert_eq!(written["fit"]["rms_deg"]["roll_deg"], rms.roll_deg);
     assert_eq!(written["fit"]["rms_deg"]["pitch_deg"], rms.pitch_deg);
     // The same file as version 1 wrote it.
     let mut v1 = written.clone();
     v1["version"] = 1.into();
+    v1.as_object_mut().unwrap().remove("readings");
     for k in ["rms_deg", "max_abs_deg", "loo_rms_deg", "loo_max_abs_deg"] {
         let p = &written["fit"][k];
         v1["fit"][k] = serde_json::json!([p["roll_deg"], p["pitch_deg"]]);
@@ -191,16 +203,16 @@ fn coefficient_files_of_version_1_and_2_are_read_and_2_is_written() {
     let mut odd = written.clone();
     odd["fit"]["rms_deg"] = serde_json::json!({"roll": 1, "pitch": 2});
     assert!(serde_json::from_value::<CoefficientSet>(odd).is_err());
-    // Version 3: read, then refused with the versions this tool reads.
-    let mut v3 = written;
-    v3["version"] = 3.into();
-    let e = serde_json::from_value::<CoefficientSet>(v3)
+    // Version 4: read, then refused with the versions this tool reads.
+    let mut v4 = written;
+    v4["version"] = 4.into();
+    let e = serde_json::from_value::<CoefficientSet>(v4)
         .unwrap()
         .coefficients()
         .unwrap_err();
     assert_eq!(e.code, "set_version");
     assert!(
-        e.message.contains("reads versions 1 and 2"),
+        e.message.contains("reads versions 1, 2 and 3"),
         "{}",
         e.message
     );

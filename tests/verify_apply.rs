@@ -4,7 +4,7 @@
 
 use inclinocal::apply::{correct, correct_text, ReadingIn};
 use inclinocal::dataset::{Dataset, PoseInput, Reading, RollPitch};
-use inclinocal::files::coefficient_set::{CoefficientSet, FORMAT};
+use inclinocal::files::coefficient_set::{CoefficientSet, ReadingConvention, FORMAT};
 use inclinocal::geometry::{roll_pitch_from_up, rot_x, rot_y, rot_z, up_from_roll_pitch};
 use inclinocal::readings::ReadingKind;
 use inclinocal::report::{calibrate, verify};
@@ -16,7 +16,7 @@ fn set(
 ) -> CoefficientSet {
     CoefficientSet {
         format: FORMAT.into(),
-        version: 1,
+        version: 3,
         model: json_model.into(),
         angle_unit: AngleUnit::Deg,
         parameters: params,
@@ -24,6 +24,11 @@ fn set(
         fit: None,
         created: None,
         instruments: Default::default(),
+        readings: Some(ReadingConvention::new(
+            ReadingKind::Angles,
+            AngleUnit::Deg,
+            false,
+        )),
     }
 }
 
@@ -146,7 +151,7 @@ fn apply_m4_matches_the_exact_rotation_and_units_convert() {
     );
     // Pasted list with a bad line: the problem names it, the good line is corrected.
     let text = format!("a {} {}\nb x 1\n", ra.to_degrees(), rb.to_degrees());
-    let out = correct_text(&s, &text, ReadingKind::Angles, AngleUnit::Deg);
+    let out = correct_text(&s, &text, Some(ReadingKind::Angles), Some(AngleUnit::Deg));
     assert_eq!(out.corrected.len(), 1);
     assert_eq!(out.problems[0].line, Some(2));
 }
@@ -280,8 +285,8 @@ fn apply_reads_lines_without_an_id_numbered_in_order() {
     let out = correct_text(
         &s,
         "1.0 2.0\nP7 3.0 4.0\n-1.5 0.5\n",
-        ReadingKind::Angles,
-        AngleUnit::Deg,
+        Some(ReadingKind::Angles),
+        Some(AngleUnit::Deg),
     );
     assert!(out.problems.is_empty(), "{:?}", out.problems);
     let ids: Vec<&str> = out

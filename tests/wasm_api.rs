@@ -392,3 +392,88 @@ fn points_by_header_and_a_swapped_grid_through_the_api() {
         codes(&r)
     );
 }
+
+/// A state with one unreadable member keeps every other member: the fields are those
+/// `ShareState` serializes (each set to a value no default has), and each one's bad value
+/// is built from its own JSON type (a string gets a number, anything else a string).
+#[wasm_bindgen_test]
+fn a_repaired_state_keeps_every_field_that_reads() {
+    use inclinocal::files::coefficient_set::CoefficientSet;
+    use inclinocal::files::share::ShareState;
+    use inclinocal::models::Coefficients;
+    use inclinocal::wasm::check_state;
+    use js_sys::Object;
+    use serde::Serialize;
+    let mut full = ShareState {
+        v: 1,
+        mode: "plan".into(),
+        points: "1a 0 0 0\n".into(),
+        readings: "1 0.1 0.2\n".into(),
+        references: "2 1 1\n".into(),
+        model: "M4".into(),
+        model_chosen: true,
+        coefficients: Some(CoefficientSet::from_coefficients(&Coefficients::M0 {
+            b1_rad: 0.001,
+            b2_rad: -0.002,
+        })),
+        coefficients_text: "{ half a file".into(),
+        apply_text: "7 0.5 0.5\n".into(),
+        lang: "zh-CN".into(),
+        plan: Some(inclinocal::plan::PlanParams {
+            poses: Some(20),
+            tolerance_deg: 0.03,
+            ..Default::default()
+        }),
+        plan_distances_m: vec![10.0, 40.0, 90.0],
+        ..Default::default()
+    };
+    full.options.reflectors = 3;
+    full.instruments.operator = "Li Wei".into();
+    full.apply_kind = Some(inclinocal::readings::ReadingKind::Tilts);
+    full.apply_unit = Some(inclinocal::text::units::AngleUnit::Gon);
+    let whole = full
+        .serialize(&serde_wasm_bindgen::Serializer::json_compatible())
+        .unwrap();
+    let text = |v: &JsValue| JSON::stringify(v).unwrap().as_string().unwrap();
+    let keys: Vec<String> = Object::keys(&Object::from(whole.clone()))
+        .iter()
+        .filter_map(|k| k.as_string())
+        .collect();
+    assert!(keys.len() >= 17, "{keys:?}");
+    // As a whole it needs nothing.
+    let r = check_state(whole.clone()).unwrap();
+    assert_eq!(len(&r, "problems"), 0, "{}", text(&r));
+    for key in keys.iter().filter(|k| k.as_str() != "v") {
+        let bad = js(&text(&whole));
+        let wrong = if get(&whole, key).is_string() {
+            JsValue::from(42)
+        } else {
+            JsValue::from_str("not this")
+        };
+        Reflect::set(&bad, &JsValue::from_str(key), &wrong).unwrap();
+        let r = check_state(bad).unwrap();
+        assert_eq!(get(&r, "ok").as_bool(), Some(true), "{key}");
+        assert_eq!(len(&r, "problems"), 1, "{key}: {}", text(&r));
+        if key == "coefficients" {
+            assert_eq!(
+                get(&r, "problems.0.code").as_string().as_deref(),
+                Some("state_coefficients_kept_as_text")
+            );
+        } else {
+            assert_eq!(
+                get(&r, "problems.0.field").as_string().as_deref(),
+                Some(key.as_str())
+            );
+        }
+        for other in keys.iter().filter(|k| *k != key) {
+            if key == "coefficients" && other == "coefficients_text" {
+                continue;
+            }
+            assert_eq!(
+                text(&get(&r, &format!("state.{other}"))),
+                text(&get(&whole, other)),
+                "{other} lost when {key} was unreadable"
+            );
+        }
+    }
+}

@@ -14,6 +14,15 @@ import { textOf, blobOf } from './texts.js';
 /** The element of `id` (any: the page's elements are checked by the browser tests, the calls into the core by TypeScript). */
 const $ = (id) => /** @type {any} */ (document.getElementById(id));
 
+/** The apply section's reading kind and unit; each left out ("as the coefficient set
+ * says") unless chosen. */
+function applyOptions() {
+  const o = {};
+  if ($('apply-kind').value) o.reading_kind = $('apply-kind').value;
+  if ($('apply-unit').value) o.reading_unit = $('apply-unit').value;
+  return o;
+}
+
 function coefficientsFromText() {
   const text = $('in-coefficients').value.trim();
   if (!text) return { coef: null, problem: { input: 'coefficients', message: t('no_coefficients') } };
@@ -411,7 +420,7 @@ export function compute(app) {
   } else if (mode === 'apply') {
     const { coef, problem } = coefficientsFromText();
     const result = coef
-      ? whole.correct(coef, $('in-apply').value, { reading_kind: $('apply-kind').value, reading_unit: $('apply-unit').value })
+      ? whole.correct(coef, $('in-apply').value, applyOptions())
       : { model: null, corrected: [], problems: [problem] };
     renderProblems($('problems'), result.problems, app.goTo);
     renderApply($('apply-result'), result);

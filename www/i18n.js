@@ -5,6 +5,7 @@
 /** zh.js once loaded: `{ ZH, translateMessage }`. */
 let zh = null;
 const EN_DYNAMIC = {
+  as_set: 'as the coefficient set says', coef_reads_as: 'the readings are now read as the set was fitted',
   plot_roll: 'α roll', plot_pitch: 'β pitch', plot_fit_title: 'reading vs reference', plot_residuals: 'residual per pose', plot_pose: 'pose', download_svg: 'Download SVG',
   extras_failed: 'Links and exports could not be loaded (offline, and never cached?)', part_failed: 'This part of the page could not be loaded (offline, and never cached?)',
   large_text_mchars: 'million characters', large_text_lines: 'lines', large_text_pasted: 'pasted text', large_text_saved: 'saved text',

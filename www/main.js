@@ -18,6 +18,22 @@ import { textOf, setText, TEXT_IDS, wireLargePaste, describeAside } from './text
 
 const $ = (id) => document.getElementById(id);
 
+/** A loaded coefficient set that says how its readings are read (version 3) sets the
+ * readings' kind and unit to it (verify reads the readings box with them; a later change
+ * that contradicts the set is refused by the core). Returns what to add to the status. */
+function readAsSet(text) {
+  let r = null;
+  try { r = JSON.parse(text)?.readings ?? null; } catch { r = null; }
+  if (!r || typeof r !== 'object') return '';
+  const set = (id, v) => {
+    const el = $(id);
+    if (typeof v === 'string' && [...el.options].some((o) => o.value === v)) el.value = v;
+  };
+  set('opt-reading-kind', r.reading_kind);
+  set('opt-reading-unit', r.reading_unit);
+  return ` · ${t('coef_reads_as')}`;
+}
+
 /** Links and exports (extras.js), fetched when first used; null, and said so, when it
  * cannot be (offline before it was ever cached). */
 async function extras() {
@@ -403,12 +419,12 @@ function wire() {
     const x = await extras();
     if (!x) return;
     $('in-coefficients').value = x.coefficientJson(app.lastFit, m.id, readInstruments());
-    $('coef-status').textContent = `${t('coef_loaded')}: ${m.id}`;
+    $('coef-status').textContent = `${t('coef_loaded')}: ${m.id}${readAsSet($('in-coefficients').value)}`;
     edited();
   });
   wireTextFile($('coef-file'), (text, name) => {
     $('in-coefficients').value = text;
-    $('coef-status').textContent = `${t('coef_loaded')}: ${name}`;
+    $('coef-status').textContent = `${t('coef_loaded')}: ${name}${readAsSet(text)}`;
     edited();
   });
   $('export-json').addEventListener('click', async () => {

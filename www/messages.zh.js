@@ -6,6 +6,9 @@
 
 export const MESSAGES = {
   more_like_this: '……另有 {count} 个同类问题未列出（{code}：{example}）',
+  set_convention_unknown: '此系数组（版本 {version}）未说明其读数如何读取：按当前设置读作{kind}（单位 {unit}）；请确认该系数组是用这样的读数拟合的',
+  set_axis_order: '系数组的读数为{kind}，但轴的顺序本工具无法读取（本工具按先滚转后俯仰、或先 θx 后 θy 读取）：未计算',
+  set_convention_conflict: '系数组是用{set_kind}（单位 {set_unit}）拟合的，但读数设置为{kind}（单位 {unit}）：未计算。请将“读数类型”和单位设为系数组所说的，或载入用这类读数拟合的系数组',
   state_coefficients_kept_as_text: '系数框中不是可用的系数组（{why}）：按文本保留',
   state_excluded_cut: '被排除的姿态超过 {max} 个：保留前 {max} 个',
   state_field_cut: '{name} 字段超过 {max} 个字符，已截断',
@@ -227,7 +230,7 @@ const CONTEXT = { reflectors: '反射片', 'inclinometer tilts': '倾斜仪倾�
 /** Words the core names things by (angles, columns, units, separators, formats), in
  * Chinese: `translateTerm` replaces them where they stand as whole words. */
 const TERMS = {
-  roll: '滚转', pitch: '俯仰', degrees: '度', arcsec: '角秒', id: '点号', code: '编码', ignored: '忽略',
+  'angles α′, β′': '角度 α′、β′', 'raw tilts θx, θy': '原始倾角 θx、θy', roll: '滚转', pitch: '俯仰', degrees: '度', arcsec: '角秒', id: '点号', code: '编码', ignored: '忽略',
   blank: '空白', tab: '制表符', comma: '逗号', semicolon: '分号', table: '表格', south: '南方记录', cass: 'CASS', gsi: 'GSI', sdr33: 'SDR33', word: '字',
 };
 const TERM = new RegExp(`(?<![A-Za-z])(${Object.keys(TERMS).join('|')})(?![A-Za-z])`, 'g');
@@ -238,7 +241,7 @@ export function translateTerm(text) {
 }
 
 /** Parameters that name a part of the data in the core's words. */
-const TERM_PARAMS = new Set(['what', 'field', 'angle', 'axis', 'first_name', 'second_name']);
+const TERM_PARAMS = new Set(['what', 'field', 'angle', 'axis', 'first_name', 'second_name', 'kind', 'set_kind', 'unit', 'set_unit']);
 
 /** A message (`{ code, params, message }`) in Chinese; its English text when its code
  * is unknown, and a plain string as it is. */

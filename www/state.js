@@ -88,8 +88,9 @@ export function readState(app) {
     apply_text: $('in-apply').value,
     lang: app.lang,
     instruments: readInstruments(),
-    apply_kind: $('apply-kind').value,
-    apply_unit: $('apply-unit').value,
+    // Empty: as the coefficient set says.
+    apply_kind: $('apply-kind').value || null,
+    apply_unit: $('apply-unit').value || null,
     ...(app.plan ? { plan: app.plan } : {}),
     ...(app.planDistances ? { plan_distances_m: app.planDistances } : {}),
   };
@@ -120,8 +121,8 @@ export function applyState(app, s) {
   for (const [k, id] of Object.entries(INSTRUMENTS)) $(id).value = s.instruments?.[k] ?? '';
   $('in-coefficients').value = s.coefficients ? JSON.stringify(s.coefficients, null, 2) : (s.coefficients_text ?? '');
   $('in-apply').value = s.apply_text ?? '';
-  if (s.apply_kind) setSelect('apply-kind', s.apply_kind);
-  if (s.apply_unit) setSelect('apply-unit', s.apply_unit);
+  setSelect('apply-kind', s.apply_kind ?? '');
+  setSelect('apply-unit', s.apply_unit ?? '');
   app.excluded = new Set(o.excluded ?? []);
   setSelect('opt-frame68', o.log?.frame68_decimals ?? 'auto');
   for (const [k, [id, d]] of Object.entries(LOG)) $(id).value = o.log?.[k] ?? d;
@@ -137,11 +138,20 @@ export function applyState(app, s) {
 
 export function fillUnitSelects() {
   for (const sel of document.querySelectorAll('select.unit')) {
-    sel.replaceChildren(...UNITS.map(([v, label]) => {
+    const units = UNITS.map(([v, label]) => {
       const o = document.createElement('option');
       o.value = v;
       o.textContent = label;
       return o;
-    }));
+    });
+    if (sel.id === 'apply-unit') {
+      // The readings to correct are read as the coefficient set says unless a unit is chosen.
+      const o = document.createElement('option');
+      o.value = '';
+      o.dataset.i18n = 'as_set';
+      o.textContent = t('as_set');
+      units.unshift(o);
+    }
+    sel.replaceChildren(...units);
   }
 }

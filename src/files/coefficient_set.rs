@@ -6,15 +6,131 @@ use crate::format::fixed;
 use crate::message;
 use crate::message::Message;
 use crate::models::{psi_from_k, Coefficients, ModelId};
+use crate::readings::ReadingKind;
 use crate::text::units::AngleUnit;
 use nalgebra::{Matrix2, Vector2};
 
 /// The value of the `format` field.
 pub const FORMAT: &str = "inclinocal-coefficients";
-/// The version written: 2, in which the fit statistics are `{ roll_deg, pitch_deg }`.
-pub const VERSION: u32 = 2;
-/// The versions read: 1 (the fit statistics as `[roll, pitch]` arrays) and 2.
-pub const VERSIONS_READ: [u32; 2] = [1, 2];
+/// The version written: 3, which says how its readings are read (`readings`).
+pub const VERSION: u32 = 3;
+/// The versions read: 1 (the fit statistics as `[roll, pitch]` arrays), 2 (as
+/// `{ roll_deg, pitch_deg }`) and 3 (with `readings`). Versions 1 and 2 do not say how
+/// their readings are read: they are read with the settings, and that is said.
+pub const VERSIONS_READ: [u32; 3] = [1, 2, 3];
+
+/// How the readings a set corrects are read, as they were read for the fit: what the two
+/// columns hold, their order, their unit, and whether a reversed sensor axis was
+/// confirmed. Apply, verify and `correct` read with it unless told otherwise, and refuse
+/// a setting that contradicts it.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
+pub struct ReadingConvention {
+    /// `"angles"` (α′, β′) or `"tilts"` (raw θx, θy).
+    pub reading_kind: ReadingKind,
+    /// The unit the readings were given in (`deg`, `gon`, `dms`, `ddd_mmss`, `mrad`,
+    /// `arcsec`).
+    pub reading_unit: AngleUnit,
+    /// The two reading columns in order: `["roll", "pitch"]` for angles, `["tilt_x",
+    /// "tilt_y"]` for tilts (the only orders this tool reads).
+    pub axis_order: AxisOrder,
+    /// A sensor axis mounted reversed was confirmed for the fit.
+    #[serde(default)]
+    pub sensor_reversed_confirmed: bool,
+}
+
+/// The order of the two reading columns.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
+#[serde(rename_all = "snake_case")]
+pub enum AxisOrder {
+    /// Roll α′ then pitch β′.
+    RollPitch,
+    /// θx then θy.
+    TiltXTiltY,
+}
+
+impl ReadingConvention {
+    /// The convention of readings of `kind` in `unit`, in the order this tool reads them.
+    pub fn new(kind: ReadingKind, unit: AngleUnit, sensor_reversed_confirmed: bool) -> Self {
+        ReadingConvention {
+            reading_kind: kind,
+            reading_unit: unit,
+            axis_order: match kind {
+                ReadingKind::Angles => AxisOrder::RollPitch,
+                ReadingKind::Tilts => AxisOrder::TiltXTiltY,
+            },
+            sensor_reversed_confirmed,
+        }
+    }
+
+    /// In words: `raw tilts θx, θy in degrees`.
+    pub fn describe(&self) -> String {
+        describe_reading(self.reading_kind, self.reading_unit)
+    }
+}
+
+/// `angles α′, β′ in degrees` / `raw tilts θx, θy in gon`.
+pub fn describe_reading(kind: ReadingKind, unit: AngleUnit) -> String {
+    format!("{} in {}", kind_words(kind), unit.label())
+}
+
+/// How readings are to be read for a set: its convention where it has one, the given
+/// kind and unit where they agree with it (or it has none). `Err` when a given kind or
+/// unit contradicts the set's: nothing may then be computed.
+///
+/// `given` is `None` for a kind or unit not set by the caller (the set's is used; for a
+/// set without a convention, angles in degrees). The `Ok` carries a note for a set that
+/// does not say how its readings are read.
+pub fn reading_convention(
+    set: &CoefficientSet,
+    kind: Option<ReadingKind>,
+    unit: Option<AngleUnit>,
+) -> Result<(ReadingKind, AngleUnit, Option<Message>), Message> {
+    let Some(c) = set.readings else {
+        let k = kind.unwrap_or_default();
+        let u = unit.unwrap_or_default();
+        return Ok((
+            k,
+            u,
+            Some(message!(
+                "set_convention_unknown",
+                "this coefficient set (version {version}) does not say how its readings are read: they are read as {kind} in {unit}, as set; check that the set was fitted on readings like these",
+                version = set.version,
+                kind = kind_words(k),
+                unit = u.label()
+            )),
+        ));
+    };
+    if c.axis_order != ReadingConvention::new(c.reading_kind, c.reading_unit, false).axis_order {
+        return Err(message!(
+            "set_axis_order",
+            "the coefficient set's readings are {kind} in an order this tool does not read (it reads roll then pitch, or θx then θy): nothing is computed",
+            kind = kind_words(c.reading_kind)
+        ));
+    }
+    let k = kind.unwrap_or(c.reading_kind);
+    let u = unit.unwrap_or(c.reading_unit);
+    if k != c.reading_kind || u != c.reading_unit {
+        return Err(message!(
+            "set_convention_conflict",
+            "the coefficient set was fitted on {set_kind} in {set_unit}, but the readings are set as {kind} in {unit}: nothing is computed. Set \"Readings are\" and the unit as the set says, or load the set fitted on readings like these",
+            set_kind = kind_words(c.reading_kind),
+            set_unit = c.reading_unit.label(),
+            kind = kind_words(k),
+            unit = u.label()
+        ));
+    }
+    Ok((k, u, None))
+}
+
+/// `angles α′, β′` / `raw tilts θx, θy`.
+fn kind_words(kind: ReadingKind) -> &'static str {
+    match kind {
+        ReadingKind::Angles => "angles α′, β′",
+        ReadingKind::Tilts => "raw tilts θx, θy",
+    }
+}
 
 /// Model parameters in `angle_unit` (k and K dimensionless). Only those of the model
 /// are present.
@@ -104,7 +220,7 @@ pub struct Instruments {
 pub struct CoefficientSet {
     /// Always `"inclinocal-coefficients"`.
     pub format: String,
-    /// File version: 2 written, 1 and 2 read.
+    /// File version: 3 written, 1 to 3 read.
     pub version: u32,
     /// `"M0"` … `"M4"`.
     pub model: String,
@@ -121,6 +237,10 @@ pub struct CoefficientSet {
     pub created: Option<String>,
     #[serde(default)]
     pub instruments: Instruments,
+    /// How the readings it corrects are read, as for the fit (version 3; absent in
+    /// versions 1 and 2).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub readings: Option<ReadingConvention>,
 }
 
 fn need(v: Option<f64>, name: &str) -> Result<f64, Message> {
@@ -154,7 +274,7 @@ impl CoefficientSet {
                 "set_version",
                 "coefficient-set version {version} is not supported (this tool reads versions {supported})",
                 version = self.version,
-                supported = "1 and 2"
+                supported = "1, 2 and 3"
             ));
         }
         if matches!(self.angle_unit, AngleUnit::Dms | AngleUnit::DddMmss) {
@@ -261,6 +381,7 @@ impl CoefficientSet {
             fit: None,
             created: None,
             instruments: Instruments::default(),
+            readings: None,
         }
     }
 }

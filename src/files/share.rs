@@ -46,9 +46,10 @@ pub struct ShareState {
     pub lang: String,
     /// Job and instrument identifiers.
     pub instruments: crate::files::coefficient_set::Instruments,
-    /// What the readings to correct hold, and their unit (apply mode).
-    pub apply_kind: crate::readings::ReadingKind,
-    pub apply_unit: crate::text::units::AngleUnit,
+    /// What the readings to correct hold, and their unit (apply mode); `null`: as the
+    /// coefficient set says.
+    pub apply_kind: Option<crate::readings::ReadingKind>,
+    pub apply_unit: Option<crate::text::units::AngleUnit>,
     /// The Plan mode's form (`null` until it is first used).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub plan: Option<crate::plan::PlanParams>,

@@ -20,10 +20,12 @@ pub use settings::{
 pub use types::*;
 
 use crate::dataset::Dataset;
-use crate::files::coefficient_set::CoefficientSet;
+use crate::files::coefficient_set::{CoefficientSet, ReadingConvention};
 use crate::models::ModelId;
 use crate::problem::{Input, Problem};
 use crate::quality::rigid::pair_distances;
+use crate::readings::ReadingKind;
+use crate::text::units::AngleUnit;
 
 /// Poses evaluated once, shared by [`calibrate`] and [`verify`].
 struct Evaluated {
@@ -184,10 +186,44 @@ fn finish(mut e: Evaluated, mut models: Vec<ModelReport>, recommend_model: bool)
 /// When a model's fit is one the target cannot have, the data are also fitted as read
 /// with the other reading kind, N and E swapped, and the inclinometer's axes swapped, and a
 /// reading that fits far better is a problem with its numbers (`alternatives`).
+///
+/// Each model's coefficient set says how its readings were read: the kind of the data
+/// set's readings (when they are all of one kind) in degrees; [`set_reading_convention`]
+/// puts the kind and unit of a text's settings in its place.
 pub fn calibrate(dataset: &Dataset) -> Report {
     let mut report = calibrate_as_read(dataset);
     alternatives::diagnose(dataset, &mut report, calibrate_as_read);
+    let kinds = |tilts: bool| {
+        dataset
+            .poses
+            .iter()
+            .all(|p| matches!(p.inclinometer, crate::dataset::Reading::Tilts { .. }) == tilts)
+    };
+    let kind = if kinds(true) {
+        Some(crate::readings::ReadingKind::Tilts)
+    } else if kinds(false) {
+        Some(crate::readings::ReadingKind::Angles)
+    } else {
+        None
+    };
+    let confirmed = dataset.settings.sensor_reversed_confirmed.unwrap_or(false);
+    set_reading_convention(
+        &mut report,
+        kind.map(|k| ReadingConvention::new(k, AngleUnit::Deg, confirmed)),
+    );
     report
+}
+
+/// Writes how the readings were read into every model's coefficient set (`None`: they
+/// were of both kinds, and the set cannot say one).
+pub fn set_reading_convention(report: &mut Report, convention: Option<ReadingConvention>) {
+    for set in report
+        .models
+        .iter_mut()
+        .filter_map(|m| m.coefficient_set.as_mut())
+    {
+        set.readings = convention;
+    }
 }
 
 /// [`calibrate`] without the refits.
@@ -230,6 +266,42 @@ fn calibrate_as_read(dataset: &Dataset) -> Report {
         }
     }
     finish(e, models, true)
+}
+
+/// [`calibrate`] of a data set read from texts whose readings were `kind` in `unit`: the
+/// coefficient sets say so.
+pub fn calibrate_read_as(dataset: &Dataset, kind: ReadingKind, unit: AngleUnit) -> Report {
+    let mut report = calibrate(dataset);
+    let confirmed = dataset.settings.sensor_reversed_confirmed.unwrap_or(false);
+    set_reading_convention(
+        &mut report,
+        Some(ReadingConvention::new(kind, unit, confirmed)),
+    );
+    report
+}
+
+/// [`verify`] of a data set read from texts whose readings were `kind` in `unit` (`None`:
+/// not set by the caller, who reads as the set says). A set whose convention contradicts
+/// them gives no model and a problem naming both; a set without a convention is verified
+/// with a problem saying how its readings were read.
+pub fn verify_read_as(
+    dataset: &Dataset,
+    set: &CoefficientSet,
+    kind: Option<ReadingKind>,
+    unit: Option<AngleUnit>,
+) -> Report {
+    match crate::files::coefficient_set::reading_convention(set, kind, unit) {
+        Err(m) => without_models(dataset, Problem::new(m).input(Input::Coefficients)),
+        Ok((_, _, note)) => {
+            let mut report = verify(dataset, set);
+            if let Some(n) = note {
+                report
+                    .problems
+                    .insert(0, Problem::new(n).input(Input::Coefficients));
+            }
+            report
+        }
+    }
 }
 
 /// The data set's poses evaluated with no model at all (for a coefficient set that

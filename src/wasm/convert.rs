@@ -223,3 +223,63 @@ pub(super) fn coefficient_set_from_js(value: &JsValue) -> Result<CoefficientSet,
         .map_err(|e| Problem::new(e).input(Input::Coefficients))?;
     Ok(set)
 }
+
+/// The text input with the coefficient set's reading kind and unit in its options where
+/// it leaves them out (the set's convention is the default; what the input says is kept,
+/// and checked against the set by the core). The input itself is not changed.
+#[cfg(feature = "tools")]
+pub(super) fn read_as_set(
+    input: &JsValue,
+    set: &Result<crate::files::coefficient_set::CoefficientSet, Problem>,
+) -> JsValue {
+    let Ok(Some(c)) = set.as_ref().map(|s| s.readings) else {
+        return input.clone();
+    };
+    if !input.is_object() || Array::is_array(input) {
+        return input.clone();
+    }
+    // A fresh object with the input's members (a getter that throws is the core's to
+    // report, from the input as given).
+    let copy = js_sys::Object::new();
+    for key in ["points", "readings", "references"] {
+        match Reflect::get(input, &key.into()) {
+            Ok(v) => {
+                let _ = Reflect::set(&copy, &key.into(), &v);
+            }
+            Err(_) => return input.clone(),
+        }
+    }
+    let options = match Reflect::get(input, &"options".into()) {
+        Ok(o) => o,
+        Err(_) => return input.clone(),
+    };
+    let opts = if options.is_undefined() || options.is_null() {
+        js_sys::Object::new().into()
+    } else if options.is_object() && !Array::is_array(&options) {
+        match json_value(&options, Input::Options) {
+            Ok(o) => o,
+            Err(_) => return input.clone(),
+        }
+    } else {
+        // Malformed options are the core's to report.
+        return input.clone();
+    };
+    let absent = |key: &str| {
+        let v = member(&opts, key);
+        v.is_undefined() || v.is_null()
+    };
+    let kind = match c.reading_kind {
+        crate::readings::ReadingKind::Angles => "angles",
+        crate::readings::ReadingKind::Tilts => "tilts",
+    };
+    if absent("reading_kind") {
+        let _ = Reflect::set(&opts, &"reading_kind".into(), &kind.into());
+    }
+    if absent("reading_unit") {
+        if let Ok(unit) = to_js(&c.reading_unit) {
+            let _ = Reflect::set(&opts, &"reading_unit".into(), &unit);
+        }
+    }
+    let _ = Reflect::set(&copy, &"options".into(), &opts);
+    copy.into()
+}

@@ -6,7 +6,7 @@ use super::convert::{from_js, json_value, member, to_js};
 use crate::files::share::{repair_state, ShareState};
 use crate::message;
 use crate::problem::{Input, Problem};
-use js_sys::{Array, JSON};
+use js_sys::{Array, Reflect, JSON};
 use wasm_bindgen::prelude::*;
 
 #[derive(serde::Serialize)]
@@ -27,55 +27,66 @@ fn refused(m: crate::message::Message) -> Result<JsValue, JsError> {
     })
 }
 
-/// The state read member by member (when it does not read whole): each member that fits
-/// its field is kept, each that does not is named and its field left at its default.
+/// The state read member by member (when it does not read whole), driven by the type
+/// itself: each member of the object is read alone as a `ShareState` (every field has a
+/// default), so a member that fits its field is kept and one that does not is named and
+/// its field left at its default. No list of fields is kept by hand: a field added to
+/// `ShareState` is read here as it stands in the type.
 fn field_by_field(v: &JsValue, problems: &mut Vec<Problem>) -> ShareState {
-    let mut s = ShareState::default();
-    macro_rules! fields {
-        ($($name:ident),*) => {$(
-            let m = member(v, stringify!($name));
-            if !m.is_undefined() && !m.is_null() {
-                match from_js(&m) {
-                    Ok(x) => s.$name = x,
-                    Err(detail) if stringify!($name) == "coefficients" => {
-                        s.coefficients_text = JSON::stringify_with_replacer_and_space(&m, &JsValue::NULL, &2.into())
-                            .ok()
-                            .and_then(|t| t.as_string())
-                            .unwrap_or_default();
-                        problems.push(Problem::new(message!(
-                            "state_coefficients_kept_as_text",
-                            "the coefficient box did not hold a usable coefficient set ({why}): kept as text",
-                            why = detail
-                        )).input(Input::State));
-                    }
-                    Err(detail) => problems.push(Problem::new(message!(
-                        "state_field_unreadable",
-                        "the saved {field} could not be read ({detail}): left at its default",
-                        field = stringify!($name),
-                        detail
-                    )).input(Input::State)),
-                }
+    let good = js_sys::Object::new();
+    let mut coefficients_text = None;
+    for key in js_sys::Object::keys(&js_sys::Object::from(v.clone())).iter() {
+        let Some(name) = key.as_string() else {
+            continue;
+        };
+        let m = member(v, &name);
+        if m.is_undefined() || m.is_null() {
+            continue;
+        }
+        let alone = js_sys::Object::new();
+        let _ = Reflect::set(&alone, &key, &m);
+        match from_js::<ShareState>(&alone) {
+            Ok(_) => {
+                let _ = Reflect::set(&good, &key, &m);
             }
-        )*};
+            Err(detail) if name == "coefficients" => {
+                coefficients_text =
+                    JSON::stringify_with_replacer_and_space(&m, &JsValue::NULL, &2.into())
+                        .ok()
+                        .and_then(|t| t.as_string());
+                problems.push(Problem::new(message!(
+                    "state_coefficients_kept_as_text",
+                    "the coefficient box did not hold a usable coefficient set ({why}): kept as text",
+                    why = strip_field(&detail, &name)
+                )).input(Input::State));
+            }
+            Err(detail) => problems.push(
+                Problem::new(message!(
+                    "state_field_unreadable",
+                    "the saved {field} could not be read ({detail}): left at its default",
+                    field = name.chars().take(40).collect::<String>(),
+                    detail = strip_field(&detail, &name)
+                ))
+                .input(Input::State)
+                .field(name.chars().take(40).collect::<String>()),
+            ),
+        }
     }
-    fields!(
-        v,
-        mode,
-        points,
-        readings,
-        references,
-        options,
-        model,
-        model_chosen,
-        coefficients,
-        coefficients_text,
-        apply_text,
-        lang,
-        instruments,
-        apply_kind,
-        apply_unit
-    );
+    // Each member read alone, so together they read (the fields are independent).
+    let mut s = from_js::<ShareState>(&good).unwrap_or_default();
+    if let Some(t) = coefficients_text {
+        s.coefficients_text = t;
+    }
     s
+}
+
+/// A member's error without the leading `name: ` of its path (the message names it).
+fn strip_field(detail: &str, name: &str) -> String {
+    detail
+        .strip_prefix(name)
+        .and_then(|d| d.strip_prefix(": ").or_else(|| d.strip_prefix('.')))
+        .unwrap_or(detail)
+        .to_string()
 }
 
 /// `checkState(object) -> { ok, state, problems }`: checks a decoded share-link or

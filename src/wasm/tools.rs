@@ -69,7 +69,9 @@ pub fn dataset_from_text_js(input: JsValue) -> Result<JsValue, JsError> {
 #[wasm_bindgen(js_name = calibrateText)]
 pub fn calibrate_text(input: JsValue) -> Result<JsValue, JsError> {
     let mut bench = Workbench::new();
-    bench.compute(&input, core_calibrate);
+    bench.compute(&input, |dataset, opts| {
+        crate::report::calibrate_read_as(dataset, opts.reading_kind, opts.reading_unit)
+    });
     bench.report()
 }
 
@@ -78,11 +80,9 @@ pub fn calibrate_text(input: JsValue) -> Result<JsValue, JsError> {
 #[wasm_bindgen(js_name = verifyText)]
 pub fn verify_text(input: JsValue, coefficients: JsValue) -> Result<JsValue, JsError> {
     let set = coefficient_set_from_js(&coefficients);
+    let input = super::convert::read_as_set(&input, &set);
     let mut bench = Workbench::new();
-    bench.compute(&input, |dataset| match set {
-        Ok(set) => core_verify(dataset, &set),
-        Err(p) => crate::report::without_models(dataset, p),
-    });
+    bench.compute_verify(&input, set);
     bench.report()
 }
 
@@ -103,8 +103,10 @@ pub fn verify(dataset: JsValue, coefficients: JsValue) -> Result<JsValue, JsErro
 #[derive(Default, Deserialize)]
 #[serde(default)]
 struct CorrectOptions {
-    reading_kind: ReadingKind,
-    reading_unit: AngleUnit,
+    /// Absent: as the coefficient set says.
+    reading_kind: Option<ReadingKind>,
+    /// Absent: as the coefficient set says.
+    reading_unit: Option<AngleUnit>,
 }
 
 /// `correct(coefficients, readings, options?) -> { model, corrected, problems }`:

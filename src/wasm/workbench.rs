@@ -7,7 +7,7 @@
 
 use super::convert::{text_input_from_js, to_js, TextCache};
 use crate::dataset::{Dataset, Settings};
-use crate::input::{dataset_and_preview, Preview, TextInput};
+use crate::input::{dataset_and_preview, Preview, TextInput, TextOptions};
 use crate::problem::Problem;
 use crate::report::{ModelReport, PoseReport, Report, RollPitch};
 use js_sys::Float64Array;
@@ -60,7 +60,9 @@ impl Workbench {
         &mut self,
         #[wasm_bindgen(unchecked_param_type = "TextInput")] input: JsValue,
     ) -> Result<JsValue, JsError> {
-        self.run(&input, crate::report::calibrate)
+        self.run(&input, |dataset, opts| {
+            crate::report::calibrate_read_as(dataset, opts.reading_kind, opts.reading_unit)
+        })
     }
 
     /// The whole last report as `calibrateText` gives it (every pose; `null` before the
@@ -112,7 +114,10 @@ impl Workbench {
 #[wasm_bindgen]
 impl Workbench {
     /// `verify(input, coefficients) -> { problems, preview, report }`: as `update` with the
-    /// residuals of the given coefficient set instead of a fit.
+    /// residuals of the given coefficient set instead of a fit. The readings are read as
+    /// the set says (version 3) where `options` leaves out `reading_kind` or
+    /// `reading_unit`; a kind or unit that contradicts the set's gives no model and a
+    /// problem naming both.
     #[wasm_bindgen(unchecked_return_type = "TextReport")]
     pub fn verify(
         &mut self,
@@ -120,10 +125,8 @@ impl Workbench {
         coefficients: JsValue,
     ) -> Result<JsValue, JsError> {
         let set = super::convert::coefficient_set_from_js(&coefficients);
-        self.run(&input, |dataset| match set {
-            Ok(set) => crate::report::verify(dataset, &set),
-            Err(p) => crate::report::without_models(dataset, p),
-        })
+        let input = super::convert::read_as_set(&input, &set);
+        self.run_as_set(&input, set)
     }
 }
 
@@ -132,21 +135,59 @@ impl Workbench {
     fn run(
         &mut self,
         input: &JsValue,
-        make: impl FnOnce(&Dataset) -> Report,
+        make: impl FnOnce(&Dataset, &TextOptions) -> Report,
     ) -> Result<JsValue, JsError> {
         self.compute(input, make);
         self.summary()
     }
 
+    /// [`Workbench::run`] verifying `set`.
+    #[cfg(feature = "tools")]
+    fn run_as_set(
+        &mut self,
+        input: &JsValue,
+        set: Result<crate::files::coefficient_set::CoefficientSet, Problem>,
+    ) -> Result<JsValue, JsError> {
+        self.compute_verify(input, set);
+        self.summary()
+    }
+
+    /// Reads the input and verifies `set` against it (both kept).
+    #[cfg(feature = "tools")]
+    pub(super) fn compute_verify(
+        &mut self,
+        input: &JsValue,
+        set: Result<crate::files::coefficient_set::CoefficientSet, Problem>,
+    ) {
+        self.compute(input, |dataset, opts| match set {
+            Ok(set) => crate::report::verify_read_as(
+                dataset,
+                &set,
+                Some(opts.reading_kind),
+                Some(opts.reading_unit),
+            ),
+            Err(p) => crate::report::without_models(dataset, p),
+        })
+    }
+
     /// Reads the input and makes the report with `make` (both kept).
-    pub(super) fn compute(&mut self, input: &JsValue, make: impl FnOnce(&Dataset) -> Report) {
+    pub(super) fn compute(
+        &mut self,
+        input: &JsValue,
+        make: impl FnOnce(&Dataset, &TextOptions) -> Report,
+    ) {
         let mut problems = Vec::new();
         let text = text_input_from_js(input, &mut problems, &mut self.texts);
         let dataset = self.parse(text);
         let parsed = self.parsed.as_ref();
         problems.extend(parsed.iter().flat_map(|p| p.problems.iter().cloned()));
         self.problems = problems;
-        self.report = Some(make(&dataset));
+        let opts = self
+            .parsed
+            .as_ref()
+            .map(|p| p.key.options.clone())
+            .unwrap_or_default();
+        self.report = Some(make(&dataset, &opts));
     }
 
     /// The last report converted without its per-pose lists (kept for `poses` and

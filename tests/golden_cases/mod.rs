@@ -276,8 +276,18 @@ pub fn output(case: &Case, inputs: &Value) -> Value {
         Mode::Fit | Mode::Verify => {
             let (dataset, problems, preview) = inclinocal::input::dataset_and_preview(&input);
             let report = match set {
-                None => inclinocal::report::calibrate(&dataset),
-                Some(Ok(s)) => inclinocal::report::verify(&dataset, &s),
+                // As the page and `calibrateText` / `verifyText` read texts.
+                None => inclinocal::report::calibrate_read_as(
+                    &dataset,
+                    input.options.reading_kind,
+                    input.options.reading_unit,
+                ),
+                Some(Ok(s)) => inclinocal::report::verify_read_as(
+                    &dataset,
+                    &s,
+                    Some(input.options.reading_kind),
+                    Some(input.options.reading_unit),
+                ),
                 Some(Err(e)) => inclinocal::report::without_models(
                     &dataset,
                     inclinocal::problem::Problem::new(e)
@@ -289,8 +299,9 @@ pub fn output(case: &Case, inputs: &Value) -> Value {
         Mode::Apply => {
             let a = case.apply.as_ref().unwrap();
             let kind = match a["options"]["reading_kind"].as_str() {
-                Some("tilts") => inclinocal::readings::ReadingKind::Tilts,
-                _ => inclinocal::readings::ReadingKind::Angles,
+                Some("tilts") => Some(inclinocal::readings::ReadingKind::Tilts),
+                Some(_) => Some(inclinocal::readings::ReadingKind::Angles),
+                None => None,
             };
             let text = a["text"].as_str().unwrap();
             match set.unwrap() {
@@ -298,7 +309,7 @@ pub fn output(case: &Case, inputs: &Value) -> Value {
                     &s,
                     text,
                     kind,
-                    inclinocal::text::units::AngleUnit::Deg,
+                    Some(inclinocal::text::units::AngleUnit::Deg),
                 )),
                 Err(e) => v(&inclinocal::apply::Corrected {
                     model: None,

@@ -44,7 +44,7 @@ fuzz_target!(|data: &[u8]| {
         },
     ];
     let _ = correct(&set, &readings);
-    let _ = correct_text(&set, "a 1 2\nb 3 4\n", ReadingKind::Angles, AngleUnit::Gon);
+    let _ = correct_text(&set, "a 1 2\nb 3 4\n", Some(ReadingKind::Angles), Some(AngleUnit::Gon));
     let poses = (0..3)
         .map(|i| PoseInput {
             id: i.to_string().into(),
