@@ -219,7 +219,8 @@ fn gsi_online_run_gives_the_generators_coefficients() {
     let gen = generated();
     let typed = fit(&gen.points_text, &gen.readings_text);
     let (points, readings, said) = record(&gen, true, false);
-    assert!(said.contains(&"gsi_online_code"), "{said:?}");
+    // The fake station answers "@E139" (no prism): said with its meaning.
+    assert!(said.contains(&"gsi_online_code_meaning"), "{said:?}");
     let run = fit(&points, &readings);
     // GSI-16 words: 1e-5 gon (4 µm at 25 m) and 0.01 mm: within 1e-3 (ψ 1e-2).
     same_coefficients(&typed, &run, 1e-3);

@@ -23,7 +23,7 @@ fn angles(readings: &str, references: &str) -> Report {
 /// No model passes, none is recommended, and the report says it cannot be measured.
 fn no_verdict(r: &Report, code: &str) {
     for m in &r.models {
-        assert!(!m.pass && !m.loo_pass, "{} passes", m.id.as_str());
+        assert!(!m.pass, "{} passes", m.id.as_str());
         let v = m.verdict.as_ref().map(|v| v.code);
         assert!(v != Some("verdict_within"), "{}: {v:?}", m.id.as_str());
     }

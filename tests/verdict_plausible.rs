@@ -113,7 +113,7 @@ fn north_and_east_swapped_never_pass_and_the_refit_names_the_setting() {
         "implausible_mirrored"
     );
     assert_eq!(m3.verdict.as_ref().unwrap().code, "verdict_implausible");
-    assert!(!m3.pass && !m3.loo_pass);
+    assert!(!m3.pass && m3.cautions.is_empty());
     let m2 = model(&r, "M2");
     assert_eq!(
         m2.implausible.as_ref().unwrap().code,

@@ -14,7 +14,7 @@ const EN_DYNAMIC = {
   where_pose: 'pose', where_field: 'field', four_vs_three: '4 vs 3', rigid: 'rigid',
   'label_paper-table2': "The paper's Table 2 (reference angles and readings as printed)", label_synthetic: 'Synthetic reflector data made by the built-in generator (not measured)', simulated_label: 'Simulated data, not measured',
   no_problems: 'No problems found.', recommended: 'Recommended', shown_model: 'Shown', suggestion: 'Suggestion', show_model: 'Show', download_model: 'Download', download_model_after: 'coefficients (JSON)', none_fitted: 'No model could be fitted.', pass: 'pass', fail: 'fail', no_verdict: 'no verdict', not_valid: 'not valid', not_fitted: 'not fitted',
-  col_model: 'Model', col_rms: 'RMS', col_max: 'max |·|', col_loo_rms: 'LOO RMS', col_loo_max: 'LOO max', col_fit_tol: 'fit ≤ tol.', col_loo_tol: 'LOO ≤ tol.',
+  col_model: 'Model', col_rms: 'RMS', col_max: 'max |·|', col_loo_rms: 'LOO RMS', col_loo_max: 'LOO max', caution_loo_short: 'leave-one-out beyond the tolerance', col_verdict: 'verdict', col_caution: 'caution', caution: 'caution',
   col_gof: 'goodness of fit', col_flags: 'flags', reading: 'reading', corrected: 'corrected', reference: 'reference', difference: 'difference', loo_diff: 'LOO diff.', use: 'use',
   roll: 'α roll (滚转角, about target X)', pitch: 'β pitch (俯仰角, about target Y)', status: 'status', used: 'used', excluded: 'excluded', against_tol: 'against tolerance',
   leave_one_out: 'leave-one-out', page_rows: 'rows', prev: 'previous', next: 'next', link_copied: 'Link copied', link_chars: 'characters', link_failed: 'Could not make a link',

@@ -6,6 +6,17 @@
 
 export const MESSAGES = {
   more_like_this: '……另有 {count} 个同类问题未列出（{code}：{example}）',
+  caution_loo: '注意：仅由其他姿态预测时，某一姿态偏差达滚转 {roll_deg}°、俯仰 {pitch_deg}°（留一法），超出容差 {tolerance_deg}°。结论不变（它是标定范围内一次读数的 95 %）；邻近姿态预测不了的姿态位于倾角范围边缘或已被标记：请检查它，或在其附近增加姿态',
+  gsi_online_code_meaning: '仪器回复“{reply}”：{meaning}（GSI Online）：未测量',
+  run_next_link: '下一步：检查电缆和仪器电源，并按仪器接口设置核对波特率、校验位和行结束符；然后再按“测量”',
+  run_next_aim_by_hand: '下一步：手动瞄准棱镜并取消勾选“带 ATR 的马达驱动”（勾选时每次尝试都会转回存储的方向），然后按“测量”；或清除视线障碍后再按“测量”',
+  run_next_check_prism: '下一步：检查棱镜是否朝向仪器、视线是否通畅，瞄准后再按“测量”',
+  run_next_level: '下一步：整平仪器，然后再按“测量”',
+  live_far_from_plan: '目标距姿态 {pose} 的计划倾角 {off_deg}°（Δ 滚转 {roll_deg}°、俯仰 {pitch_deg}°），超过到最近另一计划姿态的 {spacing_deg}° 的一半：请先倾斜到计划位置再测量，或明知不再保持计划的分布而测量',
+  better_model_turn: '传感器绕竖轴转了 ψ = {psi_deg}°：{better} 在这些姿态上通过，95 % 为滚转 ±{roll_deg}°、俯仰 ±{pitch_deg}°；{model} 无法模拟转角。请显示 {better}；增加姿态也不会使 {model} 通过',
+  better_model_scale: '传感器的比例因子不为 1（k₁ = {k1}，k₂ = {k2}）：{better} 在这些姿态上通过，95 % 为滚转 ±{roll_deg}°、俯仰 ±{pitch_deg}°；{model} 没有比例因子。请显示 {better}；增加姿态也不会使 {model} 通过',
+  better_model: '{better} 在这些姿态上通过（95 %：滚转 ±{roll_deg}°、俯仰 ±{pitch_deg}°），而 {model} 未通过：{model} 缺少 {better} 所模拟的内容。请显示 {better}',
+  accuracy_settings_first: '精度要等数据按上面问题所说的方式读取后才能判断（换一种读法数据拟合得好得多）：请先设置',
   set_convention_unknown: '此系数组（版本 {version}）未说明其读数如何读取：按当前设置读作{kind}（单位 {unit}）；请确认该系数组是用这样的读数拟合的',
   set_axis_order: '系数组的读数为{kind}，但轴的顺序本工具无法读取（本工具按先滚转后俯仰、或先 θx 后 θy 读取）：未计算',
   set_convention_conflict: '系数组是用{set_kind}（单位 {set_unit}）拟合的，但读数设置为{kind}（单位 {unit}）：未计算。请将“读数类型”和单位设为系数组所说的，或载入用这类读数拟合的系数组',
@@ -261,11 +272,18 @@ const GRC = {
   GRC_AUT_BAD_ENVIRONMENT: '目标搜索条件不良', GRC_AUT_NOT_ENABLED: '目标识别（ATR）未启用', GRC_AUT_ACCURACY: '未精确到达棱镜位置',
 };
 
+/** GSI Online's warning and error codes (src/points/gsi.rs `online_code_meaning`). */
+const GSI_CODES = {
+  '@W100': '仪器正忙（测量仍在进行）', '@W127': '无效命令（仪器不识别）',
+  '@E139': '测距错误：未找到棱镜，或信号太弱或太强', '@E158': '补偿器错误：仪器倾斜超出补偿器范围',
+};
+
 export function translateMessage(m) {
   if (m === null || typeof m !== 'object') return String(m ?? '');
   const template = MESSAGES[m.code];
   if (template === undefined) return String(m.message ?? '');
-  const params = m.code === 'geocom_return' && GRC[m.params?.name] ? { ...m.params, text: GRC[m.params.name] } : m.params ?? {};
+  let params = m.code === 'geocom_return' && GRC[m.params?.name] ? { ...m.params, text: GRC[m.params.name] } : m.params ?? {};
+  if (m.code === 'gsi_online_code_meaning' && GSI_CODES[m.params?.reply]) params = { ...params, meaning: GSI_CODES[m.params.reply] };
   let text = template.replace(/\{(\w+)\}/g, (whole, k) => {
     if (!(k in params)) return whole;
     return TERM_PARAMS.has(k) ? translateTerm(params[k]) : String(params[k]);

@@ -65,7 +65,7 @@ export function modelName(m) {
 /** The class of a model's verdict: pass, fail, or a fit the target cannot have. */
 export function verdictClass(m) {
   if (m?.implausible || m?.insufficient) return 'fail implausible';
-  return m?.verdict?.code === 'verdict_within' ? 'pass' : 'fail';
+  return m?.pass ? 'pass' : 'fail';
 }
 
 /** One accuracy statement for the model shown: what its corrected readings achieve (95 %)
@@ -79,6 +79,9 @@ export function renderAccuracy(p, report, shown) {
   const m = report.models.find((x) => x.id === shown && x.ok);
   const lines = [];
   if (m?.verdict) lines.push({ text: msg(m.verdict), class: verdictClass(m) });
+  // A valid model that passes where this one fails: what it found, before any "more poses".
+  if (m?.better) lines.push({ text: msg(m.better), class: 'advice better' });
+  for (const c of m?.cautions ?? []) lines.push({ text: `⚠ ${msg(c)}`, class: 'caution' });
   // As you go: shown, or how many more poses (and where) would show it.
   const more = m?.more_poses;
   if (more) {
@@ -125,7 +128,7 @@ function wireGlossary(table) {
 export function renderComparison(table, report) {
   wireGlossary(table);
   const head = [[
-    t('col_model'), `${t('col_fit_tol')} ${report.tolerance_deg}°`, t('col_loo_tol'), t('col_flags'),
+    t('col_model'), `${t('col_verdict')} (95 % ≤ ${report.tolerance_deg}°)`, t('col_caution'), t('col_flags'),
     `${t('col_rms')} α (°)`, `${t('col_rms')} β (°)`, `${t('col_max')} α`, `${t('col_max')} β`,
     `${t('col_loo_rms')} α`, `${t('col_loo_rms')} β`, `${t('col_loo_max')} α`, `${t('col_loo_max')} β`, t('col_gof'),
   ]];
@@ -135,7 +138,7 @@ export function renderComparison(table, report) {
       // The pass/fail beside the name too, shown on narrow screens where the table scrolls.
       { node: el('span', {}, [`${m.id} ${modelName(m)}`, el('span', { class: `narrow-verdict ${m.ok && m.pass ? 'pass' : 'fail'}`, text: ` ${m.ok ? (m.implausible ? t('not_valid') : m.insufficient ? t('no_verdict') : t(m.pass ? 'pass' : 'fail')) : t('not_fitted')}` })]) },
       m.ok ? (m.implausible ? { text: t('not_valid'), class: 'fail', title: msg(m.implausible) } : m.insufficient ? { text: t('no_verdict'), class: 'fail', title: msg(m.insufficient) } : verdict(m.pass)) : { text: t('not_fitted'), class: 'fail', title: m.notes.map(msg).join('; ') },
-      m.ok ? verdict(m.loo_pass) : '–',
+      m.cautions?.length ? { text: `⚠ ${t('caution')}`, class: 'caution', title: m.cautions.map(msg).join('; ') } : '–',
       { text: String(m.flags.length), title: m.flags.map(flagReason).join('; ') || undefined },
       ...pair(m.rms_deg), ...pair(m.max_abs_deg), ...pair(m.loo_rms_deg), ...pair(m.loo_max_abs_deg),
       { text: num(m.gof, 2), class: m.gof > 2 ? 'over' : undefined },
@@ -280,7 +283,9 @@ export function renderResiduals(table, view, modelId, page, onToggle, perPage = 
   const foot = [
     ['RMS', '', '', '', num(m.rms_deg?.roll_deg), num(m.loo_rms_deg?.roll_deg), '', '', '', num(m.rms_deg?.pitch_deg), num(m.loo_rms_deg?.pitch_deg), ''],
     [t('col_max'), '', '', '', num(m.max_abs_deg?.roll_deg), num(m.loo_max_abs_deg?.roll_deg), '', '', '', num(m.max_abs_deg?.pitch_deg), num(m.loo_max_abs_deg?.pitch_deg), ''],
-    [{ text: `${m.id} ${t('against_tol')} ${report.tolerance_deg}°: ${status} (${t('leave_one_out')}: ${m.ok ? t(m.loo_pass ? 'pass' : 'fail') : '–'})`, colspan: 12, class: m.pass ? 'pass' : 'fail' }],
+    [{ text: `${m.id} ${t('against_tol')} ${report.tolerance_deg}°: ${status}`, colspan: 12, class: m.pass ? 'pass' : 'fail' }],
+    // A statistic that disagrees with the verdict is a caution with its meaning.
+    ...(m.cautions ?? []).map((c) => [{ text: `⚠ ${msg(c)}`, colspan: 12, class: 'caution' }]),
   ];
   fillTable(table, head, rows, foot);
   table.dataset.model = m.id;

@@ -15,13 +15,13 @@ import { openStation } from './station-link.js';
 
 /** The English of this module's texts (zh.js has the Chinese). */
 const EN = {
-  run_pose: 'Pose', run_set: 'set', run_now: 'inclinometer now', run_still: 'still', run_moving: 'moving',
+  run_reconnect: 'Reconnect', run_count_default: 'the plan of this tolerance needs', run_pose: 'Pose', run_set: 'set', run_now: 'inclinometer now', run_still: 'still', run_moving: 'moving',
   run_no_live: 'inclinometer not connected (Connect the inclinometer above, or type the reading)',
   run_measured: 'measured', run_todo: 'to do', run_partial: 'measured so far', run_missing: 'still to measure',
   run_aim: 'Aim at prism', run_then: 'then press', run_measure: 'Measure pose', run_measure_prism: 'Measure prism',
   run_turning: 'Turning to and measuring the prisms of pose', run_connected: 'Total station connected',
   run_link_ok: 'link checked (GeoCOM COM_NullProc)', run_no_link: 'no answer to the link check: check the baud rate, parity and terminator',
-  run_lost: 'Connection to the total station lost: what was measured is kept; connect again and press Measure',
+  run_lost: 'Connection to the total station lost: what was measured is kept; press Reconnect, then Measure',
   run_disconnected: 'Total station disconnected', run_failed_open: 'Could not open the port',
   run_fits: 'fits the target: largest deviation', run_misfit: 'does not fit the target:', run_suspect: 'reflector probably mis-sighted:',
   run_added: 'added to the data', run_stopped: 'Stopped: what was measured is kept',
@@ -41,6 +41,8 @@ let tr = (key) => EN[key] ?? key;
 /** The whole module (prismStart, …), the plan's tilts, the serial link, the run's state. */
 let api = null;
 let tilts = [];
+/** The total station's link was lost (not closed by Disconnect) and is not back. */
+let linkDown = false;
 let link = null;
 let busy = false;
 let stopAsked = false;
@@ -51,9 +53,12 @@ let run = { settings: null, directions: null, partial: null, transaction: 0 };
 const load = () => { try { return JSON.parse(localStorage.getItem(STORE) ?? 'null'); } catch { return null; } };
 const keep = () => { try { localStorage.setItem(STORE, JSON.stringify(run)); } catch { /* private mode */ } };
 
-/** The pose ids already in the reflector text (`3a …` lines), as numbers. */
+/** The pose ids already in the reflector text (`3a …` lines), as numbers; none while
+ * the box holds an example (a run never goes on from an example's data: its first pose
+ * puts the example aside). */
 function posesInData() {
   const ids = new Set();
+  if (deps.app.exampleTexts && 'in-points' in deps.app.exampleTexts) return ids;
   for (const m of deps.textOf('in-points').matchAll(/^\s*(\d+)[a-d]\b/gm)) ids.add(Number(m[1]));
   return ids;
 }
@@ -70,6 +75,8 @@ export async function openRun(d) {
   tr = (key) => { const v = deps.t(key); return v === key ? (EN[key] ?? key) : v; };
   run = { ...run, ...(load() ?? {}) };
   if (!$('run')) build();
+  // A run starts clean: the example's texts are put aside (said, and Undo brings them back).
+  if (deps.app.exampleTexts) deps.replaceExample('in-points');
   $('run').hidden = false;
   $('run').scrollIntoView?.({ block: 'start' });
   try {
@@ -78,9 +85,24 @@ export async function openRun(d) {
     say(`${deps.t('loading_whole_failed')}: ${e.message}`, false);
     return;
   }
-  const plan = api.plan(planParams(deps.app));
-  tilts = plan.tilts_deg ?? [];
+  planRun();
   render();
+}
+
+/** The run's poses: the Plan mode's plan; without one, the tolerance's plan with the
+ * number of poses asked for here (its default the number that plan needs). */
+function planRun() {
+  const params = planParams(deps.app);
+  const own = !deps.app.plan;
+  $('run-count-box').hidden = !own;
+  if (own) {
+    const needed = api.plan(params).poses;
+    $('run-count-default').textContent = `${tr('run_count_default')} ${needed}`;
+    const asked = Number.parseInt($('run-count').value, 10);
+    if (!(asked >= 3)) $('run-count').value = String(run.poses ?? needed);
+    params.poses = Math.min(10000, Math.max(3, Number.parseInt($('run-count').value, 10) || needed));
+  }
+  tilts = api.plan(params).tilts_deg ?? [];
 }
 
 function build() {
@@ -108,16 +130,25 @@ function build() {
       el('button', { id: 'run-connect', type: 'button', disabled: !serial, onclick: connect, 'data-i18n': 'run_connect', text: 'Connect total station' }),
       el('button', { id: 'run-disconnect', type: 'button', class: 'secondary', disabled: true, onclick: () => drop(tr('run_disconnected'), true), 'data-i18n': 'live_disconnect', text: 'Disconnect' }),
     ]),
-    el('p', { id: 'run-status', class: 'note' }, serial ? [] : [tr('run_no_serial')]),
-    el('p', { id: 'run-live', class: 'live-now' }),
+    // Without a plan from the Plan mode: how many poses this run measures.
+    el('div', { id: 'run-count-box', class: 'options', hidden: true }, [
+      label('run_count', 'Poses to measure', el('input', { id: 'run-count', type: 'number', min: 3, max: 10000, step: 1 })),
+      el('span', { id: 'run-count-default', class: 'note' }),
+    ]),
     el('div', { class: 'scroll' }, el('table', { id: 'run-poses' })),
     el('p', { id: 'run-current', class: 'run-current' }),
+    el('p', { id: 'run-live', class: 'live-now' }),
+    el('p', { id: 'run-far', class: 'caution', 'aria-live': 'polite' }),
     el('div', { class: 'toolbar' }, [
       el('button', { id: 'run-measure', type: 'button', onclick: measure }),
+      el('button', { id: 'run-reconnect', type: 'button', hidden: true, onclick: connect, 'data-i18n': 'run_reconnect', text: 'Reconnect' }),
       el('button', { id: 'run-stop', type: 'button', class: 'secondary', disabled: true, onclick: () => { stopAsked = true; }, 'data-i18n': 'run_stop', text: 'Stop' }),
       el('button', { id: 'run-remeasure', type: 'button', class: 'secondary', hidden: true, onclick: remeasure, 'data-i18n': 'run_remeasure', text: 'Measure the pose again' }),
       el('button', { id: 'run-add-anyway', type: 'button', class: 'secondary', hidden: true, onclick: () => add(true), 'data-i18n': 'run_add_anyway', text: 'Add it anyway' }),
     ]),
+    // Status and errors beside the Measure button, with the next step.
+    el('p', { id: 'run-status', class: 'note', 'aria-live': 'polite' }, serial ? [] : [tr('run_no_serial')]),
+    el('p', { id: 'run-next', class: 'note' }),
     el('div', { id: 'run-typed-box', class: 'options' }, [
       label('run_prisms', 'Prisms a, b, c, d of this pose (E N H per line)', el('textarea', { id: 'run-typed', rows: 4, cols: 40, spellcheck: 'false' })),
       label('run_reading', 'Reading of this pose (x y), when the inclinometer is not connected', el('input', { id: 'run-reading', type: 'text', size: 20 })),
@@ -128,6 +159,12 @@ function build() {
   ]);
   const inputs = $('inputs');
   inputs.insertBefore(section, inputs.querySelector('.texts'));
+  $('run-count').addEventListener('change', () => {
+    run.poses = Number.parseInt($('run-count').value, 10) || null;
+    keep();
+    planRun();
+    render();
+  });
   for (const id of ['run-protocol', 'run-baud', 'run-parity', 'run-terminator', 'run-timeout', 'run-attempts', 'run-atr', 'run-coordinates']) {
     $(id).addEventListener('change', () => { saveSettings(); render(); });
   }
@@ -150,9 +187,10 @@ function saveSettings() {
   return run.settings;
 }
 
-function say(text, ok = true) {
+function say(text, ok = true, next = '') {
   $('run-status').textContent = text;
   $('run-status').className = ok ? 'note' : 'note fail';
+  $('run-next').textContent = next;
 }
 /** A line of the run's log (what each reply made known), newest last. */
 function note(text, ok = true) {
@@ -161,31 +199,40 @@ function note(text, ok = true) {
   while (log.children.length > 12) log.firstChild.remove();
 }
 
-/** The live samples of the last `seconds`: their mean and spread per axis. */
-function recent(seconds) {
+/** The live reading as the fit reads it, by the core (`livePose`): the samples' mean
+ * converted as a reading of the set kind is converted for the fit, Δ against the pose's
+ * planned tilt in the same angles, "still" by the log's plateau rule with the log
+ * settings, and a pose far from its plan said. `null` without samples. */
+function liveNow() {
   const samples = deps.liveSamples();
-  const last = samples[samples.length - 1];
-  if (!last) return null;
-  const got = samples.filter((s) => s.t >= last.t - seconds);
-  const axis = (a) => got.map((s) => s.v[a]);
-  const mean = (v) => v.reduce((x, y) => x + y, 0) / v.length;
-  const spread = (v) => Math.max(...v) - Math.min(...v);
-  return { mean: [mean(axis(0)), mean(axis(1))], spread: Math.max(spread(axis(0)), spread(axis(1))), span: last.t - got[0].t, last };
+  if (!samples.length || !api) return null;
+  const flat = new Float64Array(samples.length * 3);
+  samples.forEach((x, k) => { flat[3 * k] = x.t; flat[3 * k + 1] = x.v[0]; flat[3 * k + 2] = x.v[1]; });
+  const o = deps.readOptions();
+  return api.livePose(flat, {
+    reading_kind: o.reading_kind,
+    spread_deg: o.log?.spread_deg,
+    min_duration_s: o.log?.min_duration_s,
+    planned_deg: tilts,
+    pose_index: nextPose() - 1,
+  });
 }
 
-/** The live reading against the pose's tilt, and "still" when the last seconds form a
- * plateau (the log settings' spread and duration). */
+/** The live reading against the pose's tilt, and "still". */
 function showLive() {
   if (!$('run') || $('run').hidden) return;
-  const n = nextPose();
-  const target = tilts[n - 1];
-  const minS = Number($('opt-min-duration').value) || 3;
-  const r = recent(minS);
-  if (!r) { $('run-live').textContent = tr('run_no_live'); return; }
-  const still = r.span >= minS * 0.8 && r.spread <= (Number($('opt-spread').value) || 0.05);
-  const vs = target ? `  ·  ${tr('run_set')} ${target.roll_deg.toFixed(2)}° / ${target.pitch_deg.toFixed(2)}°  (Δ ${(r.mean[0] - target.roll_deg).toFixed(2)}° / ${(r.mean[1] - target.pitch_deg).toFixed(2)}°)` : '';
-  $('run-live').textContent = `${tr('run_now')} ${r.last.v[0].toFixed(3)}° / ${r.last.v[1].toFixed(3)}°${vs}  ·  ${tr(still ? 'run_still' : 'run_moving')}`;
-  $('run-live').dataset.still = String(still);
+  const target = tilts[nextPose() - 1];
+  const r = liveNow();
+  if (!r) { $('run-live').textContent = tr('run_no_live'); $('run-far').textContent = ''; return; }
+  const angles = r.angles_deg;
+  const now = angles ? `${angles.roll_deg.toFixed(3)}° / ${angles.pitch_deg.toFixed(3)}°` : deps.msg(r.problem);
+  const raw = deps.readOptions().reading_kind === 'tilts' ? ` (θx ${r.last[0].toFixed(3)}° θy ${r.last[1].toFixed(3)}°)` : '';
+  const vs = target && r.delta_deg ? `  ·  ${tr('run_set')} ${target.roll_deg.toFixed(2)}° / ${target.pitch_deg.toFixed(2)}°  (Δ ${r.delta_deg.roll_deg.toFixed(2)}° / ${r.delta_deg.pitch_deg.toFixed(2)}°)` : '';
+  $('run-live').textContent = `${tr('run_now')} ${now}${raw}${vs}  ·  ${tr(r.still ? 'run_still' : 'run_moving')}`;
+  $('run-live').dataset.still = String(r.still);
+  // Said before it is measured, beside the Measure button.
+  $('run-far').textContent = r.far ? `⚠ ${deps.msg(r.far)}` : '';
+  $('run-far').dataset.far = String(Boolean(r.far));
 }
 
 /** The checklist, the current pose and the Measure button as the data now stand. */
@@ -219,7 +266,10 @@ function render() {
   $('run-current').textContent = current;
   const button = $('run-measure');
   button.textContent = typed || motorised ? `${tr('run_measure')} ${n}` : `${tr('run_measure_prism')} ${missing[0]} (${tr('run_pose')} ${n})`;
-  button.disabled = busy;
+  // While a link is down Measure waits for it (typed prisms need "none" as the station).
+  const down = linkDown && $('run-protocol').value !== 'typed';
+  button.disabled = busy || down;
+  $('run-reconnect').hidden = !down;
   button.dataset.pose = String(n);
   showNeeded();
 }
@@ -263,6 +313,7 @@ async function connect() {
     return;
   }
   link = { line: l, protocol: s.protocol };
+  linkDown = false;
   $('run-connect').disabled = true;
   $('run-disconnect').disabled = false;
   say(tr('run_connected'));
@@ -278,6 +329,8 @@ async function connect() {
 /** The link is gone (lost, or closed by Disconnect): said; what was measured is kept. */
 function lost(why, ok) {
   link = null;
+  // An unexpected loss leaves Measure disabled until the link is back.
+  linkDown = !ok;
   $('run-connect').disabled = false;
   $('run-disconnect').disabled = true;
   say(why, ok);
@@ -313,7 +366,7 @@ async function prism(letter, n) {
   }
   run.transaction = step.transaction;
   if (step.stage === 'done') return { point: step.point, polar: step.polar };
-  say(`${tr('run_pose')} ${n}${letter}: ${step.said.map(deps.msg).join(' · ')}`, false);
+  say(`${tr('run_pose')} ${n}${letter}: ${step.said.map(deps.msg).join(' · ')}`, false, step.next_step ? deps.msg(step.next_step) : '');
   return null;
 }
 
@@ -446,7 +499,7 @@ function remeasure() {
 function typedPose(n) {
   const rows = $('run-typed').value.split('\n').map((l) => (l.match(/[-+]?\d+(?:\.\d*)?(?:[eE][-+]?\d+)?/g) ?? []).map(Number)).filter((v) => v.length >= 3);
   if (rows.length < 3 || rows.length > 4) { say(tr('run_need_prisms'), false); return; }
-  const live = recent(Number($('opt-min-duration').value) || 3);
+  const live = liveNow();
   const reading = live ? live.mean : readingTyped();
   if (!reading) { say(tr('run_need_reading'), false); return; }
   run.partial = { pose: n, prisms: Object.fromEntries(rows.map((v, i) => [LETTERS[i], v.slice(-3)])), samples: [reading], from: null };

@@ -65,7 +65,10 @@ export function renderSummary(div, mode, report, modelId, onShow = () => {}) {
       items.push(el('span', { class: 'model fail', text: t('none_fitted') }));
     } else {
       items.push(el('strong', { class: 'model', 'data-model': m.id }, [m.id, el('span', { class: 'model-name', text: ` ${t(`model_${m.id}`)}` })]));
-      for (const term of coefficientTerms(m)) items.push(el('span', { class: 'coef', text: termText(term) }));
+      // The fitted values in every view, the phone's too (its ± folded away there).
+      for (const [name, v, se, unit, digits] of coefficientTerms(m)) {
+        items.push(el('span', { class: 'coef' }, [`${name} = ${num(v, digits)}${unit}`, ...(se === null || se === undefined ? [] : [el('span', { class: 'se', text: ` ± ${num(se, digits)}` })])]));
+      }
       if (mode === 'verify') {
         items.push(el('span', { class: `verdict ${m.pass ? 'pass' : 'fail'}`, text: `${t(m.pass ? 'pass' : 'fail').toUpperCase()} (${report.tolerance_deg}°)` }));
       } else if (m.ok && m.insufficient) {
@@ -73,7 +76,8 @@ export function renderSummary(div, mode, report, modelId, onShow = () => {}) {
       } else if (m.ok && m.implausible) {
         items.push(jump(`${t('not_valid').toUpperCase()}: ${msg(m.implausible)}`, 'verdict fail implausible', () => $('problems-section')));
       } else if (m.ok && m.predicted_95_deg) {
-        const within = m.verdict?.code === 'verdict_within';
+        // The one verdict (the core's `pass`: the 95 % against the tolerance).
+        const within = m.pass;
         items.push(el('span', {
           class: `verdict ${within ? 'pass' : 'fail'}`,
           title: msg(m.verdict),
@@ -81,6 +85,10 @@ export function renderSummary(div, mode, report, modelId, onShow = () => {}) {
         }));
       } else {
         items.push(el('span', { class: 'verdict fail', text: t('not_fitted') }));
+      }
+      if (m.ok && m.cautions?.length) {
+        items.push(jump(`⚠ ${t('caution')}${t('colon')}${t('caution_loo_short')}`, 'caution', () => $('comparison')));
+        items[items.length - 1].title = m.cautions.map(msg).join('; ');
       }
       const flagged = flaggedPoses(m);
       if (flagged) items.push(jump(`⚑ ${count('flagged', flagged)}`, 'fail', () => $('residuals')));

@@ -113,6 +113,10 @@ pub struct PrismStep {
     /// True when the last reply was not for the request in flight (ignored).
     #[serde(default)]
     pub ignored: bool,
+    /// Once failed: what to do next (aim by hand or untick ATR, check the prism, level
+    /// the instrument, check the link), as the failure implies.
+    #[serde(skip_deserializing, default)]
+    pub next_step: Option<Message>,
 }
 
 impl PrismStep {
@@ -140,6 +144,7 @@ impl PrismStep {
             polar: None,
             said: Vec::new(),
             ignored: false,
+            next_step: None,
         };
         step.send_stage();
         step
@@ -234,6 +239,7 @@ impl PrismStep {
     }
 
     fn fail(&mut self, m: Message) {
+        self.next_step = next_step(&m, self.settings.atr);
         self.said.push(m);
         self.stage = Stage::Failed;
         self.send = None;
@@ -378,4 +384,44 @@ pub fn pose_lines(
         .map(|[x, y]| format!("{pose}\t{x:.6}\t{y:.6}\n"))
         .collect();
     (points, readings)
+}
+
+/// The next step after a prism failed with `failure` (`atr`: ATR was in use).
+fn next_step(failure: &Message, atr: bool) -> Option<Message> {
+    let name = failure
+        .params
+        .iter()
+        .find(|(k, _)| *k == "name" || *k == "reply")
+        .map(|(_, v)| v.as_str())
+        .unwrap_or("");
+    let target = name.starts_with("GRC_AUT_");
+    let edm = name.starts_with("GRC_EDM_")
+        || matches!(
+            name,
+            "GRC_TMC_DIST_ERROR" | "GRC_TMC_SIGNAL_ERROR" | "@E139"
+        )
+        || name.starts_with("GRC_TMC_ANGLE_");
+    Some(if failure.code == "run_no_reply" {
+        message!(
+            "run_next_link",
+            "next: check the cable and that the instrument is on, and the baud rate, parity and line end against its interface settings; then press Measure again"
+        )
+    } else if target && atr {
+        message!(
+            "run_next_aim_by_hand",
+            "next: aim at the prism by hand and untick \"Motorised with ATR\" (with it ticked each attempt turns back to the stored direction), then press Measure; or clear the line of sight and press Measure again"
+        )
+    } else if target || edm {
+        message!(
+            "run_next_check_prism",
+            "next: check that the prism faces the instrument and the line of sight is clear, aim at it, then press Measure again"
+        )
+    } else if matches!(name, "GRC_INSTRUMENT_TILT" | "@E158") {
+        message!(
+            "run_next_level",
+            "next: level the instrument, then press Measure again"
+        )
+    } else {
+        return None;
+    })
 }

@@ -208,6 +208,18 @@ fn angle_rad(w: &Word) -> Result<f64, Message> {
     Ok(if w.negative { -deg } else { deg }.to_radians())
 }
 
+/// What a GSI Online warning or error code means, where Leica's *GSI Online for Leica TPS
+/// and DNA* (TPS300/700 section, "Warnings and Errors") gives it; `None` for another.
+pub fn online_code_meaning(reply: &str) -> Option<&'static str> {
+    Some(match reply.trim() {
+        "@W100" => "instrument busy (a measurement is still running)",
+        "@W127" => "invalid command (not recognised by the instrument)",
+        "@E139" => "EDM error: no prism found, or its signal too weak or too strong",
+        "@E158" => "compensator error: the instrument is tilted beyond its compensator's range",
+        _ => return None,
+    })
+}
+
 /// The polar observation of one GSI Online reply: the words of a measurement request
 /// (`GET/M/WI21/WI22/WI31`) without a point id. A reply starting with `@` is the
 /// instrument's error or warning code, said as it came; a word that does not read, or no
@@ -215,11 +227,20 @@ fn angle_rad(w: &Word) -> Result<f64, Message> {
 pub fn online_reply(line: &str) -> Result<GsiPolar, Message> {
     let line = line.trim();
     if line.starts_with('@') {
-        return Err(message!(
-            "gsi_online_code",
-            "the instrument answered '{reply}' (a GSI Online error or warning code): nothing measured",
-            reply = line.chars().take(20).collect::<String>()
-        ));
+        let reply = line.chars().take(20).collect::<String>();
+        return Err(match online_code_meaning(&reply) {
+            Some(meaning) => message!(
+                "gsi_online_code_meaning",
+                "the instrument answered '{reply}': {meaning} (GSI Online): nothing measured",
+                reply,
+                meaning
+            ),
+            None => message!(
+                "gsi_online_code",
+                "the instrument answered '{reply}' (a GSI Online error or warning code): nothing measured",
+                reply
+            ),
+        });
     }
     let mut polar = GsiPolar::default();
     for token in line.split_whitespace() {
@@ -406,6 +427,9 @@ mod online_tests {
         assert!((p.v_rad.unwrap() - (95.0f64 * 0.9).to_radians()).abs() < 1e-12);
         assert_eq!(p.slope_m, Some(25.123));
         assert_eq!(online_reply("@W427").unwrap_err().code, "gsi_online_code");
+        let e = online_reply("@E139").unwrap_err();
+        assert_eq!(e.code, "gsi_online_code_meaning");
+        assert!(e.message.contains("EDM error"), "{}", e.message);
         assert_eq!(
             online_reply("11....+00000001").unwrap_err().code,
             "gsi_online_empty"

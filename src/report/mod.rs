@@ -4,6 +4,7 @@ use crate::message;
 mod accuracy;
 mod alternatives;
 mod as_you_go;
+mod better;
 mod insufficient;
 mod model_report;
 mod plausible;
@@ -125,7 +126,6 @@ fn finish(mut e: Evaluated, mut models: Vec<ModelReport>, recommend_model: bool)
     for m in models.iter_mut().filter(|m| m.ok) {
         if let Some(why) = insufficient::why(m, used, span, recommend_model) {
             m.pass = false;
-            m.loo_pass = false;
             if let Some(fit) = m.coefficient_set.as_mut().and_then(|s| s.fit.as_mut()) {
                 fit.pass = Some(false);
             }
@@ -155,6 +155,10 @@ fn finish(mut e: Evaluated, mut models: Vec<ModelReport>, recommend_model: bool)
         e.cfg.inclinometer_sigma_deg,
         m4_weights,
     );
+    if recommend_model {
+        one_verdict(&mut models, e.cfg.tolerance_deg);
+        better::advise(&mut models);
+    }
     let (recommended, recommendation) =
         match recommend::recommend(&models).filter(|_| recommend_model) {
             Some((id, why)) => (Some(id), Some(why)),
@@ -181,6 +185,36 @@ fn finish(mut e: Evaluated, mut models: Vec<ModelReport>, recommend_model: bool)
     }
 }
 
+/// A fitted model's one verdict: its stated 95 % against the tolerance (a fit the target
+/// cannot have, or one the data cannot judge, never passes), written into `pass` and the
+/// coefficient file's `fit.pass`; leave-one-out residuals beyond the tolerance of a model
+/// that passes are a caution, not a second verdict.
+fn one_verdict(models: &mut [ModelReport], tolerance_deg: f64) {
+    for m in models.iter_mut().filter(|m| m.ok) {
+        let pass = m.insufficient.is_none()
+            && m.implausible.is_none()
+            && m.verdict
+                .as_ref()
+                .is_some_and(|v| v.code == "verdict_within");
+        m.pass = pass;
+        if let Some(fit) = m.coefficient_set.as_mut().and_then(|s| s.fit.as_mut()) {
+            fit.pass = Some(pass);
+        }
+        let loo = m
+            .loo_max_abs_deg
+            .filter(|l| l.roll_deg > tolerance_deg || l.pitch_deg > tolerance_deg);
+        if let (true, Some(l)) = (pass, loo) {
+            m.cautions.push(message!(
+                "caution_loo",
+                "caution: predicted from the other poses alone, a pose is off by up to {roll_deg}° roll, {pitch_deg}° pitch (leave-one-out), beyond the tolerance {tolerance_deg}°. The verdict stands (it is the 95 % of a reading over the calibrated range); a pose that its neighbours do not predict lies at the edge of the tilts or is flagged: check it, or add poses near it",
+                roll_deg = crate::format::fixed(l.roll_deg, 4),
+                pitch_deg = crate::format::fixed(l.pitch_deg, 4),
+                tolerance_deg = crate::format::num(tolerance_deg)
+            ));
+        }
+    }
+}
+
 /// Fits every model to the data set and reports residuals per pose. Never panics; bad
 /// poses are reported in `problems` and left out while the rest computes.
 /// When a model's fit is one the target cannot have, the data are also fitted as read
@@ -193,6 +227,19 @@ fn finish(mut e: Evaluated, mut models: Vec<ModelReport>, recommend_model: bool)
 pub fn calibrate(dataset: &Dataset) -> Report {
     let mut report = calibrate_as_read(dataset);
     alternatives::diagnose(dataset, &mut report, calibrate_as_read);
+    // A misfit the settings explain (the data fit far better read otherwise) is not a
+    // reference too coarse to measure: the accuracy is judged once the data read right.
+    let misread = report.problems.iter().any(|p| p.code.starts_with("refit_"));
+    let red = matches!(
+        report.accuracy.message.code,
+        "accuracy_not_measurable" | "accuracy_needs_poses"
+    );
+    if misread && red {
+        report.accuracy.message = message!(
+            "accuracy_settings_first",
+            "The accuracy is judged once the data are read as the problems above say (the data fit far better read otherwise): set that first"
+        );
+    }
     let kinds = |tilts: bool| {
         dataset
             .poses

@@ -188,7 +188,8 @@ fn empty(id: ModelId, n: usize) -> ModelReport {
         gof_per_angle: None,
         parameter_count: id.parameter_count(),
         pass: false,
-        loo_pass: false,
+        cautions: Vec::new(),
+        better: None,
         flags: Vec::new(),
         notes: Vec::new(),
         predicted_95_deg: None,
@@ -309,7 +310,8 @@ impl<'a> Columns<'a> {
             pass,
             max_abs_deg,
             loo_rms_deg: loo_stats.map(|s| s.0),
-            loo_pass: within(&loo_max_abs_deg, tolerance_deg),
+            cautions: Vec::new(),
+            better: None,
             loo_max_abs_deg,
             flags: s
                 .fit

@@ -111,7 +111,6 @@ pub fn check(models: &mut [ModelReport], problems: &mut Vec<Problem>, confirmed:
             continue;
         };
         m.pass = false;
-        m.loo_pass = false;
         if let Some(fit) = m.coefficient_set.as_mut().and_then(|s| s.fit.as_mut()) {
             fit.pass = Some(false);
         }

@@ -123,10 +123,20 @@ pub struct ModelReport {
     pub gof_per_angle: Option<RollPitch>,
     /// Number of fitted parameters.
     pub parameter_count: usize,
-    /// max |residual| ≤ tolerance on both angles.
+    /// The model's one verdict (docs/method.md, "The verdict"). A fit passes when it is
+    /// one the target can have, the data can show a verdict, and the 95 % of a corrected
+    /// reading (`predicted_95_deg`) is within the tolerance on both angles; a given set
+    /// (verify) passes when every residual is within the tolerance.
     pub pass: bool,
-    /// The same for the leave-one-out residuals.
-    pub loo_pass: bool,
+    /// Statistics that disagree with the verdict, each a caution with its meaning (a fit
+    /// that passes while its leave-one-out residuals exceed the tolerance): never a
+    /// second pass or fail.
+    pub cautions: Vec<crate::message::Message>,
+    /// For a model that fails while another valid model passes on the same poses: what
+    /// the passing model found that this one cannot model (a turn about the vertical, a
+    /// scale), with its 95 % (`better_model`). Said before any "more poses", which are
+    /// then not advised for this model: more poses do not cure a misfit.
+    pub better: Option<crate::message::Message>,
     /// Poses whose outlier statistic exceeds the threshold (`flag_threshold`).
     pub flags: Vec<Flag>,
     pub notes: Vec<Message>,

@@ -17,6 +17,8 @@ pub mod decimals;
 #[cfg(feature = "logs")]
 pub mod frame68;
 #[cfg(feature = "logs")]
+pub mod live;
+#[cfg(feature = "logs")]
 pub mod parse;
 #[cfg(feature = "logs")]
 pub mod plateaus;

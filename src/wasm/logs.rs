@@ -50,3 +50,55 @@ pub fn read_log(text: JsValue, frame68_decimals: JsValue) -> Result<JsValue, JsE
         .map_err(|_| JsError::new("readLog: could not build the result"))?;
     Ok(out.into())
 }
+
+/// `livePose(samples, options) -> LivePose | null`: the live inclinometer of a calibration
+/// run read as the fit reads it (`src/sensor_log/live.rs`): `samples` flat as `readLog`
+/// gives them (`[t_s, first, second, …]`, degrees, times non-decreasing; at most the last
+/// 100,000 are read), `options = { reading_kind, spread_deg, min_duration_s, planned_deg,
+/// pose_index }`. `null` without a sample; malformed options are read as the defaults
+/// and said in `problem`.
+#[wasm_bindgen(js_name = livePose, unchecked_return_type = "LivePose | null")]
+pub fn live_pose(
+    samples: &js_sys::Float64Array,
+    #[wasm_bindgen(unchecked_param_type = "LiveOptions")] options: JsValue,
+) -> Result<JsValue, JsError> {
+    use crate::sensor_log::live::{live_pose, LiveOptions};
+    use crate::sensor_log::parse::Sample;
+    const MAX_SAMPLES: u32 = 100_000;
+    let len = samples.length() / 3;
+    let from = len.saturating_sub(MAX_SAMPLES);
+    let flat = samples.subarray(from * 3, len * 3).to_vec();
+    let list: Vec<Sample> = flat
+        .chunks_exact(3)
+        .map(|c| Sample {
+            line: 0,
+            t_s: c[0].is_finite().then_some(c[0]),
+            values: [c[1], c[2]],
+        })
+        .collect();
+    let mut problem = None;
+    let opts = if options.is_undefined() || options.is_null() {
+        LiveOptions::default()
+    } else {
+        match super::convert::argument::<LiveOptions>(&options, Input::Options) {
+            Ok(o) => o,
+            Err(p) => {
+                problem = Some(p);
+                LiveOptions::default()
+            }
+        }
+    };
+    match live_pose(&list, &opts) {
+        None => Ok(JsValue::NULL),
+        Some(mut live) => {
+            if let (Some(p), None) = (problem, &live.problem) {
+                live.problem = Some(crate::message::Message {
+                    code: p.code,
+                    params: p.params,
+                    message: p.message,
+                });
+            }
+            to_js(&live)
+        }
+    }
+}

@@ -68,7 +68,7 @@ async function tilt(page, n) {
   await page.evaluate((k) => { window.fakeWorld.pose = k; }, n);
   await page.waitForFunction((want) => {
     const live = document.getElementById('run-live');
-    const now = /now (-?[\d.]+)°/.exec(live.textContent);
+    const now = /θx (-?[\d.]+)°/.exec(live.textContent);
     return live.dataset.still === 'true' && now && Math.abs(Number(now[1]) - want) < 0.01;
   }, poses[n - 1].reading[0], { timeout: 20_000 });
 }
@@ -132,8 +132,10 @@ test('GeoCOM with ATR: 12 poses through the fake station and inclinometer give t
     // for the retry's (the coefficients below would show it).
     if (n === 4) assert.match(await page.textContent('#run-log'), /did not answer in time/);
     if (n === 3) {
-      // No prism found: the prism is left, said, and measured at the next press.
+      // No prism found: the prism is left, said with the next step beside Measure, and
+      // measured at the next press.
       assert.match(await page.textContent('#run-log'), /GRC_AUT_NO_TARGET \(8710\): no prism found \(ATR\)/);
+      assert.match(await page.textContent('#run-next'), /aim at the prism by hand and untick "Motorised with ATR"/);
       assert.match(await page.textContent('#run-current'), /still to measure: a, b, c, d|still to measure: [a-d]/);
       await page.click('#run-measure');
       await idle(page);
@@ -142,8 +144,11 @@ test('GeoCOM with ATR: 12 poses through the fake station and inclinometer give t
       // The connection dropped mid-pose: nothing measured is lost; connect and go on.
       await page.waitForFunction(() => document.getElementById('run-status').textContent.startsWith('Connection to the total station lost'));
       assert.match(await page.textContent('#run-current'), /Pose 5.*still to measure: c, d/);
+      // Measure waits for the link, with Reconnect beside it.
+      assert.equal(await page.isDisabled('#run-measure'), true);
+      assert.equal(await page.isVisible('#run-reconnect'), true);
       await page.evaluate(() => { window.fakeQueue.push('station'); });
-      await page.click('#run-connect');
+      await page.click('#run-reconnect');
       await page.waitForFunction(() => document.getElementById('run-status').textContent.includes('link checked'));
       await page.click('#run-measure');
       await idle(page);
@@ -326,6 +331,63 @@ test('a pose that does not fit the target is shown at once and measured again; w
   const typed4 = poses.slice(0, 4);
   assert.equal((await page.inputValue('#in-points')).trim().split('\n').length, 16);
   assert.equal(typed4.length, 4);
+  assert.deepEqual(pageErrors, []);
+  await context.close();
+});
+
+test('the live run reads as the fit reads: raw tilts held at the plan show Δ 0, a pose far from its plan is said beside Measure; without a plan the run asks for its poses and starts clean', async () => {
+  const { page, context, pageErrors } = await openPage(env.browser, env.url, {
+    context: { viewport: { width: 1366, height: 1000 } },
+    beforeGoto: (p) => p.addInitScript(installFakes, world('geocom')),
+  });
+  await page.selectOption('#opt-reading-kind', 'tilts');
+  await page.click('#log-settings summary');
+  await page.fill('#opt-min-duration', '0.5');
+  // No plan from the Plan mode: the run asks how many poses, its default the tolerance's plan.
+  await page.click('#run-open');
+  await page.waitForFunction(() => Number(document.getElementById('run-poses')?.dataset.poses) > 0);
+  assert.equal(await page.isVisible('#run-count-box'), true);
+  const needed = Number(/needs (\d+)/.exec(await page.textContent('#run-count-default'))[1]);
+  assert.equal(Number(await page.getAttribute('#run-poses', 'data-poses')), needed);
+  await page.fill('#run-count', '12');
+  await page.dispatchEvent('#run-count', 'change');
+  await page.waitForFunction(() => document.getElementById('run-poses').dataset.poses === '12');
+  // Never on top of the example: its texts are put aside, pose 1 is next.
+  assert.equal(await page.inputValue('#in-points'), '');
+  assert.equal(await page.inputValue('#in-readings'), '');
+  assert.match(await page.textContent('#link-status'), /replaced the example/);
+  assert.equal(await page.getAttribute('#run-measure', 'data-pose'), '1');
+  // The planned tilt of pose 1, and a sensor held exactly there, as raw tilts:
+  // θy = α, sin θx = −cos α · sin β (docs/method.md).
+  const cells = await page.$$eval('#run-poses tbody tr.current td', (tds) => tds.map((td) => Number(td.textContent)));
+  const [roll, pitch] = [cells[1], cells[2]];
+  const rad = Math.PI / 180;
+  const held = [Math.asin(-Math.cos(roll * rad) * Math.sin(pitch * rad)) / rad, roll];
+  await page.evaluate((r) => { window.fakeWorld.poses = [{ prisms: window.fakeWorld.poses[0].prisms, reading: r }]; window.fakeWorld.pose = 1; }, held);
+  await page.evaluate(() => { window.fakeQueue.push('inclinometer'); });
+  await page.click('#live summary');
+  await page.click('#live-connect');
+  await page.waitForFunction(() => document.getElementById('run-live').dataset.still === 'true', null, { timeout: 20_000 });
+  const line = await page.textContent('#run-live');
+  const delta = /Δ (-?[\d.]+)° \/ (-?[\d.]+)°/.exec(line);
+  assert.ok(delta, line);
+  assert.ok(Math.abs(Number(delta[1])) <= 0.01 && Math.abs(Number(delta[2])) <= 0.01, line);
+  assert.equal(await page.textContent('#run-far'), '');
+  // Held 8.7° away in pitch: said before it is measured, beside the Measure button.
+  const away = [Math.asin(-Math.cos(roll * rad) * Math.sin((pitch + 8.7) * rad)) / rad, roll];
+  await page.evaluate((r) => { window.fakeWorld.poses[0].reading = r; }, away);
+  await page.waitForFunction(() => document.getElementById('run-far').dataset.far === 'true', null, { timeout: 20_000 });
+  assert.match(await page.textContent('#run-far'), /8\.70° from pose 1's planned tilt/);
+  // Status, the far warning and the next step stand beside the Measure button.
+  const order = await page.evaluate(() => {
+    const m = document.getElementById('run-measure');
+    const after = (id) => Boolean(m.compareDocumentPosition(document.getElementById(id)) & Node.DOCUMENT_POSITION_FOLLOWING);
+    return { status: after('run-status'), next: after('run-next'), far: !after('run-far') };
+  });
+  assert.deepEqual(order, { status: true, next: true, far: true });
+  const box = async (id) => (await page.locator(id).boundingBox());
+  const [measure, status] = [await box('#run-measure'), await box('#run-status')];
+  assert.ok(status.y - (measure.y + measure.height) < 80, `status ${status.y} vs Measure ${measure.y}`);
   assert.deepEqual(pageErrors, []);
   await context.close();
 });

@@ -35,6 +35,30 @@ function overflowing(page) {
 }
 
 for (const s of SCREENS) {
+  test(`${s.name} (${s.width} px): the example's first view shows k₁, b₁, k₂, b₂ and the verdict`, async () => {
+    const { page, context, errors } = await openPage(env.browser, env.url, {
+      context: { viewport: { width: s.width, height: s.height }, hasTouch: s.touch, isMobile: s.touch },
+    });
+    await page.waitForFunction(() => document.querySelector('#summary-body .verdict'));
+    // Each in the first view: inside the viewport, shown, at the page's top (not scrolled).
+    const seen = await page.evaluate(() => {
+      const inView = (e) => {
+        const r = e.getBoundingClientRect();
+        return r.width > 0 && r.height > 0 && r.top >= 0 && r.bottom <= innerHeight && r.left >= 0 && r.right <= innerWidth && getComputedStyle(e).visibility !== 'hidden';
+      };
+      return {
+        scrolled: scrollY,
+        terms: [...document.querySelectorAll('#summary-body .coef')].filter(inView).map((e) => e.textContent.split(' = ')[0]),
+        verdict: [...document.querySelectorAll('#summary-body .verdict')].some(inView),
+      };
+    });
+    assert.equal(seen.scrolled, 0);
+    assert.deepEqual(seen.terms, ['k₁', 'b₁', 'k₂', 'b₂']);
+    assert.equal(seen.verdict, true);
+    assert.deepEqual(errors, []);
+    await context.close();
+  });
+
   test(`${s.name} (${s.width} px): after a paste the summary is in view, nothing overflows, targets fit a finger`, async () => {
     const { page, context, errors } = await openPage(env.browser, env.url, {
       context: { viewport: { width: s.width, height: s.height }, hasTouch: s.touch, isMobile: s.touch },
