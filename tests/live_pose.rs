@@ -110,6 +110,10 @@ fn still_is_the_log_plateau_rule() {
     // The mean is of the last seconds: the still value.
     let m = live_pose(&settling, &o(0.05, 2.5)).unwrap().mean;
     assert!((m[0] - 7.1).abs() < 1e-9, "{m:?}");
+    // Far is said of a pose that is set, not of a target on its way.
+    let moving = samples(4.0, |t| [t - 90.0, 0.0]);
+    let live = live_pose(&moving, &o(0.05, 3.0)).unwrap();
+    assert!(!live.still && live.far.is_none(), "{live:?}");
     // No sample: nothing.
     assert!(live_pose(&[], &o(0.05, 3.0)).is_none());
 }

@@ -17,6 +17,7 @@ export const MESSAGES = {
   better_model_scale: '传感器的比例因子不为 1（k₁ = {k1}，k₂ = {k2}）：{better} 在这些姿态上通过，95 % 为滚转 ±{roll_deg}°、俯仰 ±{pitch_deg}°；{model} 没有比例因子。请显示 {better}；增加姿态也不会使 {model} 通过',
   better_model: '{better} 在这些姿态上通过（95 %：滚转 ±{roll_deg}°、俯仰 ±{pitch_deg}°），而 {model} 未通过：{model} 缺少 {better} 所模拟的内容。请显示 {better}',
   accuracy_settings_first: '精度要等数据按上面问题所说的方式读取后才能判断（换一种读法数据拟合得好得多）：请先设置',
+  plan_decided_by: '{term}决定了此计划：{third}{unit} → {third_poses} 个姿态，{value}{unit} → {poses} 个（其他任一项减为三分之一的影响都更小）',
   set_convention_unknown: '此系数组（版本 {version}）未说明其读数如何读取：按当前设置读作{kind}（单位 {unit}）；请确认该系数组是用这样的读数拟合的',
   set_axis_order: '系数组的读数为{kind}，但轴的顺序本工具无法读取（本工具按先滚转后俯仰、或先 θx 后 θy 读取）：未计算',
   set_convention_conflict: '系数组是用{set_kind}（单位 {set_unit}）拟合的，但读数设置为{kind}（单位 {unit}）：未计算。请将“读数类型”和单位设为系数组所说的，或载入用这类读数拟合的系数组',
@@ -241,10 +242,12 @@ const CONTEXT = { reflectors: '反射片', 'inclinometer tilts': '倾斜仪倾�
 /** Words the core names things by (angles, columns, units, separators, formats), in
  * Chinese: `translateTerm` replaces them where they stand as whole words. */
 const TERMS = {
+  "the total station's angle σ": '全站仪测角 σ', 'the random part per prism': '每个棱镜的随机部分', 'the distance σ (all of it random per prism)': '测距 σ（全部按每个棱镜随机计）',
+  'the σ per coordinate': '每个坐标的 σ', 'the inclinometer σ': '倾斜仪 σ', 'the station distance': '测站距离',
   'angles α′, β′': '角度 α′、β′', 'raw tilts θx, θy': '原始倾角 θx、θy', roll: '滚转', pitch: '俯仰', degrees: '度', arcsec: '角秒', id: '点号', code: '编码', ignored: '忽略',
   blank: '空白', tab: '制表符', comma: '逗号', semicolon: '分号', table: '表格', south: '南方记录', cass: 'CASS', gsi: 'GSI', sdr33: 'SDR33', word: '字',
 };
-const TERM = new RegExp(`(?<![A-Za-z])(${Object.keys(TERMS).join('|')})(?![A-Za-z])`, 'g');
+const TERM = new RegExp(`(?<![A-Za-z])(${Object.keys(TERMS).sort((a, b) => b.length - a.length).map((k) => k.replace(/[.*+?^${}()|[\]\\]/g, '\\$&')).join('|')})(?![A-Za-z])`, 'g');
 
 /** `text` with the core's English terms in Chinese ("M0 roll" → "M0 滚转"). */
 export function translateTerm(text) {
@@ -252,7 +255,7 @@ export function translateTerm(text) {
 }
 
 /** Parameters that name a part of the data in the core's words. */
-const TERM_PARAMS = new Set(['what', 'field', 'angle', 'axis', 'first_name', 'second_name', 'kind', 'set_kind', 'unit', 'set_unit']);
+const TERM_PARAMS = new Set(['what', 'field', 'angle', 'axis', 'first_name', 'second_name', 'kind', 'set_kind', 'unit', 'set_unit', 'term']);
 
 /** A message (`{ code, params, message }`) in Chinese; its English text when its code
  * is unknown, and a plain string as it is. */

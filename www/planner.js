@@ -40,6 +40,8 @@ const EN = {
   plan_reference_sigma: 'Reference σ per pose', plan_psi: 'smallest heading error ψ detected', plan_se: 'standard errors',
   plan_needed: 'Poses needed for', plan_plot_title: 'predicted 95 % of a corrected reading (worse angle)', plan_plot_x: 'poses',
   plan_plot_y: '95 % (°)', plan_done: 'done', plan_tilts_caption: 'Tilts to set, in this order',
+  plan_reading_x: 'reading 1', plan_reading_y: 'reading 2',
+  plan_signs: 'Signs (docs/method.md): +roll α, the top of the screen leans toward the station (the side the prisms face); +pitch β, the top leans toward prisms b and d (right, seen from the station). Write the inclinometer\'s two values as it shows them, then tick.',
 };
 
 let deps = null;
@@ -201,6 +203,8 @@ export function render(app, api) {
   const plans = distances.map((d, i) => (i === 1 ? main : at(d, { poses: main.poses })));
   const needed = plans.map((x) => x.poses_needed);
   line(`${t('plan_needed')} ${p.tolerance_deg}°: ${distances.map((d, i) => `${d} m → ${needed[i] ?? `— (${msg(plans[i].poses_needed_reason)})`}`).join('; ')}`, needed[1] ? 'advice' : 'fail');
+  // The term that decides the number (a third of it, and what that would need).
+  if (main.decided_by) line(msg(main.decided_by), 'advice decided-by');
   const most = Math.max(main.poses, ...needed.filter((n) => n !== null), 12);
   const axis = poseAxis(main.minimum_poses, Math.min(2000, Math.ceil(most * 1.6)));
   const curves = distances.map((d) => at(d, { poses: 12, curve_poses: axis }).curve);
@@ -251,7 +255,8 @@ function tiltTable(plan) {
   const { el } = deps;
   const t = tr;
   const table = $('plan-tilts');
-  const head = el('tr', {}, [el('th', { text: '#' }), el('th', { text: `${t('angle_roll')} α (°)` }), el('th', { text: `${t('angle_pitch')} β (°)` }), el('th', { text: t('plan_done') })]);
-  const rows = plan.tilts_deg.map((x, i) => el('tr', {}, [el('td', { text: String(i + 1) }), el('td', { text: x.roll_deg.toFixed(2) }), el('td', { text: x.pitch_deg.toFixed(2) }), el('td', { text: '☐' })]));
-  table.replaceChildren(el('caption', { text: `${t('plan_tilts_caption')} (${plan.poses})` }), el('thead', {}, head), el('tbody', {}, rows));
+  // On site: the planned tilt, empty columns for the reading, a box to tick.
+  const head = el('tr', {}, [el('th', { text: '#' }), el('th', { text: `${t('angle_roll')} α (°)` }), el('th', { text: `${t('angle_pitch')} β (°)` }), el('th', { class: 'write', text: t('plan_reading_x') }), el('th', { class: 'write', text: t('plan_reading_y') }), el('th', { text: t('plan_done') })]);
+  const rows = plan.tilts_deg.map((x, i) => el('tr', {}, [el('td', { text: String(i + 1) }), el('td', { text: x.roll_deg.toFixed(2) }), el('td', { text: x.pitch_deg.toFixed(2) }), el('td', { class: 'write' }), el('td', { class: 'write' }), el('td', { text: '☐' })]));
+  table.replaceChildren(el('caption', {}, [`${t('plan_tilts_caption')} (${plan.poses})`, el('span', { class: 'plan-signs', text: t('plan_signs') })]), el('thead', {}, head), el('tbody', {}, rows));
 }

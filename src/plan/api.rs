@@ -131,6 +131,11 @@ pub struct PlanResult {
     pub minimum_poses: usize,
     /// The predictions for `curve_poses`.
     pub curve: Vec<CurvePoint>,
+    /// The poses the tolerance needs with each instrument term at a third of its value.
+    pub sensitivity: Vec<super::sensitivity::TermEffect>,
+    /// The term that decides this plan, with the numbers (`plan_decided_by`); `null` when
+    /// none changes it by a factor 1.5.
+    pub decided_by: Option<Message>,
     pub problems: Vec<Problem>,
 }
 
@@ -151,6 +156,8 @@ impl PlanResult {
             poses_needed_reason: None,
             minimum_poses: 0,
             curve: Vec::new(),
+            sensitivity: Vec::new(),
+            decided_by: None,
             problems: Vec::new(),
         }
     }
@@ -209,6 +216,8 @@ pub fn plan_of(p: &PlanParams) -> PlanResult {
         Ok(n) => out.poses_needed = Some(n),
         Err(why) => out.poses_needed_reason = Some(why),
     }
+    (out.sensitivity, out.decided_by) =
+        super::sensitivity::sensitivity(&base, p.tolerance_deg, POSES_LIMIT, out.poses_needed);
     let tilts = match (&p.tilts_deg, p.poses) {
         (Some(t), _) if t.len() <= POSES_LIMIT => t.clone(),
         (None, Some(n)) if n <= POSES_LIMIT => suggested_tilts(n, p.tilt_range_deg),

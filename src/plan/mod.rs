@@ -25,11 +25,13 @@ mod api;
 mod design;
 mod predict;
 mod search;
+mod sensitivity;
 
 pub use api::{plan_of, CurvePoint, PlanParams, PlanReflectors, PlanResult, PlanTarget};
 pub use design::{layout_from_reflectors, rectangle, suggested_tilts};
 pub use predict::predict;
 pub use search::{curve, minimum_poses, poses_needed, POSES_LIMIT};
+pub use sensitivity::TermEffect;
 
 use crate::angles::RollPitch;
 use crate::dataset::{FrameKind, SurveyAccuracy};

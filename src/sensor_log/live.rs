@@ -51,7 +51,8 @@ pub struct LivePose {
     pub still: bool,
     /// `angles_deg` − the planned tilt, degrees.
     pub delta_deg: Option<RollPitch>,
-    /// The reading is far from its planned tilt (see [`FAR_FRACTION`]), with the numbers.
+    /// The target, still, is far from its planned tilt (see [`FAR_FRACTION`]), with the
+    /// numbers.
     pub far: Option<Message>,
     pub problem: Option<Message>,
 }
@@ -105,8 +106,9 @@ pub fn live_pose(samples: &[Sample], o: &LiveOptions) -> Option<LivePose> {
         )),
         _ => None,
     };
+    // Said of a pose that is set (still), not of the target on its way.
     let far = match (delta_deg, planned, o.pose_index) {
-        (Some(d), Some(p), Some(k)) => far_from_plan(d, p, k, &o.planned_deg),
+        (Some(d), Some(p), Some(k)) if still => far_from_plan(d, p, k, &o.planned_deg),
         _ => None,
     };
     Some(LivePose {

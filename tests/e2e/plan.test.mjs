@@ -70,6 +70,16 @@ test('the plan: poses needed per distance, the plot at three distances, the tilt
   assert.equal(await page.isVisible('#plan-print'), false);
   assert.equal(await page.isVisible('#plan-tilts'), true);
   assert.equal(await page.isVisible('#plan-plot svg'), true);
+  // On its own: none of the example's fit is printed with it.
+  for (const id of ['#print-head', '#print-verdict', '#print-method', '#comparison', '#residuals']) {
+    assert.equal(await page.isVisible(id), false, `${id} printed with the plan`);
+  }
+  // The tilt table: the sign convention, the planned tilt, two empty columns for the
+  // reading and one to tick, as wide as the page.
+  assert.match(await page.textContent('#plan-tilts caption'), /\+roll α, the top of the screen leans toward the station/);
+  assert.deepEqual(await page.$$eval('#plan-tilts tbody tr:first-child td', (tds) => tds.map((td) => td.textContent)).then((c) => [c.length, c[3], c[4], c[5]]), [6, '', '', '☐']);
+  const widths = await page.evaluate(() => [document.getElementById('plan-tilts').getBoundingClientRect().width, document.getElementById('plan-out').getBoundingClientRect().width]);
+  assert.ok(widths[0] >= 0.95 * widths[1], `table ${widths[0]} of ${widths[1]}`);
   await page.emulateMedia({ media: 'screen' });
   // The plot alone, for the README.
   await page.locator('#plan-plot svg').screenshot({ path: path.join(ARTIFACTS, 'plan-plot.png') });

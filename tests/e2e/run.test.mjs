@@ -372,7 +372,7 @@ test('the live run reads as the fit reads: raw tilts held at the plan show Δ 0,
   const delta = /Δ (-?[\d.]+)° \/ (-?[\d.]+)°/.exec(line);
   assert.ok(delta, line);
   assert.ok(Math.abs(Number(delta[1])) <= 0.01 && Math.abs(Number(delta[2])) <= 0.01, line);
-  assert.equal(await page.textContent('#run-far'), '');
+  assert.equal(await page.textContent('#run-far'), '', `${line} ${JSON.stringify(cells)} ${JSON.stringify(held)}`);
   // Held 8.7° away in pitch: said before it is measured, beside the Measure button.
   const away = [Math.asin(-Math.cos(roll * rad) * Math.sin((pitch + 8.7) * rad)) / rad, roll];
   await page.evaluate((r) => { window.fakeWorld.poses[0].reading = r; }, away);

@@ -184,7 +184,8 @@ test('the printed A4 report holds the job fields, the model and why, every resid
   assert.equal(printed.controls, false);
   assert.equal(printed.signatures, 3);
   assert.match(printed.date, /^\d{4}-\d\d-\d\d \d\d:\d\d$/);
-  assert.match(printed.comparison, /fit ≤ tol\./);
+  // One verdict per model (the 95 % against the tolerance), cautions beside it.
+  assert.match(printed.comparison, /verdict \(95 % ≤ 0\.02°\)caution/);
   assert.equal(printed.plots, 4);
   assert.deepEqual(printed.card, ['M2']);
   const pdf = path.join(ARTIFACTS, 'report.pdf');

@@ -50,7 +50,7 @@ test('the shipped wasm modules carry no name or producers section', () => {
 test('the first module has the fit-mode entries only; the whole module has all', () => {
   const exported = (f) => [...fs.readFileSync(path.join(SITE, f), 'utf8').matchAll(/^export (?:function|class) (\w+)/gm)].map((m) => m[1]).sort();
   assert.deepEqual(exported('pkg-core/inclinocal.js'), ['Workbench', 'example', 'version']);
-  assert.deepEqual(exported('pkg/inclinocal.js'), ['Workbench', 'calibrate', 'calibrateText', 'checkState', 'correct', 'datasetFromText', 'directionOf', 'example', 'geocomReply', 'geocomRequest', 'gsiOnlineReply', 'gsiOnlineRequest', 'plan', 'poseCheck', 'poseLines', 'prismReply', 'prismStart', 'readLog', 'simulate', 'verify', 'verifyText', 'version']);
+  assert.deepEqual(exported('pkg/inclinocal.js'), ['Workbench', 'calibrate', 'calibrateText', 'checkState', 'correct', 'datasetFromText', 'directionOf', 'example', 'geocomReply', 'geocomRequest', 'gsiOnlineReply', 'gsiOnlineRequest', 'livePose', 'plan', 'poseCheck', 'poseLines', 'prismReply', 'prismStart', 'readLog', 'simulate', 'verify', 'verifyText', 'version']);
 });
 
 test('the first wasm module and the first view stay within their budgets; the whole module within the regression guard', () => {
@@ -73,8 +73,11 @@ test('the first wasm module and the first view stay within their budgets; the wh
   // its searches, plan() and the plan in the page's state) and the four-point frame's own
   // σ to 267 KB; polar observations in GSI and SDR33, and the GeoCOM and GSI Online
   // readers with their JS API to 280 KB; the calibration run's prism steps (GeoCOM and
-  // GSI Online, read back from the page), the pose check and lines to 292 KB.)
-  assert.ok(wholeWasm <= 296_000, `whole wasm module ${wholeWasm} B gzipped`);
+  // GSI Online, read back from the page), the pose check and lines to 292 KB; the
+  // coefficient set's reading convention, the one verdict with its cautions and the advice
+  // over all models, the live reading read as the fit reads it (livePose), the plan's
+  // deciding term and the type-driven repair of saved states to 302.5 KB.)
+  assert.ok(wholeWasm <= 306_000, `whole wasm module ${wholeWasm} B gzipped`);
   // The first module is the whole one less reflector points, verify, apply, the link
   // checks, the generator and the data-set-object entries.
   assert.ok(firstWasm < wholeWasm - 25_000, `${firstWasm} vs ${wholeWasm}`);
