@@ -318,16 +318,15 @@ fn points_by_order_with_any_reflector_count_do_not_panic() {
         let parsed = parse_points(text, &opts, &mut problems);
         assert_eq!(parsed.grouping, Grouping::ByOrder);
         assert_eq!(parsed.poses.len(), poses, "per_pose {per_pose}");
-        // Groups of 4 (of 3 when asked): the left-over points are problems.
-        let left = if per_pose == 3 { 2 } else { 1 };
-        assert_eq!(
-            problems
-                .iter()
-                .filter(|p| p.code == "points_left_over")
-                .count(),
-            left,
-            "per_pose {per_pose}"
-        );
+        // Groups of 4 (of 3 when asked): the left-over points are one problem, naming
+        // how many.
+        let left = if per_pose == 3 { "2" } else { "1" };
+        let said: Vec<_> = problems
+            .iter()
+            .filter(|p| p.code == "points_left_over")
+            .collect();
+        assert_eq!(said.len(), 1, "per_pose {per_pose}");
+        assert_eq!(said[0].params[0].1, left, "per_pose {per_pose}");
         assert!(parsed.poses[0]
             .slots
             .iter()

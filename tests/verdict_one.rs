@@ -126,3 +126,89 @@ fn a_failing_model_is_told_what_a_passing_one_found() {
     let r = calibrate(&ds);
     assert!(r.models.iter().all(|m| m.better.is_none()));
 }
+
+/// A pose is not flagged for a residual the report shows as 0.0000 (or one within a
+/// reading's own σ), whatever its ratio to the others; a real outlier still is.
+#[test]
+fn no_flag_on_a_residual_of_nothing() {
+    use inclinocal::input::{dataset_from_text, TextInput};
+    let refs: Vec<(f64, f64)> = (0..10)
+        .map(|k| ((k as f64 - 4.5) * 1.1, ((k * 7 % 10) as f64 - 4.5) * 0.9))
+        .collect();
+    let text = |off: f64| {
+        let mut readings = String::new();
+        let mut references = String::new();
+        for (k, (a, b)) in refs.iter().enumerate() {
+            // M2's truth k = 1.01, b = 0.2°, a wobble of 1e-7° and pose 3 off by `off`.
+            let wobble = if k % 2 == 0 { 1e-7 } else { -1e-7 };
+            let extra = if k == 3 { off } else { 0.0 };
+            readings.push_str(&format!(
+                "{k} {} {}\n",
+                (a - 0.2) / 1.01 + wobble,
+                (b - 0.2) / 1.01 - wobble + extra
+            ));
+            references.push_str(&format!("{k} {a} {b}\n"));
+        }
+        TextInput {
+            readings,
+            references,
+            ..Default::default()
+        }
+    };
+    let flags = |off: f64| {
+        let (ds, _) = dataset_from_text(&text(off));
+        let r = calibrate(&ds);
+        let m = r.models.iter().find(|m| m.id.as_str() == "M2").unwrap();
+        m.flags.len()
+    };
+    assert_eq!(flags(3e-5), 0);
+    assert_eq!(flags(0.05), 1);
+}
+
+/// A survey's points (ids without reflector letters, no readings) are said to look like a
+/// survey, once, and points left over after the groups are said once, not once each.
+#[test]
+fn a_survey_is_not_taken_for_calibration_poses() {
+    use inclinocal::input::{dataset_from_text, TextInput};
+    let points: String = (0..15)
+        .map(|k| {
+            format!(
+                "{} {} {} {}\n",
+                101 + k,
+                500000.0 + k as f64,
+                3000000.0 + 2.0 * k as f64,
+                20.0
+            )
+        })
+        .collect();
+    let (_, problems) = dataset_from_text(&TextInput {
+        points,
+        readings: "1 0.1 0.2\n".into(),
+        ..Default::default()
+    });
+    assert_eq!(problems[0].code, "points_look_like_survey", "{problems:?}");
+    assert!(
+        problems[0].message.contains("15 points"),
+        "{}",
+        problems[0].message
+    );
+    assert!(
+        problems[0].message.contains("3 poses"),
+        "{}",
+        problems[0].message
+    );
+    assert!(
+        problems[0]
+            .message
+            .contains("2 of those have no inclinometer reading"),
+        "{}",
+        problems[0].message
+    );
+    assert_eq!(
+        problems
+            .iter()
+            .filter(|p| p.code == "points_left_over")
+            .count(),
+        1
+    );
+}

@@ -134,6 +134,7 @@ export function wireTextFile(input, onText) {
 export function sayEncoding(file, encoding, other) {
   const box = document.getElementById('link-status');
   box.className = 'note';
+  box.dataset.transient = 'false';
   box.textContent = t('encoding_guessed').replace('{file}', file).replace('{encoding}', encoding);
   if (other) {
     box.append(' ', el('button', { type: 'button', class: 'secondary', id: 'encoding-other', text: t('encoding_other').replace('{encoding}', other.name), onclick: other.apply }));

@@ -40,7 +40,7 @@ async function extras() {
   try {
     return await import('./extras.js');
   } catch (e) {
-    status(`${t('extras_failed')}: ${e.message}`, false);
+    status(() => `${t('extras_failed')}: ${e.message}`, false);
     return null;
   }
 }
@@ -79,7 +79,7 @@ const app = {
 };
 
 /** A part of the page that could not be fetched (offline before it was ever cached). */
-const partFailed = (e) => status(`${t('part_failed')}: ${e.message}`, false);
+const partFailed = (e) => status(() => `${t('part_failed')}: ${e.message}`, false);
 
 /** What the parts fetched later (the Plan mode, Calibrate live) use of the page. */
 const deps = { app, t, msg, el, translate, frame: plotFrame, s: svgEl, showPlot, loadWhole, textOf, replaceExample,
@@ -124,7 +124,7 @@ function replaceExample(id) {
   for (const k of still) if (k !== id) setText(k, '');
   if (still.includes(id)) setText(id, '');
   exampleLabel(null);
-  status(t('example_replaced'));
+  status(() => t('example_replaced'));
   $('undo').disabled = !canUndo();
   return true;
 }
@@ -142,12 +142,23 @@ function recordPose(pose, values) {
 /** Selects line `line` of input `input`'s text box (from a problem). */
 function goTo(input, line) {
   const box = boxOf(input);
-  if (!box || !goToLine(box, line)) status(`${lineText(line)}: ${t('line_not_in_box')}`, false);
+  if (!box || !goToLine(box, line)) status(() => `${lineText(line)}: ${t('line_not_in_box')}`, false);
 }
 
-function status(text, ok = true) {
-  $('link-status').textContent = text;
+/** The page's status line; a `transient` one (what Clear, Undo or an example did) is
+ * cleared by the next edit of a text, so that it never stands beside data it is not about. */
+/* `text` is a string, or a function giving it in the page's language: a line written so
+ * is written again when the language changes. */
+let lastStatus = null;
+function status(text, ok = true, transient = false) {
+  lastStatus = typeof text === 'function' ? { text, ok, transient } : null;
+  $('link-status').textContent = typeof text === 'function' ? text() : text;
   $('link-status').className = ok ? 'note' : 'note fail';
+  $('link-status').dataset.transient = String(transient);
+}
+/** The status line again in the page's language (after a change of language). */
+function restatus() {
+  if (lastStatus) status(lastStatus.text, lastStatus.ok, lastStatus.transient);
 }
 
 // The elements shown per mode (static sections of the page), looked up once.
@@ -229,7 +240,7 @@ function replaceState(next, note) {
   app.residualPage = 0;
   app.posePage = 0;
   refresh();
-  if (note) status(note);
+  if (note) status(note, true, true);
 }
 
 /** An embedded example by name: the paper's from the first module, the generator's from
@@ -240,7 +251,7 @@ async function exampleNamed(name) {
   try {
     return (await loadWhole()).example(name);
   } catch (e) {
-    status(`${t('loading_whole_failed')}: ${e.message}`, false);
+    status(() => `${t('loading_whole_failed')}: ${e.message}`, false);
     return null;
   }
 }
@@ -255,7 +266,7 @@ async function loadExample(name, initial = false) {
     app.dirty = false;
     refresh();
   } else {
-    replaceState(next, t('example_loaded'));
+    replaceState(next, () => t('example_loaded'));
   }
   exampleLabel(`label_${ex.name}`);
   app.exampleTexts = { 'in-points': ex.points, 'in-readings': ex.readings, 'in-references': ex.references };
@@ -325,8 +336,8 @@ function savedChecked() {
 
 /** "Restored …" with what had to be set right, in the status line. */
 function sayRestored(key) {
-  if (!repaired.length) { status(t(key)); return; }
-  status(`${t(key)} ${t('restored_repaired')} ${repaired.map(msg).join(' · ')}`, false);
+  if (!repaired.length) { status(() => t(key)); return; }
+  status(() => `${t(key)} ${t('restored_repaired')} ${repaired.map(msg).join(' · ')}`, false);
 }
 
 /** Keeps what was typed while loading; this tab's saved work, if any, is offered to Undo. */
@@ -334,7 +345,7 @@ function keepTyped() {
   const previous = savedChecked();
   if (previous) pushUndo(previous);
   refresh();
-  if (previous) status(t('typed_kept'));
+  if (previous) status(() => t('typed_kept'));
 }
 
 /** Autosaved work, checked (the page started with the whole module when there was some). */
@@ -352,7 +363,7 @@ const storageProblem = (code) => sayStorage(code, (text) => status(text, false))
 /** Opens a recent data set's checked state in this tab (what was there is kept for Undo);
  * `problems`: what its check set right, said. */
 function openChecked(state, problems = []) {
-  replaceState(state, t('recent_opened'));
+  replaceState(state, () => t('recent_opened'));
   exampleLabel(null);
   repaired = problems;
   if (problems.length) sayRestored('recent_opened');
@@ -367,7 +378,12 @@ function wire() {
   }
   for (const r of document.querySelectorAll('input[name=mode]')) r.addEventListener('change', edited);
   // The example's label names the example only until its data are edited.
-  for (const id of TEXT_IDS) $(id).addEventListener('input', () => exampleLabel(null));
+  for (const id of TEXT_IDS) {
+    $(id).addEventListener('input', () => {
+      exampleLabel(null);
+      if ($('link-status').dataset.transient === 'true') status('');
+    });
+  }
   // A flag's reason on a tap as well as on hover.
   $('residuals').addEventListener('click', (e) => {
     const cell = e.target.closest?.('td.flag');
@@ -406,11 +422,12 @@ function wire() {
     if (!prev) return;
     applyState(app, prev);
     refresh();
-    status(t('undo_done'));
+    status(() => t('undo_done'), true, true);
   });
-  $('clear-all').addEventListener('click', () => replaceState({ ...readState(app), points: '', readings: '', references: '', options: { ...readState(app).options, excluded: [], log: { ...readState(app).options.log, edits: [] } } }, t('cleared')));
+  $('clear-all').addEventListener('click', () => replaceState({ ...readState(app), points: '', readings: '', references: '', options: { ...readState(app).options, excluded: [], log: { ...readState(app).options.log, edits: [] } } }, () => t('cleared')));
   $('lang').addEventListener('change', async () => {
     await chooseLang($('lang').value);
+    restatus();
     refresh();
   });
   $('coef-from-fit').addEventListener('click', async () => {

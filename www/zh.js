@@ -46,7 +46,7 @@ export const ZH = {
   plan_plot_y: '95 % (°)', plan_done: '完成', plan_tilts_caption: '按此顺序设置的倾角', plan_reading_x: '读数 1', plan_reading_y: '读数 2', plan_signs: '符号（见方法说明）：+滚转 α，屏幕顶部倒向全站仪（棱镜所朝的一侧）；+俯仰 β，顶部倒向棱镜 b 和 d（从全站仪看为右侧）。按倾斜仪显示的两个值填写，然后打勾。', mode_verify: '验证系数', mode_apply: '应用系数', copy_link: '复制链接', undo: '撤销', clear: '清空输入',
   offline_copy: '下载离线版', example: '示例', example_paper: '论文表 2（参考角）', example_synthetic: '合成反射片数据（生成器）',
   load_example: '载入示例', points_format: '坐标格式', fmt_auto: '自动（按文件识别）', fmt_table: '表格：点号与坐标', fmt_cass: '南方 CASS .dat（点号, 编码, E, N, H）', fmt_south: '南方 / NWI / GeoMax 记录（NEZ, ENZ）', xy_axes: '表头中的 X、Y', xy_north: 'X = 北, Y = 东（中国）', xy_east: 'X = 东, Y = 北',
-  columns: '坐标列顺序', reflectors: '每个姿态的反射片数', reading_kind: '读数类型', kind_angles: '角度 α′ β′', as_set: '按系数组所说', coef_reads_as: '读数现按该系数组拟合时的方式读取', kind_tilts: '原始倾角 θx θy',
+  columns: '坐标列顺序', reflectors: '每个姿态的反射片数', reading_kind: '读数类型', kind_angles: '角度 α′ β′', fmt_sdr33: 'Sokkia SDR33（08 坐标记录、09 观测记录）', as_set: '按系数组所说', coef_reads_as: '读数现按该系数组拟合时的方式读取', kind_tilts: '原始倾角 θx θy',
   reading_unit: '读数单位', reference_unit: '参考角单位', frame: '参考坐标系', frame_three: '三点法 (a, b, c)', frame_four: '四点平面 (a, b, c, d)',
   tolerance: '容差 (°)', accuracy_summary: '仪器精度（用于参考值不确定度与拟合优度）', angle_sigma: '全站仪测角 σ (″)', dist_sigma: '测距 σ (mm)',
   dist_ppm: '测距 σ (ppm)', dist_random: '各棱镜的随机部分 (mm；留空：全部)', distance: '测站至标靶距离 (m)', point_sigma: '或各向同性点位 σ (mm)', incl_sigma: '倾斜仪 σ (°)',

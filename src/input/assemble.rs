@@ -246,6 +246,29 @@ pub fn dataset_and_preview(input: &TextInput) -> (Dataset, Vec<Problem>, Preview
     }
 
     let excluded: HashMap<String, usize> = opts.excluded.iter().map(|s| (key(s), 0)).collect();
+    // Points grouped by order (no reflector letters) of which most poses have no reading:
+    // a survey, not calibration poses; said once, before the poses' own problems.
+    if pts.grouping == crate::points::Grouping::ByOrder && !log_unpaired {
+        let grouped = pts.poses.len();
+        let unread = poses
+            .gathered
+            .iter()
+            .filter(|(_, g)| g.has_points && g.reading.is_none())
+            .count();
+        if grouped >= 3 && unread * 2 > grouped {
+            problems.insert(
+                0,
+                Problem::new(message!(
+                    "points_look_like_survey",
+                    "the {count} points' ids carry no reflector letters, so they were grouped by order into {poses} poses, and {unread} of those have no inclinometer reading: this looks like a survey, not calibration poses. Calibration poses name each reflector by its pose and letter (1a 1b 1c 1d, P2-a …), with a reading per pose",
+                    count = pts.count,
+                    poses = grouped,
+                    unread
+                ))
+                .input(Input::Points),
+            );
+        }
+    }
     let mut dataset = Dataset {
         poses: Vec::with_capacity(poses.gathered.len()),
         settings: opts.settings.clone(),

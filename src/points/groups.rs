@@ -105,7 +105,8 @@ pub(super) fn group_by_order(
     for (k, chunk) in chunks.enumerate() {
         let pose = (k + 1).to_string();
         if chunk.len() < per_pose {
-            for p in chunk {
+            // Said once, at the first of them.
+            if let Some(p) = chunk.first() {
                 crate::problem::push_bounded(problems,
                     Problem::at_line(
                         Input::Points,

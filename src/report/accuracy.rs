@@ -173,6 +173,12 @@ pub fn accuracy(
     // Fitted models, none of which can give a verdict: nothing can show the tolerance.
     let judged = best.is_some() || !models.iter().any(|m| m.ok);
     let message = match (reference, by_settings, by_data) {
+        // Nothing to judge yet (a log whose plateaus are not paired with the poses, texts
+        // still being typed): not "angles given directly".
+        _ if used == 0 => crate::message!(
+            "accuracy_no_poses",
+            "No usable pose yet (a reference and a reading of one pose, paired; see the problems): the accuracy is judged once there is one."
+        ),
         _ if !judged => crate::message!(
             "accuracy_no_verdict",
             "Not measurable with these data: no model can show the tolerance {tolerance_deg}° (see the problems: too few poses, poses that do not tilt the target, or fits the target cannot have); the settings predict σ ≈ {roll_deg}° roll, {pitch_deg}° pitch per pose.",

@@ -52,8 +52,15 @@ impl Evaluated {
             poses: &self.poses,
             var,
             tolerance_deg: self.cfg.tolerance_deg,
+            flag_floor_deg: flag_floor(self.cfg.inclinometer_sigma_deg),
         }
     }
+}
+
+/// The smallest residual a flag can be about: one reading's own σ, and never below the
+/// 0.0001° the report shows (half of it: what rounds to 0.0000 is no outlier).
+fn flag_floor(inclinometer_sigma_deg: f64) -> f64 {
+    inclinometer_sigma_deg.max(0.00005)
 }
 
 fn evaluate(dataset: &Dataset) -> Evaluated {

@@ -56,11 +56,23 @@ fn flags(
     loo_stats: &Summary,
     used_idx: &[usize],
     poses: &[PoseReport],
+    floor_deg: f64,
 ) -> Vec<Flag> {
     let mut out = Vec::new();
     let mut push = |k: usize, angle: Angle, stat: Option<f64>, test: OutlierTest| {
+        let Some(&index) = used_idx.get(k) else {
+            return;
+        };
+        // A pose predicted by the others to within `floor_deg` is no outlier, whatever
+        // the ratio (a fit that is exact to rounding has ratios of rounding noise).
+        let off = loo.get(index).copied().flatten().map(|p| match angle {
+            Angle::Roll => p.roll_deg,
+            Angle::Pitch => p.pitch_deg,
+        });
+        if off.is_some_and(|v| v.abs() <= floor_deg) {
+            return;
+        }
         if let Some(s) = stat.filter(|s| s.abs() > FLAG_THRESHOLD) {
-            let index = used_idx[k];
             out.push(Flag {
                 index,
                 pose: poses
@@ -120,6 +132,8 @@ pub struct PoseColumns<'a> {
     /// Expected variances (deg²) of each pose's residuals, for the goodness of fit.
     pub var: &'a [[f64; 2]],
     pub tolerance_deg: f64,
+    /// A pose whose leave-one-out residual is within this is never flagged, degrees.
+    pub flag_floor_deg: f64,
 }
 
 /// Fits each model to the used observations and reports them all over all poses, in
@@ -322,6 +336,7 @@ impl<'a> Columns<'a> {
                         &self.loo_stats,
                         used_idx,
                         poses.poses,
+                        poses.flag_floor_deg,
                     )
                 })
                 .unwrap_or_default(),

@@ -46,6 +46,25 @@ test('a file that is not UTF-8: the guess is named, the other reading is a click
   await context.close();
 });
 
+test('"Cleared" does not stay beside the files opened after it, and a status line follows the language', async () => {
+  const { page, context, errors } = await openPage(env.browser, env.url);
+  await page.click('#clear-all');
+  assert.match(await page.textContent('#link-status'), /^Cleared/);
+  const file = path.join(ARTIFACTS, 'references-utf8.txt');
+  fs.writeFileSync(file, '1 -0.7486 -2.1073\n2 -4.0511 -0.8981\n');
+  await page.setInputFiles('input[type=file][data-target="in-references"]', file);
+  await page.waitForFunction(() => document.getElementById('in-references').value.startsWith('1 -0.7486'));
+  await page.waitForFunction(() => !document.getElementById('link-status').textContent.startsWith('Cleared'));
+  // A status line follows a change of language.
+  await page.click('#clear-all');
+  await page.selectOption('#lang', 'zh-CN');
+  await page.waitForFunction(() => document.documentElement.lang === 'zh-CN');
+  await page.waitForFunction(() => !/Cleared/.test(document.getElementById('link-status').textContent));
+  assert.match(await page.textContent('#link-status'), /撤销/);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
 test('a right-to-left override in a pose id is shown, and does not reverse the problem\'s text', async () => {
   const { page, context, errors } = await openPage(env.browser, env.url);
   await page.fill('#in-readings', 'P\u202E1 x 0.3\n');

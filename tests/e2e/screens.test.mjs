@@ -55,6 +55,14 @@ for (const s of SCREENS) {
     assert.equal(seen.scrolled, 0);
     assert.deepEqual(seen.terms, ['k₁', 'b₁', 'k₂', 'b₂']);
     assert.equal(seen.verdict, true);
+    // Side by side, the comparison and the residual table need no sideways scroll.
+    if (s.width >= 1200) {
+      const wide = await page.evaluate(() => ['comparison', 'residuals'].map((id) => {
+        const box = document.getElementById(id).closest('.scroll');
+        return { id, scroll: box.scrollWidth, client: box.clientWidth };
+      }).filter((b) => b.scroll > b.client + 1));
+      assert.deepEqual(wide, []);
+    }
     assert.deepEqual(errors, []);
     await context.close();
   });
