@@ -53,6 +53,11 @@ pub struct SynthParams {
     pub raw_tilts: bool,
     /// Seed of the random generator.
     pub seed: u64,
+    /// The poses' true tilts (roll α, pitch β), degrees, each within ±60°, instead of
+    /// random ones within `tilt_range_deg` (`poses` is then their number): a plan's
+    /// tilts, say.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub tilts_deg: Option<Vec<crate::angles::RollPitch>>,
 }
 
 impl Default for SynthParams {
@@ -73,6 +78,7 @@ impl Default for SynthParams {
             centre_m: [500_000.0, 3_000_000.0, 20.0],
             raw_tilts: true,
             seed: 1,
+            tilts_deg: None,
         }
     }
 }
@@ -133,7 +139,8 @@ impl Rng {
 
 /// Generates a data set; `Err` names a setting out of range.
 pub fn generate(p: &SynthParams) -> Result<SynthData, Message> {
-    if p.poses == 0 || p.poses > 200_000 {
+    let poses = p.tilts_deg.as_ref().map_or(p.poses, Vec::len);
+    if poses == 0 || poses > 200_000 {
         return Err(message!(
             "synth_poses",
             "poses must be between 1 and 200000"
@@ -177,6 +184,15 @@ pub fn generate(p: &SynthParams) -> Result<SynthData, Message> {
     if p.point_sigma_mm < 0.0 || p.reading_sigma_deg < 0.0 {
         return Err(message!("synth_noise", "noise must not be negative"));
     }
+    if p.tilts_deg.as_ref().is_some_and(|t| {
+        t.iter()
+            .any(|x| !(x.roll_deg.abs() <= 60.0 && x.pitch_deg.abs() <= 60.0))
+    }) {
+        return Err(message!(
+            "synth_tilts",
+            "each given tilt must be a number of degrees within ±60°"
+        ));
+    }
     let mut rng = Rng::new(p.seed);
     let q = rot_y(p.delta_beta_deg.to_radians())
         * rot_x(p.delta_alpha_deg.to_radians())
@@ -191,7 +207,7 @@ pub fn generate(p: &SynthParams) -> Result<SynthData, Message> {
     let centre = Vector3::new(p.centre_m[0], p.centre_m[1], p.centre_m[2]);
     let letters = ['a', 'b', 'c', 'd'];
     let mut out = SynthData {
-        poses: Vec::with_capacity(p.poses),
+        poses: Vec::with_capacity(poses),
         points_text: String::new(),
         readings_text: String::new(),
         params: p.clone(),
@@ -203,11 +219,19 @@ pub fn generate(p: &SynthParams) -> Result<SynthData, Message> {
     } else {
         "# synthetic data: pose α′ β′, degrees\n"
     });
-    for i in 0..p.poses {
+    for i in 0..poses {
         let range = p.tilt_range_deg.to_radians();
+        let (roll_rad, pitch_rad) = (
+            (2.0 * rng.uniform() - 1.0) * range,
+            (2.0 * rng.uniform() - 1.0) * range,
+        );
+        let (roll_rad, pitch_rad) = match p.tilts_deg.as_ref().and_then(|t| t.get(i)) {
+            Some(t) => (t.roll_deg.to_radians(), t.pitch_deg.to_radians()),
+            None => (roll_rad, pitch_rad),
+        };
         let att = Attitude {
-            roll_rad: (2.0 * rng.uniform() - 1.0) * range,
-            pitch_rad: (2.0 * rng.uniform() - 1.0) * range,
+            roll_rad,
+            pitch_rad,
             azimuth_rad: (p.azimuth_deg + (2.0 * rng.uniform() - 1.0) * 5.0).to_radians(),
         };
         let r = matrix_from_attitude(&att);

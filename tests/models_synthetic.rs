@@ -320,7 +320,33 @@ fn the_verdict_and_the_noise_check_say_what_the_data_support() {
     let readings = independent::used_readings(&r);
     let w = independent::weights(&readings);
     assert!(((w[0][0] + w[0][1]) * 20.0 - 1.5).abs() < 0.2, "{w:?}");
-    let want = 1.96 * (0.005f64.powi(2) + w[0][0] * s * s + w[0][1] * s_pitch * s_pitch).sqrt();
+    // Over the calibrated range (tests/independent: 9 × 9 points over the readings' box
+    // widened by half a step), Student's factor on what the residuals estimate (ν = 18.5),
+    // and the 95 % of that mixture of normal errors (bisection on libm's erf).
+    let points = independent::range_points(&readings);
+    let k2 = (inclinocal::stats::t95(18.5) / 1.96).powi(2);
+    let variances: Vec<f64> = points
+        .iter()
+        .map(|pt| {
+            let w = independent::weights_over(&readings, &[*pt]);
+            0.005f64.powi(2) + k2 * (w[0][0] * s * s + w[0][1] * s_pitch * s_pitch)
+        })
+        .collect();
+    let (mut lo, mut hi) = (0.0f64, 1.0f64);
+    for _ in 0..100 {
+        let q = 0.5 * (lo + hi);
+        let covered = variances
+            .iter()
+            .map(|v| libm::erf(q / (2.0 * v).sqrt()))
+            .sum::<f64>()
+            / variances.len() as f64;
+        if covered < 0.95 {
+            lo = q;
+        } else {
+            hi = q;
+        }
+    }
+    let want = hi;
     assert!(
         (p.roll_deg - want).abs() < 1e-6 * want,
         "{} vs {want}",

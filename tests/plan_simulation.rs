@@ -293,8 +293,10 @@ fn check(c: &Case, seen: &Seen, name: &str) {
             (0.93..=0.97).contains(&cover),
             "{name} {angle}: coverage {cover}"
         );
+        // (Within 12 %: a calibration whose residuals exceed chance states Student's
+        // quantile of its own scatter, which the plan, from the settings, does not.)
         assert!(
-            (stated / p - 1.0).abs() <= 0.1,
+            (stated / p - 1.0).abs() <= 0.12,
             "{name} {angle}: stated {stated} vs planned {p}"
         );
     }

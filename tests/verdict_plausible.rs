@@ -368,15 +368,30 @@ fn more_poses_are_named_when_the_scatter_allows_it() {
     let (n, pp) = (6.0, best.parameter_count as f64 / 2.0);
     let rms = best.rms_deg.unwrap();
     let s = [rms.roll_deg, rms.pitch_deg].map(|v| v * (n / (n - pp)).sqrt());
-    let c = if best.id.as_str() == "M4" {
-        let readings = independent::used_readings(&r);
-        let w = independent::weights(&readings);
-        [0, 1].map(|a| n * (w[a][0] * s[0] * s[0] + w[a][1] * s[1] * s[1]))
-    } else {
-        s.map(|v| v * v * pp)
+    // The parameters' part over the calibrated range (tests/independent: the box the
+    // readings span widened by half a step, 9 × 9 points), and Student's factor
+    // k = t95(n − p)/1.96 on what the residuals estimate: N ≥ c / (((tol/1.96)² − σ_incl²)
+    // /k² − (s² − σ_incl²)).
+    let readings = independent::used_readings(&r);
+    let points = independent::range_points(&readings);
+    let c = match best.id.as_str() {
+        "M4" => {
+            let w = independent::weights_over(&readings, &points);
+            [0, 1].map(|a| n * (w[a][0] * s[0] * s[0] + w[a][1] * s[1] * s[1]))
+        }
+        "M2" => [0, 1].map(|a| {
+            let pick = |x: &(f64, f64)| if a == 0 { x.0 } else { x.1 };
+            let xs: Vec<f64> = readings.iter().map(pick).collect();
+            let at: Vec<f64> = points.iter().map(pick).collect();
+            n * independent::line_leverage_over(&xs, &at) * s[a] * s[a]
+        }),
+        // An offset per angle: 1/n everywhere.
+        _ => s.map(|v| v * v),
     };
+    let incl2 = 0.0005f64.powi(2);
+    let k2 = (inclinocal::stats::t95(n - pp) / 1.96).powi(2);
     let want = [0, 1]
-        .map(|a| c[a] / ((tol / 1.96).powi(2) - s[a] * s[a]))
+        .map(|a| c[a] / (((tol / 1.96).powi(2) - incl2) / k2 - (s[a] * s[a] - incl2)))
         .into_iter()
         .fold(pp + 1.0, f64::max)
         .ceil();

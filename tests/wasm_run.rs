@@ -168,7 +168,7 @@ fn a_geocom_run_through_the_js_api() {
 #[wasm_bindgen_test]
 fn a_gsi_online_run_through_the_js_api() {
     let (typed, run, said) = run_through_the_js_api(true);
-    for code in ["gsi_online_code", "run_no_reply"] {
+    for code in ["gsi_online_code_meaning", "run_no_reply"] {
         assert!(said.iter().any(|s| s == code), "{said:?}");
     }
     // GSI-16 words: 1e-5 gon and 0.01 mm.

@@ -20,6 +20,7 @@ export const MESSAGES = {
   plan_decided_by: '{term}决定了此计划：{third}{unit} → {third_poses} 个姿态，{value}{unit} → {poses} 个（其他任一项减为三分之一的影响都更小）',
   accuracy_no_poses: '还没有可用的姿态（同一姿态的参考和读数已配对；见问题）：有了之后再判断精度。',
   points_look_like_survey: '这 {count} 个点的点号没有反射片字母，因此按顺序分成 {poses} 个姿态，其中 {unread} 个没有倾斜仪读数：这看起来是一次测量，而不是标定姿态。标定姿态按姿态和字母命名每个反射片（1a 1b 1c 1d、P2-a……），每个姿态有一个读数',
+  synth_tilts: '每个给定倾角必须是 ±60° 以内的度数',
   set_convention_unknown: '此系数组（版本 {version}）未说明其读数如何读取：按当前设置读作{kind}（单位 {unit}）；请确认该系数组是用这样的读数拟合的',
   set_axis_order: '系数组的读数为{kind}，但轴的顺序本工具无法读取（本工具按先滚转后俯仰、或先 θx 后 θy 读取）：未计算',
   set_convention_conflict: '系数组是用{set_kind}（单位 {set_unit}）拟合的，但读数设置为{kind}（单位 {unit}）：未计算。请将“读数类型”和单位设为系数组所说的，或载入用这类读数拟合的系数组',

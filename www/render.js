@@ -107,7 +107,7 @@ export function flagReason(f) {
 }
 
 /** The glossary entry of each comparison column (tap a heading to read it). */
-const COLUMN_TERMS = ['models', 'p95', 'loo', 'studentized', null, null, null, null, 'loo', 'loo', 'loo', 'loo', 'gof'];
+const COLUMN_TERMS = ['models', 'p95', 'loo', 'studentized', null, null, 'loo', 'loo', 'gof'];
 
 /** Opens the glossary at the entry of the comparison column tapped (once per table). */
 function wireGlossary(table) {
@@ -129,8 +129,8 @@ export function renderComparison(table, report) {
   wireGlossary(table);
   const head = [[
     t('col_model'), `${t('col_verdict')} (95 % ≤ ${report.tolerance_deg}°)`, t('col_caution'), t('col_flags'),
-    `${t('col_rms')} α (°)`, `${t('col_rms')} β (°)`, `${t('col_max')} α`, `${t('col_max')} β`,
-    `${t('col_loo_rms')} α`, `${t('col_loo_rms')} β`, `${t('col_loo_max')} α`, `${t('col_loo_max')} β`, t('col_gof'),
+    // Roll and pitch in one cell each: the table fits its pane beside the inputs.
+    `${t('col_rms')} α / β (°)`, `${t('col_max')} α / β`, `${t('col_loo_rms')} α / β`, `${t('col_loo_max')} α / β`, t('col_gof'),
   ]];
   const rows = report.models.map((m) => ({
     class: m.id === report.recommended ? 'recommended' : undefined,
@@ -140,7 +140,7 @@ export function renderComparison(table, report) {
       m.ok ? (m.implausible ? { text: t('not_valid'), class: 'fail', title: msg(m.implausible) } : m.insufficient ? { text: t('no_verdict'), class: 'fail', title: msg(m.insufficient) } : verdict(m.pass)) : { text: t('not_fitted'), class: 'fail', title: m.notes.map(msg).join('; ') },
       m.cautions?.length ? { text: `⚠ ${t('caution')}`, class: 'caution', title: m.cautions.map(msg).join('; ') } : '–',
       { text: String(m.flags.length), title: m.flags.map(flagReason).join('; ') || undefined },
-      ...pair(m.rms_deg), ...pair(m.max_abs_deg), ...pair(m.loo_rms_deg), ...pair(m.loo_max_abs_deg),
+      ...[m.rms_deg, m.max_abs_deg, m.loo_rms_deg, m.loo_max_abs_deg].map((x) => pair(x).join(' / ')),
       { text: num(m.gof, 2), class: m.gof > 2 ? 'over' : undefined },
     ],
   }));

@@ -146,7 +146,19 @@ fn reference_covariance(p: &PlanInput, tilt: RollPitch) -> Result<Matrix2<f64>, 
 /// (degrees²).
 struct Fit {
     covariance: Vec<Matrix3<f64>>,
-    leverage: [f64; 2],
+    /// The parameters' part of a corrected reading's variance per angle (degrees²) at
+    /// points spread over the planned range (`crate::models::leverage::range_grid`).
+    leverage: Vec<[f64; 2]>,
+}
+
+/// The planned range: points spread over the box the planned tilts span, as the verdict
+/// spreads a new reading over the calibrated range.
+fn range_points(tilts: &[RollPitch]) -> Vec<RollPitch> {
+    let pairs: Vec<(f64, f64)> = tilts.iter().map(|t| (t.roll_deg, t.pitch_deg)).collect();
+    crate::models::leverage::range_grid(&pairs)
+        .into_iter()
+        .map(|(r, p)| RollPitch::new(r, p))
+        .collect()
 }
 
 fn undetermined() -> Message {
@@ -157,7 +169,6 @@ fn undetermined() -> Message {
 }
 
 fn fit(model: ModelId, tilts: &[RollPitch], residual: &[Matrix2<f64>]) -> Result<Fit, Message> {
-    let n = tilts.len() as f64;
     let sandwich = |a: Matrix3<f64>, meat: Matrix3<f64>| -> Result<Matrix3<f64>, Message> {
         let inv = well_conditioned_inverse(&a).ok_or_else(undetermined)?;
         Ok(inv * meat * inv)
@@ -174,13 +185,15 @@ fn fit(model: ModelId, tilts: &[RollPitch], residual: &[Matrix2<f64>]) -> Result
             }
         }
         let v = sandwich(a, meat)?;
-        let mut leverage = [0.0; 2];
-        for t in tilts {
-            for (angle, l) in leverage.iter_mut().enumerate() {
-                let j = row(model, *t, angle);
-                *l += j.dot(&(v * j)) / n;
-            }
-        }
+        let leverage = range_points(tilts)
+            .into_iter()
+            .map(|t| {
+                [0, 1].map(|angle| {
+                    let j = row(model, t, angle);
+                    j.dot(&(v * j))
+                })
+            })
+            .collect();
         return Ok(Fit {
             covariance: vec![v],
             leverage,
@@ -188,8 +201,9 @@ fn fit(model: ModelId, tilts: &[RollPitch], residual: &[Matrix2<f64>]) -> Result
     }
     let p = per_angle(model);
     let mut covariance = Vec::with_capacity(2);
-    let mut leverage = [0.0; 2];
-    for (angle, l) in leverage.iter_mut().enumerate() {
+    let points = range_points(tilts);
+    let mut leverage = vec![[0.0; 2]; points.len()];
+    for angle in 0..2 {
         // The unused parameters' rows and columns: the identity in A, 0 in the meat.
         let mut a =
             Matrix3::from_diagonal(&Vector3::from_fn(|k, _| if k >= p { 1.0 } else { 0.0 }));
@@ -200,14 +214,10 @@ fn fit(model: ModelId, tilts: &[RollPitch], residual: &[Matrix2<f64>]) -> Result
             meat += x * x.transpose() * s[(angle, angle)];
         }
         let v = sandwich(a, meat)?;
-        *l = tilts
-            .iter()
-            .map(|t| {
-                let x = row(model, *t, angle);
-                x.dot(&(v * x))
-            })
-            .sum::<f64>()
-            / n;
+        for (l, t) in leverage.iter_mut().zip(&points) {
+            let x = row(model, *t, angle);
+            l[angle] = x.dot(&(v * x));
+        }
         covariance.push(v);
     }
     Ok(Fit {
@@ -233,9 +243,15 @@ fn covariances(p: &PlanInput) -> Result<Covariances, Message> {
     Ok((reference, residual))
 }
 
-fn predicted_of(p: &PlanInput, lev: [f64; 2]) -> RollPitch {
+/// The 95 % of a corrected reading anywhere in the planned range, per angle: the mixture
+/// of the normal errors at the range's points (`crate::stats::mixture_95`, the verdict's
+/// own), the parameters' part there and the reading's own noise.
+fn predicted_of(p: &PlanInput, lev: &[[f64; 2]]) -> RollPitch {
     let incl2 = p.inclinometer_sigma_deg.powi(2);
-    let [roll, pitch] = lev.map(|l| Z95 * (l + incl2).sqrt());
+    let [roll, pitch] = [0, 1].map(|a| {
+        let v: Vec<f64> = lev.iter().map(|l| l[a] + incl2).collect();
+        crate::stats::mixture_95(&v).unwrap_or(f64::NAN)
+    });
     RollPitch::new(roll, pitch)
 }
 
@@ -244,7 +260,7 @@ pub(super) fn predicted_95(p: &PlanInput) -> Result<RollPitch, Message> {
     let (_, residual) = covariances(p)?;
     Ok(predicted_of(
         p,
-        fit(p.model, &p.tilts_deg, &residual)?.leverage,
+        &fit(p.model, &p.tilts_deg, &residual)?.leverage,
     ))
 }
 
@@ -275,7 +291,7 @@ pub fn predict(p: &PlanInput) -> Result<PlanPrediction, Message> {
         crate::stats::median(&mut v).unwrap_or(f64::NAN)
     };
     Ok(PlanPrediction {
-        predicted_95_deg: predicted_of(p, f.leverage),
+        predicted_95_deg: predicted_of(p, &f.leverage),
         reference_sigma_deg: RollPitch::new(median(|c| c[(0, 0)]), median(|c| c[(1, 1)])),
         standard_errors,
         detectable_psi_deg: (Z95 + Z80) * m4[(2, 2)].max(0.0).sqrt(),

@@ -110,7 +110,7 @@ pub fn poses_to_show(
     tolerance_deg: f64,
     expected: RollPitch,
     incl_sigma_deg: f64,
-    m4_weights: Option<[[f64; 2]; 2]>,
+    weights: &super::verdict::Weights,
 ) -> Option<f64> {
     let m = best?;
     if tolerance_deg <= super::verdict::Z95 * incl_sigma_deg {
@@ -127,13 +127,16 @@ pub fn poses_to_show(
         terms(rms.roll_deg, e.roll_deg)?,
         terms(rms.pitch_deg, e.pitch_deg)?,
     );
-    let weights = m4_weights.filter(|_| m.id == crate::models::ModelId::M4);
-    let part = super::verdict::parameters_part([roll.1, pitch.1], p, n as f64, weights);
+    let part = super::verdict::parameters_part([roll.1, pitch.1], p, n as f64, weights.of(m.id));
     let mut needed: f64 = p + 1.0;
-    for ((misfit2, _), part) in [roll, pitch].into_iter().zip(part) {
-        let room = (tolerance_deg / super::verdict::Z95).powi(2)
-            - incl_sigma_deg * incl_sigma_deg
-            - misfit2;
+    for ((misfit2, _, estimated), part) in [roll, pitch].into_iter().zip(part) {
+        // The verdict's terms (Student's factor at the poses so far: it shrinks with
+        // more, so this errs on the side of more poses), the parameters' part shrinking
+        // as 1/n, against the normal's 95 % of the mean variance.
+        let k2 = (super::verdict::quantile(estimated, p, n as f64) / super::verdict::Z95).powi(2);
+        let room =
+            ((tolerance_deg / super::verdict::Z95).powi(2) - incl_sigma_deg * incl_sigma_deg) / k2
+                - misfit2;
         if room <= 0.0 {
             return None;
         }
@@ -150,7 +153,7 @@ pub fn accuracy(
     models: &[ModelReport],
     incl_sigma_deg: f64,
     tolerance_deg: f64,
-    m4_weights: Option<[[f64; 2]; 2]>,
+    weights: &super::verdict::Weights,
 ) -> Accuracy {
     let (reference, expected) = expected_sigma(poses, incl_sigma_deg);
     let worst = expected.roll_deg.max(expected.pitch_deg);
@@ -218,7 +221,7 @@ pub fn accuracy(
                 tolerance_deg,
                 expected,
                 incl_sigma_deg,
-                m4_weights,
+                weights,
             ) {
                 Some(poses) => crate::message!(
                     "accuracy_needs_poses",

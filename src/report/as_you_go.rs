@@ -31,7 +31,7 @@ pub fn fill(
     tolerance_deg: f64,
     expected: RollPitch,
     incl_sigma_deg: f64,
-    m4_weights: Option<[[f64; 2]; 2]>,
+    weights: &super::verdict::Weights,
 ) {
     let range = covered(poses);
     let tol = num(tolerance_deg);
@@ -58,7 +58,7 @@ pub fn fill(
                 tolerance_deg,
                 expected,
                 incl_sigma_deg,
-                m4_weights,
+                weights,
             ) {
                 Some(total) if total.is_finite() && total < 1e9 => {
                     let total = total as usize;

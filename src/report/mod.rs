@@ -144,14 +144,14 @@ fn finish(mut e: Evaluated, mut models: Vec<ModelReport>, recommend_model: bool)
         }
     }
     let readings: Vec<(f64, f64)> = e.used_obs.iter().map(|o| o.reading_rad).collect();
-    let m4_weights = crate::models::leverage::m4_leverage_weights(&readings);
+    let weights = verdict::Weights::over_range(&readings);
     verdict::judge(
         &mut models,
         used,
         e.cfg.tolerance_deg,
         expected,
         e.cfg.inclinometer_sigma_deg,
-        m4_weights,
+        &weights,
     );
     as_you_go::fill(
         &mut models,
@@ -160,7 +160,7 @@ fn finish(mut e: Evaluated, mut models: Vec<ModelReport>, recommend_model: bool)
         e.cfg.tolerance_deg,
         expected,
         e.cfg.inclinometer_sigma_deg,
-        m4_weights,
+        &weights,
     );
     if recommend_model {
         one_verdict(&mut models, e.cfg.tolerance_deg);
@@ -177,7 +177,7 @@ fn finish(mut e: Evaluated, mut models: Vec<ModelReport>, recommend_model: bool)
             &models,
             e.cfg.inclinometer_sigma_deg,
             e.cfg.tolerance_deg,
-            m4_weights,
+            &weights,
         ),
         used_count: e.used.iter().filter(|u| **u).count(),
         pose_count: e.poses.len(),

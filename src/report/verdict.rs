@@ -9,6 +9,49 @@ use crate::message;
 
 /// The 95 % quantile of a normal error, in σ.
 pub const Z95: f64 = 1.96;
+pub use crate::stats::{mixture_95, t95};
+
+/// Each model's leverage weights at points spread over the calibrated range
+/// ([`crate::models::leverage::grid_weights`]), computed once per report.
+pub struct Weights(Vec<(crate::models::ModelId, Option<Vec<Weight>>)>);
+
+/// `w[a][b]`: the share of angle b's variance per pose in angle a's parameters' part.
+pub type Weight = [[f64; 2]; 2];
+
+impl Weights {
+    /// The weights of every model at the used poses' readings (radians).
+    pub fn over_range(readings_rad: &[(f64, f64)]) -> Weights {
+        Weights(
+            crate::models::ModelId::ALL
+                .iter()
+                .map(|&id| (id, crate::models::leverage::grid_weights(id, readings_rad)))
+                .collect(),
+        )
+    }
+
+    /// The weights of `id` at each point of the range (`None`: not determined).
+    pub fn grid_of(&self, id: crate::models::ModelId) -> Option<&[[[f64; 2]; 2]]> {
+        self.0
+            .iter()
+            .find(|(m, _)| *m == id)
+            .and_then(|(_, w)| w.as_deref())
+    }
+
+    /// Their mean over the range (`None`: not determined; the parameters' part is then
+    /// p/n).
+    pub fn of(&self, id: crate::models::ModelId) -> Option<[[f64; 2]; 2]> {
+        let at = self.grid_of(id)?;
+        let g = at.len() as f64;
+        let mut mean = [[0.0; 2]; 2];
+        for w in at {
+            for (m, v) in mean.iter_mut().flatten().zip(w.iter().flatten()) {
+                *m += v / g;
+            }
+        }
+        Some(mean)
+    }
+}
+
 /// Goodness of fit beyond which (or below whose inverse) the σ settings and the scatter
 /// disagree.
 const FACTOR: f64 = 3.0;
@@ -33,14 +76,20 @@ pub fn scatter(rms: f64, parameters_per_angle: f64, n: usize) -> Option<f64> {
 /// but the reading's own noise is explained (`e` = σ_incl: the reference's σ unknown, or
 /// settings the residuals contradict) all the scatter counts: `1.96·s·√(1 + p/n)`. For
 /// M4, whose ψ is shared by the angles, `σ²·p/n` is [`parameters_part`]'s instead.
+///
+/// This is the form with the parameters' mean leverage p/n at the poses themselves; the
+/// verdict averages the leverage over the calibrated range instead ([`Weights`]), and takes
+/// Student's quantile ([`t95`]) where the noise comes from the residuals.
+#[cfg(test)]
 pub fn corrected_95(s: f64, p: f64, n: f64, expected: f64, incl_sigma: f64) -> f64 {
-    let (misfit2, per_pose2) = noise_terms(s, p, n, expected, incl_sigma);
+    let (misfit2, per_pose2, _) = noise_terms(s, p, n, expected, incl_sigma);
     Z95 * (incl_sigma * incl_sigma + misfit2 + per_pose2 * p / n).sqrt()
 }
 
 /// The terms of [`corrected_95`] that do not shrink with the parameters' leverage: `(m²,
-/// σ²)`, the unexplained scatter and the noise per pose, degrees².
-pub fn noise_terms(s: f64, p: f64, n: f64, expected: f64, incl_sigma: f64) -> (f64, f64) {
+/// σ², estimated)`, the unexplained scatter and the noise per pose, degrees², and whether
+/// they are the residuals' estimate (true) or the settings' (false).
+pub fn noise_terms(s: f64, p: f64, n: f64, expected: f64, incl_sigma: f64) -> (f64, f64, bool) {
     let nu = (n - p).max(1.0);
     let h = 2.0 / (9.0 * nu);
     let chance = (1.0 - h + 1.645 * h.sqrt()).powi(3);
@@ -49,25 +98,63 @@ pub fn noise_terms(s: f64, p: f64, n: f64, expected: f64, incl_sigma: f64) -> (f
     if expected <= incl_sigma {
         // Nothing but the reading's own noise is explained (the reference's σ unknown, or
         // settings the residuals contradict): all the rest of the scatter counts.
-        ((s * s - incl_sigma * incl_sigma).max(0.0), s * s)
+        ((s * s - incl_sigma * incl_sigma).max(0.0), s * s, true)
     } else if s * s > expected * expected * chance {
-        ((s * s - expected * expected * chance).max(0.0), s * s)
+        ((s * s - expected * expected * chance).max(0.0), s * s, true)
     } else {
-        (0.0, expected * expected)
+        (0.0, expected * expected, false)
+    }
+}
+
+/// The 95 % error of a corrected reading per angle over the calibrated range, degrees:
+/// at each point of the range the error is normal with variance `σ_incl² + k²·(m² + Σ_b
+/// w[a][b]·σ_b²)` (`terms`: each angle's `(m², σ², estimated)` from [`noise_terms`]), and
+/// the 95 % is that mixture's ([`mixture_95`]). `k = t95(n − p)/1.96` where the noise is
+/// the residuals' estimate (Student's quantile for what n − p residuals estimate; the
+/// reading's own σ is the setting's), else 1. Without weights (parameters not
+/// determined): the mean leverage p/n.
+pub fn corrected_95_over_range(
+    terms: [(f64, f64, bool); 2],
+    p: f64,
+    n: f64,
+    incl2: f64,
+    grid: Option<&[[[f64; 2]; 2]]>,
+) -> [f64; 2] {
+    let per_pose = [terms[0].1, terms[1].1];
+    [0, 1].map(|a| {
+        let (misfit2, _, estimated) = terms[a];
+        let k2 = (quantile(estimated, p, n) / Z95).powi(2);
+        let variances: Vec<f64> = match grid {
+            Some(g) => g
+                .iter()
+                .map(|w| incl2 + k2 * (misfit2 + w[a][0] * per_pose[0] + w[a][1] * per_pose[1]))
+                .collect(),
+            None => vec![incl2 + k2 * (misfit2 + per_pose[a] * p / n)],
+        };
+        mixture_95(&variances).unwrap_or(f64::NAN)
+    })
+}
+
+/// The 95 % quantile for noise terms (`estimated`: from n − p residuals).
+pub fn quantile(estimated: bool, p: f64, n: f64) -> f64 {
+    if estimated {
+        t95(n - p)
+    } else {
+        Z95
     }
 }
 
 /// The parameters' part of a corrected reading's variance per angle, degrees², from each
-/// angle's noise per pose `per_pose2`: `σ²·p/n` for the models whose parameters belong to
-/// one angle each; for M4, whose ψ is shared, the leverage weights of its readings
-/// (`crate::models::leverage::m4_leverage_weights`, `Σ_b w[a][b]·σ_b²`).
+/// angle's noise per pose `per_pose2`: with the model's leverage weights over the
+/// calibrated range ([`Weights`], `Σ_b w[a][b]·σ_b²`; M4's ψ is shared by both angles,
+/// the others' parameters belong to one angle each), else `σ²·p/n`.
 pub fn parameters_part(
     per_pose2: [f64; 2],
     p: f64,
     n: f64,
-    m4_weights: Option<[[f64; 2]; 2]>,
+    weights: Option<[[f64; 2]; 2]>,
 ) -> [f64; 2] {
-    match m4_weights {
+    match weights {
         Some(w) => [0, 1].map(|a| w[a][0] * per_pose2[0] + w[a][1] * per_pose2[1]),
         None => per_pose2.map(|v| v * p / n),
     }
@@ -105,7 +192,7 @@ pub fn judge(
     tolerance_deg: f64,
     expected: RollPitch,
     incl_sigma_deg: f64,
-    m4_weights: Option<[[f64; 2]; 2]>,
+    weights: &Weights,
 ) {
     let floor = Z95 * incl_sigma_deg;
     for m in models.iter_mut().filter(|m| m.ok) {
@@ -121,23 +208,18 @@ pub fn judge(
             continue;
         };
         let nf = n as f64;
-        let (roll, pitch) = match m4_weights.filter(|_| m.id == crate::models::ModelId::M4) {
-            None => (
-                corrected_95(s_roll, p, nf, explained.roll_deg, incl_sigma_deg),
-                corrected_95(s_pitch, p, nf, explained.pitch_deg, incl_sigma_deg),
-            ),
-            Some(w) => {
-                // ψ is shared: each angle's parameters' part mixes both angles' noise.
-                let r = noise_terms(s_roll, p, nf, explained.roll_deg, incl_sigma_deg);
-                let q = noise_terms(s_pitch, p, nf, explained.pitch_deg, incl_sigma_deg);
-                let part = parameters_part([r.1, q.1], p, nf, Some(w));
-                let incl2 = incl_sigma_deg * incl_sigma_deg;
-                (
-                    Z95 * (incl2 + r.0 + part[0]).sqrt(),
-                    Z95 * (incl2 + q.0 + part[1]).sqrt(),
-                )
-            }
-        };
+        // The parameters' part over the calibrated range (M4's ψ mixes both angles'
+        // noise), and Student's quantile where the noise is the residuals'.
+        let r = noise_terms(s_roll, p, nf, explained.roll_deg, incl_sigma_deg);
+        let q = noise_terms(s_pitch, p, nf, explained.pitch_deg, incl_sigma_deg);
+        let incl2 = incl_sigma_deg * incl_sigma_deg;
+        let [roll, pitch] = corrected_95_over_range(
+            [(r.0, r.1, r.2), (q.0, q.1, q.2)],
+            p,
+            nf,
+            incl2,
+            weights.grid_of(m.id),
+        );
         let (roll, pitch) = (roll.max(floor), pitch.max(floor));
         m.predicted_95_deg = Some(RollPitch {
             roll_deg: roll,

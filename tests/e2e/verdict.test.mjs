@@ -309,7 +309,7 @@ test('the printed record: the verdict on page 1, site and survey date typed, sav
 
 test('tap a term: the comparison\'s headings open the glossary at their entry', async () => {
   const { page, context, errors } = await openPage(env.browser, env.url);
-  await page.locator('#comparison thead th').nth(12).click();
+  await page.locator('#comparison thead th').nth(8).click();
   await page.waitForFunction(() => document.getElementById('glossary').open);
   await page.waitForSelector('#gl-gof');
   assert.ok(await page.locator('#gl-gof').isVisible());
