@@ -32,6 +32,12 @@ const NUMBERS = [
   ['plan-incl', 'incl_sigma', 'Inclinometer σ (°)', ['inclinometer_sigma_deg'], 0.001],
 ];
 const DIST_IDS = ['plan-d-near', 'plan-distance', 'plan-d-far'];
+/** The plan form's fields that are the page's one set of instrument settings: each edits
+ * the data's setting of the same name (and shows it). */
+const SHARED = {
+  'plan-tolerance': 'opt-tolerance', 'plan-angle': 'opt-angle-sigma', 'plan-random': 'opt-dist-random',
+  'plan-point': 'opt-point-sigma', 'plan-incl': 'opt-incl-sigma', 'plan-distance': 'opt-distance',
+};
 
 /** The English of the texts written by this module (zh.js has the Chinese). */
 const EN = {
@@ -57,12 +63,23 @@ function put(o, path, v) {
 const copy = (o) => JSON.parse(JSON.stringify(o));
 
 /** app.plan completed with the defaults (a saved plan may hold only some members); the
- * calibration run (run.js) takes its poses from it too. */
-export function planParams(app) {
+ * calibration run (run.js) takes its poses from it too. The instruments are the page's
+ * one set of settings (`options`, the data's: the survey's precision and the station's
+ * distance, the inclinometer σ, the tolerance), the same the fit and its verdict use:
+ * the plan form shows and edits those. */
+export function planParams(app, options = null) {
   const p = copy(DEFAULTS);
   const saved = app.plan ?? {};
   for (const k of Object.keys(saved)) {
     p[k] = saved[k] !== null && typeof saved[k] === 'object' && !Array.isArray(saved[k]) ? { ...p[k], ...saved[k] } : saved[k];
+  }
+  if (options) {
+    const s = { ...options.survey };
+    // The plan's station looks at the screen head-on at the distance (no position).
+    delete s.station_enh;
+    p.survey = s;
+    if (options.inclinometer_sigma_deg != null) p.inclinometer_sigma_deg = options.inclinometer_sigma_deg;
+    if (options.tolerance_deg != null) p.tolerance_deg = options.tolerance_deg;
   }
   return p;
 }
@@ -101,11 +118,12 @@ export function mount(root, out, app, d, edited) {
   deps.translate(root);
   deps.translate(out);
   for (const node of root.querySelectorAll('#plan-form input, #plan-form select')) {
-    node.addEventListener('input', () => { read(app); pending(); edited(); });
-    node.addEventListener('change', () => { read(app); pending(); edited(); });
+    const shared = () => { if (SHARED[node.id]) $(SHARED[node.id]).value = node.value; };
+    node.addEventListener('input', () => { shared(); read(app); pending(); edited(); });
+    node.addEventListener('change', () => { shared(); read(app); pending(); edited(); });
   }
   fill.addEventListener('click', () => { pending(); fillFromData(app).then(edited); });
-  rect.addEventListener('click', () => { pending(); app.plan = { ...planParams(app), target: { ...planParams(app).target, reflectors: null } }; write(app); edited(); });
+  rect.addEventListener('click', () => { pending(); app.plan = { ...planParams(app, deps.readOptions()), target: { ...planParams(app).target, reflectors: null } }; write(app); edited(); });
   print.addEventListener('click', () => window.print());
   write(app);
 }
@@ -113,9 +131,18 @@ export function mount(root, out, app, d, edited) {
 /** The plan shown is not yet for the form as it is (the page's `data-plan` signal). */
 const pending = () => { document.body.dataset.plan = 'pending'; };
 
-/** The form into app.plan and app.planDistances. */
+/** The shared fields show the page's settings as they are (one being typed in is left as
+ * typed: it is the one writing them). */
+function syncShared() {
+  for (const [id, opt] of Object.entries(SHARED)) {
+    if ($(id) && document.activeElement !== $(id)) $(id).value = $(opt).value;
+  }
+}
+
+/** The form into app.plan and app.planDistances (the instruments are the page's settings,
+ * which the shared fields have just written). */
 function read(app) {
-  const p = planParams(app);
+  const p = planParams(app, deps.readOptions());
   const value = (id) => { const v = Number.parseFloat($(id).value); return Number.isFinite(v) ? v : null; };
   p.model = $('plan-model').value;
   p.frame = $('plan-frame').value;
@@ -128,18 +155,19 @@ function read(app) {
   }
   if (p.survey.point_sigma_mm === null) delete p.survey.point_sigma_mm;
   app.planDistances = DIST_IDS.map((id, i) => value(id) ?? app.planDistances?.[i] ?? DISTANCES[i]);
-  p.survey.distance_m = app.planDistances[1];
+  app.planDistances[1] = p.survey.distance_m;
   app.plan = p;
 }
 
 /** app.plan into the form. */
 export function write(app) {
   if (!$('plan-form')) return;
-  const p = planParams(app);
+  const p = planParams(app, deps.readOptions());
   $('plan-model').value = p.model;
   $('plan-frame').value = p.frame;
   for (const [id, , , path] of NUMBERS) $(id).value = get(p, path) ?? '';
-  const d = app.planDistances?.length === 3 ? app.planDistances : [DISTANCES[0], p.survey.distance_m ?? DISTANCES[1], DISTANCES[2]];
+  const d = app.planDistances?.length === 3 ? [...app.planDistances] : [DISTANCES[0], DISTANCES[1], DISTANCES[2]];
+  d[1] = p.survey.distance_m ?? DISTANCES[1];
   DIST_IDS.forEach((id, i) => { $(id).value = d[i]; });
 }
 
@@ -148,12 +176,8 @@ export function write(app) {
 async function fillFromData(app) {
   const api = await deps.loadWhole();
   const o = deps.readOptions();
-  const p = planParams(app);
-  if (o.tolerance_deg) p.tolerance_deg = o.tolerance_deg;
-  if (o.inclinometer_sigma_deg) p.inclinometer_sigma_deg = o.inclinometer_sigma_deg;
+  const p = planParams(app, o);
   p.frame = o.frame;
-  p.survey = { ...o.survey };
-  delete p.survey.station_enh;
   const { dataset } = api.datasetFromText({ points: deps.textOf('in-points'), readings: deps.textOf('in-readings'), references: deps.textOf('in-references'), options: o });
   const pose = dataset?.poses?.find((x) => x.reflectors);
   const r = pose?.reflectors;
@@ -176,8 +200,9 @@ const worse = (p) => (p ? Math.max(p.roll_deg, p.pitch_deg) : null);
 export function render(app, api) {
   const { msg, el } = deps;
   const t = tr;
-  const p = planParams(app);
-  const distances = app.planDistances?.length === 3 ? app.planDistances : [DISTANCES[0], p.survey.distance_m, DISTANCES[2]];
+  const p = planParams(app, deps.readOptions());
+  syncShared();
+  const distances = [app.planDistances?.[0] ?? DISTANCES[0], p.survey.distance_m, app.planDistances?.[2] ?? DISTANCES[2]];
   const at = (d, extra = {}) => api.plan({ ...p, survey: { ...p.survey, distance_m: d }, ...extra });
   const main = at(distances[1]);
   const summary = $('plan-summary');

@@ -92,7 +92,7 @@ export async function openRun(d) {
 /** The run's poses: the Plan mode's plan; without one, the tolerance's plan with the
  * number of poses asked for here (its default the number that plan needs). */
 function planRun() {
-  const params = planParams(deps.app);
+  const params = planParams(deps.app, deps.readOptions());
   const own = !deps.app.plan;
   $('run-count-box').hidden = !own;
   if (own) {

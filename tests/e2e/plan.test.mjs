@@ -41,13 +41,32 @@ test('the plan: poses needed per distance, the plot at three distances, the tilt
   await setField(page, 'plan-incl', 0.003);
   await setField(page, 'plan-tolerance', 0.05);
   const api = pkg.plan({ tolerance_deg: 0.05, survey: { point_sigma_mm: 0.3 }, inclinometer_sigma_deg: 0.003 });
-  assert.equal(api.poses_needed, 21);
+  assert.equal(api.poses_needed, 22);
   const text = await page.textContent('#plan-summary');
-  assert.match(text, /Poses needed for 0\.05°: 20 m → 21; 50 m → 21; 100 m → 21/);
+  assert.match(text, /Poses needed for 0\.05°: 20 m → 22; 50 m → 22; 100 m → 22/);
   assert.ok(text.includes(`±${api.predicted_95_deg.roll_deg.toFixed(4)}° roll`), text);
   // The tilt table: one row per planned pose, the API's tilts.
   const rows = page.locator('#plan-tilts tbody tr');
-  assert.equal(await rows.count(), 21);
+  assert.equal(await rows.count(), 22);
+  // One set of instrument settings: the plan's fields are the data's, both ways.
+  assert.equal(await page.inputValue('#opt-incl-sigma'), '0.003');
+  assert.equal(await page.inputValue('#opt-point-sigma'), '0.3');
+  assert.equal(await page.inputValue('#opt-tolerance'), '0.05');
+  await page.evaluate(() => {
+    const d = document.getElementById('opt-distance');
+    d.value = '30';
+    d.dispatchEvent(new Event('input', { bubbles: true }));
+  });
+  await page.waitForFunction(() => document.getElementById('plan-distance').value === '30');
+  await planned(page);
+  assert.match(await page.textContent('#plan-summary'), /poses, station at 30 m/);
+  await page.evaluate(() => {
+    const d = document.getElementById('opt-distance');
+    d.value = '50';
+    d.dispatchEvent(new Event('input', { bubbles: true }));
+  });
+  await page.waitForFunction(() => document.getElementById('plan-distance').value === '50');
+  await planned(page);
   assert.equal(await rows.nth(0).locator('td').nth(1).textContent(), api.tilts_deg[0].roll_deg.toFixed(2));
   assert.equal(await rows.nth(20).locator('td').nth(2).textContent(), api.tilts_deg[20].pitch_deg.toFixed(2));
   // The plot: three curves (one per distance) and the tolerance line.
