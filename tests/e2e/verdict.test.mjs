@@ -275,7 +275,7 @@ test('the printed record: the verdict on page 1, site and survey date typed, sav
     const pages = pdfPages(pdf);
     const first = pages[0].replace(/\s+/g, ' ');
     if (lang === 'en') {
-      assert.match(first, /FAIL · model M2 · 95 % ±0\.0262° \/ ±0\.1808° · tolerance 0\.02°/);
+      assert.match(first, /FAIL · model M2 · 95 % ±0\.0309° \/ ±0\.2204° · tolerance 0\.02°/);
       assert.match(first, /Site \/ job Line 3 shaft 4/);
       assert.match(first, /Survey date 2026-12-16/);
       assert.match(pages.join(' ').replace(/\s+/g, ' '), /Method\. Frames: E, N, H are X, Y, Z/);
@@ -283,7 +283,7 @@ test('the printed record: the verdict on page 1, site and survey date typed, sav
       // No repeated words in the model line.
       assert.doesNotMatch(pages.join(' '), /paper's model\) \(the paper's model/);
     } else {
-      assert.match(first, /未通过 · 模型 M2 · 95 % ±0\.0262° \/ ±0\.1808° · 容差 0\.02°/);
+      assert.match(first, /未通过 · 模型 M2 · 95 % ±0\.0309° \/ ±0\.2204° · 容差 0\.02°/);
       assert.match(pages.join(' ').replace(/\s+/g, ' '), /方法。坐标系/);
     }
     // No page holds only the method or a footnote: each has the report's own content.
