@@ -120,8 +120,19 @@ pub fn parse_log(
             }
             continue;
         }
-        let x = axis_value(rest, 'X');
-        let y = axis_value(rest, 'Y');
+        let (x, y) = (axis_value(rest, 'X'), axis_value(rest, 'Y'));
+        // A value that does not read is said, never cut to a number it is not.
+        let refused = [&x, &y]
+            .into_iter()
+            .flatten()
+            .find_map(|v| v.as_ref().err().cloned());
+        if let Some(m) = refused {
+            crate::problem::push_bounded(problems, Problem::at_line(input, line, m));
+            log.not_samples += 1;
+            log.first_not_sample.get_or_insert(line);
+            continue;
+        }
+        let (x, y) = (x.and_then(Result::ok), y.and_then(Result::ok));
         match (x, y) {
             (Some(x), Some(y)) => {
                 pending_x = None;
