@@ -266,9 +266,43 @@ pub fn parse_sdr33(
         .map(str::as_bytes);
     let units = SdrUnits {
         angle: header.and_then(|h| h.get(40).copied()).unwrap_or(b'1'),
-        distance: header.and_then(|h| h.get(41).copied()).unwrap_or(b'1'),
+        distance: header
+            .and_then(|h| h.get(41).copied())
+            .filter(u8::is_ascii_digit)
+            .unwrap_or(b'1'),
         clockwise: header.and_then(|h| h.get(45).copied()) != Some(b'2'),
     };
+    // The header's distance unit applies to every length: coordinates (08), slope
+    // distances (09) and heights (02, 03). A code this tool does not know reads nothing.
+    match (header.and_then(|h| h.get(41).copied()), units.distance) {
+        (_, b'2') => notes.push(message!(
+            "sdr_feet",
+            "lengths and coordinates in feet (the header says so): read as 0.3048 m each"
+        )),
+        (Some(_), b'1') => notes.push(message!(
+            "sdr_metres",
+            "lengths and coordinates in metres (the header says so)"
+        )),
+        (Some(code), _) if !code.is_ascii_digit() => notes.push(message!(
+            "sdr_unit_unknown",
+            "the header does not say the distance unit: lengths and coordinates read as metres"
+        )),
+        (None, _) => notes.push(message!(
+            "sdr_unit_unknown",
+            "the header does not say the distance unit: lengths and coordinates read as metres"
+        )),
+        (Some(_), code) => {
+            problems.push(
+                Problem::new(message!(
+                    "sdr_unit_unsupported",
+                    "the header's distance unit code '{code}' is not one this tool reads (1 metres, 2 feet): no point read, rather than lengths in an unknown unit",
+                    code = (code as char).to_string()
+                ))
+                .input(Input::Points),
+            );
+            return Vec::new();
+        }
+    }
     let (mut observations, mut seen_obs) = (Vec::new(), Seen::default());
     let (mut instrument_m, mut target_m) = (0.0, 0.0);
     for (i, l) in text.lines().enumerate() {
@@ -311,7 +345,13 @@ pub fn parse_sdr33(
         let mut ok = true;
         for (k, (from, to)) in [(21, 36), (37, 52), (53, 68)].into_iter().enumerate() {
             match parse_number(columns(l, from, to), Separator::Tab) {
-                Ok(x) => v[k] = x,
+                Ok(x) => {
+                    v[k] = if units.distance == b'2' {
+                        x * FOOT_M
+                    } else {
+                        x
+                    }
+                }
                 Err(m) => {
                     crate::problem::push_bounded(
                         problems,
@@ -401,9 +441,12 @@ struct SdrUnits {
     clockwise: bool,
 }
 
+/// One (international) foot, metres.
+const FOOT_M: f64 = 0.3048;
+
 fn sdr_length(text: &str, u: &SdrUnits) -> Option<f64> {
     let v = text.parse::<f64>().ok().filter(|v| v.is_finite())?;
-    Some(if u.distance == b'2' { v * 0.3048 } else { v })
+    Some(if u.distance == b'2' { v * FOOT_M } else { v })
 }
 
 fn sdr_angle_rad(text: &str, u: &SdrUnits) -> Option<f64> {
