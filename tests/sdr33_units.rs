@@ -92,7 +92,10 @@ fn feet_are_read_as_feet_everywhere() {
     };
     let (a, b) = (m2(&rm), m2(&rf));
     assert!((a.roll_deg / b.roll_deg - 1.0).abs() < 1e-3, "{a:?} {b:?}");
-    assert!((a.pitch_deg / b.pitch_deg - 1.0).abs() < 1e-3, "{a:?} {b:?}");
+    assert!(
+        (a.pitch_deg / b.pitch_deg - 1.0).abs() < 1e-3,
+        "{a:?} {b:?}"
+    );
     // The preview says the unit.
     let said = |p: &inclinocal::input::Preview| {
         p.points_read_as.iter().map(|m| m.code).collect::<Vec<_>>()

@@ -137,3 +137,28 @@ fn the_68_decimal_point_is_detected_through_the_js_api() {
         "{codes:?}"
     );
 }
+
+/// The live connection's reader takes every number form a sensor writes, or refuses it
+/// with a problem quoting it: `X=+1,500` is 1.5 (not 1), `X=+1.500E-01` 0.15 (not 1.5),
+/// `X=1e308` no sample (not 1).
+#[wasm_bindgen_test]
+fn read_log_reads_sensor_numbers_whole() {
+    let out = read_log(
+        "X=+1,500 Y=-2,500\nX=+1.500E-01 Y=+2.5e-1\nX=1e308 Y=0\n".into(),
+        3.into(),
+    )
+    .unwrap();
+    let samples = Float64Array::from(get(&out, "samples")).to_vec();
+    assert_eq!(samples.len(), 6, "{samples:?}");
+    assert!(samples[0].is_nan());
+    assert_eq!(&samples[1..3], &[1.5, -2.5]);
+    assert!((samples[4] - 0.15).abs() < 1e-15 && (samples[5] - 0.25).abs() < 1e-15);
+    assert_eq!(
+        get(&out, "problems.0.code").as_string().as_deref(),
+        Some("log_value_no_tilt")
+    );
+    assert!(get(&out, "problems.0.message")
+        .as_string()
+        .unwrap()
+        .contains("1e308"));
+}
