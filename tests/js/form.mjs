@@ -12,7 +12,7 @@ function element(tag, attrs) {
   const cls = new Set((attrs.class ?? '').split(/\s+/).filter(Boolean));
   return {
     tagName: tag.toUpperCase(), id: attrs.id, name: attrs.name, value: attrs.value ?? '', checked: 'checked' in attrs,
-    readOnly: false, placeholder: '', options: [], className: attrs.class ?? '',
+    readOnly: false, placeholder: '', options: [], className: attrs.class ?? '', dataset: {},
     classList: { add: (c) => cls.add(c), remove: (c) => cls.delete(c), contains: (c) => cls.has(c) },
     replaceChildren(...children) { this.options = children; this.value = children[0]?.value ?? ''; },
   };
