@@ -54,3 +54,27 @@ fn a_number_that_is_not_one_or_no_tilt_is_refused_and_quoted() {
         assert_eq!(problems[0].line, Some(1));
     }
 }
+
+// The frame's value against the core's number reader, for any token of the characters a
+// number may hold (tests/fuzz/fuzz_targets/log_numbers.rs runs the same under libFuzzer).
+mod against_the_number_reader {
+    use super::*;
+    use inclinocal::text::table::{parse_number, Separator};
+    use proptest::prelude::*;
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(2000))]
+        #[test]
+        fn the_sample_is_the_number_reader_s_or_none(token in "[0-9+\\-.,eE]{0,12}") {
+            let (samples, problems) = read(&format!("X={token} Y=0.5\n"));
+            let want = parse_number(token.strip_suffix(',').unwrap_or(&token), Separator::Whitespace)
+                .ok()
+                .filter(|v| v.abs() < 90.0);
+            match (want, samples.first()) {
+                (Some(v), Some(s)) => prop_assert_eq!(s[0], v),
+                (None, None) => prop_assert!(!problems.is_empty()),
+                (w, s) => prop_assert!(false, "{}: the number reader says {:?}, the log took {:?}", token, w, s),
+            }
+        }
+    }
+}

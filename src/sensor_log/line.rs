@@ -68,7 +68,7 @@ pub(super) fn axis_value(s: &str, axis: char) -> Option<Result<f64, Message>> {
                 let c = bytes[end];
                 let exponent = matches!(c, b'e' | b'E')
                     && end > 0
-                    && (bytes[end - 1].is_ascii_digit() || bytes[end - 1] == b'.')
+                    && (bytes[end - 1].is_ascii_digit() || matches!(bytes[end - 1], b'.' | b','))
                     && bytes
                         .get(end + 1)
                         .is_some_and(|n| n.is_ascii_digit() || matches!(n, b'+' | b'-'));
@@ -86,10 +86,18 @@ pub(super) fn axis_value(s: &str, axis: char) -> Option<Result<f64, Message>> {
             let tail = &v[end..];
             let word: String = tail.chars().take_while(char::is_ascii_alphabetic).collect();
             let past = tail[word.len()..].trim_start();
+            // What may follow a value: the end, a blank, `;`, a degree sign, another
+            // field (`Y=`, `T:`), the unit written out, or a comma before another field.
+            let next_field = |rest: &str| {
+                let rest = rest.trim_start();
+                let w: String = rest.chars().take_while(char::is_ascii_alphabetic).collect();
+                rest.is_empty()
+                    || (!w.is_empty() && rest[w.len()..].trim_start().starts_with(['=', ':']))
+            };
             let ends_well = match tail.chars().next() {
                 None => true,
-                Some(c) if c.is_whitespace() || matches!(c, ';' | ',' | '°' | '\u{00BA}') => true,
-                // Another field (`Y=`, `T:`) or the unit written after the number.
+                Some(',') => next_field(&tail[1..]),
+                Some(c) if c.is_whitespace() || matches!(c, ';' | '°' | '\u{00BA}') => true,
                 Some(c) if c.is_ascii_alphabetic() => {
                     past.starts_with(['=', ':'])
                         || (matches!(
