@@ -1,5 +1,5 @@
 // Shipped sizes (sizes are asserted, timings never): the release wasm has no name or
-// producers section, the first view stays within its budget (208 KB gzipped, node's
+// producers section, the first view stays within its budget (210 KB gzipped, node's
 // zlib at level 9), the whole module within a regression guard a few per cent above
 // what it is now, and the core imports no JS Math function (it uses std's).
 import { test } from 'node:test';
@@ -77,16 +77,17 @@ test('the first wasm module and the first view stay within their budgets; the wh
   // coefficient set's reading convention, the one verdict with its cautions and the advice
   // over all models, the live reading read as the fit reads it (livePose), the plan's
   // deciding term, the type-driven repair of saved states and the 95 % over the
-  // calibrated range (libm's erf, the leverage at 81 points) to 310.3 KB.)
-  assert.ok(wholeWasm <= 314_000, `whole wasm module ${wholeWasm} B gzipped`);
+  // calibrated range (libm's erf, the leverage at 81 points), sensor numbers read whole
+  // and SDR33's feet to 313.1 KB.)
+  assert.ok(wholeWasm <= 317_000, `whole wasm module ${wholeWasm} B gzipped`);
   // The first module is the whole one less reflector points, verify, apply, the link
   // checks, the generator and the data-set-object entries.
   assert.ok(firstWasm < wholeWasm - 25_000, `${firstWasm} vs ${wholeWasm}`);
   // (200 KB until the coefficient set's reading convention, the one verdict with its
-  // cautions, the advice over all models and the 95 % over the calibrated range, which
-  // the first view's fit needs, took the first module from 154.7 to 163.6 KB:
-  // docs/performance.md.)
-  assert.ok(firstView <= 208_000, `first view ${firstView} B gzipped (budget: 208 KB)`);
+  // cautions, the advice over all models, the 95 % over the calibrated range and the
+  // sensor numbers read whole, which the first view's fit needs, took the first module
+  // from 154.7 to 165.6 KB: docs/performance.md.)
+  assert.ok(firstView <= 210_000, `first view ${firstView} B gzipped (budget: 210 KB)`);
 });
 
 test('the glue is wasm-bindgen\'s as generated, and the core imports no Math function', () => {
