@@ -128,6 +128,21 @@ fn verify_refuses_readings_set_otherwise_than_the_set() {
     let max = ok.models[0].max_abs_deg.unwrap();
     // Residuals against the surveyed reference (its own noise included): 0.05°.
     assert!(max.roll_deg < 0.05 && max.pitch_deg < 0.05, "{max:?}");
+    // One verdict rule for a fit and a given set: on the poses it was fitted to, the set's
+    // 95 % is its fit's without the parameters' part, never more, so a set whose fit
+    // passes passes here too (not judged by its largest residual against a noisy
+    // reference).
+    let fit = calibrate_read_as(&ds, ReadingKind::Tilts, AngleUnit::Deg);
+    let fitted = fit.models.iter().find(|m| m.id.as_str() == "M4").unwrap();
+    let (v, f) = (
+        ok.models[0].predicted_95_deg.unwrap(),
+        fitted.predicted_95_deg.unwrap(),
+    );
+    assert!(
+        v.roll_deg <= f.roll_deg && v.pitch_deg <= f.pitch_deg,
+        "{v:?} {f:?}"
+    );
+    assert_eq!(ok.models[0].pass, v.roll_deg <= 0.02 && v.pitch_deg <= 0.02);
     // The page's default setting (angles) on the same texts: no model, one problem.
     let as_angles = dataset_from_text(&TextInput {
         options: TextOptions::default(),

@@ -114,7 +114,7 @@ let live = null;
 /** The user's own data go into box `id` (a file, a paste, a live recording): every box
  * still holding the example's text is cleared first, the page's state kept for Undo, and
  * said. Returns true when the example was put aside. */
-function replaceExample(id) {
+function replaceExample(id, note = () => t('example_replaced')) {
   const ex = app.exampleTexts;
   if (!ex) return false;
   const still = TEXT_IDS.filter((k) => ex[k] && textOf(k) === ex[k]);
@@ -124,7 +124,9 @@ function replaceExample(id) {
   for (const k of still) if (k !== id) setText(k, '');
   if (still.includes(id)) setText(id, '');
   exampleLabel(null);
-  status(() => t('example_replaced'));
+  status(note);
+  // The report follows the boxes (the example's is not left on screen).
+  schedule();
   $('undo').disabled = !canUndo();
   return true;
 }

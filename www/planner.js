@@ -135,7 +135,11 @@ const pending = () => { document.body.dataset.plan = 'pending'; };
  * typed: it is the one writing them). */
 function syncShared() {
   for (const [id, opt] of Object.entries(SHARED)) {
-    if ($(id) && document.activeElement !== $(id)) $(id).value = $(opt).value;
+    if ($(id) && document.activeElement !== $(id)) {
+      $(id).value = $(opt).value;
+      // An empty setting is its default: shown as the settings field shows it.
+      $(id).placeholder = $(opt).placeholder || '';
+    }
   }
 }
 

@@ -15,7 +15,7 @@ import { openStation } from './station-link.js';
 
 /** The English of this module's texts (zh.js has the Chinese). */
 const EN = {
-  run_reconnect: 'Reconnect', run_count_default: 'the plan of this tolerance needs', run_pose: 'Pose', run_set: 'set', run_now: 'inclinometer now', run_still: 'still', run_moving: 'moving',
+  run_example_aside: 'The example was put aside for the run (Undo brings it back).', run_reconnect: 'Reconnect', run_count_default: 'the plan of this tolerance needs', run_pose: 'Pose', run_set: 'set', run_now: 'inclinometer now', run_still: 'still', run_moving: 'moving',
   run_no_live: 'inclinometer not connected (Connect the inclinometer above, or type the reading)',
   run_measured: 'measured', run_todo: 'to do', run_partial: 'measured so far', run_missing: 'still to measure',
   run_aim: 'Aim at prism', run_then: 'then press', run_measure: 'Measure pose', run_measure_prism: 'Measure prism',
@@ -76,7 +76,7 @@ export async function openRun(d) {
   run = { ...run, ...(load() ?? {}) };
   if (!$('run')) build();
   // A run starts clean: the example's texts are put aside (said, and Undo brings them back).
-  if (deps.app.exampleTexts) deps.replaceExample('in-points');
+  if (deps.app.exampleTexts) deps.replaceExample('in-points', () => tr('run_example_aside'));
   $('run').hidden = false;
   $('run').scrollIntoView?.({ block: 'start' });
   try {

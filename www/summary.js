@@ -69,9 +69,7 @@ export function renderSummary(div, mode, report, modelId, onShow = () => {}) {
       for (const [name, v, se, unit, digits] of coefficientTerms(m)) {
         items.push(el('span', { class: 'coef' }, [`${name} = ${num(v, digits)}${unit}`, ...(se === null || se === undefined ? [] : [el('span', { class: 'se', text: ` ± ${num(se, digits)}` })])]));
       }
-      if (mode === 'verify') {
-        items.push(el('span', { class: `verdict ${m.pass ? 'pass' : 'fail'}`, text: `${t(m.pass ? 'pass' : 'fail').toUpperCase()} (${report.tolerance_deg}°)` }));
-      } else if (m.ok && m.insufficient) {
+      if (m.ok && m.insufficient) {
         items.push(jump(`${t('no_verdict').toUpperCase()}: ${msg(m.insufficient)}`, 'verdict fail implausible', () => $('problems-section')));
       } else if (m.ok && m.implausible) {
         items.push(jump(`${t('not_valid').toUpperCase()}: ${msg(m.implausible)}`, 'verdict fail implausible', () => $('problems-section')));

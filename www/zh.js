@@ -23,7 +23,7 @@ export const ZH = {
   run_coordinates: '采用仪器按测站设置算出的坐标（GeoCOM 2082；否则为仪器坐标系中的水平角、竖直角、距离）',
   run_connect: '连接全站仪', run_stop: '停止', run_remeasure: '重新测量该姿态', run_add_anyway: '仍然加入',
   run_prisms: '该姿态的棱镜 a、b、c、d（每行 E N H）', run_reading: '该姿态的读数（x y），倾斜仪未连接时填写',
-  run_reconnect: '重新连接', run_count: '要测的姿态数', run_count_default: '此容差的计划需要', run_pose: '姿态', run_set: '设置', run_now: '倾斜仪当前', run_still: '静止', run_moving: '在动',
+  run_example_aside: '为本次标定已移开示例（可撤销）。', run_reconnect: '重新连接', run_count: '要测的姿态数', run_count_default: '此容差的计划需要', run_pose: '姿态', run_set: '设置', run_now: '倾斜仪当前', run_still: '静止', run_moving: '在动',
   run_no_live: '倾斜仪未连接（在上方连接倾斜仪，或输入读数）',
   run_measured: '已测', run_todo: '待测', run_partial: '已测部分', run_missing: '尚待测量',
   run_aim: '瞄准棱镜', run_then: '然后按', run_measure: '测量姿态', run_measure_prism: '测量棱镜',

@@ -162,8 +162,11 @@ fn finish(mut e: Evaluated, mut models: Vec<ModelReport>, recommend_model: bool)
         e.cfg.inclinometer_sigma_deg,
         &weights,
     );
+    // One verdict rule for a fit and for a given set (verify: no parameters fitted to
+    // these poses, its 95 % from the residuals' scatter beyond what the reference and the
+    // inclinometer explain).
+    one_verdict(&mut models, e.cfg.tolerance_deg);
     if recommend_model {
-        one_verdict(&mut models, e.cfg.tolerance_deg);
         better::advise(&mut models);
     }
     let (recommended, recommendation) =
@@ -192,10 +195,11 @@ fn finish(mut e: Evaluated, mut models: Vec<ModelReport>, recommend_model: bool)
     }
 }
 
-/// A fitted model's one verdict: its stated 95 % against the tolerance (a fit the target
-/// cannot have, or one the data cannot judge, never passes), written into `pass` and the
-/// coefficient file's `fit.pass`; leave-one-out residuals beyond the tolerance of a model
-/// that passes are a caution, not a second verdict.
+/// A model's one verdict: its stated 95 % against the tolerance (a fit the target cannot
+/// have, or one the data cannot judge, never passes), written into `pass` and the
+/// coefficient file's `fit.pass`, for a fit and for a given set alike; leave-one-out
+/// residuals beyond the tolerance of a model that passes are a caution, not a second
+/// verdict.
 fn one_verdict(models: &mut [ModelReport], tolerance_deg: f64) {
     for m in models.iter_mut().filter(|m| m.ok) {
         let pass = m.insufficient.is_none()

@@ -126,7 +126,8 @@ pub struct ModelReport {
     /// The model's one verdict (docs/method.md, "The verdict"). A fit passes when it is
     /// one the target can have, the data can show a verdict, and the 95 % of a corrected
     /// reading (`predicted_95_deg`) is within the tolerance on both angles; a given set
-    /// (verify) passes when every residual is within the tolerance.
+    /// (verify) by the same rule, with no parameters fitted to the poses (its 95 % from
+    /// the residuals' scatter beyond what the reference and the inclinometer explain).
     pub pass: bool,
     /// Statistics that disagree with the verdict, each a caution with its meaning (a fit
     /// that passes while its leave-one-out residuals exceed the tolerance): never a

@@ -218,7 +218,8 @@ pub fn judge(
             p,
             nf,
             incl2,
-            weights.grid_of(m.id),
+            // A given set (verify) has no parameters fitted to these poses: no part.
+            weights.grid_of(m.id).filter(|_| m.parameter_count > 0),
         );
         let (roll, pitch) = (roll.max(floor), pitch.max(floor));
         m.predicted_95_deg = Some(RollPitch {
