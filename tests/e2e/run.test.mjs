@@ -355,7 +355,9 @@ test('the live run reads as the fit reads: raw tilts held at the plan show Δ 0,
   // Never on top of the example: its texts are put aside, pose 1 is next.
   assert.equal(await page.inputValue('#in-points'), '');
   assert.equal(await page.inputValue('#in-readings'), '');
-  assert.match(await page.textContent('#link-status'), /replaced the example/);
+  assert.match(await page.textContent('#link-status'), /The example was put aside for the run/);
+  // …and the report follows the emptied boxes: nothing of the example's fit is left.
+  await page.waitForFunction(() => !/k₁ = 1\.005962/.test(document.getElementById('summary-body').textContent));
   assert.equal(await page.getAttribute('#run-measure', 'data-pose'), '1');
   // The planned tilt of pose 1, and a sensor held exactly there, as raw tilts:
   // θy = α, sin θx = −cos α · sin β (docs/method.md).
