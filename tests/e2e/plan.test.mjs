@@ -25,6 +25,18 @@ async function toPlan(page) {
   await planned(page);
 }
 
+/** The data's station distance (the Fit settings, hidden in this mode) set as an edit
+ * would; the plan's field follows it and the plan is made again. */
+async function setDataDistance(page, metres) {
+  await page.evaluate((m) => {
+    const d = document.getElementById('opt-distance');
+    d.value = m;
+    d.dispatchEvent(new Event('input', { bubbles: true }));
+  }, metres);
+  await page.waitForFunction((m) => document.getElementById('plan-distance').value === m, metres);
+  await planned(page);
+}
+
 async function setField(page, id, value) {
   await page.fill(`#${id}`, String(value));
   await planned(page);
@@ -52,21 +64,9 @@ test('the plan: poses needed per distance, the plot at three distances, the tilt
   assert.equal(await page.inputValue('#opt-incl-sigma'), '0.003');
   assert.equal(await page.inputValue('#opt-point-sigma'), '0.3');
   assert.equal(await page.inputValue('#opt-tolerance'), '0.05');
-  await page.evaluate(() => {
-    const d = document.getElementById('opt-distance');
-    d.value = '30';
-    d.dispatchEvent(new Event('input', { bubbles: true }));
-  });
-  await page.waitForFunction(() => document.getElementById('plan-distance').value === '30');
-  await planned(page);
+  await setDataDistance(page, '30');
   assert.match(await page.textContent('#plan-summary'), /poses, station at 30 m/);
-  await page.evaluate(() => {
-    const d = document.getElementById('opt-distance');
-    d.value = '50';
-    d.dispatchEvent(new Event('input', { bubbles: true }));
-  });
-  await page.waitForFunction(() => document.getElementById('plan-distance').value === '50');
-  await planned(page);
+  await setDataDistance(page, '50');
   assert.equal(await rows.nth(0).locator('td').nth(1).textContent(), api.tilts_deg[0].roll_deg.toFixed(2));
   assert.equal(await rows.nth(20).locator('td').nth(2).textContent(), api.tilts_deg[20].pitch_deg.toFixed(2));
   // The plot: three curves (one per distance) and the tolerance line.
