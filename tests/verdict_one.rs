@@ -7,6 +7,16 @@ use inclinocal::dataset::Dataset;
 use inclinocal::report::{calibrate, Report};
 use inclinocal::synth::{generate, SynthParams};
 
+/// The coefficient file's `fit.pass` of a model.
+fn file_pass(m: &inclinocal::report::ModelReport) -> Option<bool> {
+    m.coefficient_set.as_ref()?.fit.as_ref()?.pass
+}
+
+/// M4's report.
+fn model_m4(r: &Report) -> &inclinocal::report::ModelReport {
+    r.models.iter().find(|m| m.id.as_str() == "M4").unwrap()
+}
+
 fn with_tolerance(ds: &Dataset, tol: f64) -> Report {
     let mut ds = ds.clone();
     ds.settings.tolerance_deg = Some(tol);
@@ -23,7 +33,7 @@ fn leave_one_out_is_a_caution_not_a_second_verdict() {
     .unwrap();
     let ds = data.dataset();
     let first = calibrate(&ds);
-    let m4 = first.models.iter().find(|m| m.id.as_str() == "M4").unwrap();
+    let m4 = model_m4(&first);
     let p95 = m4.predicted_95_deg.unwrap();
     let loo = m4.loo_max_abs_deg.unwrap();
     let stated = p95.roll_deg.max(p95.pitch_deg);
@@ -33,40 +43,22 @@ fn leave_one_out_is_a_caution_not_a_second_verdict() {
     // A tolerance between them: the model passes, with the caution.
     let tol = (stated + loo_max) / 2.0;
     let r = with_tolerance(&ds, tol);
-    let m4 = r.models.iter().find(|m| m.id.as_str() == "M4").unwrap();
+    let m4 = model_m4(&r);
     assert!(m4.pass);
     assert_eq!(m4.verdict.as_ref().unwrap().code, "verdict_within");
-    assert_eq!(
-        m4.coefficient_set
-            .as_ref()
-            .unwrap()
-            .fit
-            .as_ref()
-            .unwrap()
-            .pass,
-        Some(true)
-    );
+    assert_eq!(file_pass(m4), Some(true));
     assert_eq!(m4.cautions.len(), 1);
     assert_eq!(m4.cautions[0].code, "caution_loo");
     // Below the stated 95 %: fails, everywhere, with no caution (nothing disagrees).
     let r = with_tolerance(&ds, stated * 0.95);
-    let m4 = r.models.iter().find(|m| m.id.as_str() == "M4").unwrap();
+    let m4 = model_m4(&r);
     assert!(!m4.pass);
     assert_eq!(m4.verdict.as_ref().unwrap().code, "verdict_beyond");
-    assert_eq!(
-        m4.coefficient_set
-            .as_ref()
-            .unwrap()
-            .fit
-            .as_ref()
-            .unwrap()
-            .pass,
-        Some(false)
-    );
+    assert_eq!(file_pass(m4), Some(false));
     assert!(m4.cautions.is_empty());
     // Beyond both: passes, no caution.
     let r = with_tolerance(&ds, loo_max * 1.1);
-    let m4 = r.models.iter().find(|m| m.id.as_str() == "M4").unwrap();
+    let m4 = model_m4(&r);
     assert!(m4.pass && m4.cautions.is_empty());
     // Every model: pass is exactly the verdict's "within".
     for m in r.models.iter().filter(|m| m.ok) {

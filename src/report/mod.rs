@@ -236,6 +236,25 @@ fn one_verdict(models: &mut [ModelReport], tolerance_deg: f64) {
 /// set's readings (when they are all of one kind) in degrees; [`set_reading_convention`]
 /// puts the kind and unit of a text's settings in its place.
 pub fn calibrate(dataset: &Dataset) -> Report {
+    let kinds = |tilts: bool| {
+        dataset
+            .poses
+            .iter()
+            .all(|p| matches!(p.inclinometer, crate::dataset::Reading::Tilts { .. }) == tilts)
+    };
+    let kind = if kinds(true) {
+        Some(ReadingKind::Tilts)
+    } else if kinds(false) {
+        Some(ReadingKind::Angles)
+    } else {
+        None
+    };
+    calibrate_with(dataset, kind.map(|k| (k, AngleUnit::Deg)))
+}
+
+/// [`calibrate`] with the readings' kind and unit the coefficient sets say (`None`: of
+/// both kinds, and the sets cannot say one).
+fn calibrate_with(dataset: &Dataset, reading: Option<(ReadingKind, AngleUnit)>) -> Report {
     let mut report = calibrate_as_read(dataset);
     alternatives::diagnose(dataset, &mut report, calibrate_as_read);
     // A misfit the settings explain (the data fit far better read otherwise) is not a
@@ -251,23 +270,10 @@ pub fn calibrate(dataset: &Dataset) -> Report {
             "The accuracy is judged once the data are read as the problems above say (the data fit far better read otherwise): set that first"
         );
     }
-    let kinds = |tilts: bool| {
-        dataset
-            .poses
-            .iter()
-            .all(|p| matches!(p.inclinometer, crate::dataset::Reading::Tilts { .. }) == tilts)
-    };
-    let kind = if kinds(true) {
-        Some(crate::readings::ReadingKind::Tilts)
-    } else if kinds(false) {
-        Some(crate::readings::ReadingKind::Angles)
-    } else {
-        None
-    };
     let confirmed = dataset.settings.sensor_reversed_confirmed.unwrap_or(false);
     set_reading_convention(
         &mut report,
-        kind.map(|k| ReadingConvention::new(k, AngleUnit::Deg, confirmed)),
+        reading.map(|(k, u)| ReadingConvention::new(k, u, confirmed)),
     );
     report
 }
@@ -329,13 +335,7 @@ fn calibrate_as_read(dataset: &Dataset) -> Report {
 /// [`calibrate`] of a data set read from texts whose readings were `kind` in `unit`: the
 /// coefficient sets say so.
 pub fn calibrate_read_as(dataset: &Dataset, kind: ReadingKind, unit: AngleUnit) -> Report {
-    let mut report = calibrate(dataset);
-    let confirmed = dataset.settings.sensor_reversed_confirmed.unwrap_or(false);
-    set_reading_convention(
-        &mut report,
-        Some(ReadingConvention::new(kind, unit, confirmed)),
-    );
-    report
+    calibrate_with(dataset, Some((kind, unit)))
 }
 
 /// [`verify`] of a data set read from texts whose readings were `kind` in `unit` (`None`:
