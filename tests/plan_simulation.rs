@@ -15,6 +15,7 @@ use inclinocal::dataset::{
     Dataset, FrameKind, PoseInput, Reading, Reflectors, RollPitch, Settings, SurveyAccuracy,
 };
 use inclinocal::models::{ModelId, Parameters};
+use inclinocal::plan::view::direction;
 use inclinocal::plan::{predict, rectangle, suggested_tilts, PlanInput};
 use inclinocal::report::calibrate;
 use inclinocal::synth::Rng;
@@ -66,6 +67,8 @@ struct Case {
     size_m: (f64, f64),
     noise: Noise,
     incl_sigma_deg: f64,
+    /// The station's horizontal view off the screen's normal, degrees (0: head-on).
+    view_deg: f64,
 }
 
 /// What `runs` simulated calibrations of a plan show.
@@ -95,6 +98,7 @@ fn simulate(c: &Case, runs: usize, seed: u64) -> Seen {
         survey,
         inclinometer_sigma_deg: c.incl_sigma_deg,
         readings_per_pose: 1,
+        station_direction: (c.view_deg != 0.0).then(|| direction(c.view_deg, 0.0)),
     };
     let predicted = predict(&plan).expect("a valid plan").predicted_95_deg;
     // The sensor as mounted. M2: reading = (true − b) / k per angle; M4: u_q = Q·u_s.
@@ -114,8 +118,21 @@ fn simulate(c: &Case, runs: usize, seed: u64) -> Seen {
     };
     let heading = 0.5f64;
     // The station's fixed line of sight: the screen's normal at zero tilt.
-    let sight = rot(0.0, 0.0, heading).transpose() * Vector3::y();
+    // Seen from the side: the view turned about the vertical (x̂ along a → b, ŷ the normal).
+    let v = c.view_deg.to_radians();
+    let sight = rot(0.0, 0.0, heading).transpose() * Vector3::new(v.sin(), v.cos(), 0.0);
     let centre = Vector3::new(500_000.0, 3_000_000.0, 20.0);
+    // The report is told where the station stands (seen from the side) as a user would.
+    let survey = match c.noise {
+        Noise::Station { distance_m, .. } if c.view_deg != 0.0 => {
+            let st = centre + sight * distance_m;
+            SurveyAccuracy {
+                station_enh: Some([st.x, st.y, st.z]),
+                ..survey
+            }
+        }
+        _ => survey,
+    };
     let mut rng = Rng::new(seed);
     let (mut roll_err, mut pitch_err) = (Vec::new(), Vec::new());
     let (mut within, mut stated) = ([0usize; 2], [0.0f64; 2]);
@@ -264,10 +281,27 @@ fn cases() -> Vec<Case> {
                     size_m,
                     noise,
                     incl_sigma_deg,
+                    view_deg: 0.0,
                 });
             }
         }
     }
+    // A station 45° to the side at 20 m: the angles (0.1 mm across) measure part of each
+    // prism's depth, finer than the EDM's 0.3 mm.
+    out.push(Case {
+        model: ModelId::M2,
+        frame: FrameKind::ThreePoint,
+        poses: 24,
+        range_deg: 3.0,
+        size_m: (0.5, 0.35),
+        noise: Noise::Station {
+            angle_arcsec: 1.0,
+            random_mm: 0.3,
+            distance_m: 20.0,
+        },
+        incl_sigma_deg: 0.003,
+        view_deg: 45.0,
+    });
     out
 }
 
@@ -334,6 +368,7 @@ fn more_poses_help_until_the_sensor_noise_and_a_plan_without_spread_is_refused()
         },
         inclinometer_sigma_deg: 0.003,
         readings_per_pose: 1,
+        station_direction: None,
     };
     let at = |n| predict(&plan(n)).unwrap().predicted_95_deg;
     let (a, b, c) = (at(12), at(48), at(4800));

@@ -29,6 +29,7 @@ fn a_plan_gives_the_cores_prediction_and_the_poses_needed() {
         },
         inclinometer_sigma_deg: 0.003,
         readings_per_pose: 1,
+        station_direction: None,
     })
     .unwrap();
     assert_eq!(

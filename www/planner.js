@@ -30,7 +30,11 @@ const NUMBERS = [
   ['plan-random', 'dist_random', 'Random part per prism (mm; empty: all)', ['survey', 'distance_random_mm'], 0.05],
   ['plan-point', 'point_sigma', 'Or isotropic point σ (mm)', ['survey', 'point_sigma_mm'], 0.01],
   ['plan-incl', 'incl_sigma', 'Inclinometer σ (°)', ['inclinometer_sigma_deg'], 0.001],
+  ['plan-view', 'plan_view', 'Station to the side of the target\'s axis (°; + towards b)', ['view_deg'], 5],
+  ['plan-elevation', 'plan_elevation', 'Station above the target (elevation, °)', ['elevation_deg'], 1],
 ];
+/** The fields that may be negative (the station's direction). */
+const SIGNED = new Set(['plan-view', 'plan-elevation']);
 const DIST_IDS = ['plan-d-near', 'plan-distance', 'plan-d-far'];
 /** The plan form's fields that are the page's one set of instrument settings: each edits
  * the data's setting of the same name (and shows it). */
@@ -47,6 +51,8 @@ const EN = {
   plan_needed: 'Poses needed for', plan_plot_title: 'predicted 95 % of a corrected reading (worse angle)', plan_plot_x: 'poses',
   plan_plot_y: '95 % (°)', plan_done: 'done', plan_tilts_caption: 'Tilts to set, in this order',
   plan_reading_x: 'reading 1', plan_reading_y: 'reading 2',
+  plan_side: 'to the side', plan_above: 'above', plan_station_data: 'where the data\'s station stands',
+  plan_views: 'Poses needed from the side', 
   plan_signs: 'Signs (docs/method.md): +roll α, the top of the screen leans toward the station (the side the prisms face); +pitch β, the top leans toward prisms b and d (right, seen from the station). Write the inclinometer\'s two values as it shows them, then tick.',
 };
 
@@ -75,8 +81,9 @@ export function planParams(app, options = null) {
   }
   if (options) {
     const s = { ...options.survey };
-    // The plan's station looks at the screen head-on at the distance (no position).
-    delete s.station_enh;
+    // The data's station position is used with the data's reflectors (the same frame);
+    // otherwise the plan's station stands at the distance in the form's direction.
+    if (!p.target?.reflectors) delete s.station_enh;
     p.survey = s;
     if (options.inclinometer_sigma_deg != null) p.inclinometer_sigma_deg = options.inclinometer_sigma_deg;
     if (options.tolerance_deg != null) p.tolerance_deg = options.tolerance_deg;
@@ -95,7 +102,7 @@ export function mount(root, out, app, d, edited) {
   const fields = [
     label('plan_model', 'Model to fit', select('plan-model', [['M2', 'plan_m2', 'M2 per-axis linear (the paper\'s)'], ['M3', 'plan_m3', 'M3 coupled affine'], ['M4', 'plan_m4', 'M4 mounting rotation'], ['M0', 'plan_m0', 'M0 mean offset']])),
     label('plan_frame', 'Frame', select('plan-frame', [['three_point', 'plan_three', 'three-point (a, b, c)'], ['four_point', 'plan_four', 'four-point plane (a, b, c, d)']])),
-    ...NUMBERS.map(([id, key, text, , step]) => label(key, text, el('input', { id, type: 'number', step, min: 0 }))),
+    ...NUMBERS.map(([id, key, text, , step]) => label(key, text, el('input', { id, type: 'number', step, min: SIGNED.has(id) ? undefined : 0 }))),
     ...DIST_IDS.map((id, i) => label(`plan_d${i}`, ['Compare: nearer station (m)', 'Station to target (m)', 'Compare: farther station (m)'][i], el('input', { id, type: 'number', step: 1, min: 1 }))),
   ];
   const layout = el('p', { id: 'plan-layout', class: 'note' });
@@ -206,9 +213,13 @@ export function render(app, api) {
   const t = tr;
   const p = planParams(app, deps.readOptions());
   syncShared();
-  const distances = [app.planDistances?.[0] ?? DISTANCES[0], p.survey.distance_m, app.planDistances?.[2] ?? DISTANCES[2]];
-  const at = (d, extra = {}) => api.plan({ ...p, survey: { ...p.survey, distance_m: d }, ...extra });
-  const main = at(distances[1]);
+  const first = api.plan(p);
+  // Where the station stands (as given, or the data's station seen from its reflectors):
+  // the comparisons keep its direction at their own distances.
+  const distances = [app.planDistances?.[0] ?? DISTANCES[0], first.station_distance_m ?? p.survey.distance_m, app.planDistances?.[2] ?? DISTANCES[2]];
+  const { station_enh: _, ...survey } = p.survey;
+  const at = (d, extra = {}) => api.plan({ ...p, survey: { ...survey, distance_m: d }, view_deg: first.view_deg, elevation_deg: first.elevation_deg, ...extra });
+  const main = first;
   const summary = $('plan-summary');
   summary.replaceChildren();
   const line = (text, cls = '') => summary.append(el('span', { class: `verdict-line ${cls}`, text }));
@@ -225,7 +236,9 @@ export function render(app, api) {
   const f = (v) => v.toFixed(4);
   const pr = main.predicted_95_deg;
   const within = pr.roll_deg <= p.tolerance_deg && pr.pitch_deg <= p.tolerance_deg;
-  line(`${main.model}, ${main.poses} ${t('plan_poses_at')} ${distances[1]} m: ±${f(pr.roll_deg)}° ${t('angle_roll')}, ±${f(pr.pitch_deg)}° ${t('angle_pitch')} (95 %, ${t('plan_corrected_reading')}) — ${within ? t('plan_within') : t('plan_beyond')} ${p.tolerance_deg}°`, within ? 'pass' : 'fail');
+  const r1 = (v) => Math.round(v * 10) / 10;
+  const where = [main.view_deg ? `${r1(Math.abs(main.view_deg))}° ${t('plan_side')}` : '', main.elevation_deg ? `${r1(main.elevation_deg)}° ${t('plan_above')}` : '', p.survey.station_enh && p.target.reflectors ? t('plan_station_data') : ''].filter(Boolean).join(', ');
+  line(`${main.model}, ${main.poses} ${t('plan_poses_at')} ${r1(distances[1])} m${where ? ` (${where})` : ''}: ±${f(pr.roll_deg)}° ${t('angle_roll')}, ±${f(pr.pitch_deg)}° ${t('angle_pitch')} (95 %, ${t('plan_corrected_reading')}) — ${within ? t('plan_within') : t('plan_beyond')} ${p.tolerance_deg}°`, within ? 'pass' : 'fail');
   const rs = main.reference_sigma_deg;
   line(`${t('plan_reference_sigma')} ±${f(rs.roll_deg)}° ${t('angle_roll')}, ±${f(rs.pitch_deg)}° ${t('angle_pitch')}; ${t('plan_psi')} ${main.detectable_psi_deg.toFixed(3)}°; ${t('plan_se')} ${main.standard_errors.map((e) => `${e.parameter} ${e.se.toPrecision(2)}${e.unit === 'deg' ? '°' : ''}`).join(', ')}`, 'advice');
   // The poses each distance needs, and the curves up to about twice the most of them.
@@ -234,6 +247,10 @@ export function render(app, api) {
   line(`${t('plan_needed')} ${p.tolerance_deg}°: ${distances.map((d, i) => `${d} m → ${needed[i] ?? `— (${msg(plans[i].poses_needed_reason)})`}`).join('; ')}`, needed[1] ? 'advice' : 'fail');
   // The term that decides the number (a third of it, and what that would need).
   if (main.decided_by) line(msg(main.decided_by), 'advice decided-by');
+  // Where a station would need fewer poses (seen from the side, the angles measure part of
+  // each prism's depth), with the poses from each view.
+  if (main.views.length) line(`${t('plan_views')}: ${main.views.map((v) => `${v.view_deg}° → ${v.poses_needed ?? '—'}`).join('; ')}`, 'advice plan-views');
+  if (main.fewer_poses_view) line(msg(main.fewer_poses_view), 'advice fewer-poses-view');
   const most = Math.max(main.poses, ...needed.filter((n) => n !== null), 12);
   const axis = poseAxis(main.minimum_poses, Math.min(2000, Math.ceil(most * 1.6)));
   const curves = distances.map((d) => at(d, { poses: 12, curve_poses: axis }).curve);

@@ -15,6 +15,8 @@ export const ZH = {
   plan_frame: '坐标系', plan_three: '三点 (a, b, c)', plan_four: '四点平面 (a, b, c, d)',
   plan_tolerance: '容差 (°)', plan_poses: '姿态数（留空：按需要）', plan_range_roll: '横滚范围 ± (°)', plan_range_pitch: '俯仰范围 ± (°)',
   plan_readings: '每个姿态平均的读数个数', plan_width: '反射片 a–b (m)', plan_height: '反射片 a–c (m)',
+  plan_view: '测站偏离标靶轴线的水平角（°；向 b 为正）', plan_elevation: '测站相对标靶的高度角（°）',
+  plan_side: '偏向一侧', plan_above: '高于标靶', plan_station_data: '数据中的测站位置', plan_views: '从侧面观测所需姿态数',
   plan_d0: '对比：较近测站 (m)', plan_d1: '测站至标靶 (m)', plan_d2: '对比：较远测站 (m)',
   plan_fill: '从数据中取设置和一个姿态的反射片', plan_use_rectangle: '使用矩形', plan_print: '打印倾角表',
   run_open: '现场标定…', run_title: '现场标定', run_about: '按计划的姿态逐个进行：把标靶倾斜到该姿态，等待“静止”，按“测量”。每个姿态一测完就与之前的姿态比对并加入数据（立即保存）；可随时停止，以后继续。',

@@ -10,6 +10,7 @@ use crate::dataset::{FrameKind, SurveyAccuracy};
 use crate::message::Message;
 use crate::models::ModelId;
 use crate::problem::{Input, Problem};
+use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
 
 /// Measured reflectors (any frame, metres: `[E, N, H]`); d optional.
@@ -65,9 +66,18 @@ pub struct PlanParams {
     /// Readings averaged per pose, ≥ 1; default 1.
     pub readings_per_pose: usize,
     pub target: PlanTarget,
-    /// The survey's precision, as the data set's `survey` setting (its station position
-    /// is not used: the plan's station looks at the screen head-on at `distance_m`).
+    /// The survey's precision, as the data set's `survey` setting. Its station position is
+    /// used with measured `target.reflectors` (the same frame): the station then stands
+    /// where it stood for them, at its own distance, and `view_deg`, `elevation_deg` and
+    /// `distance_m` are not used. Otherwise the station stands at `distance_m` from the
+    /// target's centre in the direction `view_deg`, `elevation_deg`.
     pub survey: SurveyAccuracy,
+    /// The station's horizontal angle off the screen's normal, degrees, within ±80
+    /// (positive towards b's side); default 0: head-on.
+    pub view_deg: f64,
+    /// The station's elevation seen from the target's centre, degrees, within ±80;
+    /// default 0.
+    pub elevation_deg: f64,
     /// σ of one inclinometer reading, degrees; default 0.005 (the report's default).
     pub inclinometer_sigma_deg: f64,
     /// Numbers of poses to predict for as well (a plot), each spread over the range; at
@@ -87,6 +97,8 @@ impl Default for PlanParams {
             readings_per_pose: 1,
             target: PlanTarget::default(),
             survey: SurveyAccuracy::default(),
+            view_deg: 0.0,
+            elevation_deg: 0.0,
             inclinometer_sigma_deg: 0.005,
             curve_poses: Vec::new(),
         }
@@ -131,6 +143,17 @@ pub struct PlanResult {
     pub minimum_poses: usize,
     /// The predictions for `curve_poses`.
     pub curve: Vec<CurvePoint>,
+    /// Where the plan's station stands: its horizontal view off the screen's normal and its
+    /// elevation (degrees) and its distance (metres), as given or from the measured
+    /// reflectors and station position.
+    pub view_deg: f64,
+    pub elevation_deg: f64,
+    pub station_distance_m: f64,
+    /// The poses the tolerance needs from other horizontal views (`plan::view`).
+    pub views: Vec<super::view::ViewEffect>,
+    /// The view that needs a third fewer poses or more (`plan_view_fewer`), with the
+    /// numbers; `null` when none does.
+    pub fewer_poses_view: Option<Message>,
     /// The poses the tolerance needs with each instrument term at a third of its value.
     pub sensitivity: Vec<super::sensitivity::TermEffect>,
     /// The term that decides this plan, with the numbers (`plan_decided_by`); `null` when
@@ -156,6 +179,11 @@ impl PlanResult {
             poses_needed_reason: None,
             minimum_poses: 0,
             curve: Vec::new(),
+            view_deg: p.view_deg,
+            elevation_deg: p.elevation_deg,
+            station_distance_m: p.survey.distance_m,
+            views: Vec::new(),
+            fewer_poses_view: None,
             sensitivity: Vec::new(),
             decided_by: None,
             problems: Vec::new(),
@@ -188,15 +216,29 @@ pub fn plan_of(p: &PlanParams) -> PlanResult {
             return out;
         }
     };
+    let (station_direction, survey) = match station(p) {
+        Ok(s) => s,
+        Err(m) => {
+            out.problems.push(problem(m));
+            return out;
+        }
+    };
+    (out.view_deg, out.elevation_deg) = super::view::angles_of(&station_direction);
+    out.station_distance_m = survey.distance_m;
     let base = PlanInput {
         model: p.model,
         frame: p.frame,
         tilts_deg: Vec::new(),
         use_range_deg: p.tilt_range_deg,
         layout_m,
-        survey: p.survey,
+        survey,
         inclinometer_sigma_deg: p.inclinometer_sigma_deg,
         readings_per_pose: p.readings_per_pose,
+        // Head-on exactly as before when the station is on the normal.
+        station_direction: (p.view_deg != 0.0
+            || p.elevation_deg != 0.0
+            || (p.target.reflectors.is_some() && p.survey.station_enh.is_some()))
+        .then_some(station_direction),
     };
     out.minimum_poses = minimum_poses(&base);
     let too_many = || {
@@ -216,6 +258,8 @@ pub fn plan_of(p: &PlanParams) -> PlanResult {
         Ok(n) => out.poses_needed = Some(n),
         Err(why) => out.poses_needed_reason = Some(why),
     }
+    (out.views, out.fewer_poses_view) =
+        super::view::views(&base, p.tolerance_deg, POSES_LIMIT, out.poses_needed);
     (out.sensitivity, out.decided_by) =
         super::sensitivity::sensitivity(&base, p.tolerance_deg, POSES_LIMIT, out.poses_needed);
     let tilts = match (&p.tilts_deg, p.poses) {
@@ -256,4 +300,42 @@ pub fn plan_of(p: &PlanParams) -> PlanResult {
         })
         .collect();
     out
+}
+
+/// The direction to the plan's station in the target's frame, and the survey it is
+/// measured with (its distance the station's own when measured): from the measured
+/// reflectors and station position when both are given, else from `view_deg`,
+/// `elevation_deg` at `distance_m`.
+fn station(p: &PlanParams) -> Result<(Vector3<f64>, SurveyAccuracy), Message> {
+    let mut survey = p.survey;
+    survey.validate()?;
+    let (Some(r), Some(st)) = (&p.target.reflectors, survey.station_enh) else {
+        super::view::check(p.view_deg, p.elevation_deg)?;
+        survey.station_enh = None;
+        return Ok((super::view::direction(p.view_deg, p.elevation_deg), survey));
+    };
+    let v = |q: [f64; 3]| Vector3::new(q[0], q[1], q[2]);
+    let (a, b, c) = (v(r.a), v(r.b), v(r.c));
+    let d = r.d.map(v).unwrap_or(b + c - a);
+    let frame = crate::geometry::three_point_frame(&a, &b, &c).map_err(|e| e.message())?;
+    let to_station = frame * (v(st) - (a + b + c + d) / 4.0);
+    let distance_m = to_station.norm();
+    let dir = to_station / distance_m;
+    let (view, elevation) = super::view::angles_of(&dir);
+    if !(distance_m.is_finite()
+        && distance_m > 0.5
+        && dir.y > 0.0
+        && view.abs() <= 80.0
+        && elevation.abs() <= 80.0)
+    {
+        return Err(crate::message!(
+            "plan_station_behind",
+            "the station position does not face the measured reflectors (seen {view}° off their normal at {distance_m} m): check the station's coordinates or the reflectors a, b, c",
+            view = crate::format::num(view.round()),
+            distance_m = crate::format::fixed(distance_m, 1)
+        ));
+    }
+    survey.station_enh = None;
+    survey.distance_m = distance_m;
+    Ok((dir, survey))
 }

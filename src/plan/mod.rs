@@ -26,6 +26,7 @@ mod design;
 mod predict;
 mod search;
 mod sensitivity;
+pub mod view;
 
 pub use api::{plan_of, CurvePoint, PlanParams, PlanReflectors, PlanResult, PlanTarget};
 pub use design::{layout_from_reflectors, rectangle, suggested_tilts};
@@ -61,9 +62,13 @@ pub struct PlanInput {
     /// normal towards the station, z up the screen), metres: [`rectangle`] or
     /// [`layout_from_reflectors`].
     pub layout_m: [Vector3<f64>; 4],
-    /// The survey's precision per point (its random part; a station position is not used:
-    /// the station looks at the screen head-on at `distance_m`).
+    /// The survey's precision per point (its random part; its station position is not
+    /// used: the station stands at `distance_m` along `station_direction`).
     pub survey: SurveyAccuracy,
+    /// The unit direction from the target's centre to the station, in the target's frame
+    /// at zero tilt ([`view::direction`]); `None`: head-on, along the screen's normal, every
+    /// prism seen along the same line.
+    pub station_direction: Option<Vector3<f64>>,
     /// σ of one inclinometer reading, degrees, ≥ 0 (in the calibration and in use).
     pub inclinometer_sigma_deg: f64,
     /// Readings averaged per pose, ≥ 1.

@@ -104,6 +104,14 @@ fn validate(p: &PlanInput) -> Result<(), Message> {
             "the inclinometer σ must not be negative"
         ));
     }
+    if let Some(d) = p.station_direction {
+        if !(d.iter().all(|c| c.is_finite()) && (d.norm() - 1.0).abs() < 1e-6 && d.y > 0.1) {
+            return Err(message!(
+                "plan_view",
+                "the station's view off the target's axis and its elevation must be numbers within ±80°"
+            ));
+        }
+    }
     if p.readings_per_pose == 0 {
         return Err(message!("plan_readings", "at least one reading per pose"));
     }
@@ -125,8 +133,11 @@ fn reference_covariance(p: &PlanInput, tilt: RollPitch) -> Result<Matrix2<f64>, 
             &pts[..],
         ),
     };
+    // The station stays where it stands while the target tilts under it.
     let survey = crate::dataset::SurveyAccuracy {
-        station_enh: None,
+        station_enh: p
+            .station_direction
+            .map(|d| (d * p.survey.distance_m).into()),
         ..p.survey
     };
     let degenerate = || {

@@ -153,3 +153,34 @@ test('the plan takes the settings and a pose\'s reflectors from the data, and sp
   assert.deepEqual(errors, []);
   await context.close();
 });
+
+test('the plan says where a station would need fewer poses, and plans from the side', async () => {
+  const { page, context, errors } = await openPage(env.browser, env.url);
+  await toPlan(page);
+  await setField(page, 'plan-width', 0.5);
+  await setField(page, 'plan-height', 0.35);
+  await setField(page, 'plan-incl', 0.003);
+  await setDataDistance(page, '30');
+  const params = { tolerance_deg: 0.02, target: { width_m: 0.5, height_m: 0.35 }, survey: { distance_m: 30 }, inclinometer_sigma_deg: 0.003 };
+  const headOn = pkg.plan(params);
+  assert.ok(headOn.fewer_poses_view, 'a view needs fewer poses');
+  const text = await page.textContent('#plan-summary');
+  // The poses from each view, and the view named with its numbers.
+  assert.ok(text.includes(`Poses needed from the side: ${headOn.views.map((v) => `${v.view_deg}° → ${v.poses_needed}`).join('; ')}`), text);
+  assert.equal(await page.textContent('.fewer-poses-view'), headOn.fewer_poses_view.message);
+  assert.match(headOn.fewer_poses_view.message, /^a station \d+° to the side of the target's axis would need \d+ poses \(\d+ from 0°\)/);
+  // Planned from 45° to the side: the headline says where, the number is the API's.
+  await setField(page, 'plan-view', 45);
+  const side = pkg.plan({ ...params, view_deg: 45 });
+  assert.ok(side.poses_needed < headOn.poses_needed, `${side.poses_needed} vs ${headOn.poses_needed}`);
+  const now = await page.textContent('#plan-summary');
+  assert.ok(now.includes(`M2, ${side.poses} poses, station at 30 m (45° to the side): ±${side.predicted_95_deg.roll_deg.toFixed(4)}°`), now);
+  // The comparisons keep the view at their own distances.
+  const near = pkg.plan({ ...params, view_deg: 45, survey: { distance_m: 20 } }).poses_needed;
+  assert.match(now, new RegExp(`20 m → ${near}; 30 m → ${side.poses_needed};`));
+  // A view no station can have is refused by name.
+  await setField(page, 'plan-view', 85);
+  assert.match(await page.textContent('#plan-summary'), /within ±80°/);
+  assert.deepEqual(errors, []);
+  await context.close();
+});

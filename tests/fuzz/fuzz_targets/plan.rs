@@ -41,6 +41,7 @@ fuzz_target!(|data: &[u8]| {
         survey,
         inclinometer_sigma_deg: b.f64(),
         readings_per_pose: b.u8() as usize,
+        station_direction: None,
     };
     let _ = predict(&plan);
     let _ = poses_needed(&plan, b.f64(), 200);
