@@ -47,10 +47,15 @@ pub struct Settings {
     /// near −1 is then expected and not reported as mirrored data; default false.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub sensor_reversed_confirmed: Option<bool>,
+    /// The random part per prism the run measured by repeated shots of pose 1's prisms
+    /// (`crate::quality::repeatability`): the report and the plan say whether the survey's
+    /// `distance_random_mm` is it.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub random_part_measured: Option<crate::quality::RandomPartEstimate>,
 }
 
 /// Names of the [`Settings`] fields, as in the JS object.
-pub const SETTINGS_FIELDS: [&str; 7] = [
+pub const SETTINGS_FIELDS: [&str; 8] = [
     "tolerance_deg",
     "frame",
     "survey",
@@ -58,6 +63,7 @@ pub const SETTINGS_FIELDS: [&str; 7] = [
     "reference_sigma_deg",
     "rigid_tolerance_mm",
     "sensor_reversed_confirmed",
+    "random_part_measured",
 ];
 
 /// Accuracy of the total station that measured the reflectors. The defaults are a 1″,

@@ -76,6 +76,8 @@ pub enum Input {
     Text,
     /// The planner's parameters (`plan`).
     Plan,
+    /// The calibration run's measurements (`randomPartFromRepeats`).
+    Run,
 }
 
 impl std::fmt::Display for Input {
@@ -100,6 +102,7 @@ impl Input {
             Input::Name => "name",
             Input::Text => "text",
             Input::Plan => "plan",
+            Input::Run => "run",
         }
     }
 }

@@ -1,6 +1,10 @@
 //! Statistics shared by the readers, the checks, the report and the plan: the median, and
 //! the 95 % quantiles of Student's t and of a mixture of normal errors.
 
+/// 1.96: the two-sided 95 % point of the normal distribution (the verdict's, the
+/// plan's and the repeated shots' one factor).
+pub const Z95: f64 = 1.96;
+
 /// Median (reorders `values` in place, std's `select_nth_unstable_by`), O(n); `None`
 /// when empty. Values are ordered by `f64::total_cmp` (NaN above +∞); for an even count
 /// the mean of the two middle values.
@@ -30,7 +34,7 @@ pub fn median(values: &mut [f64]) -> Option<f64> {
 /// pose is estimated from the residuals (ν = n − p), the normal's where the settings give
 /// it.
 pub fn t95(nu: f64) -> f64 {
-    let z: f64 = 1.96;
+    let z: f64 = Z95;
     if !(nu.is_finite() && nu >= 1.0) {
         return f64::INFINITY;
     }

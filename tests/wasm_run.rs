@@ -9,6 +9,7 @@
 use inclinocal::synth::{generate, SynthParams};
 use inclinocal::wasm::{
     calibrate_text, direction_of, pose_check, pose_lines, prism_reply, prism_start,
+    random_part_from_repeats,
 };
 use js_sys::JSON;
 use wasm_bindgen::JsValue;
@@ -173,4 +174,23 @@ fn a_gsi_online_run_through_the_js_api() {
     }
     // GSI-16 words: 1e-5 gon and 0.01 mm.
     same_coefficients(&typed, &run, 1e-3);
+}
+
+#[wasm_bindgen_test]
+fn repeated_shots_give_the_random_part_per_prism_or_a_problem() {
+    // Three prisms, 0, +0.3, −0.3, 0 mm about their means: s = √(0.54/9) mm.
+    let out = random_part_from_repeats(js(
+        "[[31.2004, 31.2007, 31.2001, 31.2004], [31.5571, 31.5574, 31.5568, 31.5571], [31.0018, 31.0021, 31.0015, 31.0018]]",
+    ))
+    .unwrap();
+    let e = get(&out, "estimate");
+    assert!((num(&e, "distance_random_mm") - 0.06f64.sqrt()).abs() < 1e-6);
+    assert_eq!(num(&e, "degrees_of_freedom"), 9.0);
+    // Not numbers, and too few shots: a problem, never a throw.
+    for bad in [r#"[["x"]]"#, "42", "[[20, 20.0001]]"] {
+        let out = random_part_from_repeats(js(bad)).unwrap();
+        assert!(get(&out, "estimate").is_null(), "{bad}");
+        let problems = js_sys::Array::from(&get(&out, "problems"));
+        assert_eq!(problems.length(), 1, "{bad}");
+    }
 }

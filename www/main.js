@@ -1,7 +1,7 @@
 // The page: wiring of inputs, modes, links, autosave, files and exports.
 import { startCore, firstApi, wholeApi, loadWhole } from './engine.js';
 import { compute, reportIs, renderReport, flushPlots, fullView, beforePrint, afterPrint } from './compute.js';
-import { readState, applyState, readInstruments, readOptions, fillUnitSelects, currentMode } from './state.js';
+import { readState, applyState, readInstruments, readOptions, fillUnitSelects, currentMode, setRandomPartMeasured } from './state.js';
 import { wireFiles, wireTextFile, sayEncoding } from './files.js';
 import { wireDocs, fillDocs } from './docs.js';
 import { save, saved, pushUndo, popUndo, canUndo, wireAutosave, seedUndoFromPreviousVisit } from './autosave.js';
@@ -83,7 +83,7 @@ const partFailed = (e) => status(() => `${t('part_failed')}: ${e.message}`, fals
 
 /** What the parts fetched later (the Plan mode, Calibrate live) use of the page. */
 const deps = { app, t, msg, el, translate, frame: plotFrame, s: svgEl, showPlot, loadWhole, textOf, replaceExample,
-  readOptions: () => readOptions(app.excluded, app.logEdits), liveSamples: () => live.samples() };
+  readOptions: () => readOptions(app.excluded, app.logEdits), liveSamples: () => live.samples(), setRandomPartMeasured };
 
 /** The Plan mode (planner.js, fetched when first shown): its form built once, the plan
  * computed with the whole module `whole`. Null while the module is being fetched. */

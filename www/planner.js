@@ -86,6 +86,9 @@ export function planParams(app, options = null) {
     if (!p.target?.reflectors) delete s.station_enh;
     p.survey = s;
     if (options.inclinometer_sigma_deg != null) p.inclinometer_sigma_deg = options.inclinometer_sigma_deg;
+    // The run's measured random part per prism: the plan says whether it plans with it.
+    if (options.random_part_measured) p.random_part_measured = options.random_part_measured;
+    else delete p.random_part_measured;
     if (options.tolerance_deg != null) p.tolerance_deg = options.tolerance_deg;
   }
   return p;
@@ -246,6 +249,7 @@ export function render(app, api) {
   const needed = plans.map((x) => x.poses_needed);
   line(`${t('plan_needed')} ${p.tolerance_deg}°: ${distances.map((d, i) => `${d} m → ${needed[i] ?? `— (${msg(plans[i].poses_needed_reason)})`}`).join('; ')}`, needed[1] ? 'advice' : 'fail');
   // The term that decides the number (a third of it, and what that would need).
+  if (main.random_part) line(msg(main.random_part), 'advice random-part');
   if (main.decided_by) line(msg(main.decided_by), 'advice decided-by');
   // Where a station would need fewer poses (seen from the side, the angles measure part of
   // each prism's depth), with the poses from each view.

@@ -97,6 +97,8 @@ export function renderAccuracy(p, report, shown) {
   // more: that the reference σ is unknown, or (in red) that nothing can show the tolerance.
   const says = red || a.message.code === 'accuracy_reference_unknown' || !m?.noise_check;
   if (says) lines.push({ text: msg(a.message), class: red ? 'fail' : 'advice' });
+  // The random part per prism the run measured: whether this verdict uses it.
+  if (a.random_part) lines.push({ text: msg(a.random_part), class: 'advice random-part' });
   p.className = 'note';
   for (const l of lines) p.append(el('span', { class: `verdict-line ${l.class}`, text: l.text }));
 }

@@ -30,6 +30,8 @@ const EN = {
   run_still_needed: 'Poses still needed', run_all_done: 'all the plan\'s poses are measured',
   run_no_samples: 'no inclinometer sample arrived while the prisms were measured',
   run_motorised_first: 'pose 1 is aimed by hand: its directions are stored for the next poses',
+  run_random_measured: 'Random part per prism measured from pose 1\'s repeated shots', run_random_used: 'the plan and the verdict use it from now on (Random part per prism, in the survey settings)',
+  run_repeat_shot: 'shot', run_repeats_no_distance: 'the repeated shots give no slope distance (coordinates from the station setup): the random part per prism was not measured',
   run_no_serial: 'This browser has no Web Serial: type or paste each pose\'s prisms below.',
 };
 const LETTERS = ['a', 'b', 'c', 'd'];
@@ -126,6 +128,8 @@ function build() {
       label('run_timeout', 'Reply within (s)', el('input', { id: 'run-timeout', type: 'number', min: 0.5, step: 0.5, value: s.timeout_s ?? 8 })),
       label('run_attempts', 'Attempts per request', el('input', { id: 'run-attempts', type: 'number', min: 1, max: 10, step: 1, value: s.attempts ?? 3 })),
       el('label', { class: 'check' }, [el('input', { id: 'run-atr', type: 'checkbox', checked: s.atr ?? false }), el('span', { 'data-i18n': 'run_atr', text: 'Motorised with ATR: later poses turn to the first pose\'s directions' })]),
+      el('label', { class: 'check' }, [el('input', { id: 'run-repeat', type: 'checkbox', checked: s.repeat ?? true }), el('span', { 'data-i18n': 'run_repeat', text: 'Shoot pose 1\'s prisms again to measure the random part per prism' })]),
+      label('run_repeats', 'Extra shots per prism', el('input', { id: 'run-repeats', type: 'number', min: 1, max: 10, step: 1, value: s.repeats ?? 3 })),
       el('label', { class: 'check' }, [el('input', { id: 'run-coordinates', type: 'checkbox', checked: s.coordinates ?? false }), el('span', { 'data-i18n': 'run_coordinates', text: 'Coordinates from the instrument\'s station setup (GeoCOM 2082; otherwise Hz, V, distance in the instrument\'s frame)' })]),
       el('button', { id: 'run-connect', type: 'button', disabled: !serial, onclick: connect, 'data-i18n': 'run_connect', text: 'Connect total station' }),
       el('button', { id: 'run-disconnect', type: 'button', class: 'secondary', disabled: true, onclick: () => drop(tr('run_disconnected'), true), 'data-i18n': 'live_disconnect', text: 'Disconnect' }),
@@ -154,6 +158,7 @@ function build() {
       label('run_reading', 'Reading of this pose (x y), when the inclinometer is not connected', el('input', { id: 'run-reading', type: 'text', size: 20 })),
     ]),
     el('p', { id: 'run-check', class: 'note' }),
+    el('p', { id: 'run-random', class: 'note' }),
     el('p', { id: 'run-needed', class: 'note' }),
     el('ol', { id: 'run-log', class: 'run-log' }),
   ]);
@@ -165,7 +170,7 @@ function build() {
     planRun();
     render();
   });
-  for (const id of ['run-protocol', 'run-baud', 'run-parity', 'run-terminator', 'run-timeout', 'run-attempts', 'run-atr', 'run-coordinates']) {
+  for (const id of ['run-protocol', 'run-baud', 'run-parity', 'run-terminator', 'run-timeout', 'run-attempts', 'run-atr', 'run-coordinates', 'run-repeat', 'run-repeats']) {
     $(id).addEventListener('change', () => { saveSettings(); render(); });
   }
   deps.translate(section);
@@ -181,7 +186,8 @@ function saveSettings() {
     protocol: $('run-protocol').value, baud: Number($('run-baud').value), parity: $('run-parity').value,
     terminator: $('run-terminator').value, timeout_s: Number($('run-timeout').value) || 8,
     attempts: Math.min(10, Math.max(1, Math.round(Number($('run-attempts').value) || 3))), atr: $('run-atr').checked,
-    coordinates: $('run-coordinates').checked,
+    coordinates: $('run-coordinates').checked, repeat: $('run-repeat').checked,
+    repeats: Math.min(10, Math.max(1, Math.round(Number($('run-repeats').value) || 3))),
   };
   keep();
   return run.settings;
@@ -394,9 +400,13 @@ async function measure() {
       const { point } = got;
       p.prisms[letter] = point;
       // The direction to turn to for this prism in later poses: the instrument's own.
-      if (got.polar) (p.polar ??= {})[letter] = [got.polar[0], got.polar[1]];
+      if (got.polar) {
+        (p.polar ??= {})[letter] = [got.polar[0], got.polar[1]];
+        (p.repeatsFirst ??= {})[letter] = got.polar[2];
+      }
       note(`${tr('run_pose')} ${n}${letter}: ${point.map((v) => v.toFixed(4)).join(' ')}`);
       keep();
+      if (n === 1 && run.settings.repeat) await repeatShots(p, letter, n);
     }
   } catch {
     // The link went: drop() has said so; the prisms measured are kept.
@@ -408,6 +418,44 @@ async function measure() {
   keep();
   if (!missingPrisms(n).length) finishPose(n);
   render();
+}
+
+/** Pose 1's prism `letter` shot again without turning away (the setting's number of
+ * times): its slope distances, for the random part per prism. */
+async function repeatShots(p, letter, n) {
+  const first = p.repeatsFirst?.[letter];
+  // Coordinates from the station setup give no slope distance to repeat.
+  if (typeof first !== 'number') { (p.repeats ??= {})[letter] = []; return; }
+  const shots = [first];
+  for (let r = 0; r < run.settings.repeats; r += 1) {
+    if (stopAsked) break;
+    const again = await prism(letter, n);
+    if (!again?.polar) break;
+    shots.push(again.polar[2]);
+    note(`${tr('run_pose')} ${n}${letter} ${tr('run_repeat_shot')} ${r + 2}: ${again.polar[2].toFixed(4)} m`);
+  }
+  (p.repeats ??= {})[letter] = shots;
+  keep();
+}
+
+/** The random part per prism from pose 1's repeated shots (the core's estimate), into the
+ * survey setting the fit, its verdict and the plan use; said here and by them. */
+function useRepeats(p) {
+  if (!p.repeats || !run.settings?.repeat) return;
+  const lists = LETTERS.map((l) => p.repeats[l]).filter((v) => Array.isArray(v) && v.length);
+  const out = $('run-random');
+  if (!lists.length) { out.textContent = tr('run_repeats_no_distance'); out.className = 'note caution'; return; }
+  const r = api.randomPartFromRepeats(lists);
+  if (!r.estimate) { out.textContent = r.problems.map(deps.msg).join(' · '); out.className = 'note caution'; return; }
+  const e = r.estimate;
+  deps.setRandomPartMeasured(e);
+  const field = $('opt-dist-random');
+  field.value = e.distance_random_mm.toFixed(2);
+  field.dispatchEvent(new Event('input', { bubbles: true }));
+  out.textContent = `${tr('run_random_measured')}: ${e.distance_random_mm.toFixed(2)} mm (95 %: ${e.low_mm.toFixed(2)}–${e.high_mm.toFixed(2)} mm, ${e.shots} shots): ${tr('run_random_used')}`;
+  out.className = 'note';
+  out.dataset.randomMm = e.distance_random_mm.toFixed(2);
+  note(out.textContent);
 }
 
 /** The inclinometer samples since the pose's measurement began. */
@@ -430,6 +478,7 @@ function finishPose(n) {
     run.directions = LETTERS.slice(0, reflectorCount()).map((l) => p.polar?.[l] ?? api.directionOf(p.prisms[l]));
     if ($('run-atr').checked) note(tr('run_motorised_first'));
   }
+  if (n === 1) useRepeats(p);
   check(n);
 }
 

@@ -34,6 +34,12 @@ const INSTRUMENTS = {
   operator: 'inst-operator', notes: 'inst-notes',
 };
 
+/** The random part per prism the run measured (pose 1's repeated shots; a
+ * RandomPartEstimate), or null: a setting with no field of its own, kept with the others. */
+let randomPartMeasured = null;
+/** Sets it (the run, or a restored state). */
+export function setRandomPartMeasured(e) { randomPartMeasured = e ?? null; }
+
 function numberOf(id) {
   const v = Number.parseFloat($(id).value);
   return Number.isFinite(v) ? v : null;
@@ -53,6 +59,7 @@ export function readOptions(excluded, edits = []) {
   for (const [k, id] of Object.entries(SELECTS)) o[k] = $(id).value;
   for (const [k, id] of Object.entries(NUMBERS)) o[k] = numberOf(id);
   if ($('opt-sensor-reversed').checked) o.sensor_reversed_confirmed = true;
+  if (randomPartMeasured) o.random_part_measured = randomPartMeasured;
   o.log = { frame68_decimals: $('opt-frame68').value === 'auto' ? null : Number($('opt-frame68').value), edits: [...edits] };
   for (const [k, [id, d]] of Object.entries(LOG)) o.log[k] = numberOf(id) ?? d;
   return o;
@@ -111,6 +118,7 @@ export function applyState(app, s) {
   setSelect('opt-reflectors', o.reflectors ?? 4);
   for (const [k, id] of Object.entries(NUMBERS)) $(id).value = o[k] ?? '';
   $('opt-sensor-reversed').checked = o.sensor_reversed_confirmed === true;
+  setRandomPartMeasured(o.random_part_measured);
   for (const [k, [id, d]] of Object.entries(SURVEY)) $(id).value = o.survey?.[k] ?? d;
   // Absent (an older state): the default; null: all of the distance σ per prism.
   const random = o.survey === undefined || !('distance_random_mm' in o.survey) ? 0.3 : o.survey.distance_random_mm;

@@ -80,6 +80,10 @@ pub struct PlanParams {
     pub elevation_deg: f64,
     /// σ of one inclinometer reading, degrees; default 0.005 (the report's default).
     pub inclinometer_sigma_deg: f64,
+    /// The random part per prism the run measured (`null`: none): the plan says whether
+    /// its survey's `distance_random_mm` is it.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub random_part_measured: Option<crate::quality::RandomPartEstimate>,
     /// Numbers of poses to predict for as well (a plot), each spread over the range; at
     /// most 200 numbers and 200,000 poses in all.
     pub curve_poses: Vec<usize>,
@@ -100,6 +104,7 @@ impl Default for PlanParams {
             view_deg: 0.0,
             elevation_deg: 0.0,
             inclinometer_sigma_deg: 0.005,
+            random_part_measured: None,
             curve_poses: Vec::new(),
         }
     }
@@ -154,6 +159,9 @@ pub struct PlanResult {
     /// The view that needs a third fewer poses or more (`plan_view_fewer`), with the
     /// numbers; `null` when none does.
     pub fewer_poses_view: Option<Message>,
+    /// Whether the random part per prism planned with is the run's measurement
+    /// (`random_part_measured_used`, `…_not_used`); `null` when the run measured none.
+    pub random_part: Option<Message>,
     /// The poses the tolerance needs with each instrument term at a third of its value.
     pub sensitivity: Vec<super::sensitivity::TermEffect>,
     /// The term that decides this plan, with the numbers (`plan_decided_by`); `null` when
@@ -184,6 +192,9 @@ impl PlanResult {
             station_distance_m: p.survey.distance_m,
             views: Vec::new(),
             fewer_poses_view: None,
+            random_part: p
+                .random_part_measured
+                .map(|m| crate::quality::random_part_note(&p.survey, &m)),
             sensitivity: Vec::new(),
             decided_by: None,
             problems: Vec::new(),

@@ -39,8 +39,7 @@ use crate::dataset::{FrameKind, SurveyAccuracy};
 use crate::models::ModelId;
 use nalgebra::Vector3;
 
-/// 1.96: the two-sided 95 % point of the normal distribution.
-pub(crate) const Z95: f64 = 1.96;
+pub(crate) use crate::stats::Z95;
 
 /// z of a one-sided 80 % probability: a ψ of `(1.96 + 0.8416)·σ(ψ̂)` is found different
 /// from 0 at the 5 % level in 80 % of calibrations.

@@ -250,5 +250,6 @@ pub fn accuracy(
         expected_sigma_deg: expected,
         measurable: judged && (by_settings || by_data),
         message,
+        random_part: None,
     }
 }

@@ -174,14 +174,19 @@ fn finish(mut e: Evaluated, mut models: Vec<ModelReport>, recommend_model: bool)
             Some((id, why)) => (Some(id), Some(why)),
             None => (None, None),
         };
+    let mut accuracy = accuracy::accuracy(
+        &e.poses,
+        &models,
+        e.cfg.inclinometer_sigma_deg,
+        e.cfg.tolerance_deg,
+        &weights,
+    );
+    accuracy.random_part = e
+        .cfg
+        .random_part_measured
+        .map(|m| crate::quality::random_part_note(&e.cfg.survey, &m));
     Report {
-        accuracy: accuracy::accuracy(
-            &e.poses,
-            &models,
-            e.cfg.inclinometer_sigma_deg,
-            e.cfg.tolerance_deg,
-            &weights,
-        ),
+        accuracy,
         used_count: e.used.iter().filter(|u| **u).count(),
         pose_count: e.poses.len(),
         poses: e.poses,

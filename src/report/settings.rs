@@ -22,6 +22,8 @@ pub struct Resolved {
     pub rigid_tolerance_mm: f64,
     /// The user has confirmed a sensor axis mounted reversed (no mirror warning).
     pub sensor_reversed_confirmed: bool,
+    /// The random part per prism the run measured (said beside the accuracy).
+    pub random_part_measured: Option<crate::quality::RandomPartEstimate>,
 }
 
 /// What a number setting must be.
@@ -112,6 +114,7 @@ pub fn resolve(s: &Settings, problems: &mut Vec<Problem>) -> Resolved {
             problems,
         ),
         sensor_reversed_confirmed: s.sensor_reversed_confirmed.unwrap_or(false),
+        random_part_measured: s.random_part_measured,
         rigid_tolerance_mm: pick(
             s.rigid_tolerance_mm,
             DEFAULT_RIGID_TOLERANCE_MM,

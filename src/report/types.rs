@@ -215,6 +215,10 @@ pub struct Accuracy {
     /// 3 × expected σ ≤ tolerance on both angles.
     pub measurable: bool,
     pub message: Message,
+    /// Whether the random part per prism in use is the run's own measurement (repeated
+    /// shots of pose 1's prisms), with its interval; `null` when the run measured none.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub random_part: Option<Message>,
 }
 
 impl ModelReport {

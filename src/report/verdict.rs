@@ -7,9 +7,7 @@ use super::types::{ModelReport, RollPitch};
 use crate::format::fixed;
 use crate::message;
 
-/// The 95 % quantile of a normal error, in σ.
-pub const Z95: f64 = 1.96;
-pub use crate::stats::{mixture_95, t95};
+pub use crate::stats::{mixture_95, t95, Z95};
 
 /// Each model's leverage weights at points spread over the calibrated range
 /// ([`crate::models::leverage::grid_weights`]), computed once per report.

@@ -141,3 +141,43 @@ pub fn pose_lines(
     }
     to_js(&Lines { points, readings })
 }
+
+/// What `randomPartFromRepeats` returns: the estimate, or the problem that stops it.
+#[derive(serde::Serialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
+pub struct RepeatsResult {
+    pub estimate: Option<crate::quality::RandomPartEstimate>,
+    pub problems: Vec<crate::problem::Problem>,
+}
+
+/// `randomPartFromRepeats(distancesM) -> RepeatsResult`: the random part per prism from
+/// pose 1's prisms shot in a row (`distancesM`: each prism's slope distances, metres),
+/// with its 95 % interval (`src/quality/repeatability.rs`). A list that is not numbers,
+/// too few shots or a distance that is not positive come back as a problem.
+#[wasm_bindgen(js_name = randomPartFromRepeats, unchecked_return_type = "RepeatsResult")]
+pub fn random_part_from_repeats(
+    #[wasm_bindgen(unchecked_param_type = "number[][]")] distances_m: JsValue,
+) -> Result<JsValue, JsError> {
+    use crate::problem::{Input, Problem};
+    let read: Result<Vec<Vec<f64>>, _> = serde_wasm_bindgen::from_value(distances_m);
+    let result = match read
+        .map_err(|e| {
+            crate::message!(
+                "repeats_not_numbers",
+                "the repeated shots are not lists of numbers ({detail})",
+                detail = e.to_string()
+            )
+        })
+        .and_then(|d| crate::quality::random_part_from_repeats(&d))
+    {
+        Ok(e) => RepeatsResult {
+            estimate: Some(e),
+            problems: Vec::new(),
+        },
+        Err(m) => RepeatsResult {
+            estimate: None,
+            problems: vec![Problem::new(m).input(Input::Run)],
+        },
+    };
+    to_js(&result)
+}

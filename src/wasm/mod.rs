@@ -37,7 +37,7 @@ use convert::to_js;
 #[cfg(feature = "tools")]
 pub use instrument::{
     direction_of, geocom_reply, geocom_request, gsi_online_reply, gsi_online_request, pose_check,
-    pose_lines, prism_reply, prism_start,
+    pose_lines, prism_reply, prism_start, random_part_from_repeats,
 };
 #[cfg(feature = "tools")]
 pub use logs::read_log;

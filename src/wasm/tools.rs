@@ -281,7 +281,8 @@ fn settings_from_js(obj: &JsValue, problems: &mut Vec<Problem>) -> Settings {
         inclinometer_sigma_deg,
         reference_sigma_deg,
         rigid_tolerance_mm,
-        sensor_reversed_confirmed
+        sensor_reversed_confirmed,
+        random_part_measured
     );
     s
 }

@@ -7,7 +7,8 @@
 // the inclinometer's x, y), the station's axis and Hz zero, and the prism aimed at by
 // hand (`aimed`). The inclinometer sends `X=…` / `Y=…` frames every 50 ms for the
 // current pose (plus `inclNoise` degrees, alternating in sign). The station answers,
-// with normal pointing noise of `angleNoiseRad` on Hz and V when set,
+// with normal pointing noise of `angleNoiseRad` on Hz and V when set (and of
+// `distanceNoiseM` on the slope distance),
 // GeoCOM (0 link check, 9027 turn, 9037 ATR, 2008 measure, 2108 Hz/V/slope distance,
 // 2082 the grid coordinates of a station set up on the grid, the transaction id echoed)
 // or GSI Online (`GET/M/WI21/WI22/WI31`, GSI-16 words: gon
@@ -38,7 +39,11 @@ export function installFakes(world) {
   const measured = (p) => {
     const [hz, v, d] = polar(p);
     const n = w.angleNoiseRad ?? 0;
-    return [hz + n * normal(), v + n * normal(), d];
+    // The EDM's random part per shot, `distanceNoiseM` metres when set; every slope
+    // distance answered is kept in `distances`.
+    const dist = w.distanceNoiseM ? d + w.distanceNoiseM * normal() : d;
+    (w.distances ??= []).push(dist);
+    return [hz + n * normal(), v + n * normal(), dist];
   };
   /** The user aims the telescope at prism `k` by hand. */
   window.fakeAim = (k) => {

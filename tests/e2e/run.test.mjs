@@ -393,3 +393,46 @@ test('the live run reads as the fit reads: raw tilts held at the plan show Δ 0,
   assert.deepEqual(pageErrors, []);
   await context.close();
 });
+
+test('pose 1\'s prisms shot again measure the random part per prism: the verdict and the plan use it and say so', async () => {
+  const { page, context, pageErrors } = await openPage(env.browser, env.url, {
+    context: { viewport: { width: 1366, height: 1000 } },
+    // The EDM's random part 0.3 mm per shot.
+    beforeGoto: (p) => p.addInitScript(installFakes, { ...world('geocom'), distanceNoiseM: 0.0003 }),
+  });
+  await openRun(page);
+  // On by default: 3 extra shots per prism.
+  assert.equal(await page.isChecked('#run-repeat'), true);
+  assert.equal(await page.inputValue('#run-repeats'), '3');
+  await connectBoth(page, 'geocom');
+  await poseOneByHand(page);
+  await page.waitForFunction(() => document.getElementById('run-random').dataset.randomMm);
+  // The core's estimate from the 16 distances the station answered (4 prisms × 4 shots).
+  const distances = await page.evaluate(() => window.fakeWorld.distances);
+  assert.equal(distances.length, 16);
+  const lists = [0, 1, 2, 3].map((k) => distances.slice(4 * k, 4 * k + 4));
+  const { estimate: e } = pkg.randomPartFromRepeats(lists);
+  assert.equal(e.degrees_of_freedom, 12);
+  assert.ok(e.low_mm < 0.3 && 0.3 < e.high_mm, `${e.low_mm}–${e.high_mm} mm holds the fake's 0.3 mm`);
+  const mm = e.distance_random_mm.toFixed(2);
+  assert.equal(await page.inputValue('#opt-dist-random'), mm);
+  assert.equal(await page.textContent('#run-random'), `Random part per prism measured from pose 1's repeated shots: ${mm} mm (95 %: ${e.low_mm.toFixed(2)}–${e.high_mm.toFixed(2)} mm, 16 shots): the plan and the verdict use it from now on (Random part per prism, in the survey settings)`);
+  // The verdict says it rests on the run's measurement…
+  await computed(page);
+  await page.waitForFunction(() => document.querySelector('#accuracy .random-part'));
+  assert.match(await page.textContent('#accuracy .random-part'), new RegExp(`^the random part per prism, ${mm} mm, is the run's own measurement \\(16 shots of pose 1's 4 prisms`));
+  // …and the plan too; a different setting is said as not the run's.
+  await page.check('input[name=mode][value=plan]');
+  await page.waitForFunction(() => document.body.dataset.plan === 'ready' && document.querySelector('#plan-summary .random-part'));
+  assert.match(await page.textContent('#plan-summary .random-part'), /is the run's own measurement/);
+  await page.fill('#plan-random', '0.5');
+  await page.waitForFunction(() => /the setting 0\.5 mm is used instead/.test(document.querySelector('#plan-summary .random-part')?.textContent ?? ''));
+  // Kept with the settings: a reload says it again.
+  await saved(page);
+  await page.reload();
+  await page.waitForSelector('body[data-ready="true"]');
+  await page.waitForFunction(() => document.body.dataset.plan === 'ready' && document.querySelector('#plan-summary .random-part'));
+  assert.match(await page.textContent('#plan-summary .random-part'), new RegExp(`run measured a random part per prism of ${mm} mm`));
+  assert.deepEqual(pageErrors, []);
+  await context.close();
+});
