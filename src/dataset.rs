@@ -134,6 +134,28 @@ impl SurveyAccuracy {
                 "survey distance must be a positive number of metres"
             ));
         }
+        // Beyond any total station (and where squares of the values would overflow).
+        let limits = [
+            ("angle σ (″)", self.angle_sigma_arcsec, 3600.0),
+            ("distance σ (mm)", self.distance_sigma_mm, 1000.0),
+            ("ppm", self.distance_ppm, 1000.0),
+            ("point σ (mm)", self.point_sigma_mm.unwrap_or(0.0), 1000.0),
+            (
+                "random part per prism (mm)",
+                self.distance_random_mm.unwrap_or(0.0),
+                1000.0,
+            ),
+            ("station distance (m)", self.distance_m, 100_000.0),
+        ];
+        if let Some((name, value, limit)) = limits.into_iter().find(|(_, v, l)| v > l) {
+            return Err(crate::message!(
+                "survey_too_large",
+                "the survey setting {name} = {value} is beyond what a total station gives (at most {limit})",
+                name,
+                value = crate::format::num(value),
+                limit
+            ));
+        }
         if self
             .station_enh
             .is_some_and(|s| s.iter().any(|v| !v.is_finite()))

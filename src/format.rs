@@ -1,11 +1,15 @@
 //! Numbers and user text as messages show them: std's formatting, invisible and
 //! bidirectional characters shown escaped.
 
-/// The shortest text that reads back as `x` (std's `Display`: `3`, `2.5`, `0.0001`);
-/// `NaN`, `inf`, `-inf` for the non-finite.
+/// The shortest text that reads back as `x` (std's `Display`: `3`, `2.5`, `0.0001`;
+/// std's `LowerExp` beyond 10¹⁵ and below 10⁻⁶: `1e154`, not 155 digits); `NaN`, `inf`,
+/// `-inf` for the non-finite.
 pub fn num(x: f64) -> String {
     if x.is_infinite() {
         return if x > 0.0 { "inf" } else { "-inf" }.into();
+    }
+    if x != 0.0 && !(1e-6..1e15).contains(&x.abs()) {
+        return format!("{x:e}");
     }
     format!("{x}")
 }

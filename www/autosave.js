@@ -29,6 +29,22 @@ let onChange = () => {};
 let channel = null;
 /** Ids other open tabs said they have (answers to `ask`). */
 const heard = new Set();
+/** The slots of the tabs open now (each holds a Web Lock named after its slot while it
+ * is open, released when it closes or crashes): never evicted to make room. */
+let openIds = new Set();
+const LOCK = 'inclinocal.open.';
+/** The last state given to `save`, written again when another tab removed this slot. */
+let lastState = null;
+
+function holdSlot(id) {
+  navigator.locks?.request(`${LOCK}${id}`, () => new Promise(() => {})).catch(() => {});
+}
+
+function refreshOpen() {
+  navigator.locks?.query?.().then((q) => {
+    openIds = new Set((q.held ?? []).map((l) => l.name).filter((n) => n?.startsWith(LOCK)).map((n) => n.slice(LOCK.length)));
+  }).catch(() => {});
+}
 
 const newId = () => `${Date.now().toString(36)}${Math.random().toString(36).slice(2, 8)}`;
 
@@ -40,24 +56,76 @@ function session(key, value) {
   return null;
 }
 
-/** A saved state longer than this (JSON characters) is written in parts of this size,
- * one part per task, then a head naming them: one `setItem` of 2 MB held the page for
- * 90 ms. The head is written last, so a page closed midway keeps the previous whole state. */
+/** A saved state is written in parts of at most this many characters, one part per
+ * task when it is large, then a head naming them: one `setItem` of 2 MB held the page for
+ * 90 ms. The head is written last and the previous generation removed only after it, so
+ * a page closed midway, or a storage that fills up, keeps the previous whole state. */
 export const PART_CHARS = 200_000;
 
-/** The text under `key`, joined from its parts when its head names some; null when
- * there is none (or a part is missing). */
-function readText(key) {
-  const raw = localStorage.getItem(key);
-  if (!raw || !raw.startsWith('{"parts":')) return raw;
-  const head = JSON.parse(raw);
-  const parts = [];
-  for (let i = 0; i < head.parts; i += 1) {
-    const p = localStorage.getItem(`${key}.${head.gen}.${i}`);
-    if (p === null) return null;
-    parts.push(p);
+/** The texts saved as pieces of their own: a damaged part loses only its piece. */
+const TEXT_PIECES = ['points', 'readings', 'references', 'apply_text'];
+
+/** FNV-1a (32 bits) of a string's code units: a part cut short or altered reads as
+ * damaged, never as other work. */
+function checksum(text) {
+  let h = 0x811c9dc5;
+  for (let i = 0; i < text.length; i += 1) {
+    h ^= text.charCodeAt(i);
+    h = Math.imul(h, 0x01000193);
   }
-  return parts.join('');
+  return h >>> 0;
+}
+
+/** The pieces of the last state read that could not be restored ('settings', a text's
+ * name, or 'all'), for the page to name. */
+let damage = [];
+
+/** The state under `key` and the pieces lost (`{ state, lost }`), null when there is
+ * none. Reads the head-and-parts form (each part checked against its length and
+ * checksum), the earlier parts form and a plain JSON text. */
+function readSaved(key) {
+  const raw = localStorage.getItem(key);
+  if (!raw) return null;
+  let head = null;
+  try { head = JSON.parse(raw); } catch { return { state: null, lost: ['all'] }; }
+  if (!head || typeof head !== 'object' || !('parts' in head)) return { state: head, lost: [] };
+  if (!Array.isArray(head.pieces)) {
+    // The earlier form: one JSON text cut in parts.
+    const parts = [];
+    for (let i = 0; i < head.parts; i += 1) {
+      const p = localStorage.getItem(`${key}.${head.gen}.${i}`);
+      if (p === null) return { state: null, lost: ['all'] };
+      parts.push(p);
+    }
+    try { return { state: JSON.parse(parts.join('')), lost: [] }; } catch { return { state: null, lost: ['all'] }; }
+  }
+  const lost = [];
+  let state = null;
+  const texts = {};
+  for (const piece of head.pieces) {
+    let text = '';
+    let whole = Number.isInteger(piece.from) && Number.isInteger(piece.to);
+    for (let i = piece.from; whole && i < piece.to; i += 1) {
+      const p = localStorage.getItem(`${key}.${head.gen}.${i}`);
+      if (p === null || p.length !== head.lens?.[i] || checksum(p) !== head.sums?.[i]) whole = false;
+      else text += p;
+    }
+    if (piece.name === 'settings') {
+      try { state = whole ? JSON.parse(text) : null; } catch { state = null; }
+      if (!state || typeof state !== 'object') { state = null; lost.push('settings'); }
+    } else if (whole) {
+      texts[piece.name] = text;
+    } else {
+      lost.push(piece.name);
+    }
+  }
+  if (!state && !Object.keys(texts).length) return { state: null, lost: ['all'] };
+  // The fields in the order they were saved (the "unchanged" check compares the JSON).
+  const all = { ...(state ?? { v: 1 }), ...texts };
+  const order = Array.isArray(head.keys) ? head.keys.filter((k) => k in all) : [];
+  const out = {};
+  for (const k of [...order, ...Object.keys(all)]) if (!(k in out)) out[k] = all[k];
+  return { state: out, lost };
 }
 
 /** The JSON texts this page wrote or read under each key (the "unchanged" check without
@@ -66,10 +134,16 @@ const known = new Map();
 
 function read(key) {
   try {
-    const raw = readText(key);
-    if (raw !== null) known.set(key, raw);
-    return raw ? JSON.parse(raw) : null;
+    const got = readSaved(key);
+    damage = got?.lost ?? [];
+    if (got?.state && !damage.length) known.set(key, JSON.stringify(got.state));
+    return got?.state ?? null;
   } catch { return null; }
+}
+
+/** What the last read of saved work could not restore: `[]`, piece names, or `['all']`. */
+export function savedDamage() {
+  return damage;
 }
 
 /** Removes the parts of `key` of every generation but `keep` (all when `keep` is null). */
@@ -118,7 +192,7 @@ function write(key, text, quiet = false) {
       return true;
     } catch (e) {
       const list = index();
-      const oldest = list.filter((x) => x.id !== session(TAB)).pop();
+      const oldest = list.filter((x) => x.id !== session(TAB) && !openIds.has(x.id)).pop();
       const full = e?.name === 'QuotaExceededError' || e?.code === 22;
       if (!full || !oldest) {
         if (!quiet) onProblem(full ? 'storage_full' : 'storage_unavailable');
@@ -218,10 +292,10 @@ function store(state, now) {
   const key = WORK + id;
   const text = JSON.stringify(state);
   // Unchanged work (a reload restoring it) keeps its date in Recent work.
-  let same = false;
-  try { same = (known.has(key) ? known.get(key) : readText(key)) === text; } catch { /* storage blocked */ }
-  if (same) return;
+  if (known.get(key) === text) return;
   const entry = { id, name: nameOf(state), saved_at: new Date().toISOString(), lines: lineCount(state.readings) + lineCount(state.references), mode: state.mode };
+  // A small state in one write (one setItem is whole or not at all), the parts of a
+  // larger one's earlier generation removed after it.
   if (text.length <= PART_CHARS) {
     if (!write(key, text)) return;
     dropParts(key);
@@ -229,32 +303,41 @@ function store(state, now) {
     listed(entry);
     return;
   }
-  inFlight = { key, text, entry, gen: Date.now().toString(36), next: 0 };
+  // A large one: the settings (everything but the big texts) and each text, in parts.
+  const rest = { ...state };
+  const named = [];
+  for (const name of TEXT_PIECES) {
+    if (typeof state[name] === 'string' && state[name]) named.push([name, state[name]]);
+    delete rest[name];
+  }
+  const parts = [];
+  const pieces = [];
+  for (const [name, body] of [['settings', JSON.stringify(rest)], ...named]) {
+    const from = parts.length;
+    for (let at = 0; at < body.length || at === 0; at += PART_CHARS) parts.push(body.slice(at, at + PART_CHARS));
+    pieces.push({ name, from, to: parts.length });
+  }
+  inFlight = { key, text, entry, gen: `${Date.now().toString(36)}${Math.random().toString(36).slice(2, 5)}`, keys: Object.keys(state), parts, pieces, lens: [], sums: [], next: 0 };
   finishParts(now);
 }
 
-/** Writes the next part of the state in flight (all of them when `now`), then its head. */
+/** Writes the next part of the state in flight (all of them when `now`), then its head;
+ * the previous generation is removed only once the head names the new one. A part that
+ * does not fit leaves the previous save as it was (said by `write`). */
 function finishParts(now) {
   clearTimeout(partTimer);
   while (inFlight) {
     const f = inFlight;
-    const at = f.next * PART_CHARS;
-    if (at < f.text.length) {
-      const part = (quiet) => write(`${f.key}.${f.gen}.${f.next}`, f.text.slice(at, at + PART_CHARS), quiet);
-      let ok = part(f.next === 0);
-      // A full storage may not hold this tab's previous state and the new one's parts
-      // together: the previous one (an older version of the same work) goes, then a retry.
-      if (!ok && f.next === 0) {
-        dropOld(f);
-        ok = part(false);
-      }
-      if (!ok) {
-        // Not written (the storage is full or blocked, said).
+    if (f.next < f.parts.length) {
+      const part = f.parts[f.next];
+      if (!write(`${f.key}.${f.gen}.${f.next}`, part)) {
         inFlight = null;
         removeGen(f.key, f.gen);
         flushed();
         return;
       }
+      f.lens.push(part.length);
+      f.sums.push(checksum(part));
       f.next += 1;
       if (!now) {
         partTimer = setTimeout(() => finishParts(false), 0);
@@ -263,7 +346,7 @@ function finishParts(now) {
       continue;
     }
     inFlight = null;
-    if (write(f.key, JSON.stringify({ parts: f.next, gen: f.gen }))) {
+    if (write(f.key, JSON.stringify({ parts: f.next, gen: f.gen, keys: f.keys, pieces: f.pieces, lens: f.lens, sums: f.sums }))) {
       dropParts(f.key, f.gen);
       known.set(f.key, f.text);
       listed(f.entry);
@@ -274,17 +357,15 @@ function finishParts(now) {
   }
 }
 
-/** Removes the previous state of `f.key` (its parts and its head). */
-function dropOld(f) {
-  dropParts(f.key, f.gen);
-  try { localStorage.removeItem(f.key); } catch { /* storage blocked */ }
-  known.delete(f.key);
-}
-
 /** Puts `entry` first in Recent work. */
 function listed(entry) {
-  const list = [entry, ...index().filter((e) => e.id !== entry.id)];
-  for (const old of list.splice(RECENT_MAX)) forget(old.id);
+  const all = [entry, ...index().filter((e) => e.id !== entry.id)];
+  // Beyond RECENT_MAX the oldest closed ones go; an open tab's slot stays listed.
+  const list = all.slice(0, RECENT_MAX);
+  for (const old of all.slice(RECENT_MAX)) {
+    if (openIds.has(old.id)) list.push(old);
+    else forget(old.id);
+  }
   write(INDEX, JSON.stringify(list));
   onChange();
 }
@@ -292,6 +373,8 @@ function listed(entry) {
 /** Saves this tab's work after a short pause; flushed when the page is hidden or closed. */
 export function save(state) {
   pending = state;
+  lastState = state;
+  refreshOpen();
   clearTimeout(timer);
   timer = setTimeout(() => flush(false), DELAY_MS);
   signal('pending');
@@ -359,7 +442,18 @@ export function wireAutosave(problem, changed) {
   }
   addEventListener('pagehide', () => flush());
   document.addEventListener('visibilitychange', () => { if (document.visibilityState === 'hidden') flush(); });
-  addEventListener('storage', (e) => { if (e.key === INDEX) changed(); });
+  addEventListener('storage', (e) => {
+    if (e.key === INDEX) changed();
+    // Another tab removed this tab's slot (an older page, or a storage cleared): said,
+    // and the work written again.
+    if (e.key === WORK + session(TAB) && e.newValue === null && lastState) {
+      known.delete(e.key);
+      onProblem('storage_evicted');
+      save(lastState);
+    }
+  });
+  holdSlot(tabId());
+  refreshOpen();
   if (typeof BroadcastChannel === 'undefined') return;
   channel = new BroadcastChannel('inclinocal.tabs');
   channel.onmessage = (e) => {
@@ -370,6 +464,7 @@ export function wireAutosave(problem, changed) {
       // Another tab has this id: this one continues under a new id.
       const state = saved();
       session(TAB, newId());
+      holdSlot(session(TAB));
       if (state) save(state);
     }
   };
@@ -390,7 +485,7 @@ export async function openRecent(id) {
     heard.delete(id);
     channel?.postMessage({ ask: id });
     await new Promise((r) => setTimeout(r, channel ? 150 : 0));
-    if (!heard.has(id)) session(TAB, id);
+    if (!heard.has(id)) { session(TAB, id); holdSlot(id); }
   }
   return state;
 }

@@ -4,7 +4,7 @@ import { compute, reportIs, renderReport, flushPlots, fullView, beforePrint, aft
 import { readState, applyState, readInstruments, readOptions, fillUnitSelects, currentMode, setRandomPartMeasured } from './state.js';
 import { wireFiles, wireTextFile, sayEncoding } from './files.js';
 import { wireDocs, fillDocs } from './docs.js';
-import { save, saved, pushUndo, popUndo, canUndo, wireAutosave, seedUndoFromPreviousVisit } from './autosave.js';
+import { save, saved, savedDamage, pushUndo, popUndo, canUndo, wireAutosave, seedUndoFromPreviousVisit } from './autosave.js';
 import { renderRecent as showRecent, storageProblem as sayStorage } from './recent.js';
 import { wireGutters, refreshGutters, boxOf, goToLine } from './editor.js';
 import { wireOverflow } from './overflow.js';
@@ -336,8 +336,11 @@ function savedChecked() {
   return checked?.ok ? checked.state : null;
 }
 
-/** "Restored …" with what had to be set right, in the status line. */
+/** "Restored …" with what had to be set right, in the status line; a save partly
+ * damaged names the pieces lost. */
 function sayRestored(key) {
+  const lost = savedDamage().filter((p) => p !== 'all');
+  if (lost.length) { status(() => `${t('restored_damaged')} ${lost.map((p) => t(`piece_${p}`)).join(t('list_sep'))}.`, false); return; }
   if (!repaired.length) { status(() => t(key)); return; }
   status(() => `${t(key)} ${t('restored_repaired')} ${repaired.map(msg).join(' · ')}`, false);
 }
@@ -517,6 +520,7 @@ async function main() {
       await loadExample($('example').value, true);
       // Job fields typed while the page was loading are the user's: kept with the example.
       app.dirty = edits;
+      if (savedDamage().includes('all')) status(() => t('save_damaged'), false);
     }
   }
   app.ready = true;

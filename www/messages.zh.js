@@ -68,7 +68,13 @@ export const MESSAGES = {
   geocom_com_error: '过程 {procedure}：线路报告通信错误 {code}',
   geocom_return_unknown: '过程 {procedure}：返回码 {code} 为本页面未知的代码：不采用回复中的任何值',
   geocom_return: '过程 {procedure}：{name}（{code}）：{text}',
-  geocom_values: '过程 {procedure}：回复中可读的值有 {count} 个，应为 {wanted} 个',
+  geocom_values: '过程 {procedure}：回复的前几个值“{values}”中有限数值 {count} 个，应为 {wanted} 个',
+  survey_too_large: '测量设置 {name} = {value} 超出全站仪能给出的范围（至多 {limit}）',
+  plan_tolerance_range: '容差必须大于 0° 且不超过 10°（现为 {tolerance}）',
+  plan_inclinometer_range: '倾斜仪 σ 必须是不超过 10° 的数（现为 {sigma}）',
+  run_value_impossible: '仪器给出 {what} = {value}，超出其可测范围（{range}）：该棱镜未测',
+  connect_no_answer: '全站仪没有回复：请检查电缆、仪器是否开机并处于 {protocol} 模式，以及波特率、校验位和行结束符是否与其接口设置一致',
+  connect_no_atr: '仪器未能开启 ATR（{name} {code}）：可能没有 ATR。请取消勾选“带 ATR 的马达驱动”，逐个手动照准棱镜',
   gsi_online_code: '仪器回复“{reply}”（GSI Online 错误或警告代码）：未测量',
   gsi_online_empty: '回复中没有水平角、竖直角或距离（字 21、22、31）：“{reply}”',
   run_no_reply: '全站仪未按时回复（第 {attempt} 次，共 {attempts} 次）',
@@ -151,7 +157,7 @@ export const MESSAGES = {
   gsi_data_unreadable: '数据“{data}”不是数字',
   gsi_point_incomplete: '点 {point} 缺少东坐标、北坐标或高程（字 81、82、83）',
   gsi_units_code: '单位代码“{code}”不是长度单位（0、1、6、7 或 8）',
-  gsi_word_index: '“{word}”不以两位字索引开头',
+  gsi_word_index: '“{word}”不以字索引（2 或 3 位数字）开头',
   gsi_word_length: '“{word}”有 {count} 个数据字符（应为 8 或 16）：被截断？',
   gsi_word_short: '“{word}”太短或不是 ASCII',
   gsi_word_sign: '“{word}”第 7 位没有符号',
@@ -291,7 +297,7 @@ const GRC = {
   GRC_COM_TIMEDOUT: '请求在线路上超时', GRC_COM_PROC_UNAVAIL: '仪器不认识此过程',
   GRC_AUT_TIMEOUT: '未按时到达位置', GRC_AUT_MOTOR_ERROR: '马达错误', GRC_AUT_INCACC: '未精确到达位置',
   GRC_AUT_NO_TARGET: '未找到棱镜（ATR）', GRC_AUT_MULTIPLE_TARGETS: '视场中有多个棱镜（ATR）',
-  GRC_AUT_BAD_ENVIRONMENT: '目标搜索条件不良', GRC_AUT_NOT_ENABLED: '目标识别（ATR）未启用', GRC_AUT_ACCURACY: '未精确到达棱镜位置',
+  GRC_AUT_BAD_ENVIRONMENT: '目标搜索条件不良', GRC_AUT_NOT_ENABLED: '目标识别（ATR）未启用', GRC_AUT_ACCURACY: '未精确到达目标位置：重新定位', GRC_AUT_DEV_ERROR: 'ATR 偏差测量失败：重新定位', GRC_NOT_IMPL: '本仪器未实现（没有 ATR 或马达，或固件较旧）',
 };
 
 /** GSI Online's warning and error codes (src/points/gsi.rs `online_code_meaning`). */

@@ -12,6 +12,8 @@
 // come in `deps`: this bundle has no copy of them.
 import { planParams } from './planner.js';
 import { openStation } from './station-link.js';
+import { pause } from './lines.js';
+import { checkRun } from './run-state.js';
 
 /** The English of this module's texts (zh.js has the Chinese). */
 const EN = {
@@ -33,6 +35,12 @@ const EN = {
   run_random_measured: 'Random part per prism measured from pose 1\'s repeated shots', run_random_used: 'the plan and the verdict use it from now on (Random part per prism, in the survey settings)',
   run_repeat_shot: 'shot', run_repeats_no_distance: 'the repeated shots give no slope distance (coordinates from the station setup): the random part per prism was not measured',
   run_no_serial: 'This browser has no Web Serial: type or paste each pose\'s prisms below.',
+  run_not_saved: 'This pose is not saved: the browser storage is full. Download the exchange, or free space (close other tabs of this page), then measure on: a reload now would lose it',
+  run_state_repaired: 'The run\'s saved progress had unreadable fields, left out',
+  run_download_exchange: 'Download the exchange', run_instrument: 'instrument', run_serial_no: 'serial number', run_atr_on: 'ATR on',
+  run_dropped: 'lines dropped (late replies, or sent unasked)',
+  run_flood_line: 'Connection closed: the port sent a line of more than 4096 characters, which no total station writes. Check that this port is the total station and its protocol, then Reconnect',
+  run_flood_lines: 'Connection closed: the port sent over 1000 lines that nothing asked for (a flood). Check that this port is the total station and its protocol, then Reconnect',
 };
 const LETTERS = ['a', 'b', 'c', 'd'];
 const STORE = 'inclinocal.run';
@@ -46,14 +54,39 @@ let tilts = [];
 /** The total station's link was lost (not closed by Disconnect) and is not back. */
 let linkDown = false;
 let link = null;
+/** Every link of this visit, for "Download the exchange". */
+const links = [];
 let busy = false;
 let stopAsked = false;
 /** Saved between visits: the settings, the first pose's directions, a pose measured in
  * part (its prisms so far and its samples). */
 let run = { settings: null, directions: null, partial: null, transaction: 0 };
 
-const load = () => { try { return JSON.parse(localStorage.getItem(STORE) ?? 'null'); } catch { return null; } };
-const keep = () => { try { localStorage.setItem(STORE, JSON.stringify(run)); } catch { /* private mode */ } };
+/** The run's saved progress, checked field by field (what was dropped is said once the
+ * panel is built). */
+let droppedAtLoad = [];
+const load = () => {
+  let raw = null;
+  try { raw = JSON.parse(localStorage.getItem(STORE) ?? 'null'); } catch { droppedAtLoad = ['run']; return null; }
+  const { run: checked, dropped } = checkRun(raw);
+  droppedAtLoad = dropped;
+  return checked;
+};
+/** Saves the run's progress; a failure is said at once (the measured prisms are still
+ * on the page, but a reload would lose them). */
+const keep = () => {
+  try {
+    localStorage.setItem(STORE, JSON.stringify(run));
+    if ($('run')?.dataset.unsaved) { delete $('run').dataset.unsaved; $('run-saved').textContent = ''; }
+    return true;
+  } catch {
+    if ($('run')) {
+      $('run').dataset.unsaved = 'true';
+      $('run-saved').textContent = tr('run_not_saved');
+    }
+    return false;
+  }
+};
 
 /** The pose ids already in the reflector text (`3a …` lines), as numbers; none while
  * the box holds an example (a run never goes on from an example's data: its first pose
@@ -77,6 +110,8 @@ export async function openRun(d) {
   tr = (key) => { const v = deps.t(key); return v === key ? (EN[key] ?? key) : v; };
   run = { ...run, ...(load() ?? {}) };
   if (!$('run')) build();
+  if (droppedAtLoad.length) note(`${tr('run_state_repaired')}: ${droppedAtLoad.join(', ')}`, false);
+  droppedAtLoad = [];
   // A run starts clean: the example's texts are put aside (said, and Undo brings them back).
   if (deps.app.exampleTexts) deps.replaceExample('in-points', () => tr('run_example_aside'));
   $('run').hidden = false;
@@ -133,6 +168,7 @@ function build() {
       el('label', { class: 'check' }, [el('input', { id: 'run-coordinates', type: 'checkbox', checked: s.coordinates ?? false }), el('span', { 'data-i18n': 'run_coordinates', text: 'Coordinates from the instrument\'s station setup (GeoCOM 2082; otherwise Hz, V, distance in the instrument\'s frame)' })]),
       el('button', { id: 'run-connect', type: 'button', disabled: !serial, onclick: connect, 'data-i18n': 'run_connect', text: 'Connect total station' }),
       el('button', { id: 'run-disconnect', type: 'button', class: 'secondary', disabled: true, onclick: () => drop(tr('run_disconnected'), true), 'data-i18n': 'live_disconnect', text: 'Disconnect' }),
+      el('button', { id: 'run-exchange', type: 'button', class: 'secondary', disabled: true, onclick: downloadExchange, 'data-i18n': 'run_download_exchange', text: 'Download the exchange' }),
     ]),
     // Without a plan from the Plan mode: how many poses this run measures.
     el('div', { id: 'run-count-box', class: 'options', hidden: true }, [
@@ -153,6 +189,7 @@ function build() {
     // Status and errors beside the Measure button, with the next step.
     el('p', { id: 'run-status', class: 'note', 'aria-live': 'polite' }, serial ? [] : [tr('run_no_serial')]),
     el('p', { id: 'run-next', class: 'note' }),
+    el('p', { id: 'run-saved', class: 'fail', 'aria-live': 'assertive' }),
     el('div', { id: 'run-typed-box', class: 'options' }, [
       label('run_prisms', 'Prisms a, b, c, d of this pose (E N H per line)', el('textarea', { id: 'run-typed', rows: 4, cols: 40, spellcheck: 'false' })),
       label('run_reading', 'Reading of this pose (x y), when the inclinometer is not connected', el('input', { id: 'run-reading', type: 'text', size: 20 })),
@@ -311,25 +348,74 @@ async function connect() {
   if (s.protocol === 'typed') return;
   let l;
   try {
-    l = await openStation({ baudRate: s.baud, parity: s.parity }, () => {
-      if (link?.line === l) lost(tr('run_lost'), false);
+    l = await openStation({ baudRate: s.baud, parity: s.parity }, (flood) => {
+      if (link?.line === l) lost(flood ? tr(`run_flood_${flood}`) : tr('run_lost'), false);
     });
   } catch (e) {
     say(`${tr('run_failed_open')}: ${e.message}`, false);
     return;
   }
   link = { line: l, protocol: s.protocol };
+  links.push(l);
   linkDown = false;
   $('run-connect').disabled = true;
   $('run-disconnect').disabled = false;
+  $('run-exchange').disabled = false;
   say(tr('run_connected'));
-  if (s.protocol === 'geocom') {
-    // COM_NullProc: the link (baud rate, parity, line end) answers.
-    const reply = await l.exchange(`%R1Q,0:${s.terminator}`, s.timeout_s * 1000).catch(() => null);
-    const r = reply === null ? null : api.geocomReply(reply, 0);
-    say(`${tr('run_connected')}: ${r?.outcome === 'ok' ? tr('run_link_ok') : tr('run_no_link')}`, r?.outcome === 'ok');
-  }
+  delete $('run-status').dataset.connected;
+  // The link, ATR on (where ticked), the instrument's name and serial number: the core's
+  // Connect steps (src/instrument/connect.rs).
+  let step = api.connectStart({ protocol: s.protocol, atr: s.protocol === 'geocom' && s.atr, terminator: s.terminator }, run.transaction);
+  busy = true;
   render();
+  try {
+    while (step.stage !== 'done') {
+      const reply = step.send ? await l.exchange(step.send, s.timeout_s * 1000) : await l.next(s.timeout_s * 1000);
+      step = api.connectReply(step, reply);
+      for (const m of step.said) note(deps.msg(m), step.stage !== 'done' || step.link_ok);
+    }
+  } catch {
+    busy = false;
+    render();
+    return; // lost while connecting: said by lost()
+  }
+  busy = false;
+  run.transaction = step.transaction;
+  const c = deps.t('colon');
+  const who = [step.name, step.serial ? `${tr('run_serial_no')} ${step.serial}` : ''].filter(Boolean).join(', ');
+  const line = `${tr('run_connected')}${c}${step.link_ok ? (who || tr('run_link_ok')) : tr('run_no_link')}${step.atr_on ? ` · ${tr('run_atr_on')}` : ''}`;
+  say(line, step.link_ok && step.atr_on !== false, step.said.length ? step.said.map(deps.msg).join(' · ') : '');
+  $('run-status').dataset.connected = step.link_ok ? 'ok' : 'no';
+  if (step.link_ok) recordInstrument(step, s);
+  render();
+}
+
+/** The instrument and the station settings used, into the job's "Total station" field
+ * (saved, linked and printed with the report); a name typed there is kept in front. */
+function recordInstrument(step, s) {
+  const parity = { none: '8N1', even: '8E1', odd: '8O1' }[s.parity] ?? s.parity;
+  const said = [
+    [step.name ? `Leica ${step.name}` : 'Leica', step.serial ? `S/N ${step.serial}` : ''].filter(Boolean).join(' '),
+    `${s.protocol === 'geocom' ? 'GeoCOM' : 'GSI Online'} ${s.baud} ${parity}`,
+    step.atr_on ? 'ATR' : '',
+    s.coordinates ? '2082' : '',
+  ].filter(Boolean).join(', ');
+  const field = $('inst-total-station');
+  const typed = field.value.split(' · [')[0].trim();
+  const value = `${typed && !typed.startsWith('Leica') ? `${typed} · ` : ''}[${said}]`;
+  if (field.value === value) return;
+  field.value = value;
+  field.dispatchEvent(new Event('input', { bubbles: true }));
+}
+
+/** Every line sent and received on this visit's links, with its time, as a file. */
+function downloadExchange() {
+  const text = links.map((l, k) => `# link ${k + 1}\n${l.exchangeText()}`).join('');
+  const a = document.createElement('a');
+  a.href = URL.createObjectURL(new Blob([text], { type: 'text/plain' }));
+  a.download = `total-station-exchange-${new Date().toISOString().slice(0, 19).replaceAll(':', '')}.txt`;
+  a.click();
+  setTimeout(() => URL.revokeObjectURL(a.href), 0);
 }
 
 /** The link is gone (lost, or closed by Disconnect): said; what was measured is kept. */
@@ -363,14 +449,30 @@ async function prism(letter, n) {
   const geocom = link.protocol === 'geocom';
   let step = api.prismStart({ protocol: link.protocol, aim_rad: motorised ? run.directions[k] : null, atr: geocom && s.atr, coordinates: geocom && s.coordinates, max_attempts: s.attempts, terminator: s.terminator }, run.transaction);
   let line = step.send;
+  // The reply's time limit runs from the request: lines that are not its reply (ignored)
+  // do not extend it, and every 50 of them the page gets a turn.
+  let deadline = 0;
+  let ignored = 0;
   for (;;) {
-    const reply = line ? await exchange(line, s.timeout_s * 1000) : await nextLine(s.timeout_s * 1000);
+    if (line) deadline = performance.now() + s.timeout_s * 1000;
+    const left = deadline - performance.now();
+    const reply = line ? await exchange(line, s.timeout_s * 1000) : left > 0 ? await nextLine(left) : null;
     step = api.prismReply(step, reply);
     for (const m of step.said) note(`${letter}: ${deps.msg(m)}`, step.stage !== 'failed');
     if (step.stage === 'done' || step.stage === 'failed') break;
     line = step.send;
+    if (step.ignored && (ignored += 1) % 50 === 0) await pause();
   }
   run.transaction = step.transaction;
+  // GSI Online: the replies of requests that timed out come late; read and drop them
+  // before the next request, so none becomes the next prism.
+  if (step.unanswered > 0) await link.line.drain(step.unanswered, s.timeout_s * 1000);
+  const dropped = link.line.dropped();
+  if (dropped > (link.dropped ?? 0)) {
+    link.dropped = dropped;
+    $('run-exchange').dataset.dropped = String(dropped);
+    note(`${dropped} ${tr('run_dropped')}`, false);
+  }
   if (step.stage === 'done') return { point: step.point, polar: step.polar };
   say(`${tr('run_pose')} ${n}${letter}: ${step.said.map(deps.msg).join(' · ')}`, false, step.next_step ? deps.msg(step.next_step) : '');
   return null;

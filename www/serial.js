@@ -18,9 +18,17 @@ const EN = {
   live_recording: 'Recording pose',
   live_rejected: 'frames rejected (checksum)',
   live_spread: 'spread over',
+  live_flood_line: 'Disconnected: the port sent a line of more than 4096 characters, which no inclinometer writes. Check the port and the protocol, then Connect',
+  live_flood_lines: 'Disconnected: the port sent more than 5000 lines in a second, far more than an inclinometer writes. Check the port and the protocol, then Connect',
 };
 
+import { lineCutter, FloodError, pause, SLICE } from './lines.js';
+
 const $ = (id) => document.getElementById(id);
+/** Lines a second beyond which the port floods (an inclinometer writes tens to hundreds). */
+export const MAX_LINES_PER_S = 5000;
+/** Lines read by the core in one go before the page gets a turn. */
+const BATCH = 500;
 const READ_XY = new Uint8Array([0x68, 0x04, 0x00, 0x04, 0x08]);
 /** Seconds of samples kept for the live display. */
 const KEEP_S = 30;
@@ -77,8 +85,12 @@ export function liveSession({ t, loadApi, onRecord, poseLabel }) {
   const show = () => {
     const last = samples[samples.length - 1];
     if (!last) return;
-    const recent = samples.filter((s) => s.t >= last.t - SPREAD_S);
-    const spread = [0, 1].map((a) => Math.max(...recent.map((s) => s.v[a])) - Math.min(...recent.map((s) => s.v[a])));
+    const lo = [Infinity, Infinity];
+    const hi = [-Infinity, -Infinity];
+    for (let k = samples.length - 1; k >= 0 && samples[k].t >= last.t - SPREAD_S; k -= 1) {
+      for (const a of [0, 1]) { lo[a] = Math.min(lo[a], samples[k].v[a]); hi[a] = Math.max(hi[a], samples[k].v[a]); }
+    }
+    const spread = [hi[0] - lo[0], hi[1] - lo[1]];
     $('live-now').textContent = `θx / α′ ${last.v[0].toFixed(3)}°  ·  θy / β′ ${last.v[1].toFixed(3)}°  ·  ${t('live_spread')} ${SPREAD_S} s: ${spread[0].toFixed(3)}° / ${spread[1].toFixed(3)}°${rejected ? `  ·  ${rejected} ${t('live_rejected')}` : ''}`;
   };
 
@@ -92,7 +104,7 @@ export function liveSession({ t, loadApi, onRecord, poseLabel }) {
     const last = samples[samples.length - 1];
     if (last) samples = samples.filter((s) => s.t >= last.t - KEEP_S);
     if (recording && last) {
-      recording.got.push(...samples.filter((s) => s.t > recording.seen));
+      for (const x of samples) if (x.t > recording.seen) recording.got.push(x);
       recording.seen = last.t;
       if (last.t >= recording.until) finish();
     }
@@ -163,32 +175,60 @@ export function liveSession({ t, loadApi, onRecord, poseLabel }) {
       session.timer = setInterval(() => { w.write(READ_XY).catch(() => {}); }, 100);
     }
     const decoder = new TextDecoder();
-    let text = '';
+    const cut = lineCutter();
     const buf = { bytes: new Uint8Array(0) };
     const mine = session;
+    // Lines of the current second, for the flood check.
+    let second = 0;
+    let inSecond = 0;
+    const counted = (n) => {
+      const s = Math.floor(performance.now() / 1000);
+      if (s !== second) { second = s; inSecond = 0; }
+      inSecond += n;
+      if (inSecond > MAX_LINES_PER_S) throw new FloodError('lines');
+    };
+    // The core reads the lines in batches, the page getting a turn between them.
+    const takeAll = async (lines) => {
+      let used;
+      for (let k = 0; k < lines.length; k += BATCH) {
+        if (k) await pause();
+        if (session !== mine) return used;
+        used = take(api, lines.slice(k, k + BATCH), decimals) ?? used;
+      }
+      return used;
+    };
     try {
       for (;;) {
         const { value, done } = await mine.reader.read();
         if (done) break;
         const now = stamp();
         if (protocol === 'frame68') {
-          const used = take(api, frames68(buf, value).map((l) => `${now}${l}`), decimals);
+          const lines = frames68(buf, value);
+          counted(lines.length);
+          const used = await takeAll(lines.map((l) => `${now}${l}`));
           if (decimals === 0 && used === 3) decimals = 3;
         } else {
-          text += decoder.decode(value, { stream: true });
-          const lines = text.split(/\r?\n|\r/);
-          text = lines.pop();
-          // A frame written as an X line then a Y line is read as one: an X line still
-          // waiting for its Y waits for the next chunk.
-          if (lines.length && /X\s*[=:]/i.test(lines[lines.length - 1]) && !/Y\s*[=:]/i.test(lines[lines.length - 1])) {
-            text = `${lines.pop()}\n${text}`;
+          const text = decoder.decode(value, { stream: true });
+          for (let k = 0; k < text.length; k += SLICE) {
+            if (k) await pause();
+            const lines = cut.push(text.slice(k, k + SLICE));
+            // A frame written as an X line then a Y line is read as one: an X line still
+            // waiting for its Y waits for the next chunk.
+            if (lines.length && /X\s*[=:]/i.test(lines[lines.length - 1]) && !/Y\s*[=:]/i.test(lines[lines.length - 1])) {
+              cut.rest = `${lines.pop()}\n${cut.rest}`;
+            }
+            const full = lines.filter((l) => l.trim());
+            counted(full.length);
+            await takeAll(full.map((l) => `${now}${l}`));
+            if (session !== mine) return;
           }
-          take(api, lines.filter((l) => l.trim()).map((l) => `${now}${l}`), decimals);
         }
       }
       if (session === mine) await stop(t('live_lost'), false);
     } catch (e) {
-      if (session === mine) await stop(`${t('live_lost')}: ${e.message}`, false);
+      if (session !== mine) return;
+      if (e instanceof FloodError) await stop(t(`live_flood_${e.kind}`), false);
+      else await stop(`${t('live_lost')}: ${e.message}`, false);
     }
   };
   disconnect.addEventListener('click', () => stop(t('live_disconnected'), true));

@@ -5,11 +5,16 @@
 //! ms, inclination mode` → Hz, V in radians, slope distance in metres), 2082
 //! `TMC_GetCoordinate` (`wait ms, inclination mode` → E, N, H, …), 9027
 //! `AUT_MakePositioning` (`Hz, V, position mode, ATR mode, 0`) and 9037 `AUT_FineAdjust`
-//! (`search Hz, search V, 0`). Return codes and their meanings as the GeoCOM reference
-//! manual lists them (cross-checked with GeoComPy's `tps1200p/grc.py`, DMPACK's
-//! `dm_geocom_error`): each reply is classified as usable, usable with a warning, worth a
-//! retry, or a failure that leaves the measurement incomplete — never filled with older
-//! values.
+//! (`search Hz, search V, 0`); at Connect 18005 `AUS_SetUserAtrState` (`1`: ATR on),
+//! 5004 `CSV_GetInstrumentName` (→ `"TS16"`) and 5003 `CSV_GetInstrumentNo` (→ the serial
+//! number). Return codes and their meanings as the GeoCOM reference manual lists them
+//! (cross-checked with GeoComPy's `src/geocompy/geo/gctypes.py`, class `GeoComCode`, and
+//! DMPACK's `dm_geocom_error`): each reply is classified as usable, usable with a
+//! warning, worth a retry, or a failure that leaves the measurement incomplete — never
+//! filled with older values.
+//!
+//! Transaction ids are 16-bit signed on the instrument: they are kept within 0…32767, and
+//! a reply echoing an id as its negative 16-bit twin (−32768 for 32768) is the same id.
 
 use crate::message;
 use crate::message::Message;
@@ -22,6 +27,17 @@ pub mod rpc {
     pub const GET_SIMPLE_MEA: u16 = 2108;
     pub const MAKE_POSITIONING: u16 = 9027;
     pub const FINE_ADJUST: u16 = 9037;
+    pub const GET_INSTRUMENT_NO: u16 = 5003;
+    pub const GET_INSTRUMENT_NAME: u16 = 5004;
+    pub const SET_USER_ATR_STATE: u16 = 18005;
+}
+
+/// The largest transaction id: the instrument keeps ids in a signed 16-bit number.
+pub const MAX_TRANSACTION: u32 = 32_767;
+
+/// The id after `last` (1 after 0, 0 after 32767).
+pub fn next_transaction(last: u32) -> u32 {
+    (last % (MAX_TRANSACTION + 1) + 1) % (MAX_TRANSACTION + 1)
 }
 
 /// A request line (with its CR LF): `%R1Q,2108:5000,1`.
@@ -56,8 +72,15 @@ pub fn parse_reply(line: &str) -> Result<Reply, Message> {
         .next()
         .and_then(|v| v.trim().parse().ok())
         .ok_or_else(bad)?;
+    // An id as written (−32768 is how a 16-bit instrument echoes 32768), kept as 0…65535.
     let transaction = match head.next() {
-        Some(v) => Some(v.trim().parse().map_err(|_| bad())?),
+        Some(v) => {
+            let id: i32 = v.trim().parse().map_err(|_| bad())?;
+            if !(-32_768..=65_535).contains(&id) {
+                return Err(bad());
+            }
+            Some(id.rem_euclid(65_536).unsigned_abs())
+        }
         None => None,
     };
     let mut fields = tail.split(',');
@@ -93,6 +116,11 @@ pub fn meaning(code: u32) -> (&'static str, &'static str, Outcome) {
     match code {
         0 => ("GRC_OK", "completed", Ok),
         2 => ("GRC_IVPARAM", "invalid parameter", Failed),
+        5 => (
+            "GRC_NOT_IMPL",
+            "not implemented on this instrument (no ATR or motorisation, or an older firmware)",
+            Failed,
+        ),
         6 => ("GRC_TIME_OUT", "the procedure timed out", Retry),
         13 => (
             "GRC_SYSBUSY",
@@ -183,6 +211,11 @@ pub fn meaning(code: u32) -> (&'static str, &'static str, Outcome) {
             "the position was not exactly reached",
             Warning,
         ),
+        8709 => (
+            "GRC_AUT_DEV_ERROR",
+            "the ATR's deviation measurement failed: positioning again",
+            Retry,
+        ),
         8710 => ("GRC_AUT_NO_TARGET", "no prism found (ATR)", Failed),
         8711 => (
             "GRC_AUT_MULTIPLE_TARGETS",
@@ -201,8 +234,8 @@ pub fn meaning(code: u32) -> (&'static str, &'static str, Outcome) {
         ),
         8716 => (
             "GRC_AUT_ACCURACY",
-            "the prism position was not exactly reached",
-            Warning,
+            "the target position was not exactly reached: positioning again",
+            Retry,
         ),
         _ => ("", "", Failed),
     }
@@ -252,18 +285,18 @@ pub struct Simple {
 }
 
 fn numbers<const N: usize>(procedure: u16, r: &Reply) -> Result<[f64; N], Message> {
-    let v: Vec<f64> = r
-        .values
+    let first: Vec<&str> = r.values.iter().take(N).map(String::as_str).collect();
+    let v: Vec<f64> = first
         .iter()
-        .take(N)
         .filter_map(|s| s.parse::<f64>().ok().filter(|x| x.is_finite()))
         .collect();
-    v.try_into().map_err(|_| {
+    v.try_into().map_err(|v: Vec<f64>| {
         message!(
             "geocom_values",
-            "procedure {procedure}: the reply holds {count} readable value(s), {wanted} expected",
+            "procedure {procedure}: the reply's first values '{values}' hold {count} finite number(s), {wanted} expected",
             procedure,
-            count = r.values.len(),
+            values = first.join(",").chars().take(80).collect::<String>(),
+            count = v.len(),
             wanted = N
         )
     })

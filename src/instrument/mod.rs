@@ -3,5 +3,7 @@
 //! inclinometer's 68 frames (`crate::sensor_log::frame68`).
 
 pub mod geocom;
+pub mod connect;
 pub mod geocom_report;
+pub mod reply_range;
 pub mod run;

@@ -15,8 +15,10 @@
 //! values older than its own measurement.
 
 use super::geocom::{
-    coordinate, meaning, parse_reply, reply_message, rpc, simple_measurement, Outcome,
+    coordinate, meaning, next_transaction, parse_reply, reply_message, rpc, simple_measurement,
+    Outcome, MAX_TRANSACTION,
 };
+use super::reply_range::{check_point, check_polar};
 use crate::message;
 use crate::message::Message;
 use crate::points::gsi::{online_reply, online_request, GsiPolar};
@@ -96,7 +98,7 @@ pub struct PrismStep {
     pub stage: Stage,
     /// Requests sent for the current stage.
     pub attempts: u32,
-    /// The transaction id of the GeoCOM request in flight (1 to 65535, then again 1).
+    /// The transaction id of the GeoCOM request in flight (0 to 32767, then again 0).
     pub transaction: u32,
     /// The line to send now; `null` while waiting for the reply and once finished.
     pub send: Option<String>,
@@ -113,6 +115,12 @@ pub struct PrismStep {
     /// True when the last reply was not for the request in flight (ignored).
     #[serde(default)]
     pub ignored: bool,
+    /// GSI Online (whose replies carry no id): requests sent whose replies have not come
+    /// (a timeout then a retry leaves one). Once the prism is finished, the caller reads
+    /// and drops that many late lines before the next request, so a late reply never
+    /// becomes the next prism.
+    #[serde(default)]
+    pub unanswered: u32,
     /// Once failed: what to do next (aim by hand or untick ATR, check the prism, level
     /// the instrument, check the link), as the failure implies.
     #[serde(skip_deserializing, default)]
@@ -138,12 +146,13 @@ impl PrismStep {
             settings,
             stage,
             attempts: 0,
-            transaction: transaction % 65_535,
+            transaction: transaction % (MAX_TRANSACTION + 1),
             send: None,
             point: None,
             polar: None,
             said: Vec::new(),
             ignored: false,
+            unanswered: 0,
             next_step: None,
         };
         step.send_stage();
@@ -195,11 +204,12 @@ impl PrismStep {
         let end = &self.settings.terminator;
         self.send = Some(match self.settings.protocol {
             Protocol::GsiOnline => {
+                self.unanswered = self.unanswered.saturating_add(1);
                 let line = online_request(true, &[21, 22, 31]);
                 format!("{}{end}", line.trim_end())
             }
             Protocol::Geocom => {
-                self.transaction = self.transaction % 65_535 + 1;
+                self.transaction = next_transaction(self.transaction);
                 let parameters = match self.stage {
                     Stage::Position => {
                         let [hz, v] = self.settings.aim_rad.unwrap_or([0.0, 0.0]);
@@ -294,7 +304,7 @@ impl PrismStep {
             Outcome::Ok | Outcome::Warning => {
                 self.said.extend(said);
                 if self.stage == Stage::Coordinates {
-                    match coordinate(&r) {
+                    match coordinate(&r).and_then(|p| check_point(p).map(|()| p)) {
                         Ok(point) => {
                             self.point = Some(point);
                             self.stage = Stage::Done;
@@ -302,7 +312,10 @@ impl PrismStep {
                         Err(m) => self.fail(m),
                     }
                 } else if self.stage == Stage::Get {
-                    match simple_measurement(&r) {
+                    let checked = simple_measurement(&r).and_then(|s| {
+                        check_polar(s.hz_rad, s.v_rad, s.slope_m).map(|()| s)
+                    });
+                    match checked {
                         Ok(s) if self.settings.coordinates => {
                             self.polar = Some([s.hz_rad, s.v_rad, s.slope_m]);
                             self.advance();
@@ -323,6 +336,7 @@ impl PrismStep {
     }
 
     fn gsi_online(&mut self, line: &str) {
+        self.unanswered = self.unanswered.saturating_sub(1);
         match online_reply(line) {
             Ok(p) => self.take(p),
             Err(m) => self.fail(m),
@@ -331,18 +345,20 @@ impl PrismStep {
 
     /// A complete polar measurement becomes the prism's point; an incomplete one fails.
     fn take(&mut self, p: GsiPolar) {
-        match (p.local_enh(), p.hz_rad, p.v_rad, p.slope_m) {
-            (Some(point), Some(hz), Some(v), Some(d)) => {
-                self.point = Some(point);
-                self.polar = Some([hz, v, d]);
-                self.stage = Stage::Done;
-                self.send = None;
-            }
-            _ => self.fail(message!(
+        let (Some(point), Some(hz), Some(v), Some(d)) = (p.local_enh(), p.hz_rad, p.v_rad, p.slope_m)
+        else {
+            return self.fail(message!(
                 "gsi_online_incomplete",
                 "the reply lacks Hz, V or the slope distance (words 21, 22, 31): the measurement is incomplete"
-            )),
+            ));
+        };
+        if let Err(m) = check_polar(hz, v, d).and_then(|()| check_point(point)) {
+            return self.fail(m);
         }
+        self.point = Some(point);
+        self.polar = Some([hz, v, d]);
+        self.stage = Stage::Done;
+        self.send = None;
     }
 }
 

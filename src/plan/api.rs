@@ -206,6 +206,23 @@ impl PlanResult {
 pub fn plan_of(p: &PlanParams) -> PlanResult {
     let mut out = PlanResult::empty(p);
     let problem = |m: Message| Problem::new(m).input(Input::Plan);
+    // A tolerance of 0 (or none) has no number of poses: refused before any arithmetic.
+    if !(p.tolerance_deg.is_finite() && p.tolerance_deg > 0.0 && p.tolerance_deg <= 10.0) {
+        out.problems.push(problem(crate::message!(
+            "plan_tolerance_range",
+            "the tolerance must be more than 0° and at most 10° (it is {tolerance})",
+            tolerance = crate::format::num(p.tolerance_deg)
+        )));
+        return out;
+    }
+    if !(p.inclinometer_sigma_deg.is_finite() && p.inclinometer_sigma_deg <= 10.0) {
+        out.problems.push(problem(crate::message!(
+            "plan_inclinometer_range",
+            "the inclinometer σ must be a number of at most 10° (it is {sigma})",
+            sigma = crate::format::num(p.inclinometer_sigma_deg)
+        )));
+        return out;
+    }
     let layout = match &p.target.reflectors {
         Some(r) => layout_from_reflectors(r.a, r.b, r.c, r.d),
         None if p.target.width_m.is_finite()
@@ -227,7 +244,7 @@ pub fn plan_of(p: &PlanParams) -> PlanResult {
             return out;
         }
     };
-    let (station_direction, survey) = match station(p) {
+    let (station_direction, survey) = match station(p).and_then(|(d, s)| s.validate().map(|()| (d, s))) {
         Ok(s) => s,
         Err(m) => {
             out.problems.push(problem(m));

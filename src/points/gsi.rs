@@ -1,7 +1,9 @@
 //! Leica GSI-8 and GSI-16 coordinate exports.
 //!
 //! A block is a run of words separated by blanks; GSI-16 blocks start with `*`. A word
-//! is a 2-digit index (WI), 4 information characters (the 4th, i.e. the word's 6th
+//! is a 3-character word index (WI: two digits and a `.` for the 2-digit indices, three
+//! digits for the 3-digit ones such as a level's 330; WI 11 and 41 carry a block number
+//! in characters 3–6 instead), 3 information characters (the last, the word's 6th
 //! character, is the units code), a sign and 8 (GSI-8) or 16 (GSI-16) data characters.
 //! Read here: WI 11 point id (starts a new point, so several blocks may share a line),
 //! WI 81/82/83 target easting/northing/height, and the polar observation: WI 21 Hz
@@ -87,7 +89,9 @@ pub fn looks_like_gsi(text: &str) -> bool {
 }
 
 struct Word<'a> {
-    index: u8,
+    /// The word index: 2-digit ones (11, 21, 81, …) as they are, 3-digit ones (330, …)
+    /// as 3 digits, so a `811…` word is never read as 81.
+    index: u16,
     units: u8,
     negative: bool,
     data: &'a str,
@@ -105,7 +109,7 @@ fn split_word(word: &str) -> Result<Word<'_>, Message> {
     if !b[0].is_ascii_digit() || !b[1].is_ascii_digit() {
         return Err(message!(
             "gsi_word_index",
-            "'{word}' does not start with a 2-digit word index",
+            "'{word}' does not start with a word index (2 or 3 digits)",
             word
         ));
     }
@@ -129,8 +133,16 @@ fn split_word(word: &str) -> Result<Word<'_>, Message> {
             count = data.len()
         ));
     }
+    let two = u16::from(b[0] - b'0') * 10 + u16::from(b[1] - b'0');
+    // The third character: a digit makes a 3-digit index, except for WI 11 (point id)
+    // and 41 (code block), whose characters 3–6 are the block number.
+    let index = if b[2].is_ascii_digit() && !matches!(two, 11 | 41) {
+        two * 10 + u16::from(b[2] - b'0')
+    } else {
+        two
+    };
     Ok(Word {
-        index: (b[0] - b'0') * 10 + (b[1] - b'0'),
+        index,
         units: b[5],
         negative,
         data,
@@ -310,6 +322,19 @@ pub fn report_online(line: &str) -> OnlineReport {
             message: Some(m),
         },
     }
+}
+
+/// The text of word `index` in a GSI Online reply (`13....+00TCR305` → `TCR305`, the
+/// instrument type of `GET/I/WI13`; `12....+00640054` → `640054`, its serial number of
+/// `GET/I/WI12`), the leading zeros of the data removed; `None` when the reply does not
+/// hold that word.
+pub fn online_text(line: &str, index: u16) -> Option<String> {
+    line.split_whitespace()
+        .map(|t| t.strip_prefix('*').unwrap_or(t))
+        .filter_map(|t| split_word(t).ok())
+        .find(|w| w.index == index)
+        .map(|w| w.data.trim_start_matches('0').to_string())
+        .filter(|t| !t.is_empty())
 }
 
 /// A GSI Online request that measures and returns `words` (`GET/M/WI21/WI22/WI31`), with

@@ -86,6 +86,33 @@ pub fn prism_reply(
     to_js(&step.reply(line.as_deref()))
 }
 
+/// `connectStart(settings, lastTransaction) -> ConnectStep`: what Connect asks first
+/// (`settings`: `{ protocol, atr?, terminator? }`): its `send` is the line to write.
+#[wasm_bindgen(js_name = connectStart, unchecked_return_type = "ConnectStep")]
+pub fn connect_start(
+    #[wasm_bindgen(unchecked_param_type = "ConnectSettings")] settings: JsValue,
+    last_transaction: u32,
+) -> Result<JsValue, JsError> {
+    let settings = run_argument(&settings)?;
+    to_js(&crate::instrument::connect::ConnectStep::start(
+        settings,
+        last_transaction,
+    ))
+}
+
+/// `connectReply(step, line) -> ConnectStep`: Connect after the instrument's reply `line`
+/// (`null`: none came in time). `send` the next line (`null` with `stage` not `"done"`:
+/// read the next line, the last one was not the reply); once `"done"`: `link_ok`,
+/// `atr_on`, `name`, `serial` and what was `said`.
+#[wasm_bindgen(js_name = connectReply, unchecked_return_type = "ConnectStep")]
+pub fn connect_reply(
+    #[wasm_bindgen(unchecked_param_type = "ConnectStep")] step: JsValue,
+    line: Option<String>,
+) -> Result<JsValue, JsError> {
+    let step: crate::instrument::connect::ConnectStep = run_argument(&step)?;
+    to_js(&step.reply(line.as_deref()))
+}
+
 /// `directionOf([E, N, H]) -> [Hz, V] | null`: the direction (radians) a motorised
 /// instrument turns to for a point in its own frame.
 #[wasm_bindgen(js_name = directionOf, unchecked_return_type = "[number, number] | null")]

@@ -17,7 +17,11 @@
 // matching request meet: 'warning' (2108 with 1284, values kept), 'noprism' (9037 with
 // 8710; GSI Online @E139), 'slow' (the reply comes after `slowMs`); `dropAfter` = k
 // loses the port instead of answering the (k + 1)-th request from now. What the page
-// writes is kept in `fakeWorld.requests`.
+// writes is kept in `fakeWorld.requests`. ATR is off until Connect switches it on (18005;
+// `hasAtr: false` answers GRC_NOT_IMPL), and 9027 with ATR or 9037 then answers 8714;
+// 5004 / 5003 and GSI Online's WI13 / WI12 give the name and serial number. Floods:
+// `floodLines`, `floodChars` (the station, before its next reply), `inclFlood` (the
+// inclinometer's next chunk).
 export function installFakes(world) {
   window.fakeWorld = { requests: [], faults: [], aimed: null, telescope: [0, 0], inclNoise: 0, slowMs: 1600, ...world };
   window.fakeQueue = [];
@@ -62,8 +66,20 @@ export function installFakes(world) {
     const [rpc, id, params] = [Number(m[1]), m[2] ?? '0', m[3].split(',').map(Number)];
     const reply = (rc, values = '') => `%R1P,0,${id}:${rc}${values}`;
     if (rpc === 0 || rpc === 2008) return reply(0);
-    if (rpc === 9027) { w.telescope = [params[0], params[1]]; w.aimed = null; return reply(0); }
+    // ATR: off until 18005 switches it on; an instrument without it answers GRC_NOT_IMPL.
+    if (rpc === 18005) {
+      if (w.hasAtr === false) return reply(5);
+      w.atrOn = params[0] === 1;
+      return reply(0);
+    }
+    if (rpc === 5004) return reply(0, ',"TS16"');
+    if (rpc === 5003) return reply(0, ',1234567');
+    if (rpc === 9027) {
+      if (params[3] === 1 && !w.atrOn) return reply(8714);
+      w.telescope = [params[0], params[1]]; w.aimed = null; return reply(0);
+    }
     if (rpc === 9037) {
+      if (!w.atrOn) return reply(8714);
       if (fault('noprism')) return reply(8710);
       let best = null;
       prisms().forEach((p, k) => {
@@ -90,6 +106,8 @@ export function installFakes(world) {
     return reply(3081);
   };
   const answerGsi = (line) => {
+    if (line === 'GET/I/WI13') return '13....+00TCR305';
+    if (line === 'GET/I/WI12') return '12....+00640054';
     if (line !== 'GET/M/WI21/WI22/WI31') return '@W127';
     if (fault('noprism')) return '@E139';
     if (w.aimed === null) return '@E139';
@@ -120,6 +138,18 @@ export function installFakes(world) {
             }
             const reply = w.protocol === 'gsi_online' ? answerGsi(line) : answerGeocom(line);
             if (reply === null) continue;
+            // A flood before the reply: `floodLines` stale replies (another transaction
+            // id) in one chunk, or one line of `floodChars` characters.
+            if (w.floodLines) {
+              const stale = `%R1P,0,9999:0,1,1,1\r\n`.repeat(w.floodLines);
+              w.floodLines = 0;
+              controller.enqueue(encoder.encode(stale));
+            }
+            if (w.floodChars) {
+              controller.enqueue(encoder.encode('x'.repeat(w.floodChars)));
+              w.floodChars = 0;
+              continue;
+            }
             const send = () => { try { controller.enqueue(encoder.encode(`${reply}\r\n`)); } catch { /* closed */ } };
             if (fault('slow')) setTimeout(send, w.slowMs); else setTimeout(send, 5);
           }
@@ -141,7 +171,10 @@ export function installFakes(world) {
             const [x, y] = w.poses[w.pose - 1].reading;
             sign = -sign;
             const f = (v) => `${v >= 0 ? '+' : ''}${(v + sign * w.inclNoise).toFixed(6)}`;
-            try { c.enqueue(encoder.encode(`X=${f(x)}\r\nY=${f(y)}\r\n`)); } catch { clearInterval(timer); }
+            // A flood: `inclFlood` frames at once in one chunk.
+            const n = w.inclFlood || 1;
+            w.inclFlood = 0;
+            try { c.enqueue(encoder.encode(`X=${f(x)}\r\nY=${f(y)}\r\n`.repeat(n))); } catch { clearInterval(timer); }
           }, 50);
         },
       }),

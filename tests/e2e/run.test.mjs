@@ -94,7 +94,7 @@ async function connectBoth(page, protocol) {
   await page.selectOption('#run-protocol', protocol);
   await page.evaluate(() => { window.fakeQueue.push('station'); });
   await page.click('#run-connect');
-  await page.waitForFunction(() => document.getElementById('run-disconnect').disabled === false);
+  await page.waitForFunction(() => document.getElementById('run-status').dataset.connected);
 }
 
 const world = (protocol) => ({
@@ -113,7 +113,12 @@ test('GeoCOM with ATR: 12 poses through the fake station and inclinometer give t
   await page.fill('#run-timeout', '1');
   await page.dispatchEvent('#run-timeout', 'change');
   await connectBoth(page, 'geocom');
-  await page.waitForFunction(() => document.getElementById('run-status').textContent.includes('link checked'));
+  await page.waitForFunction(() => document.getElementById('run-status').dataset.connected === 'ok');
+  // Connect switched ATR on (the fake's is off until 18005) and read the name and serial
+  // number, written with the settings into the job's Total station field (printed).
+  assert.equal(await page.textContent('#run-status'), 'Total station connected: TS16, serial number 1234567 · ATR on');
+  assert.equal(await page.inputValue('#inst-total-station'), '[Leica TS16 S/N 1234567, GeoCOM 9600 8N1, ATR]');
+  assert.ok((await page.evaluate(() => window.fakeWorld.requests)).includes('%R1Q,18005,2:1'));
   // Pose 1: aimed by hand, prism by prism.
   await poseOneByHand(page);
   assert.match(await page.inputValue('#in-points'), /^1a\t[-\d.]+\t[-\d.]+\t[-\d.]+\n1b/m);
@@ -149,7 +154,7 @@ test('GeoCOM with ATR: 12 poses through the fake station and inclinometer give t
       assert.equal(await page.isVisible('#run-reconnect'), true);
       await page.evaluate(() => { window.fakeQueue.push('station'); });
       await page.click('#run-reconnect');
-      await page.waitForFunction(() => document.getElementById('run-status').textContent.includes('link checked'));
+      await page.waitForFunction(() => document.getElementById('run-status').dataset.connected === 'ok');
       await page.click('#run-measure');
       await idle(page);
     }
@@ -433,6 +438,81 @@ test('pose 1\'s prisms shot again measure the random part per prism: the verdict
   await page.waitForSelector('body[data-ready="true"]');
   await page.waitForFunction(() => document.body.dataset.plan === 'ready' && document.querySelector('#plan-summary .random-part'));
   assert.match(await page.textContent('#plan-summary .random-part'), new RegExp(`run measured a random part per prism of ${mm} mm`));
+  assert.deepEqual(pageErrors, []);
+  await context.close();
+});
+
+/** The longest task the page ran since `watchTasks`, ms (Chromium's long-task entries). */
+const longestTask = (page) => page.evaluate(() => window.longestTask);
+const watchTasks = (p) => p.addInitScript(() => {
+  window.longestTask = 0;
+  new PerformanceObserver((l) => { for (const e of l.getEntries()) window.longestTask = Math.max(window.longestTask, e.duration); }).observe({ type: 'longtask', buffered: true });
+});
+
+test('floods close the port with the reason and the page stays responsive; the exchange downloads; a late GSI Online reply never becomes the next prism', async (t) => {
+  const { page, context, pageErrors } = await openPage(env.browser, env.url, {
+    context: { viewport: { width: 1366, height: 1000 }, acceptDownloads: true },
+    beforeGoto: async (p) => { await p.addInitScript(installFakes, world('geocom')); await watchTasks(p); },
+  });
+  await openRun(page);
+  await page.fill('#run-timeout', '1');
+  await page.dispatchEvent('#run-timeout', 'change');
+  await connectBoth(page, 'geocom');
+  await tilt(page, 1);
+  const start = await longestTask(page);
+  // 100,000 stale replies (another transaction id) before the reply to the next request.
+  await page.evaluate(() => { window.fakeAim(0); window.fakeWorld.floodLines = 100000; });
+  await page.click('#run-measure');
+  await page.waitForFunction(() => document.getElementById('run-status').textContent.startsWith('Connection closed: the port sent over 1000 lines'));
+  assert.equal(await page.isVisible('#run-reconnect'), true);
+  t.diagnostic(`100,000 stale GeoCOM lines: longest task ${(await longestTask(page)).toFixed(0)} ms (before: ${start.toFixed(0)} ms)`);
+  // One line of 10 million characters.
+  await page.evaluate(() => { window.fakeQueue.push('station'); });
+  await page.click('#run-reconnect');
+  await page.waitForFunction(() => document.getElementById('run-status').dataset.connected === 'ok');
+  await page.evaluate(() => { window.longestTask = 0; window.fakeWorld.floodChars = 10_000_000; });
+  await page.click('#run-measure');
+  await page.waitForFunction(() => document.getElementById('run-status').textContent.startsWith('Connection closed: the port sent a line of more than 4096 characters'));
+  t.diagnostic(`a 10 MB line: longest task ${(await longestTask(page)).toFixed(0)} ms`);
+  // The inclinometer: a million frames in one chunk; disconnected with the reason.
+  await page.evaluate(() => { window.longestTask = 0; window.fakeWorld.inclFlood = 1_000_000; });
+  await page.waitForFunction(() => document.getElementById('live-status').textContent.startsWith('Disconnected: the port sent more than 5000 lines in a second'), null, { timeout: 30_000 });
+  t.diagnostic(`10⁶ inclinometer frames: longest task ${(await longestTask(page)).toFixed(0)} ms`);
+  // The exchange: every line sent and received with its time, both links.
+  const [file] = await Promise.all([page.waitForEvent('download'), page.click('#run-exchange')]);
+  const text = fs.readFileSync(await file.path(), 'utf8');
+  assert.match(text, /^# link 1\n\d{4}-\d\d-\d\dT[\d:.]+Z → %R1Q,0,1:$/m);
+  assert.match(text, /Z ← %R1P,0,1:0$/m);
+  assert.match(text, /Z → %R1Q,5004,\d+:$/m);
+  assert.match(text, /^# link 2$/m);
+  assert.deepEqual(pageErrors, []);
+  await context.close();
+});
+
+test('GSI Online: a reply that comes after the time limit is taken for its own prism, the retry\'s reply dropped and counted; Connect reads the type and serial number', async () => {
+  const { page, context, pageErrors } = await openPage(env.browser, env.url, {
+    context: { viewport: { width: 1366, height: 1000 } },
+    beforeGoto: (p) => p.addInitScript(installFakes, { ...world('gsi_online'), slowMs: 1400 }),
+  });
+  await openRun(page);
+  await page.fill('#run-timeout', '1');
+  await page.dispatchEvent('#run-timeout', 'change');
+  await connectBoth(page, 'gsi_online');
+  assert.equal(await page.textContent('#run-status'), 'Total station connected: TCR305, serial number 640054');
+  await tilt(page, 1);
+  for (const [k, letter] of ['a', 'b'].entries()) {
+    if (k === 0) await page.evaluate(() => { window.fakeWorld.faults.push('slow'); });
+    await page.evaluate((i) => window.fakeAim(i), k);
+    await page.click('#run-measure');
+    await idle(page);
+    assert.match(await page.textContent('#run-current'), new RegExp(`still to measure: ${letter === 'a' ? 'b, c, d' : 'c, d'}$`));
+  }
+  assert.match(await page.textContent('#run-log'), /1 lines dropped \(late replies, or sent unasked\)/);
+  // Prism b is b, not a's late reply: the two points are the two prisms' own.
+  const part = await page.evaluate(() => JSON.parse(localStorage.getItem('inclinocal.run')).partial.prisms);
+  const gap = Math.hypot(...part.a.map((v, i) => v - part.b[i]));
+  const want = Math.hypot(...poses[0].prisms[0].map((v, i) => v - poses[0].prisms[1][i]));
+  assert.ok(Math.abs(gap - want) < 1e-4, `a–b ${gap} m, the target's ${want} m`);
   assert.deepEqual(pageErrors, []);
   await context.close();
 });
