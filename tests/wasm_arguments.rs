@@ -107,3 +107,49 @@ fn wrong_types_are_problems() {
         "{text}"
     );
 }
+
+#[wasm_bindgen_test]
+fn the_instrument_exports_answer_any_argument_without_a_trap() {
+    use inclinocal::wasm::{
+        connect_reply, connect_start, direction_of, geocom_reply, geocom_request,
+        gsi_online_reply, gsi_online_request, plan, pose_check, pose_lines, prism_reply,
+        prism_start, random_part_from_repeats, Workbench,
+    };
+    let bench = Workbench::new();
+    let step = prism_start(js(r#"{"protocol":"geocom"}"#), 0).unwrap();
+    let connect = connect_start(js(r#"{"protocol":"geocom"}"#), 0).unwrap();
+    // The issue's calls: each trapped ("unreachable", "memory access out of bounds") and
+    // left the module unusable. Now an error (a programming error) or a value.
+    assert!(geocom_request(0.into(), "x".repeat(10_000_000).into()).is_err());
+    assert!(pose_lines(42.into(), js("[]"), js("[]")).is_err());
+    assert!(geocom_reply(42.into(), 2108.into()).is_err());
+    assert!(gsi_online_reply(js("{}")).is_err());
+    assert!(prism_reply(step.clone(), 42.into()).is_err());
+    assert!(gsi_online_request(true, "x".repeat(1_000_000).into()).is_err());
+    // A Proxy claiming a billion items is refused by its length, not iterated.
+    let huge = js_sys::eval("new Proxy([], { get: (t, k) => (k === 'length' ? 1e9 : t[k]) })").unwrap();
+    assert!(pose_check(huge.clone(), js("[]"), 2.0).is_err());
+    assert!(random_part_from_repeats(huge).is_err());
+    for v in odd_values() {
+        let _ = geocom_request(v.clone(), v.clone());
+        let _ = geocom_reply(v.clone(), v.clone());
+        let _ = gsi_online_request(true, v.clone());
+        let _ = gsi_online_reply(v.clone());
+        let _ = prism_reply(step.clone(), v.clone());
+        let _ = prism_reply(v.clone(), JsValue::NULL);
+        let _ = connect_reply(connect.clone(), v.clone());
+        let _ = direction_of(v.clone());
+        let _ = pose_check(v.clone(), v.clone(), 2.0);
+        let _ = pose_lines(v.clone(), v.clone(), v.clone());
+        let _ = random_part_from_repeats(v.clone());
+        let _ = plan(v.clone());
+        let _ = bench.column(v.clone(), v.clone());
+    }
+    // The module still answers normally.
+    assert_eq!(
+        geocom_request(2108.into(), js(r#"["5000","1"]"#)).unwrap(),
+        "%R1Q,2108:5000,1\r\n"
+    );
+    let r = geocom_reply("%R1P,0,0:0,0.6,1.55,25.0".into(), 2108.into()).unwrap();
+    assert_eq!(get(&r, "outcome").as_string().as_deref(), Some("ok"));
+}

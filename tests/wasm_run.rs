@@ -88,7 +88,7 @@ fn run_through_the_js_api(gsi_online: bool) -> (JsValue, JsValue, Vec<String>) {
                 let mut step = prism_start(settings.clone(), transaction).unwrap();
                 while let Some(line) = get(&step, "send").as_string() {
                     let reply = station.answer(&line);
-                    step = prism_reply(step, reply).unwrap();
+                    step = prism_reply(step, reply.map_or(JsValue::NULL, JsValue::from)).unwrap();
                     for k in 0..js_sys::Array::from(&get(&step, "said")).length() {
                         said.push(get(&step, &format!("said.{k}.code")).as_string().unwrap());
                     }
@@ -105,7 +105,7 @@ fn run_through_the_js_api(gsi_online: bool) -> (JsValue, JsValue, Vec<String>) {
             }
             let point = point.expect("measured within two presses");
             if n == 0 {
-                let d = direction_of(point.to_vec()).unwrap();
+                let d = direction_of(json(&point)).unwrap();
                 assert!(!d.is_null());
                 directions.push(d);
             }
@@ -120,7 +120,7 @@ fn run_through_the_js_api(gsi_online: bool) -> (JsValue, JsValue, Vec<String>) {
         }
         earlier.push(this);
         let lines =
-            pose_lines(&(n + 1).to_string(), json(&prisms), json(&vec![reading; 4])).unwrap();
+            pose_lines((n + 1).to_string().into(), json(&prisms), json(&vec![reading; 4])).unwrap();
         points += &get(&lines, "points").as_string().unwrap();
         readings += &get(&lines, "readings").as_string().unwrap();
     }
@@ -163,7 +163,7 @@ fn a_geocom_run_through_the_js_api() {
     // The run's texts keep 1 µm (as the native run test states).
     same_coefficients(&typed, &run, 2e-4);
     // A malformed step is an error naming the member, not a trap.
-    assert!(prism_reply(js(r#"{"stage":"measure"}"#), None).is_err());
+    assert!(prism_reply(js(r#"{"stage":"measure"}"#), JsValue::NULL).is_err());
 }
 
 #[wasm_bindgen_test]

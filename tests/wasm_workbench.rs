@@ -93,7 +93,7 @@ fn update_poses_and_columns_hold_what_calibrate_text_gives() {
             ("reference_azimuth_deg", "reference.azimuth_deg"),
             ("used", "used"),
         ] {
-            let col = bench.column(column, None).unwrap();
+            let col = bench.column(column.into(), JsValue::UNDEFINED).unwrap();
             assert_eq!(col.length(), n, "{column}");
             for i in 0..n {
                 let v = get(&objects, &format!("report.poses.{i}.{path}"));
@@ -116,7 +116,7 @@ fn update_poses_and_columns_hold_what_calibrate_text_gives() {
             ] {
                 for angle in ["roll_deg", "pitch_deg"] {
                     let col: Float64Array = bench
-                        .column(&format!("{field}_{angle}"), Some(id.clone()))
+                        .column(format!("{field}_{angle}").into(), id.clone().into())
                         .unwrap();
                     let path = format!("report.models.{m}.{list}");
                     // A model that was not fitted has no entries: an empty column.
@@ -134,14 +134,14 @@ fn update_poses_and_columns_hold_what_calibrate_text_gives() {
             }
         }
         // Names it does not know: undefined, not a throw.
-        assert!(bench.column("corrected_roll_deg", None).is_none());
+        assert!(bench.column("corrected_roll_deg".into(), JsValue::UNDEFINED).is_none());
         assert!(bench
-            .column("reading_roll_deg", Some("M2".into()))
+            .column("reading_roll_deg".into(), "M2".into())
             .is_none());
         assert!(bench
-            .column("residual_roll_deg", Some("M9".into()))
+            .column("residual_roll_deg".into(), "M9".into())
             .is_none());
-        assert!(bench.column("roll", Some("M2".into())).is_none());
+        assert!(bench.column("roll".into(), "M2".into()).is_none());
     }
 }
 
@@ -153,7 +153,10 @@ fn before_any_update_the_handle_holds_nothing() {
         js_sys::Array::from(&bench.poses(0, 10).unwrap()).length(),
         0
     );
-    assert!(bench.column("used", None).is_none());
+    assert!(bench.column("used".into(), JsValue::UNDEFINED).is_none());
+    // A number or a long string is no column name (no trap).
+    assert!(bench.column(42.into(), JsValue::UNDEFINED).is_none());
+    assert!(bench.column("x".repeat(100_000).into(), JsValue::UNDEFINED).is_none());
 }
 
 #[wasm_bindgen_test]

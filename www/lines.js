@@ -29,8 +29,8 @@ export function lineCutter(maxLine = MAX_LINE) {
   };
 }
 
-/** Decoded text is handed to the cutter in slices of this many characters, with a pause
- * between them, so one huge chunk never makes one long task. */
+/** A chunk is decoded and cut in slices of this many bytes, with a pause between them,
+ * so one huge chunk never makes one long task. */
 export const SLICE = 65536;
 
 /** A port that floods: `kind` "line" (a line over MAX_LINE characters) or "lines" (too

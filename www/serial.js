@@ -208,10 +208,9 @@ export function liveSession({ t, loadApi, onRecord, poseLabel }) {
           const used = await takeAll(lines.map((l) => `${now}${l}`));
           if (decimals === 0 && used === 3) decimals = 3;
         } else {
-          const text = decoder.decode(value, { stream: true });
-          for (let k = 0; k < text.length; k += SLICE) {
+          for (let k = 0; k < value.length; k += SLICE) {
             if (k) await pause();
-            const lines = cut.push(text.slice(k, k + SLICE));
+            const lines = cut.push(decoder.decode(value.subarray(k, k + SLICE), { stream: true }));
             // A frame written as an X line then a Y line is read as one: an X line still
             // waiting for its Y waits for the next chunk.
             if (lines.length && /X\s*[=:]/i.test(lines[lines.length - 1]) && !/Y\s*[=:]/i.test(lines[lines.length - 1])) {

@@ -47,10 +47,9 @@ export async function openStation(options, onLost) {
       for (;;) {
         const { value, done } = await l.reader.read();
         if (done) break;
-        const text = decoder.decode(value, { stream: true });
-        for (let k = 0; k < text.length; k += SLICE) {
+        for (let k = 0; k < value.length; k += SLICE) {
           if (k) await pause();
-          for (const p of cut.push(text.slice(k, k + SLICE))) {
+          for (const p of cut.push(decoder.decode(value.subarray(k, k + SLICE), { stream: true }))) {
             if (!p.trim()) continue;
             record('←', p.slice(0, 300));
             l.lines.push(p);

@@ -283,3 +283,37 @@ pub(super) fn read_as_set(
     let _ = Reflect::set(&copy, &"options".into(), &opts);
     copy.into()
 }
+
+/// A string argument of at most `max` UTF-16 units, checked before it is copied into the
+/// module: anything else is an error naming the argument (a programming error of the
+/// caller, never a trap).
+pub(super) fn text_argument(v: &JsValue, max: u32, name: &str) -> Result<String, JsError> {
+    let Some(s) = v.dyn_ref::<js_sys::JsString>() else {
+        return Err(JsError::new(&format!("{name} must be a string")));
+    };
+    if s.length() > max {
+        return Err(JsError::new(&format!(
+            "{name} is {} characters long: at most {max} are read",
+            s.length()
+        )));
+    }
+    Ok(String::from(s))
+}
+
+/// An array argument of at most `max` items, its length read (once, without iterating a
+/// Proxy) before anything is copied; anything else is an error naming the argument.
+pub(super) fn list_argument(v: &JsValue, max: u32, name: &str) -> Result<Array, JsError> {
+    if !Array::is_array(v) {
+        return Err(JsError::new(&format!("{name} must be an array")));
+    }
+    let length = Reflect::get(v, &"length".into())
+        .ok()
+        .and_then(|l| l.as_f64())
+        .unwrap_or(f64::INFINITY);
+    if length > f64::from(max) {
+        return Err(JsError::new(&format!(
+            "{name} holds {length} items: at most {max} are read"
+        )));
+    }
+    Ok(Array::from(v))
+}

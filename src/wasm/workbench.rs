@@ -95,9 +95,22 @@ impl Workbench {
     /// another name or a model not in the report.
     pub fn column(
         &self,
-        #[wasm_bindgen(unchecked_param_type = "PoseColumn | ModelColumn")] what: &str,
-        #[wasm_bindgen(unchecked_optional_param_type = "ModelId")] model: Option<String>,
+        #[wasm_bindgen(unchecked_param_type = "PoseColumn | ModelColumn")] what: JsValue,
+        #[wasm_bindgen(unchecked_optional_param_type = "ModelId")] model: JsValue,
     ) -> Option<Float64Array> {
+        // Names are short: anything else (a number, a long string) has no column.
+        let short = |v: &JsValue| {
+            v.dyn_ref::<js_sys::JsString>()
+                .filter(|s| s.length() <= 64)
+                .map(String::from)
+        };
+        let what = short(&what)?;
+        let what = what.as_str();
+        let model = if model.is_undefined() || model.is_null() {
+            None
+        } else {
+            Some(short(&model)?)
+        };
         let report = self.report.as_ref()?;
         let values: Vec<f64> = match model {
             None => pose_column(&report.poses, what)?,

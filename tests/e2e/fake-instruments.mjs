@@ -20,8 +20,7 @@
 // writes is kept in `fakeWorld.requests`. ATR is off until Connect switches it on (18005;
 // `hasAtr: false` answers GRC_NOT_IMPL), and 9027 with ATR or 9037 then answers 8714;
 // 5004 / 5003 and GSI Online's WI13 / WI12 give the name and serial number. Floods:
-// `floodLines`, `floodChars` (the station, before its next reply), `inclFlood` (the
-// inclinometer's next chunk).
+// `fakeFlood(kind, n)`.
 export function installFakes(world) {
   window.fakeWorld = { requests: [], faults: [], aimed: null, telescope: [0, 0], inclNoise: 0, slowMs: 1600, ...world };
   window.fakeQueue = [];
@@ -48,6 +47,14 @@ export function installFakes(world) {
     const dist = w.distanceNoiseM ? d + w.distanceNoiseM * normal() : d;
     (w.distances ??= []).push(dist);
     return [hz + n * normal(), v + n * normal(), dist];
+  };
+  /** Makes a flood's bytes: 'stale' (`n` GeoCOM replies of another transaction id, before
+   * the station's next reply), 'line' (one line of `n` characters instead of it),
+   * 'inclinometer' (`n` X/Y frames in the sensor's next chunk). */
+  window.fakeFlood = (kind, n) => {
+    if (kind === 'stale') w.floodBytes = encoder.encode('%R1P,0,9999:0,1,1,1\r\n'.repeat(n));
+    if (kind === 'line') { w.floodBytes = encoder.encode('x'.repeat(n)); w.floodOnly = true; }
+    if (kind === 'inclinometer') w.inclFloodBytes = encoder.encode('X=+0.100000\r\nY=-0.200000\r\n'.repeat(n));
   };
   /** The user aims the telescope at prism `k` by hand. */
   window.fakeAim = (k) => {
@@ -140,15 +147,12 @@ export function installFakes(world) {
             if (reply === null) continue;
             // A flood before the reply: `floodLines` stale replies (another transaction
             // id) in one chunk, or one line of `floodChars` characters.
-            if (w.floodLines) {
-              const stale = `%R1P,0,9999:0,1,1,1\r\n`.repeat(w.floodLines);
-              w.floodLines = 0;
-              controller.enqueue(encoder.encode(stale));
-            }
-            if (w.floodChars) {
-              controller.enqueue(encoder.encode('x'.repeat(w.floodChars)));
-              w.floodChars = 0;
-              continue;
+            // (The bytes are made by `fakeFlood` beforehand, so that making them is not
+            // counted as the page's work.)
+            if (w.floodBytes) {
+              controller.enqueue(w.floodBytes);
+              w.floodBytes = null;
+              if (w.floodOnly) { w.floodOnly = false; continue; }
             }
             const send = () => { try { controller.enqueue(encoder.encode(`${reply}\r\n`)); } catch { /* closed */ } };
             if (fault('slow')) setTimeout(send, w.slowMs); else setTimeout(send, 5);
@@ -171,10 +175,10 @@ export function installFakes(world) {
             const [x, y] = w.poses[w.pose - 1].reading;
             sign = -sign;
             const f = (v) => `${v >= 0 ? '+' : ''}${(v + sign * w.inclNoise).toFixed(6)}`;
-            // A flood: `inclFlood` frames at once in one chunk.
-            const n = w.inclFlood || 1;
-            w.inclFlood = 0;
-            try { c.enqueue(encoder.encode(`X=${f(x)}\r\nY=${f(y)}\r\n`.repeat(n))); } catch { clearInterval(timer); }
+            // A flood: the bytes `fakeFlood` made, in one chunk.
+            const flood = w.inclFloodBytes;
+            w.inclFloodBytes = null;
+            try { c.enqueue(flood ?? encoder.encode(`X=${f(x)}\r\nY=${f(y)}\r\n`)); } catch { clearInterval(timer); }
           }, 50);
         },
       }),

@@ -276,7 +276,10 @@ async function gsiRun(noise) {
     }
     await added(page, n);
   }
-  assert.ok((await page.evaluate(() => window.fakeWorld.requests)).every((r) => r === 'GET/M/WI21/WI22/WI31'));
+  // Connect asked for the type and the serial number; every other request measures.
+  const requests = await page.evaluate(() => window.fakeWorld.requests);
+  assert.deepEqual(requests.slice(0, 2), ['GET/I/WI13', 'GET/I/WI12']);
+  assert.ok(requests.slice(2).every((r) => r === 'GET/M/WI21/WI22/WI31'));
   await computed(page);
   const typed = fitted(generated.points_text, generated.readings_text);
   const run = fitted(await page.inputValue('#in-points'), await page.inputValue('#in-readings'));
@@ -442,8 +445,12 @@ test('pose 1\'s prisms shot again measure the random part per prism: the verdict
   await context.close();
 });
 
-/** The longest task the page ran since `watchTasks`, ms (Chromium's long-task entries). */
-const longestTask = (page) => page.evaluate(() => window.longestTask);
+/** The longest task the page ran since `watchTasks`, as said in the notes (Chromium's
+ * long-task entries: none means every task was under 50 ms). */
+const longestTask = async (page) => {
+  const ms = await page.evaluate(() => window.longestTask);
+  return ms ? `${ms.toFixed(0)} ms` : 'under 50 ms (no long task)';
+};
 const watchTasks = (p) => p.addInitScript(() => {
   window.longestTask = 0;
   new PerformanceObserver((l) => { for (const e of l.getEntries()) window.longestTask = Math.max(window.longestTask, e.duration); }).observe({ type: 'longtask', buffered: true });
@@ -459,25 +466,28 @@ test('floods close the port with the reason and the page stays responsive; the e
   await page.dispatchEvent('#run-timeout', 'change');
   await connectBoth(page, 'geocom');
   await tilt(page, 1);
-  const start = await longestTask(page);
   // 100,000 stale replies (another transaction id) before the reply to the next request.
-  await page.evaluate(() => { window.fakeAim(0); window.fakeWorld.floodLines = 100000; });
+  // (The flood's bytes are made first; the long tasks counted from after that.)
+  await page.evaluate(() => { window.fakeAim(0); window.fakeFlood('stale', 100_000); });
+  await page.evaluate(() => { window.longestTask = 0; });
   await page.click('#run-measure');
   await page.waitForFunction(() => document.getElementById('run-status').textContent.startsWith('Connection closed: the port sent over 1000 lines'));
   assert.equal(await page.isVisible('#run-reconnect'), true);
-  t.diagnostic(`100,000 stale GeoCOM lines: longest task ${(await longestTask(page)).toFixed(0)} ms (before: ${start.toFixed(0)} ms)`);
+  t.diagnostic(`100,000 stale GeoCOM lines: longest task ${await longestTask(page)}`);
   // One line of 10 million characters.
   await page.evaluate(() => { window.fakeQueue.push('station'); });
   await page.click('#run-reconnect');
   await page.waitForFunction(() => document.getElementById('run-status').dataset.connected === 'ok');
-  await page.evaluate(() => { window.longestTask = 0; window.fakeWorld.floodChars = 10_000_000; });
+  await page.evaluate(() => { window.fakeFlood('line', 10_000_000); });
+  await page.evaluate(() => { window.longestTask = 0; });
   await page.click('#run-measure');
   await page.waitForFunction(() => document.getElementById('run-status').textContent.startsWith('Connection closed: the port sent a line of more than 4096 characters'));
-  t.diagnostic(`a 10 MB line: longest task ${(await longestTask(page)).toFixed(0)} ms`);
+  t.diagnostic(`a 10 MB line: longest task ${await longestTask(page)}`);
   // The inclinometer: a million frames in one chunk; disconnected with the reason.
-  await page.evaluate(() => { window.longestTask = 0; window.fakeWorld.inclFlood = 1_000_000; });
+  await page.evaluate(() => { window.fakeFlood('inclinometer', 1_000_000); });
+  await page.evaluate(() => { window.longestTask = 0; });
   await page.waitForFunction(() => document.getElementById('live-status').textContent.startsWith('Disconnected: the port sent more than 5000 lines in a second'), null, { timeout: 30_000 });
-  t.diagnostic(`10⁶ inclinometer frames: longest task ${(await longestTask(page)).toFixed(0)} ms`);
+  t.diagnostic(`10⁶ inclinometer frames: longest task ${await longestTask(page)}`);
   // The exchange: every line sent and received with its time, both links.
   const [file] = await Promise.all([page.waitForEvent('download'), page.click('#run-exchange')]);
   const text = fs.readFileSync(await file.path(), 'utf8');
@@ -505,7 +515,7 @@ test('GSI Online: a reply that comes after the time limit is taken for its own p
     await page.evaluate((i) => window.fakeAim(i), k);
     await page.click('#run-measure');
     await idle(page);
-    assert.match(await page.textContent('#run-current'), new RegExp(`still to measure: ${letter === 'a' ? 'b, c, d' : 'c, d'}$`));
+    assert.match(await page.textContent('#run-current'), new RegExp(`still to measure: ${letter === 'a' ? 'b, c, d' : 'c, d'} ·`));
   }
   assert.match(await page.textContent('#run-log'), /1 lines dropped \(late replies, or sent unasked\)/);
   // Prism b is b, not a's late reply: the two points are the two prisms' own.

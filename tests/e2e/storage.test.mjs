@@ -30,14 +30,20 @@ const quota = () => {
   };
 };
 
+/** Puts `text` into the box `id` as a paste would (one input event). */
+const put = (page, id, text) => page.evaluate(([i, t]) => {
+  const box = document.getElementById(i);
+  box.value = t;
+  box.dispatchEvent(new Event('input', { bubbles: true }));
+}, [id, text]);
 const settled = (page) => page.waitForFunction(() => document.body.dataset.saving === 'done');
 const status = (page) => page.textContent('#link-status');
 
 test('a save that does not fit keeps the last good one; a damaged part restores the rest and names what was lost', async () => {
   const { page, context, pageErrors } = await openPage(env.browser, env.url, { beforeGoto: (p) => p.addInitScript(quota) });
   await page.click('#clear-all');
-  const points = Array.from({ length: 12_000 }, (_, k) => `${k}a 500000.${String(k % 1000).padStart(3, '0')} 3000000.000 21.000`).join('\n');
-  await page.fill('#in-points', points);
+  const points = Array.from({ length: 7000 }, (_, k) => `${k}a 500000.${String(k % 1000).padStart(3, '0')} 3000000.000 21.000`).join('\n');
+  await put(page, 'in-points', points);
   await page.fill('#inst-operator', 'Wang Lei');
   await settled(page);
   // The storage now holds little more than what is there: a larger edit does not fit.
@@ -46,15 +52,15 @@ test('a save that does not fit keeps the last good one; a damaged part restores 
     for (let i = 0; i < localStorage.length; i += 1) used += localStorage.key(i).length + localStorage.getItem(localStorage.key(i)).length;
     sessionStorage.setItem('test.quota', String(used + 50_000));
   });
-  await page.fill('#in-readings', Array.from({ length: 20_000 }, (_, k) => `${k} 0.1234 -0.5678`).join('\n'));
+  await put(page, 'in-readings', Array.from({ length: 20_000 }, (_, k) => `${k} 0.1234 -0.5678`).join('\n'));
   await page.waitForFunction(() => document.getElementById('recent-status').textContent.startsWith('The browser storage is full: your latest change is not saved (the last complete save is kept)'));
   // A reload (the storage still full) restores the last complete save: the points, not the example.
-  await page.evaluate(() => sessionStorage.setItem('test.quota', 'Infinity'));
   await page.goto(env.url);
   await page.waitForSelector('body[data-ready="true"]');
   assert.equal(await page.inputValue('#in-points'), points);
   assert.equal(await page.inputValue('#in-readings'), '');
   assert.equal(await page.inputValue('#inst-operator'), 'Wang Lei');
+  await page.evaluate(() => sessionStorage.setItem('test.quota', 'Infinity'));
 
   // A middle part of the points 10 characters short: the settings come back, the points
   // are named as lost (never restored altered).
@@ -83,7 +89,7 @@ test('a save that does not fit keeps the last good one; a damaged part restores 
   assert.equal(await page.inputValue('#inst-operator'), 'Wang Lei');
 
   // A head naming a generation that is not there: said, then the example.
-  await page.fill('#in-points', points);
+  await put(page, 'in-points', points);
   await settled(page);
   await page.evaluate(() => {
     const key = `inclinocal.work.${sessionStorage.getItem('inclinocal.tab')}`;
