@@ -8,7 +8,7 @@ import { save, saved, savedDamage, pushUndo, popUndo, canUndo, wireAutosave, see
 import { renderRecent as showRecent, storageProblem as sayStorage } from './recent.js';
 import { wireGutters, refreshGutters, boxOf, goToLine } from './editor.js';
 import { wireOverflow } from './overflow.js';
-import { lineText } from './render.js';
+import { lineText, renderPager, PAGE_ROWS } from './render.js';
 import { el } from './dom.js';
 import { frame as plotFrame, s as svgEl, showPlot } from './plots.js';
 import { wireLive } from './live.js';
@@ -83,7 +83,7 @@ const partFailed = (e) => status(() => `${t('part_failed')}: ${e.message}`, fals
 
 /** What the parts fetched later (the Plan mode, Calibrate live) use of the page. */
 const deps = { app, t, msg, el, translate, frame: plotFrame, s: svgEl, showPlot, loadWhole, textOf, replaceExample,
-  readOptions: () => readOptions(app.excluded, app.logEdits), liveSamples: () => live.samples(), setRandomPartMeasured };
+  readOptions: () => readOptions(app.excluded, app.logEdits), liveSamples: () => live.samples(), setRandomPartMeasured, renderPager, PAGE_ROWS };
 
 /** The Plan mode (planner.js, fetched when first shown): its form built once, the plan
  * computed with the whole module `whole`. Null while the module is being fetched. */

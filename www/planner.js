@@ -123,6 +123,7 @@ export function mount(root, out, app, d, edited) {
     el('h2', { 'data-i18n': 'plan_result', text: 'What this plan shows' }),
     el('div', { id: 'plan-summary', class: 'note' }),
     el('div', { id: 'plan-plot', class: 'plots' }),
+    el('div', { id: 'plan-tilts-pager', class: 'pager' }),
     el('div', { class: 'scroll' }, el('table', { id: 'plan-tilts' })),
   );
   deps.translate(root);
@@ -300,13 +301,24 @@ function plot(curves, distances, tolerance, needed) {
   return svg;
 }
 
-/** The tilts to set, numbered, with a column to tick on site. */
-function tiltTable(plan) {
+/** The tilt table's page on screen (the print shows them all), and its plan. */
+let tiltPage = 0;
+let tiltPlan = null;
+addEventListener('beforeprint', () => { if (tiltPlan) tiltTable(tiltPlan, true); });
+addEventListener('afterprint', () => { if (tiltPlan) tiltTable(tiltPlan); });
+
+/** The tilts to set, numbered, with a column to tick on site: a page of PAGE_ROWS rows
+ * on screen (a plan of 10,000 poses stays quick to edit), every row when printed. */
+function tiltTable(plan, printing = false) {
   const { el } = deps;
   const t = tr;
   const table = $('plan-tilts');
+  tiltPlan = plan;
+  tiltPage = deps.renderPager($('plan-tilts-pager'), printing ? 0 : plan.tilts_deg.length, tiltPage, (p) => { tiltPage = p; tiltTable(plan); });
+  const from = printing ? 0 : tiltPage * deps.PAGE_ROWS;
+  const shown = printing ? plan.tilts_deg : plan.tilts_deg.slice(from, from + deps.PAGE_ROWS);
   // On site: the planned tilt, empty columns for the reading, a box to tick.
   const head = el('tr', {}, [el('th', { text: '#' }), el('th', { text: `${t('angle_roll')} α (°)` }), el('th', { text: `${t('angle_pitch')} β (°)` }), el('th', { class: 'write', text: t('plan_reading_x') }), el('th', { class: 'write', text: t('plan_reading_y') }), el('th', { text: t('plan_done') })]);
-  const rows = plan.tilts_deg.map((x, i) => el('tr', {}, [el('td', { text: String(i + 1) }), el('td', { text: x.roll_deg.toFixed(2) }), el('td', { text: x.pitch_deg.toFixed(2) }), el('td', { class: 'write' }), el('td', { class: 'write' }), el('td', { text: '☐' })]));
+  const rows = shown.map((x, k) => el('tr', {}, [el('td', { text: String(from + k + 1) }), el('td', { text: x.roll_deg.toFixed(2) }), el('td', { text: x.pitch_deg.toFixed(2) }), el('td', { class: 'write' }), el('td', { class: 'write' }), el('td', { text: '☐' })]));
   table.replaceChildren(el('caption', {}, [`${t('plan_tilts_caption')} (${plan.poses})`, el('span', { class: 'plan-signs', text: t('plan_signs') })]), el('thead', {}, head), el('tbody', {}, rows));
 }

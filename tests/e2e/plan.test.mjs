@@ -184,3 +184,37 @@ test('the plan says where a station would need fewer poses, and plans from the s
   assert.deepEqual(errors, []);
   await context.close();
 });
+
+test('a plan of 10,000 poses is paged on screen and printed whole; a tolerance of 0 is refused, not plotted', async (t) => {
+  const { page, context, pageErrors } = await openPage(env.browser, env.url, {
+    beforeGoto: (p) => p.addInitScript(() => {
+      window.longestTask = 0;
+      new PerformanceObserver((l) => { for (const e of l.getEntries()) window.longestTask = Math.max(window.longestTask, e.duration); }).observe({ type: 'longtask' });
+    }),
+  });
+  await toPlan(page);
+  await setField(page, 'plan-poses', 10000);
+  const rows = page.locator('#plan-tilts tbody tr');
+  assert.equal(await rows.count(), 100);
+  assert.match(await page.textContent('#plan-tilts-pager'), /1–100 \/ 10000/);
+  assert.match(await page.textContent('#plan-tilts caption'), /\(10000\)/);
+  await page.click('#plan-tilts-pager button:last-child');
+  assert.equal(await rows.nth(0).locator('td').first().textContent(), '101');
+  // An edit of the plan with 10,000 poses: the longest task it takes, for the notes.
+  await page.evaluate(() => { window.longestTask = 0; });
+  await setField(page, 'plan-tolerance', 0.03);
+  const ms = await page.evaluate(() => window.longestTask);
+  t.diagnostic(`an edit of a 10,000-pose plan: longest task ${ms ? `${ms.toFixed(0)} ms` : 'under 50 ms'}`);
+  // Printed: every row.
+  await page.evaluate(() => dispatchEvent(new Event('beforeprint')));
+  assert.equal(await rows.count(), 10000);
+  await page.evaluate(() => dispatchEvent(new Event('afterprint')));
+  assert.equal(await rows.count(), 100);
+  // A tolerance of 0: the core refuses it, named; nothing is plotted from it.
+  await setField(page, 'plan-poses', 12);
+  await setField(page, 'plan-tolerance', 0);
+  assert.match(await page.textContent('#plan-out'), /the tolerance must be more than 0° and at most 10° \(it is 0\)/);
+  assert.doesNotMatch(await page.innerHTML('#plan-out'), /NaN/);
+  assert.deepEqual(pageErrors, []);
+  await context.close();
+});
