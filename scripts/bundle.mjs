@@ -65,7 +65,7 @@ export function inlineBoot(html, source) {
  * wasm modules, the Chinese texts, the manifest and the worker for very large inputs,
  * so that all of it works offline. */
 export const OFFLINE_FILES = ['./', './index.html', './style.css', './app.js', './icon.svg', './manifest.webmanifest', './icon-192.png', './icon-512.png',
-  './pkg-core/inclinocal_bg.wasm', './app-zh.js', './app-whole.js', './pkg/inclinocal_bg.wasm', './app-extras.js', './app-planner.js', './app-serial.js', './app-simulator.js', './app-updates.js', './app-run.js', './app-log.js', './worker.js', './view.js'];
+  './pkg-core/inclinocal_bg.wasm', './app-zh.js', './app-whole.js', './pkg/inclinocal_bg.wasm', './app-extras.js', './app-planner.js', './app-serial.js', './app-simulator.js', './app-updates.js', './app-run.js', './app-log.js', './worker.js', './view.js', './plan-compute.js'];
 
 /** Writes DIR/sw-version.js (imported by sw.js): the files to cache and a version that is
  * a hash of their contents, so that any change to them makes the browser install a new

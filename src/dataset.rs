@@ -51,7 +51,7 @@ pub struct Settings {
     /// (`crate::quality::repeatability`): the report and the plan say whether the survey's
     /// `distance_random_mm` is it.
     #[serde(skip_serializing_if = "Option::is_none")]
-    pub random_part_measured: Option<crate::quality::RandomPartEstimate>,
+    pub random_part_measured: Option<RandomPartEstimate>,
 }
 
 /// Names of the [`Settings`] fields, as in the JS object.
@@ -347,4 +347,21 @@ pub fn optional_pose_id<'de, D: serde::Deserializer<'de>>(
         }
     }
     d.deserialize_any(Id)
+}
+
+/// The random part per prism measured by repeated shots (computed by
+/// `crate::quality::random_part_from_repeats`; a setting, so its type lives here).
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
+pub struct RandomPartEstimate {
+    /// The estimate, millimetres (never below `crate::quality::repeatability::FLOOR_MM`): the value to use as
+    /// `survey.distance_random_mm`.
+    pub distance_random_mm: f64,
+    /// Its 95 % interval, millimetres.
+    pub low_mm: f64,
+    pub high_mm: f64,
+    /// Prisms and shots in all, and the degrees of freedom `Σ (nₚ − 1)`.
+    pub prisms: usize,
+    pub shots: usize,
+    pub degrees_of_freedom: usize,
 }

@@ -334,3 +334,18 @@ fn points_by_order_with_any_reflector_count_do_not_panic() {
             .all(Option::is_some));
     }
 }
+
+#[test]
+fn quoted_csv_fields_are_read_as_their_content() {
+    // A spreadsheet's CSV export quotes its fields: "1.1" is 1.1, not 1.1″ of arc (the
+    // reader advised "choose the unit d°m′s″").
+    let t = split_text("\"1\",\"-0.7486\",\"-2.1073\"\n\"2\",\"1.1\",\"0.5\"\n");
+    assert_eq!(t.separator, Separator::Comma);
+    assert_eq!(*t.rows[1].fields, ["2", "1.1", "0.5"]);
+    let t = split_text("\"id\";\"x\";\"y\"\n\"1\";\"1,1\";\"0,5\"\n");
+    assert_eq!(t.separator, Separator::Semicolon);
+    assert_eq!(*t.rows[1].fields, ["1", "1,1", "0,5"]);
+    assert_eq!(parse_number(t.rows[1].fields[1], t.separator), Ok(1.1));
+    // A lone quote is not a quoting: still refused as before.
+    assert_eq!(*split_text("1 \"1.1 2").rows[0].fields, ["1", "\"1.1", "2"]);
+}

@@ -5,6 +5,7 @@
 // 95 % accuracy of a corrected reading against the number of poses at three distances,
 // and the table of tilts to take to the target. The helpers that hold the page's state
 // (the language, the plot size) come in `deps`: this bundle has no copy of them.
+import { computePlans, LARGE_PLAN } from './plan-compute.js';
 
 /** The form's defaults: PlanParams' own (src/plan/api.rs), at three station distances. */
 export const DEFAULTS = {
@@ -203,27 +204,55 @@ async function fillFromData(app) {
   write(app);
 }
 
-/** The numbers of poses the plot shows: every one up to 60, then 60 spread to `hi`. */
-function poseAxis(lo, hi) {
-  if (hi - lo <= 60) return Array.from({ length: hi - lo + 1 }, (_, i) => lo + i);
-  return [...new Set(Array.from({ length: 61 }, (_, i) => Math.round(lo * (hi / lo) ** (i / 60))))];
-}
-
 const worse = (p) => (p ? Math.max(p.roll_deg, p.pitch_deg) : null);
 
-/** Computes the plan at the three distances with `api` (the whole module) and shows it. */
+/** The plan being computed in the worker: its params' JSON (a newer one supersedes it). */
+let planPending = null;
+let planWorker = null;
+
+/**
+ * Computes the plan at the three distances with `api` (the whole module) and shows it;
+ * a large plan (more than LARGE_PLAN poses) is computed in the worker and shown when it
+ * comes (null meanwhile), the form answering all the while.
+ */
 export function render(app, api) {
-  const { msg, el } = deps;
-  const t = tr;
   const p = planParams(app, deps.readOptions());
   syncShared();
-  const first = api.plan(p);
-  // Where the station stands (as given, or the data's station seen from its reflectors):
-  // the comparisons keep its direction at their own distances.
-  const distances = [app.planDistances?.[0] ?? DISTANCES[0], first.station_distance_m ?? p.survey.distance_m, app.planDistances?.[2] ?? DISTANCES[2]];
-  const { station_enh: _, ...survey } = p.survey;
-  const at = (d, extra = {}) => api.plan({ ...p, survey: { ...survey, distance_m: d }, view_deg: first.view_deg, elevation_deg: first.elevation_deg, ...extra });
-  const main = first;
+  const near = app.planDistances?.[0] ?? DISTANCES[0];
+  const far = app.planDistances?.[2] ?? DISTANCES[2];
+  const poses = p.tilts_deg?.length ?? p.poses ?? 0;
+  if (poses > LARGE_PLAN && offThread(app, p, [near, far])) return null;
+  // A large plan still in the worker is superseded by this one.
+  planPending = null;
+  return draw(app, p, computePlans(api, p, [near, far]));
+}
+
+/** Sends a large plan to the worker; false where there is none (the single-file copy). */
+function offThread(app, p, far) {
+  if (globalThis.INCLINOCAL_SINGLE || typeof Worker === 'undefined') return false;
+  try {
+    planWorker ??= new Worker('worker.js', { type: 'module' });
+  } catch {
+    return false;
+  }
+  const key = JSON.stringify([p, far]);
+  planPending = key;
+  document.body.dataset.plan = 'computing';
+  planWorker.onmessage = (e) => {
+    if (e.data.planKey !== planPending) return;
+    planPending = null;
+    if (e.data.error) { document.body.dataset.plan = 'ready'; return; }
+    draw(app, p, e.data.plans);
+  };
+  planWorker.postMessage({ plan: { params: p, far }, planKey: key });
+  return true;
+}
+
+/** Shows the plans `computed` (computePlans's answer) for the params `p`. */
+function draw(app, p, computed) {
+  const { msg, el } = deps;
+  const t = tr;
+  const { main, distances, plans, curves } = computed;
   const summary = $('plan-summary');
   summary.replaceChildren();
   const line = (text, cls = '') => summary.append(el('span', { class: `verdict-line ${cls}`, text }));
@@ -234,6 +263,7 @@ export function render(app, api) {
     for (const pr of main.problems) line(msg(pr), 'fail');
     $('plan-plot').replaceChildren();
     $('plan-tilts').replaceChildren();
+    $('plan-tilts-pager').replaceChildren();
     document.body.dataset.plan = 'ready';
     return main;
   }
@@ -246,7 +276,6 @@ export function render(app, api) {
   const rs = main.reference_sigma_deg;
   line(`${t('plan_reference_sigma')} ±${f(rs.roll_deg)}° ${t('angle_roll')}, ±${f(rs.pitch_deg)}° ${t('angle_pitch')}; ${t('plan_psi')} ${main.detectable_psi_deg.toFixed(3)}°; ${t('plan_se')} ${main.standard_errors.map((e) => `${e.parameter} ${e.se.toPrecision(2)}${e.unit === 'deg' ? '°' : ''}`).join(', ')}`, 'advice');
   // The poses each distance needs, and the curves up to about twice the most of them.
-  const plans = distances.map((d, i) => (i === 1 ? main : at(d, { poses: main.poses })));
   const needed = plans.map((x) => x.poses_needed);
   line(`${t('plan_needed')} ${p.tolerance_deg}°: ${distances.map((d, i) => `${d} m → ${needed[i] ?? `— (${msg(plans[i].poses_needed_reason)})`}`).join('; ')}`, needed[1] ? 'advice' : 'fail');
   // The term that decides the number (a third of it, and what that would need).
@@ -256,9 +285,6 @@ export function render(app, api) {
   // each prism's depth), with the poses from each view.
   if (main.views.length) line(`${t('plan_views')}: ${main.views.map((v) => `${v.view_deg}° → ${v.poses_needed ?? '—'}`).join('; ')}`, 'advice plan-views');
   if (main.fewer_poses_view) line(msg(main.fewer_poses_view), 'advice fewer-poses-view');
-  const most = Math.max(main.poses, ...needed.filter((n) => n !== null), 12);
-  const axis = poseAxis(main.minimum_poses, Math.min(2000, Math.ceil(most * 1.6)));
-  const curves = distances.map((d) => at(d, { poses: 12, curve_poses: axis }).curve);
   $('plan-plot').replaceChildren();
   deps.showPlot($('plan-plot'), plot(curves, distances, p.tolerance_deg, needed[1]), 'plan.svg');
   tiltTable(main);

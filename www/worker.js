@@ -4,17 +4,24 @@
 // inputs above OFF_THREAD_CHARS; the single-file copy, which has no separate files,
 // computes on the page). The answer carries the summary, every per-pose column (moved,
 // not copied) and the pose rows of the tables' pages. A text the page read from a file
-// comes as the file. Long links are decoded and checked here too.
-import init, { Workbench, checkState } from './app-whole.js';
+// comes as the file. Long links are decoded and checked here too, and large plans
+// (plan-compute.js).
+import init, { Workbench, checkState, plan as planOf } from './app-whole.js';
+import { computePlans } from './plan-compute.js';
 import { POSE_COLUMNS, MODEL_COLUMNS } from './view.js';
 
 const ready = init({ module_or_path: new URL('pkg/inclinocal_bg.wasm', self.location.href) });
 let bench = null;
 
 self.onmessage = async (e) => {
-  const { id, input, files, link, pages, pageRows } = e.data;
+  const { id, input, files, link, pages, pageRows, plan, planKey } = e.data;
   try {
     await ready;
+    if (plan !== undefined) {
+      // A large plan (planner.js): the same computation as on the page.
+      self.postMessage({ planKey, plans: computePlans({ plan: planOf }, plan.params, plan.far) });
+      return;
+    }
     if (link !== undefined) {
       // A long link: decoded and checked here (links.js), its megabytes never on the page's
       // thread until they are shown.
@@ -38,6 +45,6 @@ self.onmessage = async (e) => {
     });
     self.postMessage({ id, out, columns, rows }, Object.values(columns).map((c) => c.buffer));
   } catch (err) {
-    self.postMessage({ id, error: String(err?.message ?? err) });
+    self.postMessage({ id, planKey, error: String(err?.message ?? err) });
   }
 };

@@ -22,21 +22,7 @@ pub const FLOOR_MM: f64 = 0.03;
 /// The most shots read per prism, and the most prisms.
 const MAX_SHOTS: usize = 100;
 
-/// The random part per prism measured by repeated shots.
-#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
-#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
-pub struct RandomPartEstimate {
-    /// The estimate, millimetres (never below [`FLOOR_MM`]): the value to use as
-    /// `survey.distance_random_mm`.
-    pub distance_random_mm: f64,
-    /// Its 95 % interval, millimetres.
-    pub low_mm: f64,
-    pub high_mm: f64,
-    /// Prisms and shots in all, and the degrees of freedom `Σ (nₚ − 1)`.
-    pub prisms: usize,
-    pub shots: usize,
-    pub degrees_of_freedom: usize,
-}
+pub use crate::dataset::RandomPartEstimate;
 
 /// The χ² quantile of probability `p`'s normal `z` for `nu` degrees of freedom (Wilson and
 /// Hilferty): `ν·(1 − 2/(9ν) + z·√(2/(9ν)))³`.

@@ -4,7 +4,8 @@
 //! Separator, decided once per text: a tab anywhere → tab; else a semicolon → semicolon;
 //! else commas that split every line into fields without inner blanks → comma; else
 //! runs of blanks. Lines that are empty or start with `#` or `//` are skipped. When the
-//! separator is not a comma, a decimal comma (`12,345`) is read as a decimal point.
+//! separator is not a comma, a decimal comma (`12,345`) is read as a decimal point. A
+//! field in double quotes (a CSV export's text quoting, `"1.1"`) is read as its content.
 
 use crate::message;
 use crate::message::Message;
@@ -130,13 +131,23 @@ fn detect(lines: &[(usize, &str)]) -> Separator {
     }
 }
 
+/// A field as written, without the double quotes a spreadsheet's CSV export puts around
+/// it (`"1.1"` is the number 1.1, not seconds of arc).
+fn unquoted(field: &str) -> &str {
+    let f = field.trim();
+    f.strip_prefix('"')
+        .and_then(|inner| inner.strip_suffix('"'))
+        .filter(|inner| !inner.contains('"'))
+        .map_or(f, str::trim)
+}
+
 fn split(line: &str, sep: Separator) -> Fields<'_> {
     let mut fields = Fields::new();
     match sep {
-        Separator::Tab => line.split('\t').for_each(|f| fields.push(f.trim())),
-        Separator::Semicolon => line.split(';').for_each(|f| fields.push(f.trim())),
-        Separator::Comma => line.split(',').for_each(|f| fields.push(f.trim())),
-        Separator::Whitespace => line.split_whitespace().for_each(|f| fields.push(f)),
+        Separator::Tab => line.split('\t').for_each(|f| fields.push(unquoted(f))),
+        Separator::Semicolon => line.split(';').for_each(|f| fields.push(unquoted(f))),
+        Separator::Comma => line.split(',').for_each(|f| fields.push(unquoted(f))),
+        Separator::Whitespace => line.split_whitespace().for_each(|f| fields.push(unquoted(f))),
     }
     fields.pop_empty_tail();
     fields
