@@ -74,6 +74,15 @@ fuzz_target!(|data: &[u8]| {
         reference_sigma_deg: (s & 64 == 64).then(|| b.f64()),
         rigid_tolerance_mm: (s & 128 == 128).then(|| b.f64()),
         sensor_reversed_confirmed: Some(b.u8() & 1 == 1),
+        // A measured random part per prism, any numbers (the report says whether it is used).
+        random_part_measured: (b.u8() & 1 == 1).then(|| inclinocal::dataset::RandomPartEstimate {
+            distance_random_mm: b.f64(),
+            low_mm: b.f64(),
+            high_mm: b.f64(),
+            prisms: usize::from(b.u8()),
+            shots: usize::from(b.u8()),
+            degrees_of_freedom: usize::from(b.u8()),
+        }),
     };
     let ds = Dataset { poses, settings };
     let report = inclinocal::report::calibrate(&ds);
