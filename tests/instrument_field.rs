@@ -40,12 +40,22 @@ fn transaction_ids_stay_within_0_to_32767_and_a_negative_echo_is_the_same_id() {
         let id = id_of(s.send.as_deref().unwrap());
         assert!(id <= 32_767, "id {id}");
         let s = s.reply(Some(&format!("%R1P,0,{id}:0")));
-        assert_eq!(s.stage, Stage::Get, "the reply to id {id} is the request's own");
+        assert_eq!(
+            s.stage,
+            Stage::Get,
+            "the reply to id {id} is the request's own"
+        );
         last = s.transaction;
     }
     // An instrument echoing a 16-bit id as negative: −32768 is 32768, −1 is 65535.
-    assert_eq!(parse_reply("%R1P,0,-32768:0").unwrap().transaction, Some(32_768));
-    assert_eq!(parse_reply("%R1P,0,-1:0").unwrap().transaction, Some(65_535));
+    assert_eq!(
+        parse_reply("%R1P,0,-32768:0").unwrap().transaction,
+        Some(32_768)
+    );
+    assert_eq!(
+        parse_reply("%R1P,0,-1:0").unwrap().transaction,
+        Some(65_535)
+    );
     assert!(parse_reply("%R1P,0,-40000:0").is_err());
     // The step after 32767 is 0, and its reply read as its own.
     let s = PrismStep::start(settings(Protocol::Geocom, None, false), 32_767);
@@ -90,15 +100,31 @@ fn replies_no_instrument_can_give_fail_the_prism_with_the_value_named() {
         assert!(s.point.is_none(), "{values}");
         let m = &s.said[0];
         assert_eq!(m.code, "run_value_impossible", "{values}");
-        let value: f64 = m.params.iter().find(|(k, _)| *k == "value").unwrap().1.parse().unwrap();
-        assert_eq!(value, named.parse::<f64>().unwrap(), "{values}: {}", m.message);
+        let value: f64 = m
+            .params
+            .iter()
+            .find(|(k, _)| *k == "value")
+            .unwrap()
+            .1
+            .parse()
+            .unwrap();
+        assert_eq!(
+            value,
+            named.parse::<f64>().unwrap(),
+            "{values}: {}",
+            m.message
+        );
     }
     // In range: measured (V just under 2π, Hz negative within a turn, 10 km).
     assert_eq!(get("-6.2,6.28,10000").stage, Stage::Done);
     // NaN values are named as unreadable, not counted as readable.
     let s = get("NaN,NaN,NaN");
     assert_eq!(s.said[0].code, "geocom_values");
-    assert!(s.said[0].message.contains("0 finite"), "{}", s.said[0].message);
+    assert!(
+        s.said[0].message.contains("0 finite"),
+        "{}",
+        s.said[0].message
+    );
     // GSI Online: a negative distance (31..00-00025123) fails with its value.
     let s = PrismStep::start(settings(Protocol::GsiOnline, None, false), 0);
     let s = s.reply(Some("21.322+10000000 22.322+09500000 31..00-00025123"));
@@ -111,11 +137,17 @@ fn a_gsi_online_timeout_leaves_one_late_reply_to_drop() {
     let s = PrismStep::start(settings(Protocol::GsiOnline, None, false), 0);
     assert_eq!(s.unanswered, 1);
     let s = s.reply(None);
-    assert_eq!(s.unanswered, 2, "the retry sent, the first still unanswered");
+    assert_eq!(
+        s.unanswered, 2,
+        "the retry sent, the first still unanswered"
+    );
     // The first attempt's reply arrives late: taken (the same prism, the same aim).
     let s = s.reply(Some("21.322+10000000 22.322+09500000 31..00+00025123"));
     assert_eq!(s.stage, Stage::Done);
-    assert_eq!(s.unanswered, 1, "the retry's reply is still to come: to be dropped");
+    assert_eq!(
+        s.unanswered, 1,
+        "the retry's reply is still to come: to be dropped"
+    );
     // Without a timeout nothing is left.
     let s = PrismStep::start(settings(Protocol::GsiOnline, None, false), 0)
         .reply(Some("21.322+10000000 22.322+09500000 31..00+00025123"));
@@ -125,8 +157,8 @@ fn a_gsi_online_timeout_leaves_one_late_reply_to_drop() {
 #[test]
 fn the_gsi_word_index_is_three_characters() {
     // A 3-digit index 811 is not word 81; 21.322 is word 21; 11 and 41 carry a block number.
-    let p = online_reply("21.322+10000000 22.322+09500000 31..00+00025123 811.00+00001000")
-        .unwrap();
+    let p =
+        online_reply("21.322+10000000 22.322+09500000 31..00+00025123 811.00+00001000").unwrap();
     assert_eq!(p.slope_m, Some(25.123));
     let mut problems = Vec::new();
     let pts = inclinocal::points::gsi::parse_gsi(
@@ -136,8 +168,14 @@ fn the_gsi_word_index_is_three_characters() {
     assert_eq!(pts.len(), 1);
     assert_eq!(pts[0].id, "1a");
     assert_eq!(pts[0].enh, [Some(1.0), Some(2.0), Some(0.3)]);
-    assert_eq!(online_text("13....+00TCR305", 13).as_deref(), Some("TCR305"));
-    assert_eq!(online_text("12....+00640054", 12).as_deref(), Some("640054"));
+    assert_eq!(
+        online_text("13....+00TCR305", 13).as_deref(),
+        Some("TCR305")
+    );
+    assert_eq!(
+        online_text("12....+00640054", 12).as_deref(),
+        Some("640054")
+    );
     assert_eq!(online_text("@W127", 12), None);
 }
 
@@ -166,7 +204,10 @@ fn connect_switches_atr_on_and_reads_the_name_and_serial_number() {
     assert_eq!(s.send.as_deref(), Some("%R1Q,5003,4:\r\n"));
     let s = s.reply(Some("%R1P,0,4:0,1234567"));
     assert_eq!(s.stage, ConnectStage::Done);
-    assert_eq!((s.name.as_deref(), s.serial.as_deref()), (Some("TS16"), Some("1234567")));
+    assert_eq!(
+        (s.name.as_deref(), s.serial.as_deref()),
+        (Some("TS16"), Some("1234567"))
+    );
     assert_eq!(s.transaction, 4);
 
     // An instrument without ATR: GRC_NOT_IMPL (5), said with what to do.
@@ -174,7 +215,11 @@ fn connect_switches_atr_on_and_reads_the_name_and_serial_number() {
     let s = s.reply(Some("%R1P,0,2:5"));
     assert_eq!(s.atr_on, Some(false));
     assert_eq!(s.said[0].code, "connect_no_atr");
-    assert!(s.said[0].message.contains("GRC_NOT_IMPL"), "{}", s.said[0].message);
+    assert!(
+        s.said[0].message.contains("GRC_NOT_IMPL"),
+        "{}",
+        s.said[0].message
+    );
     assert_eq!(s.stage, ConnectStage::Name);
 
     // Without ATR ticked, 18005 is not sent; no answer at all ends Connect, said.
@@ -191,5 +236,8 @@ fn connect_switches_atr_on_and_reads_the_name_and_serial_number() {
     assert_eq!(s.send.as_deref(), Some("GET/I/WI12\r\n"));
     let s = s.reply(Some("12....+00640054"));
     assert_eq!(s.stage, ConnectStage::Done);
-    assert_eq!((s.name.as_deref(), s.serial.as_deref()), (Some("TCR305"), Some("640054")));
+    assert_eq!(
+        (s.name.as_deref(), s.serial.as_deref()),
+        (Some("TCR305"), Some("640054"))
+    );
 }

@@ -111,9 +111,9 @@ fn wrong_types_are_problems() {
 #[wasm_bindgen_test]
 fn the_instrument_exports_answer_any_argument_without_a_trap() {
     use inclinocal::wasm::{
-        connect_reply, connect_start, direction_of, geocom_reply, geocom_request,
-        gsi_online_reply, gsi_online_request, plan, pose_check, pose_lines, prism_reply,
-        prism_start, random_part_from_repeats, Workbench,
+        connect_reply, connect_start, direction_of, geocom_reply, geocom_request, gsi_online_reply,
+        gsi_online_request, plan, pose_check, pose_lines, prism_reply, prism_start,
+        random_part_from_repeats, Workbench,
     };
     let bench = Workbench::new();
     let step = prism_start(js(r#"{"protocol":"geocom"}"#), 0).unwrap();
@@ -127,7 +127,8 @@ fn the_instrument_exports_answer_any_argument_without_a_trap() {
     assert!(prism_reply(step.clone(), 42.into()).is_err());
     assert!(gsi_online_request(true, "x".repeat(1_000_000).into()).is_err());
     // A Proxy claiming a billion items is refused by its length, not iterated.
-    let huge = js_sys::eval("new Proxy([], { get: (t, k) => (k === 'length' ? 1e9 : t[k]) })").unwrap();
+    let huge =
+        js_sys::eval("new Proxy([], { get: (t, k) => (k === 'length' ? 1e9 : t[k]) })").unwrap();
     assert!(pose_check(huge.clone(), js("[]"), 2.0).is_err());
     assert!(random_part_from_repeats(huge).is_err());
     for v in odd_values() {

@@ -119,8 +119,12 @@ fn run_through_the_js_api(gsi_online: bool) -> (JsValue, JsValue, Vec<String>) {
             assert_eq!(get(&check, "ok").as_bool(), Some(true), "pose {}", n + 1);
         }
         earlier.push(this);
-        let lines =
-            pose_lines((n + 1).to_string().into(), json(&prisms), json(&vec![reading; 4])).unwrap();
+        let lines = pose_lines(
+            (n + 1).to_string().into(),
+            json(&prisms),
+            json(&vec![reading; 4]),
+        )
+        .unwrap();
         points += &get(&lines, "points").as_string().unwrap();
         readings += &get(&lines, "readings").as_string().unwrap();
     }

@@ -134,7 +134,9 @@ fn update_poses_and_columns_hold_what_calibrate_text_gives() {
             }
         }
         // Names it does not know: undefined, not a throw.
-        assert!(bench.column("corrected_roll_deg".into(), JsValue::UNDEFINED).is_none());
+        assert!(bench
+            .column("corrected_roll_deg".into(), JsValue::UNDEFINED)
+            .is_none());
         assert!(bench
             .column("reading_roll_deg".into(), "M2".into())
             .is_none());
@@ -156,7 +158,9 @@ fn before_any_update_the_handle_holds_nothing() {
     assert!(bench.column("used".into(), JsValue::UNDEFINED).is_none());
     // A number or a long string is no column name (no trap).
     assert!(bench.column(42.into(), JsValue::UNDEFINED).is_none());
-    assert!(bench.column("x".repeat(100_000).into(), JsValue::UNDEFINED).is_none());
+    assert!(bench
+        .column("x".repeat(100_000).into(), JsValue::UNDEFINED)
+        .is_none());
 }
 
 #[wasm_bindgen_test]

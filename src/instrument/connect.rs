@@ -202,7 +202,10 @@ impl ConnectStep {
         };
         self.link_ok = true;
         let ok = r.com_code == 0 && meaning(r.return_code).2 == Outcome::Ok;
-        let first = r.values.first().map(|v| v.trim().trim_matches('"').to_string());
+        let first = r
+            .values
+            .first()
+            .map(|v| v.trim().trim_matches('"').to_string());
         match self.stage {
             ConnectStage::Atr => {
                 self.atr_on = Some(ok);

@@ -2,8 +2,8 @@
 //! replies read back, checked here (the page only moves the bytes), like the
 //! inclinometer's 68 frames (`crate::sensor_log::frame68`).
 
-pub mod geocom;
 pub mod connect;
+pub mod geocom;
 pub mod geocom_report;
 pub mod reply_range;
 pub mod run;

@@ -312,9 +312,8 @@ impl PrismStep {
                         Err(m) => self.fail(m),
                     }
                 } else if self.stage == Stage::Get {
-                    let checked = simple_measurement(&r).and_then(|s| {
-                        check_polar(s.hz_rad, s.v_rad, s.slope_m).map(|()| s)
-                    });
+                    let checked = simple_measurement(&r)
+                        .and_then(|s| check_polar(s.hz_rad, s.v_rad, s.slope_m).map(|()| s));
                     match checked {
                         Ok(s) if self.settings.coordinates => {
                             self.polar = Some([s.hz_rad, s.v_rad, s.slope_m]);
@@ -345,7 +344,8 @@ impl PrismStep {
 
     /// A complete polar measurement becomes the prism's point; an incomplete one fails.
     fn take(&mut self, p: GsiPolar) {
-        let (Some(point), Some(hz), Some(v), Some(d)) = (p.local_enh(), p.hz_rad, p.v_rad, p.slope_m)
+        let (Some(point), Some(hz), Some(v), Some(d)) =
+            (p.local_enh(), p.hz_rad, p.v_rad, p.slope_m)
         else {
             return self.fail(message!(
                 "gsi_online_incomplete",

@@ -244,13 +244,14 @@ pub fn plan_of(p: &PlanParams) -> PlanResult {
             return out;
         }
     };
-    let (station_direction, survey) = match station(p).and_then(|(d, s)| s.validate().map(|()| (d, s))) {
-        Ok(s) => s,
-        Err(m) => {
-            out.problems.push(problem(m));
-            return out;
-        }
-    };
+    let (station_direction, survey) =
+        match station(p).and_then(|(d, s)| s.validate().map(|()| (d, s))) {
+            Ok(s) => s,
+            Err(m) => {
+                out.problems.push(problem(m));
+                return out;
+            }
+        };
     (out.view_deg, out.elevation_deg) = super::view::angles_of(&station_direction);
     out.station_distance_m = survey.distance_m;
     let base = PlanInput {

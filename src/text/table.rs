@@ -147,7 +147,9 @@ fn split(line: &str, sep: Separator) -> Fields<'_> {
         Separator::Tab => line.split('\t').for_each(|f| fields.push(unquoted(f))),
         Separator::Semicolon => line.split(';').for_each(|f| fields.push(unquoted(f))),
         Separator::Comma => line.split(',').for_each(|f| fields.push(unquoted(f))),
-        Separator::Whitespace => line.split_whitespace().for_each(|f| fields.push(unquoted(f))),
+        Separator::Whitespace => line
+            .split_whitespace()
+            .for_each(|f| fields.push(unquoted(f))),
     }
     fields.pop_empty_tail();
     fields

@@ -36,8 +36,8 @@ pub use bench::bench_calibrate;
 use convert::to_js;
 #[cfg(feature = "tools")]
 pub use instrument::{
-    connect_reply, connect_start, direction_of, geocom_reply, geocom_request, gsi_online_reply, gsi_online_request, pose_check,
-    pose_lines, prism_reply, prism_start, random_part_from_repeats,
+    connect_reply, connect_start, direction_of, geocom_reply, geocom_request, gsi_online_reply,
+    gsi_online_request, pose_check, pose_lines, prism_reply, prism_start, random_part_from_repeats,
 };
 #[cfg(feature = "tools")]
 pub use logs::read_log;
