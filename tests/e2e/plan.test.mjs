@@ -205,6 +205,21 @@ test('a plan of 10,000 poses is paged on screen and printed whole; a tolerance o
   await setField(page, 'plan-tolerance', 0.03);
   const ms = await page.evaluate(() => window.longestTask);
   t.diagnostic(`an edit of a 10,000-pose plan: longest task ${ms ? `${ms.toFixed(0)} ms` : 'under 50 ms'}`);
+  // The plan's link opened in another tab: the longest task until the plan is shown.
+  await saved(page);
+  await page.click('#copy-link');
+  await page.waitForFunction(() => document.querySelector('#link-status').dataset.link);
+  const link = await page.getAttribute('#link-status', 'data-link');
+  const other = await openPage(env.browser, link, {
+    beforeGoto: (p) => p.addInitScript(() => {
+      window.longestTask = 0;
+      new PerformanceObserver((l) => { for (const e of l.getEntries()) window.longestTask = Math.max(window.longestTask, e.duration); }).observe({ type: 'longtask' });
+    }),
+  });
+  await other.page.waitForFunction(() => document.body.dataset.plan === 'ready' && document.querySelectorAll('#plan-tilts tbody tr').length === 100, null, { timeout: 60_000 });
+  const opened = await other.page.evaluate(() => window.longestTask);
+  t.diagnostic(`a link of a 10,000-pose plan (${link.length} characters) opened: longest task ${opened.toFixed(0)} ms (the page's own start included)`);
+  await other.context.close();
   // Printed: every row.
   await page.evaluate(() => dispatchEvent(new Event('beforeprint')));
   assert.equal(await rows.count(), 10000);
