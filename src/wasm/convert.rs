@@ -287,6 +287,7 @@ pub(super) fn read_as_set(
 /// A string argument of at most `max` UTF-16 units, checked before it is copied into the
 /// module: anything else is an error naming the argument (a programming error of the
 /// caller, never a trap).
+#[cfg(feature = "tools")]
 pub(super) fn text_argument(v: &JsValue, max: u32, name: &str) -> Result<String, JsError> {
     let Some(s) = v.dyn_ref::<js_sys::JsString>() else {
         return Err(JsError::new(&format!("{name} must be a string")));
@@ -302,6 +303,7 @@ pub(super) fn text_argument(v: &JsValue, max: u32, name: &str) -> Result<String,
 
 /// An array argument of at most `max` items, its length read (once, without iterating a
 /// Proxy) before anything is copied; anything else is an error naming the argument.
+#[cfg(feature = "tools")]
 pub(super) fn list_argument(v: &JsValue, max: u32, name: &str) -> Result<Array, JsError> {
     if !Array::is_array(v) {
         return Err(JsError::new(&format!("{name} must be an array")));
