@@ -401,8 +401,9 @@ function recordInstrument(step, s) {
     s.coordinates ? '2082' : '',
   ].filter(Boolean).join(', ');
   const field = $('inst-total-station');
-  const typed = field.value.split(' · [')[0].trim();
-  const value = `${typed && !typed.startsWith('Leica') ? `${typed} · ` : ''}[${said}]`;
+  // What was typed, without the bracket an earlier Connect wrote.
+  const typed = field.value.replace(/\s*(·\s*)?\[[^\]]*\]\s*$/, '').trim();
+  const value = `${typed ? `${typed} · ` : ''}[${said}]`;
   if (field.value === value) return;
   field.value = value;
   field.dispatchEvent(new Event('input', { bubbles: true }));

@@ -78,16 +78,28 @@ export async function computed(page) {
 
 /** The start times of the page's performance marks `names`, once all are there (a
  * buffered PerformanceObserver: the page's own signal, whenever it came). */
-export function marksOf(page, names) {
-  return page.evaluate((wanted) => new Promise((resolve) => {
+export function marksOf(page, names, timeoutMs = 60_000) {
+  // Marks the page sets and paint entries ('first-contentful-paint'); a name not seen
+  // within `timeoutMs` rejects with the names missing, never a wait without end.
+  return page.evaluate(([wanted, ms]) => new Promise((resolve, reject) => {
     const found = new Map();
-    const observer = new PerformanceObserver((list) => {
+    const observers = [];
+    const done = () => { clearTimeout(timer); for (const o of observers) o.disconnect(); };
+    const take = (list) => {
       for (const e of list.getEntries()) if (wanted.includes(e.name) && !found.has(e.name)) found.set(e.name, e.startTime);
       if (found.size === wanted.length) {
-        observer.disconnect();
+        done();
         resolve(wanted.map((n) => found.get(n)));
       }
-    });
-    observer.observe({ type: 'mark', buffered: true });
-  }), names);
+    };
+    const timer = setTimeout(() => {
+      done();
+      reject(new Error(`not seen within ${ms} ms: ${wanted.filter((n) => !found.has(n)).join(', ')}`));
+    }, ms);
+    for (const type of ['mark', 'paint']) {
+      const o = new PerformanceObserver(take);
+      observers.push(o);
+      o.observe({ type, buffered: true });
+    }
+  }), [names, timeoutMs]);
 }

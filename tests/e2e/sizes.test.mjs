@@ -50,7 +50,7 @@ test('the shipped wasm modules carry no name or producers section', () => {
 test('the first module has the fit-mode entries only; the whole module has all', () => {
   const exported = (f) => [...fs.readFileSync(path.join(SITE, f), 'utf8').matchAll(/^export (?:function|class) (\w+)/gm)].map((m) => m[1]).sort();
   assert.deepEqual(exported('pkg-core/inclinocal.js'), ['Workbench', 'example', 'version']);
-  assert.deepEqual(exported('pkg/inclinocal.js'), ['Workbench', 'calibrate', 'calibrateText', 'checkState', 'correct', 'datasetFromText', 'directionOf', 'example', 'geocomReply', 'geocomRequest', 'gsiOnlineReply', 'gsiOnlineRequest', 'livePose', 'plan', 'poseCheck', 'poseLines', 'prismReply', 'prismStart', 'readLog', 'simulate', 'verify', 'verifyText', 'version']);
+  assert.deepEqual(exported('pkg/inclinocal.js'), ['Workbench', 'calibrate', 'calibrateText', 'checkState', 'connectReply', 'connectStart', 'correct', 'datasetFromText', 'directionOf', 'example', 'geocomReply', 'geocomRequest', 'gsiOnlineReply', 'gsiOnlineRequest', 'livePose', 'plan', 'poseCheck', 'poseLines', 'prismReply', 'prismStart', 'randomPartFromRepeats', 'readLog', 'simulate', 'verify', 'verifyText', 'version']);
 });
 
 test('the first wasm module and the first view stay within their budgets; the whole module within the regression guard', () => {
@@ -78,16 +78,20 @@ test('the first wasm module and the first view stay within their budgets; the wh
   // over all models, the live reading read as the fit reads it (livePose), the plan's
   // deciding term, the type-driven repair of saved states and the 95 % over the
   // calibrated range (libm's erf, the leverage at 81 points), sensor numbers read whole
-  // and SDR33's feet to 313.1 KB.)
-  assert.ok(wholeWasm <= 317_000, `whole wasm module ${wholeWasm} B gzipped`);
+  // and SDR33's feet to 313.1 KB; the plan's station direction and views, the run's
+  // repeated shots to 324.1 KB; Connect, the replies' range checks, the argument checks
+  // before copying and the plan's bounds to 332.7 KB.)
+  assert.ok(wholeWasm <= 336_000, `whole wasm module ${wholeWasm} B gzipped`);
   // The first module is the whole one less reflector points, verify, apply, the link
   // checks, the generator and the data-set-object entries.
   assert.ok(firstWasm < wholeWasm - 25_000, `${firstWasm} vs ${wholeWasm}`);
   // (200 KB until the coefficient set's reading convention, the one verdict with its
   // cautions, the advice over all models, the 95 % over the calibrated range and the
   // sensor numbers read whole, which the first view's fit needs, took the first module
-  // from 154.7 to 165.6 KB: docs/performance.md.)
-  assert.ok(firstView <= 210_000, `first view ${firstView} B gzipped (budget: 210 KB)`);
+  // from 154.7 to 165.6 KB; 210 KB until the report's "as you go" advice from the
+  // station's direction, its measured random part per prism and the bounded number
+  // formatting took it to 170.6 KB: docs/performance.md.)
+  assert.ok(firstView <= 216_000, `first view ${firstView} B gzipped (budget: 216 KB)`);
 });
 
 test('the glue is wasm-bindgen\'s as generated, and the core imports no Math function', () => {

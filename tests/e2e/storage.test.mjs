@@ -163,13 +163,16 @@ test('the run says at once when a measured prism cannot be saved; a damaged run 
   await page.evaluate(() => sessionStorage.setItem('test.quota', '10'));
   await page.evaluate(() => window.fakeAim(0));
   await page.click('#run-measure');
-  await page.waitForFunction(() => document.getElementById('run').dataset.unsaved === 'true');
+  await page.waitForFunction(() => document.getElementById('run').dataset.busy !== 'true');
+  assert.equal(await page.getAttribute('#run', 'data-unsaved'), 'true');
   assert.match(await page.textContent('#run-saved'), /^This pose is not saved: the browser storage is full/);
   // Space again: the next save clears the warning.
   await page.evaluate(() => sessionStorage.setItem('test.quota', 'Infinity'));
   await page.evaluate(() => window.fakeAim(2));
   await page.click('#run-measure');
-  await page.waitForFunction(() => !document.getElementById('run').dataset.unsaved);
+  await page.waitForFunction(() => document.getElementById('run').dataset.busy !== 'true');
+  assert.equal(await page.getAttribute('#run', 'data-unsaved'), null);
+  assert.equal(await page.textContent('#run-saved'), '');
   const kept = await page.evaluate(() => Object.keys(JSON.parse(localStorage.getItem('inclinocal.run')).partial.prisms).sort());
   assert.deepEqual(kept, ['a', 'b', 'c']);
   assert.deepEqual(pageErrors, []);
