@@ -374,7 +374,7 @@ fn south_observation_lines_do_not_steal_the_point_id() {
     let text = "SS 1a,1.600,\nHV 12.3456,91.2345\nSD 12.3456,91.2345,10.500\nNEZ 3401234.567,512345.123,45.678\n";
     let mut problems = Vec::new();
     let mut notes = Vec::new();
-    let pts = inclinocal::points::records::parse_south(text, &mut problems, &mut notes);
+    let pts = inclinocal::points::south::parse_south(text, &mut problems, &mut notes);
     assert!(problems.is_empty(), "{problems:?}");
     assert_eq!(pts.len(), 1);
     assert_eq!(pts[0].id, "1a");

@@ -150,7 +150,7 @@ fn sdr33_observations_by_hand() {
     ))
     .unwrap();
     let (mut problems, mut notes) = (Vec::new(), Vec::new());
-    let pts = inclinocal::points::records::parse_sdr33(&text, &mut problems, &mut notes);
+    let pts = inclinocal::points::sdr33::parse_sdr33(&text, &mut problems, &mut notes);
     assert!(problems.is_empty(), "{problems:?}");
     assert!(
         notes.iter().any(|n| n.code == "sdr_observations_local"),
@@ -175,7 +175,7 @@ fn sdr33_observations_by_hand() {
         "12.34500000", "308.76550000", "210.00000000"
     );
     let (mut problems, mut notes) = (Vec::new(), Vec::new());
-    let pts2 = inclinocal::points::records::parse_sdr33(&f2, &mut problems, &mut notes);
+    let pts2 = inclinocal::points::sdr33::parse_sdr33(&f2, &mut problems, &mut notes);
     assert!(problems.is_empty(), "{problems:?}");
     assert_eq!(pts2.len(), 4);
     for (a, b) in pts2[0].enh.iter().zip(&pts[0].enh) {

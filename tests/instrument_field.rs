@@ -8,8 +8,8 @@
 
 use inclinocal::instrument::connect::{ConnectSettings, ConnectStage, ConnectStep};
 use inclinocal::instrument::geocom::{next_transaction, parse_reply};
+use inclinocal::instrument::gsi_online::{online_reply, online_text};
 use inclinocal::instrument::run::{PrismSettings, PrismStep, Protocol, Stage};
-use inclinocal::points::gsi::{online_reply, online_text};
 
 fn settings(protocol: Protocol, aim: Option<[f64; 2]>, atr: bool) -> PrismSettings {
     PrismSettings {

@@ -300,7 +300,7 @@ const GRC = {
   GRC_AUT_BAD_ENVIRONMENT: '目标搜索条件不良', GRC_AUT_NOT_ENABLED: '目标识别（ATR）未启用', GRC_AUT_ACCURACY: '未精确到达目标位置：重新定位', GRC_AUT_DEV_ERROR: 'ATR 偏差测量失败：重新定位', GRC_NOT_IMPL: '本仪器未实现（没有 ATR 或马达，或固件较旧）',
 };
 
-/** GSI Online's warning and error codes (src/points/gsi.rs `online_code_meaning`). */
+/** GSI Online's warning and error codes (src/instrument/gsi_online.rs `online_code_meaning`). */
 const GSI_CODES = {
   '@W100': '仪器正忙（测量仍在进行）', '@W127': '无效命令（仪器不识别）',
   '@E139': '测距错误：未找到棱镜，或信号太弱或太强', '@E158': '补偿器错误：仪器倾斜超出补偿器范围',

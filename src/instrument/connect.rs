@@ -10,10 +10,10 @@
 //! once: an instrument that does not give its name is still used.
 
 use super::geocom::{meaning, next_transaction, parse_reply, rpc, Outcome, MAX_TRANSACTION};
+use super::gsi_online::online_text;
 use super::run::Protocol;
 use crate::message;
 use crate::message::Message;
-use crate::points::gsi::online_text;
 
 /// How Connect talks to the instrument.
 #[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]

@@ -70,7 +70,7 @@ pub fn report_reply(line: &str, procedure: u16) -> ReplyReport {
     };
     let taken = match procedure {
         rpc::GET_SIMPLE_MEA => simple_measurement(&r).map(|s| {
-            let polar = crate::points::gsi::GsiPolar {
+            let polar = crate::text::gsi_word::GsiPolar {
                 hz_rad: Some(s.hz_rad),
                 v_rad: Some(s.v_rad),
                 slope_m: Some(s.slope_m),

@@ -5,5 +5,6 @@
 pub mod connect;
 pub mod geocom;
 pub mod geocom_report;
+pub mod gsi_online;
 pub mod reply_range;
 pub mod run;

@@ -18,10 +18,11 @@ use super::geocom::{
     coordinate, meaning, next_transaction, parse_reply, reply_message, rpc, simple_measurement,
     Outcome, MAX_TRANSACTION,
 };
+use super::gsi_online::{online_reply, online_request};
 use super::reply_range::{check_point, check_polar};
 use crate::message;
 use crate::message::Message;
-use crate::points::gsi::{online_reply, online_request, GsiPolar};
+use crate::text::gsi_word::GsiPolar;
 
 /// The total station's protocol.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]

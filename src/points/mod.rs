@@ -18,6 +18,10 @@ pub mod read;
 #[cfg(feature = "points")]
 pub mod records;
 #[cfg(feature = "points")]
+pub mod sdr33;
+#[cfg(feature = "points")]
+pub mod south;
+#[cfg(feature = "points")]
 pub mod table;
 
 use crate::dataset::Reflectors;

@@ -10,9 +10,9 @@ use crate::message::Message;
 use crate::points::groups::split_pose_letter;
 use crate::points::groups::{group_by_id, group_by_order};
 use crate::points::gsi::{looks_like_gsi, parse_gsi};
-use crate::points::records::{
-    looks_like_sdr33, looks_like_south, parse_sdr33, parse_south, RecordPoint,
-};
+use crate::points::records::RecordPoint;
+use crate::points::sdr33::{looks_like_sdr33, parse_sdr33};
+use crate::points::south::{looks_like_south, parse_south};
 use crate::points::table::parse_table;
 use crate::points::{Grouping, Point, PointsFormat, PointsOptions, PointsParse};
 use crate::problem::Input;

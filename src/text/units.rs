@@ -14,6 +14,10 @@ use crate::message;
 use crate::message::Message;
 use crate::text::table::{parse_number, Separator};
 
+/// The international foot, metres (exact, by the 1959 agreement): what SDR33's and GSI's
+/// "feet" units are.
+pub const FOOT_M: f64 = 0.3048;
+
 /// An angle unit.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
 #[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]

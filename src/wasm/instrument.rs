@@ -1,6 +1,6 @@
 //! `geocomRequest`, `geocomReply`, `gsiOnlineRequest`, `gsiOnlineReply`: the total
 //! station's lines written and read by the core (`src/instrument/geocom.rs`,
-//! `src/points/gsi.rs`) for the page's serial connection and for scripts.
+//! `src/instrument/gsi_online.rs`) for the page's serial connection and for scripts.
 
 use super::convert::{list_argument, text_argument, to_js};
 use crate::instrument::geocom::request;
@@ -89,7 +89,9 @@ pub fn gsi_online_request(
         })
         .collect::<Option<_>>()
         .ok_or_else(|| JsError::new("a GSI word index is 0 to 99"))?;
-    Ok(crate::points::gsi::online_request(measure, &words))
+    Ok(crate::instrument::gsi_online::online_request(
+        measure, &words,
+    ))
 }
 
 /// `gsiOnlineReply(line) -> OnlineReport`: a GSI Online reply's Hz, V, slope distance and
@@ -98,7 +100,7 @@ pub fn gsi_online_request(
 #[wasm_bindgen(js_name = gsiOnlineReply, unchecked_return_type = "OnlineReport")]
 pub fn gsi_online_reply(line: JsValue) -> Result<JsValue, JsError> {
     let line = text_argument(&line, MAX_LINE, "the line")?;
-    to_js(&crate::points::gsi::report_online(&line))
+    to_js(&crate::instrument::gsi_online::report_online(&line))
 }
 
 /// A malformed argument of the run's functions (written by the page, not typed by the
