@@ -54,18 +54,6 @@ pub struct Settings {
     pub random_part_measured: Option<RandomPartEstimate>,
 }
 
-/// Names of the [`Settings`] fields, as in the JS object.
-pub const SETTINGS_FIELDS: [&str; 8] = [
-    "tolerance_deg",
-    "frame",
-    "survey",
-    "inclinometer_sigma_deg",
-    "reference_sigma_deg",
-    "rigid_tolerance_mm",
-    "sensor_reversed_confirmed",
-    "random_part_measured",
-];
-
 /// Accuracy of the total station that measured the reflectors. The defaults are a 1″,
 /// 1 mm + 1.5 ppm instrument (the class of Leica's TS16 I 1″, as its datasheet states
 /// them by ISO 17123-3 and ISO 17123-4) at 50 m, with 0.3 mm of its distance error random

@@ -106,7 +106,8 @@ fn malformed_dataset_gives_problems_and_the_next_call_works() {
         { "id": "Y", "reference": { "roll_deg": 1, "pitch_deg": 1 }, "inclinometer": { "roll_deg": 1, "pitch_deg": 1 } },
         { "id": "Z", "reference": { "roll_deg": 2, "pitch_deg": 3 }, "inclinometer": { "roll_deg": 2.1, "pitch_deg": 3 } },
         { "id": "W", "reflectors": { "a": [0,0,0], "b": [0,0,0], "c": [1,0,1] }, "inclinometer": { "roll_deg": 0, "pitch_deg": 0 } }
-      ], "tolerance_deg": "wide" }"#);
+      ], "tolerance_deg": "wide", "survey": { "angle_sigma_arcsec": "x" },
+      "random_part_measured": { "distance_random_mm": "y" }, "inclinometer_sigma_deg": 0.004 }"#);
     let r = calibrate(bad).unwrap();
     let messages: Vec<String> = Array::from(&get(&r, "problems"))
         .iter()
@@ -134,6 +135,17 @@ fn malformed_dataset_gives_problems_and_the_next_call_works() {
         joined.contains("tolerance_deg is malformed (invalid type: string \"wide\", expected f64); the default is used"),
         "{joined}"
     );
+    // Each settings member read alone, by the type (no list of fields): a malformed one
+    // named with its path inside, the good ones kept.
+    assert!(
+        joined.contains("survey is malformed (angle_sigma_arcsec: invalid type: string \"x\", expected f64)"),
+        "{joined}"
+    );
+    assert!(
+        joined.contains("random_part_measured is malformed (distance_random_mm: invalid type"),
+        "{joined}"
+    );
+    assert_eq!(num(&r, "accuracy.inclinometer_sigma_deg"), 0.004);
     assert_eq!(len(&r, "poses"), 3);
     assert_eq!(get(&r, "models.0.ok").as_bool(), Some(true));
     // The very next good call still works.

@@ -319,3 +319,13 @@ pub(super) fn list_argument(v: &JsValue, max: u32, name: &str) -> Result<Array, 
     }
     Ok(Array::from(v))
 }
+
+/// A member's error without the leading `name: ` of its path (the message names it).
+#[cfg(feature = "tools")]
+pub(super) fn strip_field(detail: &str, name: &str) -> String {
+    detail
+        .strip_prefix(name)
+        .and_then(|d| d.strip_prefix(": ").or_else(|| d.strip_prefix('.')))
+        .unwrap_or(detail)
+        .to_string()
+}

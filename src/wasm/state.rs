@@ -2,7 +2,7 @@
 //! field before use (in the whole module only: the page loads that one when it opens a
 //! link or restores autosaved work).
 
-use super::convert::{from_js, json_value, member, to_js};
+use super::convert::{from_js, json_value, member, strip_field, to_js};
 use crate::files::share::{repair_state, ShareState};
 use crate::message;
 use crate::problem::{Input, Problem};
@@ -78,15 +78,6 @@ fn field_by_field(v: &JsValue, problems: &mut Vec<Problem>) -> ShareState {
         s.coefficients_text = t;
     }
     s
-}
-
-/// A member's error without the leading `name: ` of its path (the message names it).
-fn strip_field(detail: &str, name: &str) -> String {
-    detail
-        .strip_prefix(name)
-        .and_then(|d| d.strip_prefix(": ").or_else(|| d.strip_prefix('.')))
-        .unwrap_or(detail)
-        .to_string()
 }
 
 /// `checkState(object) -> { ok, state, problems }`: checks a decoded share-link or

@@ -6,8 +6,8 @@
 
 use super::convert::TextCache;
 use super::convert::{
-    argument, coefficient_set_from_js, from_js, is_absent, json_value, member, text_input_from_js,
-    to_js,
+    argument, coefficient_set_from_js, from_js, is_absent, json_value, member, strip_field,
+    text_input_from_js, to_js,
 };
 use super::workbench::Workbench;
 use super::Example;
@@ -251,40 +251,47 @@ fn dataset_from_js(value: &JsValue, problems: &mut Vec<Problem>) -> Dataset {
     dataset
 }
 
-/// The settings members of `obj`, each read on its own.
+/// The settings members of `obj`, each read on its own, driven by the type: every member
+/// but the poses is read alone as a [`Settings`] (each field has its default), so one that
+/// fits its field is kept and one that does not is named and left at its default. No
+/// list of fields is kept by hand: a field added to `Settings` is read as it stands.
 fn settings_from_js(obj: &JsValue, problems: &mut Vec<Problem>) -> Settings {
-    let mut s = Settings::default();
-    macro_rules! read {
-        ($($f:ident),*) => {$(
-            let v = member(obj, stringify!($f));
-            if !is_absent(&v) {
-                match from_js(&v) {
-                    Ok(x) => s.$f = Some(x),
-                    Err(e) => problems.push(
-                        Problem::new(message!(
-                            "setting_malformed",
-                            "{field} is malformed ({detail}); the default is used",
-                            field = stringify!($f),
-                            detail = e
-                        ))
-                        .input(Input::Dataset)
-                        .field(stringify!($f)),
-                    ),
-                }
-            }
-        )*};
+    let good = js_sys::Object::new();
+    if !obj.is_object() {
+        return Settings::default();
     }
-    read!(
-        tolerance_deg,
-        frame,
-        survey,
-        inclinometer_sigma_deg,
-        reference_sigma_deg,
-        rigid_tolerance_mm,
-        sensor_reversed_confirmed,
-        random_part_measured
-    );
-    s
+    for key in js_sys::Object::keys(&js_sys::Object::from(obj.clone())).iter() {
+        let Some(name) = key.as_string() else {
+            continue;
+        };
+        // The poses are read above, each on its own.
+        if name == "poses" {
+            continue;
+        }
+        let v = member(obj, &name);
+        if is_absent(&v) {
+            continue;
+        }
+        let alone = js_sys::Object::new();
+        let _ = js_sys::Reflect::set(&alone, &key, &v);
+        match from_js::<Settings>(&alone) {
+            Ok(_) => {
+                let _ = js_sys::Reflect::set(&good, &key, &v);
+            }
+            Err(e) => problems.push(
+                Problem::new(message!(
+                    "setting_malformed",
+                    "{field} is malformed ({detail}); the default is used",
+                    field = name.chars().take(40).collect::<String>(),
+                    detail = strip_field(&e, &name)
+                ))
+                .input(Input::Dataset)
+                .field(name.chars().take(40).collect::<String>()),
+            ),
+        }
+    }
+    // Each member read alone, so together they read (the fields are independent).
+    from_js::<Settings>(&good).unwrap_or_default()
 }
 
 /// The `"synthetic"` example: the generator's default data set.
