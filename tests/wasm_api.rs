@@ -138,7 +138,9 @@ fn malformed_dataset_gives_problems_and_the_next_call_works() {
     // Each settings member read alone, by the type (no list of fields): a malformed one
     // named with its path inside, the good ones kept.
     assert!(
-        joined.contains("survey is malformed (angle_sigma_arcsec: invalid type: string \"x\", expected f64)"),
+        joined.contains(
+            "survey is malformed (angle_sigma_arcsec: invalid type: string \"x\", expected f64)"
+        ),
         "{joined}"
     );
     assert!(
