@@ -16,6 +16,13 @@ pub struct Dataset {
     pub settings: Settings,
 }
 
+/// Default pass/fail tolerance, degrees (the paper's claimed accuracy).
+pub const DEFAULT_TOLERANCE_DEG: f64 = 0.02;
+/// Default inclinometer σ, degrees (half the 0.01° resolution of the paper's SST-460).
+pub const DEFAULT_INCLINOMETER_SIGMA_DEG: f64 = 0.005;
+/// Default rigid-target tolerance, millimetres.
+pub const DEFAULT_RIGID_TOLERANCE_MM: f64 = 2.0;
+
 /// Data-set-wide settings. Every field is optional; defaults as documented.
 #[derive(Debug, Clone, Default, PartialEq, serde::Serialize, serde::Deserialize)]
 #[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]

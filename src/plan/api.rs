@@ -94,7 +94,7 @@ impl Default for PlanParams {
         PlanParams {
             model: ModelId::M2,
             frame: FrameKind::ThreePoint,
-            tolerance_deg: 0.02,
+            tolerance_deg: crate::dataset::DEFAULT_TOLERANCE_DEG,
             poses: None,
             tilt_range_deg: RollPitch::new(5.0, 5.0),
             tilts_deg: None,
@@ -103,7 +103,7 @@ impl Default for PlanParams {
             survey: SurveyAccuracy::default(),
             view_deg: 0.0,
             elevation_deg: 0.0,
-            inclinometer_sigma_deg: 0.005,
+            inclinometer_sigma_deg: crate::dataset::DEFAULT_INCLINOMETER_SIGMA_DEG,
             random_part_measured: None,
             curve_poses: Vec::new(),
         }

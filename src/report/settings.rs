@@ -4,12 +4,9 @@ use crate::dataset::{FrameKind, Settings, SurveyAccuracy};
 use crate::message;
 use crate::problem::{Input, Problem};
 
-/// Default pass/fail tolerance, degrees (the paper's claimed accuracy).
-pub const DEFAULT_TOLERANCE_DEG: f64 = 0.02;
-/// Default inclinometer σ, degrees (half the 0.01° resolution of the paper's SST-460).
-pub const DEFAULT_INCLINOMETER_SIGMA_DEG: f64 = 0.005;
-/// Default rigid-target tolerance, millimetres.
-pub const DEFAULT_RIGID_TOLERANCE_MM: f64 = 2.0;
+pub use crate::dataset::{
+    DEFAULT_INCLINOMETER_SIGMA_DEG, DEFAULT_RIGID_TOLERANCE_MM, DEFAULT_TOLERANCE_DEG,
+};
 
 /// Settings after defaults and validation.
 #[derive(Debug, Clone, Copy, PartialEq)]
