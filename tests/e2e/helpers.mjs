@@ -103,3 +103,17 @@ export function marksOf(page, names, timeoutMs = 60_000) {
     }
   }), [names, timeoutMs]);
 }
+
+/** Counts the page's long tasks from its start (an init script for `beforeGoto`):
+ * `window.longestTask` holds the longest, ms; set it to 0 to count from a moment on. */
+export const watchLongTasks = (page) => page.addInitScript(() => {
+  window.longestTask = 0;
+  new PerformanceObserver((l) => { for (const e of l.getEntries()) window.longestTask = Math.max(window.longestTask, e.duration); }).observe({ type: 'longtask', buffered: true });
+});
+
+/** The longest task since `watchLongTasks` (or the last reset), as the notes say it
+ * (Chromium's long-task entries: none means every task was under 50 ms). */
+export async function longestTask(page) {
+  const ms = await page.evaluate(() => window.longestTask);
+  return ms ? `${ms.toFixed(0)} ms` : 'under 50 ms (no long task)';
+}

@@ -6,7 +6,7 @@ import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import path from 'node:path';
 import fs from 'node:fs';
-import { setup, teardown, openPage, saved, computed, SITE, ARTIFACTS } from './helpers.mjs';
+import { setup, teardown, openPage, saved, computed, watchLongTasks, longestTask, SITE, ARTIFACTS } from './helpers.mjs';
 
 let env;
 let pkg;
@@ -187,10 +187,7 @@ test('the plan says where a station would need fewer poses, and plans from the s
 
 test('a plan of 10,000 poses is paged on screen and printed whole; a tolerance of 0 is refused, not plotted', async (t) => {
   const { page, context, pageErrors } = await openPage(env.browser, env.url, {
-    beforeGoto: (p) => p.addInitScript(() => {
-      window.longestTask = 0;
-      new PerformanceObserver((l) => { for (const e of l.getEntries()) window.longestTask = Math.max(window.longestTask, e.duration); }).observe({ type: 'longtask' });
-    }),
+    beforeGoto: watchLongTasks,
   });
   await toPlan(page);
   await setField(page, 'plan-poses', 10000);
@@ -203,22 +200,17 @@ test('a plan of 10,000 poses is paged on screen and printed whole; a tolerance o
   // An edit of the plan with 10,000 poses: the longest task it takes, for the notes.
   await page.evaluate(() => { window.longestTask = 0; });
   await setField(page, 'plan-tolerance', 0.03);
-  const ms = await page.evaluate(() => window.longestTask);
-  t.diagnostic(`an edit of a 10,000-pose plan: longest task ${ms ? `${ms.toFixed(0)} ms` : 'under 50 ms'}`);
+  t.diagnostic(`an edit of a 10,000-pose plan: longest task ${await longestTask(page)}`);
   // The plan's link opened in another tab: the longest task until the plan is shown.
   await saved(page);
   await page.click('#copy-link');
   await page.waitForFunction(() => document.querySelector('#link-status').dataset.link);
   const link = await page.getAttribute('#link-status', 'data-link');
   const other = await openPage(env.browser, link, {
-    beforeGoto: (p) => p.addInitScript(() => {
-      window.longestTask = 0;
-      new PerformanceObserver((l) => { for (const e of l.getEntries()) window.longestTask = Math.max(window.longestTask, e.duration); }).observe({ type: 'longtask' });
-    }),
+    beforeGoto: watchLongTasks,
   });
   await other.page.waitForFunction(() => document.body.dataset.plan === 'ready' && document.querySelectorAll('#plan-tilts tbody tr').length === 100, null, { timeout: 60_000 });
-  const opened = await other.page.evaluate(() => window.longestTask);
-  t.diagnostic(`a link of a 10,000-pose plan (${link.length} characters) opened: longest task ${opened.toFixed(0)} ms (the page's own start included)`);
+  t.diagnostic(`a link of a 10,000-pose plan (${link.length} characters) opened: longest task ${await longestTask(other.page)} (the page's own start included)`);
   await other.context.close();
   // Printed: every row.
   await page.evaluate(() => dispatchEvent(new Event('beforeprint')));

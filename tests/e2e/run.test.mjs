@@ -9,7 +9,7 @@ import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import path from 'node:path';
 import fs from 'node:fs';
-import { setup, teardown, openPage, computed, saved, SITE, ARTIFACTS } from './helpers.mjs';
+import { setup, teardown, openPage, computed, saved, watchLongTasks, longestTask, SITE, ARTIFACTS } from './helpers.mjs';
 import { installFakes, typedPoses } from './fake-instruments.mjs';
 
 let env;
@@ -445,21 +445,10 @@ test('pose 1\'s prisms shot again measure the random part per prism: the verdict
   await context.close();
 });
 
-/** The longest task the page ran since `watchTasks`, as said in the notes (Chromium's
- * long-task entries: none means every task was under 50 ms). */
-const longestTask = async (page) => {
-  const ms = await page.evaluate(() => window.longestTask);
-  return ms ? `${ms.toFixed(0)} ms` : 'under 50 ms (no long task)';
-};
-const watchTasks = (p) => p.addInitScript(() => {
-  window.longestTask = 0;
-  new PerformanceObserver((l) => { for (const e of l.getEntries()) window.longestTask = Math.max(window.longestTask, e.duration); }).observe({ type: 'longtask', buffered: true });
-});
-
 test('floods close the port with the reason and the page stays responsive; the exchange downloads; a late GSI Online reply never becomes the next prism', async (t) => {
   const { page, context, pageErrors } = await openPage(env.browser, env.url, {
     context: { viewport: { width: 1366, height: 1000 }, acceptDownloads: true },
-    beforeGoto: async (p) => { await p.addInitScript(installFakes, world('geocom')); await watchTasks(p); },
+    beforeGoto: async (p) => { await p.addInitScript(installFakes, world('geocom')); await watchLongTasks(p); },
   });
   await openRun(page);
   await page.fill('#run-timeout', '1');
